@@ -1,0 +1,45 @@
+// The evader model: Isaacs' target guarding against the pursuer's current position
+// (SPEC §3, thesis §3.2 and appendix A). Every free evader, at every instant, plays the
+// single-pursuer minimax strategy and ignores the other evaders. These are the innermost
+// calls of everything Sentinel computes.
+#pragma once
+
+#include <optional>
+
+#include "sentinel/geometry.hpp"
+#include "sentinel/scenario.hpp"
+
+namespace sentinel {
+
+/// What a free evader at e does against a pursuer at p.
+struct EvaderIntent {
+  /// The point the evader runs to: x* (the point of its dominance region nearest the safe
+  /// house) when it can be caught, else the nearest point of D ∩ Xsafe.
+  Vec2 target;
+  /// True when the dominance region meets Xsafe: the evader reaches the safe house whatever
+  /// the pursuer does, and keeps that ability for the rest of the game.
+  bool escaping = false;
+};
+
+/// |x − p| − r − k|x − e|: non-negative exactly on the dominance region D(p, e) (thesis
+/// appendix A, terminal condition ψ = |e − p| − r = 0 reached first by the evader).
+double dominance_margin(const Game& game, const Vec2& p, const Vec2& e, const Vec2& x);
+
+/// True when x ∈ D(p, e) = { x ∈ X : |x − p| − r ≥ k|x − e| }, with `tolerance` metres.
+bool in_dominance_region(const Game& game, const Vec2& p, const Vec2& e, const Vec2& x,
+                         double tolerance = 0.0);
+
+/// ρ(u): distance from e to the boundary of D along the unit direction u, before clipping to
+/// the arena (SPEC §3); +∞ where the region is unbounded (k = 1). Requires |e − p| > r.
+double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& e,
+                                   const Vec2& u);
+
+/// The evader's decision (SPEC §3 strategy, thesis eq. 3.35–3.36). Requires |e − p| > r
+/// (otherwise the evader is already captured) and e ∈ X \ Xsafe.
+EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e);
+
+/// The closed-form one-on-one (SPSE) value: |x* − d| − rs when the evader can be caught,
+/// nothing when it escapes.
+std::optional<double> spse_value(const Game& game, const Vec2& p, const Vec2& e);
+
+}  // namespace sentinel

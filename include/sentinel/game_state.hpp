@@ -1,0 +1,69 @@
+// The state of a game in progress and the outcome it leads to (SPEC §2, §4).
+#pragma once
+
+#include <boost/container/small_vector.hpp>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "sentinel/geometry.hpp"
+#include "sentinel/scenario.hpp"
+
+namespace sentinel {
+
+enum class EvaderStatus : std::uint8_t { free, captured, escaped };
+
+struct EvaderState {
+  Vec2 position;  ///< frozen at the capture point once captured
+  EvaderStatus status = EvaderStatus::free;
+  double event_time = 0.0;  ///< time of capture or escape
+};
+
+/// Positions and statuses of every player at one instant: the state x of SPEC §4.
+struct GameState {
+  double time = 0.0;
+  Vec2 pursuer{0.0, 0.0};
+  boost::container::small_vector<EvaderState, 6> evaders;
+
+  /// The scenario's initial state, with evaders already within the capture radius captured.
+  static GameState initial(const Scenario& scenario, const Game& game);
+
+  std::size_t free_count() const;
+  /// Bit i set when evader i is captured: the "capture set" that names a planner subtree.
+  std::uint64_t captured_mask() const;
+  std::uint64_t escaped_mask() const;
+  bool over() const { return free_count() == 0; }
+};
+
+/// The ranking of SPEC §2: fewer escapes first, then the larger smallest capture distance
+/// JP = min_i J_i over the captured evaders (+∞ while none is captured).
+struct Outcome {
+  int escapes = 0;
+  double distance = std::numeric_limits<double>::infinity();
+
+  /// Strictly better in the ranking.
+  bool better_than(const Outcome& other) const {
+    if (escapes != other.escapes) return escapes < other.escapes;
+    return distance > other.distance;
+  }
+  bool operator==(const Outcome&) const = default;
+};
+
+/// The outcome of a finished (or abandoned) game: escaped evaders count as escapes, and so do
+/// the free ones listed in `doomed_free` (those that can no longer be caught).
+Outcome outcome_of(const Game& game, const GameState& state, int doomed_free = 0);
+
+/// One capture as reported: evader index, time, point and capture distance J.
+struct CaptureEvent {
+  int evader;
+  double time;
+  Vec2 point;
+  double distance;
+};
+
+/// Captures sorted by time, then evader index.
+std::vector<CaptureEvent> captures_of(const Game& game, const GameState& state);
+/// Escaped evaders sorted by escape time, then index.
+std::vector<int> escapes_of(const GameState& state);
+
+}  // namespace sentinel

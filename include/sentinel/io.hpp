@@ -1,0 +1,22 @@
+// Reading scenarios (YAML or JSON, one schema) and writing results as JSON.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sentinel/scenario.hpp"
+
+namespace sentinel {
+
+/// Parses a scenario from YAML or JSON text (JSON is YAML, so one parser serves both) and
+/// validates it. `source` names the input in messages. Unknown keys are errors.
+/// Throws InputError naming the field, its value and the rule.
+Scenario parse_scenario(const std::string& text, const std::string& source = "scenario");
+
+/// Reads and parses a scenario file; a missing or unreadable file is an InputError too.
+Scenario load_scenario(const std::string& path);
+
+/// The scenario in the input schema (so that a result can be replayed from its own JSON).
+nlohmann::json scenario_to_json(const Scenario& scenario);
+
+}  // namespace sentinel

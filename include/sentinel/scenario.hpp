@@ -1,0 +1,81 @@
+// The scenario (SPEC §1): arena, safe house, pursuer and evaders, and the derived game
+// constants that every computation reads.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sentinel/geometry.hpp"
+
+namespace sentinel {
+
+struct PursuerSpec {
+  Vec2 position{3.5, 2.5};      ///< p0, anywhere in X
+  double speed = 1.5;           ///< vP > 0, m/s
+  double capture_radius = 0.0;  ///< r ≥ 0, metres
+};
+
+struct EvaderSpec {
+  double speed = 1.0;           ///< vE > 0, m/s, common to all evaders
+  std::vector<Vec2> positions;  ///< e_i0, at least one, each in X and outside Xsafe
+};
+
+/// Numerical settings of the simulator, part of the scenario so that a replay of a result
+/// uses the very same ones.
+struct SimulationSpec {
+  /// Integration step, seconds. Headings are held over a step (SPEC §2); 0.01 s keeps every
+  /// capture distance converged to 1e-3 m (see simulation/convergence_test.cpp).
+  double time_step = 0.01;
+  /// A game still running at this time reports its free evaders as escaped (SPEC §2), seconds.
+  double time_limit = 200.0;
+};
+
+/// A complete game description. Build one with `make_scenario` or `load_scenario`
+/// (io.hpp) so that it is validated.
+struct Scenario {
+  Arena arena;
+  SafeHouse safe_house;
+  PursuerSpec pursuer;
+  EvaderSpec evaders;
+  SimulationSpec simulation;
+
+  std::size_t evader_count() const { return evaders.positions.size(); }
+  /// k = vP / vE (SPEC §1), at least 1.
+  double speed_ratio() const { return pursuer.speed / evaders.speed; }
+};
+
+/// Checks every rule of SPEC §1 (and the simulation settings); throws InputError naming the
+/// first field that breaks one. Returns the warnings (e.g. an evader off the entry boundary).
+std::vector<std::string> validate(const Scenario& scenario);
+
+/// The built-in scenario: a thesis-like SP2E case (5 m arena, half-disk safe house on the
+/// right edge, k = 1.5, r = 0, two evaders on the left edge).
+Scenario default_scenario();
+
+/// True when x is on the entry boundary Xenter: boundary points with x ≤ W/2 (SPEC §1).
+bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance);
+
+/// The game constants every inner loop reads, derived once from a validated scenario.
+struct Game {
+  Arena arena;
+  Vec2 safe_center;      ///< d
+  double safe_radius;    ///< rs
+  double pursuer_speed;  ///< vP
+  double evader_speed;   ///< vE
+  double k;              ///< vP / vE ≥ 1
+  double capture_radius; ///< r
+  double epsilon;        ///< 1e-9·max(W, H): capture tolerance of SPEC §2
+  double time_step;
+  double time_limit;
+
+  explicit Game(const Scenario& scenario);
+
+  /// J = |x − d| − rs: the capture distance of an evader caught at x (SPEC §2).
+  double capture_distance(const Vec2& x) const { return (x - safe_center).norm() - safe_radius; }
+  /// True when x is in Xsafe = disk(d, rs) ∩ X, with `tolerance` metres of slack.
+  bool in_safe_house(const Vec2& x, double tolerance = 0.0) const {
+    return (x - safe_center).norm() <= safe_radius + tolerance && arena.contains(x, tolerance);
+  }
+};
+
+}  // namespace sentinel

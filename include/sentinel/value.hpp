@@ -1,0 +1,37 @@
+// The value of a state (SPEC §4, thesis §4.2–4.3.3): the outcome of the one-by-one policy πS,
+// best over every capture order.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sentinel/game_state.hpp"
+
+namespace sentinel {
+
+struct ValueResult {
+  Outcome outcome;
+  /// The best order: the evaders chased, in order, then the other evaders free in the state
+  /// (those that could no longer be caught when their turn came) by ascending index.
+  /// Among orders with equal outcomes the lexicographically smallest is reported.
+  std::vector<int> order;
+  std::size_t orders_evaluated = 0;  ///< leaves of the order search that were simulated to the end
+};
+
+/// V(x) by depth-first search over capture orders, sharing every common prefix and pruning a
+/// prefix whose optimistic bound is strictly worse than the best order found so far. The
+/// bound is exact-safe: evaders never get farther from the safe house, so a free evader's
+/// eventual capture distance is at most its current one, and one that can escape now always
+/// will (SPEC §3). Returns the same outcome and order as `state_value_exhaustive`.
+ValueResult state_value(const Game& game, const GameState& state);
+
+/// V(x) by simulating every permutation of the free evaders from scratch (the reference the
+/// pruned search is tested against).
+ValueResult state_value_exhaustive(const Game& game, const GameState& state);
+
+/// Runs the one-on-one minimax pursuit of `evader` from `state` until it is captured, leaves
+/// the game, or can escape (SPEC §4; thesis SpawnNode). Exact fast-forward when it is the
+/// last free evader.
+void chase(const Game& game, GameState& state, int evader);
+
+}  // namespace sentinel

@@ -1,0 +1,25 @@
+# The Sentinel library: one folder per module, each named for what it holds.
+add_library(sentinel_core
+  game/scenario.cpp
+  game/format.cpp
+  evader_model/dominance_geometry.cpp
+  evader_model/evader_model.cpp
+  simulation/game_state.cpp
+  simulation/simulator.cpp
+  simulation/drivers.cpp
+  value/value.cpp
+  simulation/play.cpp
+  io/scenario_io.cpp
+  io/result_json.cpp
+)
+target_include_directories(sentinel_core
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)
+
+add_executable(sentinel cli/main.cpp cli/commands.cpp)
+target_link_libraries(sentinel PRIVATE sentinel_core CLI11::CLI11)
+target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The README's build leaves the tool at build/sentinel.
+set_target_properties(sentinel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

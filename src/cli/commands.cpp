@@ -1,0 +1,219 @@
+#include "cli/commands.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "cli/table.hpp"
+#include "sentinel/error.hpp"
+#include "sentinel/format.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/report.hpp"
+
+namespace sentinel::cli {
+namespace {
+
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+std::vector<Command>& commands() {
+  static std::vector<Command> list;
+  return list;
+}
+
+Scenario scenario_or_default(const std::string& path) {
+  return path.empty() ? default_scenario() : load_scenario(path);
+}
+
+std::vector<Vec2> load_waypoints(const std::string& path, const Arena& arena) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--waypoints", path, "cannot be read");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError::plain("--waypoints " + path, std::string("is not valid JSON: ") + e.what());
+  }
+  // Either a bare list of points or a Sentinel plan with a "waypoints" member.
+  if (j.is_object() && j.contains("waypoints")) j = j["waypoints"];
+  if (!j.is_array())
+    throw InputError("--waypoints " + path, j.dump().substr(0, 60),
+                     "must be a JSON list of points [x, y]");
+  std::vector<Vec2> points;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string field = "waypoints[" + std::to_string(i) + "]";
+    const auto& w = j[i];
+    if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number())
+      throw InputError(field, w.dump(), "must be a point [x, y] of two numbers");
+    const Vec2 x{w[0].get<double>(), w[1].get<double>()};
+    if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !arena.contains(x))
+      throw InputError(field, format_point(x), "must be a finite point inside the arena");
+    points.push_back(x);
+  }
+  return points;
+}
+
+std::vector<int> parse_order(const std::string& text) {
+  std::vector<int> order;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    int value = -1;
+    try {
+      value = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size())
+      throw InputError("--order", text, "must be comma-separated evader indices, e.g. 1,0,2");
+    order.push_back(value);
+  }
+  return order;
+}
+
+void print_report(std::ostream& out, const Game& game, const GameReport& report) {
+  out << "value: " << report.value.escapes << " escape" << (report.value.escapes == 1 ? "" : "s");
+  if (std::isfinite(report.value.distance))
+    out << ", closest capture distance " << fixed(report.value.distance, 5) << " m";
+  out << "\norder: ";
+  for (std::size_t j = 0; j < report.order.size(); ++j) out << (j ? ", " : "") << report.order[j];
+  out << "\n\n";
+  Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
+  for (const CaptureEvent& c : report.captures)
+    table.add({std::to_string(c.evader), "capture", fixed(c.time, 4),
+               "(" + fixed(c.point.x(), 4) + ", " + fixed(c.point.y(), 4) + ")",
+               fixed(c.distance, 5)});
+  for (int i : report.escapes) {
+    const EvaderState& ev = report.final_state.evaders[i];
+    table.add({std::to_string(i), "escape", fixed(ev.event_time, 4),
+               "(" + fixed(ev.position.x(), 4) + ", " + fixed(ev.position.y(), 4) + ")",
+               fixed(game.capture_distance(ev.position), 5)});
+  }
+  table.print(out);
+}
+
+void add_check(CLI::App& app) {
+  auto* cmd = app.add_subcommand("check", "Validate a scenario and print a summary");
+  static std::string path;
+  cmd->add_option("scenario", path, "Scenario file (YAML or JSON)")->required();
+  commands().push_back({cmd, [] {
+    const Scenario sc = load_scenario(path);
+    const std::vector<std::string> warnings = validate(sc);
+    std::ostringstream out;
+    out << "scenario " << path << ": valid\n"
+        << "arena      " << format_number(sc.arena.width) << " x " << format_number(sc.arena.height)
+        << " m\n"
+        << "safe house center " << format_point(sc.safe_house.center) << ", radius "
+        << format_number(sc.safe_house.radius) << " m\n"
+        << "pursuer    at " << format_point(sc.pursuer.position) << ", speed "
+        << format_number(sc.pursuer.speed) << " m/s, capture radius "
+        << format_number(sc.pursuer.capture_radius) << " m\n"
+        << "evaders    " << sc.evader_count() << ", speed " << format_number(sc.evaders.speed)
+        << " m/s, k = " << format_number(sc.speed_ratio()) << "\n";
+    for (std::size_t i = 0; i < sc.evader_count(); ++i)
+      out << "  evader " << i << " at " << format_point(sc.evaders.positions[i]) << "\n";
+    out << "simulation step " << format_number(sc.simulation.time_step) << " s, time limit "
+        << format_number(sc.simulation.time_limit) << " s\n";
+    for (const std::string& w : warnings) out << "warning: " << w << "\n";
+    std::cout << out.str();
+    return 0;
+  }});
+}
+
+void add_value(CLI::App& app) {
+  auto* cmd = app.add_subcommand("value", "V of the initial state: best order and its captures");
+  static std::string path, out_path;
+  static bool json = false;
+  cmd->add_option("scenario", path, "Scenario file (the built-in one when left out)");
+  cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
+  cmd->add_option("--out", out_path, "Write to this file instead of standard output");
+  commands().push_back({cmd, [] {
+    const Scenario sc = scenario_or_default(path);
+    const GameReport report = play(sc, {});
+    std::ostringstream out;
+    if (json)
+      out << report_to_json(sc, report).dump() << "\n";
+    else
+      print_report(out, Game(sc), report);
+    write_output(out_path, out.str());
+    return 0;
+  }});
+}
+
+void add_simulate(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "simulate", "Fly waypoints, then the one-by-one policy in the given (or best) order");
+  static std::string path, waypoints_path, order_text, out_path;
+  static bool json = false;
+  cmd->add_option("scenario", path, "Scenario file (the built-in one when left out)");
+  cmd->add_option("--waypoints", waypoints_path,
+                  "JSON list of [x, y] (or a Sentinel plan with \"waypoints\")")
+      ->required();
+  cmd->add_option("--order", order_text, "Capture order, e.g. 1,0 (every evader once)");
+  cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
+  cmd->add_option("--out", out_path, "Write to this file instead of standard output");
+  commands().push_back({cmd, [] {
+    const Scenario sc = scenario_or_default(path);
+    const std::vector<Vec2> waypoints = load_waypoints(waypoints_path, sc.arena);
+    std::vector<int> order;
+    if (!order_text.empty()) {
+      order = parse_order(order_text);
+      validate_order(order, sc.evader_count(), "--order");
+    }
+    const GameReport report = play(sc, waypoints, order);
+    std::ostringstream out;
+    if (json) {
+      nlohmann::json j = report_to_json(sc, report);
+      j["waypoints"] = nlohmann::json::array();
+      for (const Vec2& w : waypoints) j["waypoints"].push_back({w.x(), w.y()});
+      out << j.dump() << "\n";
+    } else {
+      print_report(out, Game(sc), report);
+    }
+    write_output(out_path, out.str());
+    return 0;
+  }});
+}
+
+}  // namespace
+
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text << std::flush;
+    return;
+  }
+  const std::filesystem::path target(path);
+  const std::filesystem::path temporary =
+      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw InputError("--out", path, "cannot be written");
+    out << text;
+    if (!out) throw InputError("--out", path, "cannot be written");
+  }
+  std::filesystem::rename(temporary, target);
+}
+
+
+void register_commands(CLI::App& app) {
+  add_check(app);
+  add_value(app);
+  add_simulate(app);
+}
+
+int run_selected(CLI::App& app) {
+  for (const Command& c : commands())
+    if (c.app->parsed()) return c.run();
+  std::cerr << app.help();
+  return 2;
+}
+
+}  // namespace sentinel::cli

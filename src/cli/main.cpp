@@ -1,0 +1,29 @@
+// The `sentinel` command-line tool. Bad input of any kind ends here as one message naming the
+// field, its value and the rule, and exit status 2.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "sentinel/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Sentinel: plans how one pursuer captures several evaders before any reaches the safe "
+      "house, as far from it as possible (G. Lau, 2012)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sentinel 0.1.0");
+  sentinel::cli::register_commands(app);
+  try {
+    app.parse(argc, argv);
+    return sentinel::cli::run_selected(app);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "sentinel: " << e.what() << "\n";
+    return 2;
+  } catch (const sentinel::InputError& e) {
+    std::cerr << "sentinel: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,120 @@
+// Scenario rules (SPEC §1) and the derived game constants.
+#include "sentinel/scenario.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "sentinel/error.hpp"
+#include "sentinel/format.hpp"
+
+namespace sentinel {
+namespace {
+
+void require_finite(const std::string& field, double value) {
+  if (!std::isfinite(value)) throw InputError(field, format_number(value), "must be a finite number");
+}
+
+void require_positive(const std::string& field, double value) {
+  require_finite(field, value);
+  if (value <= 0.0) throw InputError(field, format_number(value), "must be > 0");
+}
+
+void require_point(const std::string& field, const Vec2& x) {
+  require_finite(field, x.x());
+  require_finite(field, x.y());
+}
+
+void require_in_arena(const std::string& field, const Vec2& x, const Arena& arena) {
+  require_point(field, x);
+  if (!arena.contains(x))
+    throw InputError(field, format_point(x),
+                     "must lie in the arena [0, " + format_number(arena.width) + "] x [0, " +
+                         format_number(arena.height) + "]");
+}
+
+}  // namespace
+
+bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance) {
+  const bool on_boundary = std::abs(x.x()) <= tolerance || std::abs(x.y()) <= tolerance ||
+                           std::abs(x.y() - arena.height) <= tolerance ||
+                           std::abs(x.x() - arena.width) <= tolerance;
+  return on_boundary && x.x() <= 0.5 * arena.width + tolerance;
+}
+
+std::vector<std::string> validate(const Scenario& sc) {
+  std::vector<std::string> warnings;
+  require_positive("arena.width", sc.arena.width);
+  require_positive("arena.height", sc.arena.height);
+
+  require_in_arena("safe_house.center", sc.safe_house.center, sc.arena);
+  require_positive("safe_house.radius", sc.safe_house.radius);
+
+  require_in_arena("pursuer.position", sc.pursuer.position, sc.arena);
+  require_positive("pursuer.speed", sc.pursuer.speed);
+  require_finite("pursuer.capture_radius", sc.pursuer.capture_radius);
+  if (sc.pursuer.capture_radius < 0.0)
+    throw InputError("pursuer.capture_radius", format_number(sc.pursuer.capture_radius),
+                     "must be >= 0");
+
+  require_positive("evaders.speed", sc.evaders.speed);
+  const double k = sc.speed_ratio();
+  if (!(k >= 1.0))
+    throw InputError("pursuer.speed / evaders.speed", format_number(k),
+                     "the speed ratio k must be >= 1 (the pursuer may not be slower than the "
+                     "evaders)");
+  if (sc.evaders.positions.empty())
+    throw InputError("evaders.positions", "[]", "must list at least one evader");
+  if (sc.evaders.positions.size() > 64)
+    throw InputError("evaders.positions", std::to_string(sc.evaders.positions.size()) + " evaders",
+                     "at most 64 evaders are supported");
+
+  const double tolerance = 1e-9 * sc.arena.scale();
+  for (std::size_t i = 0; i < sc.evaders.positions.size(); ++i) {
+    const std::string field = "evaders.positions[" + std::to_string(i) + "]";
+    const Vec2& e = sc.evaders.positions[i];
+    require_in_arena(field, e, sc.arena);
+    if ((e - sc.safe_house.center).norm() <= sc.safe_house.radius)
+      throw InputError(field, format_point(e),
+                       "an evader may not start inside the safe house (disk of radius " +
+                           format_number(sc.safe_house.radius) + " around " +
+                           format_point(sc.safe_house.center) + ")");
+    if (!on_entry_boundary(sc.arena, e, tolerance))
+      warnings.push_back(field + " = " + format_point(e) +
+                         " is not on the entry boundary (boundary points with x <= W/2)");
+    if ((e - sc.pursuer.position).norm() <= sc.pursuer.capture_radius)
+      warnings.push_back(field + " = " + format_point(e) +
+                         " starts within the capture radius: it is captured at t = 0");
+  }
+
+  require_positive("simulation.time_step", sc.simulation.time_step);
+  require_positive("simulation.time_limit", sc.simulation.time_limit);
+  if (sc.simulation.time_step > sc.simulation.time_limit)
+    throw InputError("simulation.time_step", format_number(sc.simulation.time_step),
+                     "must not exceed simulation.time_limit = " +
+                         format_number(sc.simulation.time_limit));
+  return warnings;
+}
+
+Scenario default_scenario() {
+  Scenario sc;
+  sc.arena = {5.0, 5.0};
+  sc.safe_house = {{5.0, 2.5}, 1.25};
+  sc.pursuer = {{3.5, 2.5}, 1.5, 0.0};
+  sc.evaders.speed = 1.0;
+  sc.evaders.positions = {{0.0, 4.0}, {0.0, 1.0}};
+  return sc;
+}
+
+Game::Game(const Scenario& sc)
+    : arena(sc.arena),
+      safe_center(sc.safe_house.center),
+      safe_radius(sc.safe_house.radius),
+      pursuer_speed(sc.pursuer.speed),
+      evader_speed(sc.evaders.speed),
+      k(sc.pursuer.speed / sc.evaders.speed),
+      capture_radius(sc.pursuer.capture_radius),
+      epsilon(1e-9 * sc.arena.scale()),
+      time_step(sc.simulation.time_step),
+      time_limit(sc.simulation.time_limit) {}
+
+}  // namespace sentinel

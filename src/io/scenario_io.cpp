@@ -1,0 +1,172 @@
+// Scenario files: one schema, read from YAML or JSON (JSON is a subset of YAML).
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "sentinel/error.hpp"
+#include "sentinel/format.hpp"
+#include "sentinel/io.hpp"
+
+namespace sentinel {
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+/// Rejects keys outside `allowed`: a typo must not be silently ignored.
+void check_keys(const YAML::Node& map, const std::string& path,
+                std::initializer_list<const char*> allowed) {
+  std::string list;
+  for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
+  for (const auto& entry : map) {
+    const std::string key = entry.first.as<std::string>();
+    bool known = false;
+    for (const char* a : allowed) known = known || key == a;
+    if (!known)
+      throw InputError(path.empty() ? key : path + "." + key, describe(entry.second),
+                       "unknown key; allowed here: " + list);
+  }
+}
+
+YAML::Node require_map(const YAML::Node& parent, const std::string& key, const std::string& path) {
+  const YAML::Node node = parent[key];
+  if (!node.IsDefined()) throw InputError(path, "missing", "is required");
+  if (!node.IsMap()) throw InputError(path, describe(node), "must be a mapping");
+  return node;
+}
+
+double read_number(const YAML::Node& node, const std::string& path) {
+  if (!node.IsDefined()) throw InputError(path, "missing", "is required");
+  if (!node.IsScalar()) throw InputError(path, describe(node), "must be a number");
+  const std::string text = node.Scalar();
+  // yaml-cpp spells special values .nan / .inf; plain "nan" and "inf" are accepted too so
+  // that they reach the finiteness rule and get its message.
+  if (text == ".nan" || text == ".NaN" || text == "nan" || text == "NaN")
+    return std::numeric_limits<double>::quiet_NaN();
+  if (text == ".inf" || text == "inf" || text == "+.inf" || text == "+inf")
+    return std::numeric_limits<double>::infinity();
+  if (text == "-.inf" || text == "-inf") return -std::numeric_limits<double>::infinity();
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError(path, text, "must be a number");
+  return value;
+}
+
+double read_number_or(const YAML::Node& parent, const std::string& key, const std::string& path,
+                      double fallback) {
+  const YAML::Node node = parent[key];
+  return node.IsDefined() ? read_number(node, path) : fallback;
+}
+
+Vec2 read_point(const YAML::Node& node, const std::string& path) {
+  if (!node.IsDefined()) throw InputError(path, "missing", "is required");
+  if (!node.IsSequence() || node.size() != 2)
+    throw InputError(path, describe(node), "must be a point [x, y]");
+  return {read_number(node[0], path + "[0]"), read_number(node[1], path + "[1]")};
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw InputError::plain(source, "is not valid YAML or JSON (line " +
+                                        std::to_string(error.mark.line + 1) + ", column " +
+                                        std::to_string(error.mark.column + 1) + "): " + error.msg);
+  }
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  const YAML::Node root = parse_yaml(text, source);
+  if (!root.IsMap())
+    throw InputError::plain(source, "must be a mapping with arena, pursuer and evaders");
+  check_keys(root, "", {"arena", "safe_house", "pursuer", "evaders", "simulation"});
+
+  Scenario sc;
+  const YAML::Node arena = require_map(root, "arena", "arena");
+  check_keys(arena, "arena", {"width", "height"});
+  sc.arena.width = read_number(arena["width"], "arena.width");
+  sc.arena.height = read_number(arena["height"], "arena.height");
+
+  // Left out: a half-disk on the right edge, radius W/4 (the thesis' 1.25 m for 5 m).
+  sc.safe_house.center = {sc.arena.width, 0.5 * sc.arena.height};
+  sc.safe_house.radius = 0.25 * sc.arena.width;
+  if (root["safe_house"].IsDefined()) {
+    const YAML::Node safe = require_map(root, "safe_house", "safe_house");
+    check_keys(safe, "safe_house", {"center", "radius"});
+    if (safe["center"].IsDefined())
+      sc.safe_house.center = read_point(safe["center"], "safe_house.center");
+    sc.safe_house.radius =
+        read_number_or(safe, "radius", "safe_house.radius", sc.safe_house.radius);
+  }
+
+  const YAML::Node pursuer = require_map(root, "pursuer", "pursuer");
+  check_keys(pursuer, "pursuer", {"position", "speed", "capture_radius"});
+  sc.pursuer.position = read_point(pursuer["position"], "pursuer.position");
+  sc.pursuer.speed = read_number(pursuer["speed"], "pursuer.speed");
+  sc.pursuer.capture_radius =
+      read_number_or(pursuer, "capture_radius", "pursuer.capture_radius", 0.0);
+
+  const YAML::Node evaders = require_map(root, "evaders", "evaders");
+  check_keys(evaders, "evaders", {"speed", "positions"});
+  sc.evaders.speed = read_number(evaders["speed"], "evaders.speed");
+  const YAML::Node positions = evaders["positions"];
+  if (!positions.IsDefined()) throw InputError("evaders.positions", "missing", "is required");
+  if (!positions.IsSequence())
+    throw InputError("evaders.positions", describe(positions), "must be a list of points [x, y]");
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    sc.evaders.positions.push_back(
+        read_point(positions[i], "evaders.positions[" + std::to_string(i) + "]"));
+
+  if (root["simulation"].IsDefined()) {
+    const YAML::Node sim = require_map(root, "simulation", "simulation");
+    check_keys(sim, "simulation", {"time_step", "time_limit"});
+    sc.simulation.time_step =
+        read_number_or(sim, "time_step", "simulation.time_step", sc.simulation.time_step);
+    sc.simulation.time_limit =
+        read_number_or(sim, "time_limit", "simulation.time_limit", sc.simulation.time_limit);
+  }
+  validate(sc);
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("scenario file", path, std::string("cannot be read: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path);
+}
+
+nlohmann::json scenario_to_json(const Scenario& sc) {
+  auto point = [](const Vec2& x) { return nlohmann::json::array({x.x(), x.y()}); };
+  nlohmann::json positions = nlohmann::json::array();
+  for (const Vec2& e : sc.evaders.positions) positions.push_back(point(e));
+  return {
+      {"arena", {{"width", sc.arena.width}, {"height", sc.arena.height}}},
+      {"safe_house", {{"center", point(sc.safe_house.center)}, {"radius", sc.safe_house.radius}}},
+      {"pursuer",
+       {{"position", point(sc.pursuer.position)},
+        {"speed", sc.pursuer.speed},
+        {"capture_radius", sc.pursuer.capture_radius}}},
+      {"evaders", {{"speed", sc.evaders.speed}, {"positions", positions}}},
+      {"simulation",
+       {{"time_step", sc.simulation.time_step}, {"time_limit", sc.simulation.time_limit}}},
+  };
+}
+
+}  // namespace sentinel

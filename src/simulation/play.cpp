@@ -1,0 +1,70 @@
+#include <algorithm>
+
+#include "sentinel/error.hpp"
+#include "sentinel/report.hpp"
+
+namespace sentinel {
+
+void validate_order(const std::vector<int>& order, std::size_t evader_count,
+                    const std::string& field) {
+  std::string text = "[";
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    if (j) text += ',';
+    text += std::to_string(order[j]);
+  }
+  text += "]";
+  const std::string rule = "must list every evader index 0.." + std::to_string(evader_count - 1) +
+                           " exactly once";
+  if (order.size() != evader_count) throw InputError(field, text, rule);
+  std::vector<bool> seen(evader_count, false);
+  for (int i : order) {
+    if (i < 0 || static_cast<std::size_t>(i) >= evader_count || seen[i])
+      throw InputError(field, text, rule);
+    seen[i] = true;
+  }
+}
+
+GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
+                const std::vector<int>& order) {
+  if (!order.empty()) validate_order(order, scenario.evader_count(), "order");
+  const Game game(scenario);
+  const Simulator simulator(game);
+  GameReport report;
+  GameState state = GameState::initial(scenario, game);
+
+  RunOptions recording;
+  recording.trajectory = &report.trajectory;
+  WaypointDriver waypoint_driver(waypoints);
+  simulator.run(state, waypoint_driver, recording);
+
+  // Evaders already out of the game lead the order, by the time they left it.
+  std::vector<int> gone;
+  for (std::size_t i = 0; i < state.evaders.size(); ++i)
+    if (state.evaders[i].status != EvaderStatus::free) gone.push_back(static_cast<int>(i));
+  std::stable_sort(gone.begin(), gone.end(), [&](int a, int b) {
+    return state.evaders[a].event_time < state.evaders[b].event_time;
+  });
+
+  if (order.empty()) {
+    report.order = gone;
+    if (!state.over()) {
+      const ValueResult best = state_value(game, state);
+      report.order.insert(report.order.end(), best.order.begin(), best.order.end());
+    }
+  } else {
+    report.order = order;
+  }
+
+  RunOptions to_the_end = recording;
+  to_the_end.until_game_over = true;
+  PolicyDriver policy(report.order);
+  simulator.run(state, policy, to_the_end);
+
+  report.value = outcome_of(game, state);
+  report.captures = captures_of(game, state);
+  report.escapes = escapes_of(state);
+  report.final_state = state;
+  return report;
+}
+
+}  // namespace sentinel

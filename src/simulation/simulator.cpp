@@ -1,0 +1,133 @@
+// The game integrator of SPEC §2.
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "sentinel/simulation.hpp"
+
+namespace sentinel {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, double tolerance,
+                          double horizon) {
+  // |rel + t v|² = radius²: a t² + 2 b t + c = 0, first root in the cancellation-free form.
+  const double a = velocity.squaredNorm();
+  if (a == 0.0) return kInf;
+  const double b = rel.dot(velocity);
+  if (b >= 0.0) return kInf;  // the distance only grows
+  const double c = rel.squaredNorm() - radius * radius;
+  const double disc = b * b - a * c;
+  if (disc >= 0.0 && c > 0.0) {
+    const double t = c / (-b + std::sqrt(disc));
+    return t <= horizon ? t : kInf;
+  }
+  // No crossing of the radius itself: a grazing approach within the tolerance still counts
+  // (r = 0 capture is coincidence up to ε, SPEC §2).
+  const double t_closest = std::min(-b / a, horizon);
+  const double closest = (rel + t_closest * velocity).norm();
+  return closest <= radius + tolerance ? t_closest : kInf;
+}
+
+void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out) const {
+  out.resize(state.evaders.size());
+  for (std::size_t i = 0; i < state.evaders.size(); ++i) {
+    const EvaderState& ev = state.evaders[i];
+    if (ev.status == EvaderStatus::free)
+      out[i] = evader_intent(game_, state.pursuer, ev.position);
+    else
+      out[i] = {ev.position, false};
+  }
+}
+
+double Simulator::step(GameState& state, const PursuerCommand& command,
+                       std::span<const EvaderIntent> intents, double max_duration,
+                       bool& command_completed) const {
+  const Game& g = game_;
+  const std::size_t n = state.evaders.size();
+  double h = std::min({max_duration, command.max_duration, g.time_limit - state.time});
+  h = std::max(h, 0.0);
+
+  // Evader velocities, and arrival at a target as an event: an evader never overshoots.
+  boost::container::small_vector<Vec2, 6> velocity(n, Vec2::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (state.evaders[i].status != EvaderStatus::free) continue;
+    const Vec2 to_target = intents[i].target - state.evaders[i].position;
+    const double distance = to_target.norm();
+    if (distance <= g.epsilon) continue;
+    velocity[i] = (g.evader_speed / distance) * to_target;
+    h = std::min(h, distance / g.evader_speed);
+  }
+
+  // The earliest capture or escape inside the step, exactly: all motion is straight.
+  double tau = h;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (state.evaders[i].status != EvaderStatus::free) continue;
+    const Vec2& e = state.evaders[i].position;
+    tau = std::min(tau, first_contact_time(e - state.pursuer, velocity[i] - command.velocity,
+                                           g.capture_radius, g.epsilon, tau));
+    tau = std::min(tau, first_contact_time(e - g.safe_center, velocity[i], g.safe_radius,
+                                           g.epsilon, tau));
+  }
+  command_completed = tau >= command.max_duration;
+
+  if (command_completed && command.has_arrival)
+    state.pursuer = command.arrival;
+  else
+    state.pursuer += tau * command.velocity;
+  for (std::size_t i = 0; i < n; ++i)
+    if (state.evaders[i].status == EvaderStatus::free) state.evaders[i].position += tau * velocity[i];
+  state.time += tau;
+
+  // Statuses at the step's end. A capture and an escape at the same instant count as a
+  // capture (SPEC §2).
+  const bool out_of_time = state.time >= g.time_limit;
+  for (std::size_t i = 0; i < n; ++i) {
+    EvaderState& ev = state.evaders[i];
+    if (ev.status != EvaderStatus::free) continue;
+    if ((ev.position - state.pursuer).norm() <= g.capture_radius + g.epsilon) {
+      ev.status = EvaderStatus::captured;
+      ev.event_time = state.time;
+    } else if ((ev.position - g.safe_center).norm() <= g.safe_radius + g.epsilon || out_of_time) {
+      ev.status = EvaderStatus::escaped;
+      ev.event_time = state.time;
+    }
+  }
+  return tau;
+}
+
+void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& options) const {
+  std::vector<EvaderIntent> current;
+  if (options.trajectory && options.trajectory->t.empty()) options.trajectory->record(state);
+  bool driving = true;
+  // Every step either reaches an event, a waypoint, a target, or lasts a full time step, so
+  // the loop ends; the guard only turns a broken invariant into an assertion.
+  for (std::size_t guard = 0; !state.over() && state.time < game_.time_limit; ++guard) {
+    assert(guard < 100'000'000 && "simulation does not progress");
+    intents(state, current);
+    PursuerCommand command;
+    if (driving) driving = driver.command(game_, state, current, command);
+    if (!driving) {
+      if (!options.until_game_over) return;
+      command = PursuerCommand{};  // hold: only evaders that can no longer be caught remain
+    }
+    const double max_duration =
+        options.fast_forward && command.straight_until_event ? kInf : game_.time_step;
+    bool completed = false;
+    step(state, command, current, max_duration, completed);
+    if (driving) driver.advanced(state, completed);
+    if (options.trajectory) options.trajectory->record(state);
+  }
+}
+
+void Trajectory::record(const GameState& state) {
+  t.push_back(state.time);
+  pursuer.push_back(state.pursuer);
+  evaders.resize(state.evaders.size());
+  for (std::size_t i = 0; i < state.evaders.size(); ++i)
+    evaders[i].push_back(state.evaders[i].position);
+}
+
+}  // namespace sentinel
