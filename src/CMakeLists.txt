@@ -18,8 +18,10 @@ target_include_directories(sentinel_core
 target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)
 
-add_executable(sentinel cli/main.cpp cli/commands.cpp)
-target_link_libraries(sentinel PRIVATE sentinel_core CLI11::CLI11)
+add_subdirectory(plot)
+
+add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plot_command.cpp)
+target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot CLI11::CLI11)
 target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The README's build leaves the tool at build/sentinel.
 set_target_properties(sentinel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

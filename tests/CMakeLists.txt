@@ -1,1 +1,18 @@
+# Unit tests live beside the code they cover (src/<module>/*_test.cpp); the tests that drive
+# the command-line tool live in tests/cli. All run through CTest.
+file(GLOB SENTINEL_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*_test.cpp)
+add_executable(sentinel_tests ${SENTINEL_UNIT_TESTS})
+target_link_libraries(sentinel_tests PRIVATE sentinel_core sentinel_plot GTest::gtest GTest::gtest_main)
+target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+gtest_discover_tests(sentinel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+file(GLOB SENTINEL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+if(SENTINEL_CLI_TESTS)
+  add_executable(sentinel_cli_tests ${SENTINEL_CLI_TESTS})
+  target_link_libraries(sentinel_cli_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(sentinel_cli_tests PRIVATE
+    SENTINEL_BINARY="$<TARGET_FILE:sentinel>"
+    SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(sentinel_cli_tests sentinel)
+  gtest_discover_tests(sentinel_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()

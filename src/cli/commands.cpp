@@ -203,10 +203,15 @@ void write_output(const std::string& path, const std::string& text) {
 }
 
 
+void add_command(CLI::App* app, std::function<int()> run) {
+  commands().push_back({app, std::move(run)});
+}
+
 void register_commands(CLI::App& app) {
   add_check(app);
   add_value(app);
   add_simulate(app);
+  register_plot_command(app);
 }
 
 int run_selected(CLI::App& app) {
