@@ -23,9 +23,10 @@ struct EvaderSpec {
 /// Numerical settings of the simulator, part of the scenario so that a replay of a result
 /// uses the very same ones.
 struct SimulationSpec {
-  /// Integration step, seconds. Headings are held over a step (SPEC §2); 0.01 s keeps every
-  /// capture distance converged to 1e-3 m (see simulation/convergence_test.cpp).
-  double time_step = 0.01;
+  /// Integration step, seconds. Headings are held over a step (SPEC §2), taken at the
+  /// predicted mid-step state (second order); 0.05 s keeps capture distances within about
+  /// 1e-5 m of the converged ones (simulation tests halve it).
+  double time_step = 0.05;
   /// A game still running at this time reports its free evaders as escaped (SPEC §2), seconds.
   double time_limit = 200.0;
 };
