@@ -9,6 +9,10 @@ add_library(sentinel_core
   simulation/drivers.cpp
   value/value.cpp
   simulation/play.cpp
+  planner/nearest_neighbors.cpp
+  planner/tree_planner.cpp
+  planner/settings.cpp
+  planner/plan.cpp
   io/scenario_io.cpp
   io/result_json.cpp
 )
@@ -16,11 +20,12 @@ target_include_directories(sentinel_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp nanoflann::nanoflann)
 
 add_subdirectory(plot)
 
-add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plot_command.cpp)
+add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
+  cli/plot_command.cpp)
 target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot CLI11::CLI11)
 target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The README's build leaves the tool at build/sentinel.

@@ -20,3 +20,10 @@ Scenario load_scenario(const std::string& path);
 nlohmann::json scenario_to_json(const Scenario& scenario);
 
 }  // namespace sentinel
+
+namespace sentinel {
+struct Plan;
+/// A plan as JSON: the fields of report_to_json plus "waypoints", "stats", "progress", and
+/// with `include_tree` every node ("tree") and the snapshots requested.
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree);
+}  // namespace sentinel

@@ -23,6 +23,9 @@ struct PursuerCommand {
   /// that a path flown leg by leg and in one run agree bit for bit.
   bool has_arrival = false;
   Vec2 arrival{0.0, 0.0};
+  /// The evader this command pursues one-on-one, or -1. Both head for its x*, which then
+  /// stays put (SPEC §3), so its heading needs no mid-step re-evaluation.
+  int chased_evader = -1;
 };
 
 /// Steers the pursuer. Called once per step with the evaders' current intents.

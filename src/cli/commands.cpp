@@ -61,20 +61,17 @@ std::vector<Vec2> load_waypoints(const std::string& path, const Arena& arena) {
 }
 
 std::vector<int> parse_order(const std::string& text) {
+  // Every item must be a plain decimal index: "1,0," or "+1" are refused, not guessed at.
   std::vector<int> order;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    int value = -1;
-    try {
-      value = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size())
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
       throw InputError("--order", text, "must be comma-separated evader indices, e.g. 1,0,2");
-    order.push_back(value);
+    order.push_back(std::stoi(item));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   return order;
 }
@@ -157,14 +154,16 @@ void add_simulate(CLI::App& app) {
   cmd->add_option("--waypoints", waypoints_path,
                   "JSON list of [x, y] (or a Sentinel plan with \"waypoints\")")
       ->required();
-  cmd->add_option("--order", order_text, "Capture order, e.g. 1,0 (every evader once)");
+  static bool order_given = false;
+  cmd->add_option("--order", order_text, "Capture order, e.g. 1,0 (every evader once)")
+      ->each([](const std::string&) { order_given = true; });
   cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back({cmd, [] {
     const Scenario sc = scenario_or_default(path);
     const std::vector<Vec2> waypoints = load_waypoints(waypoints_path, sc.arena);
     std::vector<int> order;
-    if (!order_text.empty()) {
+    if (order_given) {
       order = parse_order(order_text);
       validate_order(order, sc.evader_count(), "--order");
     }
@@ -211,6 +210,7 @@ void register_commands(CLI::App& app) {
   add_check(app);
   add_value(app);
   add_simulate(app);
+  register_plan_command(app);
   register_plot_command(app);
 }
 

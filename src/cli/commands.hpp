@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <functional>
 #include <string>
 
@@ -19,6 +20,14 @@ void write_output(const std::string& path, const std::string& text);
 }  // namespace sentinel::cli
 
 namespace sentinel::cli {
+/// `sentinel plan` (cli/plan_command.cpp).
+void register_plan_command(CLI::App& app);
+/// Refuses a --figure path without .svg/.png/.pdf or an unknown --kind, before any work.
+void check_figure_options(const std::string& figure, const std::string& kind,
+                          const std::string& html);
+/// Draws `result` to --figure (as --kind) and writes the viewer to --html, when given.
+void render_requested_figures(const nlohmann::json& result, const std::string& figure,
+                              const std::string& kind, const std::string& html);
 /// `sentinel plot` (cli/plot_command.cpp).
 void register_plot_command(CLI::App& app);
 /// Registers a subcommand's runner; `run_selected` calls it when `app` was parsed.

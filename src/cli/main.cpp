@@ -20,6 +20,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // An unknown subcommand reaches CLI11 as a stray argument; name it.
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands({}).size() > 0) {
+      bool known = false;
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands({})) {
+        known = known || sub->get_name() == argv[1];
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      if (!known) {
+        std::cerr << "sentinel: command = " << argv[1] << ": unknown command; expected one of "
+                  << names << "\n";
+        return 2;
+      }
+    }
     std::cerr << "sentinel: " << e.what() << "\n";
     return 2;
   } catch (const sentinel::InputError& e) {

@@ -158,7 +158,12 @@ std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame) {
   };
 
   const Vec2 v = frame.e - d;
-  if (v.squaredNorm() > 0.0) offer(d + rs * v.normalized());
+  if (v.squaredNorm() > 0.0) {
+    // The nearest point of the whole safe disk: when it is in X and in D, no other point of
+    // D ∩ Xsafe can be nearer (the common case of an evader running straight home).
+    offer(d + rs * v.normalized());
+    if (best.found()) return best.best;
+  }
 
   Edge edges[4];
   arena_edges(game.arena, edges);
@@ -219,12 +224,6 @@ double OvalFrame::distance_slope(double phi) const {
   const double drho = rho_u * w.dot(up) / (s * rho_u + k * r - w.dot(u));
   const Vec2 x = e + rho_u * u;
   return (x - game.safe_center).dot(drho * u + rho_u * up);
-}
-
-bool oval_may_reach_safe_house(const OvalFrame& frame) {
-  const ApolloniusFrame outer(frame.game, frame.p, frame.e);
-  if (outer.contains_relative(outer.z)) return true;
-  return (outer.nearest_boundary_point_to_safe_center() - outer.z).norm() < frame.game.safe_radius;
 }
 
 Vec2 target_point_oval(const OvalFrame& frame) {

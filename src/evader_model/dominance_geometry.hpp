@@ -72,9 +72,6 @@ struct OvalFrame {
   double s, k, r, w2, r2;
 };
 
-/// r > 0 pre-test: D is inside the r = 0 Apollonius region, so it cannot meet Xsafe unless
-/// that region does.
-bool oval_may_reach_safe_house(const OvalFrame& frame);
 /// x* for r > 0: the boundary point nearest d by a bracketed 1-D search along the oval,
 /// clipped to X by the feasible sub-intervals of the arena edges.
 Vec2 target_point_oval(const OvalFrame& frame);

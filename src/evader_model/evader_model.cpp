@@ -28,22 +28,27 @@ double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& 
 
 EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
   assert((e - p).norm() > game.capture_radius);
+  // x* minimises |x − d| over D ∩ X; the safe disk reaches into D ∩ X exactly when x* lies
+  // strictly inside it, so one target computation also decides the escape (thesis eq. 3.35).
+  // Only then is the escape point, the nearest point of D ∩ Xsafe to e, worked out.
   if (game.capture_radius == 0.0) {
     const ApolloniusFrame frame(game, p, e);
-    // d is the evader's goal; its nearest point on ∂D is x* whenever it lies in X, and it
-    // also tells whether the safe disk can reach into D at all.
-    const Vec2 nearest = frame.nearest_boundary_point_to_safe_center();
-    const bool safe_center_inside = frame.contains_relative(frame.z);
-    if (safe_center_inside || (nearest - frame.z).norm() < game.safe_radius) {
-      if (auto escape = escape_point_apollonius(frame)) return {*escape, true};
+    if (frame.contains_relative(frame.z)) {  // d itself is in D
+      const auto escape = escape_point_apollonius(frame);
+      return {escape ? *escape : game.safe_center, true};
     }
-    return {target_point_apollonius(frame, nearest), false};
+    const Vec2 target =
+        target_point_apollonius(frame, frame.nearest_boundary_point_to_safe_center());
+    if (game.capture_distance(target) >= 0.0) return {target, false};
+    const auto escape = escape_point_apollonius(frame);
+    return {escape ? *escape : target, true};
   }
   const OvalFrame frame(game, p, e);
-  if (oval_may_reach_safe_house(frame)) {
-    if (auto escape = escape_point_oval(frame)) return {*escape, true};
-  }
-  return {target_point_oval(frame), false};
+  const bool center_inside = frame.margin(game.safe_center) >= 0.0;
+  const Vec2 target = center_inside ? game.safe_center : target_point_oval(frame);
+  if (!center_inside && game.capture_distance(target) >= 0.0) return {target, false};
+  const auto escape = escape_point_oval(frame);
+  return {escape ? *escape : target, true};
 }
 
 std::optional<double> spse_value(const Game& game, const Vec2& p, const Vec2& e) {

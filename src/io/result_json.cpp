@@ -39,3 +39,67 @@ nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report
 }
 
 }  // namespace sentinel
+
+#include "sentinel/planner.hpp"
+
+namespace sentinel {
+namespace {
+
+nlohmann::json indices_of(std::uint64_t mask) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < 64; ++i)
+    if (mask >> i & 1) out.push_back(i);
+  return out;
+}
+
+nlohmann::json tree_to_json(const Plan& plan) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (std::size_t id = 0; id < plan.tree.size(); ++id) {
+    const TreePlanner::Node& n = plan.tree[id];
+    const char* kind = n.kind == TreePlanner::EdgeKind::root   ? "root"
+                       : n.kind == TreePlanner::EdgeKind::move ? "sample"
+                                                               : "spawn";
+    nodes.push_back({{"id", id},
+                     {"position", point(n.state.pursuer)},
+                     {"parent", n.parent},
+                     {"first_parent", n.first_parent},
+                     {"added", n.added},
+                     {"kind", kind},
+                     {"captured", indices_of(n.captured)},
+                     {"escaped", indices_of(n.escaped)},
+                     {"value", outcome_to_json(n.value.outcome)}});
+  }
+  return {{"best", plan.best_node}, {"nodes", nodes}};
+}
+
+}  // namespace
+
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree) {
+  nlohmann::json j = report_to_json(scenario, plan.report);
+  j["waypoints"] = nlohmann::json::array();
+  for (const Vec2& w : plan.waypoints) j["waypoints"].push_back(point(w));
+  j["stats"] = {{"nodes", plan.summary.nodes},
+                {"seconds", plan.summary.seconds},
+                {"value_evaluations", plan.summary.value_evaluations},
+                {"bound_skips", plan.summary.bound_skips},
+                {"rewires", plan.summary.rewires},
+                {"termination", plan.summary.message}};
+  nlohmann::json progress = nlohmann::json::array();
+  for (const PlannerProgress& p : plan.progress) {
+    nlohmann::json entry = outcome_to_json(p.best);
+    entry["nodes"] = p.nodes;
+    entry["seconds"] = p.seconds;
+    progress.push_back(entry);
+  }
+  j["progress"] = progress;
+  if (include_tree) {
+    j["tree"] = tree_to_json(plan);
+    if (!plan.snapshots.empty()) {
+      j["snapshots"] = nlohmann::json::array();
+      for (const Plan& snapshot : plan.snapshots) j["snapshots"].push_back(plan_to_json(scenario, snapshot, true));
+    }
+  }
+  return j;
+}
+
+}  // namespace sentinel

@@ -3,6 +3,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -26,8 +28,15 @@ void check_keys(const YAML::Node& map, const std::string& path,
                 std::initializer_list<const char*> allowed) {
   std::string list;
   for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
+  std::set<std::string> seen;
   for (const auto& entry : map) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar())
+      throw InputError(path.empty() ? "(top level)" : path, describe(entry.first),
+                       "keys must be plain names; allowed here: " + list);
+    const std::string key = entry.first.Scalar();
+    if (!seen.insert(key).second)
+      throw InputError(path.empty() ? key : path + "." + key, describe(entry.second),
+                       "is given twice");
     bool known = false;
     for (const char* a : allowed) known = known || key == a;
     if (!known)
@@ -47,19 +56,29 @@ double read_number(const YAML::Node& node, const std::string& path) {
   if (!node.IsDefined()) throw InputError(path, "missing", "is required");
   if (!node.IsScalar()) throw InputError(path, describe(node), "must be a number");
   const std::string text = node.Scalar();
-  // yaml-cpp spells special values .nan / .inf; plain "nan" and "inf" are accepted too so
-  // that they reach the finiteness rule and get its message.
-  if (text == ".nan" || text == ".NaN" || text == "nan" || text == "NaN")
-    return std::numeric_limits<double>::quiet_NaN();
-  if (text == ".inf" || text == "inf" || text == "+.inf" || text == "+inf")
+  if (node.Tag() == "!")  // a quoted scalar is a string, even when it looks like a number
+    throw InputError(path, "\"" + text + "\"", "must be a number, not a quoted string");
+  // YAML's special values (.nan, .inf in any case, and plain nan/inf) are read so that they
+  // reach the finiteness rule and get its message.
+  std::string lower;
+  for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == ".nan" || lower == "nan") return std::numeric_limits<double>::quiet_NaN();
+  if (lower == ".inf" || lower == "+.inf" || lower == "inf" || lower == "+inf")
     return std::numeric_limits<double>::infinity();
-  if (text == "-.inf" || text == "-inf") return -std::numeric_limits<double>::infinity();
+  if (lower == "-.inf" || lower == "-inf") return -std::numeric_limits<double>::infinity();
+  // Decimal notation only (std::stod would also take hexadecimal).
+  const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
   std::size_t used = 0;
   double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+  if (decimal) {
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::out_of_range&) {  // e.g. 1e999: reaches the finiteness rule
+      return text.front() == '-' ? -std::numeric_limits<double>::infinity()
+                                 : std::numeric_limits<double>::infinity();
+    } catch (const std::exception&) {
+      used = 0;
+    }
   }
   if (used == 0 || used != text.size()) throw InputError(path, text, "must be a number");
   return value;
@@ -145,6 +164,9 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
 }
 
 Scenario load_scenario(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw InputError("scenario file", path, "cannot be read: it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("scenario file", path, std::string("cannot be read: ") + std::strerror(errno));
   std::ostringstream text;

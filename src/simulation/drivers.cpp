@@ -72,6 +72,7 @@ PursuerCommand chase_command(const Game& game, const GameState& state,
   // Ends no later than the pursuer reaching x*; the evader's capture comes first (or with it).
   out.max_duration = length / game.pursuer_speed;
   out.straight_until_event = state.free_count() == 1;
+  out.chased_evader = evader;
   return out;
 }
 

@@ -65,7 +65,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   }
   const Vec2 pursuer_mid = state.pursuer + 0.5 * h * command.velocity;
   for (std::size_t i = 0; i < n; ++i) {
-    if (velocity[i].isZero()) continue;
+    if (velocity[i].isZero() || static_cast<int>(i) == command.chased_evader) continue;
     const Vec2 evader_mid = state.evaders[i].position + 0.5 * h * velocity[i];
     if ((evader_mid - pursuer_mid).norm() <= g.capture_radius) continue;
     const Vec2 to_target = evader_intent(g, pursuer_mid, evader_mid).target - evader_mid;

@@ -1,0 +1,212 @@
+// The tree planner (SPEC §5; thesis algorithms 4–8): an anytime RRT*-style tree whose nodes
+// are game states and whose edges are straight pursuer moves or one-on-one captures.
+//
+//   G. Lau, "Path Planning Algorithms for Autonomous Border Patrol Vehicles", M.A.Sc. thesis,
+//   University of Toronto, 2012, chapter 4 (SP2E: algorithms 4–5; SP3E: algorithms 6–8).
+//   S. Karaman, E. Frazzoli, "Sampling-based algorithms for optimal motion planning",
+//   IJRR 30(7), 2011 (RRT*).
+//
+// One implementation serves any number of evaders: with two it is the thesis' SP2E; with
+// three its SP3E (subtrees per capture set, SpawnNode, ChooseType); with more, every state
+// with three or more free evaders spawns, as SPEC §5 extends it.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "sentinel/nearest_neighbors.hpp"
+#include "sentinel/report.hpp"
+#include "sentinel/value.hpp"
+
+namespace sentinel {
+
+/// How a nearby node is judged when rewiring it to a new parent is considered.
+enum class RewireRule {
+  /// Rewire when the best V anywhere in the node's subtree improves, its descendants
+  /// re-steered with it (thesis §4.4.2, algorithm 8). The tree's best value never decreases.
+  subtree,
+  /// Rewire when the node's own V improves (thesis §4.3.4, algorithm 5, and appendix B);
+  /// descendants are re-steered but may get worse.
+  node,
+};
+
+/// Every setting of the planner, defaulted and documented here; `validate()` names the field,
+/// its value and the rule of a bad one. A value of 0 for `min_spacing` or `gamma` selects the
+/// automatic default described at the field.
+struct PlannerSettings {
+  /// Stop once the tree holds this many nodes (0: no node limit; then time_budget must be set).
+  std::size_t max_nodes = 1000;
+  /// Stop after this many seconds of planning (0: no time limit). With max_nodes too, the
+  /// first limit reached stops the run.
+  double time_budget = 0.0;
+  /// Seeds the one random generator every random choice is drawn from.
+  std::uint64_t seed = 1;
+  /// Minimum distance between a new sample and every node, metres (thesis §4.3.1: 0.25 m).
+  /// 0 = automatic: min(0.05·max(W, H), 0.5·sqrt(W·H / n)) for a tree of n nodes, so that
+  /// the spacing shrinks as the tree grows (a fixed 0.25 m jams a 5 m arena near 250 nodes).
+  double min_spacing = 0.0;
+  /// γ of the near radius γ·sqrt(log n / n), metres. 0 = automatic: sqrt(2·W·H), the
+  /// thesis' 5·sqrt(log(n/2)/(n/2)) for its 5 m arena and RRT*'s bound γ > 2·sqrt(1.5·W·H/π).
+  double gamma = 0.0;
+  /// ε of ChooseType (thesis eq. 4.4): evader i is spawned with probability proportional to
+  /// (nodes in that capture set's subtree + ε); larger ε, less bias to big subtrees.
+  double choose_type_epsilon = 1.0;
+  RewireRule rewire_rule = RewireRule::subtree;
+  /// Upper bound of a state's value, used to skip V for candidate parents and rewires that
+  /// cannot win: the one-on-one (SPSE) value of every free evader bounds its capture
+  /// distance whatever the pursuer does. `bound_slack` metres absorb integration error.
+  double bound_slack = 1e-4;
+
+  /// Throws InputError for a setting out of range.
+  void validate() const;
+};
+
+/// Best value so far, reported as the tree grows.
+struct PlannerProgress {
+  std::size_t nodes = 0;
+  double seconds = 0.0;
+  Outcome best;
+  /// False for the periodic heartbeat (every 0.1 s, for progress bars) that repeats the best.
+  bool improved = true;
+};
+using ProgressCallback = std::function<void(const PlannerProgress&)>;
+
+/// When to stop: node count, time, or either (OMPL's PlannerTerminationCondition idea).
+class StopCondition {
+ public:
+  static StopCondition nodes(std::size_t count);
+  static StopCondition seconds(double budget);
+  /// Stops as soon as either condition holds.
+  friend StopCondition operator||(const StopCondition& a, const StopCondition& b);
+  /// The settings' limits (max_nodes, time_budget), composed with ||.
+  static StopCondition from(const PlannerSettings& settings);
+
+  bool reached(std::size_t nodes, double seconds) const;
+  /// Which limit was reached first, for the summary.
+  std::string describe(std::size_t nodes, double seconds) const;
+
+ private:
+  std::size_t max_nodes_ = 0;   // 0: none
+  double max_seconds_ = 0.0;    // 0: none
+};
+
+/// How a run ended (Ceres' Solver::Summary idea).
+struct PlannerSummary {
+  enum class Termination { node_limit, time_budget, game_over_at_start };
+  Termination termination = Termination::node_limit;
+  std::string message;
+  std::size_t nodes = 0;
+  double seconds = 0.0;
+  Outcome best;
+  std::size_t value_evaluations = 0;  ///< V computed (the dominant cost)
+  std::size_t bound_skips = 0;        ///< V skipped thanks to the upper bound
+  std::size_t rewires = 0;
+  /// One line: termination, nodes, time, best value.
+  std::string brief_report() const;
+};
+
+/// The anytime tree planner.
+class TreePlanner {
+ public:
+  enum class EdgeKind : std::uint8_t { root, move, chase };
+
+  /// A tree node: a game state reached from the parent by one edge.
+  struct Node {
+    GameState state;
+    int parent = -1;
+    int first_parent = -1;  ///< parent when inserted (for drawing the tree's growth)
+    std::vector<int> children;
+    EdgeKind kind = EdgeKind::root;
+    Vec2 target{0.0, 0.0};  ///< move: the sampled pursuer position
+    int chase_evader = -1;  ///< chase (SpawnNode): the evader captured on the edge
+    ValueResult value;      ///< V of `state`
+    std::size_t added = 0;  ///< tree size when inserted
+    /// Capture set (captured mask) and escaped mask: nodes rewire only within equal keys.
+    std::uint64_t captured = 0, escaped = 0;
+  };
+
+  /// One accepted rewire, kept so that the capture-set rule can be checked.
+  struct Rewire {
+    int node, old_parent, new_parent;
+    std::uint64_t node_captured, node_escaped, parent_captured, parent_escaped;
+  };
+
+  TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
+              std::unique_ptr<NearestNeighbors> neighbors = make_kd_tree_neighbors());
+
+  /// Builds the root (and, with three or more free evaders, its spawned children).
+  void setup();
+  /// Grows the tree until `stop` holds; reports every improvement of the best value. May be
+  /// called again to grow further: node counts and seconds are cumulative.
+  PlannerSummary solve(const StopCondition& stop, const ProgressCallback& progress = {});
+  /// Forgets the tree (setup() again before solving).
+  void clear();
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  int best_node() const { return best_; }
+  const std::vector<Rewire>& rewires() const { return rewires_; }
+  /// Node indices from the root to `node`.
+  std::vector<int> path_to(int node) const;
+  /// Re-steers `node` from `parent_state` along the node's own edge (the planner's Steer and
+  /// SpawnNode; public so that tests can replay a path).
+  GameState steer(const GameState& parent_state, const Node& node) const;
+  const Game& game() const { return game_; }
+
+ private:
+  int add_node(Node node);
+  void connect_sample(const Vec2& q);
+  void spawn_from(int parent);
+  void rewire_near(int candidate_parent);
+  bool try_rewire(int new_parent, int node);
+  void restate_subtree(int node);
+  void set_parent(int node, int parent);
+  Vec2 sample_position();
+  double near_radius() const;
+  double spacing() const;
+  Outcome upper_bound(const GameState& state) const;
+  void note_value(int node);
+  void recompute_best();
+  bool is_ancestor(int ancestor, int node) const;
+  Outcome subtree_best(int node) const;
+
+  Scenario scenario_;
+  Game game_;
+  PlannerSettings settings_;
+  std::unique_ptr<NearestNeighbors> neighbors_;
+  std::mt19937_64 rng_;
+  std::vector<Node> nodes_;
+  std::unordered_map<std::uint64_t, std::size_t> capture_set_count_;  ///< nodes per capture set
+  int best_ = -1;
+  PlannerSummary stats_;
+  double solved_seconds_ = 0.0;  ///< time spent in earlier solve() calls
+  std::vector<Rewire> rewires_;
+  std::vector<int> scratch_;
+};
+
+/// A planned game, ready to report: the tree path's waypoints, then the best order.
+struct Plan {
+  GameReport report;            ///< the plan replayed from the start (value, captures, ...)
+  std::vector<Vec2> waypoints;  ///< pursuer positions of the path's nodes after the root
+  PlannerSummary summary;
+  std::vector<PlannerProgress> progress;  ///< every improvement, and the end of the run
+  std::vector<TreePlanner::Node> tree;    ///< the tree, for drawing
+  int best_node = -1;
+  std::vector<Plan> snapshots;  ///< the plan as it was at each requested node count
+};
+
+/// Builds the plan of the planner's best node (SPEC §5 Result), with a copy of the tree.
+Plan make_plan(const TreePlanner& planner, const Scenario& scenario);
+
+/// Plans `scenario` with `settings` (validated) from scratch: setup, solve, make_plan.
+/// `snapshot_nodes` (ascending node counts) adds the plan as it stood at each of them.
+Plan plan(const Scenario& scenario, const PlannerSettings& settings,
+          const ProgressCallback& progress = {},
+          const std::vector<std::size_t>& snapshot_nodes = {});
+
+}  // namespace sentinel

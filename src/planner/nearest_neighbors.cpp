@@ -1,0 +1,123 @@
+#include "sentinel/nearest_neighbors.hpp"
+
+#include <algorithm>
+#include <limits>
+
+// nanoflann 1.4 leaves a bounding box member uninitialised until its first build; GCC 12
+// flags the copy in the dynamic adaptor's constructor. The value is never read before it is
+// set, so the warning is silenced for this file only.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <nanoflann.hpp>
+
+namespace sentinel {
+namespace {
+
+/// Point storage that nanoflann reads; a moved item gets a fresh point (the old one is
+/// removed from the index), so point indices only grow.
+struct PointCloud {
+  std::vector<Vec2> points;
+  std::vector<int> item_of_point;
+
+  std::size_t kdtree_get_point_count() const { return points.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using KdIndex = nanoflann::KDTreeSingleIndexDynamicAdaptor<
+    nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 2, std::size_t>;
+
+class KdTreeNeighbors final : public NearestNeighbors {
+ public:
+  KdTreeNeighbors() : index_(2, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10), 1u << 26) {}
+
+  void set(int id, const Vec2& position) override {
+    if (id >= static_cast<int>(point_of_item_.size())) point_of_item_.resize(id + 1, -1);
+    if (point_of_item_[id] >= 0) index_.removePoint(point_of_item_[id]);
+    else ++size_;
+    const std::size_t point = cloud_.points.size();
+    cloud_.points.push_back(position);
+    cloud_.item_of_point.push_back(id);
+    point_of_item_[id] = static_cast<int>(point);
+    index_.addPoints(point, point);
+  }
+
+  int nearest(const Vec2& q, double& distance) const override {
+    if (size_ == 0) return -1;
+    std::size_t point = 0;
+    double distance2 = std::numeric_limits<double>::infinity();
+    nanoflann::KNNResultSet<double, std::size_t> result(1);
+    result.init(&point, &distance2);
+    index_.findNeighbors(result, q.data(), nanoflann::SearchParams());
+    distance = std::sqrt(distance2);
+    return cloud_.item_of_point[point];
+  }
+
+  void within(const Vec2& q, double radius, std::vector<int>& out) const override {
+    out.clear();
+    std::vector<std::pair<std::size_t, double>> matches;
+    nanoflann::RadiusResultSet<double, std::size_t> result(radius * radius, matches);
+    index_.findNeighbors(result, q.data(), nanoflann::SearchParams());
+    for (const auto& [point, d2] : matches) out.push_back(cloud_.item_of_point[point]);
+    std::sort(out.begin(), out.end());
+  }
+
+  std::size_t size() const override { return size_; }
+
+ private:
+  PointCloud cloud_;
+  KdIndex index_;
+  std::vector<int> point_of_item_;
+  std::size_t size_ = 0;
+};
+
+class LinearNeighbors final : public NearestNeighbors {
+ public:
+  void set(int id, const Vec2& position) override {
+    if (id >= static_cast<int>(positions_.size())) {
+      positions_.resize(id + 1);
+      present_.resize(id + 1, false);
+    }
+    positions_[id] = position;
+    present_[id] = true;
+  }
+  int nearest(const Vec2& q, double& distance) const override {
+    int best = -1;
+    distance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < positions_.size(); ++i) {
+      if (!present_[i]) continue;
+      const double d = (positions_[i] - q).norm();
+      if (d < distance) {
+        distance = d;
+        best = static_cast<int>(i);
+      }
+    }
+    return best;
+  }
+  void within(const Vec2& q, double radius, std::vector<int>& out) const override {
+    out.clear();
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      if (present_[i] && (positions_[i] - q).squaredNorm() < radius * radius)
+        out.push_back(static_cast<int>(i));
+  }
+  std::size_t size() const override {
+    return static_cast<std::size_t>(std::count(present_.begin(), present_.end(), true));
+  }
+
+ private:
+  std::vector<Vec2> positions_;
+  std::vector<bool> present_;
+};
+
+}  // namespace
+
+std::unique_ptr<NearestNeighbors> make_kd_tree_neighbors() {
+  return std::make_unique<KdTreeNeighbors>();
+}
+std::unique_ptr<NearestNeighbors> make_linear_neighbors() {
+  return std::make_unique<LinearNeighbors>();
+}
+
+}  // namespace sentinel

@@ -1,0 +1,64 @@
+// From the planner's best node to a replayable plan (SPEC §5 Result).
+#include <algorithm>
+
+#include "sentinel/planner.hpp"
+
+namespace sentinel {
+
+Plan make_plan(const TreePlanner& planner, const Scenario& scenario) {
+  Plan plan;
+  const auto& nodes = planner.nodes();
+  const std::vector<int> path = planner.path_to(planner.best_node());
+  // The pursuer's path: every node after the root, except repeats of the previous position
+  // (an edge that ended where it began).
+  Vec2 previous = nodes[path.front()].state.pursuer;
+  for (std::size_t j = 1; j < path.size(); ++j) {
+    const Vec2& x = nodes[path[j]].state.pursuer;
+    if ((x - previous).norm() > planner.game().epsilon) plan.waypoints.push_back(x);
+    previous = x;
+  }
+  // Evaders out of the game at the best node lead the order, by event time; then the order
+  // of V at that node.
+  const TreePlanner::Node& best = nodes[planner.best_node()];
+  std::vector<int> order;
+  for (std::size_t i = 0; i < best.state.evaders.size(); ++i)
+    if (best.state.evaders[i].status != EvaderStatus::free) order.push_back(static_cast<int>(i));
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return best.state.evaders[a].event_time < best.state.evaders[b].event_time;
+  });
+  order.insert(order.end(), best.value.order.begin(), best.value.order.end());
+  plan.report = play(scenario, plan.waypoints, order);
+  plan.tree = nodes;
+  plan.best_node = planner.best_node();
+  return plan;
+}
+
+Plan plan(const Scenario& scenario, const PlannerSettings& settings,
+          const ProgressCallback& progress, const std::vector<std::size_t>& snapshot_nodes) {
+  settings.validate();
+  TreePlanner planner(scenario, settings);
+  planner.setup();
+  std::vector<PlannerProgress> history;
+  const auto record = [&](const PlannerProgress& p) {
+    if (p.improved && (history.empty() || p.best.better_than(history.back().best)))
+      history.push_back(p);
+    if (progress) progress(p);
+  };
+  const StopCondition limits = StopCondition::from(settings);
+  std::vector<Plan> snapshots;
+  for (const std::size_t count : snapshot_nodes) {
+    const PlannerSummary partial = planner.solve(limits || StopCondition::nodes(count), record);
+    if (partial.nodes < count && limits.reached(partial.nodes, partial.seconds)) break;
+    snapshots.push_back(make_plan(planner, scenario));
+    snapshots.back().summary = partial;
+  }
+  const PlannerSummary summary = planner.solve(limits, record);
+  Plan result = make_plan(planner, scenario);
+  result.snapshots = std::move(snapshots);
+  result.summary = summary;
+  history.push_back({summary.nodes, summary.seconds, summary.best});
+  result.progress = std::move(history);
+  return result;
+}
+
+}  // namespace sentinel
