@@ -24,9 +24,11 @@ struct EvaderSpec {
 /// uses the very same ones.
 struct SimulationSpec {
   /// Integration step, seconds. Headings are held over a step (SPEC §2), taken at the
-  /// predicted mid-step state (second order); 0.05 s keeps capture distances within about
-  /// 1e-5 m of the converged ones (simulation tests halve it).
-  double time_step = 0.05;
+  /// predicted mid-step state (second order). A scenario file that leaves it out gets
+  /// `automatic_time_step`: the pursuer covers 3% of the arena's larger side per step, which
+  /// keeps capture distances within about 1e-4 m of the converged ones (simulation tests
+  /// halve it). 0.1 s is that value for the built-in scenario.
+  double time_step = 0.1;
   /// A game still running at this time reports its free evaders as escaped (SPEC §2), seconds.
   double time_limit = 200.0;
 };
@@ -52,6 +54,9 @@ std::vector<std::string> validate(const Scenario& scenario);
 /// The built-in scenario: a thesis-like SP2E case (5 m arena, half-disk safe house on the
 /// right edge, k = 1.5, r = 0, two evaders on the left edge).
 Scenario default_scenario();
+
+/// 0.03·max(W, H)/vP: the step a scenario file gets when it names none.
+double automatic_time_step(const Scenario& scenario);
 
 /// True when x is on the entry boundary Xenter: boundary points with x ≤ W/2 (SPEC §1).
 bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance);

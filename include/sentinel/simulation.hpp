@@ -112,8 +112,9 @@ class Simulator {
  public:
   explicit Simulator(const Game& game) : game_(game) {}
 
-  /// Every free evader's intent at the current state.
-  void intents(const GameState& state, std::vector<EvaderIntent>& out) const;
+  /// Every free evader's intent at the current state; the entry of evader `keep` (if free) is
+  /// left as it is in `out`.
+  void intents(const GameState& state, std::vector<EvaderIntent>& out, int keep = -1) const;
 
   /// One step of at most `max_duration`: all players move straight; the step ends early at
   /// the first capture, escape, or evader arrival at its target, found exactly. Returns the

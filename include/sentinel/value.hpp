@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "sentinel/game_state.hpp"
@@ -19,11 +20,16 @@ struct ValueResult {
 };
 
 /// V(x) by depth-first search over capture orders, sharing every common prefix and pruning a
-/// prefix whose optimistic bound is strictly worse than the best order found so far. The
-/// bound is exact-safe: evaders never get farther from the safe house, so a free evader's
-/// eventual capture distance is at most its current one, and one that can escape now always
-/// will (SPEC §3). Returns the same outcome and order as `state_value_exhaustive`.
+/// branch whose optimistic bound is strictly worse than the best order found so far. The
+/// bound is exact-safe: the evader chased next is caught at its own x* (its one-on-one
+/// value), the others never get farther from the safe house, and one that can escape now
+/// always will (SPEC §3). Returns the same outcome and order as `state_value_exhaustive`.
 ValueResult state_value(const Game& game, const GameState& state);
+
+/// V(x) when it is strictly better than `threshold`, else nothing — found with the threshold
+/// as an extra bound, so much faster when it does not beat it (the planner's common case).
+std::optional<ValueResult> state_value_above(const Game& game, const GameState& state,
+                                             const Outcome& threshold);
 
 /// V(x) by simulating every permutation of the free evaders from scratch (the reference the
 /// pruned search is tested against).

@@ -95,6 +95,10 @@ std::vector<std::string> validate(const Scenario& sc) {
   return warnings;
 }
 
+double automatic_time_step(const Scenario& sc) {
+  return 0.03 * sc.arena.scale() / sc.pursuer.speed;
+}
+
 Scenario default_scenario() {
   Scenario sc;
   sc.arena = {5.0, 5.0};
@@ -102,6 +106,7 @@ Scenario default_scenario() {
   sc.pursuer = {{3.5, 2.5}, 1.5, 0.0};
   sc.evaders.speed = 1.0;
   sc.evaders.positions = {{0.0, 4.0}, {0.0, 1.0}};
+  sc.simulation.time_step = automatic_time_step(sc);
   return sc;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -151,13 +152,24 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
     sc.evaders.positions.push_back(
         read_point(positions[i], "evaders.positions[" + std::to_string(i) + "]"));
 
+  // Left out, the step follows the scenario's own scale (automatic_time_step), once the
+  // quantities it is made of have passed their own rules.
+  bool step_given = false;
   if (root["simulation"].IsDefined()) {
     const YAML::Node sim = require_map(root, "simulation", "simulation");
     check_keys(sim, "simulation", {"time_step", "time_limit"});
+    step_given = sim["time_step"].IsDefined();
     sc.simulation.time_step =
         read_number_or(sim, "time_step", "simulation.time_step", sc.simulation.time_step);
     sc.simulation.time_limit =
         read_number_or(sim, "time_limit", "simulation.time_limit", sc.simulation.time_limit);
+  }
+  if (!step_given) {
+    Scenario probe = sc;  // validate everything else first: the step is derived from it
+    probe.simulation.time_step = std::min(1e-3, probe.simulation.time_limit);
+    if (!(probe.simulation.time_limit > 0.0)) probe.simulation.time_step = 1e-3;
+    validate(probe);
+    sc.simulation.time_step = automatic_time_step(sc);
   }
   validate(sc);
   return sc;

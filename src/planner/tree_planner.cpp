@@ -187,11 +187,14 @@ void TreePlanner::connect_sample(const Vec2& q) {
       stats_.bound_skips += candidates.size() - j;
       break;
     }
-    ValueResult v = state_value(game_, candidates[j].state);
+    // Only a candidate that beats the best so far matters; V then stops early on the others.
+    std::optional<ValueResult> v =
+        chosen < 0 ? std::optional<ValueResult>(state_value(game_, candidates[j].state))
+                   : state_value_above(game_, candidates[j].state, chosen_value.outcome);
     ++stats_.value_evaluations;
-    if (chosen < 0 || v.outcome.better_than(chosen_value.outcome)) {
+    if (v) {
       chosen = static_cast<int>(j);
-      chosen_value = std::move(v);
+      chosen_value = std::move(*v);
     }
   }
   Node node;
@@ -297,9 +300,9 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
     ++stats_.bound_skips;
     return false;
   }
-  ValueResult value = state_value(game_, moved);
+  std::optional<ValueResult> value = state_value_above(game_, moved, reference);
   ++stats_.value_evaluations;
-  bool improves = value.outcome.better_than(reference);
+  bool improves = value.has_value();
 
   if (!improves && settings_.rewire_rule == RewireRule::subtree) {
     // Re-steer the descendants tentatively, skipping every branch whose bound cannot beat the
@@ -318,9 +321,8 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
         ++stats_.bound_skips;
         continue;
       }
-      const ValueResult v = state_value(game_, state);
       ++stats_.value_evaluations;
-      if (v.outcome.better_than(reference)) improves = true;
+      if (state_value_above(game_, state, reference)) improves = true;
       for (int c : nodes_[top.node].children) stack.push_back({c, state});
     }
   }
@@ -334,8 +336,8 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   n.kind = EdgeKind::move;
   n.target = edge.target;
   n.chase_evader = -1;
+  n.value = value ? std::move(*value) : state_value(game_, moved);
   n.state = std::move(moved);
-  n.value = std::move(value);
   restate_subtree(m);
   if (best_inside || settings_.rewire_rule == RewireRule::node) {
     recompute_best();

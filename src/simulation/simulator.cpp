@@ -18,7 +18,11 @@ double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, 
   if (a == 0.0) return kInf;
   const double b = rel.dot(velocity);
   if (b >= 0.0) return kInf;  // the distance only grows
-  const double c = rel.squaredNorm() - radius * radius;
+  // Out of reach within the horizon: |rel| − radius − tolerance > |v|·horizon.
+  const double reach = radius + tolerance + std::sqrt(a) * horizon;
+  const double rel2 = rel.squaredNorm();
+  if (rel2 > reach * reach) return kInf;
+  const double c = rel2 - radius * radius;
   const double disc = b * b - a * c;
   if (disc >= 0.0 && c > 0.0) {
     const double t = c / (-b + std::sqrt(disc));
@@ -31,10 +35,11 @@ double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, 
   return closest <= radius + tolerance ? t_closest : kInf;
 }
 
-void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out) const {
+void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out, int keep) const {
   out.resize(state.evaders.size());
   for (std::size_t i = 0; i < state.evaders.size(); ++i) {
     const EvaderState& ev = state.evaders[i];
+    if (static_cast<int>(i) == keep && ev.status == EvaderStatus::free) continue;
     if (ev.status == EvaderStatus::free)
       out[i] = evader_intent(game_, state.pursuer, ev.position);
     else
@@ -114,11 +119,14 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
   std::vector<EvaderIntent> current;
   if (options.trajectory && options.trajectory->t.empty()) options.trajectory->record(state);
   bool driving = true;
+  // The evader pursued one-on-one keeps its x* (SPEC §3): its intent is computed when the
+  // pursuit starts and held while it lasts, as pursuer and evader both head for that point.
+  int held = -1;
   // Every step either reaches an event, a waypoint, a target, or lasts a full time step, so
   // the loop ends; the guard only turns a broken invariant into an assertion.
   for (std::size_t guard = 0; !state.over() && state.time < game_.time_limit; ++guard) {
     assert(guard < 100'000'000 && "simulation does not progress");
-    intents(state, current);
+    intents(state, current, held);
     PursuerCommand command;
     if (driving) driving = driver.command(game_, state, current, command);
     if (!driving) {
@@ -130,6 +138,7 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
     bool completed = false;
     step(state, command, current, max_duration, completed);
     if (driving) driver.advanced(state, completed);
+    held = driving ? command.chased_evader : -1;
     if (options.trajectory) options.trajectory->record(state);
   }
 }

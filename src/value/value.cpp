@@ -1,7 +1,9 @@
 #include "sentinel/value.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
+#include <optional>
 
 #include "sentinel/simulation.hpp"
 
@@ -52,41 +54,74 @@ struct Best {
 
 class OrderSearch {
  public:
-  OrderSearch(const Game& game, const GameState& start)
-      : game_(game), simulator_(game), start_(start) {}
+  OrderSearch(const Game& game, const GameState& start, const Outcome* threshold)
+      : game_(game), simulator_(game), start_(start), threshold_(threshold) {}
 
-  ValueResult run() {
+  std::optional<ValueResult> run() {
     visit(start_);
+    if (!best_.found || (threshold_ && !best_.result.outcome.better_than(*threshold_)))
+      return std::nullopt;
     return best_.result;
   }
 
  private:
+  /// A branch is searched unless its bound is strictly worse than the best order so far, or
+  /// does not beat the caller's threshold: ties are always searched, so the result is that of
+  /// the exhaustive search.
+  bool worth_searching(const Outcome& bound) const {
+    if (best_.found && best_.result.outcome.better_than(bound)) return false;
+    return !threshold_ || bound.better_than(*threshold_);
+  }
+
   void visit(const GameState& state) {
     simulator_.intents(state, intents_);
-    // Optimistic bound over every completion of this prefix.
-    Outcome bound = outcome_of(game_, state);
-    boost::container::small_vector<int, 6> catchable;
+    Outcome base = outcome_of(game_, state);
+    struct Branch {
+      int evader;
+      Outcome bound;
+    };
+    boost::container::small_vector<Branch, 6> branches;
+    // The two smallest current distances to the safe house among catchable evaders: an
+    // evader never gets farther from it, so its capture distance is at most its current one.
+    double nearest = std::numeric_limits<double>::infinity(), second = nearest;
     for (std::size_t i = 0; i < state.evaders.size(); ++i) {
       const EvaderState& ev = state.evaders[i];
       if (ev.status != EvaderStatus::free) continue;
       if (intents_[i].escaping) {
-        ++bound.escapes;
-      } else {
-        catchable.push_back(static_cast<int>(i));
-        bound.distance = std::min(bound.distance, game_.capture_distance(ev.position));
+        ++base.escapes;  // it can escape now, so it always will
+        continue;
       }
+      const double current = game_.capture_distance(ev.position);
+      if (current < nearest) {
+        second = nearest;
+        nearest = current;
+      } else {
+        second = std::min(second, current);
+      }
+      // Chased next, it is caught exactly at its x*: its one-on-one value (SPEC §3).
+      branches.push_back({static_cast<int>(i), {0, game_.capture_distance(intents_[i].target)}});
     }
-    if (catchable.empty()) {
-      best_.offer(bound, canonical_order(chased_, start_));
+    if (branches.empty()) {
+      best_.offer(base, canonical_order(chased_, start_));
       return;
     }
-    // Slack so that rounding in the monotone-distance argument can never prune a tie.
-    bound.distance += 1e-9 * game_.arena.scale();
-    if (best_.found && best_.result.outcome.better_than(bound)) return;
-    for (int i : catchable) {
+    // Slack so that rounding can never prune a tie.
+    const double slack = 1e-9 * game_.arena.scale();
+    for (Branch& b : branches) {
+      const double others =
+          game_.capture_distance(state.evaders[b.evader].position) == nearest ? second : nearest;
+      b.bound.escapes = base.escapes;
+      b.bound.distance = std::min({base.distance, b.bound.distance, others}) + slack;
+    }
+    // Most promising first, so that good orders prune the rest early.
+    std::stable_sort(branches.begin(), branches.end(), [](const Branch& a, const Branch& b) {
+      return a.bound.better_than(b.bound);
+    });
+    for (const Branch& b : branches) {
+      if (!worth_searching(b.bound)) continue;
       GameState next = state;
-      chase(game_, next, i);
-      chased_.push_back(i);
+      chase(game_, next, b.evader);
+      chased_.push_back(b.evader);
       visit(next);
       chased_.pop_back();
     }
@@ -95,6 +130,7 @@ class OrderSearch {
   const Game& game_;
   Simulator simulator_;
   const GameState& start_;
+  const Outcome* threshold_;
   std::vector<EvaderIntent> intents_;
   std::vector<int> chased_;
   Best best_;
@@ -110,7 +146,12 @@ void chase(const Game& game, GameState& state, int evader) {
 }
 
 ValueResult state_value(const Game& game, const GameState& state) {
-  return OrderSearch(game, state).run();
+  return *OrderSearch(game, state, nullptr).run();
+}
+
+std::optional<ValueResult> state_value_above(const Game& game, const GameState& state,
+                                             const Outcome& threshold) {
+  return OrderSearch(game, state, &threshold).run();
 }
 
 ValueResult state_value_exhaustive(const Game& game, const GameState& state) {
