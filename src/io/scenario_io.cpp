@@ -32,7 +32,7 @@ void check_keys(const YAML::Node& map, const std::string& path,
   std::set<std::string> seen;
   for (const auto& entry : map) {
     if (!entry.first.IsScalar())
-      throw InputError(path.empty() ? "(top level)" : path, describe(entry.first),
+      throw InputError(path.empty() ? "scenario (top level)" : path, describe(entry.first),
                        "keys must be plain names; allowed here: " + list);
     const std::string key = entry.first.Scalar();
     if (!seen.insert(key).second)
