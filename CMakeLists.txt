@@ -17,6 +17,11 @@ option(SENTINEL_BUILD_TESTS "Build the test suite" ON)
 option(SENTINEL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict for "literal" + std::string inside libstdc++ (GCC bug 105329,
+  # fixed in 13): a false positive in the standard library's own code, not in ours.
+  add_compile_options(-Wno-restrict)
+endif()
 if(SENTINEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

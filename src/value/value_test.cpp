@@ -1,0 +1,376 @@
+// Oracle tests of the value of a state (SPEC §4): the pruned order search against trying every
+// order, the one-evader value against the closed-form SPSE value, the two-evader value against
+// both orders simulated separately, and the ranking of SPEC §2.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sentinel/format.hpp"
+#include "sentinel/evader_model.hpp"
+#include "sentinel/scenario.hpp"
+#include "sentinel/simulation.hpp"
+#include "sentinel/value.hpp"
+
+namespace sentinel {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Shortest round-trip decimals: a failure message reproduces its case exactly.
+std::string fmt(double v) { return format_number(v); }
+std::string fmt(const Vec2& v) { return format_point(v); }
+std::string fmt(const std::vector<int>& order) {
+  std::string s = "[";
+  for (std::size_t j = 0; j < order.size(); ++j) s += (j ? "," : "") + std::to_string(order[j]);
+  return s + "]";
+}
+std::string fmt(const Outcome& o) {
+  return "{escapes " + std::to_string(o.escapes) + ", distance " + fmt(o.distance) + "}";
+}
+
+std::string describe(const Scenario& sc) {
+  std::string s = "p = " + fmt(sc.pursuer.position) + ", k = " + fmt(sc.speed_ratio()) +
+                  ", r = " + fmt(sc.pursuer.capture_radius) +
+                  ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
+  for (const Vec2& e : sc.evaders.positions) s += " " + fmt(e);
+  return s;
+}
+
+/// A random state in the thesis arena: k in [1, 2] (sometimes exactly 1), r = 0 or up to 0.5;
+/// either (every other draw) pursuer and evaders anywhere in X, evaders outside the safe house
+/// and the capture radius, or thesis-like: evaders on the entry boundary, pursuer in the right
+/// half.
+Scenario random_scenario(std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const bool anywhere = u(rng) < 0.5;
+  Scenario sc = default_scenario();
+  sc.evaders.speed = 1.0;
+  sc.pursuer.speed = u(rng) < 0.15 ? 1.0 : 1.0 + u(rng);
+  sc.pursuer.capture_radius = u(rng) < 0.5 ? 0.0 : 0.5 * u(rng);
+  sc.pursuer.position = {anywhere ? 5.0 * u(rng) : 2.5 + 2.5 * u(rng), 5.0 * u(rng)};
+  sc.evaders.positions.clear();
+  while (static_cast<int>(sc.evaders.positions.size()) < n) {
+    Vec2 e(5.0 * u(rng), 5.0 * u(rng));
+    if (!anywhere) {
+      const double t = 10.0 * u(rng);  // left edge, then left halves of bottom and top
+      e = t < 5.0 ? Vec2(0.0, t) : t < 7.5 ? Vec2(t - 5.0, 0.0) : Vec2(t - 7.5, 5.0);
+    }
+    if ((e - sc.safe_house.center).norm() <= sc.safe_house.radius + 1e-3) continue;
+    if ((e - sc.pursuer.position).norm() <= sc.pursuer.capture_radius + 1e-3) continue;
+    sc.evaders.positions.push_back(e);
+  }
+  return sc;
+}
+
+std::size_t factorial(std::size_t n) { return n <= 1 ? 1 : n * factorial(n - 1); }
+
+/// The outcome and canonical order of one order simulated with the policy driver.
+struct OrderRun {
+  Outcome outcome;
+  std::vector<int> order;
+};
+OrderRun run_order(const Game& game, const GameState& start, const std::vector<int>& order,
+                   bool fast_forward = false) {
+  GameState state = start;
+  PolicyDriver driver(order);
+  RunOptions options;
+  // Stepping to the end of the game; or the exact fast-forward of the last one-on-one chase,
+  // stopping when the policy is done (free evaders left then can no longer be caught).
+  options.until_game_over = !fast_forward;
+  options.fast_forward = fast_forward;
+  Simulator(game).run(state, driver, options);
+  OrderRun out{outcome_of(game, state, static_cast<int>(state.free_count())), driver.chased()};
+  for (int i : order)
+    if (start.evaders[i].status == EvaderStatus::free &&
+        std::find(out.order.begin(), out.order.end(), i) == out.order.end())
+      out.order.push_back(i);
+  // ValueResult lists the evaders never chased by ascending index.
+  std::sort(out.order.begin() + static_cast<long>(driver.chased().size()), out.order.end());
+  return out;
+}
+
+// ----- Pruned search = exhaustive search ------------------------------------------------
+
+void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, double time_step) {
+  std::mt19937_64 rng(seed);
+  int with_escape = 0, with_radius = 0, mismatches = 0;
+  std::size_t pruned_leaves = 0, all_leaves = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < states; ++s) {
+    Scenario sc = random_scenario(rng, n);
+    if (time_step > 0) sc.simulation.time_step = time_step;
+    ASSERT_NO_THROW(validate(sc)) << describe(sc);
+    const Game game(sc);
+    const GameState state = GameState::initial(sc, game);
+    ASSERT_EQ(state.free_count(), static_cast<std::size_t>(n));
+    bool escaping = false;
+    for (const Vec2& e : sc.evaders.positions)
+      escaping = escaping || evader_intent(game, sc.pursuer.position, e).escaping;
+    with_escape += escaping;
+    with_radius += sc.pursuer.capture_radius > 0;
+
+    const ValueResult pruned = state_value(game, state);
+    const ValueResult exhaustive = state_value_exhaustive(game, state);
+    pruned_leaves += pruned.orders_evaluated;
+    all_leaves += exhaustive.orders_evaluated;
+    EXPECT_EQ(exhaustive.orders_evaluated, factorial(n));
+    EXPECT_LE(pruned.orders_evaluated, factorial(n));
+    const bool same = pruned.outcome.escapes == exhaustive.outcome.escapes &&
+                      pruned.outcome.distance == exhaustive.outcome.distance &&
+                      pruned.order == exhaustive.order;
+    if (!same && ++mismatches <= 10)
+      ADD_FAILURE() << "n = " << n << ", state " << s << ": pruned " << fmt(pruned.outcome)
+                    << " order " << fmt(pruned.order) << ", exhaustive " << fmt(exhaustive.outcome)
+                    << " order " << fmt(exhaustive.order) << "; " << describe(sc);
+    ASSERT_EQ(pruned.order.size(), static_cast<std::size_t>(n));
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(with_escape, 0) << "no state with an escaping evader";
+  EXPECT_GT(with_radius, 0);
+  std::printf("[ value    ] n = %d: %d states (%d with an evader able to escape), leaves %zu "
+              "pruned vs %zu exhaustive, %.2f s\n",
+              n, states, with_escape, pruned_leaves, all_leaves, seconds);
+}
+
+TEST(ValuePrunedSearch, EqualsExhaustiveTwoEvaders) {
+  check_pruned_equals_exhaustive(0x2e2ULL, 2, 400, 0.0);
+}
+TEST(ValuePrunedSearch, EqualsExhaustiveThreeEvaders) {
+  check_pruned_equals_exhaustive(0x3e3ULL, 3, 300, 0.0);
+}
+TEST(ValuePrunedSearch, EqualsExhaustiveFourEvaders) {
+  check_pruned_equals_exhaustive(0x4e4ULL, 4, 100, 0.0);
+}
+TEST(ValuePrunedSearch, EqualsExhaustiveFiveEvaders) {
+  check_pruned_equals_exhaustive(0x5e5ULL, 5, 25, 0.0);
+}
+
+TEST(ValuePrunedSearch, MirrorSymmetricStatesTieToTheSmallestOrder) {
+  // Evaders mirrored about y = 2.5 (dyadic coordinates, so the mirror image is exact) with the
+  // pursuer on the axis: orders of mirror evaders tie or nearly so. Pruning must not cut a tie,
+  // and the lexicographically smallest of equal orders is reported.
+  const std::vector<std::vector<Vec2>> layouts{
+      {{0.0, 1.25}, {0.0, 3.75}},
+      {{0.0, 0.5}, {0.0, 4.5}},
+      {{1.0, 0.0}, {1.0, 5.0}},
+      {{0.0, 1.0}, {0.0, 4.0}, {0.0, 2.5}},
+      {{0.0, 2.5}, {0.5, 0.0}, {0.5, 5.0}},
+      {{0.0, 0.75}, {0.0, 4.25}, {1.5, 0.0}, {1.5, 5.0}},
+  };
+  int ties = 0;
+  for (const auto& layout : layouts)
+    for (double k : {1.0, 1.25, 1.5, 2.0})
+      for (double r : {0.0, 0.25}) {
+        Scenario sc = default_scenario();
+        sc.pursuer.position = {3.5, 2.5};
+        sc.pursuer.speed = k;
+        sc.pursuer.capture_radius = r;
+        sc.evaders.positions = layout;
+        const Game game(sc);
+        const GameState state = GameState::initial(sc, game);
+        const ValueResult pruned = state_value(game, state);
+        const ValueResult exhaustive = state_value_exhaustive(game, state);
+        SCOPED_TRACE(describe(sc));
+        EXPECT_EQ(pruned.outcome, exhaustive.outcome);
+        EXPECT_EQ(pruned.order, exhaustive.order);
+        // Replaying the reported order gives the reported outcome.
+        const OrderRun best = run_order(game, state, exhaustive.order);
+        EXPECT_EQ(best.outcome.escapes, exhaustive.outcome.escapes);
+        if (std::isfinite(best.outcome.distance)) {
+          EXPECT_NEAR(best.outcome.distance, exhaustive.outcome.distance, 1e-6);
+        }
+        // Every order simulated exactly (fast-forward, as the value search does) that ties the
+        // reported outcome is lexicographically larger; none is strictly better.
+        std::vector<int> free(layout.size());
+        for (std::size_t i = 0; i < free.size(); ++i) free[i] = static_cast<int>(i);
+        do {
+          const OrderRun other = run_order(game, state, free, /*fast_forward=*/true);
+          EXPECT_FALSE(other.outcome.better_than(exhaustive.outcome))
+              << fmt(other.order) << " gives " << fmt(other.outcome);
+          if (other.outcome == exhaustive.outcome && other.order != exhaustive.order) {
+            ++ties;
+            EXPECT_LT(exhaustive.order, other.order) << "tie with " << fmt(other.order);
+          }
+        } while (std::next_permutation(free.begin(), free.end()));
+      }
+  std::printf("[ value    ] symmetric layouts: %d exactly tied alternative orders\n", ties);
+}
+
+TEST(ValuePrunedSearch, ThresholdedSearchAgrees) {
+  std::mt19937_64 rng(0x7e7ULL);
+  for (int s = 0; s < 20; ++s) {
+    const Scenario sc = random_scenario(rng, 3);
+    const Game game(sc);
+    const GameState state = GameState::initial(sc, game);
+    const ValueResult v = state_value(game, state);
+    SCOPED_TRACE(describe(sc) + ", V = " + fmt(v.outcome));
+    // Not strictly better than itself.
+    EXPECT_FALSE(state_value_above(game, state, v.outcome).has_value());
+    // Strictly better than a worse threshold: the very same result.
+    const Outcome worse = v.outcome.escapes < 3 ? Outcome{v.outcome.escapes + 1, 10.0}
+                                                : Outcome{4, kInf};
+    const auto above = state_value_above(game, state, worse);
+    ASSERT_TRUE(above.has_value());
+    EXPECT_EQ(above->outcome, v.outcome);
+    EXPECT_EQ(above->order, v.order);
+    if (std::isfinite(v.outcome.distance)) {
+      const auto slightly = state_value_above(game, state, {v.outcome.escapes, v.outcome.distance - 1e-3});
+      ASSERT_TRUE(slightly.has_value());
+      EXPECT_EQ(slightly->order, v.order);
+      EXPECT_FALSE(
+          state_value_above(game, state, {v.outcome.escapes, v.outcome.distance + 1e-3}).has_value());
+    }
+    if (v.outcome.escapes > 0) {
+      EXPECT_FALSE(state_value_above(game, state, {v.outcome.escapes - 1, -kInf}).has_value());
+    }
+  }
+}
+
+// ----- One evader: the closed form ---------------------------------------------------------
+
+TEST(ValueOneEvader, EqualsSpseValue) {
+  std::mt19937_64 rng(0x1e1ULL);
+  int caught = 0, escaped = 0, closed_form = 0;
+  for (int s = 0; s < 300; ++s) {
+    const Scenario sc = random_scenario(rng, 1);
+    const Game game(sc);
+    const GameState state = GameState::initial(sc, game);
+    const Vec2 p = sc.pursuer.position, e = sc.evaders.positions[0];
+    const ValueResult v = state_value(game, state);
+    SCOPED_TRACE(describe(sc));
+    EXPECT_EQ(v.order, std::vector<int>{0});
+    const std::optional<double> spse = spse_value(game, p, e);
+    if (spse) {
+      ++caught;
+      EXPECT_EQ(v.outcome.escapes, 0);
+      EXPECT_NEAR(v.outcome.distance, *spse, 1e-6);
+    } else {
+      ++escaped;
+      EXPECT_EQ(v.outcome.escapes, 1);
+      EXPECT_EQ(v.outcome.distance, kInf);
+    }
+    // Independent closed form for r = 0, k > 1 (SPEC §3): Apollonius circle c, R.
+    const double k = game.k;
+    if (sc.pursuer.capture_radius == 0.0 && k > 1.01) {
+      const Vec2 c = (k * k * e - p) / (k * k - 1.0);
+      const double R = k * (e - p).norm() / (k * k - 1.0);
+      const Vec2 d = sc.safe_house.center;
+      const double dc = (d - c).norm();
+      if (dc < R - 1e-9) {  // d itself is inside D: the evader escapes
+        EXPECT_EQ(v.outcome.escapes, 1);
+        ++closed_form;
+      } else if (dc > R + sc.safe_house.radius + 1e-9) {  // D and the safe disk are apart
+        const Vec2 x = c + R * (d - c) / dc;
+        if (sc.arena.contains(x, -1e-9)) {
+          EXPECT_EQ(v.outcome.escapes, 0);
+          EXPECT_NEAR(v.outcome.distance, dc - R - sc.safe_house.radius, 1e-6);
+          ++closed_form;
+        }
+      }
+    }
+  }
+  EXPECT_GT(caught, 50);
+  EXPECT_GT(escaped, 20);
+  EXPECT_GT(closed_form, 30);
+}
+
+// ----- Two evaders: the better of the two orders ---------------------------------------------
+
+TEST(ValueTwoEvaders, IsTheBetterOfBothOrdersSimulatedSeparately) {
+  std::mt19937_64 rng(0x2e22ULL);
+  int decided = 0, escapes_differ = 0;
+  for (int s = 0; s < 300; ++s) {
+    const Scenario sc = random_scenario(rng, 2);
+    const Game game(sc);
+    const GameState state = GameState::initial(sc, game);
+    const ValueResult v = state_value(game, state);
+    const OrderRun a = run_order(game, state, {0, 1});
+    const OrderRun b = run_order(game, state, {1, 0});
+    const OrderRun& best = b.outcome.better_than(a.outcome) ? b : a;
+    SCOPED_TRACE(describe(sc) + ": [0,1] gives " + fmt(a.outcome) + ", [1,0] gives " +
+                 fmt(b.outcome) + ", V = " + fmt(v.outcome) + " order " + fmt(v.order));
+    EXPECT_EQ(v.outcome.escapes, best.outcome.escapes);
+    if (std::isfinite(best.outcome.distance)) {
+      EXPECT_NEAR(v.outcome.distance, best.outcome.distance, 1e-6);
+    } else {
+      EXPECT_EQ(v.outcome.distance, kInf);
+    }
+    escapes_differ += a.outcome.escapes != b.outcome.escapes;
+    const bool clear = a.outcome.escapes != b.outcome.escapes ||
+                       std::abs(a.outcome.distance - b.outcome.distance) > 1e-6;
+    if (clear) {
+      ++decided;
+      EXPECT_EQ(v.order, best.order);
+    }
+  }
+  EXPECT_GT(decided, 100);
+  EXPECT_GT(escapes_differ, 5);
+  std::printf("[ value    ] two evaders: 300 states, %d with one order strictly better, %d where "
+              "the orders differ in escapes\n", decided, escapes_differ);
+}
+
+// ----- Ranking -------------------------------------------------------------------------------
+
+TEST(ValueRanking, FewerEscapesBeatLargerDistance) {
+  EXPECT_TRUE((Outcome{0, 0.01}.better_than(Outcome{1, 4.0})));
+  EXPECT_FALSE((Outcome{1, 4.0}.better_than(Outcome{0, 0.01})));
+  EXPECT_TRUE((Outcome{0, 0.01}.better_than(Outcome{1, kInf})));
+  EXPECT_TRUE((Outcome{1, 0.5}.better_than(Outcome{2, kInf})));
+  EXPECT_TRUE((Outcome{1, 0.6}.better_than(Outcome{1, 0.5})));
+  EXPECT_FALSE((Outcome{1, 0.5}.better_than(Outcome{1, 0.5})));
+  EXPECT_FALSE((Outcome{0, -0.2}.better_than(Outcome{0, 0.1})));
+}
+
+TEST(ValueRanking, ValuePrefersTheOrderWithFewerEscapes) {
+  // Search two-evader states where one order catches both at a small JP while the other
+  // catches one far out but lets the second escape: V must choose the first.
+  std::mt19937_64 rng(0xfe5ULL);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int found = 0;
+  for (int s = 0; s < 3000 && found < 8; ++s) {
+    Scenario sc = default_scenario();
+    sc.pursuer.speed = 1.2 + 0.8 * u(rng);
+    sc.pursuer.capture_radius = u(rng) < 0.5 ? 0.0 : 0.3 * u(rng);
+    sc.pursuer.position = {2.5 + 2.5 * u(rng), 5.0 * u(rng)};
+    sc.evaders.positions = {{0.0, 5.0 * u(rng)}, {2.0 + 1.5 * u(rng), 5.0 * u(rng)}};
+    bool ok = true;
+    for (const Vec2& e : sc.evaders.positions)
+      ok = ok && (e - sc.safe_house.center).norm() > sc.safe_house.radius &&
+           (e - sc.pursuer.position).norm() > sc.pursuer.capture_radius + 1e-3;
+    if (!ok) continue;
+    const Game game(sc);
+    const GameState state = GameState::initial(sc, game);
+    const OrderRun a = run_order(game, state, {0, 1});
+    const OrderRun b = run_order(game, state, {1, 0});
+    const OrderRun* fewer = nullptr;
+    const OrderRun* farther = nullptr;
+    if (a.outcome.escapes < b.outcome.escapes && a.outcome.distance < b.outcome.distance - 1e-3) {
+      fewer = &a;
+      farther = &b;
+    } else if (b.outcome.escapes < a.outcome.escapes &&
+               b.outcome.distance < a.outcome.distance - 1e-3) {
+      fewer = &b;
+      farther = &a;
+    }
+    if (!fewer || !std::isfinite(farther->outcome.distance)) continue;
+    ++found;
+    const ValueResult v = state_value(game, state);
+    EXPECT_EQ(v.outcome.escapes, fewer->outcome.escapes) << describe(sc);
+    EXPECT_NEAR(v.outcome.distance, fewer->outcome.distance, 1e-6) << describe(sc);
+    EXPECT_EQ(v.order, fewer->order) << describe(sc);
+    EXPECT_TRUE(fewer->outcome.better_than(farther->outcome));
+  }
+  EXPECT_GE(found, 3) << "setup: too few states where the two orders trade escapes for distance";
+}
+
+}  // namespace
+}  // namespace sentinel
