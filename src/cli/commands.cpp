@@ -190,8 +190,11 @@ void write_output(const std::string& path, const std::string& text) {
     return;
   }
   const std::filesystem::path target(path);
-  const std::filesystem::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  std::string name = ".";  // built up piece by piece: GCC 12 -Wrestrict misfires on "." + string
+  name += target.filename().string();
+  name += ".tmp";
+  name += std::to_string(getpid());
+  const std::filesystem::path temporary = target.parent_path() / name;
   {
     std::ofstream out(temporary, std::ios::binary);
     if (!out) throw InputError("--out", path, "cannot be written");

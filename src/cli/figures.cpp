@@ -18,7 +18,7 @@ void check_figure_options(const std::string& figure, const std::string& kind,
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (extension != ".svg" && extension != ".png" && extension != ".pdf")
       throw InputError("--figure", figure, "must end in .svg, .png or .pdf");
-    parse_figure_kind(kind, "--kind");
+    if (!kind.empty()) parse_figure_kind(kind, "--kind");
   }
   if (!html.empty() && std::filesystem::path(html).filename().empty())
     throw InputError("--html", html, "must name a file");
@@ -28,7 +28,7 @@ void render_requested_figures(const nlohmann::json& result, const std::string& f
                               const std::string& kind, const std::string& html) {
   if (!figure.empty()) {
     FigureOptions options;
-    options.kind = parse_figure_kind(kind, "--kind");
+    options.kind = kind.empty() ? default_figure_kind(result) : parse_figure_kind(kind, "--kind");
     options.output_field = "--figure";
     render_figure(result, figure, options);
   }

@@ -162,9 +162,7 @@ void register_plan_command(CLI::App& app) {
                   "with --tree, else plan)");
   cmd->add_option("--html", o.html, "Write the animated viewer to this HTML file");
   add_command(cmd, [] {
-    PlanOptions options = o;
-    if (options.kind.empty()) options.kind = options.tree ? "tree" : "plan";
-    return run_plan(options);
+    return run_plan(o);
   });
 }
 

@@ -1,3 +1,12 @@
-# Figures and the HTML viewer (stub: being written).
-add_library(sentinel_plot STATIC plot_stub.cpp)
+# Figures (Cairo: SVG, PNG, PDF) and the self-contained HTML viewer of Sentinel results.
+add_library(sentinel_plot STATIC
+  result_view.cpp
+  painter.cpp
+  maps.cpp
+  charts.cpp
+  render.cpp
+  viewer.cpp
+)
 target_link_libraries(sentinel_plot PUBLIC sentinel_core PkgConfig::CAIRO)
+# The module's own headers are included as "plot/...".
+target_include_directories(sentinel_plot PRIVATE ${PROJECT_SOURCE_DIR}/src)

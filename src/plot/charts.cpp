@@ -1,0 +1,348 @@
+// The chart figures: convergence of the best value (against nodes and against time) and
+// every player's speed and distance travelled against time (thesis Fig. 6.5).
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "plot/figures.hpp"
+#include "plot/painter.hpp"
+#include "plot/result_view.hpp"
+#include "sentinel/error.hpp"
+
+namespace sentinel::plot {
+namespace {
+
+const Rgb kInk{0.1, 0.1, 0.1};
+const Rgb kWhite{1, 1, 1};
+const Rgb kCaptureLine{0.45, 0.45, 0.45};
+const Rgb kEscapeLine{0.85, 0.2, 0.2};
+
+void paint_background(cairo_t* cr, double width, double height) {
+  cairo_save(cr);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_rectangle(cr, 0, 0, width, height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+/// Room around a chart's plotting box for its title, tick labels and axis labels.
+struct ChartMargins {
+  double left, right, top, bottom;
+};
+ChartMargins chart_margins(const Style& style) {
+  return {5.6 * style.font(), 1.6 * style.font(), 2.4 * style.font(), 4.4 * style.font()};
+}
+
+/// A data series of a chart: a polyline in one colour.
+struct Series {
+  std::vector<Vec2> points;  // data coordinates
+  Rgb colour;
+  bool dashed = false;
+  double width = 1;  ///< times the style's line width
+};
+
+void draw_series(cairo_t* cr, const ChartFrame& frame, const Series& series, const Style& style) {
+  if (series.points.empty()) return;
+  std::vector<Vec2> image;
+  image.reserve(series.points.size());
+  for (const Vec2& p : series.points) image.push_back(frame.to_image(p.x(), p.y()));
+  cairo_save(cr);
+  cairo_rectangle(cr, frame.left, frame.top, frame.width, frame.height);
+  cairo_clip(cr);
+  set_colour(cr, series.colour);
+  cairo_set_line_width(cr, style.line() * series.width);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  if (series.dashed)
+    set_dash(cr, 4 * style.line(), 2.5 * style.line());
+  else
+    clear_dash(cr);
+  stroke_polyline(cr, image);
+  cairo_restore(cr);
+}
+
+/// A vertical dotted line at x (a capture or escape time).
+void draw_marker_line(cairo_t* cr, const ChartFrame& frame, double x, Rgb colour, const Style& style) {
+  const double px = frame.to_image(x, frame.y_low).x();
+  cairo_save(cr);
+  set_colour(cr, colour);
+  cairo_set_line_width(cr, style.thin());
+  set_dash(cr, 2 * style.thin(), 3 * style.thin());
+  stroke_polyline(cr, {{px, frame.top}, {px, frame.top + frame.height}});
+  cairo_restore(cr);
+}
+
+void draw_figure_title(cairo_t* cr, double width, double baseline, const std::string& text,
+                       const Style& style) {
+  double size = style.title_font();
+  const double natural = text_width(cr, text, size, true);
+  if (natural > width * 0.95) size *= width * 0.95 / natural;
+  draw_text(cr, width / 2, baseline, text, size, Anchor::centre, kInk, true);
+}
+
+std::string scenario_summary(const nlohmann::json& result) {
+  try {
+    const ScenarioView scenario = read_scenario(Field(result, "", "the title"));
+    return std::to_string(scenario.evader_count()) + " evader" +
+           (scenario.evader_count() == 1 ? "" : "s") + ", k = " +
+           short_number(scenario.speed_ratio()) + ", r = " +
+           short_number(scenario.capture_radius) + " m";
+  } catch (const InputError&) {
+    return "";  // the scenario only feeds the title of these charts
+  }
+}
+
+/// Best value (closest capture distance) against tree size and against planning time.
+class ConvergenceFigure : public Figure {
+ public:
+  ConvergenceFigure(const nlohmann::json& result, const FigureOptions& options) {
+    points_ = read_progress(Field(result, "", "the convergence figure"));
+    summary_ = scenario_summary(result);
+    width_ = figure_size(options.width, 1000, "width");
+    height_ = figure_size(options.height, 460, "height");
+    style_ = style_for(width_ * 0.9, height_ * 1.7);
+  }
+
+  void draw(cairo_t* cr) const override {
+    paint_background(cr, width_, height_);
+    const std::vector<LegendEntry> entries = legend();
+    const double margin = 1.0 * style_.font();
+    const double legend_space = legend_height(cr, entries, width_ - 2 * margin, style_);
+    const double title_height = 2.4 * style_.title_font();
+    std::string heading = "Best value as the tree grows";
+    if (!summary_.empty()) heading += " · " + summary_;
+    draw_figure_title(cr, width_, margin + 1.2 * style_.title_font(), heading, style_);
+
+    const ChartMargins m = chart_margins(style_);
+    const double panel_top = margin + title_height;
+    const double panel_height = height_ - panel_top - legend_space - margin;
+    const double panel_width = width_ / 2;
+    double y_low = 0, y_high = 0;
+    value_range(y_low, y_high);
+    for (int panel = 0; panel < 2; ++panel) {
+      const bool by_time = panel == 1;
+      ChartFrame frame;
+      frame.left = panel_width * panel + m.left;
+      frame.top = panel_top + m.top;
+      frame.width = std::max(panel_width - m.left - m.right, 10.0);
+      frame.height = std::max(panel_height - m.top - m.bottom, 10.0);
+      frame.x_low = 0;
+      frame.x_high = 0;
+      for (const ProgressPoint& p : points_) frame.x_high = std::max(frame.x_high, x_of(p, by_time));
+      if (!(frame.x_high > 0)) frame.x_high = 1;
+      double unused = 0;
+      nice_range(unused, frame.x_high);
+      frame.y_low = y_low;
+      frame.y_high = y_high;
+      draw_chart_axes(cr, frame, by_time ? "planning time (s)" : "nodes in the tree",
+                      "closest capture distance (m)",
+                      by_time ? "against time" : "against nodes", style_);
+      draw_points(cr, frame, by_time);
+    }
+    draw_legend(cr, entries, margin, height_ - margin - legend_space, width_ - 2 * margin, style_);
+  }
+
+  FigureLayout layout(std::size_t) const override {
+    throw InputError("kind", "convergence", "a chart has no arena map; use a map kind");
+  }
+
+ private:
+  static double x_of(const ProgressPoint& p, bool by_time) {
+    return by_time ? p.seconds : static_cast<double>(p.nodes);
+  }
+
+  void value_range(double& low, double& high) const {
+    std::optional<double> lo, hi;
+    for (const ProgressPoint& p : points_)
+      if (p.distance) {
+        lo = lo ? std::min(*lo, *p.distance) : *p.distance;
+        hi = hi ? std::max(*hi, *p.distance) : *p.distance;
+      }
+    low = lo.value_or(0.0);
+    high = hi.value_or(1.0);
+    const double pad = (high - low) * 0.08;
+    low -= pad;
+    high += pad;
+    nice_range(low, high);
+  }
+
+  void draw_points(cairo_t* cr, const ChartFrame& frame, bool by_time) const {
+    // The best value only changes when a better plan turns up, so it is drawn as steps.
+    Series steps{{}, pursuer_colour(), false};
+    for (const ProgressPoint& p : points_) {
+      if (p.escapes > 0 || !p.distance) continue;
+      const Vec2 point{x_of(p, by_time), *p.distance};
+      if (!steps.points.empty()) steps.points.push_back({point.x(), steps.points.back().y()});
+      steps.points.push_back(point);
+    }
+    draw_series(cr, frame, steps, style_);
+    const Rgb escape_colour = capture_set_colour(0);
+    for (const ProgressPoint& p : points_) {
+      const double x = x_of(p, by_time);
+      if (p.escapes == 0 && p.distance) {
+        draw_circle_marker(cr, frame.to_image(x, *p.distance), style_.marker() * 0.65,
+                           style_.thin(), pursuer_colour(), pursuer_colour());
+      } else {
+        // With escapes the distance (over the captured evaders only) ranks below any
+        // escape-free plan; with nobody captured there is none, so the mark sits on the axis.
+        const double y = p.distance ? *p.distance : frame.y_low;
+        draw_triangle_marker(cr, frame.to_image(x, y), style_.marker() * 0.95, style_.line() * 0.7,
+                             escape_colour, kWhite);
+      }
+    }
+  }
+
+  std::vector<LegendEntry> legend() const {
+    return {{LegendEntry::Symbol::line, pursuer_colour(), "best plan, no escape"},
+            {LegendEntry::Symbol::hollow_triangle, capture_set_colour(0),
+             "best plan lets evaders escape (on the axis: nobody captured)"}};
+  }
+
+  std::vector<ProgressPoint> points_;
+  std::string summary_;
+  Style style_;
+};
+
+/// Every player's speed and distance travelled against time, from the sampled trajectory.
+class TimeseriesFigure : public Figure {
+ public:
+  TimeseriesFigure(const nlohmann::json& result, const FigureOptions& options) {
+    const Field root(result, "", "the timeseries figure");
+    // The evader count comes from the trajectory itself, so that no scenario is needed.
+    const Field trajectory = root.at("trajectory");
+    const std::size_t evaders = trajectory.at("evaders").size();
+    ScenarioView counts;
+    counts.evader_starts.assign(evaders, Vec2::Zero());
+    const PlanView plan = read_plan(root, counts, false);
+    t_ = plan.trajectory.t;
+    for (const CaptureView& c : plan.captures) capture_times_.push_back(c.time);
+    for (int e : plan.escapes)
+      escape_times_.push_back(time_stopped(plan.trajectory, static_cast<std::size_t>(e)));
+    players_.push_back(plan.trajectory.pursuer);
+    for (const auto& path : plan.trajectory.evaders) players_.push_back(path);
+    summary_ = scenario_summary(result);
+    width_ = figure_size(options.width, 900, "width");
+    height_ = figure_size(options.height, 720, "height");
+    style_ = style_for(width_, height_ * 1.15);
+  }
+
+  void draw(cairo_t* cr) const override {
+    paint_background(cr, width_, height_);
+    const std::vector<LegendEntry> entries = legend();
+    const double margin = 1.0 * style_.font();
+    const double legend_space = legend_height(cr, entries, width_ - 2 * margin, style_);
+    const double title_height = 2.4 * style_.title_font();
+    std::string heading = "Speed and distance travelled";
+    if (!summary_.empty()) heading += " · " + summary_;
+    draw_figure_title(cr, width_, margin + 1.2 * style_.title_font(), heading, style_);
+
+    std::vector<Series> speeds, distances;
+    double top_speed = 0, top_distance = 0;
+    const std::size_t evaders = players_.size() - 1;
+    for (std::size_t i = 0; i < players_.size(); ++i) {
+      const Rgb colour = i == 0 ? pursuer_colour() : evader_colour(i - 1);
+      speeds.push_back(speed_series(players_[i], colour));
+      distances.push_back(distance_series(players_[i], colour));
+      // Evaders share one speed, so their lines often coincide: drawn from the widest (E0) to
+      // the narrowest on top, coinciding lines show as nested bands of their colours.
+      if (i > 0 && evaders > 1) {
+        const double rank = static_cast<double>(evaders - i) / static_cast<double>(evaders - 1);
+        speeds.back().width = distances.back().width = 1 + 2.4 * rank;
+      }
+      for (const Vec2& p : speeds.back().points) top_speed = std::max(top_speed, p.y());
+      top_distance = std::max(top_distance, distances.back().points.back().y());
+    }
+    const ChartMargins m = chart_margins(style_);
+    const double panels_top = margin + title_height;
+    const double panel_height = (height_ - panels_top - legend_space - margin) / 2;
+    double t_low = t_.front(), t_high = t_.back();
+    if (!(t_high > t_low)) t_high = t_low + 1;
+    nice_range(t_low, t_high);
+    t_low = std::max(t_low, std::min(0.0, t_.front()));
+    for (int panel = 0; panel < 2; ++panel) {
+      ChartFrame frame;
+      frame.left = m.left;
+      frame.top = panels_top + panel * panel_height + m.top;
+      frame.width = std::max(width_ - m.left - m.right, 10.0);
+      frame.height = std::max(panel_height - m.top - m.bottom, 10.0);
+      frame.x_low = t_low;
+      frame.x_high = t_high;
+      frame.y_low = 0;
+      frame.y_high = (panel == 0 ? top_speed * 1.1 : top_distance * 1.05);
+      if (!(frame.y_high > 0)) frame.y_high = 1;
+      double unused = 0;
+      nice_range(unused, frame.y_high);
+      draw_chart_axes(cr, frame, "time (s)", panel == 0 ? "speed (m/s)" : "distance travelled (m)",
+                      panel == 0 ? "speed" : "distance travelled", style_);
+      for (double t : capture_times_) draw_marker_line(cr, frame, t, kCaptureLine, style_);
+      for (double t : escape_times_) draw_marker_line(cr, frame, t, kEscapeLine, style_);
+      const std::vector<Series>& series = panel == 0 ? speeds : distances;
+      // Evaders first (E0, the widest, at the bottom) so that the pursuer stays on top.
+      for (std::size_t i = 1; i < series.size(); ++i) draw_series(cr, frame, series[i], style_);
+      draw_series(cr, frame, series[0], style_);
+    }
+    draw_legend(cr, entries, margin, height_ - margin - legend_space, width_ - 2 * margin, style_);
+  }
+
+  FigureLayout layout(std::size_t) const override {
+    throw InputError("kind", "timeseries", "a chart has no arena map; use a map kind");
+  }
+
+ private:
+  /// Speed over each sampling interval as a step line. Intervals shorter than a nanosecond
+  /// (the simulator ends a step at a capture, so some are empty or nearly so) are skipped:
+  /// their finite differences are dominated by rounding.
+  Series speed_series(const std::vector<Vec2>& path, Rgb colour) const {
+    Series series{{}, colour, false};
+    const double shortest = 1e-9 * std::max(1.0, std::abs(t_.back()));
+    for (std::size_t i = 1; i < t_.size(); ++i) {
+      const double dt = t_[i] - t_[i - 1];
+      if (dt <= shortest) continue;
+      const double speed = (path[i] - path[i - 1]).norm() / dt;
+      series.points.push_back({t_[i - 1], speed});
+      series.points.push_back({t_[i], speed});
+    }
+    return series;
+  }
+
+  Series distance_series(const std::vector<Vec2>& path, Rgb colour) const {
+    Series series{{}, colour, false};
+    double travelled = 0;
+    series.points.push_back({t_[0], 0});
+    for (std::size_t i = 1; i < t_.size(); ++i) {
+      travelled += (path[i] - path[i - 1]).norm();
+      series.points.push_back({t_[i], travelled});
+    }
+    return series;
+  }
+
+  std::vector<LegendEntry> legend() const {
+    std::vector<LegendEntry> entries{{LegendEntry::Symbol::line, pursuer_colour(), "pursuer P"}};
+    for (std::size_t e = 0; e + 1 < players_.size(); ++e)
+      entries.push_back({LegendEntry::Symbol::line, evader_colour(e), "evader " + evader_name(e)});
+    if (!capture_times_.empty())
+      entries.push_back({LegendEntry::Symbol::dashed_line, kCaptureLine, "capture time"});
+    if (!escape_times_.empty())
+      entries.push_back({LegendEntry::Symbol::dashed_line, kEscapeLine, "escape time"});
+    return entries;
+  }
+
+  std::vector<double> t_;
+  std::vector<std::vector<Vec2>> players_;  // the pursuer, then the evaders
+  std::vector<double> capture_times_, escape_times_;
+  std::string summary_;
+  Style style_;
+};
+
+}  // namespace
+
+std::unique_ptr<Figure> make_convergence_figure(const nlohmann::json& result,
+                                                const FigureOptions& options) {
+  return std::make_unique<ConvergenceFigure>(result, options);
+}
+
+std::unique_ptr<Figure> make_timeseries_figure(const nlohmann::json& result,
+                                               const FigureOptions& options) {
+  return std::make_unique<TimeseriesFigure>(result, options);
+}
+
+}  // namespace sentinel::plot

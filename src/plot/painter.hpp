@@ -1,0 +1,131 @@
+// Drawing helpers over Cairo shared by every figure: colours, text, markers, the legend and
+// chart axes. Sizes are in image units (pixels for PNG, points for SVG/PDF) scaled by
+// Style::unit so that a figure keeps its proportions at any size.
+#pragma once
+
+#include <cairo.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sentinel/geometry.hpp"
+
+namespace sentinel::plot {
+
+struct Rgb {
+  double r = 0, g = 0, b = 0;
+};
+
+/// Parses "#rrggbb" (the palettes below are written that way to match the viewer's CSS).
+Rgb hex_colour(const char* hex);
+
+Rgb pursuer_colour();
+/// Evader i's colour: a fixed palette that avoids the tree's cyan, red, magenta and black.
+Rgb evader_colour(std::size_t evader);
+/// Colour of the rank-th non-empty capture set (ordered by bitmask): red, magenta, black, then
+/// a fixed palette. The empty set is cyan (empty_capture_set_colour).
+Rgb capture_set_colour(std::size_t rank);
+Rgb empty_capture_set_colour();
+Rgb safe_house_fill();
+Rgb safe_house_edge();
+Rgb entry_boundary_colour();
+
+/// "E0", "E1", ...: an evader's name in every figure.
+std::string evader_name(std::size_t evader);
+
+void set_colour(cairo_t* cr, Rgb colour, double alpha = 1.0);
+
+/// Line widths, font and marker sizes for one figure or panel.
+struct Style {
+  double unit = 1.0;  ///< 1 for an 800-unit figure
+  double font() const { return clamp_min(13.0 * unit, 8.0); }
+  double small_font() const { return clamp_min(11.0 * unit, 7.0); }
+  double title_font() const { return clamp_min(16.0 * unit, 9.0); }
+  double line() const { return clamp_min(2.0 * unit, 1.0); }
+  double thin() const { return clamp_min(1.0 * unit, 0.5); }
+  double marker() const { return clamp_min(6.0 * unit, 3.0); }
+
+ private:
+  static double clamp_min(double x, double low) { return x < low ? low : x; }
+};
+
+/// The style whose unit fits a box of the given size (800 × 800 → 1).
+Style style_for(double width, double height);
+
+/// Sets the sans-serif face and the size; metrics are unhinted so that layout is the same on
+/// every surface type.
+void use_font(cairo_t* cr, double size, bool bold = false);
+double text_width(cairo_t* cr, const std::string& text, double size, bool bold = false);
+
+enum class Anchor { left, centre, right };
+/// Draws text with its baseline's anchor point at (x, y); a white halo keeps it legible over
+/// lines when `halo`.
+void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size,
+               Anchor anchor, Rgb colour, bool bold = false, bool halo = false);
+/// Text rotated 90° counter-clockwise, centred on (x, y) (a chart's y-axis label).
+void draw_vertical_text(cairo_t* cr, double x, double y, const std::string& text, double size,
+                        Rgb colour);
+
+void stroke_polyline(cairo_t* cr, const std::vector<Vec2>& points);
+void draw_cross(cairo_t* cr, Vec2 at, double arm, double width, Rgb colour);
+void draw_circle_marker(cairo_t* cr, Vec2 at, double radius, double width, Rgb edge, Rgb fill);
+void draw_triangle_marker(cairo_t* cr, Vec2 at, double size, double width, Rgb edge, Rgb fill);
+void draw_square_marker(cairo_t* cr, Vec2 at, double size, Rgb fill);
+void draw_diamond_marker(cairo_t* cr, Vec2 at, double size, double width, Rgb edge);
+void set_dash(cairo_t* cr, double on, double off);
+void clear_dash(cairo_t* cr);
+
+/// A legend row: a small symbol and its label.
+struct LegendEntry {
+  enum class Symbol {
+    line,         ///< a solid line in `colour`
+    dashed_line,  ///< a dashed line in `colour`
+    cross,        ///< capture cross
+    start,        ///< hollow circle
+    escape,       ///< triangle
+    dot,          ///< tree node
+    square,       ///< spawned tree node
+    ring,         ///< best node
+    diamond,      ///< waypoint
+    patch,        ///< filled area (safe house)
+    hollow_triangle,  ///< a chart point with escapes
+  };
+  Symbol symbol;
+  Rgb colour;
+  std::string label;
+};
+
+/// Lays the entries out in rows within `width`: returns the height they take.
+double legend_height(cairo_t* cr, const std::vector<LegendEntry>& entries, double width,
+                     const Style& style);
+/// Draws the legend with its top-left corner at (x, y), rows filling `width`, each row centred.
+void draw_legend(cairo_t* cr, const std::vector<LegendEntry>& entries, double x, double y,
+                 double width, const Style& style);
+
+/// A chart's plotting box and its data ranges.
+struct ChartFrame {
+  double left = 0, top = 0, width = 0, height = 0;  ///< the plotting box, image units
+  double x_low = 0, x_high = 1, y_low = 0, y_high = 1;
+
+  Vec2 to_image(double x, double y) const {
+    return {left + (x - x_low) / (x_high - x_low) * width,
+            top + height - (y - y_low) / (y_high - y_low) * height};
+  }
+};
+
+/// Rounds a range outwards to "nice" tick values (1, 2, 2.5, 5 × 10^k) and widens an empty
+/// one, so that the axes start and end on a labelled tick.
+void nice_range(double& low, double& high);
+/// The tick values of [low, high] (about `target` of them).
+std::vector<double> nice_ticks(double low, double high, int target = 6);
+/// Draws the box, grid, ticks, tick labels, axis labels and the panel title.
+void draw_chart_axes(cairo_t* cr, const ChartFrame& frame, const std::string& x_label,
+                     const std::string& y_label, const std::string& title, const Style& style);
+
+/// A number with `decimals` digits after the point, trailing zeros kept ("0.527").
+std::string fixed_text(double value, int decimals);
+/// A tick label: the shortest text that tells neighbouring ticks apart ("0.25", "100").
+std::string tick_text(double value, double step);
+
+}  // namespace sentinel::plot

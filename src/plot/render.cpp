@@ -1,0 +1,222 @@
+// render_figure: picks the figure kind, checks the output path, and writes the file
+// atomically through a Cairo surface of the format that the extension names.
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "plot/figures.hpp"
+#include "plot/painter.hpp"
+#include "sentinel/error.hpp"
+
+namespace sentinel {
+namespace {
+
+constexpr std::array<std::pair<FigureKind, std::string_view>, 6> kKindNames = {{
+    {FigureKind::plan, "plan"},
+    {FigureKind::tree, "tree"},
+    {FigureKind::progression, "progression"},
+    {FigureKind::comparison, "comparison"},
+    {FigureKind::convergence, "convergence"},
+    {FigureKind::timeseries, "timeseries"},
+}};
+
+enum class ImageFormat { svg, png, pdf };
+
+ImageFormat format_of(const std::string& path, const std::string& field) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".svg") return ImageFormat::svg;
+  if (extension == ".png") return ImageFormat::png;
+  if (extension == ".pdf") return ImageFormat::pdf;
+  throw InputError(field, path, "must end in .svg, .png or .pdf (the extension picks the format)");
+}
+
+/// A file beside `target`, so that the final rename stays within one file system.
+std::filesystem::path temporary_beside(const std::filesystem::path& target) {
+  // Built by appending: GCC 12 misreports `"." + std::string` under -Wrestrict.
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp";
+  name += std::to_string(getpid());
+  return target.parent_path() / name;
+}
+
+/// Removes the temporary file unless the figure made it into place.
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(std::filesystem::path path) : path_(std::move(path)) {}
+  ~TemporaryFile() {
+    std::error_code ignored;
+    if (!kept_) std::filesystem::remove(path_, ignored);
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  void keep() { kept_ = true; }
+
+ private:
+  std::filesystem::path path_;
+  bool kept_ = false;
+};
+
+/// Owns a surface and its context; destroying them finishes a vector surface's file.
+class Drawing {
+ public:
+  Drawing(ImageFormat format, const std::string& file, double width, double height) {
+    switch (format) {
+      case ImageFormat::svg:
+        surface_ = cairo_svg_surface_create(file.c_str(), width, height);
+        break;
+      case ImageFormat::pdf:
+        surface_ = cairo_pdf_surface_create(file.c_str(), width, height);
+        break;
+      case ImageFormat::png:
+        surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                              static_cast<int>(height));
+        break;
+    }
+    cr_ = cairo_create(surface_);
+  }
+  ~Drawing() { release(); }
+  Drawing(const Drawing&) = delete;
+  Drawing& operator=(const Drawing&) = delete;
+
+  cairo_t* context() const { return cr_; }
+  cairo_surface_t* surface() const { return surface_; }
+
+  /// Flushes everything to the file (vector formats) and returns the first error, if any.
+  cairo_status_t finish() {
+    cairo_status_t status = cairo_status(cr_);
+    cairo_surface_finish(surface_);
+    if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface_);
+    return status;
+  }
+
+ private:
+  void release() {
+    if (cr_) cairo_destroy(cr_);
+    if (surface_) cairo_surface_destroy(surface_);
+    cr_ = nullptr;
+    surface_ = nullptr;
+  }
+  cairo_surface_t* surface_ = nullptr;
+  cairo_t* cr_ = nullptr;
+};
+
+}  // namespace
+
+std::string_view figure_kind_name(FigureKind kind) {
+  for (const auto& [k, name] : kKindNames)
+    if (k == kind) return name;
+  return "plan";
+}
+
+std::vector<std::string> figure_kind_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kKindNames) names.emplace_back(entry.second);
+  return names;
+}
+
+FigureKind parse_figure_kind(const std::string& name, const std::string& field) {
+  for (const auto& [kind, kind_name] : kKindNames)
+    if (name == kind_name) return kind;
+  std::string allowed;
+  for (const auto& entry : kKindNames)
+    allowed += (allowed.empty() ? "" : ", ") + std::string(entry.second);
+  throw InputError(field, name, "must be one of " + allowed);
+}
+
+FigureKind default_figure_kind(const nlohmann::json& result) {
+  return result.is_object() && result.contains("tree") ? FigureKind::tree : FigureKind::plan;
+}
+
+void render_figure(const nlohmann::json& result, const std::string& path,
+                   const FigureOptions& options) {
+  const ImageFormat format = format_of(path, options.output_field);
+  // Everything the figure needs is read (and checked) before any file is created.
+  const std::unique_ptr<plot::Figure> figure = plot::make_figure(result, options);
+  const std::filesystem::path target(path);
+  TemporaryFile temporary(temporary_beside(target));
+  cairo_status_t status;
+  {
+    Drawing drawing(format, temporary.path().string(), figure->width(), figure->height());
+    figure->draw(drawing.context());
+    if (format == ImageFormat::png) {
+      cairo_surface_flush(drawing.surface());
+      status = cairo_status(drawing.context());
+      if (status == CAIRO_STATUS_SUCCESS)
+        status = cairo_surface_write_to_png(drawing.surface(), temporary.path().c_str());
+    } else {
+      status = drawing.finish();
+    }
+  }
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw InputError(options.output_field, path,
+                     std::string("cannot be written: ") + cairo_status_to_string(status));
+  std::error_code error;
+  std::filesystem::rename(temporary.path(), target, error);
+  if (error)
+    throw InputError(options.output_field, path, "cannot be written: " + error.message());
+  temporary.keep();
+}
+
+FigureLayout figure_layout(const nlohmann::json& result, const FigureOptions& options,
+                           std::size_t panel) {
+  return plot::make_figure(result, options)->layout(panel);
+}
+
+namespace plot {
+
+std::unique_ptr<Figure> make_figure(const nlohmann::json& result, const FigureOptions& options) {
+  if (!result.is_object())
+    throw InputError("result", result.type_name(), "must be a JSON object written by Sentinel");
+  switch (options.kind) {
+    case FigureKind::plan:
+    case FigureKind::tree:
+    case FigureKind::comparison:
+      return make_map_figure(result, options);
+    case FigureKind::progression:
+      return make_progression_figure(result, options);
+    case FigureKind::convergence:
+      return make_convergence_figure(result, options);
+    case FigureKind::timeseries:
+      return make_timeseries_figure(result, options);
+  }
+  return make_map_figure(result, options);
+}
+
+double figure_size(int option, double natural, const char* field) {
+  constexpr int kSmallest = 100, kLargest = 8000;
+  if (option == 0) return natural;
+  if (option < kSmallest || option > kLargest)
+    throw InputError(field, std::to_string(option),
+                     "must be between " + std::to_string(kSmallest) + " and " +
+                         std::to_string(kLargest) + " (0 for the figure's own size)");
+  return option;
+}
+
+MeasureContext::MeasureContext()
+    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1)), cr_(cairo_create(surface_)) {}
+
+MeasureContext::~MeasureContext() {
+  cairo_destroy(cr_);
+  cairo_surface_destroy(surface_);
+}
+
+std::string short_number(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
+}  // namespace plot
+}  // namespace sentinel

@@ -1,0 +1,111 @@
+// `sentinel plot` from the outside: what it writes, and exit status 2 with a message naming
+// the option for bad input.
+#include <gtest/gtest.h>
+
+#include "plot/plot_test_support.hpp"
+#include "run_support.hpp"
+
+namespace sentinel::viewer_test {
+namespace {
+
+/// A planner-style result (tree, progress, snapshots) written to `dir`.
+std::string planner_file(const TempDir& dir) {
+  const std::string path = dir.file("plan.json");
+  write_text(path, plot_test::planner_result(2, 50).dump());
+  return path;
+}
+
+std::string value_file(const TempDir& dir) {
+  const std::string path = dir.file("value.json");
+  const RunResult value = sentinel("value --json --out " + quoted(path), dir);
+  EXPECT_EQ(value.status, 0) << value.err;
+  return path;
+}
+
+TEST(PlotCli, DrawsAPlanByDefaultAndATreeWhenThereIsOne) {
+  TempDir dir;
+  const RunResult plan = sentinel("plot " + quoted(value_file(dir)) + " -o " + quoted(dir.file("v.png")), dir);
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  EXPECT_NE(plan.out.find("plan figure"), std::string::npos);
+  EXPECT_EQ(plot_test::png_size(read_text(dir.file("v.png"))), std::make_pair(800L, 800L));
+
+  const RunResult tree = sentinel("plot " + quoted(planner_file(dir)) + " -o " + quoted(dir.file("t.svg")) +
+                                      " --width 640 --height 480",
+                                  dir);
+  ASSERT_EQ(tree.status, 0) << tree.err;
+  EXPECT_NE(tree.out.find("tree figure"), std::string::npos);
+  EXPECT_EQ(plot_test::xml_error(read_text(dir.file("t.svg"))), "");
+}
+
+TEST(PlotCli, EveryKindByName) {
+  TempDir dir;
+  const std::string plan = planner_file(dir);
+  for (const char* kind : {"plan", "tree", "progression", "convergence", "timeseries"}) {
+    const std::string out = dir.file(std::string(kind) + ".pdf");
+    const RunResult r = sentinel("plot " + quoted(plan) + " --kind " + kind + " -o " + quoted(out), dir);
+    EXPECT_EQ(r.status, 0) << kind << ": " << r.err;
+    EXPECT_EQ(read_text(out).rfind("%PDF", 0), 0u) << kind;
+  }
+}
+
+TEST(PlotCli, CompareImpliesTheComparisonKind) {
+  TempDir dir;
+  const std::string value = value_file(dir);
+  const RunResult r = sentinel("plot " + quoted(planner_file(dir)) + " --compare " + quoted(value) +
+                                   " --label RRT --compare-label GPOPS -o " + quoted(dir.file("c.png")),
+                               dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("comparison figure"), std::string::npos);
+}
+
+TEST(PlotCli, ReadsStandardInputAndWritesTheViewer) {
+  TempDir dir;
+  const RunResult r = run(quoted(SENTINEL_BINARY) + " value --json | " + quoted(SENTINEL_BINARY) +
+                              " plot - -o " + quoted(dir.file("in.svg")) + " --html " +
+                              quoted(dir.file("run.html")),
+                          dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(plot_test::xml_error(read_text(dir.file("in.svg"))), "");
+  EXPECT_NE(read_text(dir.file("run.html")).find("sentinel-result"), std::string::npos);
+}
+
+struct BadCall {
+  std::string args;       // after `sentinel plot RESULT`
+  std::string mentioned;  // in the message
+};
+
+TEST(PlotCli, BadInputExitsWithStatusTwoNamingTheOption) {
+  TempDir dir;
+  const std::string value = value_file(dir);
+  const std::string plan = planner_file(dir);
+  const std::vector<std::pair<std::string, BadCall>> cases = {
+      {value, {"-o " + quoted(dir.file("f.jpg")), ".svg, .png or .pdf"}},
+      {value, {"-o " + quoted(dir.file("f.jpg")), "-o = "}},
+      {value, {"--kind pie -o " + quoted(dir.file("f.png")), "--kind"}},
+      {value, {"--kind tree -o " + quoted(dir.file("f.png")), "tree = missing"}},
+      {value, {"--kind progression -o " + quoted(dir.file("f.png")), "snapshots"}},
+      {value, {"--kind convergence -o " + quoted(dir.file("f.png")), "progress"}},
+      {value, {"--kind comparison -o " + quoted(dir.file("f.png")), "--compare"}},
+      {value, {"--kind plan --compare " + quoted(plan) + " -o " + quoted(dir.file("f.png")), "--compare"}},
+      {value, {"--compare " + quoted(dir.file("nothing.json")) + " -o " + quoted(dir.file("f.png")), "cannot be read"}},
+      {value, {"--width 5 -o " + quoted(dir.file("f.png")), "width"}},
+      {value, {"-o " + quoted(dir.file("no/such/dir/f.png")), "cannot be written"}},
+      {value, {"", "--html"}},
+      {dir.file("missing.json"), {"-o " + quoted(dir.file("f.png")), "cannot be read"}},
+  };
+  for (const auto& [input, call] : cases) {
+    const RunResult r = sentinel("plot " + quoted(input) + " " + call.args, dir);
+    EXPECT_EQ(r.status, 2) << call.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(call.mentioned), std::string::npos) << call.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir.file("f.png")));
+  EXPECT_FALSE(fs::exists(dir.file("f.jpg")));
+
+  write_text(dir.file("broken.json"), "{\"scenario\": ");
+  const RunResult broken = sentinel("plot " + quoted(dir.file("broken.json")) + " -o " + quoted(dir.file("f.png")), dir);
+  EXPECT_EQ(broken.status, 2);
+  EXPECT_NE(broken.err.find("not valid JSON"), std::string::npos) << broken.err;
+}
+
+}  // namespace
+}  // namespace sentinel::viewer_test
