@@ -12,18 +12,12 @@
 namespace sentinel::plot {
 namespace {
 
+
 const Rgb kInk{0.1, 0.1, 0.1};
 const Rgb kWhite{1, 1, 1};
 const Rgb kCaptureLine{0.45, 0.45, 0.45};
 const Rgb kEscapeLine{0.85, 0.2, 0.2};
 
-void paint_background(cairo_t* cr, double width, double height) {
-  cairo_save(cr);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_rectangle(cr, 0, 0, width, height);
-  cairo_fill(cr);
-  cairo_restore(cr);
-}
 
 /// Room around a chart's plotting box for its title, tick labels and axis labels.
 struct ChartMargins {
@@ -79,6 +73,25 @@ void draw_figure_title(cairo_t* cr, double width, double baseline, const std::st
   draw_text(cr, width / 2, baseline, text, size, Anchor::centre, kInk, true);
 }
 
+/// The page of a chart figure: white background and the title; what is left for panels.
+struct ChartPage {
+  double margin, legend_space, title_height;
+};
+
+ChartPage begin_chart_page(cairo_t* cr, double width, double height,
+                           const std::vector<LegendEntry>& entries, const std::string& title,
+                           const std::string& summary, const Style& style) {
+  paint_background(cr, width, height);
+  ChartPage page;
+  page.margin = 1.0 * style.font();
+  page.legend_space = legend_height(cr, entries, width - 2 * page.margin, style);
+  page.title_height = 2.4 * style.title_font();
+  std::string heading = title;
+  if (!summary.empty()) heading += " · " + summary;
+  draw_figure_title(cr, width, page.margin + 1.2 * style.title_font(), heading, style);
+  return page;
+}
+
 std::string scenario_summary(const nlohmann::json& result) {
   try {
     const ScenarioView scenario = read_scenario(Field(result, "", "the title"));
@@ -103,14 +116,11 @@ class ConvergenceFigure : public Figure {
   }
 
   void draw(cairo_t* cr) const override {
-    paint_background(cr, width_, height_);
     const std::vector<LegendEntry> entries = legend();
-    const double margin = 1.0 * style_.font();
-    const double legend_space = legend_height(cr, entries, width_ - 2 * margin, style_);
-    const double title_height = 2.4 * style_.title_font();
-    std::string heading = "Best value as the tree grows";
-    if (!summary_.empty()) heading += " · " + summary_;
-    draw_figure_title(cr, width_, margin + 1.2 * style_.title_font(), heading, style_);
+    const ChartPage page =
+        begin_chart_page(cr, width_, height_, entries, "Best value as the tree grows", summary_, style_);
+    const double margin = page.margin, legend_space = page.legend_space;
+    const double title_height = page.title_height;
 
     const ChartMargins m = chart_margins(style_);
     const double panel_top = margin + title_height;
@@ -226,14 +236,11 @@ class TimeseriesFigure : public Figure {
   }
 
   void draw(cairo_t* cr) const override {
-    paint_background(cr, width_, height_);
     const std::vector<LegendEntry> entries = legend();
-    const double margin = 1.0 * style_.font();
-    const double legend_space = legend_height(cr, entries, width_ - 2 * margin, style_);
-    const double title_height = 2.4 * style_.title_font();
-    std::string heading = "Speed and distance travelled";
-    if (!summary_.empty()) heading += " · " + summary_;
-    draw_figure_title(cr, width_, margin + 1.2 * style_.title_font(), heading, style_);
+    const ChartPage page = begin_chart_page(cr, width_, height_, entries,
+                                            "Speed and distance travelled", summary_, style_);
+    const double margin = page.margin, legend_space = page.legend_space;
+    const double title_height = page.title_height;
 
     std::vector<Series> speeds, distances;
     double top_speed = 0, top_distance = 0;

@@ -387,13 +387,6 @@ void add_tree_legend(std::vector<LegendEntry>& legend, const CaptureSetColours& 
   if (best) legend.push_back({LegendEntry::Symbol::ring, kBlack, "best node"});
 }
 
-void paint_background(cairo_t* cr, double width, double height) {
-  cairo_save(cr);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_rectangle(cr, 0, 0, width, height);
-  cairo_fill(cr);
-  cairo_restore(cr);
-}
 
 /// plan, tree and comparison: one map with a title and a legend.
 class MapFigure : public Figure {

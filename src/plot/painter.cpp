@@ -400,4 +400,12 @@ void draw_chart_axes(cairo_t* cr, const ChartFrame& frame, const std::string& x_
   cairo_restore(cr);
 }
 
+void paint_background(cairo_t* cr, double width, double height) {
+  cairo_save(cr);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_rectangle(cr, 0, 0, width, height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
 }  // namespace sentinel::plot

@@ -35,6 +35,8 @@ Rgb entry_boundary_colour();
 std::string evader_name(std::size_t evader);
 
 void set_colour(cairo_t* cr, Rgb colour, double alpha = 1.0);
+/// Fills the whole image white (SVG and PDF surfaces start transparent).
+void paint_background(cairo_t* cr, double width, double height);
 
 /// Line widths, font and marker sizes for one figure or panel.
 struct Style {
