@@ -65,5 +65,7 @@ struct CaptureEvent {
 std::vector<CaptureEvent> captures_of(const Game& game, const GameState& state);
 /// Escaped evaders sorted by escape time, then index.
 std::vector<int> escapes_of(const GameState& state);
+/// Evaders no longer free (captured or escaped), by the time they left the game, then index.
+std::vector<int> evaders_out_of_game(const GameState& state);
 
 }  // namespace sentinel

@@ -19,6 +19,8 @@ class NearestNeighbors {
   /// Every item closer than `radius` to q, sorted by id.
   virtual void within(const Vec2& q, double radius, std::vector<int>& out) const = 0;
   virtual std::size_t size() const = 0;
+  /// Forgets every item.
+  virtual void clear() = 0;
 };
 
 /// A dynamic k-d tree (nanoflann's KDTreeSingleIndexDynamicAdaptor).

@@ -53,48 +53,28 @@ std::vector<Vec2> load_waypoints(const std::string& path, const Arena& arena) {
     if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number())
       throw InputError(field, w.dump(), "must be a point [x, y] of two numbers");
     const Vec2 x{w[0].get<double>(), w[1].get<double>()};
-    if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !arena.contains(x))
+    // Points a hair outside (rounding in a written plan) are within the capture tolerance.
+    if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !arena.contains(x, 1e-9 * arena.scale()))
       throw InputError(field, format_point(x), "must be a finite point inside the arena");
-    points.push_back(x);
+    points.push_back({std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)});
   }
   return points;
 }
 
 std::vector<int> parse_order(const std::string& text) {
-  // Every item must be a plain decimal index: "1,0," or "+1" are refused, not guessed at.
-  std::vector<int> order;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
-      throw InputError("--order", text, "must be comma-separated evader indices, e.g. 1,0,2");
-    order.push_back(std::stoi(item));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return order;
+  const std::vector<std::size_t> items =
+      parse_index_list(text, "--order", "must be comma-separated evader indices, e.g. 1,0,2");
+  return {items.begin(), items.end()};
 }
 
-void print_report(std::ostream& out, const Game& game, const GameReport& report) {
+void print_report(std::ostream& out, const GameReport& report) {
   out << "value: " << report.value.escapes << " escape" << (report.value.escapes == 1 ? "" : "s");
   if (std::isfinite(report.value.distance))
     out << ", closest capture distance " << fixed(report.value.distance, 5) << " m";
   out << "\norder: ";
   for (std::size_t j = 0; j < report.order.size(); ++j) out << (j ? ", " : "") << report.order[j];
   out << "\n\n";
-  Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
-  for (const CaptureEvent& c : report.captures)
-    table.add({std::to_string(c.evader), "capture", fixed(c.time, 4),
-               "(" + fixed(c.point.x(), 4) + ", " + fixed(c.point.y(), 4) + ")",
-               fixed(c.distance, 5)});
-  for (int i : report.escapes) {
-    const EvaderState& ev = report.final_state.evaders[i];
-    table.add({std::to_string(i), "escape", fixed(ev.event_time, 4),
-               "(" + fixed(ev.position.x(), 4) + ", " + fixed(ev.position.y(), 4) + ")",
-               fixed(game.capture_distance(ev.position), 5)});
-  }
-  table.print(out);
+  print_events(out, report);
 }
 
 void add_check(CLI::App& app) {
@@ -139,7 +119,7 @@ void add_value(CLI::App& app) {
     if (json)
       out << report_to_json(sc, report).dump() << "\n";
     else
-      print_report(out, Game(sc), report);
+      print_report(out, report);
     write_output(out_path, out.str());
     return 0;
   }});
@@ -175,7 +155,7 @@ void add_simulate(CLI::App& app) {
       for (const Vec2& w : waypoints) j["waypoints"].push_back({w.x(), w.y()});
       out << j.dump() << "\n";
     } else {
-      print_report(out, Game(sc), report);
+      print_report(out, report);
     }
     write_output(out_path, out.str());
     return 0;
@@ -184,26 +164,66 @@ void add_simulate(CLI::App& app) {
 
 }  // namespace
 
+std::vector<std::size_t> parse_index_list(const std::string& text, const std::string& field,
+                                          const std::string& rule) {
+  // Every item must be a plain decimal number: "1,0," or "+1" are refused, not guessed at.
+  std::vector<std::size_t> items;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(field, text, rule);
+    items.push_back(std::stoul(item));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return items;
+}
+
+void print_events(std::ostream& out, const GameReport& report) {
+  Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
+  for (const CaptureEvent& c : report.captures)
+    table.add({std::to_string(c.evader), "capture", fixed(c.time, 4),
+               "(" + fixed(c.point.x(), 4) + ", " + fixed(c.point.y(), 4) + ")",
+               fixed(c.distance, 5)});
+  for (int i : report.escapes) {
+    const EvaderState& ev = report.final_state.evaders[i];
+    table.add({std::to_string(i), "escape", fixed(ev.event_time, 4),
+               "(" + fixed(ev.position.x(), 4) + ", " + fixed(ev.position.y(), 4) + ")", "-"});
+  }
+  table.print(out);
+}
+
 void write_output(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;
     return;
   }
-  const std::filesystem::path target(path);
+  namespace fs = std::filesystem;
+  const fs::path target(path);
   std::string name = ".";  // built up piece by piece: GCC 12 -Wrestrict misfires on "." + string
   name += target.filename().string();
   name += ".tmp";
   name += std::to_string(getpid());
-  const std::filesystem::path temporary = target.parent_path() / name;
+  const fs::path temporary = target.parent_path() / name;
+  std::error_code error;
+  if (fs::is_directory(target, error)) throw InputError("--out", path, "is a directory, not a file");
   {
     std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw InputError("--out", path, "cannot be written");
+    if (!out) throw InputError("--out", path, "cannot be written (no such directory, or no permission)");
     out << text;
-    if (!out) throw InputError("--out", path, "cannot be written");
+    if (!out) {
+      fs::remove(temporary, error);
+      throw InputError("--out", path, "cannot be written");
+    }
   }
-  std::filesystem::rename(temporary, target);
+  fs::rename(temporary, target, error);
+  if (error) {
+    fs::remove(temporary, error);
+    throw InputError("--out", path, "cannot be written: " + error.message());
+  }
 }
-
 
 void add_command(CLI::App* app, std::function<int()> run) {
   commands().push_back({app, std::move(run)});

@@ -4,6 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <functional>
+#include <ostream>
+#include <vector>
+
+#include "sentinel/report.hpp"
 #include <string>
 
 namespace sentinel::cli {
@@ -12,6 +16,13 @@ namespace sentinel::cli {
 void register_commands(CLI::App& app);
 /// Runs the subcommand that was parsed; returns the exit status.
 int run_selected(CLI::App& app);
+
+/// Splits "1,0,2" into numbers; anything but plain decimal items is InputError(field, text, rule).
+std::vector<std::size_t> parse_index_list(const std::string& text, const std::string& field,
+                                          const std::string& rule);
+
+/// The table of captures and escapes (evader, event, time, point, distance).
+void print_events(std::ostream& out, const GameReport& report);
 
 /// Writes `text` to `path` all at once (a temporary file renamed into place), or to stdout
 /// when path is empty or "-": nothing is ever half-written.

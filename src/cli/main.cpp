@@ -39,5 +39,10 @@ int main(int argc, char** argv) {
   } catch (const sentinel::InputError& e) {
     std::cerr << "sentinel: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    // Not bad input but a failure of the environment (memory, a file system error): still
+    // one message, never an abort.
+    std::cerr << "sentinel: error: " << e.what() << "\n";
+    return 1;
   }
 }

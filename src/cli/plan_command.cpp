@@ -23,18 +23,11 @@ struct PlanOptions {
 };
 
 std::vector<std::size_t> parse_counts(const std::string& text) {
-  std::vector<std::size_t> counts;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos ||
-        (!counts.empty() && std::stoul(item) <= counts.back()))
-      throw InputError("--snapshots", text, "must be increasing node counts, e.g. 80,200,280,400");
-    counts.push_back(std::stoul(item));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  const std::string rule = "must be increasing positive node counts, e.g. 80,200,280,400";
+  const std::vector<std::size_t> counts = parse_index_list(text, "--snapshots", rule);
+  for (std::size_t j = 0; j < counts.size(); ++j)
+    if (counts[j] == 0 || (j > 0 && counts[j] <= counts[j - 1]))
+      throw InputError("--snapshots", text, rule);
   return counts;
 }
 
@@ -111,17 +104,7 @@ int run_plan(const PlanOptions& o) {
     out << "order: ";
     for (std::size_t k = 0; k < r.order.size(); ++k) out << (k ? ", " : "") << r.order[k];
     out << "\nwaypoints: " << result.waypoints.size() << "\n\n";
-    Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
-    for (const CaptureEvent& c : r.captures)
-      table.add({std::to_string(c.evader), "capture", fixed(c.time, 4),
-                 "(" + fixed(c.point.x(), 4) + ", " + fixed(c.point.y(), 4) + ")",
-                 fixed(c.distance, 5)});
-    for (int i : r.escapes) {
-      const EvaderState& ev = r.final_state.evaders[i];
-      table.add({std::to_string(i), "escape", fixed(ev.event_time, 4),
-                 "(" + fixed(ev.position.x(), 4) + ", " + fixed(ev.position.y(), 4) + ")", "-"});
-    }
-    table.print(out);
+    print_events(out, r);
     out << "\n" << result.summary.brief_report() << "\n";
   }
   render_requested_figures(j, o.figure, o.kind, o.html);

@@ -39,31 +39,6 @@ double bracketed_root(F&& f, double a, double b, double fa, double fb) {
   return 0.5 * (lo + hi);
 }
 
-/// Calls visit(lo, hi) for every maximal sub-interval of [t0, t1] where m ≥ 0, resolved by
-/// `samples` evaluations and bracketed root refinement of each sign change.
-template <class M, class Visit>
-void for_each_feasible_interval(M&& m, double t0, double t1, int samples, Visit&& visit) {
-  const double step = (t1 - t0) / samples;
-  double t_prev = t0, m_prev = m(t0);
-  double start = m_prev >= 0.0 ? t0 : kInf;
-  for (int i = 1; i <= samples; ++i) {
-    const double t = i == samples ? t1 : t0 + i * step;
-    const double mt = m(t);
-    if ((m_prev >= 0.0) != (mt >= 0.0)) {
-      const double root = bracketed_root(m, t_prev, t, m_prev, mt);
-      if (mt >= 0.0) {
-        start = root;
-      } else {
-        visit(start, root);
-        start = kInf;
-      }
-    }
-    t_prev = t;
-    m_prev = mt;
-  }
-  if (start != kInf) visit(start, t1);
-}
-
 /// Keeps the candidate nearest to a reference point.
 struct NearestCandidate {
   Vec2 reference;
@@ -473,18 +448,11 @@ Vec2 target_point_oval(const OvalFrame& frame) {
   const Vec2 along = frame.w / wn;
   if (!(frame.rho(along) <= 4.0 * frame.rho(perp(along)))) return target_point_by_bisection(frame);
   // Local minima of |x(φ) − d| along the oval, bracketed by samples of the slope and refined
-  // to full precision. For k = 1 the region is open: only directions with w·u < r (where ρ
-  // is finite) are sampled; near k = 1 the samples are denser.
-  const int samples = 48;
-  double phi0 = 0.0, span = kTwoPi;
-  if (frame.s == 0.0) {
-    const double half = std::acos(std::clamp(frame.r / wn, -1.0, 1.0));
-    phi0 = std::atan2(frame.w.y(), frame.w.x()) + half;
-    span = kTwoPi - 2.0 * half;
-  }
-  const bool cyclic = frame.s > 0.0;
-  const double step = span / (cyclic ? samples : samples + 1);
-  auto angle = [&](int j) { return phi0 + (cyclic ? j : j + 1) * step; };
+  // to full precision. (k = 1 never gets here: its region is open along w, so it always
+  // counts as needle-shaped above.)
+  constexpr int samples = 48;
+  const double step = kTwoPi / samples;
+  auto angle = [&](int j) { return j * step; };
   auto point = [&](double phi) {
     const Vec2 u = unit(phi);
     return Vec2(frame.e + frame.rho(u) * u);
@@ -493,8 +461,8 @@ Vec2 target_point_oval(const OvalFrame& frame) {
   for (int j = 0; j < samples; ++j) slope[j] = frame.distance_slope(angle(j));
   NearestCandidate oval{d}, inside_arena{d};
   for (int j = 0; j < samples; ++j) {
-    const int next = j + 1 < samples ? j + 1 : (cyclic ? 0 : -1);
-    if (next < 0 || !(slope[j] < 0.0 && slope[next] >= 0.0)) continue;
+    const int next = (j + 1) % samples;
+    if (!(slope[j] < 0.0 && slope[next] >= 0.0)) continue;
     const double a = angle(j), b = a + step;
     const Vec2 x = point(bracketed_root([&](double t) { return frame.distance_slope(t); }, a, b,
                                         slope[j], slope[next]));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 
 // nanoflann 1.4 leaves a bounding box member uninitialised until its first build; GCC 12
 // flags the copy in the dynamic adaptor's constructor. The value is never read before it is
@@ -31,17 +32,18 @@ using KdIndex = nanoflann::KDTreeSingleIndexDynamicAdaptor<
 
 class KdTreeNeighbors final : public NearestNeighbors {
  public:
-  KdTreeNeighbors() : index_(2, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10), 1u << 26) {}
+  KdTreeNeighbors() { clear(); }
 
   void set(int id, const Vec2& position) override {
+    if (cloud_.points.size() + 1 >= kMaxPoints) compact();
     if (id >= static_cast<int>(point_of_item_.size())) point_of_item_.resize(id + 1, -1);
-    if (point_of_item_[id] >= 0) index_.removePoint(point_of_item_[id]);
+    if (point_of_item_[id] >= 0) index_->removePoint(point_of_item_[id]);
     else ++size_;
     const std::size_t point = cloud_.points.size();
     cloud_.points.push_back(position);
     cloud_.item_of_point.push_back(id);
     point_of_item_[id] = static_cast<int>(point);
-    index_.addPoints(point, point);
+    index_->addPoints(point, point);
   }
 
   int nearest(const Vec2& q, double& distance) const override {
@@ -50,7 +52,7 @@ class KdTreeNeighbors final : public NearestNeighbors {
     double distance2 = std::numeric_limits<double>::infinity();
     nanoflann::KNNResultSet<double, std::size_t> result(1);
     result.init(&point, &distance2);
-    index_.findNeighbors(result, q.data(), nanoflann::SearchParams());
+    index_->findNeighbors(result, q.data(), nanoflann::SearchParams());
     distance = std::sqrt(distance2);
     return cloud_.item_of_point[point];
   }
@@ -59,16 +61,41 @@ class KdTreeNeighbors final : public NearestNeighbors {
     out.clear();
     std::vector<std::pair<std::size_t, double>> matches;
     nanoflann::RadiusResultSet<double, std::size_t> result(radius * radius, matches);
-    index_.findNeighbors(result, q.data(), nanoflann::SearchParams());
+    index_->findNeighbors(result, q.data(), nanoflann::SearchParams());
     for (const auto& [point, d2] : matches) out.push_back(cloud_.item_of_point[point]);
     std::sort(out.begin(), out.end());
   }
 
   std::size_t size() const override { return size_; }
 
+  void clear() override {
+    // nanoflann's dynamic index cannot forget points: a new one replaces it.
+    index_.reset();
+    cloud_ = {};
+    point_of_item_.clear();
+    size_ = 0;
+    index_ = std::make_unique<KdIndex>(2, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10),
+                                       kMaxPoints);
+  }
+
+ private:
+  /// Moved items leave removed points behind; the index is rebuilt from the live ones before
+  /// it reaches the capacity it was sized for.
+  static constexpr std::size_t kMaxPoints = std::size_t{1} << 26;
+
+  void compact() {
+    std::vector<std::pair<int, Vec2>> live;
+    for (std::size_t id = 0; id < point_of_item_.size(); ++id)
+      if (point_of_item_[id] >= 0) live.emplace_back(static_cast<int>(id), cloud_.points[point_of_item_[id]]);
+    clear();
+    for (const auto& [id, x] : live) set(id, x);
+  }
+
+ public:
+
  private:
   PointCloud cloud_;
-  KdIndex index_;
+  std::unique_ptr<KdIndex> index_;
   std::vector<int> point_of_item_;
   std::size_t size_ = 0;
 };
@@ -104,6 +131,10 @@ class LinearNeighbors final : public NearestNeighbors {
   }
   std::size_t size() const override {
     return static_cast<std::size_t>(std::count(present_.begin(), present_.end(), true));
+  }
+  void clear() override {
+    positions_.clear();
+    present_.clear();
   }
 
  private:

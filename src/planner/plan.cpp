@@ -20,12 +20,7 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario) {
   // Evaders out of the game at the best node lead the order, by event time; then the order
   // of V at that node.
   const TreePlanner::Node& best = nodes[planner.best_node()];
-  std::vector<int> order;
-  for (std::size_t i = 0; i < best.state.evaders.size(); ++i)
-    if (best.state.evaders[i].status != EvaderStatus::free) order.push_back(static_cast<int>(i));
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return best.state.evaders[a].event_time < best.state.evaders[b].event_time;
-  });
+  std::vector<int> order = evaders_out_of_game(best.state);
   order.insert(order.end(), best.value.order.begin(), best.value.order.end());
   plan.report = play(scenario, plan.waypoints, order);
   plan.tree = nodes;

@@ -205,6 +205,27 @@ TEST(Planner, SameSeedSameJsonOtherSeedOtherTree) {
   EXPECT_NE(a["tree"].dump(), c["tree"].dump());
 }
 
+TEST(Planner, KdTreeAndLinearScanGrowTheSameTree) {
+  // The planner's neighbour search injected both ways: the k-d tree must change nothing.
+  std::mt19937_64 rng(17);
+  const Scenario sc = random_scenario(rng, 3);
+  PlannerSettings settings;
+  settings.max_nodes = 200;
+  TreePlanner fast(sc, settings, make_kd_tree_neighbors());
+  TreePlanner slow(sc, settings, make_linear_neighbors());
+  for (TreePlanner* p : {&fast, &slow}) {
+    p->setup();
+    p->solve(StopCondition::from(settings));
+  }
+  ASSERT_GE(fast.nodes().size(), 200u);
+  ASSERT_EQ(fast.nodes().size(), slow.nodes().size());
+  for (std::size_t i = 0; i < fast.nodes().size(); ++i) {
+    EXPECT_EQ(fast.nodes()[i].parent, slow.nodes()[i].parent) << "node " << i;
+    EXPECT_EQ(fast.nodes()[i].state.pursuer, slow.nodes()[i].state.pursuer) << "node " << i;
+  }
+  EXPECT_EQ(fast.best_node(), slow.best_node());
+}
+
 TEST(Planner, SingleEvaderPlanHasTheSpseValue) {
   std::mt19937_64 rng(8);
   for (int trial = 0; trial < 5; ++trial) {

@@ -32,7 +32,7 @@ TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settin
 void TreePlanner::clear() {
   nodes_.clear();
   capture_set_count_.clear();
-  neighbors_ = make_kd_tree_neighbors();
+  neighbors_->clear();
   best_ = -1;
   stats_ = {};
   solved_seconds_ = 0.0;
@@ -368,6 +368,7 @@ void TreePlanner::restate_subtree(int node) {
     const int c = stack.back();
     stack.pop_back();
     Node& child = nodes_[c];
+    const Vec2 previous_position = child.state.pursuer;
     child.state = steer(nodes_[child.parent].state, child);
     child.value = state_value(game_, child.state);
     ++stats_.value_evaluations;
@@ -378,7 +379,7 @@ void TreePlanner::restate_subtree(int node) {
       child.captured = captured;
     }
     child.escaped = child.state.escaped_mask();
-    neighbors_->set(c, child.state.pursuer);
+    if (child.state.pursuer != previous_position) neighbors_->set(c, child.state.pursuer);
     stack.insert(stack.end(), child.children.begin(), child.children.end());
   }
 }

@@ -37,13 +37,16 @@ TrajectoryDriver::TrajectoryDriver(const Game& game, std::vector<double> times,
                      "needs at least two samples, as many times as positions");
   for (std::size_t j = 0; j + 1 < times_.size(); ++j) {
     const double dt = times_[j + 1] - times_[j];
-    if (!(dt > 0.0))
+    if (!(dt > 0.0) || !std::isfinite(dt))
       throw InputError("trajectory.t[" + std::to_string(j + 1) + "]", format_number(times_[j + 1]),
-                       "times must increase strictly");
+                       "times must be finite and increase strictly");
+    const std::string field = "trajectory.pursuer[" + std::to_string(j + 1) + "]";
+    for (const Vec2& x : {positions_[j], positions_[j + 1]})
+      if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !game.arena.contains(x, game.epsilon))
+        throw InputError(field, format_point(x), "must be a finite point inside the arena");
     const double speed = (positions_[j + 1] - positions_[j]).norm() / dt;
-    if (speed > game.pursuer_speed * (1.0 + 1e-9))
-      throw InputError("trajectory.pursuer[" + std::to_string(j + 1) + "]",
-                       format_point(positions_[j + 1]),
+    if (!(speed <= game.pursuer_speed * (1.0 + 1e-9)))
+      throw InputError(field, format_point(positions_[j + 1]),
                        "implies speed " + format_number(speed) + " m/s, above vP = " +
                            format_number(game.pursuer_speed));
   }

@@ -59,13 +59,19 @@ std::vector<CaptureEvent> captures_of(const Game& game, const GameState& state) 
   return out;
 }
 
-std::vector<int> escapes_of(const GameState& state) {
+std::vector<int> evaders_out_of_game(const GameState& state) {
   std::vector<int> out;
   for (std::size_t i = 0; i < state.evaders.size(); ++i)
-    if (state.evaders[i].status == EvaderStatus::escaped) out.push_back(static_cast<int>(i));
+    if (state.evaders[i].status != EvaderStatus::free) out.push_back(static_cast<int>(i));
   std::stable_sort(out.begin(), out.end(), [&](int a, int b) {
     return state.evaders[a].event_time < state.evaders[b].event_time;
   });
+  return out;
+}
+
+std::vector<int> escapes_of(const GameState& state) {
+  std::vector<int> out = evaders_out_of_game(state);
+  std::erase_if(out, [&](int i) { return state.evaders[i].status != EvaderStatus::escaped; });
   return out;
 }
 

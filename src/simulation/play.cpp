@@ -38,12 +38,7 @@ GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
   simulator.run(state, waypoint_driver, recording);
 
   // Evaders already out of the game lead the order, by the time they left it.
-  std::vector<int> gone;
-  for (std::size_t i = 0; i < state.evaders.size(); ++i)
-    if (state.evaders[i].status != EvaderStatus::free) gone.push_back(static_cast<int>(i));
-  std::stable_sort(gone.begin(), gone.end(), [&](int a, int b) {
-    return state.evaders[a].event_time < state.evaders[b].event_time;
-  });
+  const std::vector<int> gone = evaders_out_of_game(state);
 
   if (order.empty()) {
     report.order = gone;

@@ -90,12 +90,17 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   }
   command_completed = tau >= command.max_duration;
 
+  // Every player stays in X (SPEC §1): targets are in X, so only rounding could leave it.
+  const auto inside = [&](const Vec2& x) {
+    return Vec2(std::clamp(x.x(), 0.0, g.arena.width), std::clamp(x.y(), 0.0, g.arena.height));
+  };
   if (command_completed && command.has_arrival)
     state.pursuer = command.arrival;
   else
-    state.pursuer += tau * command.velocity;
+    state.pursuer = inside(state.pursuer + tau * command.velocity);
   for (std::size_t i = 0; i < n; ++i)
-    if (state.evaders[i].status == EvaderStatus::free) state.evaders[i].position += tau * velocity[i];
+    if (state.evaders[i].status == EvaderStatus::free)
+      state.evaders[i].position = inside(state.evaders[i].position + tau * velocity[i]);
   state.time += tau;
 
   // Statuses at the step's end. A capture and an escape at the same instant count as a

@@ -120,6 +120,13 @@ TEST_F(PlanCli, TimeBudgetStopsTheRun) {
   EXPECT_NE(j["stats"]["termination"].get<std::string>().find("time budget"), std::string::npos);
 }
 
+TEST_F(PlanCli, OutputIntoADirectoryIsBadInput) {
+  const RunResult r = run({"value", "--out", dir_.string()});
+  EXPECT_EQ(r.status, 2) << r.describe();
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.describe();
+  EXPECT_EQ(r.out, "");
+}
+
 struct BadSetting {
   std::vector<std::string> args;
   std::string field;
@@ -152,6 +159,7 @@ INSTANTIATE_TEST_SUITE_P(
                     BadSetting{{"--epsilon", "0"}, "epsilon"},
                     BadSetting{{"--rewire", "sometimes"}, "--rewire"},
                     BadSetting{{"--snapshots", "80,40"}, "--snapshots"},
+                    BadSetting{{"--snapshots", "0"}, "--snapshots"},
                     BadSetting{{"--figure", "plan.bmp"}, "--figure"},
                     BadSetting{{"--figure", "plan.svg", "--kind", "pie"}, "--kind"},
                     BadSetting{{"no-such-scenario.yaml"}, "scenario file"}));
