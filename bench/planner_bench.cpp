@@ -35,9 +35,7 @@ void BM_Plan(benchmark::State& state) {
   state.SetLabel(std::to_string(evaders) + " evaders, " + std::to_string(settings.max_nodes) +
                  " nodes");
 }
-BENCHMARK(BM_Plan)
-    ->ArgsProduct({{2, 3, 5}, {200, 1000}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Plan)->ArgsProduct({{2, 3, 5}, {200, 1000}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Plan)
     ->Args({2, 10000})
     ->Args({3, 10000})

@@ -31,8 +31,7 @@ bool in_dominance_region(const Game& game, const Vec2& p, const Vec2& e, const V
 
 /// ρ(u): distance from e to the boundary of D along the unit direction u, before clipping to
 /// the arena (SPEC §3); +∞ where the region is unbounded (k = 1). Requires |e − p| > r.
-double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& e,
-                                   const Vec2& u);
+double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& e, const Vec2& u);
 
 /// The evader's decision (SPEC §3 strategy, thesis eq. 3.35–3.36). Requires |e − p| > r
 /// (otherwise the evader is already captured) and e ∈ X \ Xsafe.

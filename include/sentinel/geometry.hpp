@@ -10,7 +10,9 @@ namespace sentinel {
 using Vec2 = Eigen::Vector2d;
 
 /// The 2-D cross product (z component of a × b).
-inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// The axis-aligned arena X = [0, W] × [0, H] (SPEC §1).
 struct Arena {

@@ -92,8 +92,8 @@ class StopCondition {
   std::string describe(std::size_t nodes, double seconds) const;
 
  private:
-  std::size_t max_nodes_ = 0;   // 0: none
-  double max_seconds_ = 0.0;    // 0: none
+  std::size_t max_nodes_ = 0;  // 0: none
+  double max_seconds_ = 0.0;   // 0: none
 };
 
 /// How a run ended (Ceres' Solver::Summary idea).

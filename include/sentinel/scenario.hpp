@@ -64,13 +64,13 @@ bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance);
 /// The game constants every inner loop reads, derived once from a validated scenario.
 struct Game {
   Arena arena;
-  Vec2 safe_center;      ///< d
-  double safe_radius;    ///< rs
-  double pursuer_speed;  ///< vP
-  double evader_speed;   ///< vE
-  double k;              ///< vP / vE ≥ 1
-  double capture_radius; ///< r
-  double epsilon;        ///< 1e-9·max(W, H): capture tolerance of SPEC §2
+  Vec2 safe_center;       ///< d
+  double safe_radius;     ///< rs
+  double pursuer_speed;   ///< vP
+  double evader_speed;    ///< vE
+  double k;               ///< vP / vE ≥ 1
+  double capture_radius;  ///< r
+  double epsilon;         ///< 1e-9·max(W, H): capture tolerance of SPEC §2
   double time_step;
   double time_limit;
 

@@ -81,28 +81,29 @@ void add_check(CLI::App& app) {
   auto* cmd = app.add_subcommand("check", "Validate a scenario and print a summary");
   static std::string path;
   cmd->add_option("scenario", path, "Scenario file (YAML or JSON)")->required();
-  commands().push_back({cmd, [] {
-    const Scenario sc = load_scenario(path);
-    const std::vector<std::string> warnings = validate(sc);
-    std::ostringstream out;
-    out << "scenario " << path << ": valid\n"
-        << "arena      " << format_number(sc.arena.width) << " x " << format_number(sc.arena.height)
-        << " m\n"
-        << "safe house center " << format_point(sc.safe_house.center) << ", radius "
-        << format_number(sc.safe_house.radius) << " m\n"
-        << "pursuer    at " << format_point(sc.pursuer.position) << ", speed "
-        << format_number(sc.pursuer.speed) << " m/s, capture radius "
-        << format_number(sc.pursuer.capture_radius) << " m\n"
-        << "evaders    " << sc.evader_count() << ", speed " << format_number(sc.evaders.speed)
-        << " m/s, k = " << format_number(sc.speed_ratio()) << "\n";
-    for (std::size_t i = 0; i < sc.evader_count(); ++i)
-      out << "  evader " << i << " at " << format_point(sc.evaders.positions[i]) << "\n";
-    out << "simulation step " << format_number(sc.simulation.time_step) << " s, time limit "
-        << format_number(sc.simulation.time_limit) << " s\n";
-    for (const std::string& w : warnings) out << "warning: " << w << "\n";
-    std::cout << out.str();
-    return 0;
-  }});
+  commands().push_back(
+      {cmd, [] {
+         const Scenario sc = load_scenario(path);
+         const std::vector<std::string> warnings = validate(sc);
+         std::ostringstream out;
+         out << "scenario " << path << ": valid\n"
+             << "arena      " << format_number(sc.arena.width) << " x "
+             << format_number(sc.arena.height) << " m\n"
+             << "safe house center " << format_point(sc.safe_house.center) << ", radius "
+             << format_number(sc.safe_house.radius) << " m\n"
+             << "pursuer    at " << format_point(sc.pursuer.position) << ", speed "
+             << format_number(sc.pursuer.speed) << " m/s, capture radius "
+             << format_number(sc.pursuer.capture_radius) << " m\n"
+             << "evaders    " << sc.evader_count() << ", speed " << format_number(sc.evaders.speed)
+             << " m/s, k = " << format_number(sc.speed_ratio()) << "\n";
+         for (std::size_t i = 0; i < sc.evader_count(); ++i)
+           out << "  evader " << i << " at " << format_point(sc.evaders.positions[i]) << "\n";
+         out << "simulation step " << format_number(sc.simulation.time_step) << " s, time limit "
+             << format_number(sc.simulation.time_limit) << " s\n";
+         for (const std::string& w : warnings) out << "warning: " << w << "\n";
+         std::cout << out.str();
+         return 0;
+       }});
 }
 
 void add_value(CLI::App& app) {
@@ -113,16 +114,16 @@ void add_value(CLI::App& app) {
   cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back({cmd, [] {
-    const Scenario sc = scenario_or_default(path);
-    const GameReport report = play(sc, {});
-    std::ostringstream out;
-    if (json)
-      out << report_to_json(sc, report).dump() << "\n";
-    else
-      print_report(out, report);
-    write_output(out_path, out.str());
-    return 0;
-  }});
+                          const Scenario sc = scenario_or_default(path);
+                          const GameReport report = play(sc, {});
+                          std::ostringstream out;
+                          if (json)
+                            out << report_to_json(sc, report).dump() << "\n";
+                          else
+                            print_report(out, report);
+                          write_output(out_path, out.str());
+                          return 0;
+                        }});
 }
 
 void add_simulate(CLI::App& app) {
@@ -140,26 +141,28 @@ void add_simulate(CLI::App& app) {
   cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back({cmd, [] {
-    const Scenario sc = scenario_or_default(path);
-    const std::vector<Vec2> waypoints = load_waypoints(waypoints_path, sc.arena);
-    std::vector<int> order;
-    if (order_given) {
-      order = parse_order(order_text);
-      validate_order(order, sc.evader_count(), "--order");
-    }
-    const GameReport report = play(sc, waypoints, order);
-    std::ostringstream out;
-    if (json) {
-      nlohmann::json j = report_to_json(sc, report);
-      j["waypoints"] = nlohmann::json::array();
-      for (const Vec2& w : waypoints) j["waypoints"].push_back({w.x(), w.y()});
-      out << j.dump() << "\n";
-    } else {
-      print_report(out, report);
-    }
-    write_output(out_path, out.str());
-    return 0;
-  }});
+                          const Scenario sc = scenario_or_default(path);
+                          const std::vector<Vec2> waypoints =
+                              load_waypoints(waypoints_path, sc.arena);
+                          std::vector<int> order;
+                          if (order_given) {
+                            order = parse_order(order_text);
+                            validate_order(order, sc.evader_count(), "--order");
+                          }
+                          const GameReport report = play(sc, waypoints, order);
+                          std::ostringstream out;
+                          if (json) {
+                            nlohmann::json j = report_to_json(sc, report);
+                            j["waypoints"] = nlohmann::json::array();
+                            for (const Vec2& w : waypoints)
+                              j["waypoints"].push_back({w.x(), w.y()});
+                            out << j.dump() << "\n";
+                          } else {
+                            print_report(out, report);
+                          }
+                          write_output(out_path, out.str());
+                          return 0;
+                        }});
 }
 
 }  // namespace
@@ -172,7 +175,8 @@ std::vector<std::size_t> parse_index_list(const std::string& text, const std::st
   while (true) {
     const std::size_t comma = text.find(',', start);
     const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
+    if (item.empty() || item.size() > 9 ||
+        item.find_first_not_of("0123456789") != std::string::npos)
       throw InputError(field, text, rule);
     items.push_back(std::stoul(item));
     if (comma == std::string::npos) break;
@@ -208,10 +212,12 @@ void write_output(const std::string& path, const std::string& text) {
   name += std::to_string(getpid());
   const fs::path temporary = target.parent_path() / name;
   std::error_code error;
-  if (fs::is_directory(target, error)) throw InputError("--out", path, "is a directory, not a file");
+  if (fs::is_directory(target, error))
+    throw InputError("--out", path, "is a directory, not a file");
   {
     std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw InputError("--out", path, "cannot be written (no such directory, or no permission)");
+    if (!out)
+      throw InputError("--out", path, "cannot be written (no such directory, or no permission)");
     out << text;
     if (!out) {
       fs::remove(temporary, error);

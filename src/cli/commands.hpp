@@ -2,13 +2,13 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <vector>
 
-#include "sentinel/report.hpp"
 #include <string>
+#include "sentinel/report.hpp"
 
 namespace sentinel::cli {
 

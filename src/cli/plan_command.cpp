@@ -83,12 +83,16 @@ int run_plan(const PlanOptions& o) {
   if (o.progress) progress_lines << "progress (best value as the tree grows)\n";
   Table progress_table({"nodes", "seconds", "escapes", "distance (m)"});
   ProgressBar bar(settings.max_nodes, settings.time_budget);
-  const Plan result = plan(sc, settings, [&](const PlannerProgress& p) {
-    bar.update(p);
-    if (o.progress && p.improved)
-      progress_table.add({std::to_string(p.nodes), fixed(p.seconds, 4), std::to_string(p.best.escapes),
-                          std::isfinite(p.best.distance) ? fixed(p.best.distance, 6) : "-"});
-  }, snapshots);
+  const Plan result = plan(
+      sc, settings,
+      [&](const PlannerProgress& p) {
+        bar.update(p);
+        if (o.progress && p.improved)
+          progress_table.add({std::to_string(p.nodes), fixed(p.seconds, 4),
+                              std::to_string(p.best.escapes),
+                              std::isfinite(p.best.distance) ? fixed(p.best.distance, 6) : "-"});
+      },
+      snapshots);
 
   const nlohmann::json j = plan_to_json(sc, result, o.tree || !snapshots.empty());
   std::ostringstream out;
@@ -129,7 +133,8 @@ void register_plan_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--gamma", o.gamma, "Near radius factor γ of γ·sqrt(log n / n), m (0: automatic)")
       ->capture_default_str();
-  cmd->add_option("--epsilon", o.epsilon, "ε of ChooseType (thesis eq. 4.4)")->capture_default_str();
+  cmd->add_option("--epsilon", o.epsilon, "ε of ChooseType (thesis eq. 4.4)")
+      ->capture_default_str();
   cmd->add_option("--rewire", o.rewire, "Rewire rule: subtree (thesis §4.4.2) or node (§4.3.4)")
       ->check(CLI::IsMember({"subtree", "node"}))
       ->capture_default_str();
@@ -144,9 +149,7 @@ void register_plan_command(CLI::App& app) {
                   "Figure kind: plan, tree, progression, convergence, timeseries (default: tree "
                   "with --tree, else plan)");
   cmd->add_option("--html", o.html, "Write the animated viewer to this HTML file");
-  add_command(cmd, [] {
-    return run_plan(o);
-  });
+  add_command(cmd, [] { return run_plan(o); });
 }
 
 }  // namespace sentinel::cli

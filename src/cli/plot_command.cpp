@@ -39,7 +39,8 @@ struct PlotArguments {
 
 int run_plot(const PlotArguments& args) {
   if (args.figure_path.empty() && args.html_path.empty())
-    throw InputError("-o", "missing", "give a figure file (-o FIG.svg|png|pdf), --html FILE, or both");
+    throw InputError("-o", "missing",
+                     "give a figure file (-o FIG.svg|png|pdf), --html FILE, or both");
   const nlohmann::json result = read_result(args.result_path, "result");
 
   if (!args.figure_path.empty()) {
@@ -90,8 +91,9 @@ void register_plot_command(CLI::App& app) {
   cmd->add_option("-o,--out", args.figure_path,
                   "Figure file; its extension picks the format: .svg, .png or .pdf");
   cmd->add_option("--kind", args.kind,
-                  kinds + " (default: tree when the result has a tree, else plan; comparison "
-                          "with --compare)");
+                  kinds +
+                      " (default: tree when the result has a tree, else plan; comparison "
+                      "with --compare)");
   cmd->add_option("--compare", args.compare_path,
                   "A second result for the comparison figure (drawn dashed)");
   cmd->add_option("--label", args.label, "Legend name of RESULT in a comparison (planner)");

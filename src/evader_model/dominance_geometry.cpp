@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <boost/math/tools/toms748_solve.hpp>
-#include <unsupported/Eigen/Polynomials>
-#include <vector>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <unsupported/Eigen/Polynomials>
+#include <vector>
 
 namespace sentinel::dominance {
 namespace {
@@ -15,8 +15,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
-Vec2 perp(const Vec2& v) { return {-v.y(), v.x()}; }
+Vec2 unit(double angle) {
+  return {std::cos(angle), std::sin(angle)};
+}
+Vec2 perp(const Vec2& v) {
+  return {-v.y(), v.x()};
+}
 
 double arena_margin(const Arena& arena, const Vec2& x) {
   return std::min(std::min(x.x(), arena.width - x.x()), std::min(x.y(), arena.height - x.y()));
@@ -26,7 +30,9 @@ Vec2 clamp_to_arena(const Arena& arena, const Vec2& x) {
   return {std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)};
 }
 
-Interval intersect(Interval a, Interval b) { return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)}; }
+Interval intersect(Interval a, Interval b) {
+  return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
+}
 
 /// A root of f in [a, b] where f(a), f(b) have opposite signs, to full double precision.
 template <class F>
@@ -149,9 +155,8 @@ std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame) {
   arena_edges(game.arena, edges);
   for (const Edge& edge : edges) {
     const Vec2 ad = edge.a - d;
-    const Interval safe =
-        intersect(quadratic_nonpositive(1.0, edge.u.dot(ad), ad.squaredNorm() - rs * rs),
-                  {0.0, edge.length});
+    const Interval safe = intersect(
+        quadratic_nonpositive(1.0, edge.u.dot(ad), ad.squaredNorm() - rs * rs), {0.0, edge.length});
     if (safe.empty()) continue;
     offer(edge.a + std::clamp((frame.e - edge.a).dot(edge.u), safe.lo, safe.hi) * edge.u);
     offer(edge.a + safe.lo * edge.u);
@@ -300,16 +305,17 @@ int oval_circle_crossings(const OvalFrame& f, const Vec2& center, double radius,
   const Vec2 cp = center - f.p, ce = center - f.e;
   const Vec2 e0 = unit(theta0), e1 = perp(e0);  // rotate so that τ = 0 is θ0
   const double k2 = f.k * f.k, r2k2 = f.r2 * k2, rr = radius * radius;
-  const double a0 = cp.squaredNorm() + rr, a1 = 2.0 * radius * cp.dot(e0), a2 = 2.0 * radius * cp.dot(e1);
-  const double b0 = ce.squaredNorm() + rr, b1 = 2.0 * radius * ce.dot(e0), b2 = 2.0 * radius * ce.dot(e1);
+  const double a0 = cp.squaredNorm() + rr, a1 = 2.0 * radius * cp.dot(e0),
+               a2 = 2.0 * radius * cp.dot(e1);
+  const double b0 = ce.squaredNorm() + rr, b1 = 2.0 * radius * ce.dot(e0),
+               b2 = 2.0 * radius * ce.dot(e1);
   const double g0 = a0 - f.r2 - k2 * b0, g1 = a1 - k2 * b1, g2 = a2 - k2 * b2;
   // P(τ) = C·(1+τ²), Q(τ) = B·(1+τ²); P² − 4 r² k² Q (1+τ²) = 0.
   const double p2 = g0 - g1, p1 = 2.0 * g2, p0 = g0 + g1;
   const double q2 = b0 - b1, q1 = 2.0 * b2, q0 = b0 + b1;
-  const double coefficients[5] = {
-      p0 * p0 - 4.0 * r2k2 * q0, 2.0 * p0 * p1 - 4.0 * r2k2 * q1,
-      p1 * p1 + 2.0 * p0 * p2 - 4.0 * r2k2 * (q0 + q2), 2.0 * p1 * p2 - 4.0 * r2k2 * q1,
-      p2 * p2 - 4.0 * r2k2 * q2};
+  const double coefficients[5] = {p0 * p0 - 4.0 * r2k2 * q0, 2.0 * p0 * p1 - 4.0 * r2k2 * q1,
+                                  p1 * p1 + 2.0 * p0 * p2 - 4.0 * r2k2 * (q0 + q2),
+                                  2.0 * p1 * p2 - 4.0 * r2k2 * q1, p2 * p2 - 4.0 * r2k2 * q2};
   double tau[5];
   const int n = real_polynomial_roots(coefficients, tau);
   int kept = 0;
@@ -515,15 +521,14 @@ std::optional<Vec2> escape_point_oval(const OvalFrame& frame) {
 
   for (const Edge& edge : edges) {
     const Vec2 ad = edge.a - d;
-    const Interval safe =
-        intersect(quadratic_nonpositive(1.0, edge.u.dot(ad), ad.squaredNorm() - rs * rs),
-                  {0.0, edge.length});
+    const Interval safe = intersect(
+        quadratic_nonpositive(1.0, edge.u.dot(ad), ad.squaredNorm() - rs * rs), {0.0, edge.length});
     if (safe.empty() || safe.hi - safe.lo <= 0.0) continue;
-    for_each_edge_interval_in_region(frame, edge, safe.lo, safe.hi,
-                                     [&](const Vec2& foot, double lo, double hi) {
-                                       const double t = std::clamp((frame.e - foot).dot(edge.u), lo, hi);
-                                       best.offer(foot + t * edge.u);
-                                     });
+    for_each_edge_interval_in_region(
+        frame, edge, safe.lo, safe.hi, [&](const Vec2& foot, double lo, double hi) {
+          const double t = std::clamp((frame.e - foot).dot(edge.u), lo, hi);
+          best.offer(foot + t * edge.u);
+        });
   }
   if (!best.found()) return std::nullopt;
   return best.best;

@@ -21,8 +21,7 @@ bool in_dominance_region(const Game& game, const Vec2& p, const Vec2& e, const V
   return game.arena.contains(x, tolerance) && dominance_margin(game, p, e, x) >= -tolerance;
 }
 
-double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& e,
-                                   const Vec2& u) {
+double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& e, const Vec2& u) {
   return OvalFrame(game, p, e).rho(u);
 }
 

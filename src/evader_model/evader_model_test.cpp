@@ -42,11 +42,8 @@ struct Setup {
 const Setup kDefaultSetup{5.0, 5.0, {5.0, 2.5}, 1.25};
 // A few other arenas: wide, tall, safe house in a corner, interior, on the left edge.
 const Setup kOtherSetups[] = {
-    {8.0, 4.0, {8.0, 2.0}, 2.0},
-    {3.0, 6.0, {3.0, 3.0}, 1.0},
-    {5.0, 5.0, {5.0, 5.0}, 1.5},
-    {6.0, 5.0, {3.0, 2.5}, 0.8},
-    {4.0, 4.0, {0.0, 2.0}, 1.0},
+    {8.0, 4.0, {8.0, 2.0}, 2.0}, {3.0, 6.0, {3.0, 3.0}, 1.0}, {5.0, 5.0, {5.0, 5.0}, 1.5},
+    {6.0, 5.0, {3.0, 2.5}, 0.8}, {4.0, 4.0, {0.0, 2.0}, 1.0},
 };
 
 struct Case {
@@ -60,7 +57,9 @@ std::string fmt(double v) {
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
-std::string fmt(const Vec2& v) { return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ")"; }
+std::string fmt(const Vec2& v) {
+  return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ")";
+}
 
 std::string describe(const Case& c) {
   return "arena " + fmt(c.setup.width) + " x " + fmt(c.setup.height) + ", d = " + fmt(c.setup.d) +
@@ -134,7 +133,8 @@ class BruteT {
     Real lo = 0.0L;
     Real flo = margin(e_), fhi = margin(V(e_ + hi * u));
     int side = 0;
-    for (int it = 0; it < 500 && hi - lo > std::numeric_limits<Real>::epsilon() * (1.0L + hi); ++it) {
+    for (int it = 0; it < 500 && hi - lo > std::numeric_limits<Real>::epsilon() * (1.0L + hi);
+         ++it) {
       Real x;
       if (it % 3 == 2) {
         x = 0.5L * (lo + hi);
@@ -269,7 +269,7 @@ class BruteT {
       Real hi = s + 1 < n ? th[s + 1] : th[0] + two_pi;
       Real bt = th[s], bf = f[s];
       for (int round = 0; round < 200 && hi - lo > 8 * std::numeric_limits<Real>::epsilon() *
-                                                          (1.0L + std::abs(bt));
+                                                       (1.0L + std::abs(bt));
            ++round) {
         constexpr int kPoints = 16;
         Real grid[kPoints + 1];
@@ -411,7 +411,7 @@ class CaseGenerator {
       } else if (ep < 0.70) {  // on an edge
         const int side = int(uniform(0, 4));
         const double t = uniform(0, 1);
-        c.e = side == 0 ? Vec2(t * W, 0.0)
+        c.e = side == 0   ? Vec2(t * W, 0.0)
               : side == 1 ? Vec2(W, t * H)
               : side == 2 ? Vec2(t * W, H)
                           : Vec2(0.0, t * H);
@@ -475,8 +475,8 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
     k_near_one += c.k > 1.0 && c.k < 1.0 + 1e-5;
     touching += (c.e - c.p).norm() - c.r < 1e-2;
     off_default += c.setup.width != 5.0 || c.setup.d.y() != 2.5;
-    on_edge += c.e.x() == 0.0 || c.e.y() == 0.0 || c.e.x() == c.setup.width ||
-               c.e.y() == c.setup.height;
+    on_edge +=
+        c.e.x() == 0.0 || c.e.y() == 0.0 || c.e.x() == c.setup.width || c.e.y() == c.setup.height;
 
     const Brute brute(game, c.p, c.e);
     double psi_max = 0.0;
@@ -501,15 +501,16 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
       const Vec2 ref = brute.escape_point(psi_max);
       const double err = (intent.target - ref).norm();
       worst_escape = std::max(worst_escape, err);
-      const bool feasible = game.in_safe_house(intent.target, 1e-9) &&
-                            brute.margin_of(intent.target) >= -1e-9;
+      const bool feasible =
+          game.in_safe_house(intent.target, 1e-9) && brute.margin_of(intent.target) >= -1e-9;
       if (err > 1e-6 || !feasible) {
         ++bad_escape_point;
         log.add("escape target " + fmt(intent.target) + " (margin " +
-                fmt(brute.margin_of(intent.target)) + ", |t-d| = " +
-                fmt((intent.target - c.setup.d).norm()) + ", |t-e| = " +
-                fmt((intent.target - c.e).norm()) + "), brute force " + fmt(ref) + " (|x-e| = " +
-                fmt((ref - c.e).norm()) + "), error " + fmt(err) + "; " + describe(c));
+                fmt(brute.margin_of(intent.target)) +
+                ", |t-d| = " + fmt((intent.target - c.setup.d).norm()) +
+                ", |t-e| = " + fmt((intent.target - c.e).norm()) + "), brute force " + fmt(ref) +
+                " (|x-e| = " + fmt((ref - c.e).norm()) + "), error " + fmt(err) + "; " +
+                describe(c));
       }
       if (spse.has_value()) {
         ++bad_spse;
@@ -524,17 +525,17 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
         err = (intent.target - ref).norm();
       }
       worst_target = std::max(worst_target, err);
-      const bool feasible = brute.arena_contains(intent.target, 1e-9) &&
-                            brute.margin_of(intent.target) >= -1e-9;
+      const bool feasible =
+          brute.arena_contains(intent.target, 1e-9) && brute.margin_of(intent.target) >= -1e-9;
       const double ref_dist = (ref - c.setup.d).norm();
       const double got_dist = (intent.target - c.setup.d).norm();
       if (err > 1e-6 || !feasible) {
-        ++(!feasible ? infeasible_target
+        ++(!feasible                     ? infeasible_target
            : got_dist > ref_dist + 1e-12 ? suboptimal_target
                                          : other_target);
         log.add("x* " + fmt(intent.target) + " (margin " + fmt(brute.margin_of(intent.target)) +
-                ", |x*-d| = " + fmt(got_dist) + "), brute force " + fmt(ref) + " (|x-d| = " +
-                fmt(ref_dist) + "), error " + fmt(err) + "; " + describe(c));
+                ", |x*-d| = " + fmt(got_dist) + "), brute force " + fmt(ref) +
+                " (|x-d| = " + fmt(ref_dist) + "), error " + fmt(err) + "; " + describe(c));
       }
       if (!spse.has_value() || std::abs(*spse - game.capture_distance(intent.target)) > 1e-12) {
         ++bad_spse;
@@ -559,9 +560,10 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
   EXPECT_GT(touching, cases / 10);
   EXPECT_GT(off_default, cases / 5);
   EXPECT_GT(on_edge, cases / 5);
-  std::printf("[ oracle   ] %d cases: %d caught, %d escaping, %d near-tangent skipped; worst "
-              "x* error %.3g m, worst escape-point error %.3g m\n",
-              cases, caught, escaping, skipped, worst_target, worst_escape);
+  std::printf(
+      "[ oracle   ] %d cases: %d caught, %d escaping, %d near-tangent skipped; worst "
+      "x* error %.3g m, worst escape-point error %.3g m\n",
+      cases, caught, escaping, skipped, worst_target, worst_escape);
 }
 
 TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithoutCaptureRadius) {
@@ -592,7 +594,8 @@ TEST(EvaderModelOracle, BoundaryDistanceMatchesRootOfMargin) {
       const double limit = w.dot(u) - c.r;
       if (std::abs(limit) < 1e-6) continue;
       if (limit > 0) {
-        if (got != kInf && got < 1e6) log.add("expected +inf, got " + fmt(got) + "; " + describe(c));
+        if (got != kInf && got < 1e6)
+          log.add("expected +inf, got " + fmt(got) + "; " + describe(c));
         ++checked;
         continue;
       }
@@ -625,13 +628,14 @@ TEST(EvaderModelOracle, MarginAndMembershipFollowTheDefinition) {
   for (int n = 0; n < 2000; ++n) {
     const Case c = gen.next();
     const Game game(scenario_of(c));
-    std::uniform_real_distribution<double> ux(-0.5, c.setup.width + 0.5), uy(-0.5, c.setup.height + 0.5);
+    std::uniform_real_distribution<double> ux(-0.5, c.setup.width + 0.5),
+        uy(-0.5, c.setup.height + 0.5);
     const Vec2 x(ux(rng), uy(rng));
     const double def = (x - c.p).norm() - c.r - c.k * (x - c.e).norm();
     const double got = dominance_margin(game, c.p, c.e, x);
     if (std::abs(got - def) > 1e-12) log.add("margin " + fmt(got) + " vs " + fmt(def));
-    const bool inside = x.x() >= 0 && x.y() >= 0 && x.x() <= c.setup.width &&
-                        x.y() <= c.setup.height && def >= 0;
+    const bool inside =
+        x.x() >= 0 && x.y() >= 0 && x.x() <= c.setup.width && x.y() <= c.setup.height && def >= 0;
     if (std::abs(def) > 1e-12 && in_dominance_region(game, c.p, c.e, x) != inside)
       log.add("membership of " + fmt(x) + " wrong; " + describe(c));
   }
@@ -643,7 +647,7 @@ TEST(EvaderModelOracle, MarginAndMembershipFollowTheDefinition) {
 struct Transform {
   std::string name;
   std::function<Vec2(const Vec2&)> map;  ///< maps a point of the original arena
-  double width, height;                   ///< the image arena
+  double width, height;                  ///< the image arena
 };
 
 std::vector<Transform> isometries(double W, double H) {

@@ -11,7 +11,8 @@ namespace sentinel {
 namespace {
 
 void require_finite(const std::string& field, double value) {
-  if (!std::isfinite(value)) throw InputError(field, format_number(value), "must be a finite number");
+  if (!std::isfinite(value))
+    throw InputError(field, format_number(value), "must be a finite number");
 }
 
 void require_positive(const std::string& field, double value) {
@@ -89,9 +90,9 @@ std::vector<std::string> validate(const Scenario& sc) {
   require_positive("simulation.time_step", sc.simulation.time_step);
   require_positive("simulation.time_limit", sc.simulation.time_limit);
   if (sc.simulation.time_step > sc.simulation.time_limit)
-    throw InputError("simulation.time_step", format_number(sc.simulation.time_step),
-                     "must not exceed simulation.time_limit = " +
-                         format_number(sc.simulation.time_limit));
+    throw InputError(
+        "simulation.time_step", format_number(sc.simulation.time_step),
+        "must not exceed simulation.time_limit = " + format_number(sc.simulation.time_limit));
   return warnings;
 }
 

@@ -6,7 +6,9 @@
 
 namespace sentinel {
 namespace {
-nlohmann::json point(const Vec2& x) { return nlohmann::json::array({x.x(), x.y()}); }
+nlohmann::json point(const Vec2& x) {
+  return nlohmann::json::array({x.x(), x.y()});
+}
 }  // namespace
 
 nlohmann::json outcome_to_json(const Outcome& outcome) {
@@ -18,8 +20,10 @@ nlohmann::json outcome_to_json(const Outcome& outcome) {
 nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report) {
   nlohmann::json captures = nlohmann::json::array();
   for (const CaptureEvent& c : report.captures)
-    captures.push_back(
-        {{"evader", c.evader}, {"time", c.time}, {"point", point(c.point)}, {"distance", c.distance}});
+    captures.push_back({{"evader", c.evader},
+                        {"time", c.time},
+                        {"point", point(c.point)},
+                        {"distance", c.distance}});
   nlohmann::json pursuer = nlohmann::json::array();
   for (const Vec2& x : report.trajectory.pursuer) pursuer.push_back(point(x));
   nlohmann::json evaders = nlohmann::json::array();
@@ -96,7 +100,8 @@ nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool inc
     j["tree"] = tree_to_json(plan);
     if (!plan.snapshots.empty()) {
       j["snapshots"] = nlohmann::json::array();
-      for (const Plan& snapshot : plan.snapshots) j["snapshots"].push_back(plan_to_json(scenario, snapshot, true));
+      for (const Plan& snapshot : plan.snapshots)
+        j["snapshots"].push_back(plan_to_json(scenario, snapshot, true));
     }
   }
   return j;

@@ -1,10 +1,10 @@
 // Scenario files: one schema, read from YAML or JSON (JSON is a subset of YAML).
 #include <yaml-cpp/yaml.h>
 
-#include <cerrno>
-#include <cstring>
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -68,7 +68,8 @@ double read_number(const YAML::Node& node, const std::string& path) {
     return std::numeric_limits<double>::infinity();
   if (lower == "-.inf" || lower == "-inf") return -std::numeric_limits<double>::infinity();
   // Decimal notation only (std::stod would also take hexadecimal).
-  const bool decimal = !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  const bool decimal =
+      !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
   std::size_t used = 0;
   double value = 0.0;
   if (decimal) {
@@ -180,7 +181,8 @@ Scenario load_scenario(const std::string& path) {
   if (std::filesystem::is_directory(path, ignored))
     throw InputError("scenario file", path, "cannot be read: it is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("scenario file", path, std::string("cannot be read: ") + std::strerror(errno));
+  if (!in)
+    throw InputError("scenario file", path, std::string("cannot be read: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return parse_scenario(text.str(), path);

@@ -27,8 +27,9 @@ struct PointCloud {
   }
 };
 
-using KdIndex = nanoflann::KDTreeSingleIndexDynamicAdaptor<
-    nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 2, std::size_t>;
+using KdIndex =
+    nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>,
+                                               PointCloud, 2, std::size_t>;
 
 class KdTreeNeighbors final : public NearestNeighbors {
  public:
@@ -37,8 +38,10 @@ class KdTreeNeighbors final : public NearestNeighbors {
   void set(int id, const Vec2& position) override {
     if (cloud_.points.size() + 1 >= kMaxPoints) compact();
     if (id >= static_cast<int>(point_of_item_.size())) point_of_item_.resize(id + 1, -1);
-    if (point_of_item_[id] >= 0) index_->removePoint(point_of_item_[id]);
-    else ++size_;
+    if (point_of_item_[id] >= 0)
+      index_->removePoint(point_of_item_[id]);
+    else
+      ++size_;
     const std::size_t point = cloud_.points.size();
     cloud_.points.push_back(position);
     cloud_.item_of_point.push_back(id);
@@ -86,13 +89,13 @@ class KdTreeNeighbors final : public NearestNeighbors {
   void compact() {
     std::vector<std::pair<int, Vec2>> live;
     for (std::size_t id = 0; id < point_of_item_.size(); ++id)
-      if (point_of_item_[id] >= 0) live.emplace_back(static_cast<int>(id), cloud_.points[point_of_item_[id]]);
+      if (point_of_item_[id] >= 0)
+        live.emplace_back(static_cast<int>(id), cloud_.points[point_of_item_[id]]);
     clear();
     for (const auto& [id, x] : live) set(id, x);
   }
 
  public:
-
  private:
   PointCloud cloud_;
   std::unique_ptr<KdIndex> index_;

@@ -132,7 +132,8 @@ TEST(Planner, PlanReplaysToTheSameOutcome) {
     const nlohmann::json j = plan_to_json(sc, p, false);
     const Scenario replay_scenario = parse_scenario(j["scenario"].dump());
     std::vector<Vec2> waypoints;
-    for (const auto& w : j["waypoints"]) waypoints.push_back({w[0].get<double>(), w[1].get<double>()});
+    for (const auto& w : j["waypoints"])
+      waypoints.push_back({w[0].get<double>(), w[1].get<double>()});
     const GameReport replay = play(replay_scenario, waypoints, j["order"].get<std::vector<int>>());
     EXPECT_EQ(replay.value.escapes, j["value"]["escapes"].get<int>());
     if (j["value"]["distance"].is_number()) {
@@ -163,7 +164,8 @@ TEST(Planner, BestValueNeverDecreases) {
     const Plan p = plan(sc, settings, [&](const PlannerProgress& pr) { seen.push_back(pr); });
     ASSERT_GE(seen.size(), 1u);
     for (std::size_t k = 1; k < seen.size(); ++k) {
-      EXPECT_FALSE(seen[k - 1].best.better_than(seen[k].best)) << "at " << seen[k].nodes << " nodes";
+      EXPECT_FALSE(seen[k - 1].best.better_than(seen[k].best))
+          << "at " << seen[k].nodes << " nodes";
       EXPECT_GE(seen[k].nodes, seen[k - 1].nodes);
     }
     EXPECT_FALSE(seen.back().best.better_than(p.summary.best));
@@ -255,7 +257,7 @@ TEST(Planner, ThreeEvadersGrowOneSubtreePerFirstCapture) {
     sets.insert(n.captured);
     if (n.kind == TreePlanner::EdgeKind::chase) {
       ++spawns;
-      EXPECT_EQ(std::popcount(n.captured) , std::popcount(planner.nodes()[n.parent].captured) + 1);
+      EXPECT_EQ(std::popcount(n.captured), std::popcount(planner.nodes()[n.parent].captured) + 1);
     }
   }
   EXPECT_GE(sets.size(), 4u);  // none captured, and each of the three first captures

@@ -47,10 +47,10 @@ StopCondition StopCondition::seconds(double budget) {
 
 StopCondition operator||(const StopCondition& a, const StopCondition& b) {
   StopCondition c;
-  c.max_nodes_ = a.max_nodes_ == 0 ? b.max_nodes_
+  c.max_nodes_ = a.max_nodes_ == 0   ? b.max_nodes_
                  : b.max_nodes_ == 0 ? a.max_nodes_
                                      : std::min(a.max_nodes_, b.max_nodes_);
-  c.max_seconds_ = a.max_seconds_ == 0.0 ? b.max_seconds_
+  c.max_seconds_ = a.max_seconds_ == 0.0   ? b.max_seconds_
                    : b.max_seconds_ == 0.0 ? a.max_seconds_
                                            : std::min(a.max_seconds_, b.max_seconds_);
   return c;
@@ -66,7 +66,8 @@ bool StopCondition::reached(std::size_t nodes, double seconds) const {
 
 std::string StopCondition::describe(std::size_t nodes, double seconds) const {
   if (max_nodes_ > 0 && nodes >= max_nodes_)
-    return "node limit reached (" + std::to_string(nodes) + " >= " + std::to_string(max_nodes_) + ")";
+    return "node limit reached (" + std::to_string(nodes) + " >= " + std::to_string(max_nodes_) +
+           ")";
   if (max_seconds_ > 0.0 && seconds >= max_seconds_)
     return "time budget spent (" + format_number(max_seconds_) + " s)";
   return "running";

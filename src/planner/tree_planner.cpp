@@ -19,7 +19,9 @@ double seconds_since(Clock::time_point start) {
 
 /// Uniform in [0, 1) from the generator's bits, the same on every platform (the standard
 /// distributions are implementation-defined).
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 }  // namespace
 
@@ -177,9 +179,9 @@ void TreePlanner::connect_sample(const Vec2& q) {
   }
   // Evaluate V in order of decreasing bound; once a bound cannot beat the best V found, no
   // later candidate can either.
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-    return a.bound.better_than(b.bound);
-  });
+  std::stable_sort(
+      candidates.begin(), candidates.end(),
+      [](const Candidate& a, const Candidate& b) { return a.bound.better_than(b.bound); });
   int chosen = -1;
   ValueResult chosen_value;
   for (std::size_t j = 0; j < candidates.size(); ++j) {
@@ -293,9 +295,8 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   if (moved.captured_mask() != nodes_[m].captured || moved.escaped_mask() != nodes_[m].escaped)
     return false;  // the new edge would change the capture set: another subtree's business
 
-  const Outcome reference = settings_.rewire_rule == RewireRule::node
-                                ? nodes_[m].value.outcome
-                                : subtree_best(m);
+  const Outcome reference =
+      settings_.rewire_rule == RewireRule::node ? nodes_[m].value.outcome : subtree_best(m);
   if (!upper_bound(moved).better_than(reference)) {
     ++stats_.bound_skips;
     return false;
@@ -417,8 +418,9 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
         report(false);
     }
     summary.message = stop.describe(nodes_.size(), elapsed());
-    summary.termination = stop.reached(nodes_.size(), 0.0) ? PlannerSummary::Termination::node_limit
-                                                           : PlannerSummary::Termination::time_budget;
+    summary.termination = stop.reached(nodes_.size(), 0.0)
+                              ? PlannerSummary::Termination::node_limit
+                              : PlannerSummary::Termination::time_budget;
   }
   summary.nodes = nodes_.size();
   summary.seconds = solved_seconds_ = elapsed();

@@ -12,12 +12,10 @@
 namespace sentinel::plot {
 namespace {
 
-
 const Rgb kInk{0.1, 0.1, 0.1};
 const Rgb kWhite{1, 1, 1};
 const Rgb kCaptureLine{0.45, 0.45, 0.45};
 const Rgb kEscapeLine{0.85, 0.2, 0.2};
-
 
 /// Room around a chart's plotting box for its title, tick labels and axis labels.
 struct ChartMargins {
@@ -55,7 +53,8 @@ void draw_series(cairo_t* cr, const ChartFrame& frame, const Series& series, con
 }
 
 /// A vertical dotted line at x (a capture or escape time).
-void draw_marker_line(cairo_t* cr, const ChartFrame& frame, double x, Rgb colour, const Style& style) {
+void draw_marker_line(cairo_t* cr, const ChartFrame& frame, double x, Rgb colour,
+                      const Style& style) {
   const double px = frame.to_image(x, frame.y_low).x();
   cairo_save(cr);
   set_colour(cr, colour);
@@ -96,9 +95,9 @@ std::string scenario_summary(const nlohmann::json& result) {
   try {
     const ScenarioView scenario = read_scenario(Field(result, "", "the title"));
     return std::to_string(scenario.evader_count()) + " evader" +
-           (scenario.evader_count() == 1 ? "" : "s") + ", k = " +
-           short_number(scenario.speed_ratio()) + ", r = " +
-           short_number(scenario.capture_radius) + " m";
+           (scenario.evader_count() == 1 ? "" : "s") +
+           ", k = " + short_number(scenario.speed_ratio()) +
+           ", r = " + short_number(scenario.capture_radius) + " m";
   } catch (const InputError&) {
     return "";  // the scenario only feeds the title of these charts
   }
@@ -117,8 +116,8 @@ class ConvergenceFigure : public Figure {
 
   void draw(cairo_t* cr) const override {
     const std::vector<LegendEntry> entries = legend();
-    const ChartPage page =
-        begin_chart_page(cr, width_, height_, entries, "Best value as the tree grows", summary_, style_);
+    const ChartPage page = begin_chart_page(cr, width_, height_, entries,
+                                            "Best value as the tree grows", summary_, style_);
     const double margin = page.margin, legend_space = page.legend_space;
     const double title_height = page.title_height;
 
@@ -137,15 +136,16 @@ class ConvergenceFigure : public Figure {
       frame.height = std::max(panel_height - m.top - m.bottom, 10.0);
       frame.x_low = 0;
       frame.x_high = 0;
-      for (const ProgressPoint& p : points_) frame.x_high = std::max(frame.x_high, x_of(p, by_time));
+      for (const ProgressPoint& p : points_)
+        frame.x_high = std::max(frame.x_high, x_of(p, by_time));
       if (!(frame.x_high > 0)) frame.x_high = 1;
       double unused = 0;
       nice_range(unused, frame.x_high);
       frame.y_low = y_low;
       frame.y_high = y_high;
       draw_chart_axes(cr, frame, by_time ? "planning time (s)" : "nodes in the tree",
-                      "closest capture distance (m)",
-                      by_time ? "against time" : "against nodes", style_);
+                      "closest capture distance (m)", by_time ? "against time" : "against nodes",
+                      style_);
       draw_points(cr, frame, by_time);
     }
     draw_legend(cr, entries, margin, height_ - margin - legend_space, width_ - 2 * margin, style_);

@@ -15,7 +15,9 @@
 namespace sentinel {
 
 // Names the kind in test listings (instead of its bytes).
-void PrintTo(FigureKind kind, std::ostream* out) { *out << figure_kind_name(kind); }
+void PrintTo(FigureKind kind, std::ostream* out) {
+  *out << figure_kind_name(kind);
+}
 
 namespace {
 
@@ -39,7 +41,8 @@ class TempDir {
   /// Every entry of the directory (temporary files included).
   std::vector<std::string> entries() const {
     std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_)) names.push_back(entry.path().filename());
+    for (const auto& entry : fs::directory_iterator(path_))
+      names.push_back(entry.path().filename());
     return names;
   }
 
@@ -103,7 +106,8 @@ TEST_P(EveryFigure, IsAWellFormedFile) {
     EXPECT_EQ(bytes.compare(0, 5, "%PDF-"), 0);
     EXPECT_NE(bytes.find("%%EOF", bytes.size() - 16), std::string::npos);
   }
-  EXPECT_EQ(dir.entries(), std::vector<std::string>{"figure." + extension}) << "temporary file left";
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"figure." + extension})
+      << "temporary file left";
 }
 
 std::string case_name(const ::testing::TestParamInfo<FigureCase>& info) {
@@ -114,19 +118,18 @@ std::string case_name(const ::testing::TestParamInfo<FigureCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(
     KindsEvadersFormats, EveryFigure,
-    ::testing::Combine(::testing::Values(FigureKind::plan, FigureKind::tree, FigureKind::progression,
-                                         FigureKind::comparison, FigureKind::convergence,
-                                         FigureKind::timeseries),
-                       ::testing::Values(std::size_t{1}, std::size_t{2}, std::size_t{3}),
-                       ::testing::Values(std::string("svg"), std::string("png"),
-                                         std::string("pdf"))),
+    ::testing::Combine(
+        ::testing::Values(FigureKind::plan, FigureKind::tree, FigureKind::progression,
+                          FigureKind::comparison, FigureKind::convergence, FigureKind::timeseries),
+        ::testing::Values(std::size_t{1}, std::size_t{2}, std::size_t{3}),
+        ::testing::Values(std::string("svg"), std::string("png"), std::string("pdf"))),
     case_name);
 
 TEST(FigureSize, EachKindHasItsOwnSizeUnlessGiven) {
   TempDir dir;
   const std::map<FigureKind, std::pair<long, long>> natural = {
-      {FigureKind::plan, {800, 800}},        {FigureKind::tree, {800, 800}},
-      {FigureKind::comparison, {800, 800}},  {FigureKind::progression, {1200, 540}},
+      {FigureKind::plan, {800, 800}},         {FigureKind::tree, {800, 800}},
+      {FigureKind::comparison, {800, 800}},   {FigureKind::progression, {1200, 540}},
       {FigureKind::convergence, {1000, 460}}, {FigureKind::timeseries, {900, 720}}};
   for (const auto& [kind, size] : natural) {
     const std::string path = dir.file(std::string(figure_kind_name(kind)) + ".png");
@@ -218,27 +221,34 @@ TEST(FigureErrors, MissingFieldsAreNamed) {
   const std::string png = dir.file("figure.png");
   nlohmann::json no_tree = result_for(2);
   no_tree.erase("tree");
-  expect_input_error(dir, "tree", [&] { render_figure(no_tree, png, kind_options(FigureKind::tree)); });
+  expect_input_error(dir, "tree",
+                     [&] { render_figure(no_tree, png, kind_options(FigureKind::tree)); });
 
   nlohmann::json no_snapshots = result_for(2);
   no_snapshots.erase("snapshots");
-  expect_input_error(dir, "snapshots",
-                     [&] { render_figure(no_snapshots, png, kind_options(FigureKind::progression)); });
+  expect_input_error(dir, "snapshots", [&] {
+    render_figure(no_snapshots, png, kind_options(FigureKind::progression));
+  });
   no_snapshots["snapshots"] = nlohmann::json::array();
-  expect_input_error(dir, "snapshots",
-                     [&] { render_figure(no_snapshots, png, kind_options(FigureKind::progression)); });
+  expect_input_error(dir, "snapshots", [&] {
+    render_figure(no_snapshots, png, kind_options(FigureKind::progression));
+  });
 
   nlohmann::json no_progress = result_for(2);
   no_progress.erase("progress");
-  expect_input_error(dir, "progress",
-                     [&] { render_figure(no_progress, png, kind_options(FigureKind::convergence)); });
+  expect_input_error(dir, "progress", [&] {
+    render_figure(no_progress, png, kind_options(FigureKind::convergence));
+  });
 
-  expect_input_error(dir, "compare", [&] { render_figure(result_for(2), png, kind_options(FigureKind::comparison)); });
+  expect_input_error(dir, "compare", [&] {
+    render_figure(result_for(2), png, kind_options(FigureKind::comparison));
+  });
 
   nlohmann::json no_trajectory = result_for(1);
   no_trajectory.erase("trajectory");
   for (FigureKind kind : {FigureKind::plan, FigureKind::timeseries})
-    expect_input_error(dir, "trajectory", [&] { render_figure(no_trajectory, png, kind_options(kind)); });
+    expect_input_error(dir, "trajectory",
+                       [&] { render_figure(no_trajectory, png, kind_options(kind)); });
 
   nlohmann::json no_arena = result_for(1);
   no_arena["scenario"].erase("arena");
@@ -252,7 +262,8 @@ TEST(FigureErrors, MalformedFieldsAreNamedWithTheirPath) {
   const std::string svg = dir.file("figure.svg");
   nlohmann::json bad_node = result_for(3);
   bad_node["tree"]["nodes"][3]["position"] = {1.0};
-  expect_input_error(dir, "tree.nodes[3].position", [&] { render_figure(bad_node, svg, kind_options(FigureKind::tree)); });
+  expect_input_error(dir, "tree.nodes[3].position",
+                     [&] { render_figure(bad_node, svg, kind_options(FigureKind::tree)); });
 
   nlohmann::json bad_parent = result_for(3);
   bad_parent["tree"]["nodes"][2]["parent"] = 100000;
@@ -269,13 +280,15 @@ TEST(FigureErrors, MalformedFieldsAreNamedWithTheirPath) {
 
   nlohmann::json bad_snapshot = result_for(2);
   bad_snapshot["snapshots"][1].erase("stats");
-  expect_input_error(dir, "snapshots[1].stats",
-                     [&] { render_figure(bad_snapshot, svg, kind_options(FigureKind::progression)); });
+  expect_input_error(dir, "snapshots[1].stats", [&] {
+    render_figure(bad_snapshot, svg, kind_options(FigureKind::progression));
+  });
 
   nlohmann::json bad_progress = result_for(2);
   bad_progress["progress"][2]["distance"] = "far";
-  expect_input_error(dir, "progress[2].distance",
-                     [&] { render_figure(bad_progress, svg, kind_options(FigureKind::convergence)); });
+  expect_input_error(dir, "progress[2].distance", [&] {
+    render_figure(bad_progress, svg, kind_options(FigureKind::convergence));
+  });
 }
 
 TEST(FigureErrors, ComparisonNeedsTheSameArena) {
@@ -284,11 +297,13 @@ TEST(FigureErrors, ComparisonNeedsTheSameArena) {
   other["scenario"]["arena"]["width"] = 8.0;
   FigureOptions options = kind_options(FigureKind::comparison);
   options.compare = &other;
-  expect_input_error(dir, "compare.scenario", [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
+  expect_input_error(dir, "compare.scenario",
+                     [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
   nlohmann::json broken = other_result_for(2);
   broken.erase("captures");
   options.compare = &broken;
-  expect_input_error(dir, "compare.captures", [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
+  expect_input_error(dir, "compare.captures",
+                     [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
 }
 
 TEST(FigureErrors, AnUnwritablePathIsAnInputErrorAndAnOldFileSurvivesBadInput) {
@@ -327,7 +342,9 @@ TEST(FigureContent, SvgCarriesTheCaptureLabelsAsGlyphsAndPlanHasText) {
 }
 
 TEST(XmlCheck, CatchesWhatIsNotWellFormed) {
-  EXPECT_EQ(plot_test::xml_error("<?xml version=\"1.0\"?>\n<svg a='1' b=\"&amp;&#x41;\"><g/><!-- c --></svg>\n"), "");
+  EXPECT_EQ(plot_test::xml_error(
+                "<?xml version=\"1.0\"?>\n<svg a='1' b=\"&amp;&#x41;\"><g/><!-- c --></svg>\n"),
+            "");
   EXPECT_NE(plot_test::xml_error("<svg><g></svg>"), "");
   EXPECT_NE(plot_test::xml_error("<svg a=1></svg>"), "");
   EXPECT_NE(plot_test::xml_error("<svg a='1' a='2'></svg>"), "");
@@ -348,8 +365,8 @@ TEST(FigureSamples, DISABLED_WriteSamples) {
     for (const std::string& name : figure_kind_names()) {
       const FigureKind kind = parse_figure_kind(name);
       for (const char* extension : {"png", "svg"})
-        render_figure(result_for(evaders), target + "/" + name + "_" +
-                                               std::to_string(evaders) + "." + extension,
+        render_figure(result_for(evaders),
+                      target + "/" + name + "_" + std::to_string(evaders) + "." + extension,
                       options_for(kind, evaders));
     }
   std::ofstream(target + "/viewer_3.html") << viewer_html(result_for(3));

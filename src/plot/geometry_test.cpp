@@ -40,7 +40,8 @@ std::vector<Vec2> drawn_points(const nlohmann::json& result) {
     const std::vector<Vec2> samples = points_of(path);
     points.insert(points.end(), samples.begin(), samples.end());
   }
-  for (const auto& c : result["captures"]) points.push_back(points_of(nlohmann::json::array({c["point"]}))[0]);
+  for (const auto& c : result["captures"])
+    points.push_back(points_of(nlohmann::json::array({c["point"]}))[0]);
   return points;
 }
 
@@ -55,16 +56,19 @@ bool close_to(Pixel p, plot::Rgb colour, int tolerance) {
          std::abs(p.g - static_cast<int>(colour.g * 255 + 0.5)) <= tolerance &&
          std::abs(p.b - static_cast<int>(colour.b * 255 + 0.5)) <= tolerance;
 }
-bool dark(Pixel p) { return p.r < 80 && p.g < 80 && p.b < 80; }
-bool white(Pixel p) { return p.r > 250 && p.g > 250 && p.b > 250; }
+bool dark(Pixel p) {
+  return p.r < 80 && p.g < 80 && p.b < 80;
+}
+bool white(Pixel p) {
+  return p.r > 250 && p.g > 250 && p.b > 250;
+}
 
 /// Renders `result` to a PNG and keeps it open for reading pixels at world points.
 class RenderedMap {
  public:
   RenderedMap(const nlohmann::json& result, const FigureOptions& options, std::size_t panel = 0) {
-    path_ = (fs::temp_directory_path() /
-             ("sentinel_geometry_" + std::to_string(getpid()) + "_" +
-              std::string(figure_kind_name(options.kind)) + ".png"))
+    path_ = (fs::temp_directory_path() / ("sentinel_geometry_" + std::to_string(getpid()) + "_" +
+                                          std::string(figure_kind_name(options.kind)) + ".png"))
                 .string();
     render_figure(result, path_, options);
     layout_ = figure_layout(result, options, panel);
@@ -121,7 +125,8 @@ TEST(FigureGeometry, SafeHouseIsFilledWhereTheScenarioPutsItAndClippedToTheArena
   for (double dx = -1.1; dx <= 0; dx += 0.05)
     for (double dy = -1.1; dy <= 1.1; dy += 0.05) {
       const Vec2 x{6 + dx, 2 + dy};
-      if (std::hypot(dx, dy) < 1.0 && distance_to(drawn, x) > distance_to(drawn, inside)) inside = x;
+      if (std::hypot(dx, dy) < 1.0 && distance_to(drawn, x) > distance_to(drawn, inside))
+        inside = x;
     }
   ASSERT_GT(distance_to(drawn, inside), 0.2);
   EXPECT_TRUE(close_to(map.at(inside), plot::safe_house_fill(), 2))
@@ -178,7 +183,8 @@ TEST(FigureGeometry, PursuerPathPassesThroughItsSamples) {
     const Vec2 sample = path[static_cast<std::size_t>(fraction * static_cast<double>(path.size()))];
     bool found = false;
     for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy) found = found || close_to(map.at(sample, dx, dy), plot::pursuer_colour(), 40);
+      for (int dy = -1; dy <= 1; ++dy)
+        found = found || close_to(map.at(sample, dx, dy), plot::pursuer_colour(), 40);
     EXPECT_TRUE(found) << "pursuer colour near " << sample.transpose();
   }
 }
@@ -191,7 +197,8 @@ TEST(FigureGeometry, TreeNodesAreDotsInTheirCaptureSetColour) {
   RenderedMap map(result, options);
   const std::vector<Vec2> drawn = drawn_points(result);
   std::vector<Vec2> nodes;
-  for (const auto& node : result["tree"]["nodes"]) nodes.push_back(points_of(nlohmann::json::array({node["position"]}))[0]);
+  for (const auto& node : result["tree"]["nodes"])
+    nodes.push_back(points_of(nlohmann::json::array({node["position"]}))[0]);
   int checked = 0;
   for (const auto& node : result["tree"]["nodes"]) {
     const Vec2 x = points_of(nlohmann::json::array({node["position"]}))[0];

@@ -58,7 +58,8 @@ std::string plural(std::size_t n, const std::string& word) {
 }
 
 std::string scenario_text(const ScenarioView& scenario) {
-  return plural(scenario.evader_count(), "evader") + ", k = " + short_number(scenario.speed_ratio()) +
+  return plural(scenario.evader_count(), "evader") +
+         ", k = " + short_number(scenario.speed_ratio()) +
          ", r = " + short_number(scenario.capture_radius) + " m";
 }
 
@@ -75,8 +76,9 @@ std::string value_text(const PlanView& plan) {
   }
   std::string text;
   if (escapes > 0) text = plural(escapes, "escape");
-  if (distance) text += (text.empty() ? "" : ", ") + std::string("closest capture ") +
-                        fixed_text(*distance, 3) + " m";
+  if (distance)
+    text += (text.empty() ? "" : ", ") + std::string("closest capture ") +
+            fixed_text(*distance, 3) + " m";
   if (text.empty()) text = "no capture";
   return text;
 }
@@ -178,7 +180,8 @@ void draw_arena(cairo_t* cr, const FigureLayout& layout, const ScenarioView& sce
   cairo_set_line_width(cr, style.line() * 1.6);
   set_dash(cr, 5 * style.line(), 3 * style.line());
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  stroke_polyline(cr, to_image(layout, {{half, scenario.height}, {0, scenario.height}, {0, 0}, {half, 0}}));
+  stroke_polyline(
+      cr, to_image(layout, {{half, scenario.height}, {0, scenario.height}, {0, 0}, {half, 0}}));
   cairo_restore(cr);
 }
 
@@ -279,7 +282,8 @@ Vec2 position_at(const TrajectoryView& trajectory, const std::vector<Vec2>& path
 int binding_capture(const PlanView& plan) {
   int best = -1;
   for (std::size_t i = 0; i < plan.captures.size(); ++i)
-    if (best < 0 || plan.captures[i].distance < plan.captures[static_cast<std::size_t>(best)].distance)
+    if (best < 0 ||
+        plan.captures[i].distance < plan.captures[static_cast<std::size_t>(best)].distance)
       best = static_cast<int>(i);
   return best;
 }
@@ -292,10 +296,12 @@ void draw_events(cairo_t* cr, const FigureLayout& layout, const PlanView& plan,
   // the capture instant shows why its path stops short of the cross.
   if (capture_radius > 0)
     for (const CaptureView& capture : plan.captures) {
-      const Vec2 at = layout.to_image(position_at(plan.trajectory, plan.trajectory.pursuer, capture.time));
+      const Vec2 at =
+          layout.to_image(position_at(plan.trajectory, plan.trajectory.pursuer, capture.time));
       cairo_save(cr);
       cairo_new_path(cr);
-      cairo_arc(cr, at.x(), at.y(), capture_radius * layout.pixels_per_metre, 0, 2 * std::numbers::pi);
+      cairo_arc(cr, at.x(), at.y(), capture_radius * layout.pixels_per_metre, 0,
+                2 * std::numbers::pi);
       set_colour(cr, pursuer_colour(), 0.7);
       cairo_set_line_width(cr, style.thin());
       set_dash(cr, 1.5 * style.thin(), 2 * style.thin());
@@ -361,8 +367,8 @@ void draw_scale_bar(cairo_t* cr, const MapFrame& frame, const Style& style, bool
               style.small_font(), Anchor::right, {0.35, 0.35, 0.35});
 }
 
-void add_common_legend(std::vector<LegendEntry>& legend, const ScenarioView& scenario,
-                       bool escapes, bool waypoints) {
+void add_common_legend(std::vector<LegendEntry>& legend, const ScenarioView& scenario, bool escapes,
+                       bool waypoints) {
   using Symbol = LegendEntry::Symbol;
   legend.push_back({Symbol::line, pursuer_colour(), "pursuer P"});
   for (std::size_t e = 0; e < scenario.evader_count(); ++e)
@@ -387,7 +393,6 @@ void add_tree_legend(std::vector<LegendEntry>& legend, const CaptureSetColours& 
   if (best) legend.push_back({LegendEntry::Symbol::ring, kBlack, "best node"});
 }
 
-
 /// plan, tree and comparison: one map with a title and a legend.
 class MapFigure : public Figure {
  public:
@@ -407,8 +412,8 @@ class MapFigure : public Figure {
       const ScenarioView& b = *other_scenario_;
       if (a.width != b.width || a.height != b.height || a.safe_center != b.safe_center ||
           a.safe_radius != b.safe_radius)
-        throw InputError("compare.scenario", "arena " + short_number(b.width) + " x " +
-                                                 short_number(b.height),
+        throw InputError("compare.scenario",
+                         "arena " + short_number(b.width) + " x " + short_number(b.height),
                          "must have the first result's arena and safe house to share its map");
       other_ = read_plan(other, b, false);
       label_ = options.label.empty() ? "planner" : options.label;
@@ -429,8 +434,8 @@ class MapFigure : public Figure {
               fitted_font(cr, heading, style_.title_font(), frame.title_width, true),
               Anchor::centre, kInk, true);
     draw_text(cr, frame.centre_x, frame.subtitle_baseline, subheading,
-              fitted_font(cr, subheading, style_.font(), frame.title_width, false),
-              Anchor::centre, {0.3, 0.3, 0.3});
+              fitted_font(cr, subheading, style_.font(), frame.title_width, false), Anchor::centre,
+              {0.3, 0.3, 0.3});
     draw_arena(cr, layout, scenario_, style_);
     if (plan_.tree) draw_tree(cr, layout, *plan_.tree, colours_, style_);
     if (other_) draw_paths(cr, layout, *other_, style_, true);
@@ -438,7 +443,8 @@ class MapFigure : public Figure {
     draw_starts(cr, layout, scenario_, style_);
     if (plan_.tree) draw_best_node(cr, layout, *plan_.tree, style_);
     if (other_)
-      draw_events(cr, layout, *other_, other_scenario_->capture_radius, style_, {0.4, 0.4, 0.4}, true);
+      draw_events(cr, layout, *other_, other_scenario_->capture_radius, style_, {0.4, 0.4, 0.4},
+                  true);
     draw_events(cr, layout, plan_, scenario_.capture_radius, style_, kBlack, false);
     draw_scale_bar(cr, frame, style_, true);
     draw_legend(cr, entries, frame.legend_left, frame.legend_top, frame.legend_width, style_);
@@ -446,9 +452,8 @@ class MapFigure : public Figure {
 
   FigureLayout layout(std::size_t panel) const override {
     if (panel != 0)
-      throw InputError("panel", std::to_string(panel), "a " +
-                                                           std::string(figure_kind_name(kind_)) +
-                                                           " figure has one panel, 0");
+      throw InputError("panel", std::to_string(panel),
+                       "a " + std::string(figure_kind_name(kind_)) + " figure has one panel, 0");
     MeasureContext measure;
     return map_frame(measure.get(), legend()).layout;
   }
@@ -475,8 +480,8 @@ class MapFigure : public Figure {
   std::string title() const {
     switch (kind_) {
       case FigureKind::tree: {
-        const long nodes = plan_.node_count ? *plan_.node_count
-                                            : static_cast<long>(plan_.tree->nodes.size());
+        const long nodes =
+            plan_.node_count ? *plan_.node_count : static_cast<long>(plan_.tree->nodes.size());
         return "Random tree, N = " + std::to_string(nodes) + " · " + scenario_text(scenario_);
       }
       case FigureKind::comparison:
@@ -487,7 +492,8 @@ class MapFigure : public Figure {
   }
 
   std::string subtitle() const {
-    if (other_) return label_ + ": " + value_text(plan_) + " · " + other_label_ + ": " + value_text(*other_);
+    if (other_)
+      return label_ + ": " + value_text(plan_) + " · " + other_label_ + ": " + value_text(*other_);
     return value_text(plan_);
   }
 
@@ -546,8 +552,9 @@ class ProgressionFigure : public Figure {
 
   FigureLayout layout(std::size_t panel) const override {
     if (panel >= snapshots_.size())
-      throw InputError("panel", std::to_string(panel),
-                       "must be below the number of snapshots, " + std::to_string(snapshots_.size()));
+      throw InputError(
+          "panel", std::to_string(panel),
+          "must be below the number of snapshots, " + std::to_string(snapshots_.size()));
     MeasureContext measure;
     return layout_panels(measure.get(), legend()).panels[panel].layout;
   }
@@ -568,14 +575,12 @@ class ProgressionFigure : public Figure {
     const double legend_space = legend_height(measure, entries, frames.legend_width, style_);
     frames.title_baseline = margin + 1.2 * style_.title_font();
     const double panels_top = margin + title_height;
-    const double panels_height =
-        std::max(height_ - panels_top - legend_space - margin, 40.0);
+    const double panels_height = std::max(height_ - panels_top - legend_space - margin, 40.0);
     const double panel_width = width_ / static_cast<double>(snapshots_.size());
     for (std::size_t i = 0; i < snapshots_.size(); ++i)
-      frames.panels.push_back(frame_map(measure,
-                                        {panel_width * static_cast<double>(i), panels_top,
-                                         panel_width, panels_height},
-                                        width_, height_, scenario_, style_, 1, nullptr));
+      frames.panels.push_back(frame_map(
+          measure, {panel_width * static_cast<double>(i), panels_top, panel_width, panels_height},
+          width_, height_, scenario_, style_, 1, nullptr));
     frames.legend_top = panels_top + panels_height;
     return frames;
   }
@@ -602,7 +607,8 @@ class ProgressionFigure : public Figure {
 
 }  // namespace
 
-std::unique_ptr<Figure> make_map_figure(const nlohmann::json& result, const FigureOptions& options) {
+std::unique_ptr<Figure> make_map_figure(const nlohmann::json& result,
+                                        const FigureOptions& options) {
   return std::make_unique<MapFigure>(result, options);
 }
 

@@ -17,8 +17,8 @@ int hex_digit(char c) {
 }
 
 // The viewer (viewer.cpp) uses the same hex strings, so that a figure and the page agree.
-constexpr std::array<const char*, 8> kEvaderPalette = {
-    "#e08a0b", "#2a9d3f", "#7d4fb8", "#8c564b", "#8a8a1a", "#55708f", "#c06c84", "#1b7a7a"};
+constexpr std::array<const char*, 8> kEvaderPalette = {"#e08a0b", "#2a9d3f", "#7d4fb8", "#8c564b",
+                                                       "#8a8a1a", "#55708f", "#c06c84", "#1b7a7a"};
 constexpr std::array<const char*, 11> kCaptureSetPalette = {
     "#e41a1c", "#d01cb0", "#000000",  // the thesis' subtrees 1, 2 and 3 (Fig. 5.5)
     "#ff8c00", "#228b22", "#4169e1", "#8b4513", "#808080", "#6a3d9a", "#b8860b", "#ff69b4"};
@@ -27,21 +27,33 @@ constexpr std::array<const char*, 11> kCaptureSetPalette = {
 
 Rgb hex_colour(const char* hex) {
   if (hex[0] == '#') ++hex;
-  auto channel = [&](int i) { return (hex_digit(hex[2 * i]) * 16 + hex_digit(hex[2 * i + 1])) / 255.0; };
+  auto channel = [&](int i) {
+    return (hex_digit(hex[2 * i]) * 16 + hex_digit(hex[2 * i + 1])) / 255.0;
+  };
   return {channel(0), channel(1), channel(2)};
 }
 
-Rgb pursuer_colour() { return hex_colour("#1f5fbf"); }
+Rgb pursuer_colour() {
+  return hex_colour("#1f5fbf");
+}
 Rgb evader_colour(std::size_t evader) {
   return hex_colour(kEvaderPalette[evader % kEvaderPalette.size()]);
 }
 Rgb capture_set_colour(std::size_t rank) {
   return hex_colour(kCaptureSetPalette[rank % kCaptureSetPalette.size()]);
 }
-Rgb empty_capture_set_colour() { return hex_colour("#00bcd4"); }
-Rgb safe_house_fill() { return hex_colour("#f6e3a1"); }
-Rgb safe_house_edge() { return hex_colour("#b8912b"); }
-Rgb entry_boundary_colour() { return hex_colour("#b03060"); }
+Rgb empty_capture_set_colour() {
+  return hex_colour("#00bcd4");
+}
+Rgb safe_house_fill() {
+  return hex_colour("#f6e3a1");
+}
+Rgb safe_house_edge() {
+  return hex_colour("#b8912b");
+}
+Rgb entry_boundary_colour() {
+  return hex_colour("#b03060");
+}
 
 std::string evader_name(std::size_t evader) {
   // Appended rather than `"E" + std::string`, which GCC 12 misreports under -Wrestrict.
@@ -77,10 +89,12 @@ double text_width(cairo_t* cr, const std::string& text, double size, bool bold) 
   return extents.x_advance;
 }
 
-void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size,
-               Anchor anchor, Rgb colour, bool bold, bool halo) {
+void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size, Anchor anchor,
+               Rgb colour, bool bold, bool halo) {
   const double width = text_width(cr, text, size, bold);
-  const double start = anchor == Anchor::left ? x : anchor == Anchor::centre ? x - width / 2 : x - width;
+  const double start = anchor == Anchor::left     ? x
+                       : anchor == Anchor::centre ? x - width / 2
+                                                  : x - width;
   cairo_save(cr);
   cairo_move_to(cr, start, y);
   cairo_text_path(cr, text.c_str());
@@ -190,16 +204,22 @@ void set_dash(cairo_t* cr, double on, double off) {
   cairo_set_dash(cr, pattern, 2, 0);
 }
 
-void clear_dash(cairo_t* cr) { cairo_set_dash(cr, nullptr, 0, 0); }
+void clear_dash(cairo_t* cr) {
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
 
 namespace {
 
-double symbol_width(const Style& style) { return 2.4 * style.font(); }
+double symbol_width(const Style& style) {
+  return 2.4 * style.font();
+}
 double entry_width(cairo_t* cr, const LegendEntry& entry, const Style& style) {
   return symbol_width(style) + 0.4 * style.font() + text_width(cr, entry.label, style.font()) +
          1.3 * style.font();
 }
-double row_height(const Style& style) { return 1.6 * style.font(); }
+double row_height(const Style& style) {
+  return 1.6 * style.font();
+}
 
 /// Splits the entries into rows that fit `width`: the index of each row's first entry.
 std::vector<std::size_t> legend_rows(cairo_t* cr, const std::vector<LegendEntry>& entries,
@@ -247,7 +267,8 @@ void draw_symbol(cairo_t* cr, const LegendEntry& entry, double x, double y, cons
       draw_triangle_marker(cr, mid, style.marker() * 1.1, style.line() * 0.75, entry.colour, white);
       break;
     case Symbol::dot:
-      draw_circle_marker(cr, mid, style.marker() * 0.5, style.thin() * 0.5, entry.colour, entry.colour);
+      draw_circle_marker(cr, mid, style.marker() * 0.5, style.thin() * 0.5, entry.colour,
+                         entry.colour);
       break;
     case Symbol::square:
       draw_square_marker(cr, mid, style.marker() * 0.55, entry.colour);

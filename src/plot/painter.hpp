@@ -63,8 +63,8 @@ double text_width(cairo_t* cr, const std::string& text, double size, bool bold =
 enum class Anchor { left, centre, right };
 /// Draws text with its baseline's anchor point at (x, y); a white halo keeps it legible over
 /// lines when `halo`.
-void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size,
-               Anchor anchor, Rgb colour, bool bold = false, bool halo = false);
+void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size, Anchor anchor,
+               Rgb colour, bool bold = false, bool halo = false);
 /// Text rotated 90° counter-clockwise, centred on (x, y) (a chart's y-axis label).
 void draw_vertical_text(cairo_t* cr, double x, double y, const std::string& text, double size,
                         Rgb colour);
@@ -81,16 +81,16 @@ void clear_dash(cairo_t* cr);
 /// A legend row: a small symbol and its label.
 struct LegendEntry {
   enum class Symbol {
-    line,         ///< a solid line in `colour`
-    dashed_line,  ///< a dashed line in `colour`
-    cross,        ///< capture cross
-    start,        ///< hollow circle
-    escape,       ///< triangle
-    dot,          ///< tree node
-    square,       ///< spawned tree node
-    ring,         ///< best node
-    diamond,      ///< waypoint
-    patch,        ///< filled area (safe house)
+    line,             ///< a solid line in `colour`
+    dashed_line,      ///< a dashed line in `colour`
+    cross,            ///< capture cross
+    start,            ///< hollow circle
+    escape,           ///< triangle
+    dot,              ///< tree node
+    square,           ///< spawned tree node
+    ring,             ///< best node
+    diamond,          ///< waypoint
+    patch,            ///< filled area (safe house)
     hollow_triangle,  ///< a chart point with escapes
   };
   Symbol symbol;

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstring>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -65,8 +65,8 @@ inline nlohmann::json synthetic_tree(const nlohmann::json& result, int node_coun
     std::vector<int> captured;
     bool spawn;
   };
-  std::vector<Node> nodes{{scenario["pursuer"]["position"][0], scenario["pursuer"]["position"][1],
-                           -1, -1, {}, false}};
+  std::vector<Node> nodes{
+      {scenario["pursuer"]["position"][0], scenario["pursuer"]["position"][1], -1, -1, {}, false}};
   while (static_cast<int>(nodes.size()) < node_count) {
     const double x = x_of(random), y = y_of(random);
     int nearest = 0;
@@ -101,15 +101,16 @@ inline nlohmann::json synthetic_tree(const nlohmann::json& result, int node_coun
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const Node& n = nodes[i];
     const char* kind = i == 0 ? "root" : n.spawn ? "spawn" : "sample";
-    out.push_back({{"id", i},
-                   {"position", {n.x, n.y}},
-                   {"parent", n.parent},
-                   {"first_parent", n.first_parent},
-                   {"added", i},
-                   {"kind", kind},
-                   {"captured", n.captured},
-                   {"escaped", nlohmann::json::array()},
-                   {"value", {{"escapes", 0}, {"distance", 0.5 + 0.001 * static_cast<double>(i)}}}});
+    out.push_back(
+        {{"id", i},
+         {"position", {n.x, n.y}},
+         {"parent", n.parent},
+         {"first_parent", n.first_parent},
+         {"added", i},
+         {"kind", kind},
+         {"captured", n.captured},
+         {"escaped", nlohmann::json::array()},
+         {"value", {{"escapes", 0}, {"distance", 0.5 + 0.001 * static_cast<double>(i)}}}});
   }
   return {{"best", node_count / 2}, {"nodes", out}};
 }
@@ -132,13 +133,11 @@ inline nlohmann::json planner_result(std::size_t evaders, int node_count = 120) 
   result["progress"] = progress;
   nlohmann::json snapshots = nlohmann::json::array();
   for (int nodes : {node_count / 4, node_count / 2, node_count}) {
-    nlohmann::json snapshot = {{"stats", {{"nodes", nodes}}},
-                               {"tree", synthetic_tree(result, nodes, 7)},
-                               {"waypoints", result["waypoints"]},
-                               {"trajectory", result["trajectory"]},
-                               {"captures", result["captures"]},
-                               {"escapes", result["escapes"]},
-                               {"value", result["value"]}};
+    nlohmann::json snapshot = {
+        {"stats", {{"nodes", nodes}}},      {"tree", synthetic_tree(result, nodes, 7)},
+        {"waypoints", result["waypoints"]}, {"trajectory", result["trajectory"]},
+        {"captures", result["captures"]},   {"escapes", result["escapes"]},
+        {"value", result["value"]}};
     snapshots.push_back(snapshot);
   }
   result["snapshots"] = snapshots;
@@ -194,9 +193,11 @@ inline std::string xml_error(const std::string& text) {
       const std::string name = text.substr(at + 1, end - at - 1);
       const bool numeric =
           name.size() > 1 && name[0] == '#' &&
-          (name[1] == 'x' ? name.size() > 2 && name.find_first_not_of("0123456789abcdefABCDEF", 2) == std::string::npos
+          (name[1] == 'x' ? name.size() > 2 && name.find_first_not_of("0123456789abcdefABCDEF",
+                                                                      2) == std::string::npos
                           : name.find_first_not_of("0123456789", 1) == std::string::npos);
-      if (!numeric && name != "amp" && name != "lt" && name != "gt" && name != "quot" && name != "apos")
+      if (!numeric && name != "amp" && name != "lt" && name != "gt" && name != "quot" &&
+          name != "apos")
         return "unknown entity &" + name + ";" + where(at);
       at = end;
     }
@@ -226,15 +227,18 @@ inline std::string xml_error(const std::string& text) {
       i = end + 2;
     } else if (text.compare(i, 9, "<!DOCTYPE") == 0) {
       const std::size_t end = text.find('>', i);
-      if (end == std::string::npos || text.find('[', i) < end) return "unsupported DOCTYPE" + where(i);
+      if (end == std::string::npos || text.find('[', i) < end)
+        return "unsupported DOCTYPE" + where(i);
       i = end + 1;
     } else if (text.compare(i, 2, "</") == 0) {
       std::size_t at = i + 2;
       const std::string name = read_name(at);
       while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
-      if (name.empty() || at >= text.size() || text[at] != '>') return "malformed end tag" + where(i);
+      if (name.empty() || at >= text.size() || text[at] != '>')
+        return "malformed end tag" + where(i);
       if (open.empty() || open.back() != name)
-        return "end tag </" + name + "> does not match <" + (open.empty() ? "" : open.back()) + ">" + where(i);
+        return "end tag </" + name + "> does not match <" + (open.empty() ? "" : open.back()) +
+               ">" + where(i);
       open.pop_back();
       i = at + 1;
     } else {
@@ -248,16 +252,25 @@ inline std::string xml_error(const std::string& text) {
         const std::size_t before = at;
         while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
         if (at >= text.size()) return "unterminated tag <" + name + ">" + where(i);
-        if (text[at] == '>') { ++at; break; }
-        if (text.compare(at, 2, "/>") == 0) { at += 2; closed = true; break; }
-        if (at == before) return "attributes must be separated by space in <" + name + ">" + where(at);
+        if (text[at] == '>') {
+          ++at;
+          break;
+        }
+        if (text.compare(at, 2, "/>") == 0) {
+          at += 2;
+          closed = true;
+          break;
+        }
+        if (at == before)
+          return "attributes must be separated by space in <" + name + ">" + where(at);
         const std::string attribute = read_name(at);
         if (attribute.empty()) return "malformed attribute in <" + name + ">" + where(at);
         if (std::find(attributes.begin(), attributes.end(), attribute) != attributes.end())
           return "repeated attribute " + attribute + where(at);
         attributes.push_back(attribute);
         while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
-        if (at >= text.size() || text[at] != '=') return "attribute " + attribute + " has no value" + where(at);
+        if (at >= text.size() || text[at] != '=')
+          return "attribute " + attribute + " has no value" + where(at);
         ++at;
         while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
         if (at >= text.size() || (text[at] != '"' && text[at] != '\''))

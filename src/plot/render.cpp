@@ -164,8 +164,7 @@ void render_figure(const nlohmann::json& result, const std::string& path,
                      std::string("cannot be written: ") + cairo_status_to_string(status));
   std::error_code error;
   std::filesystem::rename(temporary.path(), target, error);
-  if (error)
-    throw InputError(options.output_field, path, "cannot be written: " + error.message());
+  if (error) throw InputError(options.output_field, path, "cannot be written: " + error.message());
   temporary.keep();
 }
 
@@ -205,7 +204,8 @@ double figure_size(int option, double natural, const char* field) {
 }
 
 MeasureContext::MeasureContext()
-    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1)), cr_(cairo_create(surface_)) {}
+    : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1)),
+      cr_(cairo_create(surface_)) {}
 
 MeasureContext::~MeasureContext() {
   cairo_destroy(cr_);

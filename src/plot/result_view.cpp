@@ -49,8 +49,7 @@ Field Field::at(const std::string& key) const {
 Field Field::at(std::size_t index) const {
   if (!value_->is_array()) fail("must be a JSON list");
   const std::string child = path_ + "[" + std::to_string(index) + "]";
-  if (index >= value_->size())
-    throw InputError(child, "missing", "needed by " + purpose_);
+  if (index >= value_->size()) throw InputError(child, "missing", "needed by " + purpose_);
   return Field((*value_)[index], child, purpose_);
 }
 
@@ -94,7 +93,9 @@ std::string Field::string() const {
   return value_->get<std::string>();
 }
 
-void Field::fail(const std::string& rule) const { throw InputError(path_, compact(*value_), rule); }
+void Field::fail(const std::string& rule) const {
+  throw InputError(path_, compact(*value_), rule);
+}
 
 const TreeNodeView* TreeView::node(int id) const {
   const auto it = index_of_id.find(id);

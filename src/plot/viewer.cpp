@@ -11,7 +11,8 @@ namespace sentinel {
 namespace {
 
 void replace_all(std::string& text, std::string_view from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
 }
 
@@ -19,11 +20,20 @@ std::string escape_html(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -46,11 +56,10 @@ std::string viewer_html(const nlohmann::json& result) {
   // as \u003c in strings, the only place it can occur, so no "<" is left at all.
   std::string json = result.dump();
   replace_all(json, "<", "\\u003c");
-  const std::string title =
-      "Sentinel replay: " + std::to_string(scenario.evader_count()) + " evader" +
-      (scenario.evader_count() == 1 ? "" : "s") + ", k = " +
-      plot::short_number(scenario.speed_ratio()) + ", r = " +
-      plot::short_number(scenario.capture_radius) + " m";
+  const std::string title = "Sentinel replay: " + std::to_string(scenario.evader_count()) +
+                            " evader" + (scenario.evader_count() == 1 ? "" : "s") +
+                            ", k = " + plot::short_number(scenario.speed_ratio()) +
+                            ", r = " + plot::short_number(scenario.capture_radius) + " m";
 
   std::string page(plot::kViewerPage);
   replace_all(page, plot::kTitlePlaceholder, escape_html(title));

@@ -28,7 +28,8 @@ TEST(ViewerHtml, EmbedsTheResultIntact) {
 
 TEST(ViewerHtml, NeedsNothingFromTheNetwork) {
   const std::string page = viewer_html(plot_test::played_result(2));
-  for (const char* external : {"http://", "https://", "//cdn", "<link", "src=", "@import", "url(", "@font-face"})
+  for (const char* external :
+       {"http://", "https://", "//cdn", "<link", "src=", "@import", "url(", "@font-face"})
     EXPECT_EQ(page.find(external), std::string::npos) << external;
   EXPECT_NE(page.find("<canvas"), std::string::npos);
   EXPECT_NE(page.find("id=\"errors\""), std::string::npos);

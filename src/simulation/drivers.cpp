@@ -32,8 +32,9 @@ TrajectoryDriver::TrajectoryDriver(const Game& game, std::vector<double> times,
                                    std::vector<Vec2> positions)
     : times_(std::move(times)), positions_(std::move(positions)) {
   if (times_.size() != positions_.size() || times_.size() < 2)
-    throw InputError("trajectory", std::to_string(times_.size()) + " times, " +
-                                       std::to_string(positions_.size()) + " positions",
+    throw InputError("trajectory",
+                     std::to_string(times_.size()) + " times, " +
+                         std::to_string(positions_.size()) + " positions",
                      "needs at least two samples, as many times as positions");
   for (std::size_t j = 0; j + 1 < times_.size(); ++j) {
     const double dt = times_[j + 1] - times_[j];
@@ -47,8 +48,8 @@ TrajectoryDriver::TrajectoryDriver(const Game& game, std::vector<double> times,
     const double speed = (positions_[j + 1] - positions_[j]).norm() / dt;
     if (!(speed <= game.pursuer_speed * (1.0 + 1e-9)))
       throw InputError(field, format_point(positions_[j + 1]),
-                       "implies speed " + format_number(speed) + " m/s, above vP = " +
-                           format_number(game.pursuer_speed));
+                       "implies speed " + format_number(speed) +
+                           " m/s, above vP = " + format_number(game.pursuer_speed));
   }
 }
 

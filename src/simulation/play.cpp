@@ -13,8 +13,8 @@ void validate_order(const std::vector<int>& order, std::size_t evader_count,
     text += std::to_string(order[j]);
   }
   text += "]";
-  const std::string rule = "must list every evader index 0.." + std::to_string(evader_count - 1) +
-                           " exactly once";
+  const std::string rule =
+      "must list every evader index 0.." + std::to_string(evader_count - 1) + " exactly once";
   if (order.size() != evader_count) throw InputError(field, text, rule);
   std::vector<bool> seen(evader_count, false);
   for (int i : order) {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sentinel/format.hpp"
 #include "sentinel/evader_model.hpp"
+#include "sentinel/format.hpp"
 #include "sentinel/report.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
@@ -23,12 +23,16 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Shortest round-trip decimals: a failure message reproduces its case exactly.
-std::string fmt(double v) { return format_number(v); }
-std::string fmt(const Vec2& v) { return format_point(v); }
+std::string fmt(double v) {
+  return format_number(v);
+}
+std::string fmt(const Vec2& v) {
+  return format_point(v);
+}
 
 std::string describe(const Scenario& sc) {
-  std::string s = "arena " + fmt(sc.arena.width) + " x " + fmt(sc.arena.height) + ", d = " +
-                  fmt(sc.safe_house.center) + ", rs = " + fmt(sc.safe_house.radius) +
+  std::string s = "arena " + fmt(sc.arena.width) + " x " + fmt(sc.arena.height) +
+                  ", d = " + fmt(sc.safe_house.center) + ", rs = " + fmt(sc.safe_house.radius) +
                   ", p = " + fmt(sc.pursuer.position) + ", vP = " + fmt(sc.pursuer.speed) +
                   ", r = " + fmt(sc.pursuer.capture_radius) + ", vE = " + fmt(sc.evaders.speed) +
                   ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
@@ -193,7 +197,8 @@ bool check_one_on_one(const Scenario& sc, OneOnOneStats& stats, bool check_grid 
         EXPECT_GT((tr.pursuer[j] - tr.evaders[0][j]).norm(), 1e-3) << "sample " << j;
       } else {
         ++off_grid;
-        EXPECT_GT(tr.t[j], c.time - 1e-6) << "sample " << j << " off the step grid before the capture";
+        EXPECT_GT(tr.t[j], c.time - 1e-6)
+            << "sample " << j << " off the step grid before the capture";
       }
     }
     EXPECT_LE(off_grid, 3);
@@ -355,10 +360,10 @@ void check_convergence(double r) {
         << "evader " << coarse.captures[j].evader << ": J = " << coarse.captures[j].distance
         << " at dt = " << dt << ", " << fine.captures[j].distance << " at dt/2";
     EXPECT_LT((fine.captures[j].point - coarse.captures[j].point).norm(), 1e-2);
-    std::printf("[ convergence ] r = %g, evader %d: J = %.9f at dt = %g, %.9f at dt/2 (diff %.2e)\n",
-                r, coarse.captures[j].evader, coarse.captures[j].distance, dt,
-                fine.captures[j].distance,
-                std::abs(fine.captures[j].distance - coarse.captures[j].distance));
+    std::printf(
+        "[ convergence ] r = %g, evader %d: J = %.9f at dt = %g, %.9f at dt/2 (diff %.2e)\n", r,
+        coarse.captures[j].evader, coarse.captures[j].distance, dt, fine.captures[j].distance,
+        std::abs(fine.captures[j].distance - coarse.captures[j].distance));
   }
   // The optimiser's own order at dt/2 gives the same value to the same accuracy.
   const GameReport fine_best = play(fine_sc, {}, {});
@@ -366,9 +371,13 @@ void check_convergence(double r) {
   EXPECT_LT(std::abs(fine_best.value.distance - coarse.value.distance), 1e-3);
 }
 
-TEST(SimulationConvergence, HalvingTheStepChangesCaptureDistancesLittle) { check_convergence(0.0); }
+TEST(SimulationConvergence, HalvingTheStepChangesCaptureDistancesLittle) {
+  check_convergence(0.0);
+}
 
-TEST(SimulationConvergence, HalvingTheStepWithCaptureRadius) { check_convergence(0.3); }
+TEST(SimulationConvergence, HalvingTheStepWithCaptureRadius) {
+  check_convergence(0.3);
+}
 
 // ----- Waypoints ---------------------------------------------------------------------------
 
@@ -390,15 +399,15 @@ TEST(SimulationWaypoints, ArrivalTimesArePathLengthOverSpeed) {
     bool found = false;
     for (std::size_t j = 0; j < tr.t.size() && !found; ++j)
       found = tr.pursuer[j] == waypoints[w] && std::abs(tr.t[j] - expected) < 1e-9;
-    EXPECT_TRUE(found) << "waypoint " << w << " " << fmt(waypoints[w]) << " not reached at t = "
-                       << expected;
+    EXPECT_TRUE(found) << "waypoint " << w << " " << fmt(waypoints[w])
+                       << " not reached at t = " << expected;
     EXPECT_GE(expected, previous);
     previous = expected;
   }
   // Along the way the pursuer flies at full speed.
   for (std::size_t j = 1; j < tr.t.size() && tr.t[j] <= previous + 1e-12; ++j)
-    EXPECT_NEAR((tr.pursuer[j] - tr.pursuer[j - 1]).norm(), sc.pursuer.speed * (tr.t[j] - tr.t[j - 1]),
-                1e-9)
+    EXPECT_NEAR((tr.pursuer[j] - tr.pursuer[j - 1]).norm(),
+                sc.pursuer.speed * (tr.t[j] - tr.t[j - 1]), 1e-9)
         << "sample " << j;
   EXPECT_NEAR(previous, flight, 1e-12);
 }
@@ -437,8 +446,8 @@ TEST(SimulationWaypoints, RandomWaypointGamesGiveConsistentReports) {
   int with_capture_in_flight = 0;
   for (int n = 0; n < 30; ++n) {
     const int evaders = 1 + n % 3;
-    Scenario sc = thesis_scenario({u(rng) * 5.0, u(rng) * 5.0}, {}, 1.0 + u(rng),
-                                  n % 2 ? 0.0 : 0.6 * u(rng));
+    Scenario sc =
+        thesis_scenario({u(rng) * 5.0, u(rng) * 5.0}, {}, 1.0 + u(rng), n % 2 ? 0.0 : 0.6 * u(rng));
     while (static_cast<int>(sc.evaders.positions.size()) < evaders) {
       const Vec2 e = random_evader_start(rng, sc);
       if ((e - sc.pursuer.position).norm() > sc.pursuer.capture_radius + 0.01)
@@ -455,8 +464,8 @@ TEST(SimulationWaypoints, RandomWaypointGamesGiveConsistentReports) {
     if (!order.empty()) {
       EXPECT_EQ(report.order, order);
     }
-    const double flight = path_length(sc.pursuer.position, waypoints, waypoints.size() - 1) /
-                          sc.pursuer.speed;
+    const double flight =
+        path_length(sc.pursuer.position, waypoints, waypoints.size() - 1) / sc.pursuer.speed;
     with_capture_in_flight += !report.captures.empty() && report.captures.front().time < flight;
   }
   EXPECT_GT(with_capture_in_flight, 0);
@@ -482,12 +491,13 @@ TEST(SimulationEscape, EvaderWhoseRegionMeetsTheSafeHouseEscapesWhateverThePursu
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<std::vector<Vec2>> plans{
         {},
-        {{3.6, 2.5}},                    // straight at the evader
-        {intent.target},                 // straight at its escape point
-        {{4.9, 2.5}},                    // into the safe house
+        {{3.6, 2.5}},     // straight at the evader
+        {intent.target},  // straight at its escape point
+        {{4.9, 2.5}},     // into the safe house
         {{3.75, 2.5}, {4.0, 3.0}},
     };
-    for (int j = 0; j < 10; ++j) plans.push_back({{u(rng) * 5, u(rng) * 5}, {u(rng) * 5, u(rng) * 5}});
+    for (int j = 0; j < 10; ++j)
+      plans.push_back({{u(rng) * 5, u(rng) * 5}, {u(rng) * 5, u(rng) * 5}});
     for (const auto& plan : plans) {
       for (const std::vector<int>& order : std::vector<std::vector<int>>{{}, {0}}) {
         const GameReport report = play(sc, plan, order);

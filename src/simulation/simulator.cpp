@@ -85,8 +85,8 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     const Vec2& e = state.evaders[i].position;
     tau = std::min(tau, first_contact_time(e - state.pursuer, velocity[i] - command.velocity,
                                            g.capture_radius, g.epsilon, tau));
-    tau = std::min(tau, first_contact_time(e - g.safe_center, velocity[i], g.safe_radius,
-                                           g.epsilon, tau));
+    tau = std::min(
+        tau, first_contact_time(e - g.safe_center, velocity[i], g.safe_radius, g.epsilon, tau));
   }
   command_completed = tau >= command.max_duration;
 

@@ -114,9 +114,8 @@ class OrderSearch {
       b.bound.distance = std::min({base.distance, b.bound.distance, others}) + slack;
     }
     // Most promising first, so that good orders prune the rest early.
-    std::stable_sort(branches.begin(), branches.end(), [](const Branch& a, const Branch& b) {
-      return a.bound.better_than(b.bound);
-    });
+    std::stable_sort(branches.begin(), branches.end(),
+                     [](const Branch& a, const Branch& b) { return a.bound.better_than(b.bound); });
     for (const Branch& b : branches) {
       if (!worth_searching(b.bound)) continue;
       GameState next = state;

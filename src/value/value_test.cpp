@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "sentinel/format.hpp"
 #include "sentinel/evader_model.hpp"
+#include "sentinel/format.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
 #include "sentinel/value.hpp"
@@ -24,8 +24,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Shortest round-trip decimals: a failure message reproduces its case exactly.
-std::string fmt(double v) { return format_number(v); }
-std::string fmt(const Vec2& v) { return format_point(v); }
+std::string fmt(double v) {
+  return format_number(v);
+}
+std::string fmt(const Vec2& v) {
+  return format_point(v);
+}
 std::string fmt(const std::vector<int>& order) {
   std::string s = "[";
   for (std::size_t j = 0; j < order.size(); ++j) s += (j ? "," : "") + std::to_string(order[j]);
@@ -69,7 +73,9 @@ Scenario random_scenario(std::mt19937_64& rng, int n) {
   return sc;
 }
 
-std::size_t factorial(std::size_t n) { return n <= 1 ? 1 : n * factorial(n - 1); }
+std::size_t factorial(std::size_t n) {
+  return n <= 1 ? 1 : n * factorial(n - 1);
+}
 
 /// The outcome and canonical order of one order simulated with the policy driver.
 struct OrderRun {
@@ -136,9 +142,10 @@ void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, doubl
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(with_escape, 0) << "no state with an escaping evader";
   EXPECT_GT(with_radius, 0);
-  std::printf("[ value    ] n = %d: %d states (%d with an evader able to escape), leaves %zu "
-              "pruned vs %zu exhaustive, %.2f s\n",
-              n, states, with_escape, pruned_leaves, all_leaves, seconds);
+  std::printf(
+      "[ value    ] n = %d: %d states (%d with an evader able to escape), leaves %zu "
+      "pruned vs %zu exhaustive, %.2f s\n",
+      n, states, with_escape, pruned_leaves, all_leaves, seconds);
 }
 
 TEST(ValuePrunedSearch, EqualsExhaustiveTwoEvaders) {
@@ -216,18 +223,19 @@ TEST(ValuePrunedSearch, ThresholdedSearchAgrees) {
     // Not strictly better than itself.
     EXPECT_FALSE(state_value_above(game, state, v.outcome).has_value());
     // Strictly better than a worse threshold: the very same result.
-    const Outcome worse = v.outcome.escapes < 3 ? Outcome{v.outcome.escapes + 1, 10.0}
-                                                : Outcome{4, kInf};
+    const Outcome worse =
+        v.outcome.escapes < 3 ? Outcome{v.outcome.escapes + 1, 10.0} : Outcome{4, kInf};
     const auto above = state_value_above(game, state, worse);
     ASSERT_TRUE(above.has_value());
     EXPECT_EQ(above->outcome, v.outcome);
     EXPECT_EQ(above->order, v.order);
     if (std::isfinite(v.outcome.distance)) {
-      const auto slightly = state_value_above(game, state, {v.outcome.escapes, v.outcome.distance - 1e-3});
+      const auto slightly =
+          state_value_above(game, state, {v.outcome.escapes, v.outcome.distance - 1e-3});
       ASSERT_TRUE(slightly.has_value());
       EXPECT_EQ(slightly->order, v.order);
-      EXPECT_FALSE(
-          state_value_above(game, state, {v.outcome.escapes, v.outcome.distance + 1e-3}).has_value());
+      EXPECT_FALSE(state_value_above(game, state, {v.outcome.escapes, v.outcome.distance + 1e-3})
+                       .has_value());
     }
     if (v.outcome.escapes > 0) {
       EXPECT_FALSE(state_value_above(game, state, {v.outcome.escapes - 1, -kInf}).has_value());
@@ -314,8 +322,10 @@ TEST(ValueTwoEvaders, IsTheBetterOfBothOrdersSimulatedSeparately) {
   }
   EXPECT_GT(decided, 100);
   EXPECT_GT(escapes_differ, 5);
-  std::printf("[ value    ] two evaders: 300 states, %d with one order strictly better, %d where "
-              "the orders differ in escapes\n", decided, escapes_differ);
+  std::printf(
+      "[ value    ] two evaders: 300 states, %d with one order strictly better, %d where "
+      "the orders differ in escapes\n",
+      decided, escapes_differ);
 }
 
 // ----- Ranking -------------------------------------------------------------------------------

@@ -11,8 +11,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -20,7 +20,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
 
 #include "run_sentinel.hpp"
 
@@ -39,7 +38,7 @@ struct ScenarioText {
   std::string positions = "[[0.0, 4.0], [0.0, 1.0]]";
   std::string evaders_extra = "";  ///< more lines inside `evaders:` (indented)
   std::string simulation = "{time_step: 0.01, time_limit: 200}";  ///< "" leaves it out
-  std::string extra = "";          ///< more top-level lines
+  std::string extra = "";                                         ///< more top-level lines
 
   std::string text() const {
     return "arena: " + arena + "\nsafe_house: " + safe_house + "\npursuer: " + pursuer +
@@ -123,7 +122,9 @@ struct BadScenario {
   std::string extension = "yaml";
 };
 
-void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadScenario& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class BadScenarioTest : public CliTest, public testing::WithParamInterface<BadScenario> {};
 
@@ -134,15 +135,41 @@ TEST_P(BadScenarioTest, ExitsTwoNamingTheField) {
   expect_scenario_rejected(path, c.field, c.value);
 }
 
-std::string name_of(const testing::TestParamInfo<BadScenario>& info) { return info.param.name; }
+std::string name_of(const testing::TestParamInfo<BadScenario>& info) {
+  return info.param.name;
+}
 
 // Helpers that build a scenario with one piece replaced.
-std::string with_arena(std::string s) { ScenarioText t; t.arena = std::move(s); return t.text(); }
-std::string with_safe(std::string s) { ScenarioText t; t.safe_house = std::move(s); return t.text(); }
-std::string with_pursuer(std::string s) { ScenarioText t; t.pursuer = std::move(s); return t.text(); }
-std::string with_evader_speed(std::string s) { ScenarioText t; t.evader_speed = std::move(s); return t.text(); }
-std::string with_positions(std::string s) { ScenarioText t; t.positions = std::move(s); return t.text(); }
-std::string with_sim(std::string s) { ScenarioText t; t.simulation = std::move(s); return t.text(); }
+std::string with_arena(std::string s) {
+  ScenarioText t;
+  t.arena = std::move(s);
+  return t.text();
+}
+std::string with_safe(std::string s) {
+  ScenarioText t;
+  t.safe_house = std::move(s);
+  return t.text();
+}
+std::string with_pursuer(std::string s) {
+  ScenarioText t;
+  t.pursuer = std::move(s);
+  return t.text();
+}
+std::string with_evader_speed(std::string s) {
+  ScenarioText t;
+  t.evader_speed = std::move(s);
+  return t.text();
+}
+std::string with_positions(std::string s) {
+  ScenarioText t;
+  t.positions = std::move(s);
+  return t.text();
+}
+std::string with_sim(std::string s) {
+  ScenarioText t;
+  t.simulation = std::move(s);
+  return t.text();
+}
 std::string pursuer_speed(const std::string& v) {
   return with_pursuer("{position: [3.5, 2.5], speed: " + v + ", capture_radius: 0.0}");
 }
@@ -157,8 +184,10 @@ std::string speeds(const std::string& vp, const std::string& ve) {
 INSTANTIATE_TEST_SUITE_P(
     NonFinite, BadScenarioTest,
     testing::Values(
-        BadScenario{"ArenaWidthNan", with_arena("{width: .nan, height: 5.0}"), "arena.width", "nan"},
-        BadScenario{"ArenaHeightInf", with_arena("{width: 5.0, height: .inf}"), "arena.height", "inf"},
+        BadScenario{"ArenaWidthNan", with_arena("{width: .nan, height: 5.0}"), "arena.width",
+                    "nan"},
+        BadScenario{"ArenaHeightInf", with_arena("{width: 5.0, height: .inf}"), "arena.height",
+                    "inf"},
         BadScenario{"SafeCenterNan", with_safe("{center: [5.0, .nan], radius: 1.25}"),
                     "safe_house.center", "nan"},
         BadScenario{"SafeRadiusInf", with_safe("{center: [5.0, 2.5], radius: .inf}"),
@@ -183,10 +212,14 @@ INSTANTIATE_TEST_SUITE_P(
     NotPositive, BadScenarioTest,
     testing::Values(
         BadScenario{"ArenaWidthZero", with_arena("{width: 0, height: 5.0}"), "arena.width", "0"},
-        BadScenario{"ArenaWidthNegative", with_arena("{width: -5.5, height: 5.0}"), "arena.width", "-5.5"},
-        BadScenario{"ArenaHeightZero", with_arena("{width: 5.0, height: 0.0}"), "arena.height", "0"},
-        BadScenario{"ArenaHeightNegative", with_arena("{width: 5.0, height: -2.5}"), "arena.height", "-2.5"},
-        BadScenario{"SafeRadiusZero", with_safe("{center: [5.0, 2.5], radius: 0}"), "safe_house.radius", "0"},
+        BadScenario{"ArenaWidthNegative", with_arena("{width: -5.5, height: 5.0}"), "arena.width",
+                    "-5.5"},
+        BadScenario{"ArenaHeightZero", with_arena("{width: 5.0, height: 0.0}"), "arena.height",
+                    "0"},
+        BadScenario{"ArenaHeightNegative", with_arena("{width: 5.0, height: -2.5}"), "arena.height",
+                    "-2.5"},
+        BadScenario{"SafeRadiusZero", with_safe("{center: [5.0, 2.5], radius: 0}"),
+                    "safe_house.radius", "0"},
         BadScenario{"SafeRadiusNegative", with_safe("{center: [5.0, 2.5], radius: -1.25}"),
                     "safe_house.radius", "-1.25"},
         BadScenario{"PursuerSpeedZero", pursuer_speed("0"), "pursuer.speed", "0"},
@@ -198,91 +231,97 @@ INSTANTIATE_TEST_SUITE_P(
 // Rule: r < 0.
 INSTANTIATE_TEST_SUITE_P(
     NegativeCaptureRadius, BadScenarioTest,
-    testing::Values(BadScenario{"Negative",
-                                with_pursuer("{position: [3.5, 2.5], speed: 1.5, capture_radius: -0.25}"),
-                                "pursuer.capture_radius", "-0.25"}),
+    testing::Values(BadScenario{
+        "Negative", with_pursuer("{position: [3.5, 2.5], speed: 1.5, capture_radius: -0.25}"),
+        "pursuer.capture_radius", "-0.25"}),
     name_of);
 
 // Rule: k = vP / vE < 1.
-INSTANTIATE_TEST_SUITE_P(
-    SpeedRatioBelowOne, BadScenarioTest,
-    testing::Values(
-        BadScenario{"Half", speeds("0.5", "1.0"), "pursuer.speed / evaders.speed", "0.5"},
-        BadScenario{"PointEight", speeds("1.0", "1.25"), "pursuer.speed / evaders.speed", "0.8"}),
-    name_of);
+INSTANTIATE_TEST_SUITE_P(SpeedRatioBelowOne, BadScenarioTest,
+                         testing::Values(BadScenario{"Half", speeds("0.5", "1.0"),
+                                                     "pursuer.speed / evaders.speed", "0.5"},
+                                         BadScenario{"PointEight", speeds("1.0", "1.25"),
+                                                     "pursuer.speed / evaders.speed", "0.8"}),
+                         name_of);
 
 // Rule: a player (pursuer, any evader) outside X.
 INSTANTIATE_TEST_SUITE_P(
     PlayerOutsideArena, BadScenarioTest,
-    testing::Values(
-        BadScenario{"PursuerRight", with_pursuer("{position: [5.5, 2.5], speed: 1.5}"),
-                    "pursuer.position", "5.5"},
-        BadScenario{"PursuerBelow", with_pursuer("{position: [3.5, -0.25], speed: 1.5}"),
-                    "pursuer.position", "-0.25"},
-        BadScenario{"FirstEvaderLeft", with_positions("[[-0.5, 4.0], [0.0, 1.0]]"),
-                    "evaders.positions[0]", "-0.5"},
-        BadScenario{"SecondEvaderBelow", with_positions("[[0.0, 4.0], [0.0, -0.5]]"),
-                    "evaders.positions[1]", "-0.5"},
-        BadScenario{"ThirdEvaderAbove", with_positions("[[0.0, 4.0], [0.0, 1.0], [1.0, 5.75]]"),
-                    "evaders.positions[2]", "5.75"}),
+    testing::Values(BadScenario{"PursuerRight", with_pursuer("{position: [5.5, 2.5], speed: 1.5}"),
+                                "pursuer.position", "5.5"},
+                    BadScenario{"PursuerBelow",
+                                with_pursuer("{position: [3.5, -0.25], speed: 1.5}"),
+                                "pursuer.position", "-0.25"},
+                    BadScenario{"FirstEvaderLeft", with_positions("[[-0.5, 4.0], [0.0, 1.0]]"),
+                                "evaders.positions[0]", "-0.5"},
+                    BadScenario{"SecondEvaderBelow", with_positions("[[0.0, 4.0], [0.0, -0.5]]"),
+                                "evaders.positions[1]", "-0.5"},
+                    BadScenario{"ThirdEvaderAbove",
+                                with_positions("[[0.0, 4.0], [0.0, 1.0], [1.0, 5.75]]"),
+                                "evaders.positions[2]", "5.75"}),
     name_of);
 
 // Rule: an evader starting inside Xsafe.
 INSTANTIATE_TEST_SUITE_P(
     EvaderInSafeHouse, BadScenarioTest,
-    testing::Values(
-        BadScenario{"Inside", with_positions("[[0.0, 4.0], [4.5, 2.5]]"), "evaders.positions[1]", "4.5"},
-        BadScenario{"OnRim", with_positions("[[3.75, 2.5], [0.0, 1.0]]"), "evaders.positions[0]", "3.75"},
-        BadScenario{"MovedSafeHouse", [] {
-                      ScenarioText t;
-                      t.safe_house = "{center: [2.5, 0.0], radius: 1.0}";
-                      t.positions = "[[0.0, 4.0], [2.25, 0.0]]";
-                      return t.text();
-                    }(),
-                    "evaders.positions[1]", "2.25"},
-        BadScenario{"DefaultSafeHouse",
-                    "arena: {width: 5.0, height: 5.0}\n"
-                    "pursuer: {position: [3.5, 2.5], speed: 1.5}\n"
-                    "evaders: {speed: 1.0, positions: [[0.0, 4.0], [4.25, 2.75]]}\n",
-                    "evaders.positions[1]", "4.25"}),
+    testing::Values(BadScenario{"Inside", with_positions("[[0.0, 4.0], [4.5, 2.5]]"),
+                                "evaders.positions[1]", "4.5"},
+                    BadScenario{"OnRim", with_positions("[[3.75, 2.5], [0.0, 1.0]]"),
+                                "evaders.positions[0]", "3.75"},
+                    BadScenario{"MovedSafeHouse",
+                                [] {
+                                  ScenarioText t;
+                                  t.safe_house = "{center: [2.5, 0.0], radius: 1.0}";
+                                  t.positions = "[[0.0, 4.0], [2.25, 0.0]]";
+                                  return t.text();
+                                }(),
+                                "evaders.positions[1]", "2.25"},
+                    BadScenario{"DefaultSafeHouse",
+                                "arena: {width: 5.0, height: 5.0}\n"
+                                "pursuer: {position: [3.5, 2.5], speed: 1.5}\n"
+                                "evaders: {speed: 1.0, positions: [[0.0, 4.0], [4.25, 2.75]]}\n",
+                                "evaders.positions[1]", "4.25"}),
     name_of);
 
 // Rule: safe_house.center outside the arena.
 INSTANTIATE_TEST_SUITE_P(
     SafeHouseOutsideArena, BadScenarioTest,
-    testing::Values(
-        BadScenario{"Right", with_safe("{center: [6.5, 2.5], radius: 1.25}"), "safe_house.center", "6.5"},
-        BadScenario{"Below", with_safe("{center: [2.5, -1.5], radius: 1.25}"), "safe_house.center", "-1.5"}),
+    testing::Values(BadScenario{"Right", with_safe("{center: [6.5, 2.5], radius: 1.25}"),
+                                "safe_house.center", "6.5"},
+                    BadScenario{"Below", with_safe("{center: [2.5, -1.5], radius: 1.25}"),
+                                "safe_house.center", "-1.5"}),
     name_of);
 
 // Rule: simulation.time_step / time_limit <= 0, and time_step > time_limit.
 INSTANTIATE_TEST_SUITE_P(
     SimulationSettings, BadScenarioTest,
-    testing::Values(
-        BadScenario{"TimeStepZero", with_sim("{time_step: 0, time_limit: 200}"), "simulation.time_step", "0"},
-        BadScenario{"TimeStepNegative", with_sim("{time_step: -0.01, time_limit: 200}"),
-                    "simulation.time_step", "-0.01"},
-        BadScenario{"TimeLimitZero", with_sim("{time_step: 0.01, time_limit: 0}"), "simulation.time_limit", "0"},
-        BadScenario{"TimeLimitNegative", with_sim("{time_step: 0.01, time_limit: -5.5}"),
-                    "simulation.time_limit", "-5.5"},
-        BadScenario{"StepLongerThanLimit", with_sim("{time_step: 2.5, time_limit: 1.5}"),
-                    "simulation.time_step", "2.5"}),
+    testing::Values(BadScenario{"TimeStepZero", with_sim("{time_step: 0, time_limit: 200}"),
+                                "simulation.time_step", "0"},
+                    BadScenario{"TimeStepNegative", with_sim("{time_step: -0.01, time_limit: 200}"),
+                                "simulation.time_step", "-0.01"},
+                    BadScenario{"TimeLimitZero", with_sim("{time_step: 0.01, time_limit: 0}"),
+                                "simulation.time_limit", "0"},
+                    BadScenario{"TimeLimitNegative",
+                                with_sim("{time_step: 0.01, time_limit: -5.5}"),
+                                "simulation.time_limit", "-5.5"},
+                    BadScenario{"StepLongerThanLimit",
+                                with_sim("{time_step: 2.5, time_limit: 1.5}"),
+                                "simulation.time_step", "2.5"}),
     name_of);
 
 // Rule: no evaders.
 INSTANTIATE_TEST_SUITE_P(
     NoEvaders, BadScenarioTest,
-    testing::Values(
-        BadScenario{"EmptyList", with_positions("[]"), "evaders.positions", ""},
-        BadScenario{"PositionsMissing",
-                    "arena: {width: 5.0, height: 5.0}\n"
-                    "pursuer: {position: [3.5, 2.5], speed: 1.5}\n"
-                    "evaders: {speed: 1.0}\n",
-                    "evaders.positions", ""},
-        BadScenario{"EvadersMissing",
-                    "arena: {width: 5.0, height: 5.0}\n"
-                    "pursuer: {position: [3.5, 2.5], speed: 1.5}\n",
-                    "evaders", ""}),
+    testing::Values(BadScenario{"EmptyList", with_positions("[]"), "evaders.positions", ""},
+                    BadScenario{"PositionsMissing",
+                                "arena: {width: 5.0, height: 5.0}\n"
+                                "pursuer: {position: [3.5, 2.5], speed: 1.5}\n"
+                                "evaders: {speed: 1.0}\n",
+                                "evaders.positions", ""},
+                    BadScenario{"EvadersMissing",
+                                "arena: {width: 5.0, height: 5.0}\n"
+                                "pursuer: {position: [3.5, 2.5], speed: 1.5}\n",
+                                "evaders", ""}),
     name_of);
 
 // Rule: an unknown key at any level (a typo must not be ignored).
@@ -290,25 +329,29 @@ INSTANTIATE_TEST_SUITE_P(
     UnknownKey, BadScenarioTest,
     testing::Values(
         BadScenario{"ArenaWidthTypo", with_arena("{widht: 5, height: 5.0}"), "arena.widht", "5"},
-        BadScenario{"ArenaExtra", with_arena("{width: 5.0, height: 5.0, depth: 3}"), "arena.depth", "3"},
+        BadScenario{"ArenaExtra", with_arena("{width: 5.0, height: 5.0, depth: 3}"), "arena.depth",
+                    "3"},
         BadScenario{"SafeHouseCentre", with_safe("{centre: [5.0, 2.5], radius: 1.25}"),
                     "safe_house.centre", ""},
         BadScenario{"PursuerCaptureRaduis",
                     with_pursuer("{position: [3.5, 2.5], speed: 1.5, capture_raduis: 0.5}"),
                     "pursuer.capture_raduis", "0.5"},
-        BadScenario{"EvadersCount", [] {
+        BadScenario{"EvadersCount",
+                    [] {
                       ScenarioText t;
                       t.evaders_extra = "  count: 2\n";
                       return t.text();
                     }(),
                     "evaders.count", "2"},
-        BadScenario{"SimulationDt", with_sim("{dt: 0.01, time_limit: 200}"), "simulation.dt", "0.01"},
+        BadScenario{"SimulationDt", with_sim("{dt: 0.01, time_limit: 200}"), "simulation.dt",
+                    "0.01"},
         BadScenario{"TopLevelTypo",
                     "arena: {width: 5.0, height: 5.0}\n"
                     "pursuerr: {position: [3.5, 2.5], speed: 1.5}\n"
                     "evaders: {speed: 1.0, positions: [[0.0, 4.0]]}\n",
                     "pursuerr", ""},
-        BadScenario{"TopLevelExtra", [] {
+        BadScenario{"TopLevelExtra",
+                    [] {
                       ScenarioText t;
                       t.extra = "seed: 42\n";
                       return t.text();
@@ -317,7 +360,8 @@ INSTANTIATE_TEST_SUITE_P(
         // A key that is not a scalar (YAML allows complex keys) is still an unknown key.
         BadScenario{"NonScalarKeyInArena", with_arena("{[1, 2]: 5, width: 5.0, height: 5.0}"),
                     "arena", ""},
-        BadScenario{"NonScalarKeyTopLevel", [] {
+        BadScenario{"NonScalarKeyTopLevel",
+                    [] {
                       ScenarioText t;
                       t.extra = "? [1, 2]\n: 3\n";
                       return t.text();
@@ -343,27 +387,33 @@ INSTANTIATE_TEST_SUITE_P(
 // Rule: a point with other than 2 coordinates.
 INSTANTIATE_TEST_SUITE_P(
     PointShape, BadScenarioTest,
-    testing::Values(
-        BadScenario{"PursuerThreeCoordinates", with_pursuer("{position: [3.5, 2.5, 0.75], speed: 1.5}"),
-                    "pursuer.position", "0.75"},
-        BadScenario{"EvaderThreeCoordinates", with_positions("[[0.0, 4.0], [0.0, 1.0, 0.75]]"),
-                    "evaders.positions[1]", "0.75"},
-        BadScenario{"SafeCenterThreeCoordinates", with_safe("{center: [5.0, 2.5, 0.75], radius: 1.25}"),
-                    "safe_house.center", "0.75"},
-        BadScenario{"EvaderOneCoordinate", with_positions("[[0.0, 4.0], [0.5]]"),
-                    "evaders.positions[1]", "0.5"},
-        BadScenario{"PursuerScalar", with_pursuer("{position: 3.5, speed: 1.5}"), "pursuer.position", "3.5"}),
+    testing::Values(BadScenario{"PursuerThreeCoordinates",
+                                with_pursuer("{position: [3.5, 2.5, 0.75], speed: 1.5}"),
+                                "pursuer.position", "0.75"},
+                    BadScenario{"EvaderThreeCoordinates",
+                                with_positions("[[0.0, 4.0], [0.0, 1.0, 0.75]]"),
+                                "evaders.positions[1]", "0.75"},
+                    BadScenario{"SafeCenterThreeCoordinates",
+                                with_safe("{center: [5.0, 2.5, 0.75], radius: 1.25}"),
+                                "safe_house.center", "0.75"},
+                    BadScenario{"EvaderOneCoordinate", with_positions("[[0.0, 4.0], [0.5]]"),
+                                "evaders.positions[1]", "0.5"},
+                    BadScenario{"PursuerScalar", with_pursuer("{position: 3.5, speed: 1.5}"),
+                                "pursuer.position", "3.5"}),
     name_of);
 
 // Rule: malformed YAML / JSON; the message names the file.
 INSTANTIATE_TEST_SUITE_P(
     Malformed, BadScenarioTest,
     testing::Values(
-        BadScenario{"UnclosedFlowMap", "arena: {width: 5.0, height: 5.0\npursuer: {position: [3.5, 2.5], speed: 1.5}\n",
-                    "scenario.yaml", ""},
-        BadScenario{"BadIndentation",
-                    "arena:\n  width: 5.0\n height: 5.0\npursuer: {position: [3.5, 2.5], speed: 1.5}\n",
-                    "scenario.yaml", ""},
+        BadScenario{
+            "UnclosedFlowMap",
+            "arena: {width: 5.0, height: 5.0\npursuer: {position: [3.5, 2.5], speed: 1.5}\n",
+            "scenario.yaml", ""},
+        BadScenario{
+            "BadIndentation",
+            "arena:\n  width: 5.0\n height: 5.0\npursuer: {position: [3.5, 2.5], speed: 1.5}\n",
+            "scenario.yaml", ""},
         BadScenario{"TruncatedJson", "{\"arena\": {\"width\": 5.0, \"height\": 5.0}, \"pursuer\": ",
                     "scenario.json", "", "json"},
         BadScenario{"NotAMapping", "- 1\n- 2\n", "scenario.yaml", ""},
@@ -403,7 +453,9 @@ TEST_F(CliTest, WaypointsOptionMissing) {
 struct BadWaypoints {
   std::string name, text, field, value;
 };
-void PrintTo(const BadWaypoints& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadWaypoints& c, std::ostream* os) {
+  *os << c.name;
+}
 class BadWaypointsTest : public CliTest, public testing::WithParamInterface<BadWaypoints> {};
 
 TEST_P(BadWaypointsTest, ExitsTwoNamingTheWaypoint) {
@@ -411,25 +463,29 @@ TEST_P(BadWaypointsTest, ExitsTwoNamingTheWaypoint) {
   SCOPED_TRACE("waypoints: " + c.text);
   const std::string w = file("bad_waypoints.json", c.text);
   expect_bad_input(run({"simulate", "--waypoints", w, "--out", out_path()}), c.field, c.value);
-  expect_bad_input(run({"simulate", "--waypoints", w, "--json", "--out", out_path()}), c.field, c.value);
+  expect_bad_input(run({"simulate", "--waypoints", w, "--json", "--out", out_path()}), c.field,
+                   c.value);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Waypoints, BadWaypointsTest,
-    testing::Values(
-        BadWaypoints{"OutsideRight", "[[1.0, 1.0], [5.5, 2.0]]", "waypoints[1]", "5.5"},
-        BadWaypoints{"OutsideBelow", "[[1.0, -0.25]]", "waypoints[0]", "-0.25"},
-        BadWaypoints{"OutsideInPlan", R"({"waypoints": [[1.0, 1.0], [2.0, 7.5]]})", "waypoints[1]", "7.5"},
-        BadWaypoints{"ThreeCoordinates", "[[1.0, 1.0, 0.75]]", "waypoints[0]", "0.75"},
-        BadWaypoints{"NotNumbers", R"([["abc", 1.0]])", "waypoints[0]", "abc"},
-        BadWaypoints{"NotAList", R"({"points": [[1.0, 1.0]]})", "--waypoints", ""},
-        BadWaypoints{"MalformedJson", "[[1.0, 1.0]", "--waypoints", "bad_waypoints.json"}),
+    testing::Values(BadWaypoints{"OutsideRight", "[[1.0, 1.0], [5.5, 2.0]]", "waypoints[1]", "5.5"},
+                    BadWaypoints{"OutsideBelow", "[[1.0, -0.25]]", "waypoints[0]", "-0.25"},
+                    BadWaypoints{"OutsideInPlan", R"({"waypoints": [[1.0, 1.0], [2.0, 7.5]]})",
+                                 "waypoints[1]", "7.5"},
+                    BadWaypoints{"ThreeCoordinates", "[[1.0, 1.0, 0.75]]", "waypoints[0]", "0.75"},
+                    BadWaypoints{"NotNumbers", R"([["abc", 1.0]])", "waypoints[0]", "abc"},
+                    BadWaypoints{"NotAList", R"({"points": [[1.0, 1.0]]})", "--waypoints", ""},
+                    BadWaypoints{"MalformedJson", "[[1.0, 1.0]", "--waypoints",
+                                 "bad_waypoints.json"}),
     [](const testing::TestParamInfo<BadWaypoints>& info) { return info.param.name; });
 
 struct BadOrder {
   std::string name, order;
 };
-void PrintTo(const BadOrder& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadOrder& c, std::ostream* os) {
+  *os << c.name;
+}
 class BadOrderTest : public CliTest, public testing::WithParamInterface<BadOrder> {};
 
 TEST_P(BadOrderTest, ExitsTwoNamingTheOrder) {

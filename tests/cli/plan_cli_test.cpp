@@ -69,21 +69,24 @@ TEST_F(PlanCli, ReplayThroughSimulateGivesTheSameOutcome) {
   const fs::path scenario = dir_ / "three.yaml";
   std::ofstream(scenario) << kThreeEvaders;
   const fs::path plan_file = dir_ / "plan.json";
-  const RunResult planned = run({"plan", scenario.string(), "--nodes", "200", "--json", "--out",
-                                 plan_file.string()});
+  const RunResult planned =
+      run({"plan", scenario.string(), "--nodes", "200", "--json", "--out", plan_file.string()});
   ASSERT_EQ(planned.status, 0) << planned.describe();
   std::ifstream in(plan_file);
   const nlohmann::json plan = nlohmann::json::parse(in);
   std::string order;
-  for (const auto& i : plan["order"]) order += (order.empty() ? "" : ",") + std::to_string(i.get<int>());
+  for (const auto& i : plan["order"])
+    order += (order.empty() ? "" : ",") + std::to_string(i.get<int>());
   const auto replay = run_json({"simulate", scenario.string(), "--waypoints", plan_file.string(),
                                 "--order", order, "--json"});
   EXPECT_EQ(replay["value"]["escapes"], plan["value"]["escapes"]);
-  EXPECT_NEAR(replay["value"]["distance"].get<double>(), plan["value"]["distance"].get<double>(), 1e-6);
+  EXPECT_NEAR(replay["value"]["distance"].get<double>(), plan["value"]["distance"].get<double>(),
+              1e-6);
   ASSERT_EQ(replay["captures"].size(), plan["captures"].size());
   for (std::size_t k = 0; k < plan["captures"].size(); ++k) {
     EXPECT_EQ(replay["captures"][k]["evader"], plan["captures"][k]["evader"]);
-    EXPECT_NEAR(replay["captures"][k]["time"].get<double>(), plan["captures"][k]["time"].get<double>(), 1e-6);
+    EXPECT_NEAR(replay["captures"][k]["time"].get<double>(),
+                plan["captures"][k]["time"].get<double>(), 1e-6);
     EXPECT_NEAR(replay["captures"][k]["distance"].get<double>(),
                 plan["captures"][k]["distance"].get<double>(), 1e-6);
   }
@@ -148,20 +151,20 @@ TEST_P(PlanBadSettings, ExitTwoNamingTheFieldAndWriteNothing) {
   EXPECT_FALSE(fs::exists(figure));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Plan, PlanBadSettings,
-    testing::Values(BadSetting{{"--nodes", "0"}, "max_nodes"},
-                    BadSetting{{"--nodes", "-5"}, "--nodes"},
-                    BadSetting{{"--nodes", "20000000"}, "max_nodes"},
-                    BadSetting{{"--time-budget", "-1"}, "time_budget"},
-                    BadSetting{{"--gamma", "-2"}, "gamma"},
-                    BadSetting{{"--min-spacing", "-0.1"}, "min_spacing"},
-                    BadSetting{{"--epsilon", "0"}, "epsilon"},
-                    BadSetting{{"--rewire", "sometimes"}, "--rewire"},
-                    BadSetting{{"--snapshots", "80,40"}, "--snapshots"},
-                    BadSetting{{"--snapshots", "0"}, "--snapshots"},
-                    BadSetting{{"--figure", "plan.bmp"}, "--figure"},
-                    BadSetting{{"--figure", "plan.svg", "--kind", "pie"}, "--kind"},
-                    BadSetting{{"no-such-scenario.yaml"}, "scenario file"}));
+INSTANTIATE_TEST_SUITE_P(Plan, PlanBadSettings,
+                         testing::Values(BadSetting{{"--nodes", "0"}, "max_nodes"},
+                                         BadSetting{{"--nodes", "-5"}, "--nodes"},
+                                         BadSetting{{"--nodes", "20000000"}, "max_nodes"},
+                                         BadSetting{{"--time-budget", "-1"}, "time_budget"},
+                                         BadSetting{{"--gamma", "-2"}, "gamma"},
+                                         BadSetting{{"--min-spacing", "-0.1"}, "min_spacing"},
+                                         BadSetting{{"--epsilon", "0"}, "epsilon"},
+                                         BadSetting{{"--rewire", "sometimes"}, "--rewire"},
+                                         BadSetting{{"--snapshots", "80,40"}, "--snapshots"},
+                                         BadSetting{{"--snapshots", "0"}, "--snapshots"},
+                                         BadSetting{{"--figure", "plan.bmp"}, "--figure"},
+                                         BadSetting{{"--figure", "plan.svg", "--kind", "pie"},
+                                                    "--kind"},
+                                         BadSetting{{"no-such-scenario.yaml"}, "scenario file"}));
 
 }  // namespace

@@ -24,8 +24,8 @@ namespace sentinel_cli_test {
 namespace fs = std::filesystem;
 
 struct RunResult {
-  int status = -1;      ///< exit status, or -1 when the process did not exit normally
-  int signal = 0;       ///< the signal that ended it, if any
+  int status = -1;  ///< exit status, or -1 when the process did not exit normally
+  int signal = 0;   ///< the signal that ended it, if any
   bool timed_out = false;
   std::string out, err;
   std::string command;  ///< the command line, for failure messages

@@ -24,13 +24,14 @@ std::string value_file(const TempDir& dir) {
 
 TEST(PlotCli, DrawsAPlanByDefaultAndATreeWhenThereIsOne) {
   TempDir dir;
-  const RunResult plan = sentinel("plot " + quoted(value_file(dir)) + " -o " + quoted(dir.file("v.png")), dir);
+  const RunResult plan =
+      sentinel("plot " + quoted(value_file(dir)) + " -o " + quoted(dir.file("v.png")), dir);
   ASSERT_EQ(plan.status, 0) << plan.err;
   EXPECT_NE(plan.out.find("plan figure"), std::string::npos);
   EXPECT_EQ(plot_test::png_size(read_text(dir.file("v.png"))), std::make_pair(800L, 800L));
 
-  const RunResult tree = sentinel("plot " + quoted(planner_file(dir)) + " -o " + quoted(dir.file("t.svg")) +
-                                      " --width 640 --height 480",
+  const RunResult tree = sentinel("plot " + quoted(planner_file(dir)) + " -o " +
+                                      quoted(dir.file("t.svg")) + " --width 640 --height 480",
                                   dir);
   ASSERT_EQ(tree.status, 0) << tree.err;
   EXPECT_NE(tree.out.find("tree figure"), std::string::npos);
@@ -42,7 +43,8 @@ TEST(PlotCli, EveryKindByName) {
   const std::string plan = planner_file(dir);
   for (const char* kind : {"plan", "tree", "progression", "convergence", "timeseries"}) {
     const std::string out = dir.file(std::string(kind) + ".pdf");
-    const RunResult r = sentinel("plot " + quoted(plan) + " --kind " + kind + " -o " + quoted(out), dir);
+    const RunResult r =
+        sentinel("plot " + quoted(plan) + " --kind " + kind + " -o " + quoted(out), dir);
     EXPECT_EQ(r.status, 0) << kind << ": " << r.err;
     EXPECT_EQ(read_text(out).rfind("%PDF", 0), 0u) << kind;
   }
@@ -51,19 +53,20 @@ TEST(PlotCli, EveryKindByName) {
 TEST(PlotCli, CompareImpliesTheComparisonKind) {
   TempDir dir;
   const std::string value = value_file(dir);
-  const RunResult r = sentinel("plot " + quoted(planner_file(dir)) + " --compare " + quoted(value) +
-                                   " --label RRT --compare-label GPOPS -o " + quoted(dir.file("c.png")),
-                               dir);
+  const RunResult r =
+      sentinel("plot " + quoted(planner_file(dir)) + " --compare " + quoted(value) +
+                   " --label RRT --compare-label GPOPS -o " + quoted(dir.file("c.png")),
+               dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("comparison figure"), std::string::npos);
 }
 
 TEST(PlotCli, ReadsStandardInputAndWritesTheViewer) {
   TempDir dir;
-  const RunResult r = run(quoted(SENTINEL_BINARY) + " value --json | " + quoted(SENTINEL_BINARY) +
-                              " plot - -o " + quoted(dir.file("in.svg")) + " --html " +
-                              quoted(dir.file("run.html")),
-                          dir);
+  const RunResult r =
+      run(quoted(SENTINEL_BINARY) + " value --json | " + quoted(SENTINEL_BINARY) + " plot - -o " +
+              quoted(dir.file("in.svg")) + " --html " + quoted(dir.file("run.html")),
+          dir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(plot_test::xml_error(read_text(dir.file("in.svg"))), "");
   EXPECT_NE(read_text(dir.file("run.html")).find("sentinel-result"), std::string::npos);
@@ -86,8 +89,11 @@ TEST(PlotCli, BadInputExitsWithStatusTwoNamingTheOption) {
       {value, {"--kind progression -o " + quoted(dir.file("f.png")), "snapshots"}},
       {value, {"--kind convergence -o " + quoted(dir.file("f.png")), "progress"}},
       {value, {"--kind comparison -o " + quoted(dir.file("f.png")), "--compare"}},
-      {value, {"--kind plan --compare " + quoted(plan) + " -o " + quoted(dir.file("f.png")), "--compare"}},
-      {value, {"--compare " + quoted(dir.file("nothing.json")) + " -o " + quoted(dir.file("f.png")), "cannot be read"}},
+      {value,
+       {"--kind plan --compare " + quoted(plan) + " -o " + quoted(dir.file("f.png")), "--compare"}},
+      {value,
+       {"--compare " + quoted(dir.file("nothing.json")) + " -o " + quoted(dir.file("f.png")),
+        "cannot be read"}},
       {value, {"--width 5 -o " + quoted(dir.file("f.png")), "width"}},
       {value, {"-o " + quoted(dir.file("no/such/dir/f.png")), "cannot be written"}},
       {value, {"", "--html"}},
@@ -102,7 +108,8 @@ TEST(PlotCli, BadInputExitsWithStatusTwoNamingTheOption) {
   EXPECT_FALSE(fs::exists(dir.file("f.jpg")));
 
   write_text(dir.file("broken.json"), "{\"scenario\": ");
-  const RunResult broken = sentinel("plot " + quoted(dir.file("broken.json")) + " -o " + quoted(dir.file("f.png")), dir);
+  const RunResult broken =
+      sentinel("plot " + quoted(dir.file("broken.json")) + " -o " + quoted(dir.file("f.png")), dir);
   EXPECT_EQ(broken.status, 2);
   EXPECT_NE(broken.err.find("not valid JSON"), std::string::npos) << broken.err;
 }

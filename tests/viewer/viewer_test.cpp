@@ -24,11 +24,11 @@ std::string chromium() {
   return !path.empty() && access(path.c_str(), X_OK) == 0 ? path : "";
 }
 
-#define REQUIRE_CHROMIUM()                                                                   \
-  do {                                                                                       \
-    if (chromium().empty())                                                                  \
-      GTEST_SKIP() << "no Chromium found (looked for chromium at configure time and in "     \
-                      "$SENTINEL_CHROMIUM): the viewer was NOT tested in a browser";         \
+#define REQUIRE_CHROMIUM()                                                               \
+  do {                                                                                   \
+    if (chromium().empty())                                                              \
+      GTEST_SKIP() << "no Chromium found (looked for chromium at configure time and in " \
+                      "$SENTINEL_CHROMIUM): the viewer was NOT tested in a browser";     \
   } while (false)
 
 /// Chromium with a profile of its own and nothing that could reach the network.
@@ -62,7 +62,8 @@ std::string element_text(const std::string& dom, const std::string& id) {
   return std::regex_search(dom, match, pattern) ? match[1].str() : "";
 }
 
-std::string attribute_of(const std::string& dom, const std::string& id, const std::string& attribute) {
+std::string attribute_of(const std::string& dom, const std::string& id,
+                         const std::string& attribute) {
   const std::regex pattern("<pre id=\"" + id + "\"[^>]*\\b" + attribute + "=\"([^\"]*)\"");
   std::smatch match;
   return std::regex_search(dom, match, pattern) ? match[1].str() : "";
@@ -87,9 +88,8 @@ PageReport run_selftest(const std::string& page, const TempDir& dir) {
 std::string describe(const PageReport& report) {
   return "selftest:\n" + report.selftest + "\nerrors (" + std::to_string(report.error_count) +
          "):\n" + report.errors + "\nchromium stderr (tail):\n" +
-         report.chromium_stderr.substr(report.chromium_stderr.size() > 2000
-                                           ? report.chromium_stderr.size() - 2000
-                                           : 0);
+         report.chromium_stderr.substr(
+             report.chromium_stderr.size() > 2000 ? report.chromium_stderr.size() - 2000 : 0);
 }
 
 TEST(Viewer, SelfTestPassesForAPlanWithItsTree) {
@@ -109,8 +109,8 @@ TEST(Viewer, SelfTestPassesForAResultWrittenByTheTool) {
   REQUIRE_CHROMIUM();
   TempDir dir;
   ASSERT_EQ(sentinel("value --json --out " + quoted(dir.file("value.json")), dir).status, 0);
-  const RunResult plotted =
-      sentinel("plot " + quoted(dir.file("value.json")) + " --html " + quoted(dir.file("run.html")), dir);
+  const RunResult plotted = sentinel(
+      "plot " + quoted(dir.file("value.json")) + " --html " + quoted(dir.file("run.html")), dir);
   ASSERT_EQ(plotted.status, 0) << plotted.err;
   const PageReport report = run_selftest(dir.file("run.html"), dir);
   EXPECT_EQ(report.verdict, "pass") << describe(report);
@@ -142,7 +142,8 @@ TEST(Viewer, ScreenshotShowsTheDrawing) {
   const std::string shot = dir.file("shot.png");
   const RunResult result = run(chromium_command(dir) +
                                    " --window-size=1200,1000 --virtual-time-budget=3000"
-                                   " --screenshot=" + quoted(shot) + " " + quoted(file_url(page, "#t=2")),
+                                   " --screenshot=" +
+                                   quoted(shot) + " " + quoted(file_url(page, "#t=2")),
                                dir);
   ASSERT_TRUE(fs::exists(shot)) << result.err;
   EXPECT_EQ(plot_test::png_size(read_text(shot)), std::make_pair(1200L, 1000L));
