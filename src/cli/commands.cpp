@@ -32,7 +32,10 @@ Scenario scenario_or_default(const std::string& path) {
   return path.empty() ? default_scenario() : load_scenario(path);
 }
 
-std::vector<Vec2> load_waypoints(const std::string& path, const Arena& arena) {
+/// The waypoints of a file: a bare JSON list of points, or a Sentinel result with "waypoints"
+/// (then its "order", when it has one, is returned in `order` so that a plan replays as is).
+std::vector<Vec2> load_waypoints(const std::string& path, const Arena& arena,
+                                 std::vector<int>& order) {
   std::ifstream in(path);
   if (!in) throw InputError("--waypoints", path, "cannot be read");
   nlohmann::json j;
@@ -41,8 +44,16 @@ std::vector<Vec2> load_waypoints(const std::string& path, const Arena& arena) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError::plain("--waypoints " + path, std::string("is not valid JSON: ") + e.what());
   }
-  // Either a bare list of points or a Sentinel plan with a "waypoints" member.
-  if (j.is_object() && j.contains("waypoints")) j = j["waypoints"];
+  if (j.is_object() && j.contains("waypoints")) {
+    if (j.contains("order") && j["order"].is_array()) {
+      for (const auto& i : j["order"])
+        if (i.is_number_integer())
+          order.push_back(i.get<int>());
+        else
+          throw InputError("--waypoints " + path + ": order", i.dump(), "must list evader indices");
+    }
+    j = j["waypoints"];
+  }
   if (!j.is_array())
     throw InputError("--waypoints " + path, j.dump().substr(0, 60),
                      "must be a JSON list of points [x, y]");
@@ -136,18 +147,22 @@ void add_simulate(CLI::App& app) {
                   "JSON list of [x, y] (or a Sentinel plan with \"waypoints\")")
       ->required();
   static bool order_given = false;
-  cmd->add_option("--order", order_text, "Capture order, e.g. 1,0 (every evader once)")
+  cmd->add_option("--order", order_text,
+                  "Capture order, e.g. 1,0 (every evader once; default: the --waypoints "
+                  "file's own \"order\", else the best order)")
       ->each([](const std::string&) { order_given = true; });
   cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back({cmd, [] {
                           const Scenario sc = scenario_or_default(path);
-                          const std::vector<Vec2> waypoints =
-                              load_waypoints(waypoints_path, sc.arena);
                           std::vector<int> order;
+                          const std::vector<Vec2> waypoints =
+                              load_waypoints(waypoints_path, sc.arena, order);
                           if (order_given) {
                             order = parse_order(order_text);
                             validate_order(order, sc.evader_count(), "--order");
+                          } else if (!order.empty()) {
+                            validate_order(order, sc.evader_count(), "--waypoints order");
                           }
                           const GameReport report = play(sc, waypoints, order);
                           std::ostringstream out;

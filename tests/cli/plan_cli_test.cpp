@@ -91,6 +91,11 @@ TEST_F(PlanCli, ReplayThroughSimulateGivesTheSameOutcome) {
                 plan["captures"][k]["distance"].get<double>(), 1e-6);
   }
   EXPECT_EQ(replay["escapes"], plan["escapes"]);
+  // The plan file alone replays the same: simulate takes its waypoints and its order.
+  const auto same =
+      run_json({"simulate", scenario.string(), "--waypoints", plan_file.string(), "--json"});
+  EXPECT_EQ(same["order"], plan["order"]);
+  EXPECT_EQ(same["captures"], replay["captures"]);
 }
 
 nlohmann::json without_timing(nlohmann::json j) {
