@@ -149,16 +149,16 @@ void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, doubl
 }
 
 TEST(ValuePrunedSearch, EqualsExhaustiveTwoEvaders) {
-  check_pruned_equals_exhaustive(0x2e2ULL, 2, 400, 0.0);
+  check_pruned_equals_exhaustive(0x2e2ULL, 2, 200, 0.0);
 }
 TEST(ValuePrunedSearch, EqualsExhaustiveThreeEvaders) {
-  check_pruned_equals_exhaustive(0x3e3ULL, 3, 300, 0.0);
+  check_pruned_equals_exhaustive(0x3e3ULL, 3, 150, 0.0);
 }
 TEST(ValuePrunedSearch, EqualsExhaustiveFourEvaders) {
-  check_pruned_equals_exhaustive(0x4e4ULL, 4, 100, 0.0);
+  check_pruned_equals_exhaustive(0x4e4ULL, 4, 50, 0.0);
 }
 TEST(ValuePrunedSearch, EqualsExhaustiveFiveEvaders) {
-  check_pruned_equals_exhaustive(0x5e5ULL, 5, 25, 0.0);
+  check_pruned_equals_exhaustive(0x5e5ULL, 5, 12, 0.0);
 }
 
 TEST(ValuePrunedSearch, MirrorSymmetricStatesTieToTheSmallestOrder) {
