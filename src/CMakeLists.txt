@@ -3,6 +3,7 @@ add_library(sentinel_core
   game/scenario.cpp
   game/format.cpp
   evader_model/dominance_geometry.cpp
+  evader_model/oval_region.cpp
   evader_model/evader_model.cpp
   simulation/game_state.cpp
   simulation/simulator.cpp

@@ -19,6 +19,11 @@ struct EvaderIntent {
   /// True when the dominance region meets Xsafe: the evader reaches the safe house whatever
   /// the pursuer does, and keeps that ability for the rest of the game.
   bool escaping = false;
+  /// The unit vector from the evader towards `target` (zero when it is there), computed from
+  /// the target's offset in the model's own frame rather than from target − e, so that it
+  /// stays accurate when the target is a hair from the evader (a pursuer grazing the capture
+  /// radius shrinks D to a speck around e).
+  Vec2 heading = Vec2::Zero();
 };
 
 /// |x − p| − r − k|x − e|: non-negative exactly on the dominance region D(p, e) (thesis

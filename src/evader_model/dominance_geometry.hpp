@@ -5,9 +5,9 @@
 //    coordinates y = x − e with w = e − p and s = k² − 1, D = { q(y) ≤ 0 },
 //    q(y) = s|y|² − 2 y·w − |w|²: one "generalised circle" that covers both cases and stays
 //    well conditioned as k → 1⁺ (thesis eq. 3.24–3.28 split the cases and divide by k² − 1).
-//  * r > 0: D is bounded by the Cartesian oval |x − p| − k|x − e| = r; seen from e along u its
-//    boundary is at ρ(u), the non-negative root of s ρ² + 2(k r − w·u) ρ + (r² − |w|²) = 0
-//    (SPEC §3, from the terminal condition of thesis appendix A).
+//  * r > 0: D is bounded by the Cartesian oval |x − p| − k|x − e| = r (oval_region.hpp); seen
+//    from e along u its boundary is at ρ(u), the non-negative root of
+//    s ρ² + 2(k r − w·u) ρ + (r² − |w|²) = 0 (thesis appendix A's terminal condition).
 #pragma once
 
 #include <optional>
@@ -57,25 +57,8 @@ Vec2 target_point_apollonius(const ApolloniusFrame& frame, const Vec2& nearest);
 /// The point of D ∩ Xsafe nearest to the evader, when D meets Xsafe (r = 0).
 std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame);
 
-/// The region for any r ≥ 0, seen from the evader.
-struct OvalFrame {
-  OvalFrame(const Game& game, const Vec2& p, const Vec2& e);
-
-  double margin(const Vec2& x) const { return (x - p).norm() - r - k * (x - e).norm(); }
-  /// ρ(u) of SPEC §3; +∞ where D is unbounded along u.
-  double rho(const Vec2& u) const;
-  /// d/dφ of |x(φ) − d|²/2 along the boundary point x(φ) = e + ρ u(φ); +∞-safe.
-  double distance_slope(double phi) const;
-
-  const Game& game;
-  Vec2 p, e, w;
-  double s, k, r, w2, r2;
-};
-
-/// x* for r > 0: the boundary point nearest d by a bracketed 1-D search along the oval,
-/// clipped to X by the feasible sub-intervals of the arena edges.
-Vec2 target_point_oval(const OvalFrame& frame);
-/// The point of D ∩ Xsafe nearest the evader, for any r, found on ∂Xsafe.
-std::optional<Vec2> escape_point_oval(const OvalFrame& frame);
+/// ρ(u) of SPEC §3 for any r ≥ 0: the distance from e to ∂D along the unit vector u, before
+/// clipping to the arena; +∞ where D is unbounded along u (k = 1). Requires |e − p| > r.
+double boundary_distance(const Game& game, const Vec2& p, const Vec2& e, const Vec2& u);
 
 }  // namespace sentinel::dominance

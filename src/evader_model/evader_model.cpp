@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "evader_model/dominance_geometry.hpp"
+#include "evader_model/oval_region.hpp"
 
 namespace sentinel {
 
@@ -22,8 +23,22 @@ bool in_dominance_region(const Game& game, const Vec2& p, const Vec2& e, const V
 }
 
 double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& e, const Vec2& u) {
-  return OvalFrame(game, p, e).rho(u);
+  return boundary_distance(game, p, e, u);
 }
+
+namespace {
+
+Vec2 unit_or_zero(const Vec2& v) {
+  const double length = v.norm();
+  return length > 0.0 ? Vec2(v / length) : Vec2::Zero();
+}
+
+/// The intent with its heading, from the target's offset from e.
+EvaderIntent intent_towards(const Vec2& target, const Vec2& offset, bool escaping) {
+  return {target, escaping, unit_or_zero(offset)};
+}
+
+}  // namespace
 
 EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
   assert((e - p).norm() > game.capture_radius);
@@ -34,20 +49,28 @@ EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
     const ApolloniusFrame frame(game, p, e);
     if (frame.contains_relative(frame.z)) {  // d itself is in D
       const auto escape = escape_point_apollonius(frame);
-      return {escape ? *escape : game.safe_center, true};
+      const Vec2 target = escape ? *escape : game.safe_center;
+      return intent_towards(target, target - e, true);
     }
-    const Vec2 target =
-        target_point_apollonius(frame, frame.nearest_boundary_point_to_safe_center());
-    if (game.capture_distance(target) >= 0.0) return {target, false};
+    const Vec2 nearest = frame.nearest_boundary_point_to_safe_center();
+    const Vec2 target = target_point_apollonius(frame, nearest);
+    const bool unclipped = game.arena.contains(e + nearest, game.epsilon);
+    if (game.capture_distance(target) >= 0.0)
+      return intent_towards(target, unclipped ? nearest : Vec2(target - e), false);
     const auto escape = escape_point_apollonius(frame);
-    return {escape ? *escape : target, true};
+    const Vec2 escape_target = escape ? *escape : target;
+    return intent_towards(escape_target, escape_target - e, true);
   }
-  const OvalFrame frame(game, p, e);
-  const bool center_inside = frame.margin(game.safe_center) >= 0.0;
-  const Vec2 target = center_inside ? game.safe_center : target_point_oval(frame);
-  if (!center_inside && game.capture_distance(target) >= 0.0) return {target, false};
-  const auto escape = escape_point_oval(frame);
-  return {escape ? *escape : target, true};
+  const OvalRegion region(game, p, e);
+  if (region.margin(game.safe_center) >= 0.0) {  // d itself is in D
+    const Vec2 target = region.escape_point(game.safe_center);
+    return intent_towards(target, target - e, true);
+  }
+  Vec2 offset;
+  const Vec2 target = region.nearest_point_in_arena(game.safe_center, &offset);
+  if (game.capture_distance(target) >= 0.0) return intent_towards(target, offset, false);
+  const Vec2 escape_target = region.escape_point(target);
+  return intent_towards(escape_target, escape_target - e, true);
 }
 
 std::optional<double> spse_value(const Game& game, const Vec2& p, const Vec2& e) {

@@ -3,11 +3,12 @@
 // Nothing here reuses the library's closed forms. The references are:
 //  * a membership test of D written as |x−p|² − k²|x−e|² over |x−p| + k|x−e| (algebraically the
 //    margin |x−p| − r − k|x−e| of SPEC §3, but well conditioned as k → 1⁺ and for tiny |e−p|);
-//  * D ∩ X is star-shaped from e (along a ray from e the margin is convex in the distance and
-//    strictly decreasing), so its boundary is swept by rays from e, whose exits are found by a
-//    safeguarded root search of the membership test clipped to the arena;
-//  * x* is the minimiser of |x−d| over that boundary, found by a dense angular scan and
-//    repeated finer scans around the best basins (down to 1e-15 rad);
+//  * D is convex (an Apollonius disk, a half-plane, the inside of a Cartesian oval's inner
+//    loop or, for k = 1, the e side of a hyperbola branch) and so is X, so the boundary of
+//    D ∩ X is swept by rays from any point inside it, each leaving it once; the exits are
+//    found by a safeguarded root search of the membership test clipped to the arena;
+//  * x* is the minimiser of |x−d| over that boundary: a dense angular scan finds its basin, and
+//    the basin is polished in long double on signs, not values (see BruteT), to ~1e-12 m;
 //  * a segment from e into Xsafe stays in X and in D, so D meets Xsafe exactly when the
 //    circle arc ∂disk(d, rs) ∩ X does, and the point of D ∩ Xsafe nearest e lies on that arc:
 //    the escape decision is the sign of the largest margin over the arc, the escape point the
@@ -80,16 +81,35 @@ Scenario scenario_of(const Case& c) {
 }
 
 /// Independent brute-force geometry of one (p, e) pair, in double or in extended precision
-/// (long double). A flat minimum turns a rounding noise σ of the distance into an error of
-/// order sqrt(σ) in the minimiser: about 1e-7 m in double, 1e-9 m in long double. The tests
-/// screen with double and confirm every discrepancy above 2e-7 m in long double.
+/// (long double).
+///
+/// x* comes in two stages. First the boundary b(θ) of D ∩ X, swept by rays from a point c well
+/// inside it, is scanned in double for the basin of |b(θ) − d|. Values alone cannot pin the
+/// minimiser down: at a smooth minimum a rounding noise σ of the distance moves the scanned
+/// minimiser by ~sqrt(σ) (1e-7 m in double, 1e-9 m in long double). So the basin is then
+/// polished in long double on signs only:
+///  * the boundary near the minimum is cut into its smooth pieces (an arc of ∂D, a stretch of
+///    one arena edge) at the kinks, found by bisection on which piece a ray leaves through;
+///  * the curve that carries each piece (∂D unclipped, or the edge's whole line) is swept by
+///    rays from an origin of its own that faces it square on, and the stationary point of
+///    F = |x − d|² along it is the zero of a five-point symmetric difference of F, found from
+///    its sign. Each difference F(b) − F(a) is evaluated as (b − a)·(b + a − 2d), so its noise
+///    is that of the points (~1e-18 m), not that of F, and the zero's noise falls as 1/h with
+///    the step h; its O(h⁴) offset is checked by halving h;
+///  * a stationary point that lies on its own piece is x*; otherwise x* is a kink, whose
+///    position is sharp (the distance has a corner there).
+/// Checked offline against a quad-precision value scan on every case of the tests below, the
+/// result is good to 9e-13 m.
 template <class Real>
 class BruteT {
  public:
   using V = Eigen::Matrix<Real, 2, 1>;
 
   BruteT(const Game& game, const Vec2& p, const Vec2& e)
-      : W_(game.arena.width),
+      : game_(&game),
+        p0_(p),
+        e0_(e),
+        W_(game.arena.width),
         H_(game.arena.height),
         d_(game.safe_center.cast<Real>()),
         rs_(game.safe_radius),
@@ -117,21 +137,31 @@ class BruteT {
     return in_arena(V(x.cast<Real>()), Real(tol));
   }
 
-  /// Distance from e to ∂X along the unit vector u.
-  Real rho_arena(const V& u) const {
+  /// Distance from o ∈ X to ∂X along the unit vector u, and the edge the ray leaves through
+  /// (1 bottom, 2 right, 3 top, 4 left).
+  Real rho_arena(const V& o, const V& u, int* edge = nullptr) const {
     Real t = std::numeric_limits<Real>::infinity();
-    if (u.x() > 0) t = std::min(t, (W_ - e_.x()) / u.x());
-    if (u.x() < 0) t = std::min(t, -e_.x() / u.x());
-    if (u.y() > 0) t = std::min(t, (H_ - e_.y()) / u.y());
-    if (u.y() < 0) t = std::min(t, -e_.y() / u.y());
+    int which = 0;
+    const auto take = [&](Real s, int id) {
+      if (s < t) {
+        t = s;
+        which = id;
+      }
+    };
+    if (u.x() > 0) take((W_ - o.x()) / u.x(), 2);
+    if (u.x() < 0) take(-o.x() / u.x(), 4);
+    if (u.y() > 0) take((H_ - o.y()) / u.y(), 3);
+    if (u.y() < 0) take(-o.y() / u.y(), 1);
+    if (edge) *edge = which;
     return std::max(t, Real(0));
   }
 
-  /// Largest ρ in [0, hi] with margin(e + ρu) ≥ 0, given margin(e + hi u) < 0 (Illinois
-  /// regula falsi, every third step a bisection).
-  Real exit_root(const V& u, Real hi) const {
+  /// Largest ρ in [0, hi] with margin(o + ρu) ≥ 0, given margin(o) ≥ 0 > margin(o + hi u)
+  /// (D is convex, so the sign changes once on the segment; Illinois regula falsi, every
+  /// third step a bisection).
+  Real exit_root(const V& o, const V& u, Real hi) const {
     Real lo = 0.0L;
-    Real flo = margin(e_), fhi = margin(V(e_ + hi * u));
+    Real flo = margin(o), fhi = margin(V(o + hi * u));
     int side = 0;
     for (int it = 0; it < 500 && hi - lo > std::numeric_limits<Real>::epsilon() * (1.0L + hi);
          ++it) {
@@ -142,7 +172,7 @@ class BruteT {
         x = (lo * fhi - hi * flo) / (fhi - flo);
         if (!(x > lo && x < hi)) x = 0.5L * (lo + hi);
       }
-      const Real fx = margin(V(e_ + x * u));
+      const Real fx = margin(V(o + x * u));
       if (fx >= 0.0L) {
         lo = x;
         flo = fx;
@@ -158,23 +188,43 @@ class BruteT {
     return lo;
   }
   double exit_root_of(const Vec2& u, double hi) const {
-    return static_cast<double>(exit_root(V(u.cast<Real>()), Real(hi)));
-  }
-
-  static V unit(Real theta) { return V(std::cos(theta), std::sin(theta)); }
-
-  /// The point where the ray from e along theta leaves D ∩ X.
-  V boundary_point(Real theta) const {
-    const V u = unit(theta);
-    const Real rx = rho_arena(u);
-    if (margin(V(e_ + rx * u)) >= 0.0L) return e_ + rx * u;
-    return e_ + exit_root(u, rx) * u;
+    return static_cast<double>(exit_root(e_, V(u.cast<Real>()), Real(hi)));
   }
 
   /// ρ(u) before clipping, for k > 1 (bounded region), by the same root search.
   double unclipped_extent(const Vec2& u) const {
     const Real hi = (w_.norm() - r_) / km1_ * (1.0L + 1e-9L) + 1e-9L;
-    return static_cast<double>(exit_root(V(u.cast<Real>()), hi));
+    return static_cast<double>(exit_root(e_, V(u.cast<Real>()), hi));
+  }
+
+  static V unit(Real theta) { return V(std::cos(theta), std::sin(theta)); }
+
+  /// Where the ray from o (inside D ∩ X) along θ leaves D ∩ X, and through which smooth piece
+  /// of the boundary: 0 for ∂D, else the arena edge (numbered as in rho_arena). The point is
+  /// always in D ∩ X (on an edge exactly, on ∂D on the inner side of the root).
+  struct Exit {
+    Real theta;
+    V x;
+    int piece;
+  };
+  Exit exit_from(const V& o, Real theta) const {
+    const V u = unit(theta);
+    int edge = 0;
+    const Real rx = rho_arena(o, u, &edge);
+    const V xa = o + rx * u;
+    if (margin(xa) >= 0.0L) return {theta, xa, edge};
+    return {theta, V(o + exit_root(o, u, rx) * u), 0};
+  }
+
+  /// The centre of the sweep: the mean of e and of the points where 16 rays from e leave
+  /// D ∩ X. It lies strictly inside D ∩ X (a mean of points of a convex set, not all on one
+  /// line), so that rays from it sweep the whole boundary continuously, the arena edges
+  /// through e included (rays from e itself, when e is on an edge, would skip that edge).
+  Vec2 sweep_centre() const {
+    V sum = e_;
+    for (int j = 0; j < 16; ++j)
+      sum += exit_from(e_, 2.0L * std::numbers::pi_v<Real> * (j + 0.5L) / 16).x;
+    return (sum / Real(17)).template cast<double>();
   }
 
   /// Minimises `f` over the circle of angles: dense scan, then repeated finer scans around the
@@ -221,31 +271,36 @@ class BruteT {
     return best_t;
   }
 
-  /// x* = argmin over D ∩ X of |x − d| (for d outside D ∩ X), by brute force over the
-  /// boundary b(θ) of D ∩ X swept by rays from e. The rays are sampled adaptively, halving
-  /// every angle interval whose end points are more than 1 cm apart, because near-grazing rays
-  /// (k → 1⁺ with p almost touching e) compress metres of boundary into micro-radians. Every
-  /// basin of the sampled distance is then narrowed between its neighbouring samples (the
-  /// boundary is ordered by angle, so the distance is unimodal in θ wherever it is along the
-  /// boundary).
-  Vec2 target() const {
+  /// A basin of the swept distance |b(θ) − d|: its scanned minimiser and value, and the
+  /// bracket between its neighbouring sweep samples.
+  struct Basin {
+    Real theta, f, lo, hi;
+  };
+
+  /// Stage one of x*: the boundary b(θ) swept from c, sampled adaptively (every angle interval
+  /// whose end points are more than 1 cm apart is halved, because rays that graze the boundary
+  /// compress long stretches of it into small angles), then every good basin narrowed by
+  /// repeated scans between its neighbouring samples (the distance is unimodal in θ within a
+  /// basin). Returns the basins, best first.
+  std::vector<Basin> basins(const V& c) const {
     const Real two_pi = 2.0L * std::numbers::pi_v<Real>;
     const Real max_gap = 0.01L;
     const int n0 = 1024;
     std::vector<Real> th;
     std::vector<V> pts;
+    const auto point = [&](Real t) { return exit_from(c, t).x; };
     const std::function<void(Real, const V&, Real, const V&, int)> subdivide =
         [&](Real a, const V& pa, Real b, const V& pb, int depth) {
           if ((pa - pb).norm() <= max_gap || depth > 64) return;
           const Real m = 0.5L * (a + b);
-          const V pm = boundary_point(m);
+          const V pm = point(m);
           subdivide(a, pa, m, pm, depth + 1);
           th.push_back(m);
           pts.push_back(pm);
           subdivide(m, pm, b, pb, depth + 1);
         };
     std::vector<V> coarse(n0 + 1);
-    for (int j = 0; j <= n0; ++j) coarse[j] = boundary_point(two_pi * j / n0);
+    for (int j = 0; j <= n0; ++j) coarse[j] = point(two_pi * j / n0);
     for (int j = 0; j < n0; ++j) {
       th.push_back(two_pi * j / n0);
       pts.push_back(coarse[j]);
@@ -263,20 +318,28 @@ class BruteT {
     std::sort(starts.begin(), starts.end(), [&](int a, int b) { return f[a] < f[b]; });
     if (starts.size() > 4) starts.resize(4);
     if (std::find(starts.begin(), starts.end(), global) == starts.end()) starts.push_back(global);
-    Real best_t = th[global], best_f = f[global];
+    std::vector<Basin> out;
     for (int s : starts) {
-      Real lo = s > 0 ? th[s - 1] : th[n - 1] - two_pi;
-      Real hi = s + 1 < n ? th[s + 1] : th[0] + two_pi;
+      const Real bracket_lo = s > 0 ? th[s - 1] : th[n - 1] - two_pi;
+      const Real bracket_hi = s + 1 < n ? th[s + 1] : th[0] + two_pi;
+      Real lo = bracket_lo, hi = bracket_hi;
       Real bt = th[s], bf = f[s];
-      for (int round = 0; round < 200 && hi - lo > 8 * std::numeric_limits<Real>::epsilon() *
-                                                       (1.0L + std::abs(bt));
+      // Down to ~1e-9 m of boundary (the polish takes over from there), judged by the speed
+      // |db/dθ| over the bracket.
+      const V& before = pts[s > 0 ? s - 1 : n - 1];
+      const V& after = pts[s + 1 < n ? s + 1 : 0];
+      const Real speed = (after - before).norm() / (bracket_hi - bracket_lo);
+      for (int round = 0;
+           round < 200 &&
+           hi - lo > 8 * std::numeric_limits<Real>::epsilon() * (1.0L + std::abs(bt)) &&
+           (hi - lo) * speed > 1e-9L;
            ++round) {
         constexpr int kPoints = 16;
         Real grid[kPoints + 1];
         int best_i = -1;
         for (int i = 0; i <= kPoints; ++i) {
           grid[i] = lo + (hi - lo) * i / kPoints;
-          const Real fi = (boundary_point(grid[i]) - d_).norm();
+          const Real fi = (point(grid[i]) - d_).norm();
           if (fi < bf) {
             bf = fi;
             bt = grid[i];
@@ -292,12 +355,53 @@ class BruteT {
           hi = grid[std::min(best_i + 1, kPoints)];
         }
       }
-      if (bf < best_f) {
-        best_f = bf;
-        best_t = bt;
+      out.push_back({bt, bf, bracket_lo, bracket_hi});
+    }
+    std::sort(out.begin(), out.end(), [](const Basin& a, const Basin& b) { return a.f < b.f; });
+    return out;
+  }
+
+  /// F(b) − F(a) for F(x) = |x − d|², as (b − a)·(b + a − 2d): no cancellation between the
+  /// two squares, so the sign is right as long as the points are.
+  Real rise(const V& a, const V& b) const { return (b - a).dot(b + a - Real(2) * d_); }
+  Real dist2(const V& x) const { return (x - d_).squaredNorm(); }
+
+  /// Stage two of x*: the polished minimiser of |b(θ) − d| near θ0, within the basin
+  /// [lo, hi] of rays from `centre`. Meant for long double (see the class comment).
+  Vec2 polish(const Vec2& centre, Real theta0, Real lo, Real hi) const {
+    const V c = centre.cast<Real>();
+    const Real tau = 1e-10L;
+    const Real speed =
+        std::max((exit_from(c, theta0 + tau).x - exit_from(c, theta0 - tau).x).norm() / (2 * tau),
+                 Real(1e-12));
+    // A window of ~10 µm of boundary around θ0: far wider than the scan's ~1e-7 m
+    // uncertainty; widened whenever the minimum lands on its end.
+    Real half = 1e-5L / speed;
+    for (;;) {
+      const Real a = std::max(lo, theta0 - half), b = std::min(hi, theta0 + half);
+      V x;
+      if (polish_window(c, theta0, a, b, a == lo && b == hi, &x)) return x.template cast<double>();
+      half *= 8;
+    }
+  }
+
+  /// x* = argmin over D ∩ X of |x − d| (for d outside D ∩ X); see the class comment.
+  Vec2 target() const {
+    const Vec2 c = sweep_centre();
+    const std::vector<Basin> found = basins(c.cast<Real>());
+    const BruteT<long double> fine(*game_, p0_, e0_);
+    Vec2 best = Vec2::Zero();
+    long double best_f = std::numeric_limits<long double>::infinity();
+    for (const Basin& b : found) {
+      if (b.f > found.front().f + 1e-6) break;  // clearly not the global minimum
+      const Vec2 x = fine.polish(c, b.theta, b.lo, b.hi);
+      const long double f = fine.dist2(x.cast<long double>());
+      if (f < best_f) {
+        best_f = f;
+        best = x;
       }
     }
-    return boundary_point(best_t).template cast<double>();
+    return best;
   }
 
   V arc_point(Real psi) const { return d_ + rs_ * unit(psi); }
@@ -327,7 +431,7 @@ class BruteT {
     const int n = 4096;
     std::vector<Real> psis;
     for (int j = 0; j < n; ++j) psis.push_back(two_pi * j / n);
-    Real seed = std::fmod(psi_feasible, two_pi);
+    Real seed = std::fmod(Real(psi_feasible), two_pi);
     if (seed < 0) seed += two_pi;
     psis.push_back(seed);
     std::sort(psis.begin(), psis.end());
@@ -351,7 +455,7 @@ class BruteT {
       candidates.push_back(fa ? a : b);
     }
     Real best = std::numeric_limits<Real>::infinity();
-    V best_y = arc_point(psi_feasible);
+    V best_y = arc_point(Real(psi_feasible));
     for (Real psi : candidates) {
       const V y = arc_point(psi);
       const Real dist = (y - e_).norm();
@@ -364,6 +468,256 @@ class BruteT {
   }
 
  private:
+  using Sample = Exit;
+
+  /// Appends the kinks between a and b (rays leaving through different pieces), in order of
+  /// angle, each as the pair of rays closest on either side (bisection on the piece).
+  void find_kinks(const V& c, Sample a, const Sample& b,
+                  std::vector<std::pair<Sample, Sample>>& out) const {
+    for (int kinks = 0; a.piece != b.piece && kinks < 8; ++kinks) {
+      Sample lo = a, hi = b;
+      for (int it = 0; it < 200; ++it) {
+        const Real m = 0.5L * (lo.theta + hi.theta);
+        if (!(m > lo.theta && m < hi.theta)) break;
+        const Sample s = exit_from(c, m);
+        (s.piece == a.piece ? lo : hi) = s;
+      }
+      out.push_back({lo, hi});
+      a = hi;
+    }
+  }
+
+  /// Where the ray from o (in D) along u leaves D, unclipped by the arena, trying the distance
+  /// t first and doubling it; false if the ray stays in D for 1 km. The root search starts
+  /// from the farthest distance seen in D, so that o may lie on ∂D itself (where the sign of
+  /// the margin next to o is rounding).
+  bool leaves_d(const V& o, const V& u, Real t, V* x) const {
+    Real t_in = 0;
+    while (!(margin(V(o + t * u)) < 0.0L)) {
+      if (!(t <= 1e3L)) return false;
+      t_in = t;
+      t *= 2;
+    }
+    const V start = o + t_in * u;
+    *x = start + exit_root(start, u, t - t_in) * u;
+    return true;
+  }
+
+  /// The smooth curve that carries one piece of the boundary, continued beyond the piece's
+  /// ends: ∂D itself (piece 0), or the line of an arena edge. It is swept by rays from its own
+  /// origin o, placed at a distance a from the curve on the curve's normal through a seed point
+  /// near the minimum, so that the rays meet the curve square on there and their angle φ runs
+  /// evenly along it (rays from the sweep centre may graze the boundary, which skews a
+  /// symmetric difference in θ).
+  struct Carrier {
+    int piece;
+    V o;
+    Real a, phi0;  ///< the ray φ0 meets the curve at the seed, at distance a
+  };
+
+  V carrier_point(const Carrier& k, Real phi) const {
+    const V u = unit(phi);
+    if (k.piece == 0) {
+      V x;
+      const Real cosine = std::max(std::cos(phi - k.phi0), Real(0.25));
+      if (leaves_d(k.o, u, 1.5L * k.a / cosine, &x)) return x;
+      return k.o + Real(1e3) * u;  // not reached near the seed
+    }
+    const int axis = k.piece == 2 || k.piece == 4 ? 0 : 1;
+    const Real level = k.piece == 2 ? W_ : k.piece == 3 ? H_ : Real(0);
+    V x = k.o + ((level - k.o[axis]) / u[axis]) * u;
+    x[axis] = level;
+    return x;
+  }
+
+  /// The carrier of `piece` through the seed x (a point of that piece's curve); for ∂D, c is
+  /// a point inside D.
+  bool make_carrier(int piece, const V& x, const V& c, Carrier* k) const {
+    const Real pi = std::numbers::pi_v<Real>;
+    switch (piece) {
+      case 1:
+        *k = {piece, V(x.x(), Real(1)), Real(1), -pi / 2};
+        return true;
+      case 2:
+        *k = {piece, V(W_ - 1, x.y()), Real(1), Real(0)};
+        return true;
+      case 3:
+        *k = {piece, V(x.x(), H_ - 1), Real(1), pi / 2};
+        return true;
+      case 4:
+        *k = {piece, V(Real(1), x.y()), Real(1), pi};
+        return true;
+    }
+    // ∂D: its tangent at x from two points 1e-7 m or so either side (rays from c, which meet
+    // ∂D at least that far apart), the normal turned towards c.
+    const V r = x - c;
+    const Real theta = std::atan2(r.y(), r.x()), tau = 1e-7L / r.norm();
+    V xm, xp;
+    if (!leaves_d(c, unit(theta - tau), r.norm(), &xm) ||
+        !leaves_d(c, unit(theta + tau), r.norm(), &xp))
+      return false;
+    const V t = (xp - xm).normalized();
+    V n(-t.y(), t.x());
+    if (n.dot(c - x) < 0) n = -n;
+    // The origin halfway across D along that normal (at most 1 m in).
+    V far;
+    const Real chord = leaves_d(x, n, Real(1e-9), &far) ? (far - x).norm() : Real(2);
+    const Real a = std::min(chord / 2, Real(1));
+    if (!(a > 1e-12L)) {  // D is too thin there to matter: sweep ∂D from c itself
+      *k = {0, c, r.norm(), theta};
+      return true;
+    }
+    *k = {0, V(x + a * n), a, std::atan2(-n.y(), -n.x())};
+    return true;
+  }
+
+  /// The half-step h (in φ) of the symmetric difference on a carrier: 0.1 mm of curve (at most
+  /// a twentieth of the rays' length a), or 2% of the local radius of curvature, or of the
+  /// length over which the rays' speed |dx/dφ| changes, where those are smaller (the five-point
+  /// difference below then puts its zero within ~(h/scale)⁴·scale of the stationary point;
+  /// carrier_minimum checks it). Long steps matter: the noise of g is that of the points, so
+  /// the zero's noise falls as 1/h, and far along the thin wedge of a k ≈ 1 region whose
+  /// pursuer almost touches the evader the margin is so flat that the points themselves are
+  /// only good to ~2e-17 m.
+  Real carrier_half_step(const Carrier& k) const {
+    Real hs = std::min(Real(1e-4), k.a / 20);
+    for (int it = 0; it < 8; ++it) {
+      const Real hp = hs / k.a;  // the rays' speed at the seed is a
+      const V x0 = carrier_point(k, k.phi0 - hp), xm = carrier_point(k, k.phi0),
+              x1 = carrier_point(k, k.phi0 + hp);
+      const V u = xm - x0, v = x1 - x0;
+      const Real l0 = u.norm(), l1 = (x1 - xm).norm(), chord = v.norm();
+      if (!(l0 > 0 && l1 > 0)) break;
+      const Real speed = (l0 + l1) / (2 * hp);
+      const Real curvature = 2 * std::abs(u.x() * v.y() - u.y() * v.x()) / (l0 * l1 * chord);
+      const Real speed_scale = 0.5L * (l0 + l1) / std::abs(std::log(l1 / l0));
+      const Real scale = std::min(1 / curvature, speed_scale);
+      if (!(hs > 0.02L * scale)) return hs / speed;
+      hs = 0.02L * scale;
+    }
+    return hs / k.a;
+  }
+
+  /// The zero of the five-point symmetric difference g(φ) = 8[F(φ+h) − F(φ−h)] − [F(φ+2h) −
+  /// F(φ−2h)] ≈ 12h·F'(φ) of F along a carrier, in [lo, hi], by a bracketing search on its sign
+  /// (Illinois regula falsi, every fourth step a bisection); false unless g rises through zero
+  /// there.
+  bool stencil_zero(const Carrier& k, Real h, Real lo, Real hi, Real* phi) const {
+    const auto P = [&](Real t) { return carrier_point(k, t); };
+    const auto g = [&](Real t) {
+      return 8 * rise(P(t - h), P(t + h)) - rise(P(t - 2 * h), P(t + 2 * h));
+    };
+    Real glo = g(lo), ghi = g(hi);
+    if (!(glo < 0 && ghi > 0)) return false;
+    int side = 0;
+    for (int it = 0; it < 200 && (hi - lo) * k.a > 1e-15L; ++it) {
+      Real m = it % 4 == 3 ? 0.5L * (lo + hi) : (lo * ghi - hi * glo) / (ghi - glo);
+      if (!(m > lo && m < hi)) m = 0.5L * (lo + hi);
+      if (!(m > lo && m < hi)) break;
+      const Real gm = g(m);
+      if (gm < 0) {
+        lo = m;
+        glo = gm;
+        if (side == -1) ghi *= 0.5L;
+        side = -1;
+      } else if (gm > 0) {
+        hi = m;
+        ghi = gm;
+        if (side == 1) glo *= 0.5L;
+        side = 1;
+      } else {
+        lo = hi = m;
+      }
+    }
+    *phi = 0.5L * (lo + hi);
+    return true;
+  }
+
+  /// The minimum of |x − d| on a carrier within φ0 ± Φ; false if there is none inside. The
+  /// zero of g is offset from the minimum by O(h⁴) (in units of the length over which the
+  /// curve changes), and the step's estimate of that length can be fooled where the curvature
+  /// itself varies fast (near the sharp vertex of a region whose pursuer almost touches the
+  /// evader), so h is halved until the zero stops moving: by 16× per halving while the offset
+  /// dominates; the rounding noise instead grows as 1/h, and halving stops when it takes over.
+  bool carrier_minimum(const Carrier& k, Real Phi, V* out) const {
+    Real h = carrier_half_step(k), phi;
+    if (!stencil_zero(k, h, k.phi0 - Phi, k.phi0 + Phi, &phi)) return false;
+    V x = carrier_point(k, phi);
+    Real last_move = std::numeric_limits<Real>::infinity();
+    for (int it = 0; it < 8; ++it) {
+      h /= 2;
+      Real next;
+      if (!stencil_zero(k, h, phi - 4 * h, phi + 4 * h, &next) &&
+          !stencil_zero(k, h, k.phi0 - Phi, k.phi0 + Phi, &next))
+        break;
+      const V y = carrier_point(k, next);
+      const Real move = (y - x).norm();
+      if (!(move < last_move / 4)) break;  // rounding, not the offset, moved it
+      phi = next;
+      x = y;
+      last_move = move;
+      if (move <= 1e-13L) break;
+    }
+    *out = x;
+    return true;
+  }
+
+  /// The polished minimiser within the window [A, B] of rays from c (see the class comment).
+  /// Returns false when it lies on an end of the window that is not a kink (unless
+  /// `accept_ends`): the window must then grow.
+  bool polish_window(const V& c, Real theta0, Real A, Real B, bool accept_ends, V* out) const {
+    constexpr int kLabels = 8;
+    std::vector<Sample> s;
+    for (int i = 0; i <= kLabels; ++i)
+      s.push_back(exit_from(c, i == kLabels ? B : A + (B - A) * i / kLabels));
+    std::vector<std::pair<Sample, Sample>> kinks;
+    for (int i = 0; i < kLabels; ++i) find_kinks(c, s[i], s[i + 1], kinks);
+
+    // A stationary point of a piece's carrier that lies on the piece itself is the minimum
+    // (the distance only grows from it towards the piece's ends, so it beats the kinks
+    // there, and comparing values would bring back the sqrt(σ) noise).
+    std::vector<const Sample*> seeds(5, nullptr);  // per piece, the sample nearest θ0
+    std::vector<const Sample*> all;
+    for (const Sample& x : s) all.push_back(&x);
+    for (const auto& [left, right] : kinks) {
+      all.push_back(&left);
+      all.push_back(&right);
+    }
+    for (const Sample* x : all) {
+      const Sample*& seed = seeds[x->piece];
+      if (!seed || std::abs(x->theta - theta0) < std::abs(seed->theta - theta0)) seed = x;
+    }
+    const Real arc = std::max((s.back().x - s.front().x).norm(), Real(1e-9));
+    const V* best = nullptr;
+    V stationary[5];
+    for (int piece = 0; piece < 5; ++piece) {
+      if (!seeds[piece]) continue;
+      Carrier k;
+      if (!make_carrier(piece, seeds[piece]->x, c, &k)) continue;
+      const Real Phi = std::min(Real(1.2), std::atan(arc / k.a));
+      V& x = stationary[piece];
+      if (!carrier_minimum(k, Phi, &x)) continue;
+      const bool on_piece = piece == 0 ? in_arena(x) : in_arena(x) && margin(x) >= 0.0L;
+      if (on_piece && (!best || dist2(x) < dist2(*best))) best = &x;
+    }
+    if (best) {
+      *out = *best;
+      return true;
+    }
+    // Otherwise the minimum is at a kink (taken on its arena side, exactly on the edge), or
+    // beyond the window.
+    const Sample* end = dist2(s.front().x) < dist2(s.back().x) ? &s.front() : &s.back();
+    const Sample* pick = end;
+    for (const auto& [left, right] : kinks) {
+      const Sample* kink = left.piece != 0 ? &left : &right;
+      if (dist2(kink->x) < dist2(pick->x)) pick = kink;
+    }
+    if (pick == end && !accept_ends) return false;
+    *out = pick->x;
+    return true;
+  }
+  const Game* game_;
+  Vec2 p0_, e0_;
   Real W_, H_;
   V d_;
   Real rs_, k_, km1_, r_;
@@ -371,17 +725,18 @@ class BruteT {
 };
 
 using Brute = BruteT<double>;
-using BruteX = BruteT<long double>;
 
 /// Random cases following the brief: k = 1 exactly, k → 1⁺, k up to 3; r = 0 and r up to
 /// 0.6; evaders anywhere, on edges and near corners; pairs almost touching.
 class CaseGenerator {
  public:
   enum class Radius { mixed, zero, positive };
+  /// `equal`: k = 1 exactly in every case (the open, hyperbola-bounded regions).
+  enum class Speed { mixed, equal };
 
   explicit CaseGenerator(std::uint64_t seed, bool other_arenas = true,
-                         Radius radius = Radius::mixed)
-      : rng_(seed), other_arenas_(other_arenas), radius_(radius) {}
+                         Radius radius = Radius::mixed, Speed speed = Speed::mixed)
+      : rng_(seed), other_arenas_(other_arenas), radius_(radius), speed_(speed) {}
 
   double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
 
@@ -399,6 +754,7 @@ class CaseGenerator {
           : kp < 0.23 ? 3.0
           : kp < 0.28 ? 1.0 + uniform(0.0, 0.01)
                       : uniform(1.0, 3.0);
+    if (speed_ == Speed::equal) c.k = 1.0;
     const double rp = uniform(0, 1);
     c.r = rp < 0.4 ? 0.0 : rp < 0.43 ? 0.6 : uniform(0.0, 0.6);
     if (radius_ == Radius::zero) c.r = 0.0;
@@ -443,6 +799,7 @@ class CaseGenerator {
   std::mt19937_64 rng_;
   bool other_arenas_;
   Radius radius_;
+  Speed speed_;
 };
 
 /// Collects failures, reporting the first few in full.
@@ -454,14 +811,32 @@ struct FailureLog {
   }
 };
 
+// The brute-force comparison: ≥ 10,000 cases in all (the model's promise), of which an explicit
+// family with k = 1 exactly and r > 0, where D is bounded by one branch of a hyperbola and
+// is open towards the arena edges.
+constexpr int kCasesWithoutRadius = 5000;
+constexpr int kCasesWithRadius = 6000;
+constexpr int kCasesEqualSpeedsWithRadius = 2000;
+static_assert(kCasesWithoutRadius + kCasesWithRadius + kCasesEqualSpeedsWithRadius >= 10000);
+
+// x* to 1e-9 m, as the model promises: the polished brute force is good to ~1e-12 m (see
+// BruteT), so the whole tolerance is the library's.
+constexpr double kTargetTolerance = 1e-9;
+// The escape point to 1e-9 m too: the brute force's arc ends come from bisection on the sign
+// of the margin, which is sharp wherever the arc crosses ∂D at a fair angle (cases where it
+// nearly grazes ∂D are the tangent band, skipped); in double it agrees with the same search
+// in long double to 7e-13 m on every case here.
+constexpr double kEscapeTolerance = 1e-9;
+
 /// Runs `cases` random cases against the brute force (see the file comment) and reports every
 /// disagreement, counted by kind.
-void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Radius radius) {
+void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Radius radius,
+                               CaseGenerator::Speed speed = CaseGenerator::Speed::mixed) {
   constexpr double kTangentBand = 1e-8;  // |max margin on the safe arc| below this: skipped
-  CaseGenerator gen(seed, true, radius);
+  CaseGenerator gen(seed, true, radius, speed);
   FailureLog log;
   int skipped = 0, escaping = 0, caught = 0, k_one = 0, k_near_one = 0, touching = 0,
-      off_default = 0, on_edge = 0;
+      off_default = 0, on_edge = 0, equal_speed_radius = 0, equal_speed_radius_touching = 0;
   int missed_escape = 0, false_escape = 0, bad_escape_point = 0, infeasible_target = 0,
       suboptimal_target = 0, other_target = 0, bad_spse = 0;
   double worst_target = 0.0, worst_escape = 0.0;
@@ -471,9 +846,12 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
     const Scenario sc = scenario_of(c);
     ASSERT_NO_THROW(validate(sc)) << describe(c);
     const Game game(sc);
+    const bool close = (c.e - c.p).norm() - c.r < 1e-2;
     k_one += c.k == 1.0;
     k_near_one += c.k > 1.0 && c.k < 1.0 + 1e-5;
-    touching += (c.e - c.p).norm() - c.r < 1e-2;
+    touching += close;
+    equal_speed_radius += c.k == 1.0 && c.r > 0.0;
+    equal_speed_radius_touching += c.k == 1.0 && c.r > 0.0 && close;
     off_default += c.setup.width != 5.0 || c.setup.d.y() != 2.5;
     on_edge +=
         c.e.x() == 0.0 || c.e.y() == 0.0 || c.e.x() == c.setup.width || c.e.y() == c.setup.height;
@@ -503,7 +881,7 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
       worst_escape = std::max(worst_escape, err);
       const bool feasible =
           game.in_safe_house(intent.target, 1e-9) && brute.margin_of(intent.target) >= -1e-9;
-      if (err > 1e-6 || !feasible) {
+      if (err > kEscapeTolerance || !feasible) {
         ++bad_escape_point;
         log.add("escape target " + fmt(intent.target) + " (margin " +
                 fmt(brute.margin_of(intent.target)) +
@@ -518,20 +896,22 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
       }
     } else {
       ++caught;
-      Vec2 ref = brute.target();
-      double err = (intent.target - ref).norm();
-      if (err > 2e-7) {  // confirm in extended precision
-        ref = BruteX(game, c.p, c.e).target();
-        err = (intent.target - ref).norm();
-      }
+      const Vec2 ref = brute.target();
+      const double err = (intent.target - ref).norm();
       worst_target = std::max(worst_target, err);
       const bool feasible =
           brute.arena_contains(intent.target, 1e-9) && brute.margin_of(intent.target) >= -1e-9;
-      const double ref_dist = (ref - c.setup.d).norm();
-      const double got_dist = (intent.target - c.setup.d).norm();
-      if (err > 1e-6 || !feasible) {
+      // Distances in long double, so that the 1e-10 m comparison is not rounding. (The r = 0
+      // closed form gives away up to ~6e-11 m of distance to rounding when k − 1 ~ 1e-6 and p
+      // almost touches e, where 1/(k² − 1) is large.)
+      const Eigen::Matrix<long double, 2, 1> dl = c.setup.d.cast<long double>();
+      const double ref_dist = static_cast<double>((ref.cast<long double>() - dl).norm());
+      const double got_dist = static_cast<double>((intent.target.cast<long double>() - dl).norm());
+      // x* must be in D ∩ X, never farther from d than the brute-force minimiser (which is in
+      // D ∩ X, so it bounds the true minimum from above), and at it.
+      if (!feasible || got_dist > ref_dist + 1e-10 || err > kTargetTolerance) {
         ++(!feasible                     ? infeasible_target
-           : got_dist > ref_dist + 1e-12 ? suboptimal_target
+           : got_dist > ref_dist + 1e-10 ? suboptimal_target
                                          : other_target);
         log.add("x* " + fmt(intent.target) + " (margin " + fmt(brute.margin_of(intent.target)) +
                 ", |x*-d| = " + fmt(got_dist) + "), brute force " + fmt(ref) +
@@ -550,28 +930,43 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
                           << bad_escape_point << " wrong escape points, " << infeasible_target
                           << " x* outside D ∩ X, " << suboptimal_target
                           << " x* farther from d than the brute-force minimiser, " << other_target
-                          << " other x* mismatches, " << bad_spse << " spse_value mismatches";
+                          << " other x* mismatches (> " << kTargetTolerance << " m), " << bad_spse
+                          << " spse_value mismatches";
   // The tangent band is a small fraction, and the mix really covers the cases asked for.
   EXPECT_LT(skipped, cases / 200) << skipped << " near-tangent cases skipped";
   EXPECT_GT(caught, cases / 4);
   EXPECT_GT(escaping, cases / 20);
   EXPECT_GT(k_one, cases / 20);
-  EXPECT_GT(k_near_one, cases / 20);
+  if (speed == CaseGenerator::Speed::equal) {
+    EXPECT_EQ(equal_speed_radius, cases);
+  } else {
+    EXPECT_GT(k_near_one, cases / 20);
+  }
   EXPECT_GT(touching, cases / 10);
   EXPECT_GT(off_default, cases / 5);
   EXPECT_GT(on_edge, cases / 5);
   std::printf(
-      "[ oracle   ] %d cases: %d caught, %d escaping, %d near-tangent skipped; worst "
-      "x* error %.3g m, worst escape-point error %.3g m\n",
-      cases, caught, escaping, skipped, worst_target, worst_escape);
+      "[ oracle   ] %d cases (%d with k = 1 and r > 0, %d of them almost touching): %d caught, "
+      "%d escaping, %d near-tangent skipped; worst x* error %.3g m, worst escape-point error "
+      "%.3g m\n",
+      cases, equal_speed_radius, equal_speed_radius_touching, caught, escaping, skipped,
+      worst_target, worst_escape);
 }
 
 TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithoutCaptureRadius) {
-  check_against_brute_force(0x5e7717e1ULL, 5000, CaseGenerator::Radius::zero);
+  check_against_brute_force(0x5e7717e1ULL, kCasesWithoutRadius, CaseGenerator::Radius::zero);
 }
 
 TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithCaptureRadius) {
-  check_against_brute_force(0x5e7717e2ULL, 6000, CaseGenerator::Radius::positive);
+  check_against_brute_force(0x5e7717e2ULL, kCasesWithRadius, CaseGenerator::Radius::positive);
+}
+
+TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithEqualSpeedsAndCaptureRadius) {
+  // k = 1 with r > 0: D is the side of a hyperbola branch around e (foci p and e), unbounded,
+  // so the arena always clips it; with |e − p| just above r the branch's vertex sits almost
+  // at e and the region is very sharp there.
+  check_against_brute_force(0x5e7717e3ULL, kCasesEqualSpeedsWithRadius,
+                            CaseGenerator::Radius::positive, CaseGenerator::Speed::equal);
 }
 
 TEST(EvaderModelOracle, BoundaryDistanceMatchesRootOfMargin) {
