@@ -17,6 +17,11 @@ struct EvaderState {
   Vec2 position;  ///< frozen at the capture point once captured
   EvaderStatus status = EvaderStatus::free;
   double event_time = 0.0;  ///< time of capture or escape
+  /// Captured on an open-loop leg (not by the one-on-one pursuit of this evader) with a
+  /// closest approach within robust_capture_depth of r: a capture that the continuous game
+  /// may not have. With r = 0 every such capture is one (coincidence). The planner never
+  /// ranks a node by one; reports flag it.
+  bool knife_edge = false;
 };
 
 /// Positions and statuses of every player at one instant: the state x of SPEC §4.

@@ -73,6 +73,10 @@ struct Game {
   double epsilon;         ///< 1e-9·max(W, H): capture tolerance of SPEC §2
   double time_step;
   double time_limit;
+  /// Local error allowed per integration step, metres (docs/model.md, "Simulation in
+  /// continuous time"): 1e-8·max(W, H) for everything Sentinel reports; the planner's own
+  /// copy may use a looser one (PlannerSettings::integration_tolerance).
+  double integration_tolerance;
 
   explicit Game(const Scenario& scenario);
 

@@ -2,8 +2,10 @@
 // step, escapes, and the drivers that steer the pursuer.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,9 +28,15 @@ struct PursuerCommand {
   /// The evader this command pursues one-on-one, or -1. Both head for its x*, which then
   /// stays put (SPEC §3), so its heading needs no mid-step re-evaluation.
   int chased_evader = -1;
+  /// Names the leg this command belongs to (a waypoint, a chase, a trajectory segment): the
+  /// integrator restarts its step size with every new leg, so that a path flown leg by leg
+  /// and in one run take the very same steps.
+  std::uint64_t leg = 0;
 };
 
-/// Steers the pursuer. Called once per step with the evaders' current intents.
+/// Steers the pursuer. Called once per step, with the evaders' current intents after every
+/// capture, escape or change of pursuit and the held intent of the evader pursued one-on-one;
+/// between those events the other entries may be stale (no driver decides on them then).
 class PursuerDriver {
  public:
   virtual ~PursuerDriver() = default;
@@ -88,6 +96,13 @@ class PolicyDriver final : public PursuerDriver {
 PursuerCommand chase_command(const Game& game, const GameState& state,
                              std::span<const EvaderIntent> intents, int evader);
 
+/// The waypoint that captures `evader` robustly with an open-loop straight flight: the
+/// one-on-one minimax pursuit (straight for x*) flown on past the capture until the pursuer is
+/// 2·robust_capture_depth inside r of the captured evader, so that a replay from a slightly
+/// different state still captures it. Nothing when the evader is not free, can escape, r = 0
+/// (a capture is then a coincidence, never robust), or the line never comes that close.
+std::optional<Vec2> chase_waypoint(const Game& game, const GameState& state, int evader);
+
 /// Players' positions sampled at every simulation step.
 struct Trajectory {
   std::vector<double> t;
@@ -97,14 +112,32 @@ struct Trajectory {
   void record(const GameState& state);
 };
 
+/// What the integrator carries from one step to the next within a leg: the step length to try
+/// and the intents already computed at the current state (the last stage of a step is the
+/// first of the next).
+struct StepMemory {
+  double hint = 0.0;
+  bool settle_escapes = false;  ///< see RunOptions::settle_escapes
+  std::vector<EvaderIntent> intents;
+  std::vector<bool> fresh;
+};
+
 struct RunOptions {
   /// After the driver completes, keep simulating (pursuer holding still) until no evader is
   /// free, so that escaping evaders are seen to reach the safe house.
   bool until_game_over = false;
-  /// Let a step run to its event while every free evader moves straight (exact, and
-  /// identical up to rounding to stepping). Used by the value search, not for trajectories.
+  /// Let steps grow past the scenario's time_step (the error control alone bounds them).
+  /// Used by the value search; trajectories are sampled at time_step at least.
   bool fast_forward = false;
+  /// Mark an evader escaped as soon as it can escape, instead of flying it to the safe house:
+  /// it can be neither caught nor stopped (SPEC §3), so outcomes are the same and only its
+  /// escape time differs. Used by the value search, never for reported games.
+  bool settle_escapes = false;
   Trajectory* trajectory = nullptr;  ///< records every step when set
+  /// Called after every step with the state and the step memory (whose fresh intents are the
+  /// evader model at that state); returning false ends the run there.
+  std::function<bool(const GameState&, const StepMemory&)>
+      monitor;  ///< records every step when set
 };
 
 /// Integrates the game (SPEC §2).
@@ -116,12 +149,17 @@ class Simulator {
   /// left as it is in `out`.
   void intents(const GameState& state, std::vector<EvaderIntent>& out, int keep = -1) const;
 
-  /// One step of at most `max_duration`: all players move straight; the step ends early at
-  /// the first capture, escape, or evader arrival at its target, found exactly. Returns the
+  /// One integration step of at most `max_duration` (docs/model.md, "Simulation in continuous
+  /// time"): the pursuer moves straight; the evader chased one-on-one (`command.chased_evader`,
+  /// whose intent `intents` holds) and evaders whose target does not move run straight; every
+  /// other free evader is integrated under error control, its intent computed here. The step
+  /// ends early at the first capture, escape, or arrival of a straight mover at its target,
+  /// found exactly (straight movers) or on the step's continuous extension. Returns the
   /// duration; `command_completed` tells whether the command's own max_duration was reached.
+  /// `memory`, when given, carries the step size and stage intents to the next step.
   double step(GameState& state, const PursuerCommand& command,
-              std::span<const EvaderIntent> intents, double max_duration,
-              bool& command_completed) const;
+              std::span<const EvaderIntent> intents, double max_duration, bool& command_completed,
+              StepMemory* memory = nullptr) const;
 
   /// Runs `driver` until it completes, the game is over or the time limit is reached.
   void run(GameState& state, PursuerDriver& driver, const RunOptions& options = {}) const;
@@ -131,6 +169,11 @@ class Simulator {
  private:
   const Game& game_;
 };
+
+/// How deep inside the capture radius an open-loop capture must go to count as robust: a
+/// capture on a waypoint leg whose closest approach stays within this of r is a knife-edge
+/// (EvaderState::knife_edge), which the continuous game may decide either way.
+double robust_capture_depth(const Game& game);
 
 /// First time t in [0, horizon] at which |rel + t·velocity| ≤ radius (or the closest approach
 /// when it comes within radius + tolerance without crossing); +∞ when none.

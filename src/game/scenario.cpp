@@ -121,6 +121,7 @@ Game::Game(const Scenario& sc)
       capture_radius(sc.pursuer.capture_radius),
       epsilon(1e-9 * sc.arena.scale()),
       time_step(sc.simulation.time_step),
-      time_limit(sc.simulation.time_limit) {}
+      time_limit(sc.simulation.time_limit),
+      integration_tolerance(1e-9 * sc.arena.scale()) {}
 
 }  // namespace sentinel

@@ -1,4 +1,5 @@
 // Pursuer drivers: waypoints, time-sampled trajectories, and the one-by-one policy.
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -21,6 +22,7 @@ bool WaypointDriver::command(const Game& game, const GameState& state,
   out.straight_until_event = false;
   out.has_arrival = true;
   out.arrival = waypoints_[next_];
+  out.leg = next_ + 1;
   return true;
 }
 
@@ -63,6 +65,7 @@ bool TrajectoryDriver::command(const Game&, const GameState& state, std::span<co
   out.velocity = (positions_[j + 1] - positions_[j]) / span;
   out.max_duration = times_[j + 1] - t;
   out.straight_until_event = false;
+  out.leg = j + 1;
   return true;
 }
 
@@ -77,7 +80,39 @@ PursuerCommand chase_command(const Game& game, const GameState& state,
   out.max_duration = length / game.pursuer_speed;
   out.straight_until_event = state.free_count() == 1;
   out.chased_evader = evader;
+  out.leg = (std::uint64_t{1} << 32) + static_cast<std::uint64_t>(evader);
   return out;
+}
+
+std::optional<Vec2> chase_waypoint(const Game& game, const GameState& state, int evader) {
+  const EvaderState& target = state.evaders[evader];
+  if (target.status != EvaderStatus::free || game.capture_radius <= 0.0) return std::nullopt;
+  const EvaderIntent intent = evader_intent(game, state.pursuer, target.position);
+  if (intent.escaping) return std::nullopt;
+  // Both head for x*, which stays put (SPEC §3): the evader arrives there after T_e (and waits
+  // if x* is inside D, on an arena edge), the pursuer comes within r of it at the capture.
+  const Vec2 p = state.pursuer, e = target.position, x = intent.target;
+  const double to_x = (x - p).norm();
+  if (!(to_x > 0.0)) return std::nullopt;
+  const Vec2 u_p = (x - p) / to_x;
+  const double t_e = (x - e).norm() / game.evader_speed;
+  const Vec2 v_e = t_e > 0.0 ? Vec2((x - e) / t_e) : Vec2::Zero();
+  double t_c = first_contact_time(e - p, v_e - game.pursuer_speed * u_p, game.capture_radius,
+                                  game.epsilon, t_e);
+  if (!std::isfinite(t_c)) t_c = std::max((to_x - game.capture_radius) / game.pursuer_speed, t_e);
+  const Vec2 c = e + std::min(t_c, t_e) * v_e;  // the capture point
+  const Vec2 p_c = p + game.pursuer_speed * t_c * u_p;
+  // Fly on past the capture until the pursuer is 2·depth inside r of the captured evader: a
+  // replay that starts from a slightly different state still captures it (docs/model.md).
+  const double inner = game.capture_radius - 2.0 * robust_capture_depth(game);
+  if (inner <= 0.0) return std::nullopt;
+  const Vec2 rel = p_c - c;
+  const double b = rel.dot(u_p), cc = rel.squaredNorm() - inner * inner;
+  const double disc = b * b - cc;
+  if (disc < 0.0) return std::nullopt;         // the line never comes that close: no robust capture
+  const double beyond = -b - std::sqrt(disc);  // both roots > 0 when approaching, < 0 if not
+  if (beyond < 0.0 || game.pursuer_speed * t_c + beyond > to_x + game.epsilon) return std::nullopt;
+  return Vec2(p_c + beyond * u_p);
 }
 
 bool PolicyDriver::command(const Game& game, const GameState& state,

@@ -1,5 +1,16 @@
-// The game integrator of SPEC §2.
+// The game integrator of SPEC §2 (docs/model.md, "Simulation in continuous time").
+//
+// Within one pursuer command the pursuer moves on a straight line at constant velocity, and
+// each free evader, ignoring the others, follows ė = vE·(target − e)/|target − e| with its target
+// recomputed from the current positions (SPEC §3). So the evaders are independent given the
+// pursuer's line, and the simulator integrates them with an error-controlled Dormand–Prince
+// 5(4) pair (Hairer, Nørsett & Wanner, Solving ODEs I, §II.4–5; local error per step below
+// Game::integration_tolerance), locating captures inside a step on its continuous extension.
+// Evaders whose target does not move during the step run straight and their events have closed
+// forms: the evader chased one-on-one (its x* stays put while both head for it, SPEC §3) and an
+// escaping evader in its last step before the safe house.
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -8,8 +19,160 @@
 
 namespace sentinel {
 namespace {
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Dormand–Prince 5(4) (DOPRI5): nodes, stages, the fifth-order weights (equal to the last
+// stage row, so the last stage is f at the new point), the error weights (fifth minus fourth
+// order) and the coefficients of the fourth-order continuous extension.
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                 a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                 a76 = 11.0 / 84;
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                 e6 = 22.0 / 525, e7 = -1.0 / 40;
+constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
+                 d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
+                 d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
+
+Vec2 clamp_to(const Arena& arena, const Vec2& x) {
+  return {std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)};
 }
+
+/// The velocity of a free evader with the given intent (SPEC §2: always at full speed).
+Vec2 velocity_of(const Game& game, const EvaderIntent& intent) {
+  return game.evader_speed * intent.heading;
+}
+
+/// The evader's intent at e against a pursuer at p (SPEC §3). Inside the capture disk, where
+/// the model is undefined, the pursuer is moved out to just beyond r along the same line, so
+/// that the field stays continuous through a capture that happens inside a step.
+EvaderIntent guarded_intent(const Game& game, const Vec2& p, const Vec2& e) {
+  const Vec2 away = e - p;
+  const double distance = away.norm(), guard = game.capture_radius + game.epsilon;
+  if (distance > guard) return evader_intent(game, p, e);
+  const Vec2 pursuer =
+      distance > 0.0 ? Vec2(e - (guard / distance) * away) : Vec2(e - Vec2(guard, 0.0));
+  return evader_intent(game, pursuer, e);
+}
+
+/// One evader integrated over a step: the stages, the fifth-order end point and its error.
+struct OdeEvader {
+  OdeEvader(int i, const Vec2& e) : index(i), start(e) {
+    k.fill(Vec2::Zero());
+    end = r2 = r3 = r4 = r5 = Vec2::Zero();
+  }
+  int index;
+  Vec2 start;
+  std::array<Vec2, 7> k;
+  Vec2 end;
+  EvaderIntent end_intent{};  ///< at `end`, from the last stage (first-same-as-last)
+  /// Coefficients of the continuous extension y(θ) = r1 + θ(r2 + (1−θ)(r3 + θ(r4 + (1−θ)r5))).
+  Vec2 r2, r3, r4, r5;
+
+  Vec2 at(double theta) const {
+    const double rest = 1.0 - theta;
+    return start + theta * (r2 + rest * (r3 + theta * (r4 + rest * r5)));
+  }
+};
+
+/// Takes one Dormand–Prince step of length h for `ev` (pursuer at p0 + v·t), its first stage
+/// k[0] given; returns the norm of the local error estimate.
+double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, OdeEvader& ev) {
+  const auto f = [&](double t, const Vec2& e) {
+    return velocity_of(game, guarded_intent(game, p0 + t * v, e));
+  };
+  auto& k = ev.k;
+  const Vec2& y = ev.start;
+  k[1] = f(c2 * h, y + h * (a21 * k[0]));
+  k[2] = f(c3 * h, y + h * (a31 * k[0] + a32 * k[1]));
+  k[3] = f(c4 * h, y + h * (a41 * k[0] + a42 * k[1] + a43 * k[2]));
+  k[4] = f(c5 * h, y + h * (a51 * k[0] + a52 * k[1] + a53 * k[2] + a54 * k[3]));
+  k[5] = f(h, y + h * (a61 * k[0] + a62 * k[1] + a63 * k[2] + a64 * k[3] + a65 * k[4]));
+  ev.end = y + h * (a71 * k[0] + a73 * k[2] + a74 * k[3] + a75 * k[4] + a76 * k[5]);
+  ev.end_intent = guarded_intent(game, p0 + h * v, ev.end);
+  k[6] = velocity_of(game, ev.end_intent);
+  const Vec2 error = h * (e1 * k[0] + e3 * k[2] + e4 * k[3] + e5 * k[4] + e6 * k[5] + e7 * k[6]);
+  return error.norm();
+}
+
+void prepare_dense_output(double h, OdeEvader& ev) {
+  const auto& k = ev.k;
+  ev.r2 = ev.end - ev.start;
+  ev.r3 = h * k[0] - ev.r2;
+  ev.r4 = ev.r2 - h * k[6] - ev.r3;
+  ev.r5 = h * (d1 * k[0] + d3 * k[2] + d4 * k[3] + d5 * k[4] + d6 * k[5] + d7 * k[6]);
+}
+
+/// The first θ ∈ (0, 1] at which the evader comes within `radius` of the pursuer on the step's
+/// continuous extension, or +∞. The relative motion over one step is close to straight, so the
+/// closest approach between samples is found on the chord and then polished.
+double first_capture_on_extension(const OdeEvader& ev, const Vec2& p0, const Vec2& v, double h,
+                                  double radius) {
+  const auto gap = [&](double theta) { return Vec2(p0 + (theta * h) * v - ev.at(theta)); };
+  const auto inside = [&](double theta) { return gap(theta).squaredNorm() <= radius * radius; };
+  const auto first_crossing = [&](double lo, double hi) {  // !inside(lo), inside(hi)
+    for (int i = 0; i < 60 && hi - lo > 1e-16; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (inside(mid) ? hi : lo) = mid;
+    }
+    return hi;
+  };
+  constexpr int kSamples = 16;
+  double previous = 0.0;
+  Vec2 previous_gap = gap(0.0);
+  for (int j = 1; j <= kSamples; ++j) {
+    const double theta = static_cast<double>(j) / kSamples;
+    const Vec2 g = gap(theta);
+    if (g.squaredNorm() <= radius * radius) return first_crossing(previous, theta);
+    // A grazing approach between two samples (the path between them is all but straight):
+    // minimise the distance on that interval by golden-section search.
+    const Vec2 chord = g - previous_gap;
+    const double c2n = chord.squaredNorm();
+    const double s = c2n > 0.0 ? std::clamp(-previous_gap.dot(chord) / c2n, 0.0, 1.0) : 0.0;
+    if ((previous_gap + s * chord).norm() <= radius + 0.1 * std::sqrt(c2n)) {
+      constexpr double kGolden = 0.381966011250105;  // (3 − √5)/2
+      double lo = previous, hi = theta;
+      for (int i = 0; i < 80 && hi - lo > 1e-16; ++i) {
+        const double a = lo + kGolden * (hi - lo), b = hi - kGolden * (hi - lo);
+        if (gap(a).squaredNorm() < gap(b).squaredNorm())
+          hi = b;
+        else
+          lo = a;
+      }
+      const double closest = 0.5 * (lo + hi);
+      if (inside(closest)) return first_crossing(previous, closest);
+    }
+    previous = theta;
+    previous_gap = g;
+  }
+  return kInf;
+}
+
+/// For a re-step that ended short of a capture estimated on a longer step: the crossing a
+/// sliver past the end, on the continuous extension (θ ∈ (1, 1 + 1e-3]), or +∞ when it is not
+/// that close (the next step then finds it).
+double crossing_just_past_end(const OdeEvader& ev, const Vec2& p0, const Vec2& v, double h,
+                              double radius) {
+  const auto inside = [&](double theta) {
+    return Vec2(p0 + (theta * h) * v - ev.at(theta)).squaredNorm() <= radius * radius;
+  };
+  double lo = 1.0, hi = 1.0 + 1e-3;
+  if (!inside(hi)) return kInf;
+  for (int i = 0; i < 60 && hi - lo > 1e-16; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (inside(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+}  // namespace
 
 double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, double tolerance,
                           double horizon) {
@@ -35,6 +198,10 @@ double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, 
   return closest <= radius + tolerance ? t_closest : kInf;
 }
 
+double robust_capture_depth(const Game& game) {
+  return 1e-5 * game.arena.scale();
+}
+
 void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out, int keep) const {
   out.resize(state.evaders.size());
   for (std::size_t i = 0; i < state.evaders.size(); ++i) {
@@ -49,69 +216,182 @@ void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out, 
 
 double Simulator::step(GameState& state, const PursuerCommand& command,
                        std::span<const EvaderIntent> intents, double max_duration,
-                       bool& command_completed) const {
+                       bool& command_completed, StepMemory* memory) const {
   const Game& g = game_;
   const std::size_t n = state.evaders.size();
-  double h = std::min({max_duration, command.max_duration, g.time_limit - state.time});
-  h = std::max(h, 0.0);
-
-  // Evader headings by the midpoint rule: each free evader's intent is re-evaluated at the
-  // predicted mid-step state and held over the whole step, so every motion stays a straight
-  // segment (exact event detection) while the error is O(dt²) instead of Euler's O(dt): at
-  // the default 0.05 s capture distances are within ~1e-5 m of the converged ones.
-  boost::container::small_vector<Vec2, 6> velocity(n, Vec2::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (state.evaders[i].status != EvaderStatus::free) continue;
-    const Vec2 to_target = intents[i].target - state.evaders[i].position;
-    const double distance = to_target.norm();
-    if (distance <= g.epsilon) continue;
-    velocity[i] = (g.evader_speed / distance) * to_target;
-    h = std::min(h, distance / g.evader_speed);  // arrival at the target ends the step
+  const double h_max =
+      std::max(std::min({max_duration, command.max_duration, g.time_limit - state.time}), 0.0);
+  double h = std::min(h_max, memory && memory->hint > 0.0 ? memory->hint : h_max);
+  if (memory && memory->intents.size() != n) {
+    memory->intents.assign(n, EvaderIntent{});
+    memory->fresh.assign(n, false);
   }
-  const Vec2 pursuer_mid = state.pursuer + 0.5 * h * command.velocity;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (velocity[i].isZero() || static_cast<int>(i) == command.chased_evader) continue;
-    const Vec2 evader_mid = state.evaders[i].position + 0.5 * h * velocity[i];
-    if ((evader_mid - pursuer_mid).norm() <= g.capture_radius) continue;
-    const Vec2 to_target = evader_intent(g, pursuer_mid, evader_mid).target - evader_mid;
-    const double distance = to_target.norm();
-    if (distance > g.epsilon) velocity[i] = (g.evader_speed / distance) * to_target;
-  }
+  const Vec2 p0 = state.pursuer, v = command.velocity;
 
-  // The earliest capture or escape inside the step, exactly: all motion is straight.
-  double tau = h;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (state.evaders[i].status != EvaderStatus::free) continue;
-    const Vec2& e = state.evaders[i].position;
-    tau = std::min(tau, first_contact_time(e - state.pursuer, velocity[i] - command.velocity,
-                                           g.capture_radius, g.epsilon, tau));
-    tau = std::min(
-        tau, first_contact_time(e - g.safe_center, velocity[i], g.safe_radius, g.epsilon, tau));
-  }
-  command_completed = tau >= command.max_duration;
-
-  // Every player stays in X (SPEC §1): targets are in X, so only rounding could leave it.
-  const auto inside = [&](const Vec2& x) {
-    return Vec2(std::clamp(x.x(), 0.0, g.arena.width), std::clamp(x.y(), 0.0, g.arena.height));
-  };
-  if (command_completed && command.has_arrival)
-    state.pursuer = command.arrival;
-  else
-    state.pursuer = inside(state.pursuer + tau * command.velocity);
-  for (std::size_t i = 0; i < n; ++i)
-    if (state.evaders[i].status == EvaderStatus::free)
-      state.evaders[i].position = inside(state.evaders[i].position + tau * velocity[i]);
-  state.time += tau;
-
-  // Statuses at the step's end. A capture and an escape at the same instant count as a
-  // capture (SPEC §2).
-  const bool out_of_time = state.time >= g.time_limit;
+  // Straight movers: the chased evader (held x*), evaders at their target, and escaping
+  // evaders out of the pursuer's reach for this step: an evader that can escape can be neither
+  // caught nor stopped (SPEC §3), so its own path changes no outcome and it is re-aimed at its
+  // current escape point each step (near the pursuer it is integrated like the others, so
+  // that even a knife-edge escape is decided by its true path). A straight mover's arrival at
+  // its target ends the step.
+  const double reach = (g.pursuer_speed + g.evader_speed) * h + g.capture_radius + g.epsilon;
+  boost::container::small_vector<Vec2, 6> straight(n, Vec2::Zero());
+  boost::container::small_vector<bool, 6> is_straight(n, false);
+  boost::container::small_vector<OdeEvader, 6> ode;
   for (std::size_t i = 0; i < n; ++i) {
     EvaderState& ev = state.evaders[i];
     if (ev.status != EvaderStatus::free) continue;
-    if ((ev.position - state.pursuer).norm() <= g.capture_radius + g.epsilon) {
+    const bool chased = static_cast<int>(i) == command.chased_evader;
+    // The chased evader's intent is the held one; the others' is computed here (or known from
+    // the last stage of the previous step, which ended at this very state).
+    const EvaderIntent intent = chased                       ? intents[i]
+                                : memory && memory->fresh[i] ? memory->intents[i]
+                                                             : evader_intent(g, p0, ev.position);
+    if (intent.escaping && memory && memory->settle_escapes && !chased) {
+      // It escapes whatever happens next (SPEC §3): settled now, when only the outcome matters.
+      ev.status = EvaderStatus::escaped;
+      ev.event_time = state.time;
+      continue;
+    }
+    const Vec2 to_target = intent.target - ev.position;
+    const double distance = to_target.norm();
+    const bool out_of_reach = (ev.position - p0).squaredNorm() > reach * reach;
+    const bool escaping_freely =
+        intent.escaping && (out_of_reach || (ev.position - g.safe_center).norm() - g.safe_radius <=
+                                                g.evader_speed * h);
+    if (chased || escaping_freely) {
+      is_straight[i] = true;
+      if (distance > g.epsilon) {
+        straight[i] = (g.evader_speed / distance) * to_target;
+        h = std::min(h, distance / g.evader_speed);
+      }
+    } else {
+      ode.emplace_back(static_cast<int>(i), ev.position);
+      ode.back().k[0] = velocity_of(g, intent);
+    }
+  }
+
+  // Error-controlled step for the others (the step only shrinks from h).
+  const double tolerance = g.integration_tolerance;
+  double growth = 5.0;
+  if (!ode.empty()) {
+    for (int attempt = 0;; ++attempt) {
+      double error = 0.0;
+      for (OdeEvader& e : ode) error = std::max(error, dopri_step(g, p0, v, h, e));
+      const double ratio = error / tolerance;
+      const double factor = ratio > 0.0 ? 0.9 * std::pow(ratio, -0.2) : 5.0;
+      if (ratio <= 1.0 || h <= 1e-12 * (1.0 + state.time) || attempt == 60) {
+        growth = std::clamp(factor, 0.2, 5.0);
+        break;
+      }
+      h *= std::clamp(factor, 0.1, 0.9);
+    }
+  }
+
+  // The earliest capture or escape inside the step, exactly for straight movers and on the
+  // continuous extension for the others.
+  double tau = h;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_straight[i] || state.evaders[i].status != EvaderStatus::free) continue;
+    const Vec2& e = state.evaders[i].position;
+    tau = std::min(tau,
+                   first_contact_time(e - p0, straight[i] - v, g.capture_radius, g.epsilon, tau));
+    tau = std::min(
+        tau, first_contact_time(e - g.safe_center, straight[i], g.safe_radius, g.epsilon, tau));
+  }
+  // A capture found inside the step is re-stepped to: the continuous extension is accurate
+  // only where its stages are, and those past the capture follow the guarded field. Each
+  // re-step ends at the last estimate, so the stages close in on the event (two or three
+  // rounds bring it to the step's end).
+  const double straight_tau = tau;
+  int captured_on_extension = -1;  // the evader whose capture ends the step, if any
+  const auto ode_capture = [&](double length) {
+    double first = length;
+    captured_on_extension = -1;
+    for (OdeEvader& e : ode) {
+      if ((e.start - p0).squaredNorm() > reach * reach) continue;
+      prepare_dense_output(length, e);
+      const double at =
+          length * first_capture_on_extension(e, p0, v, length, g.capture_radius + g.epsilon);
+      if (at < first || (at <= first && captured_on_extension < 0 && std::isfinite(at))) {
+        first = at;
+        captured_on_extension = e.index;
+      }
+    }
+    return first;
+  };
+  double ode_tau = ode_capture(h);
+  for (int round = 0; round < 4 && ode_tau < std::min(h, straight_tau); ++round) {
+    const int estimated = captured_on_extension;
+    h = ode_tau;
+    for (OdeEvader& e : ode) dopri_step(g, p0, v, h, e);
+    ode_tau = ode_capture(h);
+    if (captured_on_extension < 0) {
+      // The re-step ends short of the crossing: a sliver further on (possibly only rounding
+      // away), or else left to the next step.
+      for (const OdeEvader& e : ode)
+        if (e.index == estimated) {
+          const double theta = crossing_just_past_end(e, p0, v, h, g.capture_radius + g.epsilon);
+          if (std::isfinite(theta)) {
+            ode_tau = h * theta;
+            captured_on_extension = estimated;
+          }
+        }
+      break;
+    }
+  }
+  tau = std::min(straight_tau, ode_tau);
+  if (ode_tau > straight_tau) captured_on_extension = -1;
+  if (tau < h)
+    for (OdeEvader& e : ode) prepare_dense_output(h, e);
+  command_completed = tau >= command.max_duration;
+
+  // Advance everyone to τ; every player stays in X (targets are in X, so only rounding could
+  // leave it).
+  if (command_completed && command.has_arrival)
+    state.pursuer = command.arrival;
+  else
+    state.pursuer = clamp_to(g.arena, p0 + tau * v);
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_straight[i] && state.evaders[i].status == EvaderStatus::free)
+      state.evaders[i].position = clamp_to(g.arena, state.evaders[i].position + tau * straight[i]);
+  for (const OdeEvader& e : ode)
+    state.evaders[e.index].position = clamp_to(g.arena, tau >= h ? e.end : e.at(tau / h));
+  state.time += tau;
+  if (memory) {
+    memory->hint = h * growth;
+    std::fill(memory->fresh.begin(), memory->fresh.end(), false);
+    if (tau >= h)
+      for (const OdeEvader& e : ode) {
+        memory->intents[e.index] = e.end_intent;
+        memory->fresh[e.index] = true;
+      }
+  }
+
+  // Statuses at the step's end. A capture and an escape at the same instant count as a
+  // capture (SPEC §2). A capture on an open-loop leg (anything but the one-on-one pursuit of
+  // that very evader) is robust only if the pursuer's remaining leg goes well inside r of the
+  // capture point; otherwise the continuous game may decide it either way (docs/model.md).
+  const bool out_of_time = state.time >= g.time_limit;
+  const double remaining =
+      std::isfinite(command.max_duration) ? std::max(command.max_duration - tau, 0.0) : 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    EvaderState& ev = state.evaders[i];
+    if (ev.status != EvaderStatus::free) continue;
+    // The evader found inside r on the continuous extension is captured whatever the last
+    // bit of its distance says: the step was cut at that very instant.
+    if (static_cast<int>(i) == captured_on_extension ||
+        (ev.position - state.pursuer).norm() <= g.capture_radius + g.epsilon) {
       ev.status = EvaderStatus::captured;
       ev.event_time = state.time;
+      if (static_cast<int>(i) != command.chased_evader) {
+        const double t_closest =
+            v.squaredNorm() > 0.0
+                ? std::clamp((ev.position - state.pursuer).dot(v) / v.squaredNorm(), 0.0, remaining)
+                : 0.0;
+        const double closest = (state.pursuer + t_closest * v - ev.position).norm();
+        ev.knife_edge = g.capture_radius - closest < robust_capture_depth(g);
+      }
     } else if ((ev.position - g.safe_center).norm() <= g.safe_radius + g.epsilon || out_of_time) {
       ev.status = EvaderStatus::escaped;
       ev.event_time = state.time;
@@ -127,24 +407,38 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
   // The evader pursued one-on-one keeps its x* (SPEC §3): its intent is computed when the
   // pursuit starts and held while it lasts, as pursuer and evader both head for that point.
   int held = -1;
-  // Every step either reaches an event, a waypoint, a target, or lasts a full time step, so
-  // the loop ends; the guard only turns a broken invariant into an assertion.
+  // Drivers decide on the evaders' intents only when something happens (a capture, an escape,
+  // a new pursuit), so the intents are refreshed then; within a leg the step computes what it
+  // needs. The step memory restarts with every leg, so that a path flown leg by leg and in
+  // one run take the very same steps.
+  bool refresh = true;
+  StepMemory memory;
+  std::uint64_t previous_leg = 0;
+  // Every step either reaches an event, a waypoint, a target, or is accepted by the error
+  // control, so the loop ends; the guard only turns a broken invariant into an assertion.
   for (std::size_t guard = 0; !state.over() && state.time < game_.time_limit; ++guard) {
     assert(guard < 100'000'000 && "simulation does not progress");
-    intents(state, current, held);
+    if (refresh) intents(state, current, held);
     PursuerCommand command;
     if (driving) driving = driver.command(game_, state, current, command);
     if (!driving) {
       if (!options.until_game_over) return;
       command = PursuerCommand{};  // hold: only evaders that can no longer be caught remain
+      command.leg = ~std::uint64_t{0};
     }
-    const double max_duration =
-        options.fast_forward && command.straight_until_event ? kInf : game_.time_step;
+    if (guard == 0 || command.leg != previous_leg)
+      memory = StepMemory{game_.time_step, options.settle_escapes, {}, {}};
+    previous_leg = command.leg;
+    const double max_duration = options.fast_forward ? kInf : game_.time_step;
+    const std::size_t free_before = state.free_count();
     bool completed = false;
-    step(state, command, current, max_duration, completed);
+    step(state, command, current, max_duration, completed, &memory);
     if (driving) driver.advanced(state, completed);
-    held = driving ? command.chased_evader : -1;
+    const int now_held = driving ? command.chased_evader : -1;
+    refresh = state.free_count() != free_before || now_held != held || now_held < 0;
+    held = now_held;
     if (options.trajectory) options.trajectory->record(state);
+    if (options.monitor && !options.monitor(state, memory)) return;
   }
 }
 

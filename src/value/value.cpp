@@ -55,7 +55,12 @@ struct Best {
 class OrderSearch {
  public:
   OrderSearch(const Game& game, const GameState& start, const Outcome* threshold)
-      : game_(game), simulator_(game), start_(start), threshold_(threshold) {}
+      : game_(game),
+        simulator_(game),
+        start_(start),
+        threshold_(threshold),
+        // Slack so that integration error and rounding can never prune a tie.
+        slack_(10.0 * game.integration_tolerance + 1e-9 * game.arena.scale()) {}
 
   std::optional<ValueResult> run() {
     visit(start_);
@@ -105,8 +110,7 @@ class OrderSearch {
       best_.offer(base, canonical_order(chased_, start_));
       return;
     }
-    // Slack so that rounding can never prune a tie.
-    const double slack = 1e-9 * game_.arena.scale();
+    const double slack = slack_;
     for (Branch& b : branches) {
       const double others =
           game_.capture_distance(state.evaders[b.evader].position) == nearest ? second : nearest;
@@ -119,17 +123,48 @@ class OrderSearch {
     for (const Branch& b : branches) {
       if (!worth_searching(b.bound)) continue;
       GameState next = state;
-      chase(game_, next, b.evader);
+      if (!chase_while_worthwhile(next, b.evader, b.bound.distance)) continue;
       chased_.push_back(b.evader);
       visit(next);
       chased_.pop_back();
     }
   }
 
+  /// Chases `evader` from `state` (as chase()), abandoning the branch as soon as its bound can
+  /// no longer win: while the chase goes on, every other evader's one-on-one value can only
+  /// fall, and each step knows it (the step's last stage is the evader model at the new
+  /// state), so the bound tightens as the chase proceeds. Returns false when abandoned.
+  bool chase_while_worthwhile(GameState& state, int evader, double chased_bound) {
+    ChaseDriver driver(evader);
+    RunOptions options;
+    options.fast_forward = true;
+    options.settle_escapes = true;
+    bool abandoned = false;
+    options.monitor = [&](const GameState& now, const StepMemory& memory) {
+      Outcome bound = outcome_of(game_, now);
+      bound.distance = std::min(bound.distance, chased_bound);
+      for (std::size_t i = 0; i < now.evaders.size(); ++i) {
+        if (static_cast<int>(i) == evader || now.evaders[i].status != EvaderStatus::free ||
+            i >= memory.fresh.size() || !memory.fresh[i])
+          continue;
+        if (memory.intents[i].escaping)
+          ++bound.escapes;
+        else
+          bound.distance =
+              std::min(bound.distance, game_.capture_distance(memory.intents[i].target) + slack_);
+      }
+      abandoned = !worth_searching(bound);
+      return !abandoned;
+    };
+    simulator_.run(state, driver, options);
+    return !abandoned;
+  }
+
   const Game& game_;
   Simulator simulator_;
   const GameState& start_;
   const Outcome* threshold_;
+  double slack_;
   std::vector<EvaderIntent> intents_;
   std::vector<int> chased_;
   Best best_;
@@ -141,6 +176,7 @@ void chase(const Game& game, GameState& state, int evader) {
   ChaseDriver driver(evader);
   RunOptions options;
   options.fast_forward = true;
+  options.settle_escapes = true;
   Simulator(game).run(state, driver, options);
 }
 
@@ -161,6 +197,7 @@ ValueResult state_value_exhaustive(const Game& game, const GameState& state) {
   const Simulator simulator(game);
   RunOptions options;
   options.fast_forward = true;
+  options.settle_escapes = true;
   do {
     GameState run = state;
     PolicyDriver driver(free);

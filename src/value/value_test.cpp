@@ -195,14 +195,21 @@ TEST(ValuePrunedSearch, MirrorSymmetricStatesTieToTheSmallestOrder) {
         if (std::isfinite(best.outcome.distance)) {
           EXPECT_NEAR(best.outcome.distance, exhaustive.outcome.distance, 1e-6);
         }
-        // Every order simulated exactly (fast-forward, as the value search does) that ties the
-        // reported outcome is lexicographically larger; none is strictly better.
+        // Every order simulated on its own (fast-forward) that ties the reported outcome is
+        // lexicographically larger; none is better. The value search settles an evader that
+        // can escape at once instead of flying it home, so its integration steps, and the last
+        // bits of its distances, differ: outcomes within 1e-9 m count as ties.
         std::vector<int> free(layout.size());
         for (std::size_t i = 0; i < free.size(); ++i) free[i] = static_cast<int>(i);
         do {
           const OrderRun other = run_order(game, state, free, /*fast_forward=*/true);
-          EXPECT_FALSE(other.outcome.better_than(exhaustive.outcome))
+          const bool tied =
+              other.outcome.escapes == exhaustive.outcome.escapes &&
+              (other.outcome.distance == exhaustive.outcome.distance ||
+               std::abs(other.outcome.distance - exhaustive.outcome.distance) <= 1e-9);
+          EXPECT_TRUE(tied || !other.outcome.better_than(exhaustive.outcome))
               << fmt(other.order) << " gives " << fmt(other.outcome);
+          // Exact ties go to the lexicographically smallest order; near ties either way.
           if (other.outcome == exhaustive.outcome && other.order != exhaustive.order) {
             ++ties;
             EXPECT_LT(exhaustive.order, other.order) << "tie with " << fmt(other.order);
