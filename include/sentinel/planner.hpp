@@ -14,7 +14,9 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -58,10 +60,21 @@ struct PlannerSettings {
   /// (nodes in that capture set's subtree + ε); larger ε, less bias to big subtrees.
   double choose_type_epsilon = 1.0;
   RewireRule rewire_rule = RewireRule::subtree;
+  /// Connect steers at most this many candidate parents, in order of their arrival at the
+  /// sample (0: all of them, as the thesis does).
+  std::size_t connect_candidates = 0;
+  /// Rewire tries a near node only when the new parent reaches its position at most this
+  /// many seconds later than its current parent does (+∞: always, as the thesis does).
+  double rewire_lateness = std::numeric_limits<double>::infinity();
   /// Upper bound of a state's value, used to skip V for candidate parents and rewires that
   /// cannot win: the one-on-one (SPSE) value of every free evader bounds its capture
   /// distance whatever the pursuer does. `bound_slack` metres absorb integration error.
-  double bound_slack = 1e-4;
+  double bound_slack = 1e-6;
+  /// Local error per integration step of the planner's own simulations, as a fraction of the
+  /// arena's larger side. Looser than the 1e-8 of reported games (docs/planner.md): the plan
+  /// is always replayed at the reporting accuracy, and this only has to keep the tree's
+  /// ranking and knife-edge test (robust_capture_depth = 1e-5 of the side) sound.
+  double integration_tolerance = 1e-7;
 
   /// Throws InputError for a setting out of range.
   void validate() const;
@@ -123,18 +136,31 @@ class TreePlanner {
     int first_parent = -1;  ///< parent when inserted (for drawing the tree's growth)
     std::vector<int> children;
     EdgeKind kind = EdgeKind::root;
-    Vec2 target{0.0, 0.0};  ///< move: the sampled pursuer position
+    /// move: the sampled pursuer position; chase: the waypoint flown (chase_waypoint of the
+    /// parent state, recomputed whenever the parent changes).
+    Vec2 target{0.0, 0.0};
     int chase_evader = -1;  ///< chase (SpawnNode): the evader captured on the edge
-    ValueResult value;      ///< V of `state`
-    std::size_t added = 0;  ///< tree size when inserted
+    ValueResult value;      ///< V of `state` (its last known one while `value_known` is false)
+    /// Upper bound of V at this node and every node below it: each free evader's one-on-one
+    /// value, which no pursuer motion can raise (SPEC §3).
+    Outcome bound;
+    /// False once an ancestor was rewired: state, bound and value are those of the old path
+    /// until the node is next used, when it is re-steered (lazily, so that a rewire costs
+    /// only what it touches).
+    bool fresh = true;
+    bool value_known = true;  ///< value computed for the current state
+    std::size_t added = 0;    ///< tree size when inserted
     /// Capture set (captured mask) and escaped mask: nodes rewire only within equal keys.
     std::uint64_t captured = 0, escaped = 0;
   };
 
-  /// One accepted rewire, kept so that the capture-set rule can be checked.
+  /// One accepted rewire, kept so that tests can check what each one improved.
   struct Rewire {
     int node, old_parent, new_parent;
     std::uint64_t node_captured, node_escaped, parent_captured, parent_escaped;
+    Outcome before;     ///< the reference the rule compared against (node or subtree best)
+    Outcome after;      ///< the improved value that justified it
+    int improved_node;  ///< the node whose new value beat the reference
   };
 
   TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
@@ -149,6 +175,9 @@ class TreePlanner {
   void clear();
 
   const std::vector<Node>& nodes() const { return nodes_; }
+  /// Re-steers every node left stale by rewires and computes every unknown value, so that
+  /// nodes() describes the tree exactly (tests, drawings).
+  void refresh_all();
   int best_node() const { return best_; }
   const std::vector<Rewire>& rewires() const { return rewires_; }
   /// Node indices from the root to `node`.
@@ -162,14 +191,22 @@ class TreePlanner {
   int add_node(Node node);
   void connect_sample(const Vec2& q);
   void spawn_from(int parent);
+  bool make_spawn(int parent, int evader, Node& out);
+  Vec2 edge_target(const GameState& from, const Node& node) const;
   void rewire_near(int candidate_parent);
   bool try_rewire(int new_parent, int node);
-  void restate_subtree(int node);
+  void mark_subtree_stale(int node, const std::vector<int>& keep);
+  void refresh(int node);
+  void ensure_value(int node);
   void set_parent(int node, int parent);
+  void update_masks(int node);
   Vec2 sample_position();
   double near_radius() const;
   double spacing() const;
+  bool spawning() const;
   Outcome upper_bound(const GameState& state) const;
+  ValueResult value_of(const GameState& state);
+  std::optional<ValueResult> value_above(const GameState& state, const Outcome& threshold);
   void note_value(int node);
   void recompute_best();
   bool is_ancestor(int ancestor, int node) const;

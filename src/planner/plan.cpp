@@ -23,6 +23,16 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario) {
   std::vector<int> order = evaders_out_of_game(best.state);
   order.insert(order.end(), best.value.order.begin(), best.value.order.end());
   plan.report = play(scenario, plan.waypoints, order);
+  // The tree ranks nodes at the planner's own integration tolerance; the replay above is at
+  // the reporting one. Where the two disagree in the last digits, a plan could come out a
+  // hair worse than doing nothing but the one-by-one policy from the start: never report that.
+  if (!plan.waypoints.empty()) {
+    GameReport root_policy = play(scenario, {}, {});
+    if (root_policy.value.better_than(plan.report.value)) {
+      plan.report = std::move(root_policy);
+      plan.waypoints.clear();
+    }
+  }
   plan.tree = nodes;
   plan.best_node = planner.best_node();
   return plan;
@@ -46,10 +56,13 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
     if (partial.nodes < count && limits.reached(partial.nodes, partial.seconds)) break;
     snapshots.push_back(make_plan(planner, scenario));
     snapshots.back().summary = partial;
+    snapshots.back().summary.best = snapshots.back().report.value;
   }
-  const PlannerSummary summary = planner.solve(limits, record);
+  PlannerSummary summary = planner.solve(limits, record);
   Plan result = make_plan(planner, scenario);
   result.snapshots = std::move(snapshots);
+  // What the plan achieves when replayed (the tree's own estimate differs in the last digits).
+  summary.best = result.report.value;
   result.summary = summary;
   history.push_back({summary.nodes, summary.seconds, summary.best});
   result.progress = std::move(history);

@@ -31,6 +31,10 @@ void PlannerSettings::validate() const {
     throw InputError("planner.choose_type_epsilon (--epsilon)", format_number(choose_type_epsilon),
                      "must be a finite number > 0");
   require_non_negative("planner.bound_slack", bound_slack);
+  if (!std::isfinite(integration_tolerance) || integration_tolerance <= 0.0 ||
+      integration_tolerance > 1e-5)
+    throw InputError("planner.integration_tolerance", format_number(integration_tolerance),
+                     "must be > 0 and at most 1e-5 (a fraction of the arena's larger side)");
 }
 
 StopCondition StopCondition::nodes(std::size_t count) {

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "sentinel/evader_model.hpp"
 #include "sentinel/planner.hpp"
@@ -23,12 +24,26 @@ double uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
+/// A state reached through a knife-edge capture (EvaderState::knife_edge): the continuous game
+/// may not have that capture, so no plan may rest on it.
+bool has_knife_edge(const GameState& state) {
+  return std::any_of(state.evaders.begin(), state.evaders.end(), [](const EvaderState& e) {
+    return e.status == EvaderStatus::captured && e.knife_edge;
+  });
+}
+
+/// Worse than the outcome of any game: the value and bound of such a state.
+Outcome unusable(const GameState& state) {
+  return {static_cast<int>(state.evaders.size()) + 1, -std::numeric_limits<double>::infinity()};
+}
+
 }  // namespace
 
 TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
                          std::unique_ptr<NearestNeighbors> neighbors)
     : scenario_(scenario), game_(scenario_), settings_(settings), neighbors_(std::move(neighbors)) {
   settings_.validate();
+  game_.integration_tolerance = settings_.integration_tolerance * game_.arena.scale();
 }
 
 void TreePlanner::clear() {
@@ -41,42 +56,94 @@ void TreePlanner::clear() {
   rewires_.clear();
 }
 
+bool TreePlanner::spawning() const {
+  // With r = 0 a capture on an open-loop leg is a coincidence that the continuous game does
+  // not guarantee (docs/planner.md): captures are left to the one-by-one policy, whose
+  // feedback makes them certain, and no capture-set subtrees are grown.
+  return game_.capture_radius > 0.0;
+}
+
+Outcome TreePlanner::upper_bound(const GameState& state) const {
+  if (has_knife_edge(state)) return unusable(state);
+  // Against Isaacs' evader, the one-on-one value of each free evader bounds the distance at
+  // which it can ever be captured, whatever the pursuer does; an evader that can escape now
+  // always will (SPEC §3). Captured evaders keep their distance. Neither can improve as the
+  // game goes on, so the bound of a node holds for its whole subtree.
+  Outcome bound = outcome_of(game_, state);
+  for (const EvaderState& ev : state.evaders) {
+    if (ev.status != EvaderStatus::free) continue;
+    const EvaderIntent intent = evader_intent(game_, state.pursuer, ev.position);
+    if (intent.escaping)
+      ++bound.escapes;
+    else
+      bound.distance = std::min(bound.distance, game_.capture_distance(intent.target));
+  }
+  bound.distance += settings_.bound_slack;
+  return bound;
+}
+
+ValueResult TreePlanner::value_of(const GameState& state) {
+  ++stats_.value_evaluations;
+  if (has_knife_edge(state)) return {unusable(state), {}, 0};
+  return state_value(game_, state);
+}
+
+std::optional<ValueResult> TreePlanner::value_above(const GameState& state,
+                                                    const Outcome& threshold) {
+  ++stats_.value_evaluations;
+  if (has_knife_edge(state)) return std::nullopt;
+  return state_value_above(game_, state, threshold);
+}
+
+Vec2 TreePlanner::edge_target(const GameState& from, const Node& node) const {
+  if (node.kind == EdgeKind::chase)
+    if (const auto waypoint = chase_waypoint(game_, from, node.chase_evader)) return *waypoint;
+  return node.target;
+}
+
+GameState TreePlanner::steer(const GameState& parent_state, const Node& node) const {
+  // Every edge is a straight flight to a waypoint (a chase flies the one-on-one pursuit's
+  // line to chase_waypoint): what a replay of the plan's waypoints does.
+  GameState state = parent_state;
+  if (node.kind == EdgeKind::root) return state;
+  WaypointDriver driver({edge_target(parent_state, node)});
+  RunOptions options;
+  options.fast_forward = true;
+  Simulator(game_).run(state, driver, options);
+  return state;
+}
+
+bool TreePlanner::make_spawn(int parent, int evader, Node& out) {
+  const GameState& from = nodes_[parent].state;
+  const auto waypoint = chase_waypoint(game_, from, evader);
+  if (!waypoint) return false;
+  out = Node{};
+  out.parent = out.first_parent = parent;
+  out.kind = EdgeKind::chase;
+  out.chase_evader = evader;
+  out.target = *waypoint;
+  out.state = steer(from, out);
+  out.bound = upper_bound(out.state);
+  out.value = value_of(out.state);
+  return true;
+}
+
 void TreePlanner::setup() {
   clear();
   rng_.seed(settings_.seed);
   Node root;
   root.state = GameState::initial(scenario_, game_);
   root.kind = EdgeKind::root;
-  root.value = state_value(game_, root.state);
-  ++stats_.value_evaluations;
+  root.value = value_of(root.state);
+  root.bound = upper_bound(root.state);
   const int id = add_node(std::move(root));
   // Thesis algorithm 6: one subtree per first capture from the start.
-  if (nodes_[id].state.free_count() >= 3) {
-    std::vector<EvaderIntent> intents;
-    Simulator(game_).intents(nodes_[id].state, intents);
-    for (std::size_t i = 0; i < intents.size(); ++i) {
-      if (nodes_[id].state.evaders[i].status != EvaderStatus::free || intents[i].escaping) continue;
+  if (spawning() && nodes_[id].state.free_count() >= 3) {
+    for (std::size_t i = 0; i < nodes_[id].state.evaders.size(); ++i) {
       Node spawn;
-      spawn.parent = spawn.first_parent = id;
-      spawn.kind = EdgeKind::chase;
-      spawn.chase_evader = static_cast<int>(i);
-      spawn.state = steer(nodes_[id].state, spawn);
-      spawn.value = state_value(game_, spawn.state);
-      ++stats_.value_evaluations;
-      add_node(std::move(spawn));
+      if (make_spawn(id, static_cast<int>(i), spawn)) add_node(std::move(spawn));
     }
   }
-}
-
-GameState TreePlanner::steer(const GameState& parent_state, const Node& node) const {
-  GameState state = parent_state;
-  if (node.kind == EdgeKind::move) {
-    WaypointDriver driver({node.target});
-    Simulator(game_).run(state, driver);
-  } else if (node.kind == EdgeKind::chase) {
-    chase(game_, state, node.chase_evader);
-  }
-  return state;
 }
 
 int TreePlanner::add_node(Node node) {
@@ -92,10 +159,23 @@ int TreePlanner::add_node(Node node) {
   return id;
 }
 
+void TreePlanner::update_masks(int id) {
+  Node& node = nodes_[id];
+  const std::uint64_t captured = node.state.captured_mask();
+  if (captured != node.captured) {
+    --capture_set_count_[node.captured];
+    ++capture_set_count_[captured];
+    node.captured = captured;
+  }
+  node.escaped = node.state.escaped_mask();
+}
+
 void TreePlanner::note_value(int node) {
+  const Node& n = nodes_[node];
+  if (!n.fresh || !n.value_known) return;
   // Ties keep the older node, so the result does not depend on evaluation order.
-  if (best_ < 0 || nodes_[node].value.outcome.better_than(nodes_[best_].value.outcome) ||
-      (nodes_[node].value.outcome == nodes_[best_].value.outcome && node < best_))
+  if (best_ < 0 || n.value.outcome.better_than(nodes_[best_].value.outcome) ||
+      (n.value.outcome == nodes_[best_].value.outcome && node < best_))
     best_ = node;
 }
 
@@ -104,21 +184,41 @@ void TreePlanner::recompute_best() {
   for (std::size_t i = 0; i < nodes_.size(); ++i) note_value(static_cast<int>(i));
 }
 
-Outcome TreePlanner::upper_bound(const GameState& state) const {
-  // Against Isaacs' evader, the one-on-one value of each free evader bounds the distance at
-  // which it can ever be captured, whatever the pursuer does; an evader that can escape now
-  // always will (SPEC §3). Captured evaders keep their distance.
-  Outcome bound = outcome_of(game_, state);
-  for (const EvaderState& ev : state.evaders) {
-    if (ev.status != EvaderStatus::free) continue;
-    const EvaderIntent intent = evader_intent(game_, state.pursuer, ev.position);
-    if (intent.escaping)
-      ++bound.escapes;
-    else
-      bound.distance = std::min(bound.distance, game_.capture_distance(intent.target));
+void TreePlanner::ensure_value(int node) {
+  Node& n = nodes_[node];
+  if (n.value_known) return;
+  n.value = value_of(n.state);
+  n.value_known = true;
+  note_value(node);
+}
+
+void TreePlanner::refresh(int node) {
+  if (nodes_[node].fresh) return;
+  // The stale chain up to the first fresh ancestor, re-steered top-down along each node's own
+  // edge (thesis appendix B, update_descendants, done when the node is needed).
+  std::vector<int> chain;
+  for (int n = node; !nodes_[n].fresh; n = nodes_[n].parent) chain.push_back(n);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    Node& c = nodes_[*it];
+    const GameState& from = nodes_[c.parent].state;
+    c.target = edge_target(from, c);
+    const Vec2 previous_position = c.state.pursuer;
+    c.state = steer(from, c);
+    c.bound = upper_bound(c.state);
+    c.fresh = true;
+    c.value_known = false;
+    update_masks(*it);
+    if (c.state.pursuer != previous_position) neighbors_->set(*it, c.state.pursuer);
+    // Its value matters now only if it could be the best node.
+    if (c.bound.better_than(nodes_[best_].value.outcome)) ensure_value(*it);
   }
-  bound.distance += settings_.bound_slack;
-  return bound;
+}
+
+void TreePlanner::refresh_all() {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    refresh(static_cast<int>(i));
+    ensure_value(static_cast<int>(i));
+  }
 }
 
 double TreePlanner::spacing() const {
@@ -158,57 +258,54 @@ void TreePlanner::connect_sample(const Vec2& q) {
   neighbors_->within(q, near_radius(), scratch_);
   if (nearest >= 0 && !std::binary_search(scratch_.begin(), scratch_.end(), nearest))
     scratch_.insert(std::lower_bound(scratch_.begin(), scratch_.end(), nearest), nearest);
-  struct Candidate {
-    int parent;
-    GameState state;
-    Outcome bound;
-  };
-  std::vector<Candidate> candidates;
-  Node probe;
-  probe.kind = EdgeKind::move;
-  probe.target = q;
+  std::vector<int> candidates;
   for (int c : scratch_) {
-    if (nodes_[c].state.over()) continue;  // a finished game gains nothing from moving
-    GameState state = steer(nodes_[c].state, probe);
-    const Outcome bound = upper_bound(state);
-    candidates.push_back({c, std::move(state), bound});
+    refresh(c);
+    if (!nodes_[c].state.over()) candidates.push_back(c);  // a finished game gains nothing
   }
-  if (candidates.empty()) {
-    GameState state = steer(nodes_[0].state, probe);
-    candidates.push_back({0, state, upper_bound(state)});
-  }
-  // Evaluate V in order of decreasing bound; once a bound cannot beat the best V found, no
-  // later candidate can either.
-  std::stable_sort(
-      candidates.begin(), candidates.end(),
-      [](const Candidate& a, const Candidate& b) { return a.bound.better_than(b.bound); });
-  int chosen = -1;
-  ValueResult chosen_value;
-  for (std::size_t j = 0; j < candidates.size(); ++j) {
-    if (chosen >= 0 && !candidates[j].bound.better_than(chosen_value.outcome)) {
-      stats_.bound_skips += candidates.size() - j;
-      break;
-    }
-    // Only a candidate that beats the best so far matters; V then stops early on the others.
-    std::optional<ValueResult> v =
-        chosen < 0 ? std::optional<ValueResult>(state_value(game_, candidates[j].state))
-                   : state_value_above(game_, candidates[j].state, chosen_value.outcome);
-    ++stats_.value_evaluations;
-    if (v) {
-      chosen = static_cast<int>(j);
-      chosen_value = std::move(*v);
-    }
-  }
+  if (candidates.empty()) candidates.push_back(0);
+  // Candidates in order of arrival at q (the parent that gets there first is the best one
+  // about three times in four), each skipped unsteered when its bound cannot beat the best V
+  // found so far; at most `connect_candidates` are steered.
+  const auto arrival = [&](int c) {
+    return nodes_[c].state.time + (nodes_[c].state.pursuer - q).norm() / game_.pursuer_speed;
+  };
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [&](int a, int b) { return arrival(a) < arrival(b); });
   Node node;
-  node.parent = node.first_parent = candidates[chosen].parent;
   node.kind = EdgeKind::move;
   node.target = q;
-  node.state = std::move(candidates[chosen].state);
-  node.value = std::move(chosen_value);
+  int chosen = -1;
+  std::size_t steered = 0;
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    const Node& c = nodes_[candidates[j]];
+    if (chosen >= 0 && !c.bound.better_than(node.value.outcome)) {
+      ++stats_.bound_skips;
+      continue;
+    }
+    if (settings_.connect_candidates > 0 && steered == settings_.connect_candidates) break;
+    ++steered;
+    GameState state = steer(c.state, node);
+    const Outcome bound = upper_bound(state);
+    if (chosen >= 0 && !bound.better_than(node.value.outcome)) {
+      ++stats_.bound_skips;
+      continue;
+    }
+    // Only a candidate that beats the best so far matters; V then stops early on the others.
+    std::optional<ValueResult> v = chosen < 0 ? std::optional<ValueResult>(value_of(state))
+                                              : value_above(state, node.value.outcome);
+    if (v) {
+      chosen = candidates[j];
+      node.state = std::move(state);
+      node.bound = bound;
+      node.value = std::move(*v);
+    }
+  }
+  node.parent = node.first_parent = chosen;
   const int id = add_node(std::move(node));
 
   int spawned = -1;
-  if (nodes_[id].state.free_count() >= 3) {
+  if (spawning() && nodes_[id].state.free_count() >= 3) {
     const std::size_t before = nodes_.size();
     spawn_from(id);
     if (nodes_.size() > before) spawned = static_cast<int>(before);
@@ -221,13 +318,11 @@ void TreePlanner::spawn_from(int parent) {
   // SpawnNode with ChooseType (thesis §4.4.1, eq. 4.4): capture one catchable evader, chosen
   // with probability proportional to the size of its capture set's subtree plus ε.
   const GameState& from = nodes_[parent].state;
-  std::vector<EvaderIntent> intents;
-  Simulator(game_).intents(from, intents);
   std::vector<int> choices;
   std::vector<double> weights;
   double total = 0.0;
-  for (std::size_t i = 0; i < intents.size(); ++i) {
-    if (from.evaders[i].status != EvaderStatus::free || intents[i].escaping) continue;
+  for (std::size_t i = 0; i < from.evaders.size(); ++i) {
+    if (!chase_waypoint(game_, from, static_cast<int>(i))) continue;
     const auto found = capture_set_count_.find(nodes_[parent].captured | (std::uint64_t{1} << i));
     const double weight =
         (found == capture_set_count_.end() ? 0.0 : static_cast<double>(found->second)) +
@@ -240,15 +335,8 @@ void TreePlanner::spawn_from(int parent) {
   double pick = uniform01(rng_) * total;
   std::size_t j = 0;
   while (j + 1 < choices.size() && pick >= weights[j]) pick -= weights[j++];
-
   Node spawn;
-  spawn.parent = spawn.first_parent = parent;
-  spawn.kind = EdgeKind::chase;
-  spawn.chase_evader = choices[j];
-  spawn.state = steer(from, spawn);
-  spawn.value = state_value(game_, spawn.state);
-  ++stats_.value_evaluations;
-  add_node(std::move(spawn));
+  if (make_spawn(parent, choices[j], spawn)) add_node(std::move(spawn));
 }
 
 bool TreePlanner::is_ancestor(int ancestor, int node) const {
@@ -258,6 +346,8 @@ bool TreePlanner::is_ancestor(int ancestor, int node) const {
 }
 
 Outcome TreePlanner::subtree_best(int node) const {
+  // Stale nodes count with their last known value: the rule asks whether the best plan found
+  // below the node improves.
   Outcome best = nodes_[node].value.outcome;
   std::vector<int> stack(nodes_[node].children.begin(), nodes_[node].children.end());
   while (!stack.empty()) {
@@ -272,12 +362,12 @@ Outcome TreePlanner::subtree_best(int node) const {
 void TreePlanner::rewire_near(int candidate_parent) {
   // Thesis algorithm 8: nearby nodes of the same capture set that are not ancestors of the
   // candidate parent may be re-steered from it.
+  if (nodes_[candidate_parent].state.over()) return;
   std::vector<int> near;
   neighbors_->within(nodes_[candidate_parent].state.pursuer, near_radius(), near);
-  const Node& p = nodes_[candidate_parent];
-  if (p.state.over()) return;
   for (int m : near) {
     const Node& n = nodes_[m];
+    const Node& p = nodes_[candidate_parent];
     if (m == candidate_parent || n.parent < 0 || n.parent == candidate_parent) continue;
     if (n.captured != p.captured || n.escaped != p.escaped) continue;
     if (is_ancestor(m, candidate_parent)) continue;
@@ -285,72 +375,122 @@ void TreePlanner::rewire_near(int candidate_parent) {
   }
 }
 
+void TreePlanner::mark_subtree_stale(int node, const std::vector<int>& keep) {
+  std::vector<int> stack(nodes_[node].children.begin(), nodes_[node].children.end());
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    if (std::find(keep.begin(), keep.end(), n) == keep.end()) {
+      nodes_[n].fresh = false;
+      nodes_[n].value_known = false;
+    }
+    stack.insert(stack.end(), nodes_[n].children.begin(), nodes_[n].children.end());
+  }
+}
+
 bool TreePlanner::try_rewire(int new_parent, int m) {
+  // Nothing below the new parent can beat its bound: most candidates end here, untouched.
+  if (!nodes_[new_parent].bound.better_than(nodes_[m].value.outcome)) {
+    ++stats_.bound_skips;
+    return false;
+  }
+  // Arriving at the node's position later than it does now almost never improves it
+  // (measured: 0.5% of such attempts, against 22% for earlier arrivals).
+  const double arrival =
+      nodes_[new_parent].state.time +
+      (nodes_[new_parent].state.pursuer - nodes_[m].state.pursuer).norm() / game_.pursuer_speed;
+  if (arrival > nodes_[m].state.time + settings_.rewire_lateness) return false;
+  refresh(m);
+  ensure_value(m);
+  const Node& n = nodes_[m];
+  if (n.captured != nodes_[new_parent].captured || n.escaped != nodes_[new_parent].escaped)
+    return false;
+  const Outcome reference =
+      settings_.rewire_rule == RewireRule::node ? n.value.outcome : subtree_best(m);
+  if (!nodes_[new_parent].bound.better_than(reference)) {
+    ++stats_.bound_skips;
+    return false;
+  }
   // The rewired node is reached by a straight move to where it is now (thesis: Steer(x_check,
   // x_P,near)), whatever its edge was.
   Node edge;
   edge.kind = EdgeKind::move;
-  edge.target = nodes_[m].state.pursuer;
+  edge.target = n.state.pursuer;
   GameState moved = steer(nodes_[new_parent].state, edge);
-  if (moved.captured_mask() != nodes_[m].captured || moved.escaped_mask() != nodes_[m].escaped)
+  if (moved.captured_mask() != n.captured || moved.escaped_mask() != n.escaped)
     return false;  // the new edge would change the capture set: another subtree's business
-
-  const Outcome reference =
-      settings_.rewire_rule == RewireRule::node ? nodes_[m].value.outcome : subtree_best(m);
-  if (!upper_bound(moved).better_than(reference)) {
+  const Outcome moved_bound = upper_bound(moved);
+  if (!moved_bound.better_than(reference)) {
     ++stats_.bound_skips;
     return false;
   }
-  std::optional<ValueResult> value = state_value_above(game_, moved, reference);
-  ++stats_.value_evaluations;
-  bool improves = value.has_value();
-
-  if (!improves && settings_.rewire_rule == RewireRule::subtree) {
-    // Re-steer the descendants tentatively, skipping every branch whose bound cannot beat the
-    // old subtree's best; the first improvement decides.
-    struct Pending {
-      int node;
-      GameState parent_state;
-    };
-    std::vector<Pending> stack;
-    for (int c : nodes_[m].children) stack.push_back({c, moved});
-    while (!stack.empty() && !improves) {
-      Pending top = std::move(stack.back());
+  std::optional<ValueResult> value = value_above(moved, reference);
+  int improved = value ? m : -1;
+  ValueResult improved_value = value ? *value : ValueResult{};
+  // The subtree rule: re-steer the descendants tentatively, skipping every branch whose bound
+  // cannot beat the reference; the first improvement decides.
+  std::unordered_map<int, GameState> tentative;
+  if (improved < 0 && settings_.rewire_rule == RewireRule::subtree) {
+    std::vector<int> stack(n.children.begin(), n.children.end());
+    while (!stack.empty() && improved < 0) {
+      const int top = stack.back();
       stack.pop_back();
-      GameState state = steer(top.parent_state, nodes_[top.node]);
+      const Node& child = nodes_[top];
+      const GameState& from = child.parent == m ? moved : tentative.at(child.parent);
+      GameState state = steer(from, child);
       if (!upper_bound(state).better_than(reference)) {
         ++stats_.bound_skips;
         continue;
       }
-      ++stats_.value_evaluations;
-      if (state_value_above(game_, state, reference)) improves = true;
-      for (int c : nodes_[top.node].children) stack.push_back({c, state});
+      if (auto v = value_above(state, reference)) {
+        improved = top;
+        improved_value = std::move(*v);
+      }
+      tentative.emplace(top, std::move(state));
+      stack.insert(stack.end(), child.children.begin(), child.children.end());
     }
   }
-  if (!improves) return false;
+  if (improved < 0) return false;
 
-  const bool best_inside = best_ == m || is_ancestor(m, best_);
-  rewires_.push_back({m, nodes_[m].parent, new_parent, nodes_[m].captured, nodes_[m].escaped,
-                      nodes_[new_parent].captured, nodes_[new_parent].escaped});
+  rewires_.push_back({m, n.parent, new_parent, n.captured, n.escaped, nodes_[new_parent].captured,
+                      nodes_[new_parent].escaped, reference, improved_value.outcome, improved});
   set_parent(m, new_parent);
-  Node& n = nodes_[m];
-  n.kind = EdgeKind::move;
-  n.target = edge.target;
-  n.chase_evader = -1;
-  n.value = value ? std::move(*value) : state_value(game_, moved);
-  n.state = std::move(moved);
-  restate_subtree(m);
-  if (best_inside || settings_.rewire_rule == RewireRule::node) {
-    recompute_best();
-  } else {
-    std::vector<int> stack{m};
-    while (!stack.empty()) {
-      const int k = stack.back();
-      stack.pop_back();
-      note_value(k);
-      stack.insert(stack.end(), nodes_[k].children.begin(), nodes_[k].children.end());
-    }
+  {
+    Node& r = nodes_[m];
+    r.kind = EdgeKind::move;
+    r.target = edge.target;
+    r.chase_evader = -1;
+    r.state = std::move(moved);
+    r.bound = moved_bound;
+    r.fresh = true;
+    r.value_known = improved == m;
+    if (improved == m) r.value = improved_value;
+    update_masks(m);
   }
+  // The path down to the improved node keeps its tentative states; the rest of the subtree
+  // is re-steered only when next used.
+  std::vector<int> path;
+  for (int k = improved; k != m; k = nodes_[k].parent) path.push_back(k);
+  mark_subtree_stale(m, path);
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    Node& c = nodes_[*it];
+    c.target = edge_target(nodes_[c.parent].state, c);
+    const Vec2 previous_position = c.state.pursuer;
+    c.state = std::move(tentative.at(*it));
+    c.bound = upper_bound(c.state);
+    c.fresh = true;
+    c.value_known = *it == improved;
+    if (*it == improved) c.value = improved_value;
+    update_masks(*it);
+    if (c.state.pursuer != previous_position) neighbors_->set(*it, c.state.pursuer);
+  }
+  if (!nodes_[best_].fresh) {
+    // Only the node rule can leave the best node behind a worse path: find the new best.
+    refresh(best_);
+    ensure_value(best_);
+    recompute_best();
+  }
+  note_value(improved);
   return true;
 }
 
@@ -359,30 +499,6 @@ void TreePlanner::set_parent(int node, int parent) {
   siblings.erase(std::find(siblings.begin(), siblings.end(), node));
   nodes_[node].parent = parent;
   nodes_[parent].children.push_back(node);
-}
-
-void TreePlanner::restate_subtree(int node) {
-  // Every descendant is re-steered along its own edge and re-valued (thesis appendix B,
-  // update_descendants): stored states always equal the path replayed from the root.
-  std::vector<int> stack(nodes_[node].children.begin(), nodes_[node].children.end());
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    Node& child = nodes_[c];
-    const Vec2 previous_position = child.state.pursuer;
-    child.state = steer(nodes_[child.parent].state, child);
-    child.value = state_value(game_, child.state);
-    ++stats_.value_evaluations;
-    const std::uint64_t captured = child.state.captured_mask();
-    if (captured != child.captured) {
-      --capture_set_count_[child.captured];
-      ++capture_set_count_[captured];
-      child.captured = captured;
-    }
-    child.escaped = child.state.escaped_mask();
-    if (child.state.pursuer != previous_position) neighbors_->set(c, child.state.pursuer);
-    stack.insert(stack.end(), child.children.begin(), child.children.end());
-  }
 }
 
 std::vector<int> TreePlanner::path_to(int node) const {
