@@ -64,6 +64,7 @@ struct CaptureEvent {
   double time;
   Vec2 point;
   double distance;
+  bool knife_edge = false;  ///< see EvaderState::knife_edge
 };
 
 /// Captures sorted by time, then evader index.

@@ -101,6 +101,8 @@ class StopCondition {
   static StopCondition from(const PlannerSettings& settings);
 
   bool reached(std::size_t nodes, double seconds) const;
+  /// The time limit in seconds (0: none).
+  double seconds_limit() const { return max_seconds_; }
   /// Which limit was reached first, for the summary.
   std::string describe(std::size_t nodes, double seconds) const;
 
@@ -166,10 +168,12 @@ class TreePlanner {
   TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
               std::unique_ptr<NearestNeighbors> neighbors = make_kd_tree_neighbors());
 
-  /// Builds the root (and, with three or more free evaders, its spawned children).
+  /// Builds the root (and, with three or more free evaders and r > 0, its spawned children).
   void setup();
-  /// Grows the tree until `stop` holds; reports every improvement of the best value. May be
-  /// called again to grow further: node counts and seconds are cumulative.
+  /// Grows the tree until `stop` holds (setting it up first if needed; a time limit then
+  /// covers the setup too, and every evaluation of V inside it); reports every improvement of
+  /// the best value. May be called again to grow further: node counts and seconds are
+  /// cumulative.
   PlannerSummary solve(const StopCondition& stop, const ProgressCallback& progress = {});
   /// Forgets the tree (setup() again before solving).
   void clear();
@@ -211,6 +215,7 @@ class TreePlanner {
   void recompute_best();
   bool is_ancestor(int ancestor, int node) const;
   Outcome subtree_best(int node) const;
+  bool past_deadline() const;
 
   Scenario scenario_;
   Game game_;
@@ -224,6 +229,8 @@ class TreePlanner {
   double solved_seconds_ = 0.0;  ///< time spent in earlier solve() calls
   std::vector<Rewire> rewires_;
   std::vector<int> scratch_;
+  /// V's limits: while solve() runs under a time limit, its deadline.
+  ValueOptions value_options_;
 };
 
 /// A planned game, ready to report: the tree path's waypoints, then the best order.
@@ -237,10 +244,17 @@ struct Plan {
   std::vector<Plan> snapshots;  ///< the plan as it was at each requested node count
 };
 
-/// Builds the plan of the planner's best node (SPEC §5 Result), with a copy of the tree.
-Plan make_plan(const TreePlanner& planner, const Scenario& scenario);
+/// Builds the plan of the planner's best node (SPEC §5 Result), with a copy of the tree. When
+/// the best node's value is within a hair of the root's, the root policy's replay (given, or
+/// computed here) is reported instead if it is better.
+Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
+               const GameReport* root_policy_replay = nullptr);
 
-/// Plans `scenario` with `settings` (validated) from scratch: setup, solve, make_plan.
+/// The order the one-by-one policy takes from the planner's root: V's order at the root.
+std::vector<int> root_policy_order(const TreePlanner& planner);
+
+/// Plans `scenario` with `settings` (validated) from scratch: setup, solve, make_plan. A time
+/// budget bounds the whole call's wall time, replays included.
 /// `snapshot_nodes` (ascending node counts) adds the plan as it stood at each of them.
 Plan plan(const Scenario& scenario, const PlannerSettings& settings,
           const ProgressCallback& progress = {},

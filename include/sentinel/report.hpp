@@ -19,6 +19,9 @@ struct GameReport {
   std::vector<int> escapes;
   Trajectory trajectory;  ///< every player at every simulation step
   GameState final_state;
+  /// Whether the policy's order is proven the best one for the state where the policy starts
+  /// (ValueResult::exact of the V that chose it); empty when the caller gave the order.
+  std::optional<bool> exact;
 };
 
 /// Plays the game (SPEC §2, §4): the pursuer flies `waypoints` at full speed, then captures

@@ -2,6 +2,7 @@
 // best over every capture order.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -17,6 +18,23 @@ struct ValueResult {
   /// Among orders with equal outcomes the lexicographically smallest is reported.
   std::vector<int> order;
   std::size_t orders_evaluated = 0;  ///< leaves of the order search that were simulated to the end
+  /// True when the search covered every order (up to branches its admissible bound proved
+  /// could not win): `outcome` is then V exactly. False when a deadline or the anytime
+  /// budget stopped it first; `outcome` is then the best order found.
+  bool exact = true;
+};
+
+/// How far the order search may go (docs/model.md, "When V is exact").
+struct ValueOptions {
+  /// Stop at this instant (after at least one complete order) and return the best so far.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  /// Up to this many free evaders every order is searched (unless the deadline comes first).
+  std::size_t exhaustive_free_limit = 7;
+  /// Beyond it, the limited-discrepancy search stops once it has simulated this many evaders
+  /// through chases in all (a measure of work, so that the result does not depend on the
+  /// machine: about 25 µs each), or at the deadline if sooner, but only after a first complete
+  /// order, and unless it has covered every order by then.
+  std::size_t anytime_work = 800;
 };
 
 /// V(x) by depth-first search over capture orders, sharing every common prefix and pruning a
@@ -24,12 +42,13 @@ struct ValueResult {
 /// bound is exact-safe: the evader chased next is caught at its own x* (its one-on-one
 /// value), the others never get farther from the safe house, and one that can escape now
 /// always will (SPEC §3). Returns the same outcome and order as `state_value_exhaustive`.
-ValueResult state_value(const Game& game, const GameState& state);
+ValueResult state_value(const Game& game, const GameState& state, const ValueOptions& options = {});
 
 /// V(x) when it is strictly better than `threshold`, else nothing — found with the threshold
 /// as an extra bound, so much faster when it does not beat it (the planner's common case).
 std::optional<ValueResult> state_value_above(const Game& game, const GameState& state,
-                                             const Outcome& threshold);
+                                             const Outcome& threshold,
+                                             const ValueOptions& options = {});
 
 /// V(x) by simulating every permutation of the free evaders from scratch (the reference the
 /// pruned search is tested against).

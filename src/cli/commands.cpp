@@ -84,7 +84,7 @@ void print_report(std::ostream& out, const GameReport& report) {
     out << ", closest capture distance " << fixed(report.value.distance, 5) << " m";
   out << "\norder: ";
   for (std::size_t j = 0; j < report.order.size(); ++j) out << (j ? ", " : "") << report.order[j];
-  out << "\n\n";
+  out << order_note(report) << "\n\n";
   print_events(out, report);
 }
 
@@ -200,6 +200,12 @@ std::vector<std::size_t> parse_index_list(const std::string& text, const std::st
   return items;
 }
 
+std::string order_note(const GameReport& report) {
+  if (!report.exact) return "";
+  return *report.exact ? " (proven best of all orders)"
+                       : " (best order found by the anytime search; not proven optimal)";
+}
+
 void print_events(std::ostream& out, const GameReport& report) {
   Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
   for (const CaptureEvent& c : report.captures)
@@ -212,6 +218,12 @@ void print_events(std::ostream& out, const GameReport& report) {
                "(" + fixed(ev.position.x(), 4) + ", " + fixed(ev.position.y(), 4) + ")", "-"});
   }
   table.print(out);
+  for (const CaptureEvent& c : report.captures)
+    if (c.knife_edge)
+      out << "warning: evader " << c.evader
+          << " is caught on an open-loop leg that comes no closer than the capture radius "
+             "allows by a hair (a knife-edge): the continuous game may not have this capture "
+             "(docs/model.md, \"Knife-edge captures\")\n";
 }
 
 void write_output(const std::string& path, const std::string& text) {

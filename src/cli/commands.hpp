@@ -21,8 +21,11 @@ int run_selected(CLI::App& app);
 std::vector<std::size_t> parse_index_list(const std::string& text, const std::string& field,
                                           const std::string& rule);
 
-/// The table of captures and escapes (evader, event, time, point, distance).
+/// The table of captures and escapes (evader, event, time, point, distance), and a warning
+/// for every knife-edge capture.
 void print_events(std::ostream& out, const GameReport& report);
+/// " (proven best of all orders)" or the anytime search's caveat, when V chose the order.
+std::string order_note(const GameReport& report);
 
 /// Writes `text` to `path` all at once (a temporary file renamed into place), or to stdout
 /// when path is empty or "-": nothing is ever half-written.

@@ -107,7 +107,7 @@ int run_plan(const PlanOptions& o) {
     out << "plan: " << outcome_text(r.value) << "\n";
     out << "order: ";
     for (std::size_t k = 0; k < r.order.size(); ++k) out << (k ? ", " : "") << r.order[k];
-    out << "\nwaypoints: " << result.waypoints.size() << "\n\n";
+    out << order_note(r) << "\nwaypoints: " << result.waypoints.size() << "\n\n";
     print_events(out, r);
     out << "\n" << result.summary.brief_report() << "\n";
   }

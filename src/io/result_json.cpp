@@ -23,7 +23,8 @@ nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report
     captures.push_back({{"evader", c.evader},
                         {"time", c.time},
                         {"point", point(c.point)},
-                        {"distance", c.distance}});
+                        {"distance", c.distance},
+                        {"knife_edge", c.knife_edge}});
   nlohmann::json pursuer = nlohmann::json::array();
   for (const Vec2& x : report.trajectory.pursuer) pursuer.push_back(point(x));
   nlohmann::json evaders = nlohmann::json::array();
@@ -35,6 +36,7 @@ nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report
   return {
       {"scenario", scenario_to_json(scenario)},
       {"value", outcome_to_json(report.value)},
+      {"exact", report.exact ? nlohmann::json(*report.exact) : nlohmann::json(nullptr)},
       {"order", report.order},
       {"captures", captures},
       {"escapes", report.escapes},

@@ -1,11 +1,23 @@
 // From the planner's best node to a replayable plan (SPEC §5 Result).
 #include <algorithm>
+#include <chrono>
+#include <optional>
+
+#include "sentinel/format.hpp"
 
 #include "sentinel/planner.hpp"
 
 namespace sentinel {
 
-Plan make_plan(const TreePlanner& planner, const Scenario& scenario) {
+std::vector<int> root_policy_order(const TreePlanner& planner) {
+  const TreePlanner::Node& root = planner.nodes().front();
+  std::vector<int> order = evaders_out_of_game(root.state);
+  order.insert(order.end(), root.value.order.begin(), root.value.order.end());
+  return order;
+}
+
+Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
+               const GameReport* root_policy_replay) {
   Plan plan;
   const auto& nodes = planner.nodes();
   const std::vector<int> path = planner.path_to(planner.best_node());
@@ -23,13 +35,21 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario) {
   std::vector<int> order = evaders_out_of_game(best.state);
   order.insert(order.end(), best.value.order.begin(), best.value.order.end());
   plan.report = play(scenario, plan.waypoints, order);
+  plan.report.exact = best.value.exact;
   // The tree ranks nodes at the planner's own integration tolerance; the replay above is at
-  // the reporting one. Where the two disagree in the last digits, a plan could come out a
-  // hair worse than doing nothing but the one-by-one policy from the start: never report that.
-  if (!plan.waypoints.empty()) {
-    GameReport root_policy = play(scenario, {}, {});
+  // the reporting one. Where the two disagree in the last digits, a plan that the tree found a
+  // hair better than the one-by-one policy from the start could come out a hair worse: in such
+  // a near tie the root policy is replayed too, and the better one reported.
+  const TreePlanner::Node& root = nodes.front();
+  const bool near_tie = best.value.outcome.escapes == root.value.outcome.escapes &&
+                        best.value.outcome.distance - root.value.outcome.distance <
+                            1e-4 * planner.game().arena.scale();
+  if (!plan.waypoints.empty() && near_tie) {
+    GameReport root_policy =
+        root_policy_replay ? *root_policy_replay : play(scenario, {}, root_policy_order(planner));
     if (root_policy.value.better_than(plan.report.value)) {
       plan.report = std::move(root_policy);
+      plan.report.exact = root.value.exact;
       plan.waypoints.clear();
     }
   }
@@ -41,28 +61,57 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario) {
 Plan plan(const Scenario& scenario, const PlannerSettings& settings,
           const ProgressCallback& progress, const std::vector<std::size_t>& snapshot_nodes) {
   settings.validate();
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   TreePlanner planner(scenario, settings);
-  planner.setup();
   std::vector<PlannerProgress> history;
   const auto record = [&](const PlannerProgress& p) {
     if (p.improved && (history.empty() || p.best.better_than(history.back().best)))
       history.push_back(p);
     if (progress) progress(p);
   };
-  const StopCondition limits = StopCondition::from(settings);
+  // Under a time budget the replays must fit in it too (the budget is wall time for the whole
+  // call): right after the setup, the root policy is replayed (what any plan's replay costs,
+  // about), and that much is kept in reserve for the final replay.
+  std::optional<GameReport> root_policy;
+  double reserve = 0.0, planner_seconds = 0.0;
+  const double budget = settings.time_budget;
+  if (budget > 0.0) {
+    // (The setup, which spawns a subtree per first capture, may take half of it at most.)
+    planner_seconds =
+        planner.solve(StopCondition::nodes(1) || StopCondition::seconds(0.5 * budget), record)
+            .seconds;
+    const double before = wall();
+    root_policy = play(scenario, {}, root_policy_order(planner));
+    reserve = 1.5 * (wall() - before) + 1e-3;
+  }
+  const auto limits = [&]() {
+    StopCondition stop = StopCondition::nodes(settings.max_nodes);
+    if (budget > 0.0)
+      stop = stop ||
+             StopCondition::seconds(std::max(planner_seconds + (budget - wall() - reserve), 1e-6));
+    return stop;
+  };
   std::vector<Plan> snapshots;
   for (const std::size_t count : snapshot_nodes) {
-    const PlannerSummary partial = planner.solve(limits || StopCondition::nodes(count), record);
-    if (partial.nodes < count && limits.reached(partial.nodes, partial.seconds)) break;
-    snapshots.push_back(make_plan(planner, scenario));
+    const StopCondition stop = limits();
+    const PlannerSummary partial = planner.solve(stop || StopCondition::nodes(count), record);
+    planner_seconds = partial.seconds;
+    if (partial.nodes < count && stop.reached(partial.nodes, partial.seconds)) break;
+    snapshots.push_back(make_plan(planner, scenario, root_policy ? &*root_policy : nullptr));
     snapshots.back().summary = partial;
     snapshots.back().summary.best = snapshots.back().report.value;
   }
-  PlannerSummary summary = planner.solve(limits, record);
-  Plan result = make_plan(planner, scenario);
+  PlannerSummary summary = planner.solve(limits(), record);
+  Plan result = make_plan(planner, scenario, root_policy ? &*root_policy : nullptr);
   result.snapshots = std::move(snapshots);
   // What the plan achieves when replayed (the tree's own estimate differs in the last digits).
   summary.best = result.report.value;
+  if (budget > 0.0 && wall() >= budget - reserve) {
+    summary.termination = PlannerSummary::Termination::time_budget;
+    summary.message = "time budget spent (" + format_number(budget) + " s)";
+  }
   result.summary = summary;
   history.push_back({summary.nodes, summary.seconds, summary.best});
   result.progress = std::move(history);

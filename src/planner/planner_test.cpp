@@ -281,8 +281,9 @@ TEST(Planner, StopsAtNodeCountOrTimeWhicheverFirst) {
   settings.max_nodes = 0;
   settings.time_budget = 0.05;
   const Plan timed = plan(sc, settings);
+  // The budget covers the whole call: the tree stops early enough for the final replay.
   EXPECT_EQ(timed.summary.termination, PlannerSummary::Termination::time_budget);
-  EXPECT_GE(timed.summary.seconds, 0.05);
+  EXPECT_GT(timed.summary.nodes, 1u);
   const StopCondition either = StopCondition::nodes(10) || StopCondition::seconds(100.0);
   EXPECT_TRUE(either.reached(10, 0.0));
   EXPECT_TRUE(either.reached(3, 100.0));

@@ -85,14 +85,14 @@ Outcome TreePlanner::upper_bound(const GameState& state) const {
 ValueResult TreePlanner::value_of(const GameState& state) {
   ++stats_.value_evaluations;
   if (has_knife_edge(state)) return {unusable(state), {}, 0};
-  return state_value(game_, state);
+  return state_value(game_, state, value_options_);
 }
 
 std::optional<ValueResult> TreePlanner::value_above(const GameState& state,
                                                     const Outcome& threshold) {
   ++stats_.value_evaluations;
   if (has_knife_edge(state)) return std::nullopt;
-  return state_value_above(game_, state, threshold);
+  return state_value_above(game_, state, threshold, value_options_);
 }
 
 Vec2 TreePlanner::edge_target(const GameState& from, const Node& node) const {
@@ -139,7 +139,7 @@ void TreePlanner::setup() {
   const int id = add_node(std::move(root));
   // Thesis algorithm 6: one subtree per first capture from the start.
   if (spawning() && nodes_[id].state.free_count() >= 3) {
-    for (std::size_t i = 0; i < nodes_[id].state.evaders.size(); ++i) {
+    for (std::size_t i = 0; i < nodes_[id].state.evaders.size() && !past_deadline(); ++i) {
       Node spawn;
       if (make_spawn(id, static_cast<int>(i), spawn)) add_node(std::move(spawn));
     }
@@ -284,6 +284,7 @@ void TreePlanner::connect_sample(const Vec2& q) {
       continue;
     }
     if (settings_.connect_candidates > 0 && steered == settings_.connect_candidates) break;
+    if (chosen >= 0 && past_deadline()) break;
     ++steered;
     GameState state = steer(c.state, node);
     const Outcome bound = upper_bound(state);
@@ -339,6 +340,10 @@ void TreePlanner::spawn_from(int parent) {
   if (make_spawn(parent, choices[j], spawn)) add_node(std::move(spawn));
 }
 
+bool TreePlanner::past_deadline() const {
+  return value_options_.deadline && Clock::now() >= *value_options_.deadline;
+}
+
 bool TreePlanner::is_ancestor(int ancestor, int node) const {
   for (int a = nodes_[node].parent; a >= 0; a = nodes_[a].parent)
     if (a == ancestor) return true;
@@ -366,6 +371,7 @@ void TreePlanner::rewire_near(int candidate_parent) {
   std::vector<int> near;
   neighbors_->within(nodes_[candidate_parent].state.pursuer, near_radius(), near);
   for (int m : near) {
+    if (past_deadline()) return;
     const Node& n = nodes_[m];
     const Node& p = nodes_[candidate_parent];
     if (m == candidate_parent || n.parent < 0 || n.parent == candidate_parent) continue;
@@ -509,9 +515,13 @@ std::vector<int> TreePlanner::path_to(int node) const {
 }
 
 PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallback& progress) {
-  if (nodes_.empty()) setup();
   const Clock::time_point clock_start = Clock::now();
   const double offset = solved_seconds_;
+  if (stop.seconds_limit() > 0.0)
+    value_options_.deadline =
+        clock_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                          std::max(stop.seconds_limit() - offset, 0.0)));
+  if (nodes_.empty()) setup();
   auto elapsed = [&] { return offset + seconds_since(clock_start); };
   double last_report = 0.0;
   auto report = [&](bool improved) {
@@ -541,6 +551,7 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
   summary.nodes = nodes_.size();
   summary.seconds = solved_seconds_ = elapsed();
   summary.best = nodes_[best_].value.outcome;
+  value_options_.deadline.reset();
   return summary;
 }
 

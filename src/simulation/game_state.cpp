@@ -51,8 +51,8 @@ std::vector<CaptureEvent> captures_of(const Game& game, const GameState& state) 
   for (std::size_t i = 0; i < state.evaders.size(); ++i) {
     const EvaderState& ev = state.evaders[i];
     if (ev.status == EvaderStatus::captured)
-      out.push_back(
-          {static_cast<int>(i), ev.event_time, ev.position, game.capture_distance(ev.position)});
+      out.push_back({static_cast<int>(i), ev.event_time, ev.position,
+                     game.capture_distance(ev.position), ev.knife_edge});
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const CaptureEvent& a, const CaptureEvent& b) { return a.time < b.time; });

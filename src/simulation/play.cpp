@@ -45,6 +45,9 @@ GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
     if (!state.over()) {
       const ValueResult best = state_value(game, state);
       report.order.insert(report.order.end(), best.order.begin(), best.order.end());
+      report.exact = best.exact;
+    } else {
+      report.exact = true;  // nothing left to choose
     }
   } else {
     report.order = order;

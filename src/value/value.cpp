@@ -1,6 +1,7 @@
 #include "sentinel/value.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -52,24 +53,51 @@ struct Best {
   }
 };
 
+/// V by branch and bound over capture orders (SPEC §4; docs/model.md, "The value of a state").
+/// Branches are tried nearest target first (the best one-pass rule measured). Up to
+/// `exhaustive_free_limit` free evaders every order is searched, pruning only branches whose
+/// admissible bound cannot win; beyond it the search is limited-discrepancy (orders that
+/// depart from the nearest-first rule in at most D places, for D = 0, 1, 2, ...), so that the
+/// best orders come first, and it is exhaustive again once a round cuts nothing. A deadline
+/// stops it after its first complete order; the result says whether it is proven optimal.
 class OrderSearch {
  public:
-  OrderSearch(const Game& game, const GameState& start, const Outcome* threshold)
+  OrderSearch(const Game& game, const GameState& start, const Outcome* threshold,
+              const ValueOptions& options)
       : game_(game),
         simulator_(game),
         start_(start),
         threshold_(threshold),
+        options_(options),
         // Slack so that integration error and rounding can never prune a tie.
         slack_(10.0 * game.integration_tolerance + 1e-9 * game.arena.scale()) {}
 
   std::optional<ValueResult> run() {
-    visit(start_);
+    const std::size_t free = start_.free_count();
+    deadline_ = options_.deadline;
+    if (free > options_.exhaustive_free_limit) {
+      work_budget_ = options_.anytime_work;
+      bool complete = false;
+      for (int limit = 0; !complete && !timed_out_; ++limit) {
+        cut_ = false;
+        discrepancies_ = limit;
+        visit(start_);
+        complete = !cut_ && !timed_out_;
+      }
+      best_.result.exact = complete;
+    } else {
+      discrepancies_ = std::numeric_limits<int>::max();
+      visit(start_);
+      best_.result.exact = !timed_out_;
+    }
     if (!best_.found || (threshold_ && !best_.result.outcome.better_than(*threshold_)))
       return std::nullopt;
     return best_.result;
   }
 
  private:
+  using Clock = std::chrono::steady_clock;
+
   /// A branch is searched unless its bound is strictly worse than the best order so far, or
   /// does not beat the caller's threshold: ties are always searched, so the result is that of
   /// the exhaustive search.
@@ -78,54 +106,66 @@ class OrderSearch {
     return !threshold_ || bound.better_than(*threshold_);
   }
 
+  /// True once the work budget is spent or the deadline has passed, but never before a first
+  /// complete order (when asked only for an order that beats a threshold, either may also end
+  /// a fruitless search).
+  bool out_of_time() {
+    if (timed_out_ || !(best_.found || threshold_)) return timed_out_;
+    timed_out_ = work_ >= work_budget_ || (deadline_ && Clock::now() >= *deadline_);
+    return timed_out_;
+  }
+
   void visit(const GameState& state) {
     simulator_.intents(state, intents_);
     Outcome base = outcome_of(game_, state);
     struct Branch {
       int evader;
       Outcome bound;
+      double own;    ///< its one-on-one value: where it is caught if chased next
+      double reach;  ///< distance from the pursuer to the evader's target
     };
     boost::container::small_vector<Branch, 6> branches;
-    // The two smallest current distances to the safe house among catchable evaders: an
-    // evader never gets farther from it, so its capture distance is at most its current one.
-    double nearest = std::numeric_limits<double>::infinity(), second = nearest;
+    // Chased next, an evader is caught exactly at its x* (its one-on-one value, SPEC §3); the
+    // others can never be caught farther out than their own one-on-one values; one that can
+    // escape now always will.
+    double catchable = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < state.evaders.size(); ++i) {
       const EvaderState& ev = state.evaders[i];
       if (ev.status != EvaderStatus::free) continue;
       if (intents_[i].escaping) {
-        ++base.escapes;  // it can escape now, so it always will
+        ++base.escapes;
         continue;
       }
-      const double current = game_.capture_distance(ev.position);
-      if (current < nearest) {
-        second = nearest;
-        nearest = current;
-      } else {
-        second = std::min(second, current);
-      }
-      // Chased next, it is caught exactly at its x*: its one-on-one value (SPEC §3).
-      branches.push_back({static_cast<int>(i), {0, game_.capture_distance(intents_[i].target)}});
+      const double value = game_.capture_distance(intents_[i].target);
+      catchable = std::min(catchable, value);
+      branches.push_back(
+          {static_cast<int>(i), {0, value}, value, (intents_[i].target - state.pursuer).norm()});
     }
     if (branches.empty()) {
       best_.offer(base, canonical_order(chased_, start_));
       return;
     }
-    const double slack = slack_;
     for (Branch& b : branches) {
-      const double others =
-          game_.capture_distance(state.evaders[b.evader].position) == nearest ? second : nearest;
       b.bound.escapes = base.escapes;
-      b.bound.distance = std::min({base.distance, b.bound.distance, others}) + slack;
+      b.bound.distance = std::min(base.distance, catchable) + slack_;
     }
-    // Most promising first, so that good orders prune the rest early.
     std::stable_sort(branches.begin(), branches.end(),
-                     [](const Branch& a, const Branch& b) { return a.bound.better_than(b.bound); });
-    for (const Branch& b : branches) {
+                     [](const Branch& a, const Branch& b) { return a.reach < b.reach; });
+    for (std::size_t j = 0; j < branches.size(); ++j) {
+      const Branch& b = branches[j];
+      if (out_of_time()) return;
       if (!worth_searching(b.bound)) continue;
+      const bool departs = j > 0;  // from the nearest-first rule
+      if (departs && discrepancies_ == 0) {
+        cut_ = true;
+        continue;
+      }
       GameState next = state;
-      if (!chase_while_worthwhile(next, b.evader, b.bound.distance)) continue;
+      if (!chase_while_worthwhile(next, b.evader, b.own)) continue;
       chased_.push_back(b.evader);
+      discrepancies_ -= departs;
       visit(next);
+      discrepancies_ += departs;
       chased_.pop_back();
     }
   }
@@ -135,6 +175,7 @@ class OrderSearch {
   /// fall, and each step knows it (the step's last stage is the evader model at the new
   /// state), so the bound tightens as the chase proceeds. Returns false when abandoned.
   bool chase_while_worthwhile(GameState& state, int evader, double chased_bound) {
+    work_ += state.free_count();
     ChaseDriver driver(evader);
     RunOptions options;
     options.fast_forward = true;
@@ -142,7 +183,7 @@ class OrderSearch {
     bool abandoned = false;
     options.monitor = [&](const GameState& now, const StepMemory& memory) {
       Outcome bound = outcome_of(game_, now);
-      bound.distance = std::min(bound.distance, chased_bound);
+      bound.distance = std::min(bound.distance, chased_bound + slack_);
       for (std::size_t i = 0; i < now.evaders.size(); ++i) {
         if (static_cast<int>(i) == evader || now.evaders[i].status != EvaderStatus::free ||
             i >= memory.fresh.size() || !memory.fresh[i])
@@ -164,7 +205,14 @@ class OrderSearch {
   Simulator simulator_;
   const GameState& start_;
   const Outcome* threshold_;
+  ValueOptions options_;
   double slack_;
+  std::optional<Clock::time_point> deadline_;
+  bool timed_out_ = false;
+  std::size_t work_ = 0;  ///< evaders simulated through a chase, summed over chases
+  std::size_t work_budget_ = std::numeric_limits<std::size_t>::max();
+  bool cut_ = false;
+  int discrepancies_ = 0;
   std::vector<EvaderIntent> intents_;
   std::vector<int> chased_;
   Best best_;
@@ -180,13 +228,14 @@ void chase(const Game& game, GameState& state, int evader) {
   Simulator(game).run(state, driver, options);
 }
 
-ValueResult state_value(const Game& game, const GameState& state) {
-  return *OrderSearch(game, state, nullptr).run();
+ValueResult state_value(const Game& game, const GameState& state, const ValueOptions& options) {
+  return *OrderSearch(game, state, nullptr, options).run();
 }
 
 std::optional<ValueResult> state_value_above(const Game& game, const GameState& state,
-                                             const Outcome& threshold) {
-  return OrderSearch(game, state, &threshold).run();
+                                             const Outcome& threshold,
+                                             const ValueOptions& options) {
+  return OrderSearch(game, state, &threshold, options).run();
 }
 
 ValueResult state_value_exhaustive(const Game& game, const GameState& state) {
