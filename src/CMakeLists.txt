@@ -21,7 +21,7 @@ target_include_directories(sentinel_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp nanoflann::nanoflann)
+  PRIVATE yaml-cpp nanoflann::nanoflann TBB::tbb)
 
 add_subdirectory(plot)
 

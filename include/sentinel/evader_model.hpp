@@ -24,6 +24,14 @@ struct EvaderIntent {
   /// stays accurate when the target is a hair from the evader (a pursuer grazing the capture
   /// radius shrinks D to a speck around e).
   Vec2 heading = Vec2::Zero();
+  /// x* itself, even when the evader can escape (then it is inside the safe disk; d itself when
+  /// d ∈ D), and the unit vector towards it. Its distance to the safe house, J, is a continuous
+  /// function of the positions whose sign is the escape decision; the heading towards the
+  /// escape point, in contrast, swings fast just after the onset (the lens D ∩ Xsafe grows as
+  /// the square root of time), so the simulator follows x* up to the onset and finds the
+  /// onset instant as an event.
+  Vec2 nearest{0.0, 0.0};
+  Vec2 nearest_heading = Vec2::Zero();
 };
 
 /// |x − p| − r − k|x − e|: non-negative exactly on the dominance region D(p, e) (thesis

@@ -29,6 +29,9 @@ struct GameState {
   double time = 0.0;
   Vec2 pursuer{0.0, 0.0};
   boost::container::small_vector<EvaderState, 6> evaders;
+  /// Not part of the game: the integration step the run that reached this state would have
+  /// tried next, a good first step for a run that starts here (0: none yet).
+  double step_hint = 0.0;
 
   /// The scenario's initial state, with evaders already within the capture radius captured.
   static GameState initial(const Scenario& scenario, const Game& game);

@@ -28,6 +28,8 @@
 
 namespace sentinel {
 
+class Workers;  // the planner's threads (TBB, private to the planner)
+
 /// How a nearby node is judged when rewiring it to a new parent is considered.
 enum class RewireRule {
   /// Rewire when the best V anywhere in the node's subtree improves, its descendants
@@ -61,11 +63,14 @@ struct PlannerSettings {
   double choose_type_epsilon = 1.0;
   RewireRule rewire_rule = RewireRule::subtree;
   /// Connect steers at most this many candidate parents, in order of their arrival at the
-  /// sample (0: all of them, as the thesis does).
-  std::size_t connect_candidates = 0;
+  /// sample (0: all of them, as the thesis does). At equal planning time 8 gave better plans
+  /// than all of them on the thesis-arena suite (docs/benchmarks.md); at equal node counts
+  /// slightly worse ones.
+  std::size_t connect_candidates = 8;
   /// Rewire tries a near node only when the new parent reaches its position at most this
-  /// many seconds later than its current parent does (+∞: always, as the thesis does).
-  double rewire_lateness = std::numeric_limits<double>::infinity();
+  /// many seconds later than its current parent does (+∞: always, as the thesis does; later
+  /// arrivals improved a node in 0.5% of attempts, earlier ones in 22%).
+  double rewire_lateness = 0.0;
   /// Upper bound of a state's value, used to skip V for candidate parents and rewires that
   /// cannot win: the one-on-one (SPSE) value of every free evader bounds its capture
   /// distance whatever the pursuer does. `bound_slack` metres absorb integration error.
@@ -75,6 +80,9 @@ struct PlannerSettings {
   /// is always replayed at the reporting accuracy, and this only has to keep the tree's
   /// ranking and knife-edge test (robust_capture_depth = 1e-5 of the side) sound.
   double integration_tolerance = 1e-7;
+  /// Threads the planner may use (0: every core). Work is split in fixed batches, so the
+  /// result is the same for any number.
+  std::size_t threads = 0;
 
   /// Throws InputError for a setting out of range.
   void validate() const;
@@ -167,6 +175,9 @@ class TreePlanner {
 
   TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
               std::unique_ptr<NearestNeighbors> neighbors = make_kd_tree_neighbors());
+  ~TreePlanner();
+  TreePlanner(const TreePlanner&) = delete;
+  TreePlanner& operator=(const TreePlanner&) = delete;
 
   /// Builds the root (and, with three or more free evaders and r > 0, its spawned children).
   void setup();
@@ -210,6 +221,10 @@ class TreePlanner {
   bool spawning() const;
   Outcome upper_bound(const GameState& state) const;
   ValueResult value_of(const GameState& state);
+  std::optional<ValueResult> evaluate(const GameState& state) const;
+  std::optional<ValueResult> evaluate_above(const GameState& state, const Outcome& threshold) const;
+  template <class Task>
+  void run_parallel(std::size_t count, Task&& task);
   std::optional<ValueResult> value_above(const GameState& state, const Outcome& threshold);
   void note_value(int node);
   void recompute_best();
@@ -231,6 +246,7 @@ class TreePlanner {
   std::vector<int> scratch_;
   /// V's limits: while solve() runs under a time limit, its deadline.
   ValueOptions value_options_;
+  std::unique_ptr<Workers> workers_;  ///< the threads the planner may use
 };
 
 /// A planned game, ready to report: the tree path's waypoints, then the best order.

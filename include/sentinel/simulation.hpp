@@ -118,6 +118,7 @@ struct Trajectory {
 struct StepMemory {
   double hint = 0.0;
   bool settle_escapes = false;  ///< see RunOptions::settle_escapes
+  double last_ratio = 0.0;      ///< error / tolerance of the last accepted step (0: none)
   std::vector<EvaderIntent> intents;
   std::vector<bool> fresh;
 };

@@ -32,9 +32,9 @@ struct ValueOptions {
   std::size_t exhaustive_free_limit = 7;
   /// Beyond it, the limited-discrepancy search stops once it has simulated this many evaders
   /// through chases in all (a measure of work, so that the result does not depend on the
-  /// machine: about 25 µs each), or at the deadline if sooner, but only after a first complete
+  /// machine: about 10–25 µs each), or at the deadline if sooner, but only after a first complete
   /// order, and unless it has covered every order by then.
-  std::size_t anytime_work = 800;
+  std::size_t anytime_work = 3200;
 };
 
 /// V(x) by depth-first search over capture orders, sharing every common prefix and pruning a

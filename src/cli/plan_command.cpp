@@ -20,6 +20,9 @@ struct PlanOptions {
   double time_budget = 0.0, min_spacing = 0.0, gamma = 0.0, epsilon = 1.0;
   std::uint64_t seed = 1;
   bool json = false, tree = false, progress = false;
+  std::size_t connect_candidates = PlannerSettings{}.connect_candidates;
+  double rewire_lateness = PlannerSettings{}.rewire_lateness;
+  std::size_t threads = PlannerSettings{}.threads;
 };
 
 std::vector<std::size_t> parse_counts(const std::string& text) {
@@ -74,6 +77,9 @@ int run_plan(const PlanOptions& o) {
   settings.gamma = o.gamma;
   settings.choose_type_epsilon = o.epsilon;
   settings.rewire_rule = o.rewire == "node" ? RewireRule::node : RewireRule::subtree;
+  settings.connect_candidates = o.connect_candidates;
+  settings.rewire_lateness = o.rewire_lateness;
+  settings.threads = o.threads;
   settings.validate();
   const std::vector<std::size_t> snapshots =
       o.snapshots.empty() ? std::vector<std::size_t>{} : parse_counts(o.snapshots);
@@ -137,6 +143,16 @@ void register_plan_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--rewire", o.rewire, "Rewire rule: subtree (thesis §4.4.2) or node (§4.3.4)")
       ->check(CLI::IsMember({"subtree", "node"}))
+      ->capture_default_str();
+  cmd->add_option("--connect-candidates", o.connect_candidates,
+                  "Candidate parents steered per sample, earliest arrival first (0: all, as the "
+                  "thesis)")
+      ->capture_default_str();
+  cmd->add_option("--rewire-lateness", o.rewire_lateness,
+                  "Rewire only where the new parent arrives at most this many seconds later "
+                  "(inf: always, as the thesis)")
+      ->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Threads to use (0: every core; the plan is the same)")
       ->capture_default_str();
   cmd->add_flag("--json", o.json, "Print the plan as JSON");
   cmd->add_flag("--tree", o.tree, "Include every tree node in the JSON (and draw it in --figure)");

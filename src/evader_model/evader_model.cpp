@@ -33,9 +33,16 @@ Vec2 unit_or_zero(const Vec2& v) {
   return length > 0.0 ? Vec2(v / length) : Vec2::Zero();
 }
 
-/// The intent with its heading, from the target's offset from e.
-EvaderIntent intent_towards(const Vec2& target, const Vec2& offset, bool escaping) {
-  return {target, escaping, unit_or_zero(offset)};
+/// The intent of an evader that can be caught: x* is its target.
+EvaderIntent caught_towards(const Vec2& x_star, const Vec2& offset) {
+  const Vec2 heading = unit_or_zero(offset);
+  return {x_star, false, heading, x_star, heading};
+}
+
+/// The intent of an evader that can escape, with x* (and its offset from e) beside it.
+EvaderIntent escaping_towards(const Vec2& target, const Vec2& e, const Vec2& x_star,
+                              const Vec2& x_star_offset) {
+  return {target, true, unit_or_zero(target - e), x_star, unit_or_zero(x_star_offset)};
 }
 
 }  // namespace
@@ -45,32 +52,28 @@ EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
   // x* minimises |x − d| over D ∩ X; the safe disk reaches into D ∩ X exactly when x* lies
   // strictly inside it, so one target computation also decides the escape (thesis eq. 3.35).
   // Only then is the escape point, the nearest point of D ∩ Xsafe to e, worked out.
+  const Vec2& d = game.safe_center;
   if (game.capture_radius == 0.0) {
     const ApolloniusFrame frame(game, p, e);
     if (frame.contains_relative(frame.z)) {  // d itself is in D
       const auto escape = escape_point_apollonius(frame);
-      const Vec2 target = escape ? *escape : game.safe_center;
-      return intent_towards(target, target - e, true);
+      return escaping_towards(escape ? *escape : d, e, d, frame.z);
     }
     const Vec2 nearest = frame.nearest_boundary_point_to_safe_center();
     const Vec2 target = target_point_apollonius(frame, nearest);
     const bool unclipped = game.arena.contains(e + nearest, game.epsilon);
-    if (game.capture_distance(target) >= 0.0)
-      return intent_towards(target, unclipped ? nearest : Vec2(target - e), false);
+    const Vec2 offset = unclipped ? nearest : Vec2(target - e);
+    if (game.capture_distance(target) >= 0.0) return caught_towards(target, offset);
     const auto escape = escape_point_apollonius(frame);
-    const Vec2 escape_target = escape ? *escape : target;
-    return intent_towards(escape_target, escape_target - e, true);
+    return escaping_towards(escape ? *escape : target, e, target, offset);
   }
   const OvalRegion region(game, p, e);
-  if (region.margin(game.safe_center) >= 0.0) {  // d itself is in D
-    const Vec2 target = region.escape_point(game.safe_center);
-    return intent_towards(target, target - e, true);
-  }
+  if (region.margin(d) >= 0.0)  // d itself is in D
+    return escaping_towards(region.escape_point(d), e, d, d - e);
   Vec2 offset;
-  const Vec2 target = region.nearest_point_in_arena(game.safe_center, &offset);
-  if (game.capture_distance(target) >= 0.0) return intent_towards(target, offset, false);
-  const Vec2 escape_target = region.escape_point(target);
-  return intent_towards(escape_target, escape_target - e, true);
+  const Vec2 target = region.nearest_point_in_arena(d, &offset);
+  if (game.capture_distance(target) >= 0.0) return caught_towards(target, offset);
+  return escaping_towards(region.escape_point(target), e, target, offset);
 }
 
 std::optional<double> spse_value(const Game& game, const Vec2& p, const Vec2& e) {

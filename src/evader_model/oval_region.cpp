@@ -4,12 +4,9 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace sentinel::dominance {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 /// Safeguarded Newton iteration for the root of an increasing g on [lo, hi], given
 /// g(lo) ≤ 0 ≤ g(hi) (possibly only as limits): Newton's step when it stays inside the
@@ -252,40 +249,40 @@ Vec2 OvalRegion::escape_point(const Vec2& inside) const {
   if (margin(nearest) >= 0.0 && arena.contains(nearest, 0.0)) return nearest;
 
   const Vec2 c0 = segment_enters_circle(e_, inside, d, rs);
-  const Vec2 u0 = (c0 - d) / rs, u0_perp{-u0.y(), u0.x()};
-  const auto arc = [&](double theta) {
-    return Vec2(d + rs * (std::cos(theta) * u0 + std::sin(theta) * u0_perp));
+  // Arc points from c0 towards e's direction, by the half-angle tangent τ = tan(α/2) (α the
+  // angle turned from c0): z(τ) = d + rs·((1 − τ²)u0 + 2τ·v)/(1 + τ²), no trigonometry.
+  const Vec2 u0 = (c0 - d) / rs;
+  const double turn = u0.x() * toward_e.y() - u0.y() * toward_e.x();
+  const Vec2 v = turn >= 0.0 ? Vec2(-u0.y(), u0.x()) : Vec2(u0.y(), -u0.x());
+  const auto arc = [&](double tau) {
+    return Vec2(d + (rs / (1.0 + tau * tau)) * ((1.0 - tau * tau) * u0 + (2.0 * tau) * v));
   };
-  const double theta_e =
-      std::atan2(u0.x() * toward_e.y() - u0.y() * toward_e.x(), u0.dot(toward_e));
-  const double direction = theta_e >= 0.0 ? 1.0 : -1.0;
-  // The first arena line the arc crosses on its way from c0 to e's direction.
-  double limit = std::abs(theta_e);
+  // e's own direction is less than a right angle from c0 (both on the arc e sees).
+  double limit = std::abs(turn) / (1.0 + u0.dot(toward_e));
+  // The first arena line the arc crosses on its way there: d_c + z_c(τ) = level is the
+  // quadratic (d_c − level − rs·u0_c)τ² + 2 rs·v_c τ + (d_c − level + rs·u0_c) = 0.
   for (int c = 0; c < 2; ++c) {
     for (const double level : {0.0, c == 0 ? arena.width : arena.height}) {
-      // d_c + rs (cos θ u0_c + sin θ u0⊥_c) = level, with θ measured along `direction`.
-      const double a = rs * u0[c], b = rs * direction * u0_perp[c], rhs = level - d[c];
-      const double R = std::hypot(a, b);
-      if (!(R > 0.0) || std::abs(rhs) > R) continue;
-      const double base = std::atan2(b, a), spread = std::acos(rhs / R);
-      for (double theta : {base - spread, base + spread}) {
-        theta = std::remainder(theta, 2.0 * kPi);
-        if (theta > 0.0 && theta < limit) limit = theta;
-      }
+      const double offset = d[c] - level;
+      const double A = offset - rs * u0[c], B = rs * v[c], C = offset + rs * u0[c];
+      const double disc = B * B - A * C;
+      if (disc < 0.0) continue;
+      const double q = -(B + std::copysign(std::sqrt(disc), B));
+      for (const double tau : {q != 0.0 ? C / q : -1.0, A != 0.0 ? q / A : -1.0})
+        if (tau > 0.0 && tau < limit) limit = tau;
     }
   }
-  const auto point_at = [&](double angle) { return arc(direction * angle); };
-  if (margin(point_at(limit)) >= 0.0) return point_at(limit);
+  if (margin(arc(limit)) >= 0.0) return arc(limit);
   // The margin along the arc falls from ≥ 0 at c0 to < 0 at `limit`: one crossing.
-  const auto eval = [&](double angle, double& g, double& dg) {
-    const Vec2 x = point_at(angle);
-    const Vec2 tangent =
-        direction * rs * (std::cos(direction * angle) * u0_perp - std::sin(direction * angle) * u0);
+  const auto eval = [&](double tau, double& g, double& dg) {
+    const double w = 1.0 / (1.0 + tau * tau);
+    const Vec2 x = d + (rs * w) * ((1.0 - tau * tau) * u0 + (2.0 * tau) * v);
+    const Vec2 tangent = (2.0 * rs * w * w) * ((1.0 - tau * tau) * v - (2.0 * tau) * u0);
     const Vec2 xp = x - p_, xe = x - e_;
     g = -((xp.norm() - r_) - k_ * xe.norm());
     dg = -(tangent.dot(xp) / xp.norm() - k_ * tangent.dot(xe) / xe.norm());
   };
-  return point_at(bracketed_newton(eval, 0.0, limit, 0.5 * limit, 1e-15));
+  return arc(bracketed_newton(eval, 0.0, limit, 0.5 * limit, 1e-15));
 }
 
 }  // namespace sentinel::dominance

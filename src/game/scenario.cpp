@@ -1,6 +1,7 @@
 // Scenario rules (SPEC §1) and the derived game constants.
 #include "sentinel/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -122,6 +123,8 @@ Game::Game(const Scenario& sc)
       epsilon(1e-9 * sc.arena.scale()),
       time_step(sc.simulation.time_step),
       time_limit(sc.simulation.time_limit),
-      integration_tolerance(1e-9 * sc.arena.scale()) {}
+      // 1e-9 of the arena, but no more than 1e-7 m: reported distances hold to 1e-5 m even
+      // in a 2 km arena (docs/model.md).
+      integration_tolerance(1e-9 * std::min(sc.arena.scale(), 100.0)) {}
 
 }  // namespace sentinel

@@ -31,6 +31,11 @@ void PlannerSettings::validate() const {
     throw InputError("planner.choose_type_epsilon (--epsilon)", format_number(choose_type_epsilon),
                      "must be a finite number > 0");
   require_non_negative("planner.bound_slack", bound_slack);
+  if (std::isnan(rewire_lateness) || rewire_lateness < 0.0)
+    throw InputError("planner.rewire_lateness", format_number(rewire_lateness),
+                     "must be >= 0 seconds (inf: no limit)");
+  if (threads > 1024)
+    throw InputError("planner.threads", std::to_string(threads), "must be at most 1024 (0: all)");
   if (!std::isfinite(integration_tolerance) || integration_tolerance <= 0.0 ||
       integration_tolerance > 1e-5)
     throw InputError("planner.integration_tolerance", format_number(integration_tolerance),

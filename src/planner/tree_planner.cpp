@@ -1,5 +1,8 @@
 // The tree planner of SPEC §5 (thesis algorithms 4–8).
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -10,6 +13,13 @@
 #include "sentinel/simulation.hpp"
 
 namespace sentinel {
+
+class Workers {
+ public:
+  explicit Workers(int threads) : arena(threads) {}
+  tbb::task_arena arena;
+};
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -44,7 +54,11 @@ TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settin
     : scenario_(scenario), game_(scenario_), settings_(settings), neighbors_(std::move(neighbors)) {
   settings_.validate();
   game_.integration_tolerance = settings_.integration_tolerance * game_.arena.scale();
+  workers_ = std::make_unique<Workers>(settings_.threads > 0 ? static_cast<int>(settings_.threads)
+                                                             : tbb::task_arena::automatic);
 }
+
+TreePlanner::~TreePlanner() = default;
 
 void TreePlanner::clear() {
   nodes_.clear();
@@ -80,6 +94,27 @@ Outcome TreePlanner::upper_bound(const GameState& state) const {
   }
   bound.distance += settings_.bound_slack;
   return bound;
+}
+
+std::optional<ValueResult> TreePlanner::evaluate(const GameState& state) const {
+  if (has_knife_edge(state)) return ValueResult{unusable(state), {}, 0, true};
+  return state_value(game_, state, value_options_);
+}
+
+std::optional<ValueResult> TreePlanner::evaluate_above(const GameState& state,
+                                                       const Outcome& threshold) const {
+  if (has_knife_edge(state)) return std::nullopt;
+  return state_value_above(game_, state, threshold, value_options_);
+}
+
+template <class Task>
+void TreePlanner::run_parallel(std::size_t count, Task&& task) {
+  if (count < 2 || settings_.threads == 1) {
+    for (std::size_t i = 0; i < count; ++i) task(i);
+    return;
+  }
+  workers_->arena.execute(
+      [&] { tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) { task(i); }); });
 }
 
 ValueResult TreePlanner::value_of(const GameState& state) {
@@ -276,30 +311,61 @@ void TreePlanner::connect_sample(const Vec2& q) {
   node.kind = EdgeKind::move;
   node.target = q;
   int chosen = -1;
-  std::size_t steered = 0;
-  for (std::size_t j = 0; j < candidates.size(); ++j) {
-    const Node& c = nodes_[candidates[j]];
-    if (chosen >= 0 && !c.bound.better_than(node.value.outcome)) {
-      ++stats_.bound_skips;
-      continue;
-    }
-    if (settings_.connect_candidates > 0 && steered == settings_.connect_candidates) break;
+  // In fixed batches of two (fixed, so that the result does not depend on the number of
+  // threads): every candidate of a batch is steered and valued against the best V of the
+  // batches before it, on both cores; the batch is then merged in arrival order. This chooses
+  // exactly what one candidate at a time would.
+  constexpr std::size_t kBatch = 2;
+  struct Trial {
+    int parent = -1;
+    GameState state;
+    Outcome bound;
+    bool cut_by_bound = false;
+    std::optional<ValueResult> value;
+  };
+  std::size_t next = 0, steered = 0;
+  const std::size_t limit = settings_.connect_candidates;
+  while (next < candidates.size()) {
     if (chosen >= 0 && past_deadline()) break;
-    ++steered;
-    GameState state = steer(c.state, node);
-    const Outcome bound = upper_bound(state);
-    if (chosen >= 0 && !bound.better_than(node.value.outcome)) {
-      ++stats_.bound_skips;
-      continue;
+    std::array<Trial, kBatch> batch;
+    std::size_t size = 0;
+    while (next < candidates.size() && size < kBatch && (limit == 0 || steered + size < limit)) {
+      const int c = candidates[next++];
+      if (chosen >= 0 && !nodes_[c].bound.better_than(node.value.outcome)) {
+        ++stats_.bound_skips;
+        continue;
+      }
+      batch[size++].parent = c;
     }
-    // Only a candidate that beats the best so far matters; V then stops early on the others.
-    std::optional<ValueResult> v = chosen < 0 ? std::optional<ValueResult>(value_of(state))
-                                              : value_above(state, node.value.outcome);
-    if (v) {
-      chosen = candidates[j];
-      node.state = std::move(state);
-      node.bound = bound;
-      node.value = std::move(*v);
+    if (size == 0) break;
+    steered += size;
+    const Outcome threshold = node.value.outcome;
+    const bool have_best = chosen >= 0;
+    const auto trial = [&](std::size_t i) {
+      Trial& t = batch[i];
+      t.state = steer(nodes_[t.parent].state, node);
+      t.bound = upper_bound(t.state);
+      if (have_best && !t.bound.better_than(threshold)) {
+        t.cut_by_bound = true;
+        return;
+      }
+      // Only a candidate that beats the best so far matters; V then stops early on the others.
+      t.value = have_best ? evaluate_above(t.state, threshold) : evaluate(t.state);
+    };
+    run_parallel(size, trial);
+    for (std::size_t i = 0; i < size; ++i) {
+      Trial& t = batch[i];
+      if (t.cut_by_bound) {
+        ++stats_.bound_skips;
+        continue;
+      }
+      ++stats_.value_evaluations;
+      if (t.value && (chosen < 0 || t.value->outcome.better_than(node.value.outcome))) {
+        chosen = t.parent;
+        node.state = std::move(t.state);
+        node.bound = t.bound;
+        node.value = std::move(*t.value);
+      }
     }
   }
   node.parent = node.first_parent = chosen;

@@ -46,8 +46,14 @@ Vec2 clamp_to(const Arena& arena, const Vec2& x) {
 }
 
 /// The velocity of a free evader with the given intent (SPEC §2: always at full speed).
-Vec2 velocity_of(const Game& game, const EvaderIntent& intent) {
+[[maybe_unused]] Vec2 velocity_of(const Game& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.heading;
+}
+
+/// The velocity of an evader integrated as catchable: towards x*, which it follows until the
+/// escape onset is located (past the onset this is the smooth continuation of its path).
+Vec2 catchable_velocity(const Game& game, const EvaderIntent& intent) {
+  return game.evader_speed * intent.nearest_heading;
 }
 
 /// The evader's intent at e against a pursuer at p (SPEC §3). Inside the capture disk, where
@@ -73,6 +79,7 @@ struct OdeEvader {
   std::array<Vec2, 7> k;
   Vec2 end;
   EvaderIntent end_intent{};  ///< at `end`, from the last stage (first-same-as-last)
+  bool onset_inside = false;  ///< some stage found it able to escape: the onset is in the step
   /// Coefficients of the continuous extension y(θ) = r1 + θ(r2 + (1−θ)(r3 + θ(r4 + (1−θ)r5))).
   Vec2 r2, r3, r4, r5;
 
@@ -86,10 +93,13 @@ struct OdeEvader {
 /// k[0] given; returns the norm of the local error estimate.
 double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, OdeEvader& ev) {
   const auto f = [&](double t, const Vec2& e) {
-    return velocity_of(game, guarded_intent(game, p0 + t * v, e));
+    const EvaderIntent intent = guarded_intent(game, p0 + t * v, e);
+    ev.onset_inside |= intent.escaping;
+    return catchable_velocity(game, intent);
   };
   auto& k = ev.k;
   const Vec2& y = ev.start;
+  ev.onset_inside = false;
   k[1] = f(c2 * h, y + h * (a21 * k[0]));
   k[2] = f(c3 * h, y + h * (a31 * k[0] + a32 * k[1]));
   k[3] = f(c4 * h, y + h * (a41 * k[0] + a42 * k[1] + a43 * k[2]));
@@ -97,7 +107,8 @@ double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, Ode
   k[5] = f(h, y + h * (a61 * k[0] + a62 * k[1] + a63 * k[2] + a64 * k[3] + a65 * k[4]));
   ev.end = y + h * (a71 * k[0] + a73 * k[2] + a74 * k[3] + a75 * k[4] + a76 * k[5]);
   ev.end_intent = guarded_intent(game, p0 + h * v, ev.end);
-  k[6] = velocity_of(game, ev.end_intent);
+  ev.onset_inside |= ev.end_intent.escaping;
+  k[6] = catchable_velocity(game, ev.end_intent);
   const Vec2 error = h * (e1 * k[0] + e3 * k[2] + e4 * k[3] + e5 * k[4] + e6 * k[5] + e7 * k[6]);
   return error.norm();
 }
@@ -228,12 +239,11 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   }
   const Vec2 p0 = state.pursuer, v = command.velocity;
 
-  // Straight movers: the chased evader (held x*), evaders at their target, and escaping
-  // evaders out of the pursuer's reach for this step: an evader that can escape can be neither
-  // caught nor stopped (SPEC §3), so its own path changes no outcome and it is re-aimed at its
-  // current escape point each step (near the pursuer it is integrated like the others, so
-  // that even a knife-edge escape is decided by its true path). A straight mover's arrival at
-  // its target ends the step.
+  // Straight movers: the chased evader (held x*) and every evader that can escape. The
+  // latter can be neither caught nor stopped (SPEC §3): running straight for a point of
+  // D ∩ Xsafe keeps that point in D and the whole segment out of the pursuer's reach, so its
+  // own path changes no outcome, and it is re-aimed at its current escape point each step. A
+  // straight mover's arrival at its target ends the step.
   const double reach = (g.pursuer_speed + g.evader_speed) * h + g.capture_radius + g.epsilon;
   boost::container::small_vector<Vec2, 6> straight(n, Vec2::Zero());
   boost::container::small_vector<bool, 6> is_straight(n, false);
@@ -255,11 +265,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     }
     const Vec2 to_target = intent.target - ev.position;
     const double distance = to_target.norm();
-    const bool out_of_reach = (ev.position - p0).squaredNorm() > reach * reach;
-    const bool escaping_freely =
-        intent.escaping && (out_of_reach || (ev.position - g.safe_center).norm() - g.safe_radius <=
-                                                g.evader_speed * h);
-    if (chased || escaping_freely) {
+    if (chased || intent.escaping) {
       is_straight[i] = true;
       if (distance > g.epsilon) {
         straight[i] = (g.evader_speed / distance) * to_target;
@@ -267,24 +273,29 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
       }
     } else {
       ode.emplace_back(static_cast<int>(i), ev.position);
-      ode.back().k[0] = velocity_of(g, intent);
+      ode.back().k[0] = catchable_velocity(g, intent);
     }
   }
 
-  // Error-controlled step for the others (the step only shrinks from h).
+  // Error-controlled step for the others (the step only shrinks from h). The next step's
+  // size comes from a PI controller (Gustafsson; Hairer & Wanner's DOPRI5 settings): the last
+  // accepted error tempers growth while the problem is getting harder (a pursuer closing in).
   const double tolerance = g.integration_tolerance;
   double growth = 5.0;
+  double accepted_ratio = 1e-4;
   if (!ode.empty()) {
     for (int attempt = 0;; ++attempt) {
       double error = 0.0;
       for (OdeEvader& e : ode) error = std::max(error, dopri_step(g, p0, v, h, e));
-      const double ratio = error / tolerance;
-      const double factor = ratio > 0.0 ? 0.9 * std::pow(ratio, -0.2) : 5.0;
+      const double ratio = std::max(error / tolerance, 1e-10);
       if (ratio <= 1.0 || h <= 1e-12 * (1.0 + state.time) || attempt == 60) {
-        growth = std::clamp(factor, 0.2, 5.0);
+        const double previous = memory && memory->last_ratio > 0.0 ? memory->last_ratio : 1e-4;
+        growth = std::clamp(0.9 * std::pow(ratio, -0.17) * std::pow(previous, 0.04), 0.2,
+                            attempt > 0 ? 1.0 : 5.0);  // no growth right after a rejection
+        accepted_ratio = ratio;
         break;
       }
-      h *= std::clamp(factor, 0.1, 0.9);
+      h *= std::clamp(0.9 * std::pow(ratio, -0.2), 0.1, 0.9);
     }
   }
 
@@ -342,6 +353,26 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   }
   tau = std::min(straight_tau, ode_tau);
   if (ode_tau > straight_tau) captured_on_extension = -1;
+  // The escape onset of an evader integrated as catchable, found on its continuous extension
+  // (where the evader model first says it can escape), ends the step there: from then on it
+  // runs straight for safety.
+  for (OdeEvader& e : ode) {
+    if (!e.onset_inside) continue;
+    prepare_dense_output(h, e);
+    const auto escaping_at = [&](double theta) {
+      return guarded_intent(g, p0 + (theta * h) * v, e.at(theta)).escaping;
+    };
+    if (!escaping_at(std::min(tau / h, 1.0))) continue;  // not before the step's other events
+    double lo = 0.0, hi = std::min(tau / h, 1.0);
+    for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (escaping_at(mid) ? hi : lo) = mid;
+    }
+    if (hi * h < tau) {
+      tau = hi * h;
+      captured_on_extension = -1;
+    }
+  }
   if (tau < h)
     for (OdeEvader& e : ode) prepare_dense_output(h, e);
   command_completed = tau >= command.max_duration;
@@ -360,6 +391,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   state.time += tau;
   if (memory) {
     memory->hint = h * growth;
+    if (!ode.empty()) memory->last_ratio = accepted_ratio;
     std::fill(memory->fresh.begin(), memory->fresh.end(), false);
     if (tau >= h)
       for (const OdeEvader& e : ode) {
@@ -426,8 +458,18 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
       command = PursuerCommand{};  // hold: only evaders that can no longer be caught remain
       command.leg = ~std::uint64_t{0};
     }
-    if (guard == 0 || command.leg != previous_leg)
-      memory = StepMemory{game_.time_step, options.settle_escapes, {}, {}};
+    // A new leg keeps the step size the last one ended with (the field changes smoothly
+    // across it); the first leg of a run starts from the state's own hint, left there by the
+    // run that reached it, so that a planner steering many moves from one node does not
+    // rediscover it every time. (Half of all steps were rejected before.)
+    if (guard == 0) {
+      const double start = state.step_hint > 0.0 ? state.step_hint : game_.time_step;
+      memory = StepMemory{};
+      memory.hint = std::min(start, game_.time_step);
+      memory.settle_escapes = options.settle_escapes;
+    } else if (command.leg != previous_leg) {
+      std::fill(memory.fresh.begin(), memory.fresh.end(), false);
+    }
     previous_leg = command.leg;
     const double max_duration = options.fast_forward ? kInf : game_.time_step;
     const std::size_t free_before = state.free_count();
@@ -437,6 +479,7 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
     const int now_held = driving ? command.chased_evader : -1;
     refresh = state.free_count() != free_before || now_held != held || now_held < 0;
     held = now_held;
+    state.step_hint = memory.hint;
     if (options.trajectory) options.trajectory->record(state);
     if (options.monitor && !options.monitor(state, memory)) return;
   }

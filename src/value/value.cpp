@@ -42,14 +42,16 @@ struct Best {
   bool found = false;
   ValueResult result;
 
-  void offer(const Outcome& outcome, std::vector<int> order) {
+  bool offer(const Outcome& outcome, std::vector<int> order) {
     ++result.orders_evaluated;
     if (!found || outcome.better_than(result.outcome) ||
         (outcome == result.outcome && order < result.order)) {
       found = true;
       result.outcome = outcome;
       result.order = std::move(order);
+      return true;
     }
+    return false;
   }
 };
 
@@ -76,9 +78,15 @@ class OrderSearch {
     const std::size_t free = start_.free_count();
     deadline_ = options_.deadline;
     if (free > options_.exhaustive_free_limit) {
+      // The nearest-first order, then insertion repairs of it (local search), then orders
+      // that depart from nearest-first in D = 1, 2, ... places, while the budget lasts.
       work_budget_ = options_.anytime_work;
-      bool complete = false;
-      for (int limit = 0; !complete && !timed_out_; ++limit) {
+      discrepancies_ = 0;
+      cut_ = false;
+      visit(start_);
+      bool complete = !cut_ && !timed_out_;
+      if (!complete) repair();
+      for (int limit = 1; !complete && !timed_out_; ++limit) {
         cut_ = false;
         discrepancies_ = limit;
         visit(start_);
@@ -115,6 +123,84 @@ class OrderSearch {
     return timed_out_;
   }
 
+  /// Insertion local search on the best order: an evader that escapes, or the one caught
+  /// nearest the safe house, is tried at every earlier place of the order, each trial
+  /// simulated only from the state before that place (kept from the best order's own run)
+  /// and abandoned as soon as its bound cannot win; the first improvement is kept and the
+  /// search starts over, until no move improves or the budget is spent.
+  void repair() {
+    for (bool improved = true; improved && !out_of_time();) {
+      improved = false;
+      const std::vector<int> base_chased = best_chased_;
+      const std::vector<GameState> base_path = best_path_;
+      const Outcome before = best_.result.outcome;
+      // Movers: evaders never chased (they escaped), then the chased ones latest first.
+      std::vector<int> movers;
+      for (int i : best_.result.order)
+        if (std::find(base_chased.begin(), base_chased.end(), i) == base_chased.end())
+          movers.push_back(i);
+      for (auto it = base_chased.rbegin(); it != base_chased.rend(); ++it) movers.push_back(*it);
+      for (int x : movers) {
+        const auto at = std::find(base_chased.begin(), base_chased.end(), x);
+        const std::size_t limit = static_cast<std::size_t>(at - base_chased.begin());
+        for (std::size_t j = 0; j < limit && !improved && !out_of_time(); ++j) {
+          forced_.assign(base_chased.begin(), base_chased.begin() + static_cast<long>(j));
+          forced_.push_back(x);
+          for (std::size_t m = j; m < base_chased.size(); ++m)
+            if (base_chased[m] != x) forced_.push_back(base_chased[m]);
+          chased_.assign(base_chased.begin(), base_chased.begin() + static_cast<long>(j));
+          path_.assign(base_path.begin(), base_path.begin() + static_cast<long>(j));
+          follow(base_path[j], j);
+          improved = best_.result.outcome.better_than(before);
+        }
+        if (improved) break;
+      }
+      forced_.clear();
+      chased_.clear();
+      path_.clear();
+    }
+  }
+
+  /// Follows forced_ from position `pos` (the next evader listed there that is still free
+  /// and catchable), with the same bounds as visit().
+  void follow(const GameState& state, std::size_t pos) {
+    simulator_.intents(state, intents_);
+    Outcome base = outcome_of(game_, state);
+    double catchable = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < state.evaders.size(); ++i) {
+      if (state.evaders[i].status != EvaderStatus::free) continue;
+      if (intents_[i].escaping)
+        ++base.escapes;
+      else
+        catchable = std::min(catchable, game_.capture_distance(intents_[i].target));
+    }
+    while (pos < forced_.size() && (state.evaders[forced_[pos]].status != EvaderStatus::free ||
+                                    intents_[forced_[pos]].escaping))
+      ++pos;
+    if (pos == forced_.size() || !std::isfinite(catchable)) {
+      offer(base);
+      return;
+    }
+    const int next_evader = forced_[pos];
+    const double own = game_.capture_distance(intents_[next_evader].target);
+    if (!worth_searching({base.escapes, std::min(base.distance, catchable) + slack_})) return;
+    GameState next = state;
+    if (!chase_while_worthwhile(next, next_evader, own)) return;
+    chased_.push_back(next_evader);
+    path_.push_back(state);
+    follow(next, pos + 1);
+    path_.pop_back();
+    chased_.pop_back();
+  }
+
+  /// Offers the order chased so far; keeps its path of states when it is the new best.
+  void offer(const Outcome& outcome) {
+    if (best_.offer(outcome, canonical_order(chased_, start_))) {
+      best_chased_ = chased_;
+      best_path_ = path_;
+    }
+  }
+
   void visit(const GameState& state) {
     simulator_.intents(state, intents_);
     Outcome base = outcome_of(game_, state);
@@ -142,7 +228,7 @@ class OrderSearch {
           {static_cast<int>(i), {0, value}, value, (intents_[i].target - state.pursuer).norm()});
     }
     if (branches.empty()) {
-      best_.offer(base, canonical_order(chased_, start_));
+      offer(base);
       return;
     }
     for (Branch& b : branches) {
@@ -163,9 +249,11 @@ class OrderSearch {
       GameState next = state;
       if (!chase_while_worthwhile(next, b.evader, b.own)) continue;
       chased_.push_back(b.evader);
+      path_.push_back(state);
       discrepancies_ -= departs;
       visit(next);
       discrepancies_ += departs;
+      path_.pop_back();
       chased_.pop_back();
     }
   }
@@ -215,6 +303,10 @@ class OrderSearch {
   int discrepancies_ = 0;
   std::vector<EvaderIntent> intents_;
   std::vector<int> chased_;
+  std::vector<GameState> path_;  ///< the state before each chase of chased_
+  std::vector<int> forced_;      ///< the order follow() takes
+  std::vector<int> best_chased_;
+  std::vector<GameState> best_path_;
   Best best_;
 };
 

@@ -124,7 +124,9 @@ TEST_F(PlanCli, ProgressPrintsBestValueAgainstNodesAndTime) {
 
 TEST_F(PlanCli, TimeBudgetStopsTheRun) {
   const auto j = run_json({"plan", "--nodes", "0", "--time-budget", "0.2", "--json"});
-  EXPECT_GE(j["stats"]["seconds"].get<double>(), 0.2);
+  // The budget is the whole call's: the tree stops in time for the final replay.
+  EXPECT_LE(j["stats"]["seconds"].get<double>(), 0.2);
+  EXPECT_GT(j["stats"]["nodes"].get<int>(), 1);
   EXPECT_NE(j["stats"]["termination"].get<std::string>().find("time budget"), std::string::npos);
 }
 
