@@ -187,9 +187,10 @@ TEST(Planner, NeverWorseThanTheRootPolicy) {
     PlannerSettings settings;
     settings.max_nodes = 100;
     const Plan p = plan(sc, settings);
+    // (V and the replay integrate the same game with different steps: 1e-6 m of slack.)
     EXPECT_LE(p.report.value.escapes, root.outcome.escapes);
     if (p.report.value.escapes == root.outcome.escapes) {
-      EXPECT_GE(p.report.value.distance, root.outcome.distance - 1e-9);
+      EXPECT_GE(p.report.value.distance, root.outcome.distance - 1e-6);
     }
   }
 }

@@ -373,7 +373,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
       captured_on_extension = -1;
     }
   }
-  if (tau < h)
+  if (tau != h)  // (a capture a sliver past the end is reached by extrapolation)
     for (OdeEvader& e : ode) prepare_dense_output(h, e);
   command_completed = tau >= command.max_duration;
 
@@ -387,7 +387,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     if (is_straight[i] && state.evaders[i].status == EvaderStatus::free)
       state.evaders[i].position = clamp_to(g.arena, state.evaders[i].position + tau * straight[i]);
   for (const OdeEvader& e : ode)
-    state.evaders[e.index].position = clamp_to(g.arena, tau >= h ? e.end : e.at(tau / h));
+    state.evaders[e.index].position = clamp_to(g.arena, tau == h ? e.end : e.at(tau / h));
   state.time += tau;
   if (memory) {
     memory->hint = h * growth;
