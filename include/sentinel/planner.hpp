@@ -201,6 +201,11 @@ class TreePlanner {
   /// SpawnNode; public so that tests can replay a path).
   GameState steer(const GameState& parent_state, const Node& node) const;
   const Game& game() const { return game_; }
+  const PlannerSettings& settings() const { return settings_; }
+  /// The Connect and Rewire radius γ·sqrt(log n / n) for the tree's current size n.
+  double near_radius() const;
+  /// The minimum spacing a new sample keeps from every node, at the tree's current size.
+  double spacing() const;
 
  private:
   int add_node(Node node);
@@ -216,8 +221,6 @@ class TreePlanner {
   void set_parent(int node, int parent);
   void update_masks(int node);
   Vec2 sample_position();
-  double near_radius() const;
-  double spacing() const;
   bool spawning() const;
   Outcome upper_bound(const GameState& state) const;
   ValueResult value_of(const GameState& state);
