@@ -183,7 +183,7 @@ double OvalRegion::crossing_on_line(const Vec2& origin, const Vec2& u, double t_
   const double m_in = margin(origin + t_in * u), m_out = margin(origin + t_out * u);
   const double guess = t_in + (t_out - t_in) * m_in / (m_in - m_out);
   const double lo = std::min(t_in, t_out), hi = std::max(t_in, t_out);
-  return bracketed_newton(eval, lo, hi, std::clamp(guess, lo, hi), 1e-15 * game_.arena.scale());
+  return bracketed_newton(eval, lo, hi, std::clamp(guess, lo, hi), 1e-13 * game_.arena.scale());
 }
 
 Vec2 OvalRegion::nearest_point_in_arena(const Vec2& z, Vec2* offset) const {
@@ -282,7 +282,7 @@ Vec2 OvalRegion::escape_point(const Vec2& inside) const {
     g = -((xp.norm() - r_) - k_ * xe.norm());
     dg = -(tangent.dot(xp) / xp.norm() - k_ * tangent.dot(xe) / xe.norm());
   };
-  return arc(bracketed_newton(eval, 0.0, limit, 0.5 * limit, 1e-15));
+  return arc(bracketed_newton(eval, 0.0, limit, 0.5 * limit, 1e-13));  // τ to ~1e-13 rs
 }
 
 }  // namespace sentinel::dominance
