@@ -100,13 +100,13 @@ void BM_CoreValue(benchmark::State& state, const Scenario& sc) {
   state.counters["exact"] = v.exact;
   state.counters["orders"] = static_cast<double>(v.orders_evaluated);
 }
-BENCHMARK_CAPTURE(BM_CoreValue, e05_k1 .5_r0.0, suite("e05_k1.5_r0.0_thesis"))
+BENCHMARK_CAPTURE(BM_CoreValue, e05_k1p5_r0p0, suite("e05_k1.5_r0.0_thesis"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CoreValue, e10_k2 .0_r0.0, suite("e10_k2.0_r0.0_thesis"))
+BENCHMARK_CAPTURE(BM_CoreValue, e10_k2p0_r0p0, suite("e10_k2.0_r0.0_thesis"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CoreValue, e20_k1 .5_r0.0, suite("e20_k1.5_r0.0_thesis"))
+BENCHMARK_CAPTURE(BM_CoreValue, e20_k1p5_r0p0, suite("e20_k1.5_r0.0_thesis"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CoreValue, e20_k2 .0_r0.2, suite("e20_k2.0_r0.2_thesis"))
+BENCHMARK_CAPTURE(BM_CoreValue, e20_k2p0_r0p2, suite("e20_k2.0_r0.2_thesis"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CoreValue, 64_evaders, sixty_four())->Unit(benchmark::kMillisecond);
 
@@ -131,12 +131,37 @@ void BM_CorePlan(benchmark::State& state, const Scenario& sc) {
       ->Arg(10000)                                                                           \
       ->Iterations(1)                                                                        \
       ->Unit(benchmark::kMillisecond)
-SENTINEL_PLAN_BENCH(e02_k1 .5_r0.0, "e02_k1.5_r0.0_thesis_a");
-SENTINEL_PLAN_BENCH(e02_k2 .0_r0.2, "e02_k2.0_r0.2_thesis");
-SENTINEL_PLAN_BENCH(e02_k1 .0_r0.2, "e02_k1.0_r0.2_thesis");
-SENTINEL_PLAN_BENCH(e03_k1 .5_r0.0, "e03_k1.5_r0.0_thesis");
-SENTINEL_PLAN_BENCH(e03_k1 .2_r0.2, "e03_k1.2_r0.2_thesis");
-SENTINEL_PLAN_BENCH(e03_k2 .0_r0.5, "e03_k2.0_r0.5_thesis");
+/// A suite scenario with its capture radius replaced: the r = 0 and r > 0 costs of one game.
+Scenario with_radius(const std::string& file, double r) {
+  Scenario sc = suite(file);
+  sc.pursuer.capture_radius = r;
+  return sc;
+}
+BENCHMARK_CAPTURE(BM_CorePlan, e02_k1p5_as_r0, with_radius("e02_k1.5_r0.0_thesis_a", 0.0))
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CorePlan, e02_k1p5_as_r0p2, with_radius("e02_k1.5_r0.0_thesis_a", 0.2))
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CorePlan, e02_k1p5_as_r0p5, with_radius("e02_k1.5_r0.0_thesis_a", 0.5))
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CorePlan, e03_k1p5_as_r0, with_radius("e03_k1.5_r0.0_thesis", 0.0))
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CorePlan, e03_k1p5_as_r0p2, with_radius("e03_k1.5_r0.0_thesis", 0.2))
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CorePlan, e03_k1p5_as_r0p5, with_radius("e03_k1.5_r0.0_thesis", 0.5))
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
+
+SENTINEL_PLAN_BENCH(e02_k1p5_r0p0, "e02_k1.5_r0.0_thesis_a");
+SENTINEL_PLAN_BENCH(e02_k2p0_r0p2, "e02_k2.0_r0.2_thesis");
+SENTINEL_PLAN_BENCH(e02_k1p0_r0p2, "e02_k1.0_r0.2_thesis");
+SENTINEL_PLAN_BENCH(e03_k1p5_r0p0, "e03_k1.5_r0.0_thesis");
+SENTINEL_PLAN_BENCH(e03_k1p2_r0p2, "e03_k1.2_r0.2_thesis");
+SENTINEL_PLAN_BENCH(e03_k2p0_r0p5, "e03_k2.0_r0.5_thesis");
 
 /// `plan` under a time budget: the wall time of the whole call against the budget (counter
 /// over_s: wall − budget; the target is at most 10% + 20 ms).
