@@ -35,6 +35,11 @@ struct ValueOptions {
   /// machine: about 10–25 µs each), or at the deadline if sooner, but only after a first complete
   /// order, and unless it has covered every order by then.
   std::size_t anytime_work = 3200;
+  /// Rank an order whose one-by-one policy captures an evader only by a knife-edge (an
+  /// incidental capture grazing r, EvaderState::knife_edge) as worse than any game, so that
+  /// the best order found is one whose every capture the continuous game keeps under a small
+  /// perturbation. The planner sets it (docs/planner.md); V as SPEC defines it does not.
+  bool robust_only = false;
 };
 
 /// V(x) by depth-first search over capture orders, sharing every common prefix and pruning a

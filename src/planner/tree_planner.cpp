@@ -54,6 +54,7 @@ TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settin
     : scenario_(scenario), game_(scenario_), settings_(settings), neighbors_(std::move(neighbors)) {
   settings_.validate();
   game_.integration_tolerance = settings_.integration_tolerance * game_.arena.scale();
+  value_options_.robust_only = true;
   workers_ = std::make_unique<Workers>(settings_.threads > 0 ? static_cast<int>(settings_.threads)
                                                              : tbb::task_arena::automatic);
 }

@@ -178,7 +178,7 @@ class OrderSearch {
                                     intents_[forced_[pos]].escaping))
       ++pos;
     if (pos == forced_.size() || !std::isfinite(catchable)) {
-      offer(base);
+      offer(state, base);
       return;
     }
     const int next_evader = forced_[pos];
@@ -193,9 +193,18 @@ class OrderSearch {
     chased_.pop_back();
   }
 
-  /// Offers the order chased so far; keeps its path of states when it is the new best.
-  void offer(const Outcome& outcome) {
-    if (best_.offer(outcome, canonical_order(chased_, start_))) {
+  /// Offers the order chased so far, which ended in `leaf`; keeps its path of states when it
+  /// is the new best.
+  void offer(const GameState& leaf, const Outcome& outcome) {
+    const bool grazed =
+        options_.robust_only &&
+        std::any_of(leaf.evaders.begin(), leaf.evaders.end(), [](const EvaderState& e) {
+          return e.status == EvaderStatus::captured && e.knife_edge;
+        });
+    const Outcome ranked = grazed ? Outcome{static_cast<int>(leaf.evaders.size()) + 1,
+                                            -std::numeric_limits<double>::infinity()}
+                                  : outcome;
+    if (best_.offer(ranked, canonical_order(chased_, start_))) {
       best_chased_ = chased_;
       best_path_ = path_;
     }
@@ -228,7 +237,7 @@ class OrderSearch {
           {static_cast<int>(i), {0, value}, value, (intents_[i].target - state.pursuer).norm()});
     }
     if (branches.empty()) {
-      offer(base);
+      offer(state, base);
       return;
     }
     for (Branch& b : branches) {
