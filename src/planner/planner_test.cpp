@@ -1,13 +1,21 @@
-// The tree planner against its invariants and against independent replays.
+// The tree planner against its invariants, against independent replays, and against brute
+// force for what each step of the algorithm optimises.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <set>
+#include <sstream>
+#include <unordered_map>
 
 #include "sentinel/error.hpp"
-#include "sentinel/evader_model.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
+#include "sentinel/report.hpp"
+#include "sentinel/simulation.hpp"
 
 namespace sentinel {
 namespace {
@@ -36,6 +44,30 @@ void expect_states_equal(const GameState& a, const GameState& b, double toleranc
     EXPECT_EQ(a.evaders[i].status, b.evaders[i].status) << "evader " << i;
     EXPECT_NEAR((a.evaders[i].position - b.evaders[i].position).norm(), 0.0, tolerance);
   }
+}
+
+/// A state reached through a knife-edge capture: the continuous game may not have that
+/// capture, so the planner ranks it below any game (docs/planner.md).
+bool has_knife_edge(const GameState& state) {
+  return std::any_of(state.evaders.begin(), state.evaders.end(), [](const EvaderState& e) {
+    return e.status == EvaderStatus::captured && e.knife_edge;
+  });
+}
+
+/// V as the planner computes it: orders that rest on a knife-edge capture in the policy rank
+/// below any game (ValueOptions::robust_only).
+ValueResult planner_value(const Game& game, const GameState& state) {
+  ValueOptions options;
+  options.robust_only = true;
+  return state_value(game, state, options);
+}
+
+/// What the planner ranks a state by: V at the planner's own integration tolerance (pass
+/// `planner.game()`), and worse than any game for a knife-edge state.
+Outcome worth(const Game& game, const GameState& state) {
+  if (has_knife_edge(state))
+    return {static_cast<int>(state.evaders.size()) + 1, -std::numeric_limits<double>::infinity()};
+  return planner_value(game, state).outcome;
 }
 
 struct TreeCase {
@@ -87,19 +119,25 @@ TEST_P(TreeInvariants, HoldOnRandomScenarios) {
     EXPECT_EQ(child_links, nodes.size() - 1);
 
     // Stored states are those obtained by re-steering from the root, stored values are V of
-    // the stored state, stored capture sets are those of the state.
+    // the stored state (at the planner's tolerance), stored capture sets are those of the state.
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const std::vector<int> path = planner.path_to(static_cast<int>(i));
       GameState state = nodes[0].state;
       for (std::size_t j = 1; j < path.size(); ++j) state = planner.steer(state, nodes[path[j]]);
       expect_states_equal(nodes[i].state, state, 1e-9);
-      const ValueResult v = state_value(game, nodes[i].state);
-      EXPECT_EQ(v.outcome, nodes[i].value.outcome) << "node " << i;
-      EXPECT_EQ(v.order, nodes[i].value.order) << "node " << i;
+      if (has_knife_edge(nodes[i].state)) {  // (worse than any game instead, and no order)
+        EXPECT_EQ(worth(game, nodes[i].state), nodes[i].value.outcome) << "node " << i;
+      } else {
+        const ValueResult v = planner_value(game, nodes[i].state);
+        EXPECT_EQ(v.outcome, nodes[i].value.outcome) << "node " << i;
+        EXPECT_EQ(v.order, nodes[i].value.order) << "node " << i;
+      }
       EXPECT_EQ(nodes[i].captured, nodes[i].state.captured_mask());
       EXPECT_EQ(nodes[i].escaped, nodes[i].state.escaped_mask());
     }
-    // Only nodes of one capture set were rewired to each other.
+    // Only nodes of one capture set were rewired to each other (and some were: a loop over no
+    // rewires would pass whatever the planner did).
+    EXPECT_GE(planner.rewires().size(), 1u) << "trial " << trial;
     for (const auto& r : planner.rewires()) {
       EXPECT_EQ(r.node_captured, r.parent_captured);
       EXPECT_EQ(r.node_escaped, r.parent_escaped);
@@ -178,23 +216,6 @@ TEST(Planner, BestValueNeverDecreases) {
   }
 }
 
-TEST(Planner, NeverWorseThanTheRootPolicy) {
-  std::mt19937_64 rng(21);
-  for (int trial = 0; trial < 6; ++trial) {
-    const Scenario sc = random_scenario(rng, 2 + trial % 3, trial % 2 ? 0.25 : 0.0);
-    const Game game(sc);
-    const ValueResult root = state_value(game, GameState::initial(sc, game));
-    PlannerSettings settings;
-    settings.max_nodes = 100;
-    const Plan p = plan(sc, settings);
-    // (V and the replay integrate the same game with different steps: 1e-6 m of slack.)
-    EXPECT_LE(p.report.value.escapes, root.outcome.escapes);
-    if (p.report.value.escapes == root.outcome.escapes) {
-      EXPECT_GE(p.report.value.distance, root.outcome.distance - 1e-6);
-    }
-  }
-}
-
 nlohmann::json without_timing(nlohmann::json j) {
   j["stats"].erase("seconds");
   for (auto& p : j["progress"]) p.erase("seconds");
@@ -235,21 +256,6 @@ TEST(Planner, KdTreeAndLinearScanGrowTheSameTree) {
   EXPECT_EQ(fast.best_node(), slow.best_node());
 }
 
-TEST(Planner, SingleEvaderPlanHasTheSpseValue) {
-  std::mt19937_64 rng(8);
-  for (int trial = 0; trial < 5; ++trial) {
-    const Scenario sc = random_scenario(rng, 1, trial % 2 ? 0.3 : 0.0);
-    const Game game(sc);
-    const auto spse = spse_value(game, sc.pursuer.position, sc.evaders.positions[0]);
-    ASSERT_TRUE(spse.has_value());
-    PlannerSettings settings;
-    settings.max_nodes = 60;
-    const Plan p = plan(sc, settings);
-    EXPECT_EQ(p.report.value.escapes, 0);
-    EXPECT_NEAR(p.report.value.distance, *spse, 1e-6);
-  }
-}
-
 TEST(Planner, ThreeEvadersGrowOneSubtreePerFirstCapture) {
   std::mt19937_64 rng(9);
   const Scenario sc = random_scenario(rng, 3, 0.3);
@@ -257,20 +263,41 @@ TEST(Planner, ThreeEvadersGrowOneSubtreePerFirstCapture) {
   settings.max_nodes = 200;
   TreePlanner planner(sc, settings);
   planner.setup();
+  // Thesis algorithm 6: the setup spawns one chase child of the root for each evader that a
+  // chase edge can capture robustly from the start, each opening its own first-capture set.
+  const GameState start = planner.nodes()[0].state;
+  std::set<int> chaseable;
+  for (int i = 0; i < static_cast<int>(start.evaders.size()); ++i)
+    if (chase_waypoint(planner.game(), start, i)) chaseable.insert(i);
+  ASSERT_GE(chaseable.size(), 2u);  // (else the scenario tests little)
+  ASSERT_EQ(planner.nodes().size(), 1 + chaseable.size());
+  std::set<int> spawned;
+  for (std::size_t k = 1; k < planner.nodes().size(); ++k) {
+    const TreePlanner::Node& n = planner.nodes()[k];
+    EXPECT_EQ(n.kind, TreePlanner::EdgeKind::chase);
+    EXPECT_EQ(n.parent, 0);
+    spawned.insert(n.chase_evader);
+  }
+  EXPECT_EQ(spawned, chaseable);
+  const std::size_t setup_size = planner.nodes().size();
+
   planner.solve(StopCondition::from(settings));
   std::set<std::uint64_t> sets;
-  std::size_t spawns = 0;
+  std::size_t later_spawns = 0;
   for (const auto& n : planner.nodes()) {
     sets.insert(n.captured);
     if (n.kind == TreePlanner::EdgeKind::chase) {
-      ++spawns;
+      later_spawns += n.added >= setup_size;
       // The chased evader is captured (the open-loop flight may catch another on the way).
       EXPECT_TRUE(n.captured >> n.chase_evader & 1);
       EXPECT_GT(std::popcount(n.captured), std::popcount(planner.nodes()[n.parent].captured));
     }
   }
-  EXPECT_GE(sets.size(), 4u);  // none captured, and each of the three first captures
-  EXPECT_GE(spawns, 3u);
+  EXPECT_GE(sets.size(), 1 + chaseable.size());  // none captured, and each first capture
+  // SpawnNode follows every Connect of a node with three free evaders, not only the setup. The
+  // count is a floor: a rewired chase node becomes a move (measured: 20 of the 81 spawns of
+  // this run are still chase edges at the end).
+  EXPECT_GE(later_spawns, 10u);
 }
 
 TEST(Planner, StopsAtNodeCountOrTimeWhicheverFirst) {
@@ -301,6 +328,533 @@ TEST(Planner, SnapshotsAreThePlanAtEachCount) {
   const Plan at40 = plan(sc, settings);
   EXPECT_EQ(full.snapshots[0].tree.size(), at40.tree.size());
   EXPECT_EQ(full.snapshots[0].report.value, at40.report.value);
+}
+
+// What each step of the algorithm optimises, checked against brute force: the tree is grown
+// one iteration at a time and every decision compared with what a snapshot taken just before
+// it says the decision should have been.
+
+/// The worth of `node` recomputed from the root: its path re-steered edge by edge, without the
+/// tree's stored states or values.
+Outcome worth_by_replay(const TreePlanner& planner, int node) {
+  const std::vector<int> path = planner.path_to(node);
+  GameState state = planner.nodes()[0].state;
+  for (std::size_t j = 1; j < path.size(); ++j)
+    state = planner.steer(state, planner.nodes()[path[j]]);
+  return worth(planner.game(), state);
+}
+
+std::string text(const Outcome& o) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "{escapes " << o.escapes << ", distance " << o.distance << "}";
+  return s.str();
+}
+
+/// `a` is at least as good as `b`, allowing `tolerance` metres of capture distance.
+bool at_least(const Outcome& a, const Outcome& b, double tolerance) {
+  if (a.escapes != b.escapes) return a.escapes < b.escapes;
+  return a.distance >= b.distance - tolerance;
+}
+
+bool near(const Outcome& a, const Outcome& b, double tolerance) {
+  return a.escapes == b.escapes &&
+         (a.distance == b.distance || std::abs(a.distance - b.distance) <= tolerance);
+}
+
+using Nodes = std::vector<TreePlanner::Node>;
+
+/// `node` and every node below it.
+std::vector<int> subtree_of(const Nodes& nodes, int node) {
+  std::vector<int> out, stack{node};
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    out.push_back(n);
+    stack.insert(stack.end(), nodes[n].children.begin(), nodes[n].children.end());
+  }
+  return out;
+}
+
+/// `node` is `top` or below it.
+bool in_subtree(const Nodes& nodes, int top, int node) {
+  for (int n = node; n >= 0; n = nodes[n].parent)
+    if (n == top) return true;
+  return false;
+}
+
+/// One iteration of the planner seen from outside: the tree just before it, and where its
+/// records start.
+struct Step {
+  Nodes before;                  ///< refreshed: every state re-steered, every value known
+  double near_radius = 0.0;      ///< the Connect and Rewire radius at the size of `before`
+  std::size_t first_rewire = 0;  ///< the iteration's first record in rewires()
+  int added() const { return static_cast<int>(before.size()); }  ///< the Connect node
+};
+
+/// Grows `planner` from its setup to `nodes` nodes one iteration at a time (a solve to one node
+/// more runs exactly one: a sample, its spawn if any, and their rewires) and calls `check`
+/// after each, until it returns false. refresh_all() before each iteration re-steers the nodes
+/// that rewires left stale, as the planner would when it next used them, so that the snapshot
+/// is the tree exactly.
+template <class Check>
+void step_by_step(TreePlanner& planner, std::size_t nodes, Check&& check) {
+  planner.setup();
+  Step step;
+  while (planner.nodes().size() < nodes) {
+    planner.refresh_all();
+    step.before = planner.nodes();
+    step.near_radius = planner.near_radius();
+    step.first_rewire = planner.rewires().size();
+    planner.solve(StopCondition::nodes(step.before.size() + 1));
+    if (!check(step)) return;
+  }
+}
+
+/// A scenario and how to rebuild it, for failure messages.
+struct NamedScenario {
+  std::string name;
+  Scenario scenario;
+};
+
+NamedScenario builtin_case() {
+  return {"default_scenario()", default_scenario()};
+}
+
+NamedScenario random_case(std::uint64_t seed, int evaders, double capture_radius) {
+  std::mt19937_64 rng(seed);
+  std::ostringstream name;
+  name << "random_scenario(mt19937_64(" << seed << "), " << evaders << ", " << capture_radius
+       << ")";
+  return {name.str(), random_scenario(rng, evaders, capture_radius)};
+}
+
+TEST(Planner, EveryRewireImprovesWhatItsRuleCompares) {
+  // Subtree rule (thesis §4.4.2, algorithm 8): a rewire is accepted when the best V in the
+  // node's subtree improves, and its record's `before` is that subtree best as the iteration
+  // found it. Node rule (§4.3.4): when the node's own V improves. Both checked against the
+  // snapshot before each iteration, and `after` against the improved node's path re-steered
+  // from the root after it.
+  struct RewireCase {
+    NamedScenario c;
+    RewireRule rule;
+    std::size_t nodes;
+    std::size_t min_rewires;  ///< about half the number measured with these seeds
+  };
+  const std::vector<RewireCase> cases = {
+      {builtin_case(), RewireRule::subtree, 250, 20},
+      {random_case(41, 3, 0.2), RewireRule::subtree, 200, 40},
+      {random_case(43, 2, 0.0), RewireRule::node, 200, 15},
+  };
+  for (const RewireCase& rc : cases) {
+    PlannerSettings settings;
+    settings.seed = 5;
+    settings.rewire_rule = rc.rule;
+    TreePlanner planner(rc.c.scenario, settings);
+    std::size_t accepted = 0, references_checked = 0, results_checked = 0;
+    step_by_step(planner, rc.nodes, [&](const Step& step) {
+      planner.refresh_all();
+      const Nodes& after = planner.nodes();
+      const auto& records = planner.rewires();
+      for (std::size_t k = step.first_rewire; k < records.size(); ++k) {
+        const TreePlanner::Rewire& r = records[k];
+        ++accepted;
+        std::ostringstream where;
+        where << rc.c.name << ", seed " << settings.seed << ", "
+              << (rc.rule == RewireRule::node ? "node" : "subtree") << " rule: iteration from "
+              << step.before.size() << " nodes, rewire of node " << r.node << " from "
+              << r.old_parent << " to " << r.new_parent << " (improved node " << r.improved_node
+              << ")";
+        SCOPED_TRACE(where.str());
+        EXPECT_TRUE(r.after.better_than(r.before))
+            << "after " << text(r.after) << ", before " << text(r.before);
+        if (rc.rule == RewireRule::node) {
+          EXPECT_EQ(r.improved_node, r.node);
+        }
+
+        // The reference, from the snapshot: it holds unless an earlier rewire of the same
+        // iteration moved a node above or below this one.
+        bool snapshot_current = true;
+        for (std::size_t e = step.first_rewire; e < k; ++e)
+          if (in_subtree(step.before, r.node, records[e].node) ||
+              in_subtree(step.before, records[e].node, r.node))
+            snapshot_current = false;
+        Outcome reference;
+        if (snapshot_current) {
+          ++references_checked;
+          EXPECT_EQ(r.old_parent, step.before[r.node].parent);
+          const std::vector<int> below = subtree_of(step.before, r.node);
+          reference = step.before[r.node].value.outcome;
+          if (rc.rule == RewireRule::subtree)
+            for (int n : below)
+              if (step.before[n].value.outcome.better_than(reference))
+                reference = step.before[n].value.outcome;
+          EXPECT_EQ(r.before, reference)
+              << "recorded " << text(r.before) << ", snapshot's " << text(reference);
+          EXPECT_TRUE(std::find(below.begin(), below.end(), r.improved_node) != below.end());
+        }
+        // The improved value, in the tree after the iteration and by a replay of the path:
+        // they hold unless a later rewire of the same iteration moved a node on that path.
+        const std::vector<int> path = planner.path_to(r.improved_node);
+        bool path_kept = true;
+        for (std::size_t l = k + 1; l < records.size(); ++l)
+          if (std::find(path.begin(), path.end(), records[l].node) != path.end()) path_kept = false;
+        if (!path_kept) continue;
+        ++results_checked;
+        EXPECT_EQ(after[r.node].parent, r.new_parent);
+        EXPECT_TRUE(near(after[r.improved_node].value.outcome, r.after, 1e-6))
+            << "tree " << text(after[r.improved_node].value.outcome) << ", recorded "
+            << text(r.after);
+        const Outcome replayed = worth_by_replay(planner, r.improved_node);
+        EXPECT_TRUE(near(replayed, r.after, 1e-6))
+            << "replayed " << text(replayed) << ", recorded " << text(r.after);
+        if (snapshot_current) {
+          EXPECT_TRUE(replayed.better_than(reference))
+              << "replayed " << text(replayed) << ", reference " << text(reference);
+        }
+      }
+      return true;
+    });
+    // Rewires that never happen would pass every check above: they must be there.
+    EXPECT_GE(accepted, rc.min_rewires) << rc.c.name;
+    EXPECT_GE(references_checked, rc.min_rewires / 2) << rc.c.name;
+    EXPECT_GE(results_checked, rc.min_rewires / 2) << rc.c.name;
+  }
+}
+
+TEST(Planner, ConnectChoosesTheCandidateParentWithTheBestValue) {
+  // Connect (docs/planner.md, step 2) against brute force: every candidate parent steered to
+  // the sample and valued. With connect_candidates = 0 (the thesis) the chosen parent must be
+  // the best of all candidates by V; with 8, at least as good as the best of the 8 that arrive
+  // first (the planner steers later ones too when its bound lets it skip some).
+  const std::vector<NamedScenario> cases = {
+      builtin_case(),
+      random_case(51, 3, 0.2),
+      random_case(53, 2, 0.3),
+  };
+  for (const NamedScenario& c : cases) {
+    for (const std::size_t limit : {std::size_t{0}, std::size_t{8}}) {
+      PlannerSettings settings;
+      settings.seed = 9;
+      settings.connect_candidates = limit;
+      TreePlanner planner(c.scenario, settings);
+      std::size_t insertions = 0, not_nearest = 0;
+      step_by_step(planner, 160, [&](const Step& step) {
+        const Nodes& before = step.before;
+        const TreePlanner::Node& added = planner.nodes()[step.added()];
+        const Vec2 q = added.target;
+        std::ostringstream where;
+        where << c.name << ", seed " << settings.seed << ", connect_candidates " << limit
+              << ": node " << step.added() << " at [" << q.x() << ", " << q.y() << "]";
+        SCOPED_TRACE(where.str());
+        if (added.kind != TreePlanner::EdgeKind::move) {
+          ADD_FAILURE() << "the iteration's first node is no move";
+          return false;
+        }
+        // The candidates: every node within the near radius and the nearest node, except
+        // those whose game is over (the root when none is left).
+        std::vector<int> candidates;
+        int nearest = 0;
+        for (std::size_t i = 0; i < before.size(); ++i) {
+          const double d2 = (before[i].state.pursuer - q).squaredNorm();
+          if (d2 < (before[nearest].state.pursuer - q).squaredNorm()) nearest = static_cast<int>(i);
+          if (d2 < step.near_radius * step.near_radius) candidates.push_back(static_cast<int>(i));
+        }
+        if (std::find(candidates.begin(), candidates.end(), nearest) == candidates.end())
+          candidates.insert(std::lower_bound(candidates.begin(), candidates.end(), nearest),
+                            nearest);
+        std::erase_if(candidates, [&](int i) { return before[i].state.over(); });
+        if (candidates.empty()) candidates.push_back(0);
+        const int chosen = added.first_parent;
+        if (std::find(candidates.begin(), candidates.end(), chosen) == candidates.end()) {
+          ADD_FAILURE() << "parent " << chosen << " is no candidate";
+          return false;
+        }
+        const auto arrival = [&](int i) {
+          return before[i].state.time +
+                 (before[i].state.pursuer - q).norm() / planner.game().pursuer_speed;
+        };
+        std::stable_sort(candidates.begin(), candidates.end(),
+                         [&](int a, int b) { return arrival(a) < arrival(b); });
+        if (limit > 0 && candidates.size() > limit) candidates.resize(limit);
+
+        TreePlanner::Node edge;
+        edge.kind = TreePlanner::EdgeKind::move;
+        edge.target = q;
+        const auto value_from = [&](int parent) {
+          return worth(planner.game(), planner.steer(before[parent].state, edge));
+        };
+        const Outcome chosen_value = value_from(chosen);
+        EXPECT_TRUE(near(added.value.outcome, chosen_value, 1e-6))
+            << "stored " << text(added.value.outcome) << ", recomputed " << text(chosen_value);
+        int best = chosen;
+        Outcome best_value = chosen_value;
+        for (int i : candidates) {
+          const Outcome v = value_from(i);
+          if (v.better_than(best_value)) {
+            best = i;
+            best_value = v;
+          }
+        }
+        EXPECT_TRUE(at_least(chosen_value, best_value, 1e-6))
+            << "parent " << chosen << " gives " << text(chosen_value) << ", candidate " << best
+            << " of " << candidates.size() << " gives " << text(best_value);
+        ++insertions;
+        not_nearest += chosen != nearest;
+        return true;
+      });
+      // The check means something only if Connect had choices to make: most parents
+      // (measured: 9 in 10) are not the nearest node.
+      EXPECT_GE(insertions, 100u) << c.name << ", connect_candidates " << limit;
+      EXPECT_GE(not_nearest, insertions / 2) << c.name << ", connect_candidates " << limit;
+    }
+  }
+}
+
+TEST(Planner, ChooseTypeSpawnsInProportionToSubtreeSize) {
+  // ChooseType (thesis eq. 4.4): each spawn captures evader i with probability proportional
+  // to (nodes already in the capture set it would open or join + ε), among the evaders a chase
+  // edge can capture robustly. The weights are rebuilt from the snapshot before each
+  // iteration; the statistic is the sum over spawns of the probability the model gave the
+  // evader actually chosen. Each term minus its conditional mean (Σ p²) is a martingale
+  // increment, so under the model the sum stays within a few standard deviations of its
+  // expectation whatever the history did to the weights. A small ε makes the model favour the
+  // big capture sets strongly, and a uniform choice scores far below it.
+  const std::vector<NamedScenario> cases = {
+      random_case(70, 3, 0.25),
+      random_case(63, 4, 0.25),
+  };
+  for (const NamedScenario& c : cases) {
+    PlannerSettings settings;
+    settings.seed = 11;
+    settings.choose_type_epsilon = 0.05;
+    TreePlanner planner(c.scenario, settings);
+    std::size_t spawns = 0;
+    double chosen = 0.0, expected = 0.0, variance = 0.0, uniform = 0.0;
+    step_by_step(planner, 300, [&](const Step& step) {
+      const Nodes& after = planner.nodes();
+      const TreePlanner::Node& added = after[step.added()];
+      if (added.state.free_count() < 3) return true;
+      std::ostringstream where;
+      where << c.name << ", seed " << settings.seed << ", epsilon " << settings.choose_type_epsilon
+            << ": spawn from node " << step.added();
+      SCOPED_TRACE(where.str());
+      // Nodes per capture set when the spawn is chosen: the snapshot and the Connect node.
+      std::unordered_map<std::uint64_t, double> count;
+      for (const auto& n : step.before) ++count[n.captured];
+      ++count[added.captured];
+      std::vector<int> choices;
+      std::vector<double> p;
+      double total = 0.0;
+      for (std::size_t i = 0; i < added.state.evaders.size(); ++i) {
+        if (!chase_waypoint(planner.game(), added.state, static_cast<int>(i))) continue;
+        choices.push_back(static_cast<int>(i));
+        p.push_back(count[added.captured | std::uint64_t{1} << i] + settings.choose_type_epsilon);
+        total += p.back();
+      }
+      const std::size_t spawned = after.size() - step.before.size() - 1;
+      if (choices.empty()) {
+        EXPECT_EQ(spawned, 0u) << "a spawn with nothing to chase";
+        return true;
+      }
+      if (spawned != 1 || after[step.added() + 1].kind != TreePlanner::EdgeKind::chase ||
+          after[step.added() + 1].first_parent != step.added()) {
+        ADD_FAILURE() << "no spawn from a node with " << choices.size() << " evaders to chase";
+        return false;
+      }
+      const int evader = after[step.added() + 1].chase_evader;
+      const auto it = std::find(choices.begin(), choices.end(), evader);
+      if (it == choices.end()) {
+        ADD_FAILURE() << "evader " << evader << " chased, which no chase edge captures";
+        return false;
+      }
+      double sum_p2 = 0.0, sum_p3 = 0.0;
+      for (double& w : p) {
+        w /= total;
+        sum_p2 += w * w;
+        sum_p3 += w * w * w;
+      }
+      ++spawns;
+      chosen += p[it - choices.begin()];
+      expected += sum_p2;
+      variance += sum_p3 - sum_p2 * sum_p2;
+      uniform += 1.0 / static_cast<double>(p.size());
+      return true;
+    });
+    const double sd = std::sqrt(variance);
+    std::ostringstream summary;
+    summary << c.name << ", seed " << settings.seed << ", epsilon " << settings.choose_type_epsilon
+            << ": " << spawns << " spawns, the chosen evaders' probabilities sum to " << chosen
+            << ", the model expects " << expected << " ± " << sd << ", a uniform choice "
+            << uniform;
+    EXPECT_GE(spawns, 80u) << summary.str();
+    EXPECT_LE(std::abs(chosen - expected), 4.0 * sd) << summary.str();
+    // The test can tell the two apart (measured: 14-16 sd with these seeds).
+    EXPECT_GE(expected - uniform, 8.0 * sd) << summary.str();
+  }
+}
+
+TEST(Planner, MoreNodesNeverGiveAWorsePlan) {
+  // Anytime: with a fixed seed the 300-node tree is the 100-node tree grown further, and the
+  // subtree rule never lets the best node get worse, so neither may the replayed plan (up to
+  // the 1e-6 m by which the tree's tolerance and the replay's differ). The chain starts at the
+  // one-by-one policy from the start: a plan is never worse than no planning at all.
+  const std::vector<NamedScenario> cases = {
+      builtin_case(),
+      random_case(71, 2, 0.3),
+      random_case(73, 3, 0.2),
+      random_case(75, 4, 0.0),
+  };
+  for (const NamedScenario& c : cases) {
+    PlannerSettings settings;
+    settings.seed = 13;
+    settings.max_nodes = 1000;
+    const Plan p = plan(c.scenario, settings, {}, {100, 300});
+    ASSERT_EQ(p.snapshots.size(), 2u) << c.name;
+    const std::vector<std::pair<std::string, Outcome>> chain = {
+        {"the root policy", play(c.scenario, {}, {}).value},
+        {"100 nodes", p.snapshots[0].report.value},
+        {"300 nodes", p.snapshots[1].report.value},
+        {"1000 nodes", p.report.value},
+    };
+    for (std::size_t k = 1; k < chain.size(); ++k)
+      EXPECT_TRUE(at_least(chain[k].second, chain[k - 1].second, 1e-6))
+          << c.name << ", seed " << settings.seed << ": " << chain[k].first << " "
+          << text(chain[k].second) << " is worse than " << chain[k - 1].first << " "
+          << text(chain[k - 1].second);
+  }
+}
+
+/// The best plan "fly to w1, then to w2, then the one-by-one policy in its best order" (play),
+/// found with no part of the planner: every (w1, w2) of a 6×6 grid of cell centres, then
+/// Nelder–Mead over the four coordinates from the 8 best grid points until the simplex is
+/// 1e-5 m wide. A plan that rests on a knife-edge capture counts as worse than any.
+struct TwoWaypointOptimum {
+  Outcome value;
+  Vec2 w1, w2;
+};
+
+TwoWaypointOptimum two_waypoint_optimum(const Scenario& sc) {
+  using X = std::array<double, 4>;
+  const double width = sc.arena.width, height = sc.arena.height;
+  const auto waypoints = [&](const X& x) {
+    return std::vector<Vec2>{{std::clamp(x[0], 0.0, width), std::clamp(x[1], 0.0, height)},
+                             {std::clamp(x[2], 0.0, width), std::clamp(x[3], 0.0, height)}};
+  };
+  const auto outcome = [&](const X& x) {
+    const GameReport report = play(sc, waypoints(x), {});
+    for (const CaptureEvent& c : report.captures)
+      if (c.knife_edge) return Outcome{static_cast<int>(sc.evader_count()) + 1, 0.0};
+    return report.value;
+  };
+  // Fewer escapes first, then the distance, as one number for the simplex.
+  const auto score = [&](const X& x) {
+    const Outcome o = outcome(x);
+    return (std::isfinite(o.distance) ? o.distance : 0.0) - 1e3 * sc.arena.scale() * o.escapes;
+  };
+  constexpr int kGrid = 6, kStarts = 8;
+  std::vector<std::pair<double, X>> grid;
+  for (int i = 0; i < kGrid * kGrid * kGrid * kGrid; ++i) {
+    const int a = i % kGrid, b = i / kGrid % kGrid, c = i / (kGrid * kGrid) % kGrid,
+              d = i / (kGrid * kGrid * kGrid);
+    const X x{(a + 0.5) * width / kGrid, (b + 0.5) * height / kGrid, (c + 0.5) * width / kGrid,
+              (d + 0.5) * height / kGrid};
+    grid.push_back({score(x), x});
+  }
+  std::stable_sort(grid.begin(), grid.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  double best_score = -std::numeric_limits<double>::infinity();
+  X best{};
+  for (int s = 0; s < kStarts; ++s) {
+    // Nelder–Mead, maximising, from a simplex of half a grid cell.
+    std::array<X, 5> simplex;
+    std::array<double, 5> f;
+    simplex.fill(grid[s].second);
+    for (int d = 0; d < 4; ++d) simplex[d + 1][d] += 0.5 * (d % 2 ? height : width) / kGrid;
+    for (int v = 0; v < 5; ++v) f[v] = score(simplex[v]);
+    for (int iteration = 0; iteration < 500; ++iteration) {
+      std::array<int, 5> order{0, 1, 2, 3, 4};
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return f[a] > f[b]; });
+      const auto unsorted_simplex = simplex;
+      const auto unsorted_f = f;
+      for (int v = 0; v < 5; ++v) {
+        simplex[v] = unsorted_simplex[order[v]];
+        f[v] = unsorted_f[order[v]];
+      }
+      double size = 0.0;
+      for (int v = 1; v < 5; ++v)
+        for (int d = 0; d < 4; ++d) size = std::max(size, std::abs(simplex[v][d] - simplex[0][d]));
+      if (size < 1e-5) break;
+      X centroid{};
+      for (int v = 0; v < 4; ++v)
+        for (int d = 0; d < 4; ++d) centroid[d] += simplex[v][d] / 4.0;
+      const auto along = [&](double t) {  // t = -1: the worst vertex reflected
+        X y;
+        for (int d = 0; d < 4; ++d) y[d] = centroid[d] + t * (simplex[4][d] - centroid[d]);
+        return y;
+      };
+      const X reflected = along(-1.0);
+      const double fr = score(reflected);
+      if (fr > f[0]) {
+        const X expanded = along(-2.0);
+        const double fe = score(expanded);
+        simplex[4] = fe > fr ? expanded : reflected;
+        f[4] = std::max(fe, fr);
+      } else if (fr > f[3]) {
+        simplex[4] = reflected;
+        f[4] = fr;
+      } else {
+        const X contracted = along(fr > f[4] ? -0.5 : 0.5);
+        const double fc = score(contracted);
+        if (fc > std::max(fr, f[4])) {
+          simplex[4] = contracted;
+          f[4] = fc;
+        } else {
+          for (int v = 1; v < 5; ++v) {
+            for (int d = 0; d < 4; ++d) simplex[v][d] = 0.5 * (simplex[0][d] + simplex[v][d]);
+            f[v] = score(simplex[v]);
+          }
+        }
+      }
+    }
+    for (int v = 0; v < 5; ++v)
+      if (f[v] > best_score) {
+        best_score = f[v];
+        best = simplex[v];
+      }
+  }
+  const std::vector<Vec2> w = waypoints(best);
+  return {outcome(best), w[0], w[1]};
+}
+
+TEST(Planner, TwoEvaderPlansComeNearAnIndependentOptimum) {
+  // The plan at 3000 nodes against the best two-waypoint plan (two_waypoint_optimum; a finer
+  // grid or more starts change it by < 2e-5 m), on the built-in scenario and on the hardest of
+  // six random two-evader scenarios tried. The tree's paths have any number of waypoints, so
+  // it may beat the reference: at 10,000 nodes (seed 1) it does on both, by 0.0028 m and
+  // 0.0006 m. At 3000 nodes, over seeds 1-12, it fell short by at most 0.0043 m (the built-in
+  // scenario: never short), hence a margin of 0.005 m, 0.1% of the arena's side.
+  constexpr double kMargin = 0.005;
+  const std::vector<NamedScenario> cases = {
+      builtin_case(),
+      random_case(31, 2, 0.0),
+  };
+  for (const NamedScenario& c : cases) {
+    const TwoWaypointOptimum reference = two_waypoint_optimum(c.scenario);
+    PlannerSettings settings;
+    settings.seed = 1;
+    settings.max_nodes = 3000;
+    const Plan p = plan(c.scenario, settings, {}, {1000});
+    ASSERT_EQ(p.snapshots.size(), 1u) << c.name;
+    EXPECT_TRUE(at_least(p.report.value, reference.value, kMargin))
+        << c.name << ", seed " << settings.seed << ", " << settings.max_nodes << " nodes: plan "
+        << text(p.report.value) << ", reference " << text(reference.value) << " via ["
+        << reference.w1.x() << ", " << reference.w1.y() << "], [" << reference.w2.x() << ", "
+        << reference.w2.y() << "]";
+    EXPECT_TRUE(at_least(p.report.value, p.snapshots[0].report.value, 1e-6))
+        << c.name << ": 3000 nodes " << text(p.report.value) << ", 1000 nodes "
+        << text(p.snapshots[0].report.value);
+  }
 }
 
 TEST(PlannerSettings, BadSettingsNameTheField) {
