@@ -76,9 +76,10 @@ struct PlannerSettings {
   /// distance whatever the pursuer does. `bound_slack` metres absorb integration error.
   double bound_slack = 1e-6;
   /// Local error per integration step of the planner's own simulations, as a fraction of the
-  /// arena's larger side. Looser than the 1e-8 of reported games (docs/planner.md): the plan
+  /// arena's larger side. Looser than the 1e-9 of reported games (docs/planner.md): the plan
   /// is always replayed at the reporting accuracy, and this only has to keep the tree's
-  /// ranking and knife-edge test (robust_capture_depth = 1e-5 of the side) sound.
+  /// ranking and knife-edge test sound (the tree's knife-edge depth is 2e-5 of the side,
+  /// twice the reported one, so a capture it counts on is robust in the replay too).
   double integration_tolerance = 1e-7;
   /// Threads the planner may use (0: every core). Work is split in fixed batches, so the
   /// result is the same for any number.

@@ -74,9 +74,14 @@ struct Game {
   double time_step;
   double time_limit;
   /// Local error allowed per integration step, metres (docs/model.md, "Simulation in
-  /// continuous time"): 1e-8·max(W, H) for everything Sentinel reports; the planner's own
-  /// copy may use a looser one (PlannerSettings::integration_tolerance).
+  /// continuous time"): 1e-9·min(max(W, H), 100) for everything Sentinel reports; the
+  /// planner's own copy uses a looser one (PlannerSettings::integration_tolerance).
   double integration_tolerance;
+  /// A capture on an open-loop leg whose remaining closest approach stays within this of r is
+  /// a knife-edge (EvaderState::knife_edge): 1e-5·max(W, H) for what Sentinel reports. The
+  /// planner's copy doubles it, so that a capture its looser simulation finds robust is still
+  /// robust when the plan is replayed at the reporting accuracy.
+  double robust_depth;
 
   explicit Game(const Scenario& scenario);
 

@@ -173,7 +173,8 @@ class Simulator {
 
 /// How deep inside the capture radius an open-loop capture must go to count as robust: a
 /// capture on a waypoint leg whose closest approach stays within this of r is a knife-edge
-/// (EvaderState::knife_edge), which the continuous game may decide either way.
+/// (EvaderState::knife_edge), which the continuous game may decide either way. It is
+/// Game::robust_depth.
 double robust_capture_depth(const Game& game);
 
 /// First time t in [0, horizon] at which |rel + t·velocity| ≤ radius (or the closest approach

@@ -125,6 +125,7 @@ Game::Game(const Scenario& sc)
       time_limit(sc.simulation.time_limit),
       // 1e-9 of the arena, but no more than 1e-7 m: reported distances hold to 1e-5 m even
       // in a 2 km arena (docs/model.md).
-      integration_tolerance(1e-9 * std::min(sc.arena.scale(), 100.0)) {}
+      integration_tolerance(1e-9 * std::min(sc.arena.scale(), 100.0)),
+      robust_depth(1e-5 * sc.arena.scale()) {}
 
 }  // namespace sentinel

@@ -21,11 +21,14 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
   Plan plan;
   const auto& nodes = planner.nodes();
   const std::vector<int> path = planner.path_to(planner.best_node());
-  // The pursuer's path: every node after the root, except repeats of the previous position
-  // (an edge that ended where it began).
+  // The pursuer's path: the waypoint each edge after the root flew to, except repeats of the
+  // previous one (an edge that ended where it began). The waypoint, not where the edge
+  // ended: an edge cut short by the end of the game (its last evader caught on the way) ends
+  // at the capture, and a replay flying only that far would graze r (a knife-edge) where
+  // the tree's flight went robustly through.
   Vec2 previous = nodes[path.front()].state.pursuer;
   for (std::size_t j = 1; j < path.size(); ++j) {
-    const Vec2& x = nodes[path[j]].state.pursuer;
+    const Vec2& x = nodes[path[j]].target;
     if ((x - previous).norm() > planner.game().epsilon) plan.waypoints.push_back(x);
     previous = x;
   }

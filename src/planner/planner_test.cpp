@@ -48,10 +48,13 @@ void expect_states_equal(const GameState& a, const GameState& b, double toleranc
 
 /// A state reached through a knife-edge capture: the continuous game may not have that
 /// capture, so the planner ranks it below any game (docs/planner.md).
-bool has_knife_edge(const GameState& state) {
-  return std::any_of(state.evaders.begin(), state.evaders.end(), [](const EvaderState& e) {
-    return e.status == EvaderStatus::captured && e.knife_edge;
-  });
+bool has_knife_edge(const Game& game, const GameState& state) {
+  const double tie = game.capture_radius + 2.0 * robust_capture_depth(game);
+  for (const EvaderState& e : state.evaders) {
+    if (e.status == EvaderStatus::captured && e.knife_edge) return true;
+    if (e.status == EvaderStatus::free && (e.position - state.pursuer).norm() <= tie) return true;
+  }
+  return false;
 }
 
 /// V as the planner computes it: orders that rest on a knife-edge capture in the policy rank
@@ -65,7 +68,7 @@ ValueResult planner_value(const Game& game, const GameState& state) {
 /// What the planner ranks a state by: V at the planner's own integration tolerance (pass
 /// `planner.game()`), and worse than any game for a knife-edge state.
 Outcome worth(const Game& game, const GameState& state) {
-  if (has_knife_edge(state))
+  if (has_knife_edge(game, state))
     return {static_cast<int>(state.evaders.size()) + 1, -std::numeric_limits<double>::infinity()};
   return planner_value(game, state).outcome;
 }
@@ -125,7 +128,7 @@ TEST_P(TreeInvariants, HoldOnRandomScenarios) {
       GameState state = nodes[0].state;
       for (std::size_t j = 1; j < path.size(); ++j) state = planner.steer(state, nodes[path[j]]);
       expect_states_equal(nodes[i].state, state, 1e-9);
-      if (has_knife_edge(nodes[i].state)) {  // (worse than any game instead, and no order)
+      if (has_knife_edge(game, nodes[i].state)) {  // (worse than any game instead, and no order)
         EXPECT_EQ(worth(game, nodes[i].state), nodes[i].value.outcome) << "node " << i;
       } else {
         const ValueResult v = planner_value(game, nodes[i].state);

@@ -35,10 +35,14 @@ double uniform01(std::mt19937_64& rng) {
 }
 
 /// A state reached through a knife-edge capture (EvaderState::knife_edge): the continuous game
-/// may not have that capture, so no plan may rest on it.
-bool has_knife_edge(const GameState& state) {
-  return std::any_of(state.evaders.begin(), state.evaders.end(), [](const EvaderState& e) {
-    return e.status == EvaderStatus::captured && e.knife_edge;
+/// may not have that capture, so no plan may rest on it. So is a state whose last leg ended
+/// within a hair of a capture: whether the capture falls just before the leg's end (on the
+/// open-loop leg, a knife-edge) or just after depends on the last digits of the integration.
+bool has_knife_edge(const Game& game, const GameState& state) {
+  const double tie = game.capture_radius + 2.0 * robust_capture_depth(game);
+  return std::any_of(state.evaders.begin(), state.evaders.end(), [&](const EvaderState& e) {
+    return (e.status == EvaderStatus::captured && e.knife_edge) ||
+           (e.status == EvaderStatus::free && (e.position - state.pursuer).norm() <= tie);
   });
 }
 
@@ -54,6 +58,7 @@ TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settin
     : scenario_(scenario), game_(scenario_), settings_(settings), neighbors_(std::move(neighbors)) {
   settings_.validate();
   game_.integration_tolerance = settings_.integration_tolerance * game_.arena.scale();
+  game_.robust_depth *= 2.0;
   value_options_.robust_only = true;
   workers_ = std::make_unique<Workers>(settings_.threads > 0 ? static_cast<int>(settings_.threads)
                                                              : tbb::task_arena::automatic);
@@ -79,7 +84,7 @@ bool TreePlanner::spawning() const {
 }
 
 Outcome TreePlanner::upper_bound(const GameState& state) const {
-  if (has_knife_edge(state)) return unusable(state);
+  if (has_knife_edge(game_, state)) return unusable(state);
   // Against Isaacs' evader, the one-on-one value of each free evader bounds the distance at
   // which it can ever be captured, whatever the pursuer does; an evader that can escape now
   // always will (SPEC §3). Captured evaders keep their distance. Neither can improve as the
@@ -98,13 +103,13 @@ Outcome TreePlanner::upper_bound(const GameState& state) const {
 }
 
 std::optional<ValueResult> TreePlanner::evaluate(const GameState& state) const {
-  if (has_knife_edge(state)) return ValueResult{unusable(state), {}, 0, true};
+  if (has_knife_edge(game_, state)) return ValueResult{unusable(state), {}, 0, true};
   return state_value(game_, state, value_options_);
 }
 
 std::optional<ValueResult> TreePlanner::evaluate_above(const GameState& state,
                                                        const Outcome& threshold) const {
-  if (has_knife_edge(state)) return std::nullopt;
+  if (has_knife_edge(game_, state)) return std::nullopt;
   return state_value_above(game_, state, threshold, value_options_);
 }
 
@@ -120,14 +125,14 @@ void TreePlanner::run_parallel(std::size_t count, Task&& task) {
 
 ValueResult TreePlanner::value_of(const GameState& state) {
   ++stats_.value_evaluations;
-  if (has_knife_edge(state)) return {unusable(state), {}, 0};
+  if (has_knife_edge(game_, state)) return {unusable(state), {}, 0};
   return state_value(game_, state, value_options_);
 }
 
 std::optional<ValueResult> TreePlanner::value_above(const GameState& state,
                                                     const Outcome& threshold) {
   ++stats_.value_evaluations;
-  if (has_knife_edge(state)) return std::nullopt;
+  if (has_knife_edge(game_, state)) return std::nullopt;
   return state_value_above(game_, state, threshold, value_options_);
 }
 

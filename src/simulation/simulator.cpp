@@ -210,7 +210,7 @@ double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, 
 }
 
 double robust_capture_depth(const Game& game) {
-  return 1e-5 * game.arena.scale();
+  return game.robust_depth;
 }
 
 void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out, int keep) const {
@@ -417,11 +417,22 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
       ev.status = EvaderStatus::captured;
       ev.event_time = state.time;
       if (static_cast<int>(i) != command.chased_evader) {
-        const double t_closest =
-            v.squaredNorm() > 0.0
-                ? std::clamp((ev.position - state.pursuer).dot(v) / v.squaredNorm(), 0.0, remaining)
-                : 0.0;
-        const double closest = (state.pursuer + t_closest * v - ev.position).norm();
+        // Robust when the rest of the leg goes well inside r: either the pursuer's own motion
+        // (an evader that stops, as one caught at its x* does) or the relative motion with
+        // both velocities held (an evader that runs into the disk is caught as surely as one
+        // the pursuer runs over). Only a crossing that neither makes deep is a knife-edge,
+        // one that a small perturbation can undo (docs/model.md, "Knife-edge captures").
+        const auto closest_approach = [&](const Vec2& w) {
+          const double t = w.squaredNorm() > 0.0
+                               ? std::clamp((ev.position - state.pursuer).dot(w) / w.squaredNorm(),
+                                            0.0, remaining)
+                               : 0.0;
+          return (state.pursuer + t * w - ev.position).norm();
+        };
+        const Vec2 evader_velocity =
+            is_straight[i] ? straight[i]
+                           : catchable_velocity(g, guarded_intent(g, state.pursuer, ev.position));
+        const double closest = std::min(closest_approach(v), closest_approach(v - evader_velocity));
         ev.knife_edge = g.capture_radius - closest < robust_capture_depth(g);
       }
     } else if ((ev.position - g.safe_center).norm() <= g.safe_radius + g.epsilon || out_of_time) {

@@ -201,9 +201,12 @@ class OrderSearch {
         std::any_of(leaf.evaders.begin(), leaf.evaders.end(), [](const EvaderState& e) {
           return e.status == EvaderStatus::captured && e.knife_edge;
         });
-    const Outcome ranked = grazed ? Outcome{static_cast<int>(leaf.evaders.size()) + 1,
-                                            -std::numeric_limits<double>::infinity()}
-                                  : outcome;
+    // Below every order without one (more escapes than there are evaders), and among such
+    // orders by what they achieve, for a state where every order grazes.
+    const Outcome ranked =
+        grazed
+            ? Outcome{outcome.escapes + static_cast<int>(leaf.evaders.size()) + 1, outcome.distance}
+            : outcome;
     if (best_.offer(ranked, canonical_order(chased_, start_))) {
       best_chased_ = chased_;
       best_path_ = path_;
