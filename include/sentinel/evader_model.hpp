@@ -50,6 +50,12 @@ double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& 
 /// (otherwise the evader is already captured) and e ∈ X \ Xsafe.
 EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e);
 
+/// evader_intent without the escape point: x* (`nearest`, `nearest_heading`) and the escape
+/// decision are the same, but an evader that can escape gets x* as its `target` too. For
+/// integrating an evader up to its escape onset, where only those are used (and the escape
+/// point, a second search, would be wasted).
+EvaderIntent catchable_intent(const Game& game, const Vec2& p, const Vec2& e);
+
 /// The closed-form one-on-one (SPSE) value: |x* − d| − rs when the evader can be caught,
 /// nothing when it escapes.
 std::optional<double> spse_value(const Game& game, const Vec2& p, const Vec2& e);

@@ -47,7 +47,11 @@ EvaderIntent escaping_towards(const Vec2& target, const Vec2& e, const Vec2& x_s
 
 }  // namespace
 
-EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
+namespace {
+
+/// The evader's decision; the escape point (the nearest point of D ∩ Xsafe to e) is worked
+/// out only when `escape_point` is set, else an evader that can escape keeps x* as target.
+EvaderIntent decide(const Game& game, const Vec2& p, const Vec2& e, bool escape_point) {
   assert((e - p).norm() > game.capture_radius);
   // x* minimises |x − d| over D ∩ X; the safe disk reaches into D ∩ X exactly when x* lies
   // strictly inside it, so one target computation also decides the escape (thesis eq. 3.35).
@@ -56,6 +60,7 @@ EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
   if (game.capture_radius == 0.0) {
     const ApolloniusFrame frame(game, p, e);
     if (frame.contains_relative(frame.z)) {  // d itself is in D
+      if (!escape_point) return escaping_towards(d, e, d, frame.z);
       const auto escape = escape_point_apollonius(frame);
       return escaping_towards(escape ? *escape : d, e, d, frame.z);
     }
@@ -64,16 +69,27 @@ EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
     const bool unclipped = game.arena.contains(e + nearest, game.epsilon);
     const Vec2 offset = unclipped ? nearest : Vec2(target - e);
     if (game.capture_distance(target) >= 0.0) return caught_towards(target, offset);
+    if (!escape_point) return escaping_towards(target, e, target, offset);
     const auto escape = escape_point_apollonius(frame);
     return escaping_towards(escape ? *escape : target, e, target, offset);
   }
   const OvalRegion region(game, p, e);
   if (region.margin(d) >= 0.0)  // d itself is in D
-    return escaping_towards(region.escape_point(d), e, d, d - e);
+    return escaping_towards(escape_point ? region.escape_point(d) : d, e, d, d - e);
   Vec2 offset;
   const Vec2 target = region.nearest_point_in_arena(d, &offset);
   if (game.capture_distance(target) >= 0.0) return caught_towards(target, offset);
-  return escaping_towards(region.escape_point(target), e, target, offset);
+  return escaping_towards(escape_point ? region.escape_point(target) : target, e, target, offset);
+}
+
+}  // namespace
+
+EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
+  return decide(game, p, e, true);
+}
+
+EvaderIntent catchable_intent(const Game& game, const Vec2& p, const Vec2& e) {
+  return decide(game, p, e, false);
 }
 
 std::optional<double> spse_value(const Game& game, const Vec2& p, const Vec2& e) {

@@ -59,13 +59,16 @@ Vec2 catchable_velocity(const Game& game, const EvaderIntent& intent) {
 /// The evader's intent at e against a pursuer at p (SPEC §3). Inside the capture disk, where
 /// the model is undefined, the pursuer is moved out to just beyond r along the same line, so
 /// that the field stays continuous through a capture that happens inside a step.
-EvaderIntent guarded_intent(const Game& game, const Vec2& p, const Vec2& e) {
+/// With `escape_point` false, an evader that can escape keeps x* as its target
+/// (catchable_intent): all that integration up to the escape onset needs.
+EvaderIntent guarded_intent(const Game& game, const Vec2& p, const Vec2& e,
+                            bool escape_point = true) {
   const Vec2 away = e - p;
   const double distance = away.norm(), guard = game.capture_radius + game.epsilon;
-  if (distance > guard) return evader_intent(game, p, e);
-  const Vec2 pursuer =
-      distance > 0.0 ? Vec2(e - (guard / distance) * away) : Vec2(e - Vec2(guard, 0.0));
-  return evader_intent(game, pursuer, e);
+  const Vec2 pursuer = distance > guard ? p
+                       : distance > 0.0 ? Vec2(e - (guard / distance) * away)
+                                        : Vec2(e - Vec2(guard, 0.0));
+  return escape_point ? evader_intent(game, pursuer, e) : catchable_intent(game, pursuer, e);
 }
 
 /// One evader integrated over a step: the stages, the fifth-order end point and its error.
@@ -93,7 +96,7 @@ struct OdeEvader {
 /// k[0] given; returns the norm of the local error estimate.
 double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, OdeEvader& ev) {
   const auto f = [&](double t, const Vec2& e) {
-    const EvaderIntent intent = guarded_intent(game, p0 + t * v, e);
+    const EvaderIntent intent = guarded_intent(game, p0 + t * v, e, false);
     ev.onset_inside |= intent.escaping;
     return catchable_velocity(game, intent);
   };
@@ -106,8 +109,10 @@ double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, Ode
   k[4] = f(c5 * h, y + h * (a51 * k[0] + a52 * k[1] + a53 * k[2] + a54 * k[3]));
   k[5] = f(h, y + h * (a61 * k[0] + a62 * k[1] + a63 * k[2] + a64 * k[3] + a65 * k[4]));
   ev.end = y + h * (a71 * k[0] + a73 * k[2] + a74 * k[3] + a75 * k[4] + a76 * k[5]);
-  ev.end_intent = guarded_intent(game, p0 + h * v, ev.end);
+  ev.end_intent = guarded_intent(game, p0 + h * v, ev.end, false);
   ev.onset_inside |= ev.end_intent.escaping;
+  // (The next step starts from this intent: one that can escape runs for its escape point.)
+  if (ev.end_intent.escaping) ev.end_intent = guarded_intent(game, p0 + h * v, ev.end);
   k[6] = catchable_velocity(game, ev.end_intent);
   const Vec2 error = h * (e1 * k[0] + e3 * k[2] + e4 * k[3] + e5 * k[4] + e6 * k[5] + e7 * k[6]);
   return error.norm();
@@ -359,14 +364,36 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   for (OdeEvader& e : ode) {
     if (!e.onset_inside) continue;
     prepare_dense_output(h, e);
-    const auto escaping_at = [&](double theta) {
-      return guarded_intent(g, p0 + (theta * h) * v, e.at(theta)).escaping;
+    // J(θ) = |x* − d| − rs along the step: continuous, and < 0 exactly where the evader can
+    // escape (the model's own decision). Its root by the Illinois variant of regula falsi on a
+    // bracket [not escaping, escaping], bisecting whenever a step would barely move it.
+    const auto J = [&](double theta) {
+      return g.capture_distance(
+          guarded_intent(g, p0 + (theta * h) * v, e.at(theta), false).nearest);
     };
-    if (!escaping_at(std::min(tau / h, 1.0))) continue;  // not before the step's other events
-    double lo = 0.0, hi = std::min(tau / h, 1.0);
-    for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (escaping_at(mid) ? hi : lo) = mid;
+    double hi = std::min(tau / h, 1.0), j_hi = J(hi);
+    if (!(j_hi < 0.0)) continue;  // not before the step's other events
+    double lo = 0.0, j_lo = std::max(J(0.0), 0.0);
+    const double j_tolerance = 1e-13 * g.arena.scale();
+    int side = 0;
+    double j_at_hi = j_hi;
+    for (int i = 0; i < 100 && hi - lo > 1e-15 && j_at_hi < -j_tolerance; ++i) {
+      double theta = hi - j_hi * (hi - lo) / (j_hi - j_lo);
+      const double width = hi - lo;
+      if (i % 8 == 7 || !(theta > lo + 1e-3 * width && theta < hi - 1e-3 * width))
+        theta = 0.5 * (lo + hi);
+      const double j = J(theta);
+      if (j < 0.0) {
+        hi = theta;
+        j_hi = j_at_hi = j;
+        if (side == 1) j_lo *= 0.5;
+        side = 1;
+      } else {
+        lo = theta;
+        j_lo = j;
+        if (side == -1) j_hi *= 0.5;
+        side = -1;
+      }
     }
     if (hi * h < tau) {
       tau = hi * h;

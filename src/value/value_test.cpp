@@ -83,7 +83,7 @@ struct OrderRun {
   std::vector<int> order;
 };
 OrderRun run_order(const Game& game, const GameState& start, const std::vector<int>& order,
-                   bool fast_forward = false) {
+                   bool fast_forward = false, bool settle_escapes = false) {
   GameState state = start;
   PolicyDriver driver(order);
   RunOptions options;
@@ -91,6 +91,7 @@ OrderRun run_order(const Game& game, const GameState& start, const std::vector<i
   // stopping when the policy is done (free evaders left then can no longer be caught).
   options.until_game_over = !fast_forward;
   options.fast_forward = fast_forward;
+  options.settle_escapes = settle_escapes;
   Simulator(game).run(state, driver, options);
   OrderRun out{outcome_of(game, state, static_cast<int>(state.free_count())), driver.chased()};
   for (int i : order)
@@ -204,14 +205,14 @@ TEST(ValuePrunedSearch, MirrorSymmetricStatesTieToTheSmallestOrder) {
         if (std::isfinite(best.outcome.distance)) {
           EXPECT_NEAR(best.outcome.distance, exhaustive.outcome.distance, 1e-6);
         }
-        // Every order simulated on its own (fast-forward) that ties the reported outcome is
-        // lexicographically larger; none is better. The value search settles an evader that
-        // can escape at once instead of flying it home, so its integration steps, and the last
-        // digits of its distances, differ: outcomes within 1e-6 m count as ties.
+        // Every order simulated on its own, as the searches simulate it (fast-forward, an
+        // evader that can escape settled at once), that ties the reported outcome is
+        // lexicographically larger; none is better.
         std::vector<int> free(layout.size());
         for (std::size_t i = 0; i < free.size(); ++i) free[i] = static_cast<int>(i);
         do {
-          const OrderRun other = run_order(game, state, free, /*fast_forward=*/true);
+          const OrderRun other =
+              run_order(game, state, free, /*fast_forward=*/true, /*settle_escapes=*/true);
           const bool tied =
               other.outcome.escapes == exhaustive.outcome.escapes &&
               (other.outcome.distance == exhaustive.outcome.distance ||
