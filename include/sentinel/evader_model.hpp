@@ -54,7 +54,15 @@ EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e);
 /// decision are the same, but an evader that can escape gets x* as its `target` too. For
 /// integrating an evader up to its escape onset, where only those are used (and the escape
 /// point, a second search, would be wasted).
-EvaderIntent catchable_intent(const Game& game, const Vec2& p, const Vec2& e);
+///
+/// `warm`, when given, carries the x* search from one call to the next for the same evader
+/// at nearby states (the stages of one integration step): a starting guess only, so the
+/// result is the same to rounding with or without it, in fewer iterations (r > 0).
+struct IntentWarmStart {
+  double parameter = -1.0;  ///< the last answer's search parameter; < 0: none yet
+};
+EvaderIntent catchable_intent(const Game& game, const Vec2& p, const Vec2& e,
+                              IntentWarmStart* warm = nullptr);
 
 /// The closed-form one-on-one (SPSE) value: |x* − d| − rs when the evader can be caught,
 /// nothing when it escapes.

@@ -121,6 +121,7 @@ struct StepMemory {
   double last_ratio = 0.0;      ///< error / tolerance of the last accepted step (0: none)
   std::vector<EvaderIntent> intents;
   std::vector<bool> fresh;
+  std::vector<IntentWarmStart> warm;  ///< each evader's x* search, carried from step to step
 };
 
 struct RunOptions {

@@ -51,7 +51,8 @@ namespace {
 
 /// The evader's decision; the escape point (the nearest point of D ∩ Xsafe to e) is worked
 /// out only when `escape_point` is set, else an evader that can escape keeps x* as target.
-EvaderIntent decide(const Game& game, const Vec2& p, const Vec2& e, bool escape_point) {
+EvaderIntent decide(const Game& game, const Vec2& p, const Vec2& e, bool escape_point,
+                    IntentWarmStart* warm = nullptr) {
   assert((e - p).norm() > game.capture_radius);
   // x* minimises |x − d| over D ∩ X; the safe disk reaches into D ∩ X exactly when x* lies
   // strictly inside it, so one target computation also decides the escape (thesis eq. 3.35).
@@ -77,7 +78,7 @@ EvaderIntent decide(const Game& game, const Vec2& p, const Vec2& e, bool escape_
   if (region.margin(d) >= 0.0)  // d itself is in D
     return escaping_towards(escape_point ? region.escape_point(d) : d, e, d, d - e);
   Vec2 offset;
-  const Vec2 target = region.nearest_point_in_arena(d, &offset);
+  const Vec2 target = region.nearest_point_in_arena(d, &offset, warm ? &warm->parameter : nullptr);
   if (game.capture_distance(target) >= 0.0) return caught_towards(target, offset);
   return escaping_towards(escape_point ? region.escape_point(target) : target, e, target, offset);
 }
@@ -88,8 +89,9 @@ EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e) {
   return decide(game, p, e, true);
 }
 
-EvaderIntent catchable_intent(const Game& game, const Vec2& p, const Vec2& e) {
-  return decide(game, p, e, false);
+EvaderIntent catchable_intent(const Game& game, const Vec2& p, const Vec2& e,
+                              IntentWarmStart* warm) {
+  return decide(game, p, e, false, warm);
 }
 
 std::optional<double> spse_value(const Game& game, const Vec2& p, const Vec2& e) {

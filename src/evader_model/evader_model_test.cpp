@@ -1037,6 +1037,41 @@ TEST(EvaderModelOracle, MarginAndMembershipFollowTheDefinition) {
   EXPECT_EQ(log.count, 0);
 }
 
+// catchable_intent is evader_intent without the escape point, and a warm start is a guess
+// only: from any starting parameter (a stale one, the bracket's ends, the answer of another
+// state) it finds the same x* and the same decision.
+TEST(EvaderModelOracle, CatchableIntentAndWarmStartsAgreeWithTheFullModel) {
+  CaseGenerator gen(0x3a7fULL, true, CaseGenerator::Radius::positive);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  FailureLog log;
+  int escaping = 0;
+  double worst = 0.0;
+  IntentWarmStart carried;  // the last case's answer: a start from an unrelated state
+  for (int n = 0; n < 3000; ++n) {
+    const Case c = gen.next();
+    const Game game(scenario_of(c));
+    const EvaderIntent full = evader_intent(game, c.p, c.e);
+    escaping += full.escaping;
+    for (const double start : {-1.0, 0.0, 1.0, u(rng), 3.0 * u(rng), carried.parameter}) {
+      IntentWarmStart warm{start};
+      const EvaderIntent got = catchable_intent(game, c.p, c.e, &warm);
+      const double gap = (got.nearest - full.nearest).norm();
+      worst = std::max(worst, gap);
+      if (got.escaping != full.escaping || gap > 1e-12 ||
+          (!full.escaping && (got.target - full.target).norm() > 1e-12) ||
+          (full.escaping && got.target != got.nearest))
+        log.add("start " + fmt(start) + ": x* " + fmt(got.nearest) + " vs " + fmt(full.nearest) +
+                ", escaping " + std::to_string(got.escaping) + "; " + describe(c));
+    }
+    catchable_intent(game, c.p, c.e, &carried);
+  }
+  EXPECT_EQ(log.count, 0);
+  EXPECT_GT(escaping, 100);
+  std::printf("[ warm     ] 3000 cases x 6 starts (%d escaping): worst x* difference %.3g m\n",
+              escaping, worst);
+}
+
 // ----- Invariances --------------------------------------------------------------------------
 
 struct Transform {

@@ -120,7 +120,7 @@ OvalRegion::Point OvalRegion::point(double t) const {
   return pt;
 }
 
-Vec2 OvalRegion::nearest_offset(const Vec2& z) const {
+Vec2 OvalRegion::nearest_offset(const Vec2& z, double* warm) const {
   const Vec2 delta = z - e_;
   const double dxi = delta.dot(axis_), deta_signed = delta.dot(normal_);
   const double side = deta_signed >= 0.0 ? 1.0 : -1.0, deta = std::abs(deta_signed);
@@ -158,13 +158,15 @@ Vec2 OvalRegion::nearest_offset(const Vec2& z) const {
       return std::sqrt(f) / (1.0 + std::sqrt(1.0 - f));
     };
     const double hi = b_far < width_ ? parameter(b_far) : 1.0;
+    const double start = warm && *warm >= 0.0 ? *warm : parameter(b_guess - b_back_);
     // Relative as well as absolute: for k → 1⁺ the whole region lives at t ~ sqrt(k − 1).
-    t = bracketed_newton(eval, 0.0, hi, std::min(parameter(b_guess - b_back_), hi), 1e-15, 1e-8);
+    t = bracketed_newton(eval, 0.0, hi, std::min(start, hi), 1e-15, 1e-8);
   } else {
     const double hi = std::sqrt(b_far) + 1e-300;
-    t = bracketed_newton(eval, 0.0, hi, std::min(std::sqrt(std::max(b_guess - b_back_, 0.0)), hi),
-                         1e-15 * hi, 1e-8);
+    const double start = warm && *warm >= 0.0 ? *warm : std::sqrt(std::max(b_guess - b_back_, 0.0));
+    t = bracketed_newton(eval, 0.0, hi, std::min(start, hi), 1e-15 * hi, 1e-8);
   }
+  if (warm) *warm = t;
   const Point pt = point(t);
   return to_offset(pt.xi, pt.eta, side);
 }
@@ -186,10 +188,10 @@ double OvalRegion::crossing_on_line(const Vec2& origin, const Vec2& u, double t_
   return bracketed_newton(eval, lo, hi, std::clamp(guess, lo, hi), 1e-13 * game_.arena.scale());
 }
 
-Vec2 OvalRegion::nearest_point_in_arena(const Vec2& z, Vec2* offset) const {
+Vec2 OvalRegion::nearest_point_in_arena(const Vec2& z, Vec2* offset, double* warm) const {
   const Arena& arena = game_.arena;
   const double tol = game_.epsilon;
-  const Vec2 relative = nearest_offset(z);
+  const Vec2 relative = nearest_offset(z, warm);
   const Vec2 x = e_ + relative;
   if (arena.contains(x, tol)) {
     if (offset) *offset = relative;

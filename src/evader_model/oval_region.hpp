@@ -29,13 +29,16 @@ class OvalRegion {
   double margin(const Vec2& x) const { return (x - p_).norm() - r_ - k_ * (x - e_).norm(); }
 
   /// The point of D nearest z, for z outside D (unclipped by the arena), as its offset from e.
-  Vec2 nearest_offset(const Vec2& z) const;
+  /// `warm`, when given and ≥ 0, is the search parameter to start from (that of a nearby
+  /// state's answer), and receives this answer's: the search is safeguarded, so the result is
+  /// the same to rounding from any start; only the number of iterations changes.
+  Vec2 nearest_offset(const Vec2& z, double* warm = nullptr) const;
   Vec2 nearest_point(const Vec2& z) const { return e_ + nearest_offset(z); }
 
   /// x*: the point of D ∩ X nearest z (z in X, outside D). The arena clips only through the
   /// edges that the unclipped nearest point lies beyond (see the .cpp). `offset`, when given,
-  /// receives x* − e computed without cancellation.
-  Vec2 nearest_point_in_arena(const Vec2& z, Vec2* offset = nullptr) const;
+  /// receives x* − e computed without cancellation; `warm` is passed to nearest_offset.
+  Vec2 nearest_point_in_arena(const Vec2& z, Vec2* offset = nullptr, double* warm = nullptr) const;
 
   /// The point of D ∩ Xsafe nearest e, given `inside`, a point of D ∩ X strictly inside the
   /// safe disk (x* when the evader can escape).

@@ -62,13 +62,13 @@ Vec2 catchable_velocity(const Game& game, const EvaderIntent& intent) {
 /// With `escape_point` false, an evader that can escape keeps x* as its target
 /// (catchable_intent): all that integration up to the escape onset needs.
 EvaderIntent guarded_intent(const Game& game, const Vec2& p, const Vec2& e,
-                            bool escape_point = true) {
+                            bool escape_point = true, IntentWarmStart* warm = nullptr) {
   const Vec2 away = e - p;
   const double distance = away.norm(), guard = game.capture_radius + game.epsilon;
   const Vec2 pursuer = distance > guard ? p
                        : distance > 0.0 ? Vec2(e - (guard / distance) * away)
                                         : Vec2(e - Vec2(guard, 0.0));
-  return escape_point ? evader_intent(game, pursuer, e) : catchable_intent(game, pursuer, e);
+  return escape_point ? evader_intent(game, pursuer, e) : catchable_intent(game, pursuer, e, warm);
 }
 
 /// One evader integrated over a step: the stages, the fifth-order end point and its error.
@@ -82,6 +82,7 @@ struct OdeEvader {
   std::array<Vec2, 7> k;
   Vec2 end;
   EvaderIntent end_intent{};  ///< at `end`, from the last stage (first-same-as-last)
+  IntentWarmStart warm;       ///< x* search carried from stage to stage
   bool onset_inside = false;  ///< some stage found it able to escape: the onset is in the step
   /// Coefficients of the continuous extension y(θ) = r1 + θ(r2 + (1−θ)(r3 + θ(r4 + (1−θ)r5))).
   Vec2 r2, r3, r4, r5;
@@ -96,7 +97,7 @@ struct OdeEvader {
 /// k[0] given; returns the norm of the local error estimate.
 double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, OdeEvader& ev) {
   const auto f = [&](double t, const Vec2& e) {
-    const EvaderIntent intent = guarded_intent(game, p0 + t * v, e, false);
+    const EvaderIntent intent = guarded_intent(game, p0 + t * v, e, false, &ev.warm);
     ev.onset_inside |= intent.escaping;
     return catchable_velocity(game, intent);
   };
@@ -109,7 +110,7 @@ double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, Ode
   k[4] = f(c5 * h, y + h * (a51 * k[0] + a52 * k[1] + a53 * k[2] + a54 * k[3]));
   k[5] = f(h, y + h * (a61 * k[0] + a62 * k[1] + a63 * k[2] + a64 * k[3] + a65 * k[4]));
   ev.end = y + h * (a71 * k[0] + a73 * k[2] + a74 * k[3] + a75 * k[4] + a76 * k[5]);
-  ev.end_intent = guarded_intent(game, p0 + h * v, ev.end, false);
+  ev.end_intent = guarded_intent(game, p0 + h * v, ev.end, false, &ev.warm);
   ev.onset_inside |= ev.end_intent.escaping;
   // (The next step starts from this intent: one that can escape runs for its escape point.)
   if (ev.end_intent.escaping) ev.end_intent = guarded_intent(game, p0 + h * v, ev.end);
@@ -241,6 +242,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   if (memory && memory->intents.size() != n) {
     memory->intents.assign(n, EvaderIntent{});
     memory->fresh.assign(n, false);
+    memory->warm.assign(n, IntentWarmStart{});
   }
   const Vec2 p0 = state.pursuer, v = command.velocity;
 
@@ -278,6 +280,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
       }
     } else {
       ode.emplace_back(static_cast<int>(i), ev.position);
+      if (memory) ode.back().warm = memory->warm[i];
       ode.back().k[0] = catchable_velocity(g, intent);
     }
   }
@@ -369,7 +372,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     // bracket [not escaping, escaping], bisecting whenever a step would barely move it.
     const auto J = [&](double theta) {
       return g.capture_distance(
-          guarded_intent(g, p0 + (theta * h) * v, e.at(theta), false).nearest);
+          guarded_intent(g, p0 + (theta * h) * v, e.at(theta), false, &e.warm).nearest);
     };
     double hi = std::min(tau / h, 1.0), j_hi = J(hi);
     if (!(j_hi < 0.0)) continue;  // not before the step's other events
@@ -425,6 +428,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
         memory->intents[e.index] = e.end_intent;
         memory->fresh[e.index] = true;
       }
+    for (const OdeEvader& e : ode) memory->warm[e.index] = e.warm;
   }
 
   // Statuses at the step's end. A capture and an escape at the same instant count as a
