@@ -224,6 +224,9 @@ class TreePlanner {
   Vec2 sample_position();
   bool spawning() const;
   Outcome upper_bound(const GameState& state) const;
+  /// `outcome` with bound_slack more distance: what a Connect candidate or a rewire must beat
+  /// to count as an improvement.
+  Outcome raised(const Outcome& outcome) const;
   ValueResult value_of(const GameState& state);
   std::optional<ValueResult> evaluate(const GameState& state) const;
   std::optional<ValueResult> evaluate_above(const GameState& state, const Outcome& threshold) const;

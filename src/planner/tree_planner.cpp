@@ -83,6 +83,10 @@ bool TreePlanner::spawning() const {
   return game_.capture_radius > 0.0;
 }
 
+Outcome TreePlanner::raised(const Outcome& outcome) const {
+  return {outcome.escapes, outcome.distance + settings_.bound_slack};
+}
+
 Outcome TreePlanner::upper_bound(const GameState& state) const {
   if (has_knife_edge(game_, state)) return unusable(state);
   // Against Isaacs' evader, the one-on-one value of each free evader bounds the distance at
@@ -337,7 +341,7 @@ void TreePlanner::connect_sample(const Vec2& q) {
     std::size_t size = 0;
     while (next < candidates.size() && size < kBatch && (limit == 0 || steered + size < limit)) {
       const int c = candidates[next++];
-      if (chosen >= 0 && !nodes_[c].bound.better_than(node.value.outcome)) {
+      if (chosen >= 0 && !nodes_[c].bound.better_than(raised(node.value.outcome))) {
         ++stats_.bound_skips;
         continue;
       }
@@ -345,7 +349,9 @@ void TreePlanner::connect_sample(const Vec2& q) {
     }
     if (size == 0) break;
     steered += size;
-    const Outcome threshold = node.value.outcome;
+    // A candidate must beat the best so far by more than bound_slack (less is integration
+    // noise): so candidates whose bound only ties it, common where V is flat, are skipped.
+    const Outcome threshold = raised(node.value.outcome);
     const bool have_best = chosen >= 0;
     const auto trial = [&](std::size_t i) {
       Trial& t = batch[i];
@@ -366,7 +372,7 @@ void TreePlanner::connect_sample(const Vec2& q) {
         continue;
       }
       ++stats_.value_evaluations;
-      if (t.value && (chosen < 0 || t.value->outcome.better_than(node.value.outcome))) {
+      if (t.value && (chosen < 0 || t.value->outcome.better_than(raised(node.value.outcome)))) {
         chosen = t.parent;
         node.state = std::move(t.state);
         node.bound = t.bound;
@@ -468,7 +474,7 @@ void TreePlanner::mark_subtree_stale(int node, const std::vector<int>& keep) {
 
 bool TreePlanner::try_rewire(int new_parent, int m) {
   // Nothing below the new parent can beat its bound: most candidates end here, untouched.
-  if (!nodes_[new_parent].bound.better_than(nodes_[m].value.outcome)) {
+  if (!nodes_[new_parent].bound.better_than(raised(nodes_[m].value.outcome))) {
     ++stats_.bound_skips;
     return false;
   }
@@ -485,7 +491,10 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
     return false;
   const Outcome reference =
       settings_.rewire_rule == RewireRule::node ? n.value.outcome : subtree_best(m);
-  if (!nodes_[new_parent].bound.better_than(reference)) {
+  // An improvement must exceed bound_slack (less is integration noise), so that a bound that
+  // only ties the reference, as everywhere V is flat, skips the candidate unsteered.
+  const Outcome needed = raised(reference);
+  if (!nodes_[new_parent].bound.better_than(needed)) {
     ++stats_.bound_skips;
     return false;
   }
@@ -498,11 +507,11 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   if (moved.captured_mask() != n.captured || moved.escaped_mask() != n.escaped)
     return false;  // the new edge would change the capture set: another subtree's business
   const Outcome moved_bound = upper_bound(moved);
-  if (!moved_bound.better_than(reference)) {
+  if (!moved_bound.better_than(needed)) {
     ++stats_.bound_skips;
     return false;
   }
-  std::optional<ValueResult> value = value_above(moved, reference);
+  std::optional<ValueResult> value = value_above(moved, needed);
   int improved = value ? m : -1;
   ValueResult improved_value = value ? *value : ValueResult{};
   // The subtree rule: re-steer the descendants tentatively, skipping every branch whose bound
@@ -516,11 +525,11 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
       const Node& child = nodes_[top];
       const GameState& from = child.parent == m ? moved : tentative.at(child.parent);
       GameState state = steer(from, child);
-      if (!upper_bound(state).better_than(reference)) {
+      if (!upper_bound(state).better_than(needed)) {
         ++stats_.bound_skips;
         continue;
       }
-      if (auto v = value_above(state, reference)) {
+      if (auto v = value_above(state, needed)) {
         improved = top;
         improved_value = std::move(*v);
       }
