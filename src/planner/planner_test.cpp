@@ -238,6 +238,38 @@ TEST(Planner, SameSeedSameJsonOtherSeedOtherTree) {
   EXPECT_NE(a["tree"].dump(), c["tree"].dump());
 }
 
+// Connect steers its candidates in fixed batches on the worker threads (docs/planner.md):
+// the plan, the tree and the work counted must be the same bit for bit for any thread
+// count, with and without capture subtrees.
+TEST(Planner, ThreadCountChangesNothing) {
+  struct Case {
+    int evaders;
+    double capture_radius;
+    std::uint64_t seed;
+  };
+  int checked = 0;
+  for (const Case& c : {Case{2, 0.0, 5}, Case{3, 0.3, 6}, Case{4, 0.2, 7}, Case{3, 0.0, 8}}) {
+    std::mt19937_64 rng(c.seed);
+    const Scenario sc = random_scenario(rng, c.evaders, c.capture_radius);
+    PlannerSettings settings;
+    settings.max_nodes = 300;
+    settings.threads = 1;
+    const Plan one = plan(sc, settings);
+    const auto reference = without_timing(plan_to_json(sc, one, true));
+    for (const std::size_t threads : {2, 4}) {
+      settings.threads = threads;
+      const auto other = without_timing(plan_to_json(sc, plan(sc, settings), true));
+      EXPECT_EQ(reference.dump(), other.dump())
+          << c.evaders << " evaders, r = " << c.capture_radius << ", seed " << c.seed << ": "
+          << threads << " threads differ from one";
+      ++checked;
+    }
+    // The comparison covers the parallel path only if Connect had batches to split.
+    EXPECT_GT(one.summary.value_evaluations, one.summary.nodes);
+  }
+  EXPECT_EQ(checked, 8);
+}
+
 TEST(Planner, KdTreeAndLinearScanGrowTheSameTree) {
   // The planner's neighbour search injected both ways: the k-d tree must change nothing.
   std::mt19937_64 rng(17);
