@@ -1,6 +1,7 @@
 #include "sentinel/value.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <limits>
 #include <numeric>
@@ -132,6 +133,7 @@ class OrderSearch {
     for (bool improved = true; improved && !out_of_time();) {
       improved = false;
       const std::vector<int> base_chased = best_chased_;
+      const std::vector<int> base_order = best_.result.order;
       const std::vector<GameState> base_path = best_path_;
       const Outcome before = best_.result.outcome;
       // Movers: evaders never chased (they escaped), then the chased ones latest first.
@@ -148,6 +150,10 @@ class OrderSearch {
           forced_.push_back(x);
           for (std::size_t m = j; m < base_chased.size(); ++m)
             if (base_chased[m] != x) forced_.push_back(base_chased[m]);
+          // Then every other evader, as the reported order lists them: once moved, one that
+          // escaped in the base order may be catchable, and the policy chases it.
+          for (int i : base_order)
+            if (std::find(forced_.begin(), forced_.end(), i) == forced_.end()) forced_.push_back(i);
           chased_.assign(base_chased.begin(), base_chased.begin() + static_cast<long>(j));
           path_.assign(base_path.begin(), base_path.begin() + static_cast<long>(j));
           follow(base_path[j], j);
@@ -178,6 +184,8 @@ class OrderSearch {
                                     intents_[forced_[pos]].escaping))
       ++pos;
     if (pos == forced_.size() || !std::isfinite(catchable)) {
+      // forced_ lists every evader: once each has had its turn, those still free can escape.
+      assert(!std::isfinite(catchable));
       offer(state, base);
       return;
     }

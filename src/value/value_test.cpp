@@ -401,3 +401,44 @@ TEST(ValueRanking, ValuePrefersTheOrderWithFewerEscapes) {
 
 }  // namespace
 }  // namespace sentinel
+
+namespace sentinel {
+namespace {
+
+// Beyond exhaustive_free_limit V is an anytime search (greedy, insertion repair, limited
+// discrepancy), exact or not: whatever it reports must be what its order achieves, replayed
+// from scratch by the policy (a leaf that left an evader unchased would claim an outcome no
+// order has).
+TEST(ValueAnytime, ReportedOrderReplaysToTheReportedValue) {
+  std::mt19937_64 rng(0x5eedULL);
+  int inexact = 0, repaired = 0;
+  for (int n = 0; n < 12; ++n) {
+    const Scenario sc = random_scenario(rng, 8 + n % 5);
+    const Game game(sc);
+    const GameState state = GameState::initial(sc, game);
+    SCOPED_TRACE(describe(sc));
+    for (const bool robust : {false, true}) {
+      ValueOptions options;
+      options.robust_only = robust;
+      const ValueResult v = state_value(game, state, options);
+      inexact += !v.exact;
+      repaired += v.orders_evaluated > 1;
+      const OrderRun replay =
+          run_order(game, state, v.order, /*fast_forward=*/true, /*settle_escapes=*/true);
+      const int n_evaders = static_cast<int>(sc.evader_count());
+      // (A robust search ranks an order that grazes below any game: n + 1 more escapes.)
+      const int escapes =
+          v.outcome.escapes > n_evaders ? v.outcome.escapes - n_evaders - 1 : v.outcome.escapes;
+      EXPECT_EQ(replay.outcome.escapes, escapes) << "order " << fmt(v.order);
+      if (std::isfinite(replay.outcome.distance) || std::isfinite(v.outcome.distance)) {
+        EXPECT_NEAR(replay.outcome.distance, v.outcome.distance, 1e-6) << "order " << fmt(v.order);
+      }
+      EXPECT_EQ(replay.order, v.order);
+    }
+  }
+  EXPECT_GT(repaired, 0);
+  std::printf("[ value    ] anytime: 12 states x 2 searches, %d not proven optimal\n", inexact);
+}
+
+}  // namespace
+}  // namespace sentinel
