@@ -723,6 +723,8 @@ const CaptureEvent* capture_of(const GameReport& report, int evader) {
     if (c.evader == evader) return &c;
   return nullptr;
 }
+// (Not of a temporary report: the pointer would outlive it.)
+const CaptureEvent* capture_of(GameReport&& report, int evader) = delete;
 
 // docs/model.md, "Knife-edge captures": with r = 0 a capture on an open-loop leg needs the
 // pursuer at the evader's position at the same instant. Flying straight to the evader's x*
@@ -794,7 +796,8 @@ TEST(ContinuousTimeKnifeEdge, RobustChaseWaypointVersusTheCapturePoint) {
     EXPECT_EQ(robust.evaders[0].status, EvaderStatus::captured) << "not caught on the leg";
     robust_flagged += robust.evaders[0].knife_edge;
     EXPECT_FALSE(robust.evaders[0].knife_edge) << "flagged knife-edge";
-    const CaptureEvent* c = capture_of(play(sc, {*waypoint}, order), 0);
+    const GameReport robust_report = play(sc, {*waypoint}, order);  // (outlives c)
+    const CaptureEvent* c = capture_of(robust_report, 0);
     ASSERT_NE(c, nullptr);
     EXPECT_FALSE(c->knife_edge) << "play() reports it knife-edge";
 
@@ -813,7 +816,8 @@ TEST(ContinuousTimeKnifeEdge, RobustChaseWaypointVersusTheCapturePoint) {
       flagged += grazing.evaders[0].knife_edge;
       EXPECT_TRUE(grazing.evaders[0].knife_edge)
           << "caught at t = " << fmt(grazing.evaders[0].event_time) << " without the flag";
-      const CaptureEvent* g = capture_of(play(sc, {at_capture}, order), 0);
+      const GameReport grazing_report = play(sc, {at_capture}, order);  // (outlives g)
+      const CaptureEvent* g = capture_of(grazing_report, 0);
       ASSERT_NE(g, nullptr);
       EXPECT_TRUE(g->knife_edge) << "play() does not report the flag";
     } else {
