@@ -24,28 +24,15 @@
 #include "sentinel/report.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
+#include "simulation/simulation_test_support.hpp"
 
 namespace sentinel {
 namespace {
 
 // ----- Reproducible failure messages ------------------------------------------------------
 
-std::string fmt(double v) {
-  return format_number(v);
-}
-std::string fmt(const Vec2& v) {
-  return format_point(v);
-}
-
-std::string describe(const Scenario& sc) {
-  std::string s = "arena " + fmt(sc.arena.width) + " x " + fmt(sc.arena.height) +
-                  ", d = " + fmt(sc.safe_house.center) + ", rs = " + fmt(sc.safe_house.radius) +
-                  ", p = " + fmt(sc.pursuer.position) + ", vP = " + fmt(sc.pursuer.speed) +
-                  ", r = " + fmt(sc.pursuer.capture_radius) + ", vE = " + fmt(sc.evaders.speed) +
-                  ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
-  for (const Vec2& e : sc.evaders.positions) s += " " + fmt(e);
-  return s;
-}
+using simulation_test::describe;
+using simulation_test::fmt;
 
 std::string describe(const std::vector<Vec2>& waypoints, const std::vector<int>& order) {
   std::string s = "waypoints [";

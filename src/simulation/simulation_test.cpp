@@ -16,6 +16,7 @@
 #include "sentinel/report.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
+#include "simulation/simulation_test_support.hpp"
 
 namespace sentinel {
 namespace {
@@ -23,22 +24,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Shortest round-trip decimals: a failure message reproduces its case exactly.
-std::string fmt(double v) {
-  return format_number(v);
-}
-std::string fmt(const Vec2& v) {
-  return format_point(v);
-}
-
-std::string describe(const Scenario& sc) {
-  std::string s = "arena " + fmt(sc.arena.width) + " x " + fmt(sc.arena.height) +
-                  ", d = " + fmt(sc.safe_house.center) + ", rs = " + fmt(sc.safe_house.radius) +
-                  ", p = " + fmt(sc.pursuer.position) + ", vP = " + fmt(sc.pursuer.speed) +
-                  ", r = " + fmt(sc.pursuer.capture_radius) + ", vE = " + fmt(sc.evaders.speed) +
-                  ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
-  for (const Vec2& e : sc.evaders.positions) s += " " + fmt(e);
-  return s;
-}
+using simulation_test::describe;
+using simulation_test::fmt;
 
 /// The thesis arena (5 m square, half-disk safe house on the right edge), evader speed 1.
 Scenario thesis_scenario(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {
