@@ -859,3 +859,56 @@ TEST(ContinuousTimeStep, HalvingPlaysStepChangesNothing) {
 
 }  // namespace
 }  // namespace sentinel
+
+namespace sentinel {
+namespace {
+
+// An evader that runs into the capture disk while the policy chases another is caught as
+// surely as one the pursuer runs over: not a knife-edge (docs/model.md). Ten evaders at
+// k = 1 on the left edge (the suite's e10_k1.0_r0.5_thesis), in the order V picks: several
+// are caught in passing, none may be flagged, and moving every evader by 1e-4 m (far more
+// than the knife-edge depth, 5e-5 m) must keep every capture.
+TEST(ContinuousTimeKnifeEdge, EvadersRunningIntoTheDiskAreCaughtRobustly) {
+  Scenario sc = thesis_scenario({4.0, 2.5},
+                                {{0, 1.03},
+                                 {0, 1.47},
+                                 {0, 1.72},
+                                 {0, 2.01},
+                                 {0, 2.53},
+                                 {0, 3.04},
+                                 {0, 3.21},
+                                 {0, 3.39},
+                                 {0, 3.64},
+                                 {0, 3.90}},
+                                1.0, 0.5);
+  const GameReport report = play(sc, {}, {});
+  const Decided base = decided(report);
+  ASSERT_EQ(base.escapes.size(), 0u);
+  int in_passing = 0;
+  for (const CaptureEvent& c : report.captures) {
+    EXPECT_FALSE(c.knife_edge) << "evader " << c.evader << " at t = " << fmt(c.time);
+    // Caught before its turn in the order: in passing.
+    const auto turn = std::find(report.order.begin(), report.order.end(), c.evader);
+    in_passing += std::any_of(report.order.begin(), turn, [&](int other) {
+      const CaptureEvent* o = nullptr;
+      for (const CaptureEvent& e : report.captures)
+        if (e.evader == other) o = &e;
+      return o && o->time > c.time;
+    });
+  }
+  EXPECT_GE(in_passing, 1);
+  std::mt19937_64 rng(0x9a55ULL);
+  std::uniform_real_distribution<double> u(-1e-4, 1e-4);
+  for (int trial = 0; trial < 8; ++trial) {
+    Scenario moved = sc;
+    for (Vec2& e : moved.evaders.positions) e.y() += u(rng);
+    const Decided d = decided(play(moved, {}, report.order));
+    EXPECT_EQ(d.captures.size(), base.captures.size()) << "trial " << trial;
+    EXPECT_EQ(d.escapes.size(), 0u) << "trial " << trial;
+  }
+  std::printf("[ knife-edge ] 10 evaders at k = 1: %d caught in passing, none flagged\n",
+              in_passing);
+}
+
+}  // namespace
+}  // namespace sentinel
