@@ -1,5 +1,5 @@
 // The evader model: Isaacs' target guarding against the pursuer's current position
-// (SPEC §3, thesis §3.2 and appendix A). Every free evader, at every instant, plays the
+// (docs/model.md §3, thesis §3.2 and appendix A). Every free evader, at every instant, plays the
 // single-pursuer minimax strategy and ignores the other evaders. These are the innermost
 // calls of everything Sentinel computes.
 #pragma once
@@ -43,10 +43,10 @@ bool in_dominance_region(const Game& game, const Vec2& p, const Vec2& e, const V
                          double tolerance = 0.0);
 
 /// ρ(u): distance from e to the boundary of D along the unit direction u, before clipping to
-/// the arena (SPEC §3); +∞ where the region is unbounded (k = 1). Requires |e − p| > r.
+/// the arena (docs/model.md §3); +∞ where the region is unbounded (k = 1). Requires |e − p| > r.
 double dominance_boundary_distance(const Game& game, const Vec2& p, const Vec2& e, const Vec2& u);
 
-/// The evader's decision (SPEC §3 strategy, thesis eq. 3.35–3.36). Requires |e − p| > r
+/// The evader's decision (docs/model.md §3 strategy, thesis eq. 3.35–3.36). Requires |e − p| > r
 /// (otherwise the evader is already captured) and e ∈ X \ Xsafe.
 EvaderIntent evader_intent(const Game& game, const Vec2& p, const Vec2& e);
 

@@ -1,4 +1,4 @@
-// The state of a game in progress and the outcome it leads to (SPEC §2, §4).
+// The state of a game in progress and the outcome it leads to (docs/model.md §2, §4).
 #pragma once
 
 #include <boost/container/small_vector.hpp>
@@ -24,7 +24,7 @@ struct EvaderState {
   bool knife_edge = false;
 };
 
-/// Positions and statuses of every player at one instant: the state x of SPEC §4.
+/// Positions and statuses of every player at one instant: the state x of docs/model.md §5.
 struct GameState {
   double time = 0.0;
   Vec2 pursuer{0.0, 0.0};
@@ -43,7 +43,7 @@ struct GameState {
   bool over() const { return free_count() == 0; }
 };
 
-/// The ranking of SPEC §2: fewer escapes first, then the larger smallest capture distance
+/// The ranking of docs/model.md §2: fewer escapes first, then the larger smallest capture distance
 /// JP = min_i J_i over the captured evaders (+∞ while none is captured).
 struct Outcome {
   int escapes = 0;

@@ -14,7 +14,7 @@ inline double cross(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-/// The axis-aligned arena X = [0, W] × [0, H] (SPEC §1).
+/// The axis-aligned arena X = [0, W] × [0, H] (docs/model.md §1).
 struct Arena {
   double width = 5.0;   ///< W, metres
   double height = 5.0;  ///< H, metres
@@ -24,7 +24,7 @@ struct Arena {
     return x.x() >= -tolerance && x.y() >= -tolerance && x.x() <= width + tolerance &&
            x.y() <= height + tolerance;
   }
-  /// The largest side, used to scale tolerances (SPEC §2: ε = 1e-9·max(W, H)).
+  /// The largest side, used to scale tolerances (docs/model.md §2: ε = 1e-9·max(W, H)).
   double scale() const { return width > height ? width : height; }
 };
 

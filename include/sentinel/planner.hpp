@@ -1,4 +1,4 @@
-// The tree planner (SPEC §5; thesis algorithms 4–8): an anytime RRT*-style tree whose nodes
+// The tree planner (docs/planner.md; thesis algorithms 4–8): an anytime RRT*-style tree whose nodes
 // are game states and whose edges are straight pursuer moves or one-on-one captures.
 //
 //   G. Lau, "Path Planning Algorithms for Autonomous Border Patrol Vehicles", M.A.Sc. thesis,
@@ -8,7 +8,7 @@
 //
 // One implementation serves any number of evaders: with two it is the thesis' SP2E; with
 // three its SP3E (subtrees per capture set, SpawnNode, ChooseType); with more, every state
-// with three or more free evaders spawns, as SPEC §5 extends it.
+// with three or more free evaders spawns, as docs/planner.md extends it.
 #pragma once
 
 #include <chrono>
@@ -153,7 +153,7 @@ class TreePlanner {
     int chase_evader = -1;  ///< chase (SpawnNode): the evader captured on the edge
     ValueResult value;      ///< V of `state` (its last known one while `value_known` is false)
     /// Upper bound of V at this node and every node below it: each free evader's one-on-one
-    /// value, which no pursuer motion can raise (SPEC §3).
+    /// value, which no pursuer motion can raise (docs/model.md §3).
     Outcome bound;
     /// False once an ancestor was rewired: state, bound and value are those of the old path
     /// until the node is next used, when it is re-steered (lazily, so that a rewire costs
@@ -267,8 +267,8 @@ struct Plan {
   std::vector<Plan> snapshots;  ///< the plan as it was at each requested node count
 };
 
-/// Builds the plan of the planner's best node (SPEC §5 Result), with a copy of the tree. When
-/// the best node's value is within a hair of the root's, the root policy's replay (given, or
+/// Builds the plan of the planner's best node (docs/planner.md Result), with a copy of the tree.
+/// When the best node's value is within a hair of the root's, the root policy's replay (given, or
 /// computed here) is reported instead if it is better.
 Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
                const GameReport* root_policy_replay = nullptr);

@@ -11,7 +11,7 @@
 namespace sentinel {
 
 struct GameReport {
-  Outcome value;  ///< of the finished game (SPEC §2 ranking)
+  Outcome value;  ///< of the finished game (docs/model.md §2 ranking)
   /// Every evader once: those out of the game when the policy starts, by event time, then
   /// the policy's order.
   std::vector<int> order;
@@ -24,9 +24,9 @@ struct GameReport {
   std::optional<bool> exact;
 };
 
-/// Plays the game (SPEC §2, §4): the pursuer flies `waypoints` at full speed, then captures
-/// the evaders one by one in `order` (a permutation of all evader indices; evaders no longer
-/// free at their turn are skipped), or in the best order V finds when `order` is empty.
+/// Plays the game (docs/model.md §2, §4): the pursuer flies `waypoints` at full speed, then
+/// captures the evaders one by one in `order` (a permutation of all evader indices; evaders no
+/// longer free at their turn are skipped), or in the best order V finds when `order` is empty.
 /// Throws InputError when `order` is not a permutation of 0..n-1.
 GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
                 const std::vector<int>& order = {});

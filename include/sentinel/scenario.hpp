@@ -1,4 +1,4 @@
-// The scenario (SPEC §1): arena, safe house, pursuer and evaders, and the derived game
+// The scenario (docs/model.md §1): arena, safe house, pursuer and evaders, and the derived game
 // constants that every computation reads.
 #pragma once
 
@@ -23,13 +23,14 @@ struct EvaderSpec {
 /// Numerical settings of the simulator, part of the scenario so that a replay of a result
 /// uses the very same ones.
 struct SimulationSpec {
-  /// Integration step, seconds. Headings are held over a step (SPEC §2), taken at the
+  /// Integration step, seconds. Headings are held over a step (docs/model.md §2), taken at the
   /// predicted mid-step state (second order). A scenario file that leaves it out gets
   /// `automatic_time_step`: the pursuer covers 3% of the arena's larger side per step, which
   /// keeps capture distances within about 1e-4 m of the converged ones (simulation tests
   /// halve it). 0.1 s is that value for the built-in scenario.
   double time_step = 0.1;
-  /// A game still running at this time reports its free evaders as escaped (SPEC §2), seconds.
+  /// A game still running at this time reports its free evaders as escaped (docs/model.md §2),
+  /// seconds.
   double time_limit = 200.0;
 };
 
@@ -43,12 +44,12 @@ struct Scenario {
   SimulationSpec simulation;
 
   std::size_t evader_count() const { return evaders.positions.size(); }
-  /// k = vP / vE (SPEC §1), at least 1.
+  /// k = vP / vE (docs/model.md §1), at least 1.
   double speed_ratio() const { return pursuer.speed / evaders.speed; }
 };
 
-/// Checks every rule of SPEC §1 (and the simulation settings); throws InputError naming the
-/// first field that breaks one. Returns the warnings (e.g. an evader off the entry boundary).
+/// Checks every rule of docs/model.md §1 (and the simulation settings); throws InputError naming
+/// the first field that breaks one. Returns the warnings (e.g. an evader off the entry boundary).
 std::vector<std::string> validate(const Scenario& scenario);
 
 /// The built-in scenario: a thesis-like SP2E case (5 m arena, half-disk safe house on the
@@ -58,7 +59,7 @@ Scenario default_scenario();
 /// 0.03·max(W, H)/vP: the step a scenario file gets when it names none.
 double automatic_time_step(const Scenario& scenario);
 
-/// True when x is on the entry boundary Xenter: boundary points with x ≤ W/2 (SPEC §1).
+/// True when x is on the entry boundary Xenter: boundary points with x ≤ W/2 (docs/model.md §1).
 bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance);
 
 /// The game constants every inner loop reads, derived once from a validated scenario.
@@ -70,7 +71,7 @@ struct Game {
   double evader_speed;    ///< vE
   double k;               ///< vP / vE ≥ 1
   double capture_radius;  ///< r
-  double epsilon;         ///< 1e-9·max(W, H): capture tolerance of SPEC §2
+  double epsilon;         ///< 1e-9·max(W, H): capture tolerance of docs/model.md §2
   double time_step;
   double time_limit;
   /// Local error allowed per integration step, metres (docs/model.md, "Simulation in
@@ -85,7 +86,7 @@ struct Game {
 
   explicit Game(const Scenario& scenario);
 
-  /// J = |x − d| − rs: the capture distance of an evader caught at x (SPEC §2).
+  /// J = |x − d| − rs: the capture distance of an evader caught at x (docs/model.md §2).
   double capture_distance(const Vec2& x) const { return (x - safe_center).norm() - safe_radius; }
   /// True when x is in Xsafe = disk(d, rs) ∩ X, with `tolerance` metres of slack.
   bool in_safe_house(const Vec2& x, double tolerance = 0.0) const {

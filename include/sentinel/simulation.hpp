@@ -1,4 +1,4 @@
-// The simulator (SPEC §2): simple motion for every player, captures found exactly inside a
+// The simulator (docs/model.md §2): simple motion for every player, captures found exactly inside a
 // step, escapes, and the drivers that steer the pursuer.
 #pragma once
 
@@ -26,7 +26,7 @@ struct PursuerCommand {
   bool has_arrival = false;
   Vec2 arrival{0.0, 0.0};
   /// The evader this command pursues one-on-one, or -1. Both head for its x*, which then
-  /// stays put (SPEC §3), so its heading needs no mid-step re-evaluation.
+  /// stays put (docs/model.md §3), so its heading needs no mid-step re-evaluation.
   int chased_evader = -1;
   /// Names the leg this command belongs to (a waypoint, a chase, a trajectory segment): the
   /// integrator restarts its step size with every new leg, so that a path flown leg by leg
@@ -77,7 +77,7 @@ class TrajectoryDriver final : public PursuerDriver {
 
 /// The one-by-one policy πS for a given order (thesis §4.2): one-on-one minimax pursuit of
 /// each listed evader in turn, skipping those no longer free and abandoning those that can
-/// escape (SPEC §4).
+/// escape (docs/model.md §5).
 class PolicyDriver final : public PursuerDriver {
  public:
   explicit PolicyDriver(std::vector<int> order) : order_(std::move(order)) {}
@@ -132,7 +132,7 @@ struct RunOptions {
   /// Used by the value search; trajectories are sampled at time_step at least.
   bool fast_forward = false;
   /// Mark an evader escaped as soon as it can escape, instead of flying it to the safe house:
-  /// it can be neither caught nor stopped (SPEC §3), so outcomes are the same and only its
+  /// it can be neither caught nor stopped (docs/model.md §3), so outcomes are the same and only its
   /// escape time differs. Used by the value search, never for reported games.
   bool settle_escapes = false;
   Trajectory* trajectory = nullptr;  ///< records every step when set
@@ -142,7 +142,7 @@ struct RunOptions {
       monitor;  ///< records every step when set
 };
 
-/// Integrates the game (SPEC §2).
+/// Integrates the game (docs/model.md §2).
 class Simulator {
  public:
   explicit Simulator(const Game& game) : game_(game) {}

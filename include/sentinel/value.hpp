@@ -1,5 +1,5 @@
-// The value of a state (SPEC §4, thesis §4.2–4.3.3): the outcome of the one-by-one policy πS,
-// best over every capture order.
+// The value of a state (docs/model.md §5, thesis §4.2–4.3.3): the outcome of the one-by-one policy
+// πS, best over every capture order.
 #pragma once
 
 #include <chrono>
@@ -38,7 +38,8 @@ struct ValueOptions {
   /// Rank an order whose one-by-one policy captures an evader only by a knife-edge (an
   /// incidental capture grazing r, EvaderState::knife_edge) as worse than any game, so that
   /// the best order found is one whose every capture the continuous game keeps under a small
-  /// perturbation. The planner sets it (docs/planner.md); V as SPEC defines it does not.
+  /// perturbation. The planner sets it (docs/planner.md); V as docs/model.md §5 defines it does
+  /// not.
   bool robust_only = false;
 };
 
@@ -46,7 +47,7 @@ struct ValueOptions {
 /// branch whose optimistic bound is strictly worse than the best order found so far. The
 /// bound is exact-safe: the evader chased next is caught at its own x* (its one-on-one
 /// value), the others never get farther from the safe house, and one that can escape now
-/// always will (SPEC §3). Returns the same outcome and order as `state_value_exhaustive`.
+/// always will (docs/model.md §3). Returns the same outcome and order as `state_value_exhaustive`.
 ValueResult state_value(const Game& game, const GameState& state, const ValueOptions& options = {});
 
 /// V(x) when it is strictly better than `threshold`, else nothing — found with the threshold
@@ -60,7 +61,7 @@ std::optional<ValueResult> state_value_above(const Game& game, const GameState& 
 ValueResult state_value_exhaustive(const Game& game, const GameState& state);
 
 /// Runs the one-on-one minimax pursuit of `evader` from `state` until it is captured, leaves
-/// the game, or can escape (SPEC §4; thesis SpawnNode). Exact fast-forward when it is the
+/// the game, or can escape (docs/model.md §5; thesis SpawnNode). Exact fast-forward when it is the
 /// last free evader.
 void chase(const Game& game, GameState& state, int evader);
 

@@ -127,7 +127,7 @@ int run_plan(const PlanOptions& o) {
 void register_plan_command(CLI::App& app) {
   static PlanOptions o;
   auto* cmd = app.add_subcommand(
-      "plan", "Plan the pursuer's trajectory with the anytime tree planner (SPEC §5)");
+      "plan", "Plan the pursuer's trajectory with the anytime tree planner (docs/planner.md)");
   cmd->add_option("scenario", o.scenario, "Scenario file (the built-in one when left out)");
   cmd->add_option("--nodes", o.nodes, "Stop at this many tree nodes (0: no node limit)")
       ->capture_default_str();

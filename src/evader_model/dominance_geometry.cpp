@@ -163,7 +163,7 @@ std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame) {
 }
 
 // ---------------------------------------------------------------------------------------
-// Any r ≥ 0: the boundary distance along a ray (SPEC §3)
+// Any r ≥ 0: the boundary distance along a ray (docs/model.md §3)
 
 double boundary_distance(const Game& game, const Vec2& p, const Vec2& e, const Vec2& u) {
   const Vec2 w = e - p;

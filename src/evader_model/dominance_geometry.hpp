@@ -51,14 +51,14 @@ struct ApolloniusFrame {
   double s, k, w2, wn;
 };
 
-/// x* for r = 0 (SPEC §3 step 2): `nearest` (relative to e) when it is in X, else the best
+/// x* for r = 0 (docs/model.md §3 step 2): `nearest` (relative to e) when it is in X, else the best
 /// point of the chords of D on the arena edges.
 Vec2 target_point_apollonius(const ApolloniusFrame& frame, const Vec2& nearest);
 /// The point of D ∩ Xsafe nearest to the evader, when D meets Xsafe (r = 0).
 std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame);
 
-/// ρ(u) of SPEC §3 for any r ≥ 0: the distance from e to ∂D along the unit vector u, before
-/// clipping to the arena; +∞ where D is unbounded along u (k = 1). Requires |e − p| > r.
+/// ρ(u) of docs/model.md §3 for any r ≥ 0: the distance from e to ∂D along the unit vector u,
+/// before clipping to the arena; +∞ where D is unbounded along u (k = 1). Requires |e − p| > r.
 double boundary_distance(const Game& game, const Vec2& p, const Vec2& e, const Vec2& u);
 
 }  // namespace sentinel::dominance

@@ -1,4 +1,4 @@
-// Isaacs' target-guarding evader (SPEC §3). The closed-form pieces live in
+// Isaacs' target-guarding evader (docs/model.md §3). The closed-form pieces live in
 // dominance_geometry.hpp; this file assembles them into the evader's decision.
 #include "sentinel/evader_model.hpp"
 

@@ -1,8 +1,9 @@
-// Oracle tests of the evader model (SPEC §3) against independent brute force.
+// Oracle tests of the evader model (docs/model.md §3) against independent brute force.
 //
 // Nothing here reuses the library's closed forms. The references are:
 //  * a membership test of D written as |x−p|² − k²|x−e|² over |x−p| + k|x−e| (algebraically the
-//    margin |x−p| − r − k|x−e| of SPEC §3, but well conditioned as k → 1⁺ and for tiny |e−p|);
+//    margin |x−p| − r − k|x−e| of docs/model.md §3, but well conditioned as k → 1⁺ and for tiny
+//    |e−p|);
 //  * D is convex (an Apollonius disk, a half-plane, the inside of a Cartesian oval's inner
 //    loop or, for k = 1, the e side of a hyperbola branch) and so is X, so the boundary of
 //    D ∩ X is swept by rays from any point inside it, each leaving it once; the exits are

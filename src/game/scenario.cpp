@@ -1,4 +1,4 @@
-// Scenario rules (SPEC §1) and the derived game constants.
+// Scenario rules (docs/model.md §1) and the derived game constants.
 #include "sentinel/scenario.hpp"
 
 #include <algorithm>

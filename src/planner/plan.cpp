@@ -1,4 +1,4 @@
-// From the planner's best node to a replayable plan (SPEC §5 Result).
+// From the planner's best node to a replayable plan (docs/planner.md Result).
 #include <algorithm>
 #include <chrono>
 #include <optional>

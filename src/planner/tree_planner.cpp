@@ -1,4 +1,4 @@
-// The tree planner of SPEC §5 (thesis algorithms 4–8).
+// The tree planner of docs/planner.md (thesis algorithms 4–8).
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <algorithm>
@@ -91,8 +91,8 @@ Outcome TreePlanner::upper_bound(const GameState& state) const {
   if (has_knife_edge(game_, state)) return unusable(state);
   // Against Isaacs' evader, the one-on-one value of each free evader bounds the distance at
   // which it can ever be captured, whatever the pursuer does; an evader that can escape now
-  // always will (SPEC §3). Captured evaders keep their distance. Neither can improve as the
-  // game goes on, so the bound of a node holds for its whole subtree.
+  // always will (docs/model.md §3). Captured evaders keep their distance. Neither can improve as
+  // the game goes on, so the bound of a node holds for its whole subtree.
   Outcome bound = outcome_of(game_, state);
   for (const EvaderState& ev : state.evaders) {
     if (ev.status != EvaderStatus::free) continue;
@@ -297,7 +297,7 @@ Vec2 TreePlanner::sample_position() {
 }
 
 void TreePlanner::connect_sample(const Vec2& q) {
-  // Candidate parents: the nearest node and every node within the near radius (SPEC §5).
+  // Candidate parents: the nearest node and every node within the near radius (docs/planner.md).
   double nearest_distance = 0.0;
   const int nearest = neighbors_->nearest(q, nearest_distance);
   neighbors_->within(q, near_radius(), scratch_);

@@ -174,7 +174,7 @@ void draw_arena(cairo_t* cr, const FigureLayout& layout, const ScenarioView& sce
   cairo_set_line_width(cr, style.thin() * 1.4);
   cairo_rectangle(cr, top_left.x(), top_left.y(), w, h);
   cairo_stroke(cr);
-  // Xenter: the boundary points with x ≤ W/2 (SPEC §1).
+  // Xenter: the boundary points with x ≤ W/2 (docs/model.md §1).
   const double half = scenario.width / 2;
   set_colour(cr, entry_boundary_colour());
   cairo_set_line_width(cr, style.line() * 1.6);

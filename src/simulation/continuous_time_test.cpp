@@ -2,7 +2,8 @@
 // refining the integration of a reported plan changes no capture or escape and moves no
 // capture distance measurably, an independent fixed-step reference simulator agrees with it,
 // the issue's regression scenarios hold, knife-edge captures are flagged as docs/model.md
-// ("Knife-edge captures") defines them, and halving play()'s step changes nothing (SPEC).
+// ("Knife-edge captures") defines them, and halving play()'s step changes nothing (docs/model.md
+// §4).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,7 +64,7 @@ Scenario with_step(Scenario sc, double time_step) {
 // ----- Outcomes as sets -------------------------------------------------------------------
 
 /// What a game decided: who was captured (and at which distance J), who escaped, and the
-/// value it reports for that (SPEC §2: escapes, then JP = min J).
+/// value it reports for that (docs/model.md §2: escapes, then JP = min J).
 struct Decided {
   std::map<int, double> captures;  ///< evader → J
   std::set<int> escapes;
@@ -82,7 +83,7 @@ Decided decided(const GameReport& report) {
   return d;
 }
 
-/// The value of SPEC §2 from the sets alone.
+/// The value of docs/model.md §2 from the sets alone.
 Outcome value_of_sets(const Decided& d) {
   Outcome o;
   o.escapes = static_cast<int>(d.escapes.size());
@@ -423,7 +424,7 @@ class ReferenceSimulator {
 
 // ----- 1. Step refinement of reported plans ----------------------------------------------
 
-/// How far a capture distance may move under refinement: the SPEC's 1e-5 m. (The issue asks
+/// How far a capture distance may move under refinement: docs/model.md's 1e-5 m. (The issue asks
 /// for 1e-4 m; the stricter bound still holds with a margin, the worst case being a k = 1
 /// evader whose x* is steered by a pursuer 5 cm away, where position errors are amplified
 /// ~30-fold, and it is what catches an error control that accepts every step: 4e-5 m.)
@@ -820,7 +821,7 @@ TEST(ContinuousTimeKnifeEdge, RobustChaseWaypointVersusTheCapturePoint) {
 
 // ----- 5. Halving play()'s step -------------------------------------------------------------
 
-// The SPEC's own wording: halving the step changes no capture or escape and no distance by
+// docs/model.md §4's wording: halving the step changes no capture or escape and no distance by
 // more than 1e-5 m, here for the one-by-one policy in its best order from random states.
 TEST(ContinuousTimeStep, HalvingPlaysStepChangesNothing) {
   std::mt19937_64 rng(0x4a1fULL);

@@ -89,8 +89,8 @@ std::optional<Vec2> chase_waypoint(const Game& game, const GameState& state, int
   if (target.status != EvaderStatus::free || game.capture_radius <= 0.0) return std::nullopt;
   const EvaderIntent intent = evader_intent(game, state.pursuer, target.position);
   if (intent.escaping) return std::nullopt;
-  // Both head for x*, which stays put (SPEC §3): the evader arrives there after T_e (and waits
-  // if x* is inside D, on an arena edge), the pursuer comes within r of it at the capture.
+  // Both head for x*, which stays put (docs/model.md §3): the evader arrives there after T_e (and
+  // waits if x* is inside D, on an arena edge), the pursuer comes within r of it at the capture.
   const Vec2 p = state.pursuer, e = target.position, x = intent.target;
   const double to_x = (x - p).norm();
   if (!(to_x > 0.0)) return std::nullopt;

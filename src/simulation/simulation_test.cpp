@@ -1,6 +1,6 @@
-// Oracle tests of the simulator and of play() (SPEC §2–§4): one-on-one minimax pursuit against
-// the closed-form SPSE value, captures inside a step, step-size convergence, waypoint timing,
-// report consistency and guaranteed escapes.
+// Oracle tests of the simulator and of play() (docs/model.md §2–§4): one-on-one minimax pursuit
+// against the closed-form SPSE value, captures inside a step, step-size convergence, waypoint
+// timing, report consistency and guaranteed escapes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -112,7 +112,7 @@ void check_report_consistency(const Scenario& sc, const GameReport& report) {
     EXPECT_LE(report.final_state.evaders[report.escapes[j - 1]].event_time,
               report.final_state.evaders[report.escapes[j]].event_time);
 
-  // The value is the SPEC §2 outcome of what happened.
+  // The value is the docs/model.md §2 outcome of what happened.
   EXPECT_EQ(report.value.escapes, static_cast<int>(report.escapes.size()));
   double jp = std::numeric_limits<double>::infinity();
   for (const CaptureEvent& c : report.captures) jp = std::min(jp, c.distance);

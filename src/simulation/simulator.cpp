@@ -1,14 +1,14 @@
-// The game integrator of SPEC §2 (docs/model.md, "Simulation in continuous time").
+// The game integrator of docs/model.md §2 (docs/model.md, "Simulation in continuous time").
 //
 // Within one pursuer command the pursuer moves on a straight line at constant velocity, and
 // each free evader, ignoring the others, follows ė = vE·(target − e)/|target − e| with its target
-// recomputed from the current positions (SPEC §3). So the evaders are independent given the
-// pursuer's line, and the simulator integrates them with an error-controlled Dormand–Prince
+// recomputed from the current positions (docs/model.md §3). So the evaders are independent given
+// the pursuer's line, and the simulator integrates them with an error-controlled Dormand–Prince
 // 5(4) pair (Hairer, Nørsett & Wanner, Solving ODEs I, §II.4–5; local error per step below
 // Game::integration_tolerance), locating captures inside a step on its continuous extension.
 // Evaders whose target does not move during the step run straight and their events have closed
-// forms: the evader chased one-on-one (its x* stays put while both head for it, SPEC §3) and an
-// escaping evader in its last step before the safe house.
+// forms: the evader chased one-on-one (its x* stays put while both head for it, docs/model.md §3)
+// and an escaping evader in its last step before the safe house.
 #include <algorithm>
 #include <array>
 #include <cassert>
@@ -45,7 +45,7 @@ Vec2 clamp_to(const Arena& arena, const Vec2& x) {
   return {std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)};
 }
 
-/// The velocity of a free evader with the given intent (SPEC §2: always at full speed).
+/// The velocity of a free evader with the given intent (docs/model.md §2: always at full speed).
 [[maybe_unused]] Vec2 velocity_of(const Game& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.heading;
 }
@@ -56,8 +56,8 @@ Vec2 catchable_velocity(const Game& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.nearest_heading;
 }
 
-/// The evader's intent at e against a pursuer at p (SPEC §3). Inside the capture disk, where
-/// the model is undefined, the pursuer is moved out to just beyond r along the same line, so
+/// The evader's intent at e against a pursuer at p (docs/model.md §3). Inside the capture disk,
+/// where the model is undefined, the pursuer is moved out to just beyond r along the same line, so
 /// that the field stays continuous through a capture that happens inside a step.
 /// With `escape_point` false, an evader that can escape keeps x* as its target
 /// (catchable_intent): all that integration up to the escape onset needs.
@@ -209,7 +209,7 @@ double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, 
     return t <= horizon ? t : kInf;
   }
   // No crossing of the radius itself: a grazing approach within the tolerance still counts
-  // (r = 0 capture is coincidence up to ε, SPEC §2).
+  // (r = 0 capture is coincidence up to ε, docs/model.md §2).
   const double t_closest = std::min(-b / a, horizon);
   const double closest = (rel + t_closest * velocity).norm();
   return closest <= radius + tolerance ? t_closest : kInf;
@@ -247,7 +247,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   const Vec2 p0 = state.pursuer, v = command.velocity;
 
   // Straight movers: the chased evader (held x*) and every evader that can escape. The
-  // latter can be neither caught nor stopped (SPEC §3): running straight for a point of
+  // latter can be neither caught nor stopped (docs/model.md §3): running straight for a point of
   // D ∩ Xsafe keeps that point in D and the whole segment out of the pursuer's reach, so its
   // own path changes no outcome, and it is re-aimed at its current escape point each step. A
   // straight mover's arrival at its target ends the step.
@@ -265,7 +265,8 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
                                 : memory && memory->fresh[i] ? memory->intents[i]
                                                              : evader_intent(g, p0, ev.position);
     if (intent.escaping && memory && memory->settle_escapes && !chased) {
-      // It escapes whatever happens next (SPEC §3): settled now, when only the outcome matters.
+      // It escapes whatever happens next (docs/model.md §3): settled now, when only the outcome
+      // matters.
       ev.status = EvaderStatus::escaped;
       ev.event_time = state.time;
       continue;
@@ -432,8 +433,8 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   }
 
   // Statuses at the step's end. A capture and an escape at the same instant count as a
-  // capture (SPEC §2). A capture on an open-loop leg (anything but the one-on-one pursuit of
-  // that very evader) is robust only if the pursuer's remaining leg goes well inside r of the
+  // capture (docs/model.md §2). A capture on an open-loop leg (anything but the one-on-one pursuit
+  // of that very evader) is robust only if the pursuer's remaining leg goes well inside r of the
   // capture point; otherwise the continuous game may decide it either way (docs/model.md).
   const bool out_of_time = state.time >= g.time_limit;
   const double remaining =
@@ -478,7 +479,7 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
   std::vector<EvaderIntent> current;
   if (options.trajectory && options.trajectory->t.empty()) options.trajectory->record(state);
   bool driving = true;
-  // The evader pursued one-on-one keeps its x* (SPEC §3): its intent is computed when the
+  // The evader pursued one-on-one keeps its x* (docs/model.md §3): its intent is computed when the
   // pursuit starts and held while it lasts, as pursuer and evader both head for that point.
   int held = -1;
   // Drivers decide on the evaders' intents only when something happens (a capture, an escape,

@@ -38,7 +38,7 @@ std::vector<int> canonical_order(const std::vector<int>& chased, const GameState
   return order;
 }
 
-/// Keeps the best (outcome, order) under SPEC §2's ranking, ties to the smaller order.
+/// Keeps the best (outcome, order) under docs/model.md §2's ranking, ties to the smaller order.
 struct Best {
   bool found = false;
   ValueResult result;
@@ -56,8 +56,8 @@ struct Best {
   }
 };
 
-/// V by branch and bound over capture orders (SPEC §4; docs/model.md, "The value of a state").
-/// Branches are tried nearest target first (the best one-pass rule measured). Up to
+/// V by branch and bound over capture orders (docs/model.md §5; docs/model.md, "The value of a
+/// state"). Branches are tried nearest target first (the best one-pass rule measured). Up to
 /// `exhaustive_free_limit` free evaders every order is searched, pruning only branches whose
 /// admissible bound cannot win; beyond it the search is limited-discrepancy (orders that
 /// depart from the nearest-first rule in at most D places, for D = 0, 1, 2, ...), so that the
@@ -231,8 +231,8 @@ class OrderSearch {
       double reach;  ///< distance from the pursuer to the evader's target
     };
     boost::container::small_vector<Branch, 6> branches;
-    // Chased next, an evader is caught exactly at its x* (its one-on-one value, SPEC §3); the
-    // others can never be caught farther out than their own one-on-one values; one that can
+    // Chased next, an evader is caught exactly at its x* (its one-on-one value, docs/model.md §3);
+    // the others can never be caught farther out than their own one-on-one values; one that can
     // escape now always will.
     double catchable = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < state.evaders.size(); ++i) {

@@ -1,6 +1,6 @@
-// Oracle tests of the value of a state (SPEC §4): the pruned order search against trying every
-// order, the one-evader value against the closed-form SPSE value, the two-evader value against
-// both orders simulated separately, and the ranking of SPEC §2.
+// Oracle tests of the value of a state (docs/model.md §5): the pruned order search against trying
+// every order, the one-evader value against the closed-form SPSE value, the two-evader value
+// against both orders simulated separately, and the ranking of docs/model.md §2.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -283,7 +283,7 @@ TEST(ValueOneEvader, EqualsSpseValue) {
       EXPECT_EQ(v.outcome.escapes, 1);
       EXPECT_EQ(v.outcome.distance, kInf);
     }
-    // Independent closed form for r = 0, k > 1 (SPEC §3): Apollonius circle c, R.
+    // Independent closed form for r = 0, k > 1 (docs/model.md §3): Apollonius circle c, R.
     const double k = game.k;
     if (sc.pursuer.capture_radius == 0.0 && k > 1.01) {
       const Vec2 c = (k * k * e - p) / (k * k - 1.0);

@@ -1,7 +1,7 @@
-// Bad input on the command line (SPEC §1): every invalid scenario, file, waypoint, order or
-// option must end the tool with exit status 2 and exactly one message on stderr that names
-// the field, shows the offending value and says what is allowed; nothing goes to stdout and
-// no --out file is created. Positive controls check that the valid inputs still work.
+// Bad input on the command line (docs/model.md §1): every invalid scenario, file, waypoint, order
+// or option must end the tool with exit status 2 and exactly one message on stderr that names the
+// field, shows the offending value and says what is allowed; nothing goes to stdout and no --out
+// file is created. Positive controls check that the valid inputs still work.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -28,7 +28,7 @@ namespace {
 using namespace sentinel_cli_test;
 namespace fs = std::filesystem;
 
-/// The pieces of a scenario in the schema of SPEC §1; the defaults form the valid built-in
+/// The pieces of a scenario in the schema of docs/model.md §1; the defaults form the valid built-in
 /// scenario. A test replaces one piece to break one rule.
 struct ScenarioText {
   std::string arena = "{width: 5.0, height: 5.0}";
