@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <tuple>
 
 #include "plot/figures.hpp"
 #include "plot/painter.hpp"
@@ -25,13 +26,15 @@ ChartMargins chart_margins(const Style& style) {
   return {5.6 * style.font(), 1.6 * style.font(), 2.4 * style.font(), 4.4 * style.font()};
 }
 
-/// A data series of a chart: a polyline in one colour.
+/// A data series of a chart: a polyline in one colour and stroke.
 struct Series {
   std::vector<Vec2> points;  // data coordinates
   Rgb colour;
-  bool dashed = false;
-  double width = 1;  ///< times the style's line width
+  LineStyle line;
 };
+
+/// The stroke of the capture and escape time lines, shared by the lines and their legend.
+const LineStyle kMarkerLine{0.5, {1, 1.5}};
 
 void draw_series(cairo_t* cr, const ChartFrame& frame, const Series& series, const Style& style) {
   if (series.points.empty()) return;
@@ -42,12 +45,9 @@ void draw_series(cairo_t* cr, const ChartFrame& frame, const Series& series, con
   cairo_rectangle(cr, frame.left, frame.top, frame.width, frame.height);
   cairo_clip(cr);
   set_colour(cr, series.colour);
-  cairo_set_line_width(cr, style.line() * series.width);
+  set_line_style(cr, series.line, style);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  if (series.dashed)
-    set_dash(cr, 4 * style.line(), 2.5 * style.line());
-  else
-    clear_dash(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   stroke_polyline(cr, image);
   cairo_restore(cr);
 }
@@ -58,8 +58,7 @@ void draw_marker_line(cairo_t* cr, const ChartFrame& frame, double x, Rgb colour
   const double px = frame.to_image(x, frame.y_low).x();
   cairo_save(cr);
   set_colour(cr, colour);
-  cairo_set_line_width(cr, style.thin());
-  set_dash(cr, 2 * style.thin(), 3 * style.thin());
+  set_line_style(cr, kMarkerLine, style);
   stroke_polyline(cr, {{px, frame.top}, {px, frame.top + frame.height}});
   cairo_restore(cr);
 }
@@ -77,14 +76,21 @@ struct ChartPage {
   double margin, legend_space, title_height;
 };
 
-ChartPage begin_chart_page(cairo_t* cr, double width, double height,
-                           const std::vector<LegendEntry>& entries, const std::string& title,
-                           const std::string& summary, const Style& style) {
-  paint_background(cr, width, height);
+/// Where a chart page's parts go; measured only, nothing drawn.
+ChartPage chart_page(cairo_t* cr, double width, const std::vector<LegendEntry>& entries,
+                     const Style& style) {
   ChartPage page;
   page.margin = 1.0 * style.font();
   page.legend_space = legend_height(cr, entries, width - 2 * page.margin, style);
   page.title_height = 2.4 * style.title_font();
+  return page;
+}
+
+ChartPage begin_chart_page(cairo_t* cr, double width, double height,
+                           const std::vector<LegendEntry>& entries, const std::string& title,
+                           const std::string& summary, const Style& style) {
+  paint_background(cr, width, height);
+  const ChartPage page = chart_page(cr, width, entries, style);
   std::string heading = title;
   if (!summary.empty()) heading += " · " + summary;
   draw_figure_title(cr, width, page.margin + 1.2 * style.title_font(), heading, style);
@@ -109,8 +115,8 @@ class ConvergenceFigure : public Figure {
   ConvergenceFigure(const nlohmann::json& result, const FigureOptions& options) {
     points_ = read_progress(Field(result, "", "the convergence figure"));
     summary_ = scenario_summary(result);
-    width_ = figure_size(options.width, 1000, "width");
-    height_ = figure_size(options.height, 460, "height");
+    // A side given alone keeps the natural 1000 × 460 shape.
+    std::tie(width_, height_) = settle_size(options, true, 1000, fixed_aspect(1000.0 / 460.0));
     style_ = style_for(width_ * 0.9, height_ * 1.7);
   }
 
@@ -155,6 +161,15 @@ class ConvergenceFigure : public Figure {
     throw InputError("kind", "convergence", "a chart has no arena map; use a map kind");
   }
 
+  FigureContent content(std::size_t panel) const override {
+    if (panel > 1)
+      throw InputError("panel", std::to_string(panel), "a convergence figure has panels 0 and 1");
+    FigureContent content;
+    content.legend = legend();
+    content.curves.push_back({"P", pursuer_colour(), {}});
+    return content;
+  }
+
  private:
   static double x_of(const ProgressPoint& p, bool by_time) {
     return by_time ? p.seconds : static_cast<double>(p.nodes);
@@ -177,7 +192,7 @@ class ConvergenceFigure : public Figure {
 
   void draw_points(cairo_t* cr, const ChartFrame& frame, bool by_time) const {
     // The best value only changes when a better plan turns up, so it is drawn as steps.
-    Series steps{{}, pursuer_colour(), false};
+    Series steps{{}, pursuer_colour(), {}};
     for (const ProgressPoint& p : points_) {
       if (p.escapes > 0 || !p.distance) continue;
       const Vec2 point{x_of(p, by_time), *p.distance};
@@ -224,14 +239,21 @@ class TimeseriesFigure : public Figure {
     counts.evader_starts.assign(evaders, Vec2::Zero());
     const PlanView plan = read_plan(root, counts, false);
     t_ = plan.trajectory.t;
-    for (const CaptureView& c : plan.captures) capture_times_.push_back(c.time);
+    // Each time line says whose capture or escape it marks: several evaders may end close
+    // together, and the lines alone would not tell which is which.
+    for (const CaptureView& c : plan.captures)
+      marks_.push_back(
+          {c.time, kCaptureLine, "capture " + evader_name(static_cast<std::size_t>(c.evader))});
     for (int e : plan.escapes)
-      escape_times_.push_back(time_stopped(plan.trajectory, static_cast<std::size_t>(e)));
+      marks_.push_back({time_stopped(plan.trajectory, static_cast<std::size_t>(e)), kEscapeLine,
+                        "escape " + evader_name(static_cast<std::size_t>(e))});
+    std::stable_sort(marks_.begin(), marks_.end(),
+                     [](const Mark& a, const Mark& b) { return a.time < b.time; });
     players_.push_back(plan.trajectory.pursuer);
     for (const auto& path : plan.trajectory.evaders) players_.push_back(path);
     summary_ = scenario_summary(result);
-    width_ = figure_size(options.width, 900, "width");
-    height_ = figure_size(options.height, 720, "height");
+    // A side given alone keeps the natural 900 × 720 shape.
+    std::tie(width_, height_) = settle_size(options, true, 900, fixed_aspect(900.0 / 720.0));
     style_ = style_for(width_, height_ * 1.15);
   }
 
@@ -239,34 +261,82 @@ class TimeseriesFigure : public Figure {
     const std::vector<LegendEntry> entries = legend();
     const ChartPage page = begin_chart_page(cr, width_, height_, entries,
                                             "Speed and distance travelled", summary_, style_);
-    const double margin = page.margin, legend_space = page.legend_space;
-    const double title_height = page.title_height;
+    const Panels panels = layout_panels(page);
+    for (int panel = 0; panel < 2; ++panel) {
+      const ChartFrame& frame = panels.frames[panel];
+      draw_chart_axes(cr, frame, "time (s)", panel == 0 ? "speed (m/s)" : "distance travelled (m)",
+                      panel == 0 ? "speed" : "distance travelled", style_);
+      for (const Mark& mark : marks_) draw_marker_line(cr, frame, mark.time, mark.colour, style_);
+      const std::vector<Series>& series = panel == 0 ? panels.speeds : panels.distances;
+      // Evaders first so that the pursuer stays on top; where evaders' curves coincide, the
+      // gaps of the later ones' dashes show the earlier ones beneath.
+      for (std::size_t i = 1; i < series.size(); ++i) draw_series(cr, frame, series[i], style_);
+      draw_series(cr, frame, series[0], style_);
+      // Labels last, so that no curve covers them.
+      for (const PlacedLabel& label : mark_labels(cr, frame))
+        draw_text(cr, label.x, label.baseline, label.text, label.size, Anchor::left, label.colour,
+                  false, true);
+    }
+    draw_legend(cr, entries, page.margin, height_ - page.margin - page.legend_space,
+                width_ - 2 * page.margin, style_);
+  }
 
+  FigureLayout layout(std::size_t) const override {
+    throw InputError("kind", "timeseries", "a chart has no arena map; use a map kind");
+  }
+
+  FigureContent content(std::size_t panel) const override {
+    if (panel > 1)
+      throw InputError("panel", std::to_string(panel), "a timeseries figure has panels 0 and 1");
+    MeasureContext measure;
+    FigureContent content;
+    content.legend = legend();
+    const Panels panels = layout_panels(chart_page(measure.get(), width_, content.legend, style_));
+    content.labels = mark_labels(measure.get(), panels.frames[panel]);
+    for (std::size_t i = 0; i < players_.size(); ++i) content.curves.push_back(curve(i));
+    return content;
+  }
+
+ private:
+  /// A capture or escape time line and its label.
+  struct Mark {
+    double time;
+    Rgb colour;
+    std::string text;
+  };
+
+  struct Panels {
+    ChartFrame frames[2];  // speed above, distance below
     std::vector<Series> speeds, distances;
+  };
+
+  /// Player i's stroke (0 the pursuer): the evaders share one speed, so their curves often
+  /// coincide; a colour and a dash pattern of its own keeps each one recognisable.
+  static Curve curve(std::size_t player) {
+    if (player == 0) return {"P", pursuer_colour(), {1.2, {}}};
+    const std::size_t evader = player - 1;
+    return {evader_name(evader), evader_colour(evader), {1.0, evader_dash(evader)}};
+  }
+
+  Panels layout_panels(const ChartPage& page) const {
+    Panels panels;
     double top_speed = 0, top_distance = 0;
-    const std::size_t evaders = players_.size() - 1;
     for (std::size_t i = 0; i < players_.size(); ++i) {
-      const Rgb colour = i == 0 ? pursuer_colour() : evader_colour(i - 1);
-      speeds.push_back(speed_series(players_[i], colour));
-      distances.push_back(distance_series(players_[i], colour));
-      // Evaders share one speed, so their lines often coincide: drawn from the widest (E0) to
-      // the narrowest on top, coinciding lines show as nested bands of their colours.
-      if (i > 0 && evaders > 1) {
-        const double rank = static_cast<double>(evaders - i) / static_cast<double>(evaders - 1);
-        speeds.back().width = distances.back().width = 1 + 2.4 * rank;
-      }
-      for (const Vec2& p : speeds.back().points) top_speed = std::max(top_speed, p.y());
-      top_distance = std::max(top_distance, distances.back().points.back().y());
+      const Curve stroke = curve(i);
+      panels.speeds.push_back(speed_series(players_[i], stroke));
+      panels.distances.push_back(distance_series(players_[i], stroke));
+      for (const Vec2& p : panels.speeds.back().points) top_speed = std::max(top_speed, p.y());
+      top_distance = std::max(top_distance, panels.distances.back().points.back().y());
     }
     const ChartMargins m = chart_margins(style_);
-    const double panels_top = margin + title_height;
-    const double panel_height = (height_ - panels_top - legend_space - margin) / 2;
+    const double panels_top = page.margin + page.title_height;
+    const double panel_height = (height_ - panels_top - page.legend_space - page.margin) / 2;
     double t_low = t_.front(), t_high = t_.back();
     if (!(t_high > t_low)) t_high = t_low + 1;
     nice_range(t_low, t_high);
     t_low = std::max(t_low, std::min(0.0, t_.front()));
     for (int panel = 0; panel < 2; ++panel) {
-      ChartFrame frame;
+      ChartFrame& frame = panels.frames[panel];
       frame.left = m.left;
       frame.top = panels_top + panel * panel_height + m.top;
       frame.width = std::max(width_ - m.left - m.right, 10.0);
@@ -278,28 +348,42 @@ class TimeseriesFigure : public Figure {
       if (!(frame.y_high > 0)) frame.y_high = 1;
       double unused = 0;
       nice_range(unused, frame.y_high);
-      draw_chart_axes(cr, frame, "time (s)", panel == 0 ? "speed (m/s)" : "distance travelled (m)",
-                      panel == 0 ? "speed" : "distance travelled", style_);
-      for (double t : capture_times_) draw_marker_line(cr, frame, t, kCaptureLine, style_);
-      for (double t : escape_times_) draw_marker_line(cr, frame, t, kEscapeLine, style_);
-      const std::vector<Series>& series = panel == 0 ? speeds : distances;
-      // Evaders first (E0, the widest, at the bottom) so that the pursuer stays on top.
-      for (std::size_t i = 1; i < series.size(); ++i) draw_series(cr, frame, series[i], style_);
-      draw_series(cr, frame, series[0], style_);
     }
-    draw_legend(cr, entries, margin, height_ - margin - legend_space, width_ - 2 * margin, style_);
+    return panels;
   }
 
-  FigureLayout layout(std::size_t) const override {
-    throw InputError("kind", "timeseries", "a chart has no arena map; use a map kind");
+  /// The time lines' labels along the top of `frame`, each just right of its line (left of it
+  /// near the right edge); a label that would touch an earlier one goes a row lower, so that
+  /// labels of lines close in time never overlap.
+  std::vector<PlacedLabel> mark_labels(cairo_t* cr, const ChartFrame& frame) const {
+    std::vector<PlacedLabel> placed;
+    const double size = style_.small_font();
+    const double gap = 0.3 * style_.font();
+    const double row = 1.3 * size;
+    for (const Mark& mark : marks_) {
+      const double px = frame.to_image(mark.time, frame.y_low).x();
+      const double width = text_width(cr, mark.text, size);
+      double x = px + gap;
+      if (x + width > frame.left + frame.width) x = px - gap - width;
+      // Ends: every label already placed covers finitely many rows.
+      for (int r = 0;; ++r) {
+        const double baseline = frame.top + gap + size + r * row;
+        const ImageBox box = text_box(cr, x, baseline, mark.text, size);
+        const bool clear = std::none_of(placed.begin(), placed.end(),
+                                        [&](const PlacedLabel& l) { return l.box.overlaps(box); });
+        if (!clear) continue;
+        placed.push_back({mark.text, x, baseline, size, false, mark.colour, box, {px, frame.top}});
+        break;
+      }
+    }
+    return placed;
   }
 
- private:
   /// Speed over each sampling interval as a step line. Intervals shorter than a nanosecond
   /// (the simulator ends a step at a capture, so some are empty or nearly so) are skipped:
   /// their finite differences are dominated by rounding.
-  Series speed_series(const std::vector<Vec2>& path, Rgb colour) const {
-    Series series{{}, colour, false};
+  Series speed_series(const std::vector<Vec2>& path, const Curve& stroke) const {
+    Series series{{}, stroke.colour, stroke.line};
     const double shortest = 1e-9 * std::max(1.0, std::abs(t_.back()));
     for (std::size_t i = 1; i < t_.size(); ++i) {
       const double dt = t_[i] - t_[i - 1];
@@ -311,8 +395,8 @@ class TimeseriesFigure : public Figure {
     return series;
   }
 
-  Series distance_series(const std::vector<Vec2>& path, Rgb colour) const {
-    Series series{{}, colour, false};
+  Series distance_series(const std::vector<Vec2>& path, const Curve& stroke) const {
+    Series series{{}, stroke.colour, stroke.line};
     double travelled = 0;
     series.points.push_back({t_[0], 0});
     for (std::size_t i = 1; i < t_.size(); ++i) {
@@ -323,19 +407,27 @@ class TimeseriesFigure : public Figure {
   }
 
   std::vector<LegendEntry> legend() const {
-    std::vector<LegendEntry> entries{{LegendEntry::Symbol::line, pursuer_colour(), "pursuer P"}};
-    for (std::size_t e = 0; e + 1 < players_.size(); ++e)
-      entries.push_back({LegendEntry::Symbol::line, evader_colour(e), "evader " + evader_name(e)});
-    if (!capture_times_.empty())
-      entries.push_back({LegendEntry::Symbol::dashed_line, kCaptureLine, "capture time"});
-    if (!escape_times_.empty())
-      entries.push_back({LegendEntry::Symbol::dashed_line, kEscapeLine, "escape time"});
+    std::vector<LegendEntry> entries;
+    for (std::size_t i = 0; i < players_.size(); ++i) {
+      const Curve stroke = curve(i);
+      entries.emplace_back(LegendEntry::Symbol::line, stroke.colour,
+                           i == 0 ? "pursuer P" : "evader " + stroke.name, stroke.line);
+    }
+    const auto has = [&](Rgb colour) {
+      return std::any_of(marks_.begin(), marks_.end(), [&](const Mark& m) {
+        return m.colour.r == colour.r && m.colour.g == colour.g && m.colour.b == colour.b;
+      });
+    };
+    if (has(kCaptureLine))
+      entries.emplace_back(LegendEntry::Symbol::line, kCaptureLine, "capture time", kMarkerLine);
+    if (has(kEscapeLine))
+      entries.emplace_back(LegendEntry::Symbol::line, kEscapeLine, "escape time", kMarkerLine);
     return entries;
   }
 
   std::vector<double> t_;
   std::vector<std::vector<Vec2>> players_;  // the pursuer, then the evaders
-  std::vector<double> capture_times_, escape_times_;
+  std::vector<Mark> marks_;                 // by time
   std::string summary_;
   Style style_;
 };

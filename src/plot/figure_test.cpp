@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <tuple>
 
+#include "plot/figures.hpp"
 #include "plot/plot_test_support.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
@@ -127,20 +130,159 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(FigureSize, EachKindHasItsOwnSizeUnlessGiven) {
   TempDir dir;
+  // The charts have fixed natural sizes; the maps' widths are fixed (the arena here is
+  // square, so the width leads) and their heights follow the arena (FigureSize.*Fits*).
   const std::map<FigureKind, std::pair<long, long>> natural = {
-      {FigureKind::plan, {800, 800}},         {FigureKind::tree, {800, 800}},
-      {FigureKind::comparison, {800, 800}},   {FigureKind::progression, {1200, 540}},
+      {FigureKind::plan, {800, 0}},           {FigureKind::tree, {800, 0}},
+      {FigureKind::comparison, {800, 0}},     {FigureKind::progression, {1200, 0}},
       {FigureKind::convergence, {1000, 460}}, {FigureKind::timeseries, {900, 720}}};
   for (const auto& [kind, size] : natural) {
     const std::string path = dir.file(std::string(figure_kind_name(kind)) + ".png");
     render_figure(result_for(3), path, options_for(kind, 3));
-    EXPECT_EQ(plot_test::png_size(plot_test::read_file(path)), size) << figure_kind_name(kind);
+    const auto [width, height] = plot_test::png_size(plot_test::read_file(path));
+    EXPECT_EQ(width, size.first) << figure_kind_name(kind);
+    if (size.second > 0) {
+      EXPECT_EQ(height, size.second) << figure_kind_name(kind);
+    } else {
+      EXPECT_EQ(height,
+                static_cast<long>(figure_layout(result_for(3), options_for(kind, 3)).image_height))
+          << figure_kind_name(kind);
+    }
   }
-  FigureOptions wide = options_for(FigureKind::plan, 2);
-  wide.width = 1000;
-  render_figure(result_for(2), dir.file("wide.png"), wide);
-  EXPECT_EQ(plot_test::png_size(plot_test::read_file(dir.file("wide.png"))),
-            std::make_pair(1000L, 800L));
+  FigureOptions both = options_for(FigureKind::plan, 2);
+  both.width = 1000;
+  both.height = 700;
+  render_figure(result_for(2), dir.file("both.png"), both);
+  EXPECT_EQ(plot_test::png_size(plot_test::read_file(dir.file("both.png"))),
+            std::make_pair(1000L, 700L));
+}
+
+/// A played result on a `width` × `height` arena, the players placed in proportion.
+nlohmann::json result_on_arena(double width, double height) {
+  const nlohmann::json scenario = {
+      {"arena", {{"width", width}, {"height", height}}},
+      {"safe_house", {{"center", {width, height / 2}}, {"radius", 0.2 * std::min(width, height)}}},
+      {"pursuer", {{"position", {0.6 * width, 0.5 * height}}, {"speed", 1.5}}},
+      {"evaders", {{"speed", 1.0}, {"positions", {{0.0, 0.8 * height}, {0.0, 0.2 * height}}}}}};
+  nlohmann::json result =
+      report_to_json(parse_scenario(scenario.dump()), play(parse_scenario(scenario.dump()), {}));
+  result["tree"] = plot_test::synthetic_tree(result, 40, 5);
+  const nlohmann::json played = result;
+  result["snapshots"] = nlohmann::json::array();
+  for (int nodes : {10, 40}) {
+    nlohmann::json snapshot = played;
+    snapshot.erase("scenario");
+    snapshot["stats"] = {{"nodes", nodes}};
+    snapshot["tree"] = plot_test::synthetic_tree(played, nodes, 5);
+    result["snapshots"].push_back(snapshot);
+  }
+  return result;
+}
+
+/// Checks that a figure of `options` has no blank band beside its arena: rendered, the white
+/// rows above and below everything drawn (looking within the arena's columns) and the white
+/// columns left and right of it (within the arena's rows) take at most a tenth of the image's
+/// height and width: just the margins. A 100 x 60 arena on a square canvas leaves a quarter.
+void expect_arena_fits(const nlohmann::json& result, const FigureOptions& options,
+                       const std::string& what) {
+  TempDir dir;
+  const std::string path = dir.file("fit.png");
+  render_figure(result, path, options);
+  const FigureLayout layout = figure_layout(result, options);
+  cairo_surface_t* image = plot_test::load_png(path);
+  const int width = cairo_image_surface_get_width(image);
+  const int height = cairo_image_surface_get_height(image);
+  ASSERT_EQ(width, static_cast<int>(layout.image_width));
+  const Vec2 top_left = layout.to_image({0, layout.arena_height});
+  const Vec2 bottom_right = layout.to_image({layout.arena_width, 0});
+  const auto white = [&](int x, int y) {
+    const plot_test::Pixel p = plot_test::pixel_at(image, x, y);
+    return p.r > 250 && p.g > 250 && p.b > 250;
+  };
+  const auto blank_row = [&](int y) {
+    for (int x = static_cast<int>(top_left.x()); x < static_cast<int>(bottom_right.x()); ++x)
+      if (!white(x, y)) return false;
+    return true;
+  };
+  const auto blank_column = [&](int x) {
+    for (int y = static_cast<int>(top_left.y()); y < static_cast<int>(bottom_right.y()); ++y)
+      if (!white(x, y)) return false;
+    return true;
+  };
+  int rows = 0, columns = 0;
+  for (int y = 0; y < height && blank_row(y); ++y) ++rows;
+  for (int y = height - 1; y >= 0 && blank_row(y); --y) ++rows;
+  for (int x = 0; x < width && blank_column(x); ++x) ++columns;
+  for (int x = width - 1; x >= 0 && blank_column(x); --x) ++columns;
+  cairo_surface_destroy(image);
+  EXPECT_LE(rows, height / 10) << what << ": " << rows << " blank rows of " << width << " x "
+                               << height;
+  EXPECT_LE(columns, width / 10) << what << ": " << columns << " blank columns of " << width
+                                 << " x " << height;
+}
+
+TEST(FigureSize, MapCanvasFitsTheArenasShape) {
+  const nlohmann::json wide = result_on_arena(100, 60), tall = result_on_arena(80, 100);
+  for (FigureKind kind :
+       {FigureKind::plan, FigureKind::tree, FigureKind::comparison, FigureKind::progression}) {
+    FigureOptions options = kind_options(kind);
+    const nlohmann::json other_wide = wide, other_tall = tall;
+    options.compare = &other_wide;
+    const std::string name(figure_kind_name(kind));
+    const FigureLayout wide_layout = figure_layout(wide, options);
+    if (kind != FigureKind::progression) {
+      EXPECT_EQ(wide_layout.image_width, 800) << name;
+      EXPECT_LT(wide_layout.image_height, 800) << name << ": a 100 x 60 arena on a tall canvas";
+    }
+    expect_arena_fits(wide, options, name + ", 100 x 60");
+    options.compare = &other_tall;
+    // A tall arena: the maps keep their height and fit the width; the progression's panels
+    // stand side by side, so its width still leads.
+    const bool maps = kind != FigureKind::progression;
+    if (maps) {
+      const FigureLayout tall_layout = figure_layout(tall, options);
+      EXPECT_EQ(tall_layout.image_height, 800) << name;
+      EXPECT_LT(tall_layout.image_width, 800) << name << ": an 80 x 100 arena on a wide canvas";
+    }
+    expect_arena_fits(tall, options, name + ", 80 x 100");
+  }
+}
+
+TEST(FigureSize, OneSideGivenAloneKeepsTheKindsShape) {
+  TempDir dir;
+  // The charts keep their natural aspect: 900 x 720 and 1000 x 460.
+  FigureOptions options = kind_options(FigureKind::timeseries);
+  options.width = 400;
+  render_figure(result_for(2), dir.file("t.png"), options);
+  EXPECT_EQ(plot_test::png_size(plot_test::read_file(dir.file("t.png"))),
+            std::make_pair(400L, 320L));
+  options = kind_options(FigureKind::convergence);
+  options.height = 230;
+  render_figure(result_for(2), dir.file("c.png"), options);
+  EXPECT_EQ(plot_test::png_size(plot_test::read_file(dir.file("c.png"))),
+            std::make_pair(500L, 230L));
+  // The maps fit the arena: `--width 400` alone is not 400 x 800.
+  for (FigureKind kind :
+       {FigureKind::plan, FigureKind::tree, FigureKind::comparison, FigureKind::progression}) {
+    const std::string name(figure_kind_name(kind));
+    options = options_for(kind, 2);
+    options.width = 400;
+    const std::string svg = dir.file(name + ".svg");
+    render_figure(result_for(2), svg, options);
+    const FigureLayout layout = figure_layout(result_for(2), options);
+    EXPECT_EQ(layout.image_width, 400) << name;
+    EXPECT_NE(plot_test::read_file(svg).find(
+                  "height=\"" + std::to_string(static_cast<long>(layout.image_height)) + "\""),
+              std::string::npos)
+        << name << ": the SVG has the layout's height " << layout.image_height;
+    expect_arena_fits(result_for(2), options, name + " --width 400");
+    options.width = 0;
+    options.height = 450;
+    if (kind != FigureKind::progression) {
+      EXPECT_EQ(figure_layout(result_for(2), options).image_height, 450) << name;
+      expect_arena_fits(result_for(2), options, name + " --height 450");
+    }
+  }
 }
 
 TEST(FigureSize, OutOfRangeIsAnInputError) {
@@ -212,8 +354,10 @@ TEST(FigureErrors, UnknownExtensionNamesThePathAndTheAllowedOnes) {
 TEST(FigureErrors, UpperCaseExtensionsAreFine) {
   TempDir dir;
   render_figure(result_for(1), dir.file("figure.PNG"), {});
+  const FigureLayout layout = figure_layout(result_for(1), {});
   EXPECT_EQ(plot_test::png_size(plot_test::read_file(dir.file("figure.PNG"))),
-            std::make_pair(800L, 800L));
+            std::make_pair(static_cast<long>(layout.image_width),
+                           static_cast<long>(layout.image_height)));
 }
 
 TEST(FigureErrors, MissingFieldsAreNamed) {
@@ -339,6 +483,134 @@ TEST(FigureContent, SvgCarriesTheCaptureLabelsAsGlyphsAndPlanHasText) {
   render_figure(result, dir.file("without.svg"), {});
   EXPECT_GT(plot_test::read_file(dir.file("with.svg")).size(),
             plot_test::read_file(dir.file("without.svg")).size());
+}
+
+/// The figure `render_figure` would draw, to look at what it shows.
+std::unique_ptr<plot::Figure> figure_of(const nlohmann::json& result,
+                                        const FigureOptions& options) {
+  return plot::make_figure(result, options);
+}
+
+bool has_capture_radius_entry(const std::vector<plot::LegendEntry>& legend, const char* radius) {
+  return std::any_of(legend.begin(), legend.end(), [&](const plot::LegendEntry& entry) {
+    return entry.symbol == plot::LegendEntry::Symbol::dotted_ring &&
+           entry.label.find(radius) != std::string::npos;
+  });
+}
+
+TEST(FigureLegend, CaptureRadiusCirclesHaveAnEntryWhenRIsPositive) {
+  // Three evaders: r = 0.2; one and two: r = 0.
+  ASSERT_FALSE(result_for(3)["captures"].empty());
+  for (FigureKind kind :
+       {FigureKind::plan, FigureKind::tree, FigureKind::progression, FigureKind::comparison}) {
+    const std::string name(figure_kind_name(kind));
+    EXPECT_TRUE(has_capture_radius_entry(
+        figure_of(result_for(3), options_for(kind, 3))->content(0).legend, "r = 0.2 m"))
+        << name;
+    for (std::size_t evaders : {1, 2}) {
+      const std::vector<plot::LegendEntry> legend =
+          figure_of(result_for(evaders), options_for(kind, evaders))->content(0).legend;
+      EXPECT_FALSE(std::any_of(legend.begin(), legend.end(), [](const plot::LegendEntry& e) {
+        return e.symbol == plot::LegendEntry::Symbol::dotted_ring;
+      })) << name;
+    }
+  }
+}
+
+/// A played game with six evaders, all caught.
+const nlohmann::json& six_evader_result() {
+  static const nlohmann::json result = [] {
+    const Scenario scenario = parse_scenario(R"({"arena": {"width": 10, "height": 10},
+        "pursuer": {"position": [5.0, 5.0], "speed": 3.0, "capture_radius": 0.3},
+        "evaders": {"speed": 1.0,
+                    "positions": [[0, 1], [0, 2.6], [0, 4.2], [0, 5.8], [0, 7.4], [0, 9]]}})");
+    return report_to_json(scenario, play(scenario, {}));
+  }();
+  return result;
+}
+
+TEST(FigureTimeseries, CaptureTimeLinesSayWhichEvaderAndTheirLabelsDoNotOverlap) {
+  nlohmann::json result = six_evader_result();
+  ASSERT_GE(result["captures"].size(), 2u);
+  // Two captures at the same instant: their lines coincide, their labels must not.
+  result["captures"][1]["time"] = result["captures"][0]["time"];
+  const auto figure = figure_of(result, kind_options(FigureKind::timeseries));
+  for (std::size_t panel : {0, 1}) {
+    const std::vector<plot::PlacedLabel> labels = figure->content(panel).labels;
+    for (const auto& capture : result["captures"]) {
+      const std::string text = "capture E" + std::to_string(capture["evader"].get<int>());
+      EXPECT_EQ(std::count_if(labels.begin(), labels.end(),
+                              [&](const plot::PlacedLabel& l) { return l.text == text; }),
+                1)
+          << text << " in panel " << panel;
+    }
+    // Each label sits beside its own line: the lines of one time share an x.
+    for (const plot::PlacedLabel& label : labels) {
+      EXPECT_LE(std::min(std::abs(label.box.left - label.anchor.x()),
+                         std::abs(label.box.right - label.anchor.x())),
+                10.0)
+          << label.text;
+      EXPECT_GE(label.box.left, 0);
+      EXPECT_LE(label.box.right, figure->width());
+    }
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      for (std::size_t j = i + 1; j < labels.size(); ++j)
+        EXPECT_FALSE(labels[i].box.overlaps(labels[j].box))
+            << labels[i].text << " and " << labels[j].text << " in panel " << panel;
+  }
+}
+
+TEST(FigureTimeseries, LegendShowsEachCurveWithItsOwnWidthAndDash) {
+  for (const nlohmann::json* result : {&result_for(3), &six_evader_result()}) {
+    const plot::FigureContent content =
+        figure_of(*result, kind_options(FigureKind::timeseries))->content(0);
+    ASSERT_EQ(content.curves.size(), (*result)["trajectory"]["evaders"].size() + 1);
+    ASSERT_GE(content.legend.size(), content.curves.size());
+    for (std::size_t i = 0; i < content.curves.size(); ++i) {
+      const plot::Curve& curve = content.curves[i];
+      const plot::LegendEntry& entry = content.legend[i];
+      EXPECT_NE(entry.label.find(curve.name), std::string::npos) << entry.label;
+      EXPECT_EQ(entry.symbol, plot::LegendEntry::Symbol::line) << curve.name;
+      EXPECT_TRUE(entry.line == curve.line)
+          << curve.name << ": legend width " << entry.line.width << ", curve width "
+          << curve.line.width << "; dashes " << entry.line.dash.size() << " and "
+          << curve.line.dash.size();
+    }
+  }
+}
+
+/// A result with `evaders` evaders: six_evader_result's paths repeated.
+nlohmann::json with_evaders(std::size_t evaders) {
+  nlohmann::json result = six_evader_result();
+  const nlohmann::json paths = result["trajectory"]["evaders"];
+  result["trajectory"]["evaders"] = nlohmann::json::array();
+  for (std::size_t e = 0; e < evaders; ++e)
+    result["trajectory"]["evaders"].push_back(paths[e % paths.size()]);
+  return result;
+}
+
+TEST(FigureTimeseries, EveryEvaderHasItsOwnColourAndDash) {
+  // Six evaders: all within the palette, so colours and dashes each tell them apart.
+  const std::vector<plot::Curve> six =
+      figure_of(with_evaders(6), kind_options(FigureKind::timeseries))->content(0).curves;
+  ASSERT_EQ(six.size(), 7u);
+  auto same_colour = [](const plot::Rgb& a, const plot::Rgb& b) {
+    return a.r == b.r && a.g == b.g && a.b == b.b;
+  };
+  for (std::size_t i = 1; i < six.size(); ++i)
+    for (std::size_t j = i + 1; j < six.size(); ++j) {
+      EXPECT_FALSE(same_colour(six[i].colour, six[j].colour)) << six[i].name << ", " << six[j].name;
+      EXPECT_NE(six[i].line.dash, six[j].line.dash) << six[i].name << ", " << six[j].name;
+    }
+  // Past the palette's size colours repeat, but no two evaders share colour and dash.
+  const std::vector<plot::Curve> many =
+      figure_of(with_evaders(20), kind_options(FigureKind::timeseries))->content(0).curves;
+  ASSERT_EQ(many.size(), 21u);
+  for (std::size_t i = 1; i < many.size(); ++i)
+    for (std::size_t j = i + 1; j < many.size(); ++j)
+      EXPECT_FALSE(same_colour(many[i].colour, many[j].colour) &&
+                   many[i].line.dash == many[j].line.dash)
+          << many[i].name << " and " << many[j].name << " look alike";
 }
 
 TEST(XmlCheck, CatchesWhatIsNotWellFormed) {

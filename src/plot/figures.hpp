@@ -5,12 +5,45 @@
 
 #include <cairo.h>
 
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "plot/painter.hpp"
 #include "sentinel/plot.hpp"
 
 namespace sentinel::plot {
+
+/// A text label placed on a figure: drawn left-anchored at (x, baseline), covering `box`
+/// (halo included), and naming the thing at `anchor` (a capture cross, a marker line's top).
+struct PlacedLabel {
+  std::string text;
+  double x = 0, baseline = 0, size = 0;
+  bool bold = false;
+  Rgb colour;
+  ImageBox box;
+  Vec2 anchor{0, 0};
+};
+
+/// A chart curve: whose it is and how it is stroked.
+struct Curve {
+  std::string name;  ///< "P", "E0", ...
+  Rgb colour;
+  LineStyle line;
+};
+
+/// What one panel of a figure shows and where, worked out by the code that draws it (so that
+/// tests check what is drawn): the legend, the text labels, the boxes of the markers that labels
+/// keep clear of, and the chart curves' strokes.
+struct FigureContent {
+  std::vector<LegendEntry> legend;
+  std::vector<PlacedLabel> labels;
+  std::vector<ImageBox> markers;
+  std::vector<Curve> curves;
+};
 
 class Figure {
  public:
@@ -22,6 +55,9 @@ class Figure {
   virtual void draw(cairo_t* cr) const = 0;
   /// Where the arena of panel `panel` lands; InputError for charts and missing panels.
   virtual FigureLayout layout(std::size_t panel) const = 0;
+  /// What panel `panel` shows (0 for the one-panel kinds; a chart's panels count from the top);
+  /// InputError for a panel that does not exist.
+  virtual FigureContent content(std::size_t panel) const = 0;
 
  protected:
   double width_ = 800, height_ = 800;
@@ -41,6 +77,25 @@ std::unique_ptr<Figure> make_timeseries_figure(const nlohmann::json& result,
 
 /// The size of a figure: the option when set, else `natural`; InputError when out of range.
 double figure_size(int option, double natural, const char* field);
+
+/// How a figure's missing side follows from the other: the height that a figure of the given
+/// width needs (`height_for(width, height_guess)`) and the width that one of the given height
+/// needs (`width_for(height, width_guess)`). The guesses matter because text, and so margins
+/// and legend rows, scale with the figure's smaller side.
+struct SizeRule {
+  std::function<double(double, double)> height_for;
+  std::function<double(double, double)> width_for;
+};
+
+/// The figure's width and height: each given option is kept (InputError when out of range); a
+/// missing side is derived from the given one by `rule`; with neither given, the width is
+/// `natural` when `width_leads`, else the height is, and the other side is derived. Derived
+/// sides are whole units within the allowed range.
+std::pair<double, double> settle_size(const FigureOptions& options, bool width_leads,
+                                      double natural, const SizeRule& rule);
+
+/// A rule for figures of a fixed aspect (width / height).
+SizeRule fixed_aspect(double aspect);
 
 /// A scratch context for measuring text, with the same font settings as drawing contexts,
 /// so that layouts computed without a target surface match the drawn ones.

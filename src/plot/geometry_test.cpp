@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "plot/figures.hpp"
 #include "plot/painter.hpp"
 #include "plot/plot_test_support.hpp"
 #include "sentinel/error.hpp"
@@ -89,6 +90,8 @@ class RenderedMap {
     return plot_test::pixel_at(image_, static_cast<int>(std::floor(image.x())) + dx,
                                static_cast<int>(std::floor(image.y())) + dy);
   }
+  /// The pixel at image position (x, y).
+  Pixel pixel(int x, int y) const { return plot_test::pixel_at(image_, x, y); }
   int width() const { return cairo_image_surface_get_width(image_); }
   int height() const { return cairo_image_surface_get_height(image_); }
 
@@ -231,6 +234,134 @@ TEST(FigureGeometry, ProgressionPanelsSitSideBySide) {
   EXPECT_THROW(figure_layout(result, options, panels), InputError);
   options.kind = FigureKind::convergence;
   EXPECT_THROW(figure_layout(result, options), InputError);
+}
+
+/// Where `label` lies in words, for messages.
+std::string box_text(const plot::ImageBox& box) {
+  return "[" + std::to_string(box.left) + ", " + std::to_string(box.right) + "] x [" +
+         std::to_string(box.top) + ", " + std::to_string(box.bottom) + "]";
+}
+
+TEST(FigureGeometry, ComparisonCaptureLabelsNeverOverlap) {
+  // Both results catch the same evader at nearly the same point: one cross a few pixels from
+  // the other in every direction, in the middle of the arena and near each of its edges.
+  const nlohmann::json first = known_result();
+  nlohmann::json second = first;
+  ASSERT_EQ(first["captures"].size(), 2u);
+  FigureOptions options;
+  options.kind = FigureKind::comparison;
+  options.compare = &second;
+  const FigureLayout layout = figure_layout(first, options);
+  const double metre = 1 / layout.pixels_per_metre;
+  int layouts = 0;
+  for (const Vec2& point : {Vec2{3, 2}, Vec2{3, 3.95}, Vec2{3, 0.05}, Vec2{5.9, 2}, Vec2{0.1, 2}})
+    for (int dx : {-24, 0, 24})
+      for (int dy = -30; dy <= 30; dy += 3) {
+        nlohmann::json a = first;
+        a["captures"][0]["point"] = {point.x(), point.y()};
+        a["captures"][0]["distance"] = 1.234;
+        second = first;
+        second["captures"][0]["point"] = {point.x() + dx * metre, point.y() - dy * metre};
+        second["captures"][0]["distance"] = 1.25;
+        const std::vector<plot::PlacedLabel> labels =
+            plot::make_figure(a, options)->content(0).labels;
+        ASSERT_EQ(labels.size(), 4u);
+        ++layouts;
+        for (std::size_t i = 0; i < labels.size(); ++i) {
+          // Beside its own cross, not pushed far away.
+          const Vec2 centre{(labels[i].box.left + labels[i].box.right) / 2,
+                            (labels[i].box.top + labels[i].box.bottom) / 2};
+          EXPECT_LT((centre - labels[i].anchor).norm(), 120) << labels[i].text;
+          for (std::size_t j = i + 1; j < labels.size(); ++j)
+            EXPECT_FALSE(labels[i].box.overlaps(labels[j].box))
+                << "'" << labels[i].text << "' " << box_text(labels[i].box) << " and '"
+                << labels[j].text << "' " << box_text(labels[j].box) << " with the crosses at "
+                << point.transpose() << " offset (" << dx << ", " << dy << ") px";
+        }
+      }
+  EXPECT_EQ(layouts, 5 * 3 * 21);
+}
+
+TEST(FigureGeometry, BestNodeRingLeavesCaptureLabelsReadable) {
+  nlohmann::json result = known_result();
+  result["tree"] = plot_test::synthetic_tree(result, 60, 3);
+  FigureOptions options;
+  options.kind = FigureKind::tree;
+  options.width = options.height = 800;
+  // Put the best node where the first capture's label goes when nothing is in its way.
+  const int best = result["tree"]["best"];
+  result["tree"]["nodes"][best]["position"] = {0.5, 0.5};
+  const FigureLayout layout = figure_layout(result, options);
+  const plot::PlacedLabel free = plot::make_figure(result, options)->content(0).labels.at(0);
+  const Vec2 spot =
+      layout.to_world({(free.box.left + free.box.right) / 2, (free.box.top + free.box.bottom) / 2});
+  result["tree"]["nodes"][best]["position"] = {spot.x(), spot.y()};
+  const plot::FigureContent content = plot::make_figure(result, options)->content(0);
+  // The ring's box: the marker box centred on the best node.
+  const Vec2 ring = layout.to_image(spot);
+  const auto found =
+      std::find_if(content.markers.begin(), content.markers.end(), [&](const plot::ImageBox& b) {
+        return std::abs((b.left + b.right) / 2 - ring.x()) < 1e-9 &&
+               std::abs((b.top + b.bottom) / 2 - ring.y()) < 1e-9;
+      });
+  ASSERT_NE(found, content.markers.end()) << "no marker box around the best node";
+  const plot::ImageBox ring_box = *found;
+  for (const plot::PlacedLabel& label : content.labels)
+    for (const plot::ImageBox& marker : content.markers)
+      EXPECT_FALSE(label.box.overlaps(marker))
+          << "'" << label.text << "' " << box_text(label.box) << " under the marker "
+          << box_text(marker) << (&marker == &*found ? " (the best node's ring)" : "");
+  // The box is the ring's: the drawn ring runs just inside it (1 pixel: half its stroke).
+  RenderedMap map(result, options);
+  const double radius = (ring_box.right - ring_box.left) / 2 - 1;
+  int dark_samples = 0;
+  for (int i = 0; i < 16; ++i) {
+    const double angle = 2 * 3.14159265358979 * i / 16;
+    const Vec2 at = ring + radius * Vec2{std::cos(angle), std::sin(angle)};
+    dark_samples +=
+        dark(map.pixel(static_cast<int>(std::floor(at.x())), static_cast<int>(std::floor(at.y()))));
+  }
+  EXPECT_GE(dark_samples, 10) << "the ring is not where its marker box is";
+}
+
+TEST(FigureLegend, LineSymbolsAreStrokedLikeTheirCurves) {
+  // Two legend rows, one line each: 1 and 3 line widths, the second dashed.
+  cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 200, 80);
+  cairo_t* cr = cairo_create(image);
+  plot::paint_background(cr, 200, 80);
+  const plot::Style style;  // line() = 2
+  const plot::Rgb red{1, 0, 0}, blue{0, 0, 1};
+  const std::vector<plot::LegendEntry> entries = {
+      {plot::LegendEntry::Symbol::line, red, "thin", {1, {}}},
+      {plot::LegendEntry::Symbol::line, blue, "wide", {3, {2, 2}}}};
+  plot::draw_legend(cr, entries, 0, 0, 10, style);  // 10 wide: one entry a row
+  cairo_destroy(cr);
+  // The symbol's column and each row's stroke: count the pixels of the colour down the column.
+  const double symbol = 2.4 * style.font();
+  // A stroke's thickness down a column: its antialiased coverage summed over the rows (the
+  // red line lowers green, the blue one red).
+  auto thickness = [&](int x, bool blue) {
+    double sum = 0;
+    for (int y = 0; y < 80; ++y) {
+      const Pixel p = plot_test::pixel_at(image, x, y);
+      const bool other = blue ? p.b > p.r + 20 : p.r > p.b + 20;
+      if (other) sum += 1 - (blue ? p.r : p.g) / 255.0;
+    }
+    return sum;
+  };
+  // The row of an entry wider than the legend starts at x = 0: its symbol spans [0, symbol].
+  double thin = 0, wide = 0;
+  int wide_gaps = 0;
+  for (int x = 1; x < static_cast<int>(symbol) - 1; ++x) {
+    thin = std::max(thin, thickness(x, false));
+    const double w = thickness(x, true);
+    wide = std::max(wide, w);
+    wide_gaps += w < 0.1;
+  }
+  cairo_surface_destroy(image);
+  EXPECT_NEAR(thin, 2, 0.25);
+  EXPECT_NEAR(wide, 6, 0.25);
+  EXPECT_GT(wide_gaps, 4) << "the dash of the wide line is not drawn";
 }
 
 }  // namespace

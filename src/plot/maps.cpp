@@ -18,6 +18,23 @@ const Rgb kInk{0.1, 0.1, 0.1};
 const Rgb kWhite{1, 1, 1};
 const Rgb kBlack{0, 0, 0};
 
+/// The strokes of the map's lines, shared by draw_paths, draw_arena and the legend.
+const LineStyle kPursuerPath{1.2, {}};
+const LineStyle kEvaderPath{1.0, {}};
+const LineStyle kComparedPath{1.0, {4, 2.5}};  // the second result of a comparison
+const LineStyle kEntryBoundary{1.6, {5, 3}};
+
+// Marker sizes, shared by the drawing and by label placement's marker boxes.
+double cross_arm(const Style& style) {
+  return style.marker() * 1.05;
+}
+double cross_width(const Style& style) {
+  return style.line() * 1.2;
+}
+double best_ring_radius(const Style& style) {
+  return style.marker() * 1.2;
+}
+
 /// Colours of the capture sets present in the trees of a figure: the empty set cyan, the
 /// others by increasing bitmask red, magenta, black, then the fixed palette (thesis Fig. 5.5).
 /// One map for a whole figure, so that a progression's panels agree.
@@ -98,6 +115,9 @@ struct MapFrame {
   double title_width = 0;
   double scale_row_top = 0;
   double legend_top = 0, legend_left = 0, legend_width = 0;
+  /// The room the arena could fill (it fills one side of it, keeping its shape): what a
+  /// figure's size is fitted to.
+  double free_width = 0, free_height = 0;
 };
 
 struct Box {
@@ -139,7 +159,21 @@ MapFrame frame_map(cairo_t* measure, const Box& box, double image_width, double 
   frame.legend_top = frame.scale_row_top + scale_height;
   frame.legend_left = box.left + margin;
   frame.legend_width = legend_width;
+  frame.free_width = free_width;
+  frame.free_height = free_height;
   return frame;
+}
+
+/// The height that a map frame `width` wide (height `height` so far) needs so that the arena
+/// fills its width: the current height plus what the arena lacks, or less what it leaves.
+double height_fitting_width(const MapFrame& frame, double height) {
+  const double ppm = frame.free_width / frame.layout.arena_width;
+  return height + ppm * frame.layout.arena_height - frame.free_height;
+}
+/// The same the other way round: the width at which the arena fills the frame's height.
+double width_fitting_height(const MapFrame& frame, double width) {
+  const double ppm = frame.free_height / frame.layout.arena_height;
+  return width + ppm * frame.layout.arena_width - frame.free_width;
 }
 
 std::vector<Vec2> to_image(const FigureLayout& layout, const std::vector<Vec2>& world) {
@@ -177,8 +211,7 @@ void draw_arena(cairo_t* cr, const FigureLayout& layout, const ScenarioView& sce
   // Xenter: the boundary points with x ≤ W/2 (docs/model.md §1).
   const double half = scenario.width / 2;
   set_colour(cr, entry_boundary_colour());
-  cairo_set_line_width(cr, style.line() * 1.6);
-  set_dash(cr, 5 * style.line(), 3 * style.line());
+  set_line_style(cr, kEntryBoundary, style);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   stroke_polyline(
       cr, to_image(layout, {{half, scenario.height}, {0, scenario.height}, {0, 0}, {half, 0}}));
@@ -220,7 +253,7 @@ void draw_best_node(cairo_t* cr, const FigureLayout& layout, const TreeView& tre
   const Vec2 at = layout.to_image(best->position);
   cairo_save(cr);
   cairo_new_path(cr);
-  cairo_arc(cr, at.x(), at.y(), style.marker() * 1.2, 0, 2 * std::numbers::pi);
+  cairo_arc(cr, at.x(), at.y(), best_ring_radius(style), 0, 2 * std::numbers::pi);
   set_colour(cr, kBlack);
   cairo_set_line_width(cr, style.line());
   cairo_stroke(cr);
@@ -232,39 +265,57 @@ void draw_paths(cairo_t* cr, const FigureLayout& layout, const PlanView& plan, c
   cairo_save(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, dashed ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
-  if (dashed)
-    set_dash(cr, 4 * style.line(), 2.5 * style.line());
-  else
-    clear_dash(cr);
+  set_line_style(cr, dashed ? kComparedPath : kEvaderPath, style);
   for (std::size_t e = 0; e < plan.trajectory.evaders.size(); ++e) {
     set_colour(cr, evader_colour(e));
-    cairo_set_line_width(cr, style.line());
     stroke_polyline(cr, to_image(layout, plan.trajectory.evaders[e]));
   }
   // The pursuer last and a little wider: its path is the plan.
   set_colour(cr, pursuer_colour());
-  cairo_set_line_width(cr, style.line() * 1.2);
+  LineStyle pursuer = kPursuerPath;
+  if (dashed) pursuer.dash = kComparedPath.dash;
+  set_line_style(cr, pursuer, style);
   stroke_polyline(cr, to_image(layout, plan.trajectory.pursuer));
   cairo_restore(cr);
 }
 
-/// Start circles with the players' names, placed toward the arena's inside.
-void draw_starts(cairo_t* cr, const FigureLayout& layout, const ScenarioView& scenario,
-                 const Style& style) {
+/// A player's start circle and its name, placed toward the arena's inside.
+struct StartMark {
+  Vec2 at;  ///< image position
+  Rgb colour;
+  PlacedLabel name;
+};
+
+std::vector<StartMark> start_marks(cairo_t* cr, const FigureLayout& layout,
+                                   const ScenarioView& scenario, const Style& style) {
+  std::vector<StartMark> marks;
   auto mark = [&](const Vec2& world, Rgb colour, const std::string& name) {
     const Vec2 at = layout.to_image(world);
-    draw_circle_marker(cr, at, style.marker(), style.line(), colour, kWhite);
     const double gap = style.marker() + 0.35 * style.font();
     const bool right = world.x() < scenario.width / 2;
     double y = at.y() + 0.36 * style.font();
     if (world.y() > scenario.height * 0.94) y = at.y() + gap + 0.8 * style.font();
     if (world.y() < scenario.height * 0.06) y = at.y() - gap;
-    draw_text(cr, right ? at.x() + gap : at.x() - gap, y, name, style.font(),
-              right ? Anchor::left : Anchor::right, colour, true, true);
+    const double width = text_width(cr, name, style.font(), true);
+    const double x = right ? at.x() + gap : at.x() - gap - width;
+    marks.push_back({at,
+                     colour,
+                     {name, x, y, style.font(), true, colour,
+                      text_box(cr, x, y, name, style.font(), true), at}});
   };
   for (std::size_t e = 0; e < scenario.evader_count(); ++e)
     mark(scenario.evader_starts[e], evader_colour(e), evader_name(e));
   mark(scenario.pursuer_start, pursuer_colour(), "P");
+  return marks;
+}
+
+void draw_starts(cairo_t* cr, const FigureLayout& layout, const ScenarioView& scenario,
+                 const Style& style) {
+  for (const StartMark& mark : start_marks(cr, layout, scenario, style)) {
+    draw_circle_marker(cr, mark.at, style.marker(), style.line(), mark.colour, kWhite);
+    draw_text(cr, mark.name.x, mark.name.baseline, mark.name.text, mark.name.size, Anchor::left,
+              mark.name.colour, true, true);
+  }
 }
 
 /// Where `path` (sampled at trajectory.t) is at time t, linear between samples.
@@ -288,26 +339,45 @@ int binding_capture(const PlanView& plan) {
   return best;
 }
 
-/// Waypoints, escapes, and capture crosses labelled with their distance to the safe house.
-/// `labels_below` puts the labels under the crosses (the second result of a comparison).
-void draw_events(cairo_t* cr, const FigureLayout& layout, const PlanView& plan,
-                 double capture_radius, const Style& style, Rgb cross_colour, bool labels_below) {
-  // With r > 0 the pursuer catches from a distance: a dotted circle of radius r around it at
-  // the capture instant shows why its path stops short of the cross.
-  if (capture_radius > 0)
-    for (const CaptureView& capture : plan.captures) {
-      const Vec2 at =
-          layout.to_image(position_at(plan.trajectory, plan.trajectory.pursuer, capture.time));
-      cairo_save(cr);
-      cairo_new_path(cr);
-      cairo_arc(cr, at.x(), at.y(), capture_radius * layout.pixels_per_metre, 0,
-                2 * std::numbers::pi);
-      set_colour(cr, pursuer_colour(), 0.7);
-      cairo_set_line_width(cr, style.thin());
-      set_dash(cr, 1.5 * style.thin(), 2 * style.thin());
-      cairo_stroke(cr);
-      cairo_restore(cr);
-    }
+/// One plan's events on a map: its capture circles, waypoints, escapes and capture crosses in
+/// `cross_colour`, and the crosses' labels (distance to the safe house) in `label_colour`,
+/// preferably below the crosses when `labels_below` (the second result of a comparison).
+struct EventLayer {
+  const PlanView* plan;
+  double capture_radius;
+  Rgb cross_colour, label_colour;
+  bool labels_below;
+};
+
+ImageBox square_box(const Vec2& centre, double half) {
+  return {centre.x() - half, centre.y() - half, centre.x() + half, centre.y() + half};
+}
+
+/// With r > 0 the pursuer catches from a distance: a dotted circle of radius r around it at the
+/// capture instant shows why its path stops short of the cross.
+void draw_capture_circles(cairo_t* cr, const FigureLayout& layout, const EventLayer& layer,
+                          const Style& style) {
+  if (!(layer.capture_radius > 0)) return;
+  const PlanView& plan = *layer.plan;
+  for (const CaptureView& capture : plan.captures) {
+    const Vec2 at =
+        layout.to_image(position_at(plan.trajectory, plan.trajectory.pursuer, capture.time));
+    cairo_save(cr);
+    cairo_new_path(cr);
+    cairo_arc(cr, at.x(), at.y(), layer.capture_radius * layout.pixels_per_metre, 0,
+              2 * std::numbers::pi);
+    set_colour(cr, pursuer_colour(), 0.7);
+    cairo_set_line_width(cr, style.thin());
+    set_dash(cr, 1.5 * style.thin(), 2 * style.thin());
+    cairo_stroke(cr);
+    cairo_restore(cr);
+  }
+}
+
+/// Waypoints, escapes and capture crosses (their labels come last, from place_capture_labels).
+void draw_event_markers(cairo_t* cr, const FigureLayout& layout, const EventLayer& layer,
+                        const Style& style) {
+  const PlanView& plan = *layer.plan;
   for (const Vec2& w : plan.waypoints)
     draw_diamond_marker(cr, layout.to_image(w), style.marker() * 0.7, style.thin() * 1.4,
                         pursuer_colour());
@@ -316,26 +386,142 @@ void draw_events(cairo_t* cr, const FigureLayout& layout, const PlanView& plan,
     draw_triangle_marker(cr, layout.to_image(path.back()), style.marker() * 1.5, style.thin() * 1.3,
                          kBlack, evader_colour(static_cast<std::size_t>(evader)));
   }
-  const int binding = binding_capture(plan);
-  const double arm = style.marker() * 1.05;
-  const Vec2 arena_top_left = layout.to_image({0, layout.arena_height});
-  const Vec2 arena_bottom_right = layout.to_image({layout.arena_width, 0});
-  for (std::size_t i = 0; i < plan.captures.size(); ++i) {
-    const CaptureView& capture = plan.captures[i];
-    const Vec2 at = layout.to_image(capture.point);
-    draw_cross(cr, at, arm, style.line() * 1.2, cross_colour);
-    const std::string label = fixed_text(capture.distance, 3) + " m";
-    const bool bold = static_cast<int>(i) == binding;
-    const double width = text_width(cr, label, style.font(), bold);
-    const double gap = arm + 0.3 * style.font();
-    const bool left = at.x() + gap + width > arena_bottom_right.x();
-    bool below = labels_below;
-    if (!below && at.y() - gap - style.font() < arena_top_left.y()) below = true;
-    if (below && at.y() + gap + style.font() > arena_bottom_right.y()) below = false;
-    const double y = below ? at.y() + gap + 0.8 * style.font() : at.y() - gap;
-    draw_text(cr, left ? at.x() - gap : at.x() + gap, y, label, style.font(),
-              left ? Anchor::right : Anchor::left, kInk, bold, true);
+  for (const CaptureView& capture : plan.captures)
+    draw_cross(cr, layout.to_image(capture.point), cross_arm(style), cross_width(style),
+               layer.cross_colour);
+}
+
+/// The boxes of the map's markers that labels keep clear of, so that no marker hides a label:
+/// start circles and names, waypoints, escapes, capture crosses and the best node's ring.
+std::vector<ImageBox> marker_boxes(cairo_t* cr, const FigureLayout& layout,
+                                   const ScenarioView& scenario, const TreeView* tree,
+                                   const std::vector<EventLayer>& layers, const Style& style) {
+  std::vector<ImageBox> boxes;
+  for (const StartMark& mark : start_marks(cr, layout, scenario, style)) {
+    boxes.push_back(square_box(mark.at, style.marker() + style.line() / 2));
+    boxes.push_back(mark.name.box);
   }
+  for (const EventLayer& layer : layers) {
+    const PlanView& plan = *layer.plan;
+    for (const Vec2& w : plan.waypoints)
+      boxes.push_back(square_box(layout.to_image(w), style.marker() * 0.7 + style.thin()));
+    for (int evader : plan.escapes)
+      boxes.push_back(square_box(
+          layout.to_image(plan.trajectory.evaders[static_cast<std::size_t>(evader)].back()),
+          style.marker() * 1.5 + style.thin()));
+    // The cross's white outline is 2.2 stroke widths wide.
+    for (const CaptureView& capture : plan.captures)
+      boxes.push_back(
+          square_box(layout.to_image(capture.point), cross_arm(style) + 1.1 * cross_width(style)));
+  }
+  if (tree)
+    if (const TreeNodeView* best = tree->node(tree->best))
+      boxes.push_back(
+          square_box(layout.to_image(best->position), best_ring_radius(style) + style.line() / 2));
+  return boxes;
+}
+
+/// Places the capture labels of every layer (the first layer's first): each at the first spot
+/// around its cross, nearest first and on the layer's preferred side, that stays inside the
+/// arena and clear of the other labels and of the markers. Failing that, clear of the labels
+/// inside the arena; failing that, clear of the labels anywhere, farther and farther out. So
+/// labels never overlap each other, and markers hide none that has room beside its cross.
+std::vector<PlacedLabel> place_capture_labels(cairo_t* cr, const FigureLayout& layout,
+                                              const std::vector<EventLayer>& layers,
+                                              const std::vector<ImageBox>& markers,
+                                              const Style& style) {
+  const Vec2 corner = layout.to_image({layout.arena_width, 0});
+  const ImageBox arena{layout.arena_left, layout.arena_top, corner.x(), corner.y()};
+  const double size = style.font();
+  const double gap = cross_arm(style) + 0.3 * size;
+  const double row = 1.2 * size;  // one more row out
+  std::vector<PlacedLabel> placed;
+  const auto clear_of = [](const ImageBox& box, const std::vector<ImageBox>& others) {
+    return std::none_of(others.begin(), others.end(),
+                        [&](const ImageBox& other) { return other.overlaps(box); });
+  };
+  const auto clear_of_labels = [&](const ImageBox& box) {
+    return std::none_of(placed.begin(), placed.end(),
+                        [&](const PlacedLabel& label) { return label.box.overlaps(box); });
+  };
+  for (const EventLayer& layer : layers) {
+    const PlanView& plan = *layer.plan;
+    const int binding = binding_capture(plan);
+    for (std::size_t i = 0; i < plan.captures.size(); ++i) {
+      const Vec2 at = layout.to_image(plan.captures[i].point);
+      const std::string text = fixed_text(plan.captures[i].distance, 3) + " m";
+      const bool bold = static_cast<int>(i) == binding;
+      const double width = text_width(cr, text, size, bold);
+      const double right = at.x() + gap, left = at.x() - gap - width, centre = at.x() - width / 2;
+      // The spots of ring k (x of the text's left end, baseline), in order of preference.
+      const auto ring = [&](int k) {
+        const double above = at.y() - gap - k * row;
+        const double below = at.y() + gap + 0.8 * size + k * row;
+        const double near = layer.labels_below ? below : above;
+        const double far = layer.labels_below ? above : below;
+        std::vector<std::pair<double, double>> spots = {
+            {right, near}, {left, near}, {right, far}, {left, far}};
+        if (k == 0) {
+          spots.push_back({right, at.y() + 0.36 * size});
+          spots.push_back({left, at.y() + 0.36 * size});
+        }
+        spots.push_back({centre, near});
+        spots.push_back({centre, far});
+        return spots;
+      };
+      std::optional<PlacedLabel> label;
+      const auto try_spots = [&](int k, bool in_arena, bool avoid_markers) {
+        for (const auto& [x, baseline] : ring(k)) {
+          const ImageBox box = text_box(cr, x, baseline, text, size, bold);
+          if ((in_arena && !box.inside(arena)) || (avoid_markers && !clear_of(box, markers)) ||
+              !clear_of_labels(box))
+            continue;
+          label = PlacedLabel{text, x, baseline, size, bold, layer.label_colour, box, at};
+          return true;
+        }
+        return false;
+      };
+      constexpr int kRings = 8;
+      for (int k = 0; k < kRings && !label; ++k) try_spots(k, true, true);
+      for (int k = 0; k < kRings && !label; ++k) try_spots(k, true, false);
+      // Ends: the labels placed so far are finitely many, so some ring is clear of them all.
+      for (int k = 0; !label; ++k) try_spots(k, false, false);
+      placed.push_back(*label);
+    }
+  }
+  return placed;
+}
+
+/// The labels, with a thin leader to the cross of any that had to move away from it.
+void draw_capture_labels(cairo_t* cr, const std::vector<PlacedLabel>& labels, const Style& style) {
+  const double near = cross_arm(style) + 1.2 * style.font();
+  for (const PlacedLabel& label : labels) {
+    const Vec2 nearest{std::clamp(label.anchor.x(), label.box.left, label.box.right),
+                       std::clamp(label.anchor.y(), label.box.top, label.box.bottom)};
+    if ((nearest - label.anchor).norm() <= near) continue;
+    // From the cross's edge, so that the cross stays clean.
+    const Vec2 from = label.anchor + cross_arm(style) * (nearest - label.anchor).normalized();
+    cairo_save(cr);
+    set_colour(cr, label.colour, 0.6);
+    cairo_set_line_width(cr, style.thin());
+    clear_dash(cr);
+    stroke_polyline(cr, {from, nearest});
+    cairo_restore(cr);
+  }
+  for (const PlacedLabel& label : labels)
+    draw_text(cr, label.x, label.baseline, label.text, label.size, Anchor::left, label.colour,
+              label.bold, true);
+}
+
+/// Everything a map panel draws over the paths: capture circles, markers, then the labels last,
+/// so that no marker covers a label.
+void draw_overlays(cairo_t* cr, const FigureLayout& layout, const std::vector<EventLayer>& layers,
+                   const std::vector<PlacedLabel>& labels, const Style& style) {
+  for (const EventLayer& layer : layers) draw_capture_circles(cr, layout, layer, style);
+  // Drawn bottom layer first: the first layer (the main result) ends on top.
+  for (auto layer = layers.rbegin(); layer != layers.rend(); ++layer)
+    draw_event_markers(cr, layout, *layer, style);
+  draw_capture_labels(cr, labels, style);
 }
 
 /// A bar of a round length (about a quarter of the arena) with its length, and the arena's
@@ -367,18 +553,26 @@ void draw_scale_bar(cairo_t* cr, const MapFrame& frame, const Style& style, bool
               style.small_font(), Anchor::right, {0.35, 0.35, 0.35});
 }
 
+/// The legend's line for the capture circles drawn with radius `radius` (none when 0).
+void add_capture_radius_legend(std::vector<LegendEntry>& legend, double radius,
+                               const std::string& whose) {
+  if (!(radius > 0)) return;
+  legend.emplace_back(LegendEntry::Symbol::dotted_ring, pursuer_colour(),
+                      "capture radius r = " + short_number(radius) + " m around P" + whose);
+}
+
 void add_common_legend(std::vector<LegendEntry>& legend, const ScenarioView& scenario, bool escapes,
                        bool waypoints) {
   using Symbol = LegendEntry::Symbol;
-  legend.push_back({Symbol::line, pursuer_colour(), "pursuer P"});
+  legend.emplace_back(Symbol::line, pursuer_colour(), "pursuer P", kPursuerPath);
   for (std::size_t e = 0; e < scenario.evader_count(); ++e)
-    legend.push_back({Symbol::line, evader_colour(e), "evader " + evader_name(e)});
-  legend.push_back({Symbol::start, {0.3, 0.3, 0.3}, "start"});
-  legend.push_back({Symbol::cross, kBlack, "capture (distance to safe house)"});
-  if (escapes) legend.push_back({Symbol::escape, {0.6, 0.6, 0.6}, "escape"});
-  if (waypoints) legend.push_back({Symbol::diamond, pursuer_colour(), "waypoint"});
-  legend.push_back({Symbol::patch, safe_house_fill(), "safe house"});
-  legend.push_back({Symbol::dashed_line, entry_boundary_colour(), "entry boundary"});
+    legend.emplace_back(Symbol::line, evader_colour(e), "evader " + evader_name(e), kEvaderPath);
+  legend.emplace_back(Symbol::start, Rgb{0.3, 0.3, 0.3}, "start");
+  legend.emplace_back(Symbol::cross, kBlack, "capture (distance to safe house)");
+  if (escapes) legend.emplace_back(Symbol::escape, Rgb{0.6, 0.6, 0.6}, "escape");
+  if (waypoints) legend.emplace_back(Symbol::diamond, pursuer_colour(), "waypoint");
+  legend.emplace_back(Symbol::patch, safe_house_fill(), "safe house");
+  legend.emplace_back(Symbol::line, entry_boundary_colour(), "entry boundary", kEntryBoundary);
 }
 
 void add_tree_legend(std::vector<LegendEntry>& legend, const CaptureSetColours& colours,
@@ -419,16 +613,31 @@ class MapFigure : public Figure {
       label_ = options.label.empty() ? "planner" : options.label;
       other_label_ = options.compare_label.empty() ? "collocation" : options.compare_label;
     }
-    width_ = figure_size(options.width, 800, "width");
-    height_ = figure_size(options.height, 800, "height");
+    // The canvas takes the arena's shape (plus the title, scale and legend rows), so that a
+    // wide arena leaves no blank band: the longer side of the arena sets which of the
+    // canvas's sides is 800, or the side given alone is kept, and the other one follows.
+    const SizeRule rule{[this](double width, double height) {
+                          return height_fitting_width(trial_frame(width, height), height);
+                        },
+                        [this](double height, double width) {
+                          // No narrower than half the height: the title and the legend need
+                          // room, even if a tall arena then leaves some at its sides.
+                          return std::max(width_fitting_height(trial_frame(width, height), width),
+                                          0.5 * height);
+                        }};
+    std::tie(width_, height_) =
+        settle_size(options, scenario_.width >= scenario_.height, 800, rule);
     style_ = style_for(width_, height_);
   }
 
   void draw(cairo_t* cr) const override {
     paint_background(cr, width_, height_);
     const std::vector<LegendEntry> entries = legend();
-    const MapFrame frame = map_frame(cr, entries);
+    const MapFrame frame = map_frame(cr, entries, width_, height_, style_);
     const FigureLayout& layout = frame.layout;
+    const std::vector<EventLayer> layers = event_layers();
+    const std::vector<PlacedLabel> labels = place_capture_labels(
+        cr, layout, layers, marker_boxes(cr, layout, scenario_, tree(), layers, style_), style_);
     const std::string heading = title(), subheading = subtitle();
     draw_text(cr, frame.centre_x, frame.title_baseline, heading,
               fitted_font(cr, heading, style_.title_font(), frame.title_width, true),
@@ -442,10 +651,7 @@ class MapFigure : public Figure {
     draw_paths(cr, layout, plan_, style_, false);
     draw_starts(cr, layout, scenario_, style_);
     if (plan_.tree) draw_best_node(cr, layout, *plan_.tree, style_);
-    if (other_)
-      draw_events(cr, layout, *other_, other_scenario_->capture_radius, style_, {0.4, 0.4, 0.4},
-                  true);
-    draw_events(cr, layout, plan_, scenario_.capture_radius, style_, kBlack, false);
+    draw_overlays(cr, layout, layers, labels, style_);
     draw_scale_bar(cr, frame, style_, true);
     draw_legend(cr, entries, frame.legend_left, frame.legend_top, frame.legend_width, style_);
   }
@@ -455,24 +661,64 @@ class MapFigure : public Figure {
       throw InputError("panel", std::to_string(panel),
                        "a " + std::string(figure_kind_name(kind_)) + " figure has one panel, 0");
     MeasureContext measure;
-    return map_frame(measure.get(), legend()).layout;
+    return map_frame(measure.get(), legend(), width_, height_, style_).layout;
+  }
+
+  FigureContent content(std::size_t panel) const override {
+    const FigureLayout map = layout(panel);
+    MeasureContext measure;
+    FigureContent content;
+    content.legend = legend();
+    const std::vector<EventLayer> layers = event_layers();
+    content.markers = marker_boxes(measure.get(), map, scenario_, tree(), layers, style_);
+    content.labels = place_capture_labels(measure.get(), map, layers, content.markers, style_);
+    return content;
   }
 
  private:
-  MapFrame map_frame(cairo_t* measure, const std::vector<LegendEntry>& entries) const {
-    return frame_map(measure, {0, 0, width_, height_}, width_, height_, scenario_, style_, 2,
-                     &entries);
+  MapFrame map_frame(cairo_t* measure, const std::vector<LegendEntry>& entries, double width,
+                     double height, const Style& style) const {
+    return frame_map(measure, {0, 0, width, height}, width, height, scenario_, style, 2, &entries);
+  }
+
+  /// The frame of a trial size, while the figure's size is being settled.
+  MapFrame trial_frame(double width, double height) const {
+    MeasureContext measure;
+    return map_frame(measure.get(), legend(), width, height, style_for(width, height));
+  }
+
+  const TreeView* tree() const { return plan_.tree ? &*plan_.tree : nullptr; }
+
+  /// The main result's events first (its labels get the first pick of spots and its markers
+  /// are drawn on top), then the compared result's, in grey with labels preferably below.
+  std::vector<EventLayer> event_layers() const {
+    std::vector<EventLayer> layers{{&plan_, scenario_.capture_radius, kBlack, kInk, false}};
+    if (other_)
+      layers.push_back(
+          {&*other_, other_scenario_->capture_radius, {0.4, 0.4, 0.4}, {0.33, 0.33, 0.33}, true});
+    return layers;
   }
 
   std::vector<LegendEntry> legend() const {
     std::vector<LegendEntry> entries;
     if (other_) {
-      entries.push_back({LegendEntry::Symbol::line, kInk, label_});
-      entries.push_back({LegendEntry::Symbol::dashed_line, kInk, other_label_});
+      entries.emplace_back(LegendEntry::Symbol::line, kInk, label_, kEvaderPath);
+      entries.emplace_back(LegendEntry::Symbol::line, kInk, other_label_, kComparedPath);
     }
     const bool escapes = !plan_.escapes.empty() || (other_ && !other_->escapes.empty());
     const bool waypoints = !plan_.waypoints.empty() || (other_ && !other_->waypoints.empty());
     add_common_legend(entries, scenario_, escapes, waypoints);
+    // The circles are drawn around the pursuer at captures, so only a plan with captures
+    // has them; a compared result with another radius gets its own line.
+    const double radius = plan_.captures.empty() ? 0 : scenario_.capture_radius;
+    const double other_radius =
+        other_ && !other_->captures.empty() ? other_scenario_->capture_radius : 0;
+    if (other_radius > 0 && other_radius != radius) {
+      add_capture_radius_legend(entries, radius, " (" + label_ + ")");
+      add_capture_radius_legend(entries, other_radius, " (" + other_label_ + ")");
+    } else {
+      add_capture_radius_legend(entries, std::max(radius, other_radius), "");
+    }
     if (plan_.tree) add_tree_legend(entries, colours_, {&*plan_.tree});
     return entries;
   }
@@ -516,17 +762,27 @@ class ProgressionFigure : public Figure {
     snapshots_ = read_snapshots(root, scenario_);
     for (const PlanView& snapshot : snapshots_) colours_.add(*snapshot.tree);
     const double count = static_cast<double>(snapshots_.size());
-    width_ = figure_size(options.width, std::clamp(400.0 * count, 600.0, 4000.0), "width");
-    height_ = figure_size(options.height, 540, "height");
-    // The panels are small: size text for a panel a little larger than it really is, so that
-    // it stays legible.
-    style_ = style_for(1.6 * width_ / count, 1.6 * height_);
+    // Panels about 400 wide (narrower for a tall arena, down to half that, so that the row
+    // stays in proportion), and a height that fits the arena's shape in them: no blank band
+    // under or beside it. A side given alone is kept, and the other one follows.
+    const double aspect = std::clamp(scenario_.width / scenario_.height, 0.5, 1.0);
+    const SizeRule rule{
+        [this](double width, double height) {
+          return height_fitting_width(trial_panel(width, height), height);
+        },
+        [this, count](double height, double width) {
+          const MapFrame panel = trial_panel(width, height);
+          return width + count * (width_fitting_height(panel, width / count) - width / count);
+        }};
+    std::tie(width_, height_) =
+        settle_size(options, true, std::clamp(400.0 * aspect * count, 600.0, 4000.0), rule);
+    style_ = panel_style(width_, height_);
   }
 
   void draw(cairo_t* cr) const override {
     paint_background(cr, width_, height_);
     const std::vector<LegendEntry> entries = legend();
-    const Frames frames = layout_panels(cr, entries);
+    const Frames frames = layout_panels(cr, entries, width_, height_, style_);
     const std::string heading = "Random tree as it grows · " + scenario_text(scenario_);
     draw_text(cr, width_ / 2, frames.title_baseline, heading,
               fitted_font(cr, heading, style_.title_font(), width_ * 0.95, true), Anchor::centre,
@@ -544,7 +800,11 @@ class ProgressionFigure : public Figure {
       draw_paths(cr, frame.layout, snapshot, style_, false);
       draw_starts(cr, frame.layout, scenario_, style_);
       draw_best_node(cr, frame.layout, *snapshot.tree, style_);
-      draw_events(cr, frame.layout, snapshot, scenario_.capture_radius, style_, kBlack, false);
+      const std::vector<EventLayer> layers = event_layers(snapshot);
+      const std::vector<PlacedLabel> labels = place_capture_labels(
+          cr, frame.layout, layers,
+          marker_boxes(cr, frame.layout, scenario_, &*snapshot.tree, layers, style_), style_);
+      draw_overlays(cr, frame.layout, layers, labels, style_);
       if (i == 0) draw_scale_bar(cr, frame, style_, false);
     }
     draw_legend(cr, entries, frames.legend_left, frames.legend_top, frames.legend_width, style_);
@@ -556,31 +816,61 @@ class ProgressionFigure : public Figure {
           "panel", std::to_string(panel),
           "must be below the number of snapshots, " + std::to_string(snapshots_.size()));
     MeasureContext measure;
-    return layout_panels(measure.get(), legend()).panels[panel].layout;
+    return layout_panels(measure.get(), legend(), width_, height_, style_).panels[panel].layout;
+  }
+
+  FigureContent content(std::size_t panel) const override {
+    const FigureLayout map = layout(panel);
+    const PlanView& snapshot = snapshots_[panel];
+    MeasureContext measure;
+    FigureContent content;
+    content.legend = legend();
+    const std::vector<EventLayer> layers = event_layers(snapshot);
+    content.markers = marker_boxes(measure.get(), map, scenario_, &*snapshot.tree, layers, style_);
+    content.labels = place_capture_labels(measure.get(), map, layers, content.markers, style_);
+    return content;
   }
 
  private:
+  /// The panels are small: text is sized for a panel a little larger than it really is, so
+  /// that it stays legible.
+  Style panel_style(double width, double height) const {
+    return style_for(1.6 * width / static_cast<double>(snapshots_.size()), 1.6 * height);
+  }
+
+  /// The first panel's frame at a trial size, while the figure's size is being settled.
+  MapFrame trial_panel(double width, double height) const {
+    MeasureContext measure;
+    return layout_panels(measure.get(), legend(), width, height, panel_style(width, height))
+        .panels.front();
+  }
+
+  std::vector<EventLayer> event_layers(const PlanView& snapshot) const {
+    return {{&snapshot, scenario_.capture_radius, kBlack, kInk, false}};
+  }
+
   struct Frames {
     double title_baseline = 0;
     std::vector<MapFrame> panels;
     double legend_top = 0, legend_left = 0, legend_width = 0;
   };
 
-  Frames layout_panels(cairo_t* measure, const std::vector<LegendEntry>& entries) const {
+  Frames layout_panels(cairo_t* measure, const std::vector<LegendEntry>& entries, double width,
+                       double height, const Style& style) const {
     Frames frames;
-    const double margin = 1.2 * style_.font();
-    const double title_height = 2.2 * style_.title_font();
+    const double margin = 1.2 * style.font();
+    const double title_height = 2.2 * style.title_font();
     frames.legend_left = margin;
-    frames.legend_width = width_ - 2 * margin;
-    const double legend_space = legend_height(measure, entries, frames.legend_width, style_);
-    frames.title_baseline = margin + 1.2 * style_.title_font();
+    frames.legend_width = width - 2 * margin;
+    const double legend_space = legend_height(measure, entries, frames.legend_width, style);
+    frames.title_baseline = margin + 1.2 * style.title_font();
     const double panels_top = margin + title_height;
-    const double panels_height = std::max(height_ - panels_top - legend_space - margin, 40.0);
-    const double panel_width = width_ / static_cast<double>(snapshots_.size());
+    const double panels_height = std::max(height - panels_top - legend_space - margin, 40.0);
+    const double panel_width = width / static_cast<double>(snapshots_.size());
     for (std::size_t i = 0; i < snapshots_.size(); ++i)
       frames.panels.push_back(frame_map(
           measure, {panel_width * static_cast<double>(i), panels_top, panel_width, panels_height},
-          width_, height_, scenario_, style_, 1, nullptr));
+          width, height, scenario_, style, 1, nullptr));
     frames.legend_top = panels_top + panels_height;
     return frames;
   }
@@ -595,6 +885,10 @@ class ProgressionFigure : public Figure {
       trees.push_back(&*snapshot.tree);
     }
     add_common_legend(entries, scenario_, escapes, waypoints);
+    // The circles are drawn around the pursuer at captures: only when some panel has one.
+    const bool captures = std::any_of(snapshots_.begin(), snapshots_.end(),
+                                      [](const PlanView& s) { return !s.captures.empty(); });
+    add_capture_radius_legend(entries, captures ? scenario_.capture_radius : 0, "");
     add_tree_legend(entries, colours_, trees);
     return entries;
   }

@@ -39,6 +39,25 @@ Rgb pursuer_colour() {
 Rgb evader_colour(std::size_t evader) {
   return hex_colour(kEvaderPalette[evader % kEvaderPalette.size()]);
 }
+std::vector<double> evader_dash(std::size_t evader) {
+  // Solid, dashed, dotted, dash-dot, long dash, short dash, dash-dot-dot, long-short: as many
+  // as the palette has colours, each with a period short enough to show in a legend symbol.
+  static const std::array<std::vector<double>, kEvaderPalette.size()> patterns = {{
+      {},
+      {4, 2},
+      {1, 1.6},
+      {4, 1.6, 1, 1.6},
+      {7, 2},
+      {2, 1.6},
+      {4, 1.6, 1, 1.6, 1, 1.6},
+      {7, 1.6, 2, 1.6},
+  }};
+  // Colours repeat every palette-size evaders; shifting the pattern by one per lap keeps the
+  // pair (colour, dash) unique for the first palette-size² evaders (64, the most there are).
+  const std::size_t lap = evader / kEvaderPalette.size();
+  return patterns[(evader + lap) % patterns.size()];
+}
+
 Rgb capture_set_colour(std::size_t rank) {
   return hex_colour(kCaptureSetPalette[rank % kCaptureSetPalette.size()]);
 }
@@ -87,6 +106,17 @@ double text_width(cairo_t* cr, const std::string& text, double size, bool bold) 
   cairo_text_extents_t extents;
   cairo_text_extents(cr, text.c_str(), &extents);
   return extents.x_advance;
+}
+
+ImageBox text_box(cairo_t* cr, double x, double baseline, const std::string& text, double size,
+                  bool bold) {
+  use_font(cr, size, bold);
+  cairo_text_extents_t extents;
+  cairo_text_extents(cr, text.c_str(), &extents);
+  const double halo = 0.15 * size;  // half the halo's stroke width (draw_text)
+  return {x + extents.x_bearing - halo, baseline + extents.y_bearing - halo,
+          x + extents.x_bearing + extents.width + halo,
+          baseline + extents.y_bearing + extents.height + halo};
 }
 
 void draw_text(cairo_t* cr, double x, double y, const std::string& text, double size, Anchor anchor,
@@ -208,6 +238,13 @@ void clear_dash(cairo_t* cr) {
   cairo_set_dash(cr, nullptr, 0, 0);
 }
 
+void set_line_style(cairo_t* cr, const LineStyle& line, const Style& style) {
+  cairo_set_line_width(cr, style.line() * line.width);
+  std::vector<double> dash;
+  for (double length : line.dash) dash.push_back(length * style.line());
+  cairo_set_dash(cr, dash.data(), static_cast<int>(dash.size()), 0);
+}
+
 namespace {
 
 double symbol_width(const Style& style) {
@@ -245,14 +282,24 @@ void draw_symbol(cairo_t* cr, const LegendEntry& entry, double x, double y, cons
   cairo_save(cr);
   switch (entry.symbol) {
     case Symbol::line:
-    case Symbol::dashed_line:
-      if (entry.symbol == Symbol::dashed_line)
-        set_dash(cr, 2.5 * style.line(), 1.5 * style.line());
-      else
-        clear_dash(cr);
+    case Symbol::dashed_line: {
+      // The curve's own stroke, so that the legend shows the line as it is drawn.
+      LineStyle line = entry.line;
+      if (entry.symbol == Symbol::dashed_line && line.dash.empty()) line.dash = {2.5, 1.5};
       set_colour(cr, entry.colour);
-      cairo_set_line_width(cr, style.line());
+      set_line_style(cr, line, style);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
       stroke_polyline(cr, {{x, y}, {x + w, y}});
+      break;
+    }
+    case Symbol::dotted_ring:
+      // As drawn around the pursuer on the map (draw_events), at a legend symbol's size.
+      cairo_new_path(cr);
+      cairo_arc(cr, mid.x(), mid.y(), style.marker() * 1.3, 0, 2 * std::numbers::pi);
+      set_colour(cr, entry.colour, 0.7);
+      cairo_set_line_width(cr, style.thin());
+      set_dash(cr, 1.5 * style.thin(), 2 * style.thin());
+      cairo_stroke(cr);
       break;
     case Symbol::cross:
       draw_cross(cr, mid, style.marker(), style.line(), entry.colour);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sentinel/geometry.hpp"
@@ -31,12 +32,43 @@ Rgb safe_house_fill();
 Rgb safe_house_edge();
 Rgb entry_boundary_colour();
 
+/// How a line is stroked, in units of Style::line() so that it scales with the figure: the
+/// width, and the dash pattern's on/off lengths (empty: solid). Curves and their legend
+/// symbols share one LineStyle, so that the legend shows the very line drawn.
+struct LineStyle {
+  double width = 1;
+  std::vector<double> dash;
+};
+inline bool operator==(const LineStyle& a, const LineStyle& b) {
+  return a.width == b.width && a.dash == b.dash;
+}
+inline bool operator!=(const LineStyle& a, const LineStyle& b) {
+  return !(a == b);
+}
+
+/// Evader i's dash pattern in the charts, where evaders running at one speed draw coinciding
+/// curves that colour alone cannot tell apart. Each index below the palette size gets its own
+/// pattern; past it the pattern is shifted, so that (colour, dash) stays unique per evader.
+std::vector<double> evader_dash(std::size_t evader);
+
 /// "E0", "E1", ...: an evader's name in every figure.
 std::string evader_name(std::size_t evader);
 
 void set_colour(cairo_t* cr, Rgb colour, double alpha = 1.0);
 /// Fills the whole image white (SVG and PDF surfaces start transparent).
 void paint_background(cairo_t* cr, double width, double height);
+
+/// A rectangle in image coordinates (y down).
+struct ImageBox {
+  double left = 0, top = 0, right = 0, bottom = 0;
+  /// True when the two share interior points (touching edges do not count).
+  bool overlaps(const ImageBox& other) const {
+    return left < other.right && other.left < right && top < other.bottom && other.top < bottom;
+  }
+  bool inside(const ImageBox& other) const {
+    return left >= other.left && right <= other.right && top >= other.top && bottom <= other.bottom;
+  }
+};
 
 /// Line widths, font and marker sizes for one figure or panel.
 struct Style {
@@ -59,6 +91,10 @@ Style style_for(double width, double height);
 /// every surface type.
 void use_font(cairo_t* cr, double size, bool bold = false);
 double text_width(cairo_t* cr, const std::string& text, double size, bool bold = false);
+/// The box that `text` covers when drawn left-anchored at (x, baseline) with a halo: its ink
+/// grown by the halo's half width. Label placement keeps these boxes apart.
+ImageBox text_box(cairo_t* cr, double x, double baseline, const std::string& text, double size,
+                  bool bold = false);
 
 enum class Anchor { left, centre, right };
 /// Draws text with its baseline's anchor point at (x, y); a white halo keeps it legible over
@@ -77,12 +113,14 @@ void draw_square_marker(cairo_t* cr, Vec2 at, double size, Rgb fill);
 void draw_diamond_marker(cairo_t* cr, Vec2 at, double size, double width, Rgb edge);
 void set_dash(cairo_t* cr, double on, double off);
 void clear_dash(cairo_t* cr);
+/// Sets the width and dash of `line` scaled by `style` (an empty dash clears it).
+void set_line_style(cairo_t* cr, const LineStyle& line, const Style& style);
 
 /// A legend row: a small symbol and its label.
 struct LegendEntry {
   enum class Symbol {
-    line,             ///< a solid line in `colour`
-    dashed_line,      ///< a dashed line in `colour`
+    line,             ///< a line in `colour` stroked as `line` (solid by default)
+    dashed_line,      ///< the same, with a short dash when `line` has none
     cross,            ///< capture cross
     start,            ///< hollow circle
     escape,           ///< triangle
@@ -92,10 +130,14 @@ struct LegendEntry {
     diamond,          ///< waypoint
     patch,            ///< filled area (safe house)
     hollow_triangle,  ///< a chart point with escapes
+    dotted_ring,      ///< the capture radius drawn around the pursuer
   };
+  LegendEntry(Symbol symbol, Rgb colour, std::string label, LineStyle line = {})
+      : symbol(symbol), colour(colour), label(std::move(label)), line(std::move(line)) {}
   Symbol symbol;
   Rgb colour;
   std::string label;
+  LineStyle line;  ///< for the line symbols: the stroke of the curve the entry stands for
 };
 
 /// Lays the entries out in rows within `width`: returns the height they take.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
@@ -174,6 +175,14 @@ FigureLayout figure_layout(const nlohmann::json& result, const FigureOptions& op
 }
 
 namespace plot {
+namespace {
+constexpr int kSmallestSide = 100, kLargestSide = 8000;
+
+/// A derived side: whole units (PNG pixels, so that every format agrees), within range.
+double whole_side(double side) {
+  return std::clamp(std::ceil(side - 1e-6), double{kSmallestSide}, double{kLargestSide});
+}
+}  // namespace
 
 std::unique_ptr<Figure> make_figure(const nlohmann::json& result, const FigureOptions& options) {
   if (!result.is_object())
@@ -194,13 +203,34 @@ std::unique_ptr<Figure> make_figure(const nlohmann::json& result, const FigureOp
 }
 
 double figure_size(int option, double natural, const char* field) {
-  constexpr int kSmallest = 100, kLargest = 8000;
+  constexpr int kSmallest = kSmallestSide, kLargest = kLargestSide;
   if (option == 0) return natural;
   if (option < kSmallest || option > kLargest)
     throw InputError(field, std::to_string(option),
                      "must be between " + std::to_string(kSmallest) + " and " +
                          std::to_string(kLargest) + " (0 for the figure's own size)");
   return option;
+}
+
+std::pair<double, double> settle_size(const FigureOptions& options, bool width_leads,
+                                      double natural, const SizeRule& rule) {
+  const double given_width = figure_size(options.width, 0, "width");
+  const double given_height = figure_size(options.height, 0, "height");
+  if (given_width > 0 && given_height > 0) return {given_width, given_height};
+  const bool derive_height = given_width > 0 || (given_height == 0 && width_leads);
+  const double lead = derive_height ? (given_width > 0 ? given_width : natural)
+                                    : (given_height > 0 ? given_height : natural);
+  // Text scales with the smaller side, which may be the one being derived: a few rounds of
+  // fixed-point iteration settle it (each changes the result by a fraction of the text's share).
+  double other = lead;
+  for (int round = 0; round < 8; ++round)
+    other = whole_side(derive_height ? rule.height_for(lead, other) : rule.width_for(lead, other));
+  return derive_height ? std::make_pair(lead, other) : std::make_pair(other, lead);
+}
+
+SizeRule fixed_aspect(double aspect) {
+  return {[aspect](double width, double) { return width / aspect; },
+          [aspect](double height, double) { return height * aspect; }};
 }
 
 MeasureContext::MeasureContext()

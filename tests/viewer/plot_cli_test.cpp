@@ -28,7 +28,11 @@ TEST(PlotCli, DrawsAPlanByDefaultAndATreeWhenThereIsOne) {
       sentinel("plot " + quoted(value_file(dir)) + " -o " + quoted(dir.file("v.png")), dir);
   ASSERT_EQ(plan.status, 0) << plan.err;
   EXPECT_NE(plan.out.find("plan figure"), std::string::npos);
-  EXPECT_EQ(plot_test::png_size(read_text(dir.file("v.png"))), std::make_pair(800L, 800L));
+  // 800 px across; the height follows the square arena plus the legend below it.
+  const auto [width, height] = plot_test::png_size(read_text(dir.file("v.png")));
+  EXPECT_EQ(width, 800L);
+  EXPECT_GT(height, 800L);
+  EXPECT_LT(height, 1000L);
 
   const RunResult tree = sentinel("plot " + quoted(planner_file(dir)) + " -o " +
                                       quoted(dir.file("t.svg")) + " --width 640 --height 480",
