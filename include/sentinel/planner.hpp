@@ -131,6 +131,11 @@ struct PlannerSummary {
   std::size_t value_evaluations = 0;  ///< V computed (the dominant cost)
   std::size_t bound_skips = 0;        ///< V skipped thanks to the upper bound
   std::size_t rewires = 0;
+  /// Whether the time budget's deadline cut an iteration short (a Connect with fewer
+  /// candidates, a partial rewire). The planner stops starting iterations a grace period
+  /// before the deadline, so that this is rare; when it is false, `--nodes nodes` with the
+  /// same seed grows the very same tree (docs/planner.md "Stopping").
+  bool cut_short = false;
   /// One line: termination, nodes, time, best value.
   std::string brief_report() const;
 };
@@ -223,6 +228,9 @@ class TreePlanner {
   void update_masks(int node);
   Vec2 sample_position();
   bool spawning() const;
+  /// Whether one more node fits under the node limit: a spawned node counts like any other,
+  /// so a run never ends with more nodes than it was given.
+  bool room_for_node() const { return node_cap_ == 0 || nodes_.size() < node_cap_; }
   Outcome upper_bound(const GameState& state) const;
   /// `outcome` with bound_slack more distance: what a Connect candidate or a rewire must beat
   /// to count as an improvement.
@@ -249,6 +257,7 @@ class TreePlanner {
   int best_ = -1;
   PlannerSummary stats_;
   double solved_seconds_ = 0.0;  ///< time spent in earlier solve() calls
+  std::size_t node_cap_ = 0;     ///< settings' max_nodes: never more nodes (0: no cap)
   std::vector<Rewire> rewires_;
   std::vector<int> scratch_;
   /// V's limits: while solve() runs under a time limit, its deadline.
@@ -258,6 +267,7 @@ class TreePlanner {
 
 /// A planned game, ready to report: the tree path's waypoints, then the best order.
 struct Plan {
+  PlannerSettings settings;     ///< what it was planned with (so that it can be reproduced)
   GameReport report;            ///< the plan replayed from the start (value, captures, ...)
   std::vector<Vec2> waypoints;  ///< pursuer positions of the path's nodes after the root
   PlannerSummary summary;

@@ -35,9 +35,26 @@ GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
 void validate_order(const std::vector<int>& order, std::size_t evader_count,
                     const std::string& field);
 
+/// Why an escaped evader is out of the game: it reached the safe house, or it was still free
+/// when the time limit ended the game (docs/model.md §2 counts both as escapes).
+enum class EscapeReason { safe_house, time_limit };
+EscapeReason escape_reason(const Scenario& scenario, const EvaderState& evader);
+
+/// What a user should know about a result: the scenario's warnings (validate()) and every
+/// knife-edge capture. The CLI prints them on stderr; the JSON carries them as "warnings".
+std::vector<std::string> report_warnings(const Scenario& scenario, const GameReport& report);
+
+/// The version every Sentinel JSON declares in its "format" member (docs/json.md).
+inline constexpr const char* kJsonFormat = "sentinel/1";
+/// Checks that `j` is a Sentinel JSON object of a version this build reads; throws
+/// InputError naming `source` otherwise.
+void check_json_format(const nlohmann::json& j, const std::string& source);
+
 /// {"escapes": n, "distance": JP or null when no evader is captured}
 nlohmann::json outcome_to_json(const Outcome& outcome);
-/// value, order, captures, escapes, trajectory and the scenario itself (for replay).
-nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report);
+/// format, kind, scenario, warnings, value, exact, order, captures, escape_events and the
+/// trajectory (docs/json.md). `kind` is "value", "simulation" or "plan".
+nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report,
+                              const std::string& kind = "value");
 
 }  // namespace sentinel

@@ -98,7 +98,9 @@ std::vector<std::string> validate(const Scenario& sc) {
 }
 
 double automatic_time_step(const Scenario& sc) {
-  return 0.03 * sc.arena.scale() / sc.pursuer.speed;
+  // 3·side / (100·vP) rather than 0.03·side / vP: the product 0.03·5 rounds, and the
+  // built-in scenario's step would print as 0.09999999999999999 instead of the 0.1 stated.
+  return 3.0 * sc.arena.scale() / (100.0 * sc.pursuer.speed);
 }
 
 Scenario default_scenario() {

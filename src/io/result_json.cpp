@@ -1,6 +1,7 @@
 // Results as JSON: everything needed to replay a game with another simulator.
 #include <cmath>
 
+#include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/report.hpp"
 
@@ -11,13 +12,35 @@ nlohmann::json point(const Vec2& x) {
 }
 }  // namespace
 
+std::vector<std::string> report_warnings(const Scenario& scenario, const GameReport& report) {
+  std::vector<std::string> warnings = validate(scenario);
+  for (const CaptureEvent& c : report.captures)
+    if (c.knife_edge)
+      warnings.push_back("evader " + std::to_string(c.evader) +
+                         " is caught on an open-loop leg that comes no closer than the capture "
+                         "radius allows by a hair (a knife-edge): the continuous game may not "
+                         "have this capture (docs/model.md, \"Knife-edge captures\")");
+  return warnings;
+}
+
+void check_json_format(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object() || !j.contains("format"))
+    throw InputError::plain(
+        source, std::string("is not a Sentinel JSON: it has no \"format\": \"") + kJsonFormat +
+                    "\" member (docs/json.md)");
+  if (j["format"] != kJsonFormat)
+    throw InputError(source + ": format", j["format"].dump(),
+                     std::string("this build reads \"") + kJsonFormat + "\" only");
+}
+
 nlohmann::json outcome_to_json(const Outcome& outcome) {
   nlohmann::json j = {{"escapes", outcome.escapes}};
   j["distance"] = std::isfinite(outcome.distance) ? nlohmann::json(outcome.distance) : nullptr;
   return j;
 }
 
-nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report) {
+nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report,
+                              const std::string& kind) {
   nlohmann::json captures = nlohmann::json::array();
   for (const CaptureEvent& c : report.captures)
     captures.push_back({{"evader", c.evader},
@@ -25,6 +48,16 @@ nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report
                         {"point", point(c.point)},
                         {"distance", c.distance},
                         {"knife_edge", c.knife_edge}});
+  nlohmann::json escapes = nlohmann::json::array();
+  for (int i : report.escapes) {
+    const EvaderState& ev = report.final_state.evaders[i];
+    escapes.push_back(
+        {{"evader", i},
+         {"time", ev.event_time},
+         {"point", point(ev.position)},
+         {"reason",
+          escape_reason(scenario, ev) == EscapeReason::safe_house ? "safe_house" : "time_limit"}});
+  }
   nlohmann::json pursuer = nlohmann::json::array();
   for (const Vec2& x : report.trajectory.pursuer) pursuer.push_back(point(x));
   nlohmann::json evaders = nlohmann::json::array();
@@ -34,12 +67,15 @@ nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report
     evaders.push_back(std::move(samples));
   }
   return {
+      {"format", kJsonFormat},
+      {"kind", kind},
       {"scenario", scenario_to_json(scenario)},
+      {"warnings", report_warnings(scenario, report)},
       {"value", outcome_to_json(report.value)},
       {"exact", report.exact ? nlohmann::json(*report.exact) : nlohmann::json(nullptr)},
       {"order", report.order},
       {"captures", captures},
-      {"escapes", report.escapes},
+      {"escape_events", escapes},
       {"trajectory", {{"t", report.trajectory.t}, {"pursuer", pursuer}, {"evaders", evaders}}},
   };
 }
@@ -81,14 +117,33 @@ nlohmann::json tree_to_json(const Plan& plan) {
 }  // namespace
 
 nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree) {
-  nlohmann::json j = report_to_json(scenario, plan.report);
+  nlohmann::json j = report_to_json(scenario, plan.report, "plan");
   j["waypoints"] = nlohmann::json::array();
   for (const Vec2& w : plan.waypoints) j["waypoints"].push_back(point(w));
+  const PlannerSettings& s = plan.settings;
+  // Everything a user needs to reproduce the plan: with "max_nodes" set to stats.nodes, a
+  // time-budget run is reproduced exactly (docs/json.md).
+  j["settings"] = {
+      {"max_nodes", s.max_nodes},
+      {"time_budget", s.time_budget},
+      {"seed", s.seed},
+      {"min_spacing", s.min_spacing},
+      {"gamma", s.gamma},
+      {"choose_type_epsilon", s.choose_type_epsilon},
+      {"rewire_rule", s.rewire_rule == RewireRule::node ? "node" : "subtree"},
+      {"connect_candidates", s.connect_candidates},
+      {"rewire_lateness",
+       std::isfinite(s.rewire_lateness) ? nlohmann::json(s.rewire_lateness) : nullptr},
+      {"bound_slack", s.bound_slack},
+      {"integration_tolerance", s.integration_tolerance},
+      {"threads", s.threads},
+  };
   j["stats"] = {{"nodes", plan.summary.nodes},
                 {"seconds", plan.summary.seconds},
                 {"value_evaluations", plan.summary.value_evaluations},
                 {"bound_skips", plan.summary.bound_skips},
                 {"rewires", plan.summary.rewires},
+                {"cut_short", plan.summary.cut_short},
                 {"termination", plan.summary.message}};
   nlohmann::json progress = nlohmann::json::array();
   for (const PlannerProgress& p : plan.progress) {

@@ -19,6 +19,7 @@ std::vector<int> root_policy_order(const TreePlanner& planner) {
 Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
                const GameReport* root_policy_replay) {
   Plan plan;
+  plan.settings = planner.settings();
   const auto& nodes = planner.nodes();
   const std::vector<int> path = planner.path_to(planner.best_node());
   // The pursuer's path: the waypoint each edge after the root flew to, except repeats of the
@@ -101,7 +102,7 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
     const StopCondition stop = limits();
     const PlannerSummary partial = planner.solve(stop || StopCondition::nodes(count), record);
     planner_seconds = partial.seconds;
-    if (partial.nodes < count && stop.reached(partial.nodes, partial.seconds)) break;
+    if (partial.nodes < count) break;  // the budget (or the game) ended the run first
     snapshots.push_back(make_plan(planner, scenario, root_policy ? &*root_policy : nullptr));
     snapshots.back().summary = partial;
     snapshots.back().summary.best = snapshots.back().report.value;
@@ -111,7 +112,8 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
   result.snapshots = std::move(snapshots);
   // What the plan achieves when replayed (the tree's own estimate differs in the last digits).
   summary.best = result.report.value;
-  if (budget > 0.0 && wall() >= budget - reserve) {
+  if (budget > 0.0 && (summary.termination == PlannerSummary::Termination::time_budget ||
+                       wall() >= budget - reserve)) {
     summary.termination = PlannerSummary::Termination::time_budget;
     summary.message = "time budget spent (" + format_number(budget) + " s)";
   }

@@ -187,7 +187,9 @@ TEST(Planner, PlanReplaysToTheSameOutcome) {
       EXPECT_NEAR(replay.captures[k].time, j["captures"][k]["time"].get<double>(), 1e-6);
       EXPECT_NEAR(replay.captures[k].distance, j["captures"][k]["distance"].get<double>(), 1e-6);
     }
-    EXPECT_EQ(replay.escapes, j["escapes"].get<std::vector<int>>());
+    std::vector<int> escaped;
+    for (const auto& e : j["escape_events"]) escaped.push_back(e["evader"].get<int>());
+    EXPECT_EQ(replay.escapes, escaped);
     // And the reported value is the best node's V, up to the planner's integration tolerance
     // (1e-7 of the arena per step, against 1e-9 for the replay).
     EXPECT_EQ(p.report.value.escapes, p.tree[p.best_node].value.outcome.escapes);
@@ -258,7 +260,8 @@ TEST(Planner, ThreadCountChangesNothing) {
     const auto reference = without_timing(plan_to_json(sc, one, true));
     for (const std::size_t threads : {2, 4}) {
       settings.threads = threads;
-      const auto other = without_timing(plan_to_json(sc, plan(sc, settings), true));
+      auto other = without_timing(plan_to_json(sc, plan(sc, settings), true));
+      other["settings"]["threads"] = 1;  // the one field that may differ
       EXPECT_EQ(reference.dump(), other.dump())
           << c.evaders << " evaders, r = " << c.capture_radius << ", seed " << c.seed << ": "
           << threads << " threads differ from one";
@@ -339,7 +342,7 @@ TEST(Planner, StopsAtNodeCountOrTimeWhicheverFirst) {
   const Scenario sc = default_scenario();
   PlannerSettings settings;
   settings.max_nodes = 50;
-  EXPECT_GE(plan(sc, settings).summary.nodes, 50u);
+  EXPECT_EQ(plan(sc, settings).summary.nodes, 50u);
   EXPECT_EQ(plan(sc, settings).summary.termination, PlannerSummary::Termination::node_limit);
   settings.max_nodes = 0;
   settings.time_budget = 0.05;
@@ -351,6 +354,22 @@ TEST(Planner, StopsAtNodeCountOrTimeWhicheverFirst) {
   EXPECT_TRUE(either.reached(10, 0.0));
   EXPECT_TRUE(either.reached(3, 100.0));
   EXPECT_FALSE(either.reached(9, 99.0));
+}
+
+TEST(Planner, SpawnedNodesCountTowardTheNodeLimit) {
+  // With three or more free evaders a sample may bring a spawned (capture) node along; the
+  // limit is the tree's size all the same, whatever the count and however the tree grows.
+  std::mt19937_64 rng(29);
+  for (int evaders : {3, 4, 5}) {
+    const Scenario sc = random_scenario(rng, evaders, 0.2);  // r > 0: spawning is on
+    for (std::size_t limit : {2u, 3u, 5u, 37u, 200u, 201u}) {
+      PlannerSettings settings;
+      settings.max_nodes = limit;
+      const Plan p = plan(sc, settings);
+      EXPECT_EQ(p.summary.nodes, limit) << evaders << " evaders, limit " << limit;
+      EXPECT_EQ(p.tree.size(), limit) << evaders << " evaders, limit " << limit;
+    }
+  }
 }
 
 TEST(Planner, SnapshotsAreThePlanAtEachCount) {
@@ -917,6 +936,10 @@ TEST(PlannerSettings, BadSettingsNameTheField) {
   s.min_spacing = -0.1;
   EXPECT_NE(message_of(s).find("min_spacing"), std::string::npos);
   EXPECT_EQ(message_of(PlannerSettings{}), "accepted");
+  // The library names its own fields; mapping them to command-line flags is the CLI's job.
+  s = {};
+  s.max_nodes = 0;
+  EXPECT_EQ(message_of(s).find("--"), std::string::npos) << message_of(s);
 }
 
 }  // namespace

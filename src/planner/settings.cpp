@@ -19,16 +19,16 @@ void require_non_negative(const std::string& field, double value) {
 void PlannerSettings::validate() const {
   constexpr std::size_t kMaxNodes = 10'000'000;
   if (max_nodes > kMaxNodes)
-    throw InputError("planner.max_nodes (--nodes)", std::to_string(max_nodes),
+    throw InputError("planner.max_nodes", std::to_string(max_nodes),
                      "must be at most " + std::to_string(kMaxNodes));
-  require_non_negative("planner.time_budget (--time-budget)", time_budget);
+  require_non_negative("planner.time_budget", time_budget);
   if (max_nodes == 0 && time_budget == 0.0)
-    throw InputError("planner.max_nodes (--nodes)", "0",
-                     "set a node limit, a time budget (--time-budget), or both");
-  require_non_negative("planner.min_spacing (--min-spacing)", min_spacing);
-  require_non_negative("planner.gamma (--gamma)", gamma);
+    throw InputError("planner.max_nodes", "0",
+                     "set a node limit, a time budget (planner.time_budget), or both");
+  require_non_negative("planner.min_spacing", min_spacing);
+  require_non_negative("planner.gamma", gamma);
   if (!std::isfinite(choose_type_epsilon) || choose_type_epsilon <= 0.0)
-    throw InputError("planner.choose_type_epsilon (--epsilon)", format_number(choose_type_epsilon),
+    throw InputError("planner.choose_type_epsilon", format_number(choose_type_epsilon),
                      "must be a finite number > 0");
   require_non_negative("planner.bound_slack", bound_slack);
   if (std::isnan(rewire_lateness) || rewire_lateness < 0.0)
@@ -85,7 +85,7 @@ std::string StopCondition::describe(std::size_t nodes, double seconds) const {
 std::string PlannerSummary::brief_report() const {
   std::string text = message + ": " + std::to_string(nodes) + " nodes in " +
                      format_number(std::round(seconds * 1e4) / 1e4) + " s, best " +
-                     std::to_string(best.escapes) + " escapes";
+                     std::to_string(best.escapes) + (best.escapes == 1 ? " escape" : " escapes");
   if (std::isfinite(best.distance))
     text += ", distance " + format_number(std::round(best.distance * 1e6) / 1e6) + " m";
   return text;

@@ -60,6 +60,10 @@ TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settin
   game_.integration_tolerance = settings_.integration_tolerance * game_.arena.scale();
   game_.robust_depth *= 2.0;
   value_options_.robust_only = true;
+  // The settings' node limit is a hard cap; a solve() that stops earlier (a snapshot, a
+  // caller's own condition) may end an iteration with the sample's spawned node, so that
+  // stopping and resuming grows the same tree as one run.
+  node_cap_ = settings_.max_nodes;
   workers_ = std::make_unique<Workers>(settings_.threads > 0 ? static_cast<int>(settings_.threads)
                                                              : tbb::task_arena::automatic);
 }
@@ -184,7 +188,11 @@ void TreePlanner::setup() {
   const int id = add_node(std::move(root));
   // Thesis algorithm 6: one subtree per first capture from the start.
   if (spawning() && nodes_[id].state.free_count() >= 3) {
-    for (std::size_t i = 0; i < nodes_[id].state.evaders.size() && !past_deadline(); ++i) {
+    for (std::size_t i = 0; i < nodes_[id].state.evaders.size() && room_for_node(); ++i) {
+      if (past_deadline()) {
+        stats_.cut_short = true;
+        break;
+      }
       Node spawn;
       if (make_spawn(id, static_cast<int>(i), spawn)) add_node(std::move(spawn));
     }
@@ -336,7 +344,10 @@ void TreePlanner::connect_sample(const Vec2& q) {
   std::size_t next = 0, steered = 0;
   const std::size_t limit = settings_.connect_candidates;
   while (next < candidates.size()) {
-    if (chosen >= 0 && past_deadline()) break;
+    if (chosen >= 0 && past_deadline()) {
+      stats_.cut_short = true;
+      break;
+    }
     std::array<Trial, kBatch> batch;
     std::size_t size = 0;
     while (next < candidates.size() && size < kBatch && (limit == 0 || steered + size < limit)) {
@@ -384,7 +395,7 @@ void TreePlanner::connect_sample(const Vec2& q) {
   const int id = add_node(std::move(node));
 
   int spawned = -1;
-  if (spawning() && nodes_[id].state.free_count() >= 3) {
+  if (spawning() && nodes_[id].state.free_count() >= 3 && room_for_node()) {
     const std::size_t before = nodes_.size();
     spawn_from(id);
     if (nodes_.size() > before) spawned = static_cast<int>(before);
@@ -449,7 +460,10 @@ void TreePlanner::rewire_near(int candidate_parent) {
   std::vector<int> near;
   neighbors_->within(nodes_[candidate_parent].state.pursuer, near_radius(), near);
   for (int m : near) {
-    if (past_deadline()) return;
+    if (past_deadline()) {
+      stats_.cut_short = true;
+      return;
+    }
     const Node& n = nodes_[m];
     const Node& p = nodes_[candidate_parent];
     if (m == candidate_parent || n.parent < 0 || n.parent == candidate_parent) continue;
@@ -604,6 +618,12 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
                           std::max(stop.seconds_limit() - offset, 0.0)));
   if (nodes_.empty()) setup();
   auto elapsed = [&] { return offset + seconds_since(clock_start); };
+  // No iteration starts within a grace period of the deadline (5% of this call's time, at
+  // most 10 ms): the one under way then normally ends before the deadline can cut it short,
+  // and a timed run stays reproducible by its node count (PlannerSummary::cut_short).
+  const double grace =
+      stop.seconds_limit() > 0.0 ? std::min(0.05 * (stop.seconds_limit() - offset), 0.01) : 0.0;
+  auto stopping_time = [&] { return elapsed() + std::max(grace, 0.0); };
   double last_report = 0.0;
   auto report = [&](bool improved) {
     if (!progress) return;
@@ -616,7 +636,7 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
     summary.termination = PlannerSummary::Termination::game_over_at_start;
     summary.message = "the game is over at the start: nothing to plan";
   } else {
-    while (!stop.reached(nodes_.size(), elapsed())) {
+    while (!stop.reached(nodes_.size(), stopping_time())) {
       const Outcome before = nodes_[best_].value.outcome;
       connect_sample(sample_position());
       if (nodes_[best_].value.outcome.better_than(before))
@@ -624,7 +644,7 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
       else if (progress && seconds_since(clock_start) - last_report >= 0.1)
         report(false);
     }
-    summary.message = stop.describe(nodes_.size(), elapsed());
+    summary.message = stop.describe(nodes_.size(), stopping_time());
     summary.termination = stop.reached(nodes_.size(), 0.0)
                               ? PlannerSummary::Termination::node_limit
                               : PlannerSummary::Termination::time_budget;

@@ -136,7 +136,7 @@ inline nlohmann::json planner_result(std::size_t evaders, int node_count = 120) 
     nlohmann::json snapshot = {
         {"stats", {{"nodes", nodes}}},      {"tree", synthetic_tree(result, nodes, 7)},
         {"waypoints", result["waypoints"]}, {"trajectory", result["trajectory"]},
-        {"captures", result["captures"]},   {"escapes", result["escapes"]},
+        {"captures", result["captures"]},   {"escape_events", result["escape_events"]},
         {"value", result["value"]}};
     snapshots.push_back(snapshot);
   }

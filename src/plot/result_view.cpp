@@ -233,9 +233,9 @@ PlanView read_plan(const Field& holder, const ScenarioView& scenario, bool need_
                              capture.at("time").number(), capture.at("point").point(),
                              capture.at("distance").number()});
   }
-  const Field escapes = holder.at("escapes");
+  const Field escapes = holder.at("escape_events");
   for (std::size_t i = 0; i < escapes.size(); ++i)
-    plan.escapes.push_back(read_evader_index(escapes.at(i), evaders));
+    plan.escapes.push_back(read_evader_index(escapes.at(i).at("evader"), evaders));
   if (holder.has("waypoints")) {
     const Field waypoints = holder.at("waypoints");
     for (std::size_t i = 0; i < waypoints.size(); ++i)

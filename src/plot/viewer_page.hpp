@@ -114,7 +114,7 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   const players = [result.trajectory.pursuer].concat(result.trajectory.evaders);
   const tStart = times[0], tEnd = times[last];
   const captures = result.captures || [];
-  const escapes = result.escapes || [];
+  const escapes = (result.escape_events || []).map((e) => e.evader);
   const waypoints = result.waypoints || [];
 
   // The palettes of the figures (src/plot/painter.cpp).

@@ -65,4 +65,14 @@ GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
   return report;
 }
 
+EscapeReason escape_reason(const Scenario& scenario, const EvaderState& evader) {
+  // The simulator stops an escaping evader on the safe circle (to within its event
+  // tolerance); an evader anywhere else was stopped by the time limit.
+  const double tolerance = 1e-6 * scenario.arena.scale();
+  return (evader.position - scenario.safe_house.center).norm() <=
+                 scenario.safe_house.radius + tolerance
+             ? EscapeReason::safe_house
+             : EscapeReason::time_limit;
+}
+
 }  // namespace sentinel
