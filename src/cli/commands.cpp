@@ -1,15 +1,18 @@
 #include "cli/commands.hpp"
 
-#include <unistd.h>
-
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
+#include <optional>
 #include <sstream>
 #include <vector>
 
+#include "cli/outputs.hpp"
 #include "cli/table.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
@@ -32,44 +35,54 @@ Scenario scenario_or_default(const std::string& path) {
   return path.empty() ? default_scenario() : load_scenario(path);
 }
 
-/// The waypoints of a file: a bare JSON list of points, or a Sentinel result with "waypoints"
-/// (then its "order", when it has one, is returned in `order` so that a plan replays as is).
-std::vector<Vec2> load_waypoints(const std::string& path, const Arena& arena,
-                                 std::vector<int>& order) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--waypoints", path, "cannot be read");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError::plain("--waypoints " + path, std::string("is not valid JSON: ") + e.what());
-  }
-  if (j.is_object() && j.contains("waypoints")) {
+/// What `simulate --waypoints FILE` flies: the points, and from a Sentinel result its own
+/// scenario and capture order, so that a plan replays as it was made.
+struct WaypointFile {
+  std::vector<nlohmann::json> points;  ///< checked against the arena once the scenario is known
+  std::optional<Scenario> scenario;
+  std::vector<int> order;
+};
+
+WaypointFile read_waypoint_file(const std::string& path) {
+  const std::string source = "--waypoints " + path;
+  nlohmann::json j = parse_json_text(read_file_text(path, "--waypoints"), source);
+  WaypointFile file;
+  if (j.is_object()) {
+    check_json_format(j, source);
+    if (!j.contains("waypoints"))
+      throw InputError::plain(source, "has no \"waypoints\" (a plan or simulation result has)");
+    if (j.contains("scenario"))
+      file.scenario = parse_scenario(j["scenario"].dump(), source + ": scenario");
     if (j.contains("order") && j["order"].is_array()) {
       for (const auto& i : j["order"])
         if (i.is_number_integer())
-          order.push_back(i.get<int>());
+          file.order.push_back(i.get<int>());
         else
-          throw InputError("--waypoints " + path + ": order", i.dump(), "must list evader indices");
+          throw InputError(source + ": order", i.dump(), "must list evader indices");
     }
     j = j["waypoints"];
   }
   if (!j.is_array())
-    throw InputError("--waypoints " + path, j.dump().substr(0, 60),
-                     "must be a JSON list of points [x, y]");
-  std::vector<Vec2> points;
-  for (std::size_t i = 0; i < j.size(); ++i) {
+    throw InputError(source, j.dump().substr(0, 60),
+                     "must be a JSON list of points [x, y], or a Sentinel result");
+  file.points.assign(j.begin(), j.end());
+  return file;
+}
+
+std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string field = "waypoints[" + std::to_string(i) + "]";
-    const auto& w = j[i];
+    const auto& w = points[i];
     if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number())
       throw InputError(field, w.dump(), "must be a point [x, y] of two numbers");
     const Vec2 x{w[0].get<double>(), w[1].get<double>()};
     // Points a hair outside (rounding in a written plan) are within the capture tolerance.
     if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !arena.contains(x, 1e-9 * arena.scale()))
       throw InputError(field, format_point(x), "must be a finite point inside the arena");
-    points.push_back({std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)});
+    out.push_back({std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)});
   }
-  return points;
+  return out;
 }
 
 std::vector<int> parse_order(const std::string& text) {
@@ -78,14 +91,14 @@ std::vector<int> parse_order(const std::string& text) {
   return {items.begin(), items.end()};
 }
 
-void print_report(std::ostream& out, const GameReport& report) {
+void print_report(std::ostream& out, const Scenario& scenario, const GameReport& report) {
   out << "value: " << report.value.escapes << " escape" << (report.value.escapes == 1 ? "" : "s");
   if (std::isfinite(report.value.distance))
     out << ", closest capture distance " << fixed(report.value.distance, 5) << " m";
   out << "\norder: ";
   for (std::size_t j = 0; j < report.order.size(); ++j) out << (j ? ", " : "") << report.order[j];
   out << order_note(report) << "\n\n";
-  print_events(out, report);
+  print_events(out, scenario, report);
 }
 
 void add_check(CLI::App& app) {
@@ -95,7 +108,6 @@ void add_check(CLI::App& app) {
   commands().push_back(
       {cmd, [] {
          const Scenario sc = load_scenario(path);
-         const std::vector<std::string> warnings = validate(sc);
          std::ostringstream out;
          out << "scenario " << path << ": valid\n"
              << "arena      " << format_number(sc.arena.width) << " x "
@@ -111,8 +123,8 @@ void add_check(CLI::App& app) {
            out << "  evader " << i << " at " << format_point(sc.evaders.positions[i]) << "\n";
          out << "simulation step " << format_number(sc.simulation.time_step) << " s, time limit "
              << format_number(sc.simulation.time_limit) << " s\n";
-         for (const std::string& w : warnings) out << "warning: " << w << "\n";
          std::cout << out.str();
+         print_warnings(validate(sc));
          return 0;
        }});
 }
@@ -122,17 +134,21 @@ void add_value(CLI::App& app) {
   static std::string path, out_path;
   static bool json = false;
   cmd->add_option("scenario", path, "Scenario file (the built-in one when left out)");
-  cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
+  cmd->add_flag("--json", json, "Print JSON (docs/json.md)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back({cmd, [] {
+                          Outputs outputs;
+                          outputs.claim("--out", out_path);
                           const Scenario sc = scenario_or_default(path);
                           const GameReport report = play(sc, {});
                           std::ostringstream out;
                           if (json)
-                            out << report_to_json(sc, report).dump() << "\n";
+                            out << report_to_json(sc, report, "value").dump() << "\n";
                           else
-                            print_report(out, report);
-                          write_output(out_path, out.str());
+                            print_report(out, sc, report);
+                          outputs.set_text("--out", out.str());
+                          outputs.commit();
+                          print_warnings(report_warnings(sc, report));
                           return 0;
                         }});
 }
@@ -141,43 +157,75 @@ void add_simulate(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "simulate", "Fly waypoints, then the one-by-one policy in the given (or best) order");
   static std::string path, waypoints_path, order_text, out_path;
-  static bool json = false;
-  cmd->add_option("scenario", path, "Scenario file (the built-in one when left out)");
+  static bool json = false, override_scenario = false;
+  cmd->add_option("scenario", path,
+                  "Scenario file (default: the --waypoints file's own scenario, else the "
+                  "built-in one)");
   cmd->add_option("--waypoints", waypoints_path,
-                  "JSON list of [x, y] (or a Sentinel plan with \"waypoints\")")
+                  "JSON list of [x, y], or a Sentinel result (plan or simulate --json): then its "
+                  "own scenario and order are replayed")
       ->required();
   static bool order_given = false;
   cmd->add_option("--order", order_text,
                   "Capture order, e.g. 1,0 (every evader once; default: the --waypoints "
                   "file's own \"order\", else the best order)")
       ->each([](const std::string&) { order_given = true; });
-  cmd->add_flag("--json", json, "Print JSON (value, order, captures, escapes, trajectory)");
+  cmd->add_flag("--scenario-override", override_scenario,
+                "Fly a result's waypoints on the SCENARIO given instead of the result's own");
+  cmd->add_flag("--json", json, "Print JSON (docs/json.md)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
-  commands().push_back({cmd, [] {
-                          const Scenario sc = scenario_or_default(path);
-                          std::vector<int> order;
-                          const std::vector<Vec2> waypoints =
-                              load_waypoints(waypoints_path, sc.arena, order);
-                          if (order_given) {
-                            order = parse_order(order_text);
-                            validate_order(order, sc.evader_count(), "--order");
-                          } else if (!order.empty()) {
-                            validate_order(order, sc.evader_count(), "--waypoints order");
-                          }
-                          const GameReport report = play(sc, waypoints, order);
-                          std::ostringstream out;
-                          if (json) {
-                            nlohmann::json j = report_to_json(sc, report);
-                            j["waypoints"] = nlohmann::json::array();
-                            for (const Vec2& w : waypoints)
-                              j["waypoints"].push_back({w.x(), w.y()});
-                            out << j.dump() << "\n";
-                          } else {
-                            print_report(out, report);
-                          }
-                          write_output(out_path, out.str());
-                          return 0;
-                        }});
+  commands().push_back(
+      {cmd, [] {
+         Outputs outputs;
+         outputs.claim("--out", out_path);
+         if (override_scenario && path.empty())
+           throw InputError("--scenario-override", "given",
+                            "needs a SCENARIO argument to fly the waypoints on");
+         const WaypointFile file = read_waypoint_file(waypoints_path);
+         Scenario sc;
+         std::string used;
+         if (!path.empty()) {
+           sc = load_scenario(path);
+           used = path;
+           if (file.scenario && !override_scenario &&
+               scenario_to_json(sc) != scenario_to_json(*file.scenario))
+             throw InputError("scenario", path,
+                              "differs from the scenario of --waypoints " + waypoints_path +
+                                  " (the one it was made for); leave SCENARIO out to replay "
+                                  "it as made, or add --scenario-override to fly its "
+                                  "waypoints on " +
+                                  path);
+         } else if (file.scenario) {
+           sc = *file.scenario;
+           used = "the one in " + waypoints_path;
+         } else {
+           sc = default_scenario();
+           used = "built-in";
+         }
+         const std::vector<Vec2> waypoints = checked_waypoints(file.points, sc.arena);
+         std::vector<int> order = file.order;
+         if (order_given) {
+           order = parse_order(order_text);
+           validate_order(order, sc.evader_count(), "--order");
+         } else if (!order.empty()) {
+           validate_order(order, sc.evader_count(), "--waypoints order");
+         }
+         const GameReport report = play(sc, waypoints, order);
+         std::ostringstream out;
+         if (json) {
+           nlohmann::json j = report_to_json(sc, report, "simulation");
+           j["waypoints"] = nlohmann::json::array();
+           for (const Vec2& w : waypoints) j["waypoints"].push_back({w.x(), w.y()});
+           out << j.dump() << "\n";
+         } else {
+           out << "scenario: " << used << "\n";
+           print_report(out, sc, report);
+         }
+         outputs.set_text("--out", out.str());
+         outputs.commit();
+         print_warnings(report_warnings(sc, report));
+         return 0;
+       }});
 }
 
 }  // namespace
@@ -206,7 +254,7 @@ std::string order_note(const GameReport& report) {
                        : " (best order found by the anytime search; not proven optimal)";
 }
 
-void print_events(std::ostream& out, const GameReport& report) {
+void print_events(std::ostream& out, const Scenario& scenario, const GameReport& report) {
   Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
   for (const CaptureEvent& c : report.captures)
     table.add({std::to_string(c.evader), "capture", fixed(c.time, 4),
@@ -214,47 +262,52 @@ void print_events(std::ostream& out, const GameReport& report) {
                fixed(c.distance, 5)});
   for (int i : report.escapes) {
     const EvaderState& ev = report.final_state.evaders[i];
-    table.add({std::to_string(i), "escape", fixed(ev.event_time, 4),
+    // Still free when the time limit ended the game: counted as an escape (docs/model.md §2),
+    // but it is nowhere near the safe house, and the table says so.
+    const bool timed_out = escape_reason(scenario, ev) == EscapeReason::time_limit;
+    table.add({std::to_string(i), timed_out ? "time limit" : "escape", fixed(ev.event_time, 4),
                "(" + fixed(ev.position.x(), 4) + ", " + fixed(ev.position.y(), 4) + ")", "-"});
   }
   table.print(out);
-  for (const CaptureEvent& c : report.captures)
-    if (c.knife_edge)
-      out << "warning: evader " << c.evader
-          << " is caught on an open-loop leg that comes no closer than the capture radius "
-             "allows by a hair (a knife-edge): the continuous game may not have this capture "
-             "(docs/model.md, \"Knife-edge captures\")\n";
 }
 
-void write_output(const std::string& path, const std::string& text) {
-  if (path.empty() || path == "-") {
-    std::cout << text << std::flush;
-    return;
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "sentinel: warning: " << w << "\n";
+}
+
+std::string read_file_text(const std::string& path, const std::string& flag) {
+  std::string text;
+  if (path == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    return text;
   }
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::string name = ".";  // built up piece by piece: GCC 12 -Wrestrict misfires on "." + string
-  name += target.filename().string();
-  name += ".tmp";
-  name += std::to_string(getpid());
-  const fs::path temporary = target.parent_path() / name;
   std::error_code error;
-  if (fs::is_directory(target, error))
-    throw InputError("--out", path, "is a directory, not a file");
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out)
-      throw InputError("--out", path, "cannot be written (no such directory, or no permission)");
-    out << text;
-    if (!out) {
-      fs::remove(temporary, error);
-      throw InputError("--out", path, "cannot be written");
-    }
-  }
-  fs::rename(temporary, target, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw InputError("--out", path, "cannot be written: " + error.message());
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(flag, path, "cannot be read: it is a directory");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw InputError(
+        flag, path,
+        std::string("cannot be read: ") + (errno ? std::strerror(errno) : "cannot open the file"));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann's text starts "[json.exception.parse_error.101] parse error at line 1, column
+    // 2: ..."; the user needs the place and the reason only.
+    std::string reason = e.what();
+    const std::size_t at = reason.find("parse error at ");
+    if (at != std::string::npos)
+      reason = reason.substr(at + 15);
+    else if (const std::size_t bracket = reason.find("] "); bracket != std::string::npos)
+      reason = reason.substr(bracket + 2);
+    throw InputError::plain(source, "is not valid JSON: " + reason);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <string>
+
 #include "sentinel/report.hpp"
 
 namespace sentinel::cli {
@@ -21,27 +22,27 @@ int run_selected(CLI::App& app);
 std::vector<std::size_t> parse_index_list(const std::string& text, const std::string& field,
                                           const std::string& rule);
 
-/// The table of captures and escapes (evader, event, time, point, distance), and a warning
-/// for every knife-edge capture.
-void print_events(std::ostream& out, const GameReport& report);
+/// The table of captures and escapes (evader, event, time, point, distance); an evader still
+/// free at the time limit is listed as "time limit".
+void print_events(std::ostream& out, const Scenario& scenario, const GameReport& report);
+/// Each warning on stderr, as "sentinel: warning: ...".
+void print_warnings(const std::vector<std::string>& warnings);
 /// " (proven best of all orders)" or the anytime search's caveat, when V chose the order.
 std::string order_note(const GameReport& report);
 
-/// Writes `text` to `path` all at once (a temporary file renamed into place), or to stdout
-/// when path is empty or "-": nothing is ever half-written.
-void write_output(const std::string& path, const std::string& text);
+/// The whole text of the file `path` ("-": standard input) that `flag` names; InputError with
+/// the reason (no such file, permission denied, a directory) when it cannot be read.
+std::string read_file_text(const std::string& path, const std::string& flag);
+/// Parses JSON; InputError naming `source` with the line, column and reason when it is not.
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
 }  // namespace sentinel::cli
 
 namespace sentinel::cli {
 /// `sentinel plan` (cli/plan_command.cpp).
 void register_plan_command(CLI::App& app);
-/// Refuses a --figure path without .svg/.png/.pdf or an unknown --kind, before any work.
-void check_figure_options(const std::string& figure, const std::string& kind,
-                          const std::string& html);
-/// Draws `result` to --figure (as --kind) and writes the viewer to --html, when given.
-void render_requested_figures(const nlohmann::json& result, const std::string& figure,
-                              const std::string& kind, const std::string& html);
+/// Refuses a figure path (named by `flag`) that does not end in .svg, .png or .pdf.
+void check_figure_path(const std::string& flag, const std::string& path);
 /// `sentinel plot` (cli/plot_command.cpp).
 void register_plot_command(CLI::App& app);
 /// Registers a subcommand's runner; `run_selected` calls it when `app` was parsed.

@@ -3,26 +3,29 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/flags.hpp"
+#include "cli/outputs.hpp"
 #include "cli/table.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
+#include "sentinel/plot.hpp"
 
 namespace sentinel::cli {
 namespace {
 
+/// The flags as typed: numbers are converted (and refused) by the tool, not by CLI11, so that
+/// an error names the flag, its value and the rule. Empty: not given, the default applies.
 struct PlanOptions {
-  std::string scenario, out, rewire = "subtree", snapshots, figure, kind, html;
-  std::size_t nodes = 1000;
-  double time_budget = 0.0, min_spacing = 0.0, gamma = 0.0, epsilon = 1.0;
-  std::uint64_t seed = 1;
+  std::string scenario, out, rewire, snapshots, figure, kind, html;
+  std::string nodes, time_budget, seed, min_spacing, gamma, epsilon, connect_candidates,
+      rewire_lateness, threads;
   bool json = false, tree = false, progress = false;
-  std::size_t connect_candidates = PlannerSettings{}.connect_candidates;
-  double rewire_lateness = PlannerSettings{}.rewire_lateness;
-  std::size_t threads = PlannerSettings{}.threads;
 };
 
 std::vector<std::size_t> parse_counts(const std::string& text) {
@@ -32,6 +35,109 @@ std::vector<std::size_t> parse_counts(const std::string& text) {
     if (counts[j] == 0 || (j > 0 && counts[j] <= counts[j - 1]))
       throw InputError("--snapshots", text, rule);
   return counts;
+}
+
+/// The planner's own field names (PlannerSettings::validate) and the flags that set them.
+constexpr std::pair<const char*, const char*> kSettingFlags[] = {
+    {"planner.max_nodes", "--nodes"},
+    {"planner.time_budget", "--time-budget"},
+    {"planner.seed", "--seed"},
+    {"planner.min_spacing", "--min-spacing"},
+    {"planner.gamma", "--gamma"},
+    {"planner.choose_type_epsilon", "--epsilon"},
+    {"planner.connect_candidates", "--connect-candidates"},
+    {"planner.rewire_lateness", "--rewire-lateness"},
+    {"planner.threads", "--threads"},
+};
+
+/// The library names its own fields; on the command line the user typed flags.
+InputError in_flag_terms(const InputError& e) {
+  std::string field = e.field(), rule = e.rule();
+  for (const auto& [name, flag] : kSettingFlags) {
+    if (field == name) field = flag;
+    for (std::size_t at; (at = rule.find(name)) != std::string::npos;)
+      rule.replace(at, std::string(name).size(), flag);
+  }
+  return InputError(field, e.value(), rule);
+}
+
+PlannerSettings settings_from(const PlanOptions& o) {
+  PlannerSettings s;  // every default is the library's own
+  if (!o.nodes.empty())
+    s.max_nodes = parse_whole("--nodes", o.nodes, 0, 10'000'000);
+  else if (!o.time_budget.empty())
+    s.max_nodes = 0;  // a time budget alone means "plan for that long"
+  if (!o.time_budget.empty()) s.time_budget = parse_real("--time-budget", o.time_budget, {});
+  if (s.max_nodes == 0 && s.time_budget == 0.0)
+    throw InputError(o.nodes.empty() ? "--time-budget" : "--nodes",
+                     o.nodes.empty() ? o.time_budget : o.nodes,
+                     "a run needs a node limit (--nodes N), a time budget (--time-budget S), or "
+                     "both");
+  if (!o.seed.empty())
+    s.seed = parse_whole("--seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max());
+  if (!o.min_spacing.empty()) s.min_spacing = parse_real("--min-spacing", o.min_spacing, {});
+  if (!o.gamma.empty()) s.gamma = parse_real("--gamma", o.gamma, {});
+  if (!o.epsilon.empty()) s.choose_type_epsilon = parse_real("--epsilon", o.epsilon, {0.0, false});
+  if (!o.rewire.empty()) {
+    if (o.rewire != "subtree" && o.rewire != "node")
+      throw InputError("--rewire", o.rewire, "must be subtree or node");
+    s.rewire_rule = o.rewire == "node" ? RewireRule::node : RewireRule::subtree;
+  }
+  if (!o.connect_candidates.empty())
+    s.connect_candidates = parse_whole("--connect-candidates", o.connect_candidates, 0, 1'000'000);
+  if (!o.rewire_lateness.empty())
+    s.rewire_lateness = parse_real("--rewire-lateness", o.rewire_lateness, {0.0, true, true});
+  if (!o.threads.empty()) s.threads = parse_whole("--threads", o.threads, 0, 1024);
+  try {
+    s.validate();
+  } catch (const InputError& e) {
+    throw in_flag_terms(e);
+  }
+  return s;
+}
+
+/// What `plan` will draw, checked against the other flags before any work.
+FigureKind figure_kind_of(const PlanOptions& o) {
+  if (o.kind.empty()) return o.tree ? FigureKind::tree : FigureKind::plan;
+  const FigureKind kind = parse_figure_kind(o.kind, "--kind");
+  switch (kind) {
+    case FigureKind::tree:
+      if (!o.tree) throw InputError("--kind", o.kind, "draws the tree: add --tree");
+      break;
+    case FigureKind::progression:
+      if (o.snapshots.empty())
+        throw InputError("--kind", o.kind,
+                         "draws the plan at several node counts: add --snapshots, e.g. "
+                         "--snapshots 80,200,400");
+      break;
+    case FigureKind::comparison:
+      throw InputError("--kind", o.kind,
+                       "compares two results; plan draws its own only. Save both with --json "
+                       "--out, then: sentinel plot A.json --compare B.json -o FIG");
+    default:
+      break;
+  }
+  return kind;
+}
+
+/// Refuses flags that would otherwise do nothing, with what to do instead.
+void check_flag_uses(const PlanOptions& o, const std::vector<std::size_t>& snapshots,
+                     const PlannerSettings& settings) {
+  const bool has_result_output = o.json || !o.figure.empty() || !o.html.empty();
+  if (o.tree && !has_result_output)
+    throw InputError("--tree", "given",
+                     "only adds the tree to --json, --figure or --html; give one of them");
+  if (!o.snapshots.empty() && !has_result_output)
+    throw InputError("--snapshots", o.snapshots,
+                     "only adds snapshots to --json, --figure (--kind progression) or --html; "
+                     "give one of them");
+  if (!o.kind.empty() && o.figure.empty())
+    throw InputError("--kind", o.kind, "only applies to --figure FILE; give one");
+  if (settings.max_nodes > 0 && !snapshots.empty() && snapshots.back() > settings.max_nodes)
+    throw InputError("--snapshots", o.snapshots,
+                     "asks for " + std::to_string(snapshots.back()) + " nodes, more than the " +
+                         std::to_string(settings.max_nodes) +
+                         " the run will grow (--nodes); every count must be at most that");
 }
 
 std::string outcome_text(const Outcome& o) {
@@ -45,8 +151,11 @@ class ProgressBar {
  public:
   ProgressBar(std::size_t nodes, double budget)
       : nodes_(nodes), budget_(budget), enabled_(isatty(STDERR_FILENO)) {}
-  ~ProgressBar() {
+  ~ProgressBar() { clear(); }
+  /// Erases the bar, so that what follows starts on a clean line.
+  void clear() {
     if (shown_) std::cerr << "\r\033[K" << std::flush;
+    shown_ = false;
   }
   void update(const PlannerProgress& p) {
     if (!enabled_ || p.seconds < 1.0) return;
@@ -68,25 +177,23 @@ class ProgressBar {
 };
 
 int run_plan(const PlanOptions& o) {
-  const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
-  PlannerSettings settings;
-  settings.max_nodes = o.nodes;
-  settings.time_budget = o.time_budget;
-  settings.seed = o.seed;
-  settings.min_spacing = o.min_spacing;
-  settings.gamma = o.gamma;
-  settings.choose_type_epsilon = o.epsilon;
-  settings.rewire_rule = o.rewire == "node" ? RewireRule::node : RewireRule::subtree;
-  settings.connect_candidates = o.connect_candidates;
-  settings.rewire_lateness = o.rewire_lateness;
-  settings.threads = o.threads;
-  settings.validate();
+  // Every flag and every output path is checked before the run, which may take long.
+  const PlannerSettings settings = settings_from(o);
   const std::vector<std::size_t> snapshots =
       o.snapshots.empty() ? std::vector<std::size_t>{} : parse_counts(o.snapshots);
-  check_figure_options(o.figure, o.kind, o.html);
+  check_flag_uses(o, snapshots, settings);
+  FigureOptions figure_options;
+  if (!o.figure.empty()) {
+    check_figure_path("--figure", o.figure);
+    figure_options.kind = figure_kind_of(o);
+    figure_options.output_field = "--figure";
+  }
+  Outputs outputs;
+  outputs.claim("--out", o.out);
+  if (!o.figure.empty()) outputs.claim("--figure", o.figure);
+  if (!o.html.empty()) outputs.claim("--html", o.html);
+  const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
 
-  std::ostringstream progress_lines;
-  if (o.progress) progress_lines << "progress (best value as the tree grows)\n";
   Table progress_table({"nodes", "seconds", "escapes", "distance (m)"});
   ProgressBar bar(settings.max_nodes, settings.time_budget);
   const Plan result = plan(
@@ -99,26 +206,42 @@ int run_plan(const PlanOptions& o) {
                               std::isfinite(p.best.distance) ? fixed(p.best.distance, 6) : "-"});
       },
       snapshots);
+  bar.clear();  // before anything else is printed
 
-  const nlohmann::json j = plan_to_json(sc, result, o.tree || !snapshots.empty());
+  nlohmann::json j = plan_to_json(sc, result, o.tree || !snapshots.empty());
+  // A time budget may end the run before a requested snapshot: say so rather than drop it.
+  for (std::size_t k = result.snapshots.size(); k < snapshots.size(); ++k)
+    j["warnings"].push_back("--snapshots " + std::to_string(snapshots[k]) +
+                            ": not taken, the run stopped at " +
+                            std::to_string(result.summary.nodes) + " nodes");
+  std::ostringstream progress_text;
+  if (o.progress) {
+    progress_text << "progress (best value as the tree grows)\n";
+    progress_table.print(progress_text);
+  }
   std::ostringstream out;
   if (o.json) {
     out << j.dump() << "\n";
   } else {
-    if (o.progress) {
-      progress_table.print(progress_lines);
-      out << progress_lines.str() << "\n";
-    }
+    if (o.progress) out << progress_text.str() << "\n";
     const GameReport& r = result.report;
     out << "plan: " << outcome_text(r.value) << "\n";
     out << "order: ";
     for (std::size_t k = 0; k < r.order.size(); ++k) out << (k ? ", " : "") << r.order[k];
     out << order_note(r) << "\nwaypoints: " << result.waypoints.size() << "\n\n";
-    print_events(out, r);
+    print_events(out, sc, r);
     out << "\n" << result.summary.brief_report() << "\n";
   }
-  render_requested_figures(j, o.figure, o.kind, o.html);
-  write_output(o.out, out.str());
+  outputs.set_text("--out", out.str());
+  if (!o.figure.empty())
+    outputs.write_file("--figure", [&](const std::string& temporary) {
+      render_figure(j, temporary, figure_options);
+    });
+  if (!o.html.empty()) outputs.set_text("--html", viewer_html(j));
+  outputs.commit();
+  // With --json the standard output is the JSON; the progress table goes to stderr.
+  if (o.progress && o.json) std::cerr << progress_text.str();
+  print_warnings(j["warnings"].get<std::vector<std::string>>());
   return 0;
 }
 
@@ -126,39 +249,60 @@ int run_plan(const PlanOptions& o) {
 
 void register_plan_command(CLI::App& app) {
   static PlanOptions o;
+  const PlannerSettings d;  // the help states the library's own defaults
+  const auto fallback = [](const std::string& text) { return " (default: " + text + ")"; };
   auto* cmd = app.add_subcommand(
       "plan", "Plan the pursuer's trajectory with the anytime tree planner (docs/planner.md)");
   cmd->add_option("scenario", o.scenario, "Scenario file (the built-in one when left out)");
-  cmd->add_option("--nodes", o.nodes, "Stop at this many tree nodes (0: no node limit)")
-      ->capture_default_str();
-  cmd->add_option("--time-budget", o.time_budget, "Stop after this many seconds (0: none)")
-      ->capture_default_str();
-  cmd->add_option("--seed", o.seed, "Seed of every random choice")->capture_default_str();
+  cmd->add_option("--nodes", o.nodes,
+                  "Stop at this many tree nodes (0: no node limit)" +
+                      fallback(std::to_string(d.max_nodes) + ", or none with --time-budget alone"))
+      ->type_name("N");
+  cmd->add_option("--time-budget", o.time_budget,
+                  "Stop after this many seconds (0: none). Alone, the run takes that long; a "
+                  "timed run is not reproducible, but --nodes (its JSON stats.nodes) --seed is")
+      ->type_name("S");
+  cmd->add_option("--seed", o.seed,
+                  "Seed of every random choice" + fallback(std::to_string(d.seed)))
+      ->type_name("N");
   cmd->add_option("--min-spacing", o.min_spacing,
-                  "Minimum sample spacing, m (0: automatic, shrinking as the tree grows)")
-      ->capture_default_str();
-  cmd->add_option("--gamma", o.gamma, "Near radius factor γ of γ·sqrt(log n / n), m (0: automatic)")
-      ->capture_default_str();
-  cmd->add_option("--epsilon", o.epsilon, "ε of ChooseType (thesis eq. 4.4)")
-      ->capture_default_str();
-  cmd->add_option("--rewire", o.rewire, "Rewire rule: subtree (thesis §4.4.2) or node (§4.3.4)")
-      ->check(CLI::IsMember({"subtree", "node"}))
-      ->capture_default_str();
+                  "Minimum sample spacing, m (0: automatic, shrinking as the tree grows)" +
+                      fallback(format_number(d.min_spacing)))
+      ->type_name("M");
+  cmd->add_option("--gamma", o.gamma,
+                  "Near radius factor γ of γ·sqrt(log n / n), m (0: automatic)" +
+                      fallback(format_number(d.gamma)))
+      ->type_name("M");
+  cmd->add_option(
+         "--epsilon", o.epsilon,
+         "ε of ChooseType (thesis eq. 4.4), > 0" + fallback(format_number(d.choose_type_epsilon)))
+      ->type_name("X");
+  cmd->add_option("--rewire", o.rewire,
+                  "Rewire rule: subtree (thesis §4.4.2) or node (§4.3.4)" +
+                      fallback(d.rewire_rule == RewireRule::node ? "node" : "subtree"))
+      ->type_name("RULE");
   cmd->add_option("--connect-candidates", o.connect_candidates,
                   "Candidate parents steered per sample, earliest arrival first (0: all, as the "
-                  "thesis)")
-      ->capture_default_str();
+                  "thesis)" +
+                      fallback(std::to_string(d.connect_candidates)))
+      ->type_name("N");
   cmd->add_option("--rewire-lateness", o.rewire_lateness,
                   "Rewire only where the new parent arrives at most this many seconds later "
-                  "(inf: always, as the thesis)")
-      ->capture_default_str();
-  cmd->add_option("--threads", o.threads, "Threads to use (0: every core; the plan is the same)")
-      ->capture_default_str();
-  cmd->add_flag("--json", o.json, "Print the plan as JSON");
-  cmd->add_flag("--tree", o.tree, "Include every tree node in the JSON (and draw it in --figure)");
+                  "(inf: always, as the thesis)" +
+                      fallback(format_number(d.rewire_lateness)))
+      ->type_name("S");
+  cmd->add_option("--threads", o.threads,
+                  "Threads to use (0: every core; the plan is the same)" +
+                      fallback(std::to_string(d.threads)))
+      ->type_name("N");
+  cmd->add_flag("--json", o.json, "Print the plan as JSON (docs/json.md)");
+  cmd->add_flag("--tree", o.tree,
+                "Include every tree node in the JSON and the viewer (and draw it in --figure)");
   cmd->add_option("--snapshots", o.snapshots,
-                  "Also record the plan at these node counts, e.g. 80,200,280,400");
-  cmd->add_flag("--progress", o.progress, "Print the best value against nodes and time");
+                  "Also record the plan at these node counts, e.g. 80,200,280,400 (for --json, "
+                  "--figure --kind progression, --html)");
+  cmd->add_flag("--progress", o.progress,
+                "Print the best value against nodes and time (on stderr with --json)");
   cmd->add_option("--out", o.out, "Write to this file instead of standard output");
   cmd->add_option("--figure", o.figure, "Draw the plan to this file (.svg, .png or .pdf)");
   cmd->add_option("--kind", o.kind,

@@ -1,61 +1,69 @@
 // `sentinel plot RESULT.json -o FIG.(svg|png|pdf) [--kind ...] [--compare OTHER.json]
 //  [--width PX] [--height PX] [--html run.html]`: figures and the HTML replay of a result.
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
+#include <utility>
 
 #include "cli/commands.hpp"
+#include "cli/flags.hpp"
+#include "cli/outputs.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
+#include "sentinel/report.hpp"
 
 namespace sentinel::cli {
 namespace {
 
-/// Reads a result JSON from `path` ("-": standard input, so that `sentinel value --json |
+/// Reads a Sentinel result from `path` ("-": standard input, so that `sentinel value --json |
 /// sentinel plot - -o fig.png` works).
 nlohmann::json read_result(const std::string& path, const std::string& field) {
-  std::string text;
-  if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(field, path, "cannot be read");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    text = buffer.str();
-  }
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError::plain(field + " " + path, std::string("is not valid JSON: ") + e.what());
-  }
+  const std::string source = field + " " + path;
+  nlohmann::json j = parse_json_text(read_file_text(path, field), source);
+  check_json_format(j, source);
+  return j;
 }
 
 struct PlotArguments {
   std::string result_path, figure_path, kind, compare_path, html_path, label, compare_label;
-  int width = 0, height = 0;
+  std::string width, height;  ///< as typed (converted by the tool: see cli/flags.hpp)
 };
 
 int run_plot(const PlotArguments& args) {
   if (args.figure_path.empty() && args.html_path.empty())
     throw InputError("-o", "missing",
                      "give a figure file (-o FIG.svg|png|pdf), --html FILE, or both");
-  const nlohmann::json result = read_result(args.result_path, "result");
+  // Every flag and path is checked before anything is read or drawn.
+  FigureOptions options;
+  options.output_field = "-o";
+  options.label = args.label;
+  options.compare_label = args.compare_label;
+  if (!args.width.empty())
+    options.width = static_cast<int>(parse_whole("--width", args.width, 16, 20000));
+  if (!args.height.empty())
+    options.height = static_cast<int>(parse_whole("--height", args.height, 16, 20000));
+  if (args.figure_path.empty()) {
+    for (const auto& [flag, value] :
+         {std::pair<const char*, const std::string&>{"--kind", args.kind},
+          {"--compare", args.compare_path},
+          {"--width", args.width},
+          {"--height", args.height},
+          {"--label", args.label},
+          {"--compare-label", args.compare_label}})
+      if (!value.empty()) throw InputError(flag, value, "only applies to a figure (-o FIG)");
+  } else {
+    check_figure_path("-o", args.figure_path);
+    if (!args.kind.empty()) options.kind = parse_figure_kind(args.kind, "--kind");
+  }
+  Outputs outputs;
+  if (!args.figure_path.empty()) outputs.claim("-o", args.figure_path);
+  if (!args.html_path.empty()) outputs.claim("--html", args.html_path);
 
+  const nlohmann::json result = read_result(args.result_path, "result");
+  std::ostringstream report;
   if (!args.figure_path.empty()) {
-    FigureOptions options;
-    options.output_field = "-o";
-    options.width = args.width;
-    options.height = args.height;
-    options.label = args.label;
-    options.compare_label = args.compare_label;
-    if (!args.kind.empty())
-      options.kind = parse_figure_kind(args.kind, "--kind");
-    else if (!args.compare_path.empty())
-      options.kind = FigureKind::comparison;
-    else
-      options.kind = default_figure_kind(result);
+    if (args.kind.empty())
+      options.kind =
+          args.compare_path.empty() ? default_figure_kind(result) : FigureKind::comparison;
     nlohmann::json other;
     if (options.kind == FigureKind::comparison) {
       if (args.compare_path.empty())
@@ -67,14 +75,17 @@ int run_plot(const PlotArguments& args) {
                        "only applies to --kind comparison, not --kind " +
                            std::string(figure_kind_name(options.kind)));
     }
-    render_figure(result, args.figure_path, options);
-    std::cout << "wrote " << args.figure_path << " (" << figure_kind_name(options.kind)
-              << " figure)\n";
+    outputs.write_file(
+        "-o", [&](const std::string& temporary) { render_figure(result, temporary, options); });
+    report << "wrote " << args.figure_path << " (" << figure_kind_name(options.kind)
+           << " figure)\n";
   }
   if (!args.html_path.empty()) {
-    write_output(args.html_path, viewer_html(result));
-    std::cout << "wrote " << args.html_path << " (viewer)\n";
+    outputs.set_text("--html", viewer_html(result));
+    report << "wrote " << args.html_path << " (viewer)\n";
   }
+  outputs.commit();
+  std::cout << report.str();
   return 0;
 }
 

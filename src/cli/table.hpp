@@ -22,9 +22,12 @@ class Table {
     std::vector<std::size_t> width(rows_.front().size(), 0);
     for (const auto& row : rows_)
       for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    // Columns are padded to line up; the last one is not, so that no row ends in spaces.
     for (const auto& row : rows_) {
-      for (std::size_t c = 0; c < row.size(); ++c)
-        out << row[c] << std::string(width[c] - row[c].size() + (c + 1 < row.size() ? 2 : 0), ' ');
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        out << row[c];
+        if (c + 1 < row.size()) out << std::string(width[c] - row[c].size() + 2, ' ');
+      }
       out << "\n";
     }
   }

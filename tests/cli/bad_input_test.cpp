@@ -88,7 +88,7 @@ class CliTest : public testing::Test {
     EXPECT_EQ(r.err.find("terminate called"), std::string::npos);
     EXPECT_FALSE(fs::exists(out_path())) << "--out file was created";
     for (const auto& entry : fs::directory_iterator(dir_))
-      EXPECT_EQ(entry.path().filename().string().find(".out.txt"), std::string::npos)
+      EXPECT_EQ(entry.path().filename().string().rfind(".sentinel-", 0), std::string::npos)
           << "temporary output left behind: " << entry.path();
   }
 
@@ -469,15 +469,21 @@ TEST_P(BadWaypointsTest, ExitsTwoNamingTheWaypoint) {
 
 INSTANTIATE_TEST_SUITE_P(
     Waypoints, BadWaypointsTest,
-    testing::Values(BadWaypoints{"OutsideRight", "[[1.0, 1.0], [5.5, 2.0]]", "waypoints[1]", "5.5"},
-                    BadWaypoints{"OutsideBelow", "[[1.0, -0.25]]", "waypoints[0]", "-0.25"},
-                    BadWaypoints{"OutsideInPlan", R"({"waypoints": [[1.0, 1.0], [2.0, 7.5]]})",
-                                 "waypoints[1]", "7.5"},
-                    BadWaypoints{"ThreeCoordinates", "[[1.0, 1.0, 0.75]]", "waypoints[0]", "0.75"},
-                    BadWaypoints{"NotNumbers", R"([["abc", 1.0]])", "waypoints[0]", "abc"},
-                    BadWaypoints{"NotAList", R"({"points": [[1.0, 1.0]]})", "--waypoints", ""},
-                    BadWaypoints{"MalformedJson", "[[1.0, 1.0]", "--waypoints",
-                                 "bad_waypoints.json"}),
+    testing::Values(
+        BadWaypoints{"OutsideRight", "[[1.0, 1.0], [5.5, 2.0]]", "waypoints[1]", "5.5"},
+        BadWaypoints{"OutsideBelow", "[[1.0, -0.25]]", "waypoints[0]", "-0.25"},
+        BadWaypoints{"OutsideInPlan",
+                     R"({"format": "sentinel/1", "waypoints": [[1.0, 1.0], [2.0, 7.5]]})",
+                     "waypoints[1]", "7.5"},
+        BadWaypoints{"ObjectWithoutFormat", R"({"waypoints": [[1.0, 1.0]]})", "--waypoints",
+                     "format"},
+        BadWaypoints{"OtherFormatVersion",
+                     R"({"format": "sentinel/99", "waypoints": [[1.0, 1.0]]})", "format",
+                     "sentinel/99"},
+        BadWaypoints{"ThreeCoordinates", "[[1.0, 1.0, 0.75]]", "waypoints[0]", "0.75"},
+        BadWaypoints{"NotNumbers", R"([["abc", 1.0]])", "waypoints[0]", "abc"},
+        BadWaypoints{"NotAList", R"({"points": [[1.0, 1.0]]})", "--waypoints", ""},
+        BadWaypoints{"MalformedJson", "[[1.0, 1.0]", "--waypoints", "bad_waypoints.json"}),
     [](const testing::TestParamInfo<BadWaypoints>& info) { return info.param.name; });
 
 struct BadOrder {
@@ -607,7 +613,9 @@ void expect_result_json(const std::string& text) {
   ASSERT_TRUE(j.contains("order"));
   EXPECT_TRUE(j["order"].is_array());
   EXPECT_TRUE(j.contains("captures") && j["captures"].is_array());
-  EXPECT_TRUE(j.contains("escapes") && j["escapes"].is_array());
+  EXPECT_EQ(j["format"], "sentinel/1");
+  EXPECT_TRUE(j.contains("escape_events") && j["escape_events"].is_array());
+  EXPECT_FALSE(j.contains("escapes")) << "a count in \"value\", never a list beside it";
   ASSERT_TRUE(j.contains("trajectory"));
   ASSERT_TRUE(j["trajectory"].contains("t"));
   EXPECT_TRUE(j["trajectory"]["t"].is_array());
@@ -654,7 +662,8 @@ TEST_F(CliTest, SimulateWithWaypoints) {
     EXPECT_EQ(j["waypoints"].size(), 2u);
   }
   // A Sentinel plan (an object with "waypoints") is accepted as well.
-  const std::string plan = file("plan.json", "{\"waypoints\": " + kWaypoints + "}");
+  const std::string plan =
+      file("plan.json", "{\"format\": \"sentinel/1\", \"waypoints\": " + kWaypoints + "}");
   EXPECT_EQ(run({"simulate", "--waypoints", plan}).status, 0);
 }
 

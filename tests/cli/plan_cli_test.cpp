@@ -54,11 +54,13 @@ TEST_F(PlanCli, MainJobPlansTheBuiltInScenario) {
 
 TEST_F(PlanCli, JsonCarriesTheReplayableFields) {
   const auto j = run_json({"plan", "--nodes", "150", "--json", "--tree"});
-  for (const char* key : {"scenario", "value", "order", "captures", "escapes", "trajectory",
-                          "waypoints", "stats", "progress", "tree"})
+  for (const char* key :
+       {"format", "kind", "scenario", "warnings", "value", "order", "captures", "escape_events",
+        "trajectory", "waypoints", "settings", "stats", "progress", "tree"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["stats"]["nodes"].get<int>(), static_cast<int>(j["tree"]["nodes"].size()));
-  EXPECT_GE(j["tree"]["nodes"].size(), 150u);
+  EXPECT_EQ(j["tree"]["nodes"].size(), 150u);
+  EXPECT_EQ(j["kind"], "plan");
   const auto& t = j["trajectory"];
   EXPECT_EQ(t["t"].size(), t["pursuer"].size());
   for (const auto& path : t["evaders"]) EXPECT_EQ(path.size(), t["t"].size());
@@ -90,7 +92,7 @@ TEST_F(PlanCli, ReplayThroughSimulateGivesTheSameOutcome) {
     EXPECT_NEAR(replay["captures"][k]["distance"].get<double>(),
                 plan["captures"][k]["distance"].get<double>(), 1e-6);
   }
-  EXPECT_EQ(replay["escapes"], plan["escapes"]);
+  EXPECT_EQ(replay["escape_events"], plan["escape_events"]);
   // The plan file alone replays the same: simulate takes its waypoints and its order.
   const auto same =
       run_json({"simulate", scenario.string(), "--waypoints", plan_file.string(), "--json"});
@@ -159,13 +161,13 @@ TEST_P(PlanBadSettings, ExitTwoNamingTheFieldAndWriteNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Plan, PlanBadSettings,
-                         testing::Values(BadSetting{{"--nodes", "0"}, "max_nodes"},
-                                         BadSetting{{"--nodes", "-5"}, "--nodes"},
-                                         BadSetting{{"--nodes", "20000000"}, "max_nodes"},
-                                         BadSetting{{"--time-budget", "-1"}, "time_budget"},
-                                         BadSetting{{"--gamma", "-2"}, "gamma"},
-                                         BadSetting{{"--min-spacing", "-0.1"}, "min_spacing"},
-                                         BadSetting{{"--epsilon", "0"}, "epsilon"},
+                         testing::Values(BadSetting{{"--nodes", "0"}, "--nodes = 0"},
+                                         BadSetting{{"--nodes", "-5"}, "--nodes = -5"},
+                                         BadSetting{{"--nodes", "20000000"}, "--nodes = 20000000"},
+                                         BadSetting{{"--time-budget", "-1"}, "--time-budget = -1"},
+                                         BadSetting{{"--gamma", "-2"}, "--gamma = -2"},
+                                         BadSetting{{"--min-spacing", "-0.1"}, "--min-spacing"},
+                                         BadSetting{{"--epsilon", "0"}, "--epsilon = 0"},
                                          BadSetting{{"--rewire", "sometimes"}, "--rewire"},
                                          BadSetting{{"--snapshots", "80,40"}, "--snapshots"},
                                          BadSetting{{"--snapshots", "0"}, "--snapshots"},

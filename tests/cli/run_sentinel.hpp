@@ -8,7 +8,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -53,13 +56,14 @@ inline void write_text(const fs::path& path, const std::string& text) {
   ASSERT_TRUE(out.good()) << "cannot write " << path;
 }
 
-/// Runs the sentinel binary with `args`, stdin from /dev/null, stdout and stderr captured in
-/// files under `scratch` (which must exist). Kills the child after 60 s.
-inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::path& scratch) {
+/// Runs `program` with `args`, stdin from /dev/null, stdout and stderr captured in files
+/// under `scratch` (which must exist). Kills the child after 60 s.
+inline RunResult run_program(const std::string& program, const std::vector<std::string>& args,
+                             const fs::path& scratch) {
   RunResult result;
   const fs::path out_file = scratch / ".run.stdout";
   const fs::path err_file = scratch / ".run.stderr";
-  std::vector<std::string> argv_text{SENTINEL_BINARY};
+  std::vector<std::string> argv_text{program};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   for (const std::string& a : argv_text) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
@@ -80,7 +84,7 @@ inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::pa
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     result.err = "posix_spawn failed: " + std::string(std::strerror(rc));
@@ -111,5 +115,105 @@ inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::pa
   fs::remove(err_file);
   return result;
 }
+
+/// Runs the sentinel binary (see run_program).
+inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::path& scratch) {
+  return run_program(SENTINEL_BINARY, args, scratch);
+}
+
+/// Runs the sentinel binary with stdout and stderr on one pseudo-terminal, as a user at a
+/// terminal sees it; `out` is everything the terminal received, escape sequences and all.
+inline RunResult run_sentinel_on_terminal(const std::vector<std::string>& args) {
+  RunResult result;
+  const int master = posix_openpt(O_RDWR | O_NOCTTY);
+  if (master < 0 || grantpt(master) != 0 || unlockpt(master) != 0) {
+    result.err = "no pseudo-terminal";
+    return result;
+  }
+  const std::string slave = ptsname(master);
+  std::vector<std::string> argv_text{SENTINEL_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, slave.c_str(), O_RDWR, 0);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    close(master);
+    result.err = "posix_spawn failed: " + std::string(std::strerror(rc));
+    return result;
+  }
+  // Read until the child has exited and the terminal is drained (EIO once no slave is open).
+  fcntl(master, F_SETFL, O_NONBLOCK);
+  int wstatus = 0;
+  bool exited = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (;;) {
+    char buffer[4096];
+    const ssize_t n = read(master, buffer, sizeof buffer);
+    if (n > 0) {
+      result.out.append(buffer, static_cast<std::size_t>(n));
+      continue;
+    }
+    if (!exited && waitpid(pid, &wstatus, WNOHANG) == pid) exited = true;
+    if (exited && (n == 0 || (n < 0 && errno != EAGAIN))) break;
+    if (exited && n < 0 && errno == EAGAIN) {
+      // The child is gone; one more short wait lets the last bytes arrive.
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (read(master, buffer, sizeof buffer) <= 0) break;
+      continue;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &wstatus, 0);
+      result.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  close(master);
+  if (WIFEXITED(wstatus)) result.status = WEXITSTATUS(wstatus);
+  if (WIFSIGNALED(wstatus)) result.signal = WTERMSIG(wstatus);
+  return result;
+}
+
+/// A per-test scratch directory, removed afterwards, and the tool run inside it.
+class ScratchTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::path(testing::TempDir()) / "sentinel_cli_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr) << "mkdtemp " << pattern;
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  RunResult run(const std::vector<std::string>& args) { return run_sentinel(args, dir_); }
+  /// Writes `text` to a file in the scratch directory; returns its path.
+  std::string file(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    write_text(path, text);
+    return path.string();
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  /// Files the tool left in the scratch directory (the harness' own capture files aside).
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) {
+      const std::string name = entry.path().filename().string();
+      if (name != ".run.stdout" && name != ".run.stderr") names.push_back(name);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  fs::path dir_;
+};
 
 }  // namespace sentinel_cli_test
