@@ -76,6 +76,46 @@ TEST(PlotCli, ReadsStandardInputAndWritesTheViewer) {
   EXPECT_NE(read_text(dir.file("run.html")).find("sentinel-result"), std::string::npos);
 }
 
+/// The width and height attributes of an SVG's root element, in points.
+std::pair<double, double> svg_size(const std::string& svg) {
+  auto attribute = [&](const std::string& name) {
+    const std::size_t at = svg.find(" " + name + "=\"", svg.find("<svg"));
+    return at == std::string::npos ? 0.0 : std::stod(svg.substr(at + name.size() + 3));
+  };
+  return {attribute("width"), attribute("height")};
+}
+
+TEST(PlotCli, TheCanvasFollowsTheArenaAndOneGivenSideKeepsTheShape) {
+  // A 100 m x 60 m arena: the default canvas is wide, not square with a blank quarter.
+  TempDir dir;
+  write_text(dir.file("wide.yaml"), R"(
+arena: {width: 100.0, height: 60.0}
+safe_house: {center: [100.0, 30.0], radius: 15.0}
+pursuer: {position: [70.0, 30.0], speed: 1.6}
+evaders: {speed: 1.0, positions: [[0.0, 50.0], [0.0, 10.0]]}
+)");
+  const std::string value = dir.file("wide.json");
+  ASSERT_EQ(
+      sentinel("value " + quoted(dir.file("wide.yaml")) + " --json --out " + quoted(value), dir)
+          .status,
+      0);
+  ASSERT_EQ(sentinel("plot " + quoted(value) + " -o " + quoted(dir.file("wide.png")), dir).status,
+            0);
+  const auto [width, height] = plot_test::png_size(read_text(dir.file("wide.png")));
+  EXPECT_EQ(width, 800L);
+  EXPECT_LT(height, 0.9 * width) << "a wide arena gets a wide canvas";
+  // --width alone: the height follows the arena (60/100 of the width, plus room for the
+  // legend), never the default height of another width.
+  ASSERT_EQ(
+      sentinel("plot " + quoted(value) + " -o " + quoted(dir.file("w.svg")) + " --width 400", dir)
+          .status,
+      0);
+  const auto [w, h] = svg_size(read_text(dir.file("w.svg")));
+  EXPECT_EQ(w, 400.0);
+  EXPECT_GT(h, 0.6 * w) << w << " x " << h;
+  EXPECT_LT(h, 0.9 * w) << w << " x " << h;
+}
+
 struct BadCall {
   std::string args;       // after `sentinel plot RESULT`
   std::string mentioned;  // in the message
