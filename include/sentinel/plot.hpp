@@ -26,6 +26,7 @@ enum class FigureKind {
   comparison,   ///< two results on one map: the first solid, the second dashed (Fig. 5.3)
   convergence,  ///< best value against nodes and against time, from "progress"
   timeseries,   ///< every player's speed and distance travelled against time (Fig. 6.5)
+  feasibility,  ///< a map's heat map of capture distance over the starts tried (thesis §7.2)
 };
 
 /// "plan", "tree", ... as the CLI spells them.
@@ -34,7 +35,8 @@ std::string_view figure_kind_name(FigureKind kind);
 std::vector<std::string> figure_kind_names();
 /// The kind named `name`; InputError(field, name, "must be one of ...") otherwise.
 FigureKind parse_figure_kind(const std::string& name, const std::string& field = "--kind");
-/// The figure a result is best shown as: tree when it carries "tree", else plan.
+/// The figure a result is best shown as: feasibility for a map, tree when it carries "tree",
+/// else plan.
 FigureKind default_figure_kind(const nlohmann::json& result);
 
 struct FigureOptions {

@@ -321,6 +321,7 @@ void register_commands(CLI::App& app) {
   add_simulate(app);
   register_plan_command(app);
   register_plot_command(app);
+  register_map_command(app);
 }
 
 int run_selected(CLI::App& app) {

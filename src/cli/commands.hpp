@@ -45,6 +45,8 @@ void register_plan_command(CLI::App& app);
 void check_figure_path(const std::string& flag, const std::string& path);
 /// `sentinel plot` (cli/plot_command.cpp).
 void register_plot_command(CLI::App& app);
+/// `sentinel map` (cli/map_command.cpp).
+void register_map_command(CLI::App& app);
 /// Registers a subcommand's runner; `run_selected` calls it when `app` was parsed.
 void add_command(CLI::App* app, std::function<int()> run);
 }  // namespace sentinel::cli

@@ -114,6 +114,8 @@ FigureKind figure_kind_of(const PlanOptions& o) {
       throw InputError("--kind", o.kind,
                        "compares two results; plan draws its own only. Save both with --json "
                        "--out, then: sentinel plot A.json --compare B.json -o FIG");
+    case FigureKind::feasibility:
+      throw InputError("--kind", o.kind, "draws a map of many games: use sentinel map");
     default:
       break;
   }

@@ -4,6 +4,8 @@ add_library(sentinel_plot STATIC
   painter.cpp
   maps.cpp
   charts.cpp
+  contour.cpp
+  feasibility_figure.cpp
   render.cpp
   viewer.cpp
 )

@@ -302,7 +302,7 @@ TEST(FigureSize, OutOfRangeIsAnInputError) {
 TEST(FigureKinds, NamesRoundTripAndBadOnesAreErrors) {
   for (const std::string& name : figure_kind_names())
     EXPECT_EQ(figure_kind_name(parse_figure_kind(name)), name);
-  EXPECT_EQ(figure_kind_names().size(), 6u);
+  EXPECT_EQ(figure_kind_names().size(), 7u);
   try {
     parse_figure_kind("histogram", "--kind");
     FAIL() << "expected InputError";

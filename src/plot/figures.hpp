@@ -74,6 +74,9 @@ std::unique_ptr<Figure> make_convergence_figure(const nlohmann::json& result,
                                                 const FigureOptions& options);
 std::unique_ptr<Figure> make_timeseries_figure(const nlohmann::json& result,
                                                const FigureOptions& options);
+// feasibility_figure.cpp
+std::unique_ptr<Figure> make_feasibility_figure(const nlohmann::json& result,
+                                                const FigureOptions& options);
 
 /// The size of a figure: the option when set, else `natural`; InputError when out of range.
 double figure_size(int option, double natural, const char* field);

@@ -20,13 +20,14 @@
 namespace sentinel {
 namespace {
 
-constexpr std::array<std::pair<FigureKind, std::string_view>, 6> kKindNames = {{
+constexpr std::array<std::pair<FigureKind, std::string_view>, 7> kKindNames = {{
     {FigureKind::plan, "plan"},
     {FigureKind::tree, "tree"},
     {FigureKind::progression, "progression"},
     {FigureKind::comparison, "comparison"},
     {FigureKind::convergence, "convergence"},
     {FigureKind::timeseries, "timeseries"},
+    {FigureKind::feasibility, "feasibility"},
 }};
 
 enum class ImageFormat { svg, png, pdf };
@@ -137,6 +138,7 @@ FigureKind parse_figure_kind(const std::string& name, const std::string& field) 
 }
 
 FigureKind default_figure_kind(const nlohmann::json& result) {
+  if (result.is_object() && result.value("kind", "") == "map") return FigureKind::feasibility;
   return result.is_object() && result.contains("tree") ? FigureKind::tree : FigureKind::plan;
 }
 
@@ -198,6 +200,8 @@ std::unique_ptr<Figure> make_figure(const nlohmann::json& result, const FigureOp
       return make_convergence_figure(result, options);
     case FigureKind::timeseries:
       return make_timeseries_figure(result, options);
+    case FigureKind::feasibility:
+      return make_feasibility_figure(result, options);
   }
   return make_map_figure(result, options);
 }

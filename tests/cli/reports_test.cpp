@@ -173,13 +173,16 @@ evaders:
       {"plan", sc, "--nodes", "90", "--json", "--tree", "--snapshots", "30,60", "--out",
        path("tree.json")},
       {"simulate", "--waypoints", path("plan.json"), "--json", "--out", path("replay.json")},
-      {"value", file("off.yaml", kOffBoundary), "--json", "--out", path("warned.json")}};
+      {"value", file("off.yaml", kOffBoundary), "--json", "--out", path("warned.json")},
+      {"map", "--grid", "4x3", "--out", path("map.json")},
+      {"map", "--vary", "evader:1", "--grid", "6", "--method", "plan", "--nodes", "20", "--out",
+       path("evader_map.json")}};
   for (const auto& args : runs) ASSERT_EQ(run(args).status, 0) << run(args).describe();
   const std::string validator = std::string(SENTINEL_SOURCE_DIR) + "/tests/json/validate.py";
   const std::string schema = std::string(SENTINEL_SOURCE_DIR) + "/docs/sentinel.schema.json";
   std::vector<std::string> args{validator, schema};
-  for (const char* name :
-       {"value.json", "short.json", "plan.json", "tree.json", "replay.json", "warned.json"})
+  for (const char* name : {"value.json", "short.json", "plan.json", "tree.json", "replay.json",
+                           "warned.json", "map.json", "evader_map.json"})
     args.push_back(path(name));
   const RunResult r = run_program("/usr/bin/python3", args, dir_);
   EXPECT_EQ(r.status, 0) << r.describe();

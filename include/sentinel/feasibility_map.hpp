@@ -1,0 +1,82 @@
+// Capture-feasibility maps (thesis §7.2, "the region in which the pursuer is able to catch all
+// evaders"): the outcome of a scenario over a grid of pursuer starts, or of one evader's
+// starts, each cell a game of its own (docs/maps.md).
+#pragma once
+
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sentinel/planner.hpp"
+#include "sentinel/scenario.hpp"
+#include "sentinel/value.hpp"
+
+namespace sentinel {
+
+/// What a map varies: the pursuer's start, or evader `MapSettings::evader`'s start.
+enum class MapParameter { pursuer, evader };
+/// How a cell is judged: `value` plays the one-by-one policy in V's best order (what
+/// `sentinel value` reports: fast); `plan` runs the tree planner (what `sentinel plan` reports).
+enum class MapMethod { value, plan };
+
+/// Every setting of a map, defaulted and documented here; `validate()` names the field, its
+/// value and the rule of a bad one.
+struct MapSettings {
+  MapParameter vary = MapParameter::pursuer;
+  /// The evader whose start is varied (with `vary == evader`).
+  std::size_t evader = 0;
+  /// Cells across the arena's width and height; cell centres are the starts tried.
+  std::size_t columns = 41, rows = 41;
+  MapMethod method = MapMethod::value;
+  /// The planner's settings for `method == plan` (its seed is used for every cell, so that a
+  /// cell equals `sentinel plan --seed S` on that cell's scenario).
+  PlannerSettings planner;
+  /// Threads (0: every core). Cells are independent and each lands in its own slot, so the
+  /// map is the same for any number.
+  std::size_t threads = 0;
+
+  /// Throws InputError for a setting out of range for `scenario` (an evader index it lacks).
+  void validate(const Scenario& scenario) const;
+};
+
+/// One cell: the start tried and the outcome of the game from it.
+struct MapCell {
+  Vec2 start;
+  /// Empty when the start is outside the model (an evader inside the safe house): then
+  /// `invalid_reason` says why, and the figure leaves the cell blank.
+  std::optional<Outcome> outcome;
+  std::string invalid_reason;
+};
+
+struct FeasibilityMap {
+  Scenario scenario;
+  MapSettings settings;
+  /// Row-major from the bottom-left: cells[row * columns + column].
+  std::vector<MapCell> cells;
+  double seconds = 0.0;
+
+  const MapCell& at(std::size_t column, std::size_t row) const {
+    return cells[row * settings.columns + column];
+  }
+};
+
+/// The centre of cell (column, row): ((column + ½)·W/columns, (row + ½)·H/rows).
+Vec2 map_cell_centre(const Scenario& scenario, const MapSettings& settings, std::size_t column,
+                     std::size_t row);
+
+/// The scenario of one cell: `scenario` with the varied start moved to `start`.
+Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings,
+                           const Vec2& start);
+
+/// Computes every cell (validating the settings first).
+FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings);
+
+/// A map as JSON (format sentinel/1, kind "map"; docs/json.md).
+nlohmann::json map_to_json(const FeasibilityMap& map);
+/// A map as CSV: one row per cell, "column,row,x,y,escapes,distance" ("" for an undefined
+/// value), then the invalid cells' reason in a last column.
+std::string map_to_csv(const FeasibilityMap& map);
+
+}  // namespace sentinel

@@ -1,0 +1,190 @@
+// `sentinel map`: a capture-feasibility map over a grid of pursuer (or one evader's) starts.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/flags.hpp"
+#include "cli/outputs.hpp"
+#include "cli/table.hpp"
+#include "sentinel/error.hpp"
+#include "sentinel/feasibility_map.hpp"
+#include "sentinel/format.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/plot.hpp"
+
+namespace sentinel::cli {
+namespace {
+
+struct MapOptions {
+  std::string scenario, vary = "pursuer", grid = "41", method = "value", out, figure;
+  std::string nodes, time_budget, seed, threads;  ///< as typed (cli/flags.hpp)
+  bool json = false;
+};
+
+void parse_vary(const std::string& text, MapSettings& s) {
+  const std::string rule = "must be pursuer or evader:I (I an evader index, e.g. evader:0)";
+  if (text == "pursuer") {
+    s.vary = MapParameter::pursuer;
+    return;
+  }
+  if (text.rfind("evader:", 0) != 0) throw InputError("--vary", text, rule);
+  s.vary = MapParameter::evader;
+  const std::string index = text.substr(7);
+  if (index.empty() || index.size() > 2 ||
+      index.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError("--vary", text, rule);
+  s.evader = std::stoul(index);
+}
+
+void parse_grid(const std::string& text, MapSettings& s) {
+  const std::string rule = "must be N or NxM cells (columns x rows), each from 2 to 1000";
+  const std::size_t x = text.find('x');
+  const std::string first = text.substr(0, x),
+                    second = x == std::string::npos ? first : text.substr(x + 1);
+  for (const std::string& part : {first, second})
+    if (part.empty() || part.size() > 4 ||
+        part.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError("--grid", text, rule);
+  s.columns = std::stoul(first);
+  s.rows = std::stoul(second);
+  if (s.columns < 2 || s.columns > 1000 || s.rows < 2 || s.rows > 1000)
+    throw InputError("--grid", text, rule);
+}
+
+MapSettings settings_from(const MapOptions& o, const Scenario& sc) {
+  MapSettings s;
+  parse_vary(o.vary, s);
+  parse_grid(o.grid, s);
+  if (o.method != "value" && o.method != "plan")
+    throw InputError("--method", o.method, "must be value (the one-by-one policy) or plan");
+  s.method = o.method == "plan" ? MapMethod::plan : MapMethod::value;
+  if (s.method == MapMethod::value)
+    for (const auto& [flag, value] :
+         {std::pair<const char*, const std::string&>{"--nodes", o.nodes},
+          {"--time-budget", o.time_budget},
+          {"--seed", o.seed}})
+      if (!value.empty()) throw InputError(flag, value, "only applies to --method plan");
+  if (!o.nodes.empty()) s.planner.max_nodes = parse_whole("--nodes", o.nodes, 1, 10'000'000);
+  if (!o.time_budget.empty()) {
+    s.planner.time_budget = parse_real("--time-budget", o.time_budget, {0.0, false});
+    if (o.nodes.empty()) s.planner.max_nodes = 0;  // a budget alone: that long per cell
+  }
+  if (!o.seed.empty())
+    s.planner.seed = parse_whole("--seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max());
+  if (!o.threads.empty()) s.threads = parse_whole("--threads", o.threads, 0, 1024);
+  try {
+    s.validate(sc);
+  } catch (const InputError& e) {
+    // The library names its own fields; on the command line they are flags.
+    std::string field = e.field();
+    if (field == "map.evader") field = "--vary";
+    if (field.rfind("planner.", 0) == 0) field = "--" + field.substr(8);
+    throw InputError(field, e.value(), e.rule());
+  }
+  return s;
+}
+
+std::string summary_text(const FeasibilityMap& map) {
+  const MapSettings& s = map.settings;
+  std::size_t valid = 0, everyone = 0;
+  const MapCell* best = nullptr;
+  for (const MapCell& c : map.cells) {
+    if (!c.outcome) continue;
+    ++valid;
+    if (c.outcome->escapes == 0) ++everyone;
+    if (!best || c.outcome->better_than(*best->outcome)) best = &c;
+  }
+  std::ostringstream out;
+  out << "map: "
+      << (s.vary == MapParameter::pursuer ? "pursuer" : "evader " + std::to_string(s.evader))
+      << " start varied over " << s.columns << " x " << s.rows << " cells ("
+      << (s.method == MapMethod::value ? "one-by-one policy" : "tree planner") << ") in "
+      << fixed(map.seconds, 2) << " s\n";
+  out << "everyone captured from " << everyone << " of " << valid << " starts";
+  if (valid > 0) out << " (" << fixed(100.0 * everyone / valid, 1) << "%)";
+  out << "\n";
+  if (valid < map.cells.size())
+    out << map.cells.size() - valid << " starts are outside the model (left blank)\n";
+  if (best) {
+    out << "best start " << format_point(best->start) << ": " << best->outcome->escapes << " escape"
+        << (best->outcome->escapes == 1 ? "" : "s");
+    if (std::isfinite(best->outcome->distance))
+      out << ", closest capture " << fixed(best->outcome->distance, 5) << " m";
+    out << "\n";
+  }
+  return out.str();
+}
+
+int run_map(const MapOptions& o) {
+  const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
+  const MapSettings settings = settings_from(o, sc);
+  std::string format = "text";
+  if (!o.out.empty() && o.out != "-") {
+    const std::string extension = std::filesystem::path(o.out).extension().string();
+    if (extension == ".json")
+      format = "json";
+    else if (extension == ".csv")
+      format = "csv";
+    else
+      throw InputError("--out", o.out,
+                       "must end in .json or .csv (the extension picks the format)");
+  } else if (o.json) {
+    format = "json";
+  }
+  if (o.json && format == "csv")
+    throw InputError("--json", "given", "conflicts with --out " + o.out + " (CSV); drop one");
+  if (!o.figure.empty()) check_figure_path("--figure", o.figure);
+  Outputs outputs;
+  outputs.claim("--out", o.out);
+  if (!o.figure.empty()) outputs.claim("--figure", o.figure);
+
+  const FeasibilityMap map = compute_map(sc, settings);
+  const nlohmann::json j = map_to_json(map);
+  if (format == "json")
+    outputs.set_text("--out", j.dump() + "\n");
+  else if (format == "csv")
+    outputs.set_text("--out", map_to_csv(map));
+  else
+    outputs.set_text("--out", summary_text(map));
+  if (!o.figure.empty()) {
+    FigureOptions figure;
+    figure.kind = FigureKind::feasibility;
+    figure.output_field = "--figure";
+    outputs.write_file("--figure",
+                       [&](const std::string& temporary) { render_figure(j, temporary, figure); });
+  }
+  outputs.commit();
+  print_warnings(j["warnings"].get<std::vector<std::string>>());
+  return 0;
+}
+
+}  // namespace
+
+void register_map_command(CLI::App& app) {
+  static MapOptions o;
+  auto* cmd = app.add_subcommand(
+      "map", "Capture feasibility over a grid of pursuer (or one evader's) starts (docs/maps.md)");
+  cmd->add_option("scenario", o.scenario, "Scenario file (the built-in one when left out)");
+  cmd->add_option("--vary", o.vary,
+                  "What the grid varies: pursuer, or evader:I (default: pursuer)");
+  cmd->add_option("--grid", o.grid,
+                  "Cells: N or NxM, columns x rows, 2 to 1000 each (default: 41)");
+  cmd->add_option("--method", o.method,
+                  "value: the one-by-one policy in V's best order, as sentinel value (default); "
+                  "plan: the tree planner, as sentinel plan");
+  cmd->add_option("--nodes", o.nodes,
+                  "With --method plan: nodes per cell (default: the planner's)");
+  cmd->add_option("--time-budget", o.time_budget, "With --method plan: seconds per cell");
+  cmd->add_option("--seed", o.seed, "With --method plan: the seed of every cell's plan");
+  cmd->add_option("--threads", o.threads, "Threads (0: every core; the map is the same)");
+  cmd->add_flag("--json", o.json, "Print the map as JSON (docs/json.md)");
+  cmd->add_option("--out", o.out,
+                  "Write the map to F.json or F.csv instead of a summary on stdout");
+  cmd->add_option("--figure", o.figure, "Draw the map to this file (.svg, .png or .pdf)");
+  add_command(cmd, [] { return run_map(o); });
+}
+
+}  // namespace sentinel::cli

@@ -1,0 +1,186 @@
+// Oracle tests of feasibility maps: each cell is the game of its own scenario (played or planned
+// independently here), one evader's map agrees with the closed-form Apollonius criterion away
+// from the boundary, and the thread count changes nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sentinel/error.hpp"
+#include "sentinel/feasibility_map.hpp"
+#include "sentinel/format.hpp"
+#include "sentinel/report.hpp"
+
+namespace sentinel {
+namespace {
+
+Scenario two_evaders() {
+  Scenario sc = default_scenario();
+  sc.pursuer.speed = 1.25;  // slow enough that some starts let an evader escape
+  sc.simulation.time_step = automatic_time_step(sc);
+  return sc;
+}
+
+TEST(FeasibilityMap, EveryCellIsTheValueOfItsOwnScenario) {
+  const Scenario sc = two_evaders();
+  MapSettings settings;
+  settings.columns = 7;
+  settings.rows = 5;
+  const FeasibilityMap map = compute_map(sc, settings);
+  ASSERT_EQ(map.cells.size(), 35u);
+  int escapes = 0, captures = 0;
+  for (std::size_t row = 0; row < settings.rows; ++row) {
+    for (std::size_t column = 0; column < settings.columns; ++column) {
+      const MapCell& cell = map.at(column, row);
+      // The cell's start, and its game built here from scratch.
+      const Vec2 start{(column + 0.5) * 5.0 / 7.0, (row + 0.5) * 5.0 / 5.0};
+      EXPECT_NEAR((cell.start - start).norm(), 0.0, 1e-12);
+      Scenario own = sc;
+      own.pursuer.position = start;
+      const Outcome expected = play(own, {}).value;
+      ASSERT_TRUE(cell.outcome) << format_point(start);
+      EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(start);
+      if (std::isfinite(expected.distance)) {
+        EXPECT_EQ(cell.outcome->distance, expected.distance) << format_point(start);
+      }
+      (expected.escapes > 0 ? escapes : captures)++;
+    }
+  }
+  EXPECT_GT(escapes, 0) << "the scenario must show both outcomes";
+  EXPECT_GT(captures, 0);
+}
+
+TEST(FeasibilityMap, PlanCellsAreThePlannersPlanWithTheSameSeed) {
+  const Scenario sc = two_evaders();
+  MapSettings settings;
+  settings.columns = 3;
+  settings.rows = 2;
+  settings.method = MapMethod::plan;
+  settings.planner.max_nodes = 40;
+  settings.planner.seed = 9;
+  const FeasibilityMap map = compute_map(sc, settings);
+  for (const MapCell& cell : map.cells) {
+    Scenario own = sc;
+    own.pursuer.position = cell.start;
+    const Outcome expected = plan(own, settings.planner).report.value;
+    ASSERT_TRUE(cell.outcome);
+    EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.start);
+    if (std::isfinite(expected.distance)) {
+      EXPECT_EQ(cell.outcome->distance, expected.distance) << format_point(cell.start);
+    }
+  }
+}
+
+/// One evader, r = 0, k > 1: its dominance region is the Apollonius disk of centre
+/// c = (k²e − p)/(k² − 1) and radius ρ = k|e − p|/(k² − 1); the evader escapes exactly when it
+/// reaches the safe disk, i.e. when F = |c − d| − ρ − rs < 0, and is otherwise caught at the
+/// disk's point nearest the safe house, at capture distance F (docs/model.md §3).
+struct Apollonius {
+  double F;
+  Vec2 nearest;  ///< the disk's point nearest the safe house's centre
+};
+Apollonius apollonius(const Scenario& sc, const Vec2& p) {
+  const double k = sc.speed_ratio(), k2 = k * k;
+  const Vec2 e = sc.evaders.positions[0], d = sc.safe_house.center;
+  const Vec2 c = (k2 * e - p) / (k2 - 1.0);
+  const double rho = k * (e - p).norm() / (k2 - 1.0);
+  return {(c - d).norm() - rho - sc.safe_house.radius, c + rho * (d - c).normalized()};
+}
+
+TEST(FeasibilityMap, OneEvaderAgreesWithTheClosedFormBeyondOneGridStep) {
+  Scenario sc = default_scenario();
+  sc.evaders.positions = {{2.5, 0.0}};  // near enough the safe house to escape from some starts
+  sc.simulation.time_step = automatic_time_step(sc);
+  MapSettings settings;
+  settings.columns = settings.rows = 40;
+  const FeasibilityMap map = compute_map(sc, settings);
+  // F changes by at most |∇F| ≤ 1/(k − 1) per metre of pursuer start: a cell is predicted when
+  // F keeps its sign over a whole grid step (diagonal) around its centre.
+  const double step = std::hypot(5.0 / 40, 5.0 / 40);
+  const double margin = step / (sc.speed_ratio() - 1.0);
+  int predicted_escapes = 0, predicted_captures = 0;
+  for (const MapCell& cell : map.cells) {
+    const Apollonius a = apollonius(sc, cell.start);
+    // The criterion ignores the arena; where the nearest point leaves it, it does not apply.
+    if (!sc.arena.contains(a.nearest, 0.0) || std::abs(a.F) <= margin) continue;
+    ASSERT_TRUE(cell.outcome);
+    if (a.F > 0) {
+      ++predicted_captures;
+      EXPECT_EQ(cell.outcome->escapes, 0) << format_point(cell.start) << " F = " << a.F;
+      EXPECT_NEAR(cell.outcome->distance, a.F, 1e-6) << format_point(cell.start);
+    } else {
+      ++predicted_escapes;
+      EXPECT_EQ(cell.outcome->escapes, 1) << format_point(cell.start) << " F = " << a.F;
+    }
+  }
+  EXPECT_GT(predicted_escapes, 100);
+  EXPECT_GT(predicted_captures, 100);
+}
+
+TEST(FeasibilityMap, TheThreadCountChangesNothing) {
+  const Scenario sc = two_evaders();
+  MapSettings settings;
+  settings.columns = 9;
+  settings.rows = 8;
+  settings.threads = 1;
+  nlohmann::json one = map_to_json(compute_map(sc, settings));
+  settings.threads = 2;
+  nlohmann::json two = map_to_json(compute_map(sc, settings));
+  one["map"].erase("seconds");
+  two["map"].erase("seconds");
+  EXPECT_EQ(one.dump(), two.dump());
+}
+
+TEST(FeasibilityMap, StartsOutsideTheModelAreBlankWithTheReason) {
+  const Scenario sc = default_scenario();
+  MapSettings settings;
+  settings.vary = MapParameter::evader;
+  settings.evader = 1;
+  settings.columns = settings.rows = 10;
+  const FeasibilityMap map = compute_map(sc, settings);
+  int blank = 0;
+  for (const MapCell& cell : map.cells) {
+    const bool inside = (cell.start - sc.safe_house.center).norm() <= sc.safe_house.radius;
+    EXPECT_EQ(!cell.outcome, inside) << format_point(cell.start);
+    if (!cell.outcome) {
+      ++blank;
+      EXPECT_NE(cell.invalid_reason.find("evaders.positions[1]"), std::string::npos)
+          << cell.invalid_reason;
+    }
+  }
+  EXPECT_GT(blank, 0);
+  // The CSV says so too, quoted.
+  const std::string csv = map_to_csv(map);
+  EXPECT_EQ(csv.rfind("column,row,x,y,escapes,distance,invalid\n", 0), 0u);
+  EXPECT_NE(csv.find(",,\"evaders.positions[1]"), std::string::npos);
+}
+
+TEST(FeasibilityMap, BadSettingsNameTheField) {
+  const Scenario sc = default_scenario();
+  const auto message = [&](MapSettings s) {
+    try {
+      s.validate(sc);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  MapSettings s;
+  EXPECT_EQ(message(s), "accepted");
+  s.columns = 1;
+  EXPECT_EQ(message(s).rfind("map.columns = 1", 0), 0u);
+  s = {};
+  s.rows = 1001;
+  EXPECT_EQ(message(s).rfind("map.rows = 1001", 0), 0u);
+  s = {};
+  s.vary = MapParameter::evader;
+  s.evader = 2;
+  EXPECT_EQ(message(s).rfind("map.evader = 2", 0), 0u);
+  s = {};
+  s.method = MapMethod::plan;
+  s.planner.max_nodes = 0;
+  EXPECT_NE(message(s).find("planner.max_nodes"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sentinel

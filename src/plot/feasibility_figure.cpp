@@ -1,0 +1,266 @@
+// The feasibility figure of a map (`sentinel map`): a heat map of the closest capture distance
+// over the starts tried, escapes shaded apart, the boundary of "everyone captured" drawn as a
+// contour, the fixed players and the safe house on top, and a colour bar in metres.
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include "plot/contour.hpp"
+#include "plot/figures.hpp"
+#include "plot/painter.hpp"
+#include "plot/result_view.hpp"
+#include "sentinel/error.hpp"
+
+namespace sentinel::plot {
+namespace {
+
+constexpr const char* kPurpose = "the feasibility figure";
+
+/// Viridis, sampled at nine points and interpolated: perceptually even and legible in grey.
+Rgb viridis(double t) {
+  static const std::array<Rgb, 9> stops{{{0.267, 0.005, 0.329},
+                                         {0.279, 0.175, 0.483},
+                                         {0.230, 0.322, 0.546},
+                                         {0.173, 0.449, 0.558},
+                                         {0.128, 0.567, 0.551},
+                                         {0.153, 0.683, 0.500},
+                                         {0.369, 0.789, 0.383},
+                                         {0.678, 0.864, 0.190},
+                                         {0.993, 0.906, 0.144}}};
+  t = std::clamp(t, 0.0, 1.0) * (stops.size() - 1);
+  const std::size_t i = std::min(static_cast<std::size_t>(t), stops.size() - 2);
+  const double f = t - static_cast<double>(i);
+  return {stops[i].r + f * (stops[i + 1].r - stops[i].r),
+          stops[i].g + f * (stops[i + 1].g - stops[i].g),
+          stops[i].b + f * (stops[i + 1].b - stops[i].b)};
+}
+
+Rgb escape_shade() {
+  return {0.62, 0.62, 0.62};
+}
+
+struct CellView {
+  std::optional<int> escapes;  ///< empty: the start is outside the model
+  double distance = NAN;       ///< NaN when nobody is captured
+};
+
+class FeasibilityFigure final : public Figure {
+ public:
+  FeasibilityFigure(const nlohmann::json& result, const FigureOptions& options) {
+    const Field root(result, "result", kPurpose);
+    scenario_ = read_scenario(root);
+    const Field map = root.at("map");
+    vary_evader_ = map.at("vary").string() == "evader";
+    if (vary_evader_)
+      varied_ = static_cast<std::size_t>(
+          map.at("evader").integer(0, static_cast<long>(scenario_.evader_count()) - 1));
+    method_ = map.at("method").string();
+    columns_ = static_cast<std::size_t>(map.at("columns").integer(2, 1000));
+    rows_ = static_cast<std::size_t>(map.at("rows").integer(2, 1000));
+    const Field cells = map.at("cells");
+    if (cells.size() != columns_ * rows_) cells.fail("must hold columns × rows cells");
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const Field value = cells.at(k).at("value");
+      CellView cell;
+      if (!value.json().is_null()) {
+        cell.escapes = static_cast<int>(value.at("escapes").integer(0, 64));
+        cell.distance = value.at("distance").number_or_null().value_or(NAN);
+        if (*cell.escapes == 0) top_ = std::max(top_, cell.distance);
+      }
+      cells_.push_back(cell);
+    }
+    if (!(top_ > 0.0)) top_ = 1.0;  // nobody captured anywhere: a bar from 0 to 1 m
+    const double aspect = scenario_.height / scenario_.width;
+    const auto size = settle_size(options, true, 800,
+                                  SizeRule{[this, aspect](double w, double) {
+                                             const Style s = style_for(w, w);
+                                             return margin_top(s) + margin_bottom(s) +
+                                                    (w - margin_left(s) - margin_right(s)) * aspect;
+                                           },
+                                           [this, aspect](double h, double) {
+                                             const Style s = style_for(h, h);
+                                             return margin_left(s) + margin_right(s) +
+                                                    (h - margin_top(s) - margin_bottom(s)) / aspect;
+                                           }});
+    width_ = size.first;
+    height_ = size.second;
+    style_ = style_for(width_, height_);
+    legend_ = make_legend();
+  }
+
+  FigureLayout layout(std::size_t panel) const override {
+    if (panel != 0) throw InputError("panel", std::to_string(panel), "the figure has one panel");
+    FigureLayout l;
+    l.image_width = width_;
+    l.image_height = height_;
+    l.arena_width = scenario_.width;
+    l.arena_height = scenario_.height;
+    const double room_w = width_ - margin_left(style_) - margin_right(style_);
+    const double room_h = height_ - margin_top(style_) - margin_bottom(style_);
+    l.pixels_per_metre = std::min(room_w / scenario_.width, room_h / scenario_.height);
+    l.arena_left = margin_left(style_) + (room_w - l.pixels_per_metre * scenario_.width) / 2;
+    l.arena_top = margin_top(style_) + (room_h - l.pixels_per_metre * scenario_.height) / 2;
+    return l;
+  }
+
+  FigureContent content(std::size_t panel) const override {
+    if (panel != 0) throw InputError("panel", std::to_string(panel), "the figure has one panel");
+    FigureContent c;
+    c.legend = legend_;
+    return c;
+  }
+
+  void draw(cairo_t* cr) const override {
+    paint_background(cr, width_, height_);
+    const FigureLayout l = layout(0);
+    const Style& s = style_;
+    const double cell_w = l.pixels_per_metre * scenario_.width / columns_;
+    const double cell_h = l.pixels_per_metre * scenario_.height / rows_;
+    // Cells, bottom row first (world y up, image y down), without antialiasing: smoothed
+    // edges would show the background as seams between neighbouring cells.
+    cairo_save(cr);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    for (std::size_t r = 0; r < rows_; ++r) {
+      for (std::size_t col = 0; col < columns_; ++col) {
+        const CellView& cell = cells_[r * columns_ + col];
+        if (!cell.escapes) continue;  // outside the model: left white
+        set_colour(cr, *cell.escapes > 0 ? escape_shade() : viridis(cell.distance / top_));
+        const double x = l.arena_left + col * cell_w;
+        const double y = l.arena_top + (rows_ - 1 - r) * cell_h;
+        // A hair of overlap so that no seam shows between cells in vector formats.
+        cairo_rectangle(cr, x, y, cell_w + 0.3, cell_h + 0.3);
+        cairo_fill(cr);
+      }
+    }
+    cairo_restore(cr);
+    // The boundary of "everyone captured": the 0.5 contour of its indicator at cell centres.
+    std::vector<double> captured(cells_.size());
+    for (std::size_t k = 0; k < cells_.size(); ++k)
+      captured[k] = cells_[k].escapes && *cells_[k].escapes == 0 ? 1.0 : 0.0;
+    const Vec2 origin(0.5 * scenario_.width / columns_, 0.5 * scenario_.height / rows_);
+    const Vec2 step(scenario_.width / columns_, scenario_.height / rows_);
+    set_colour(cr, {0, 0, 0});
+    cairo_set_line_width(cr, s.line());
+    for (const auto& [a, b] : contour_segments(captured, columns_, rows_, 0.5, origin, step)) {
+      const Vec2 ia = l.to_image(a), ib = l.to_image(b);
+      cairo_move_to(cr, ia.x(), ia.y());
+      cairo_line_to(cr, ib.x(), ib.y());
+    }
+    cairo_stroke(cr);
+    // The arena, the safe house and the players that stay put.
+    set_colour(cr, {0.2, 0.2, 0.2});
+    cairo_set_line_width(cr, s.thin());
+    cairo_rectangle(cr, l.arena_left, l.arena_top, l.pixels_per_metre * scenario_.width,
+                    l.pixels_per_metre * scenario_.height);
+    cairo_stroke(cr);
+    cairo_save(cr);
+    cairo_rectangle(cr, l.arena_left, l.arena_top, l.pixels_per_metre * scenario_.width,
+                    l.pixels_per_metre * scenario_.height);
+    cairo_clip(cr);
+    const Vec2 centre = l.to_image(scenario_.safe_center);
+    cairo_arc(cr, centre.x(), centre.y(), scenario_.safe_radius * l.pixels_per_metre, 0, 2 * M_PI);
+    set_colour(cr, safe_house_edge());
+    cairo_set_line_width(cr, s.line());
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    for (std::size_t i = 0; i < scenario_.evader_count(); ++i) {
+      if (vary_evader_ && i == varied_) continue;
+      const Vec2 at = l.to_image(scenario_.evader_starts[i]);
+      draw_circle_marker(cr, at, s.marker(), s.line(), evader_colour(i), {1, 1, 1});
+      draw_text(cr, at.x() + 1.6 * s.marker(), at.y() - 0.8 * s.marker(), evader_name(i), s.font(),
+                Anchor::left, evader_colour(i), true, true);
+    }
+    if (vary_evader_) {
+      const Vec2 at = l.to_image(scenario_.pursuer_start);
+      draw_circle_marker(cr, at, s.marker(), s.line(), pursuer_colour(), {1, 1, 1});
+      draw_text(cr, at.x() + 1.6 * s.marker(), at.y() - 0.8 * s.marker(), "P", s.font(),
+                Anchor::left, pursuer_colour(), true, true);
+    }
+    draw_title(cr);
+    draw_colour_bar(cr, l);
+    draw_legend(cr, legend_, margin_left(s), height_ - margin_bottom(s) + 1.2 * s.font(),
+                width_ - margin_left(s) - margin_right(s), s);
+  }
+
+ private:
+  double margin_left(const Style& s) const { return 20 * s.unit; }
+  double margin_right(const Style& s) const { return 110 * s.unit; }
+  double margin_top(const Style& s) const { return 70 * s.unit; }
+  double margin_bottom(const Style& s) const { return 70 * s.unit; }
+
+  std::vector<LegendEntry> make_legend() const {
+    std::vector<LegendEntry> legend;
+    legend.emplace_back(LegendEntry::Symbol::patch, escape_shade(), "an evader escapes");
+    legend.emplace_back(LegendEntry::Symbol::line, Rgb{0, 0, 0}, "boundary of everyone captured");
+    // The colour of the first evader drawn (the varied one is not).
+    const std::size_t shown = vary_evader_ && varied_ == 0 ? 1 : 0;
+    if (shown < scenario_.evader_count())
+      legend.emplace_back(LegendEntry::Symbol::start, evader_colour(shown), "evader start");
+    if (vary_evader_)
+      legend.emplace_back(LegendEntry::Symbol::start, pursuer_colour(), "pursuer start");
+    legend.emplace_back(LegendEntry::Symbol::line, safe_house_edge(), "safe house");
+    return legend;
+  }
+
+  void draw_title(cairo_t* cr) const {
+    const Style& s = style_;
+    const std::string varied =
+        vary_evader_ ? evader_name(varied_) + "'s start varied" : "pursuer start varied";
+    draw_text(cr, width_ / 2, 28 * s.unit, "Capture feasibility · " + varied, s.title_font(),
+              Anchor::centre, {0.1, 0.1, 0.1}, true);
+    draw_text(cr, width_ / 2, 50 * s.unit,
+              std::to_string(columns_) + " × " + std::to_string(rows_) + " cells, " +
+                  (method_ == "plan" ? "tree planner" : "one-by-one policy (V)") +
+                  " · k = " + short_number(scenario_.speed_ratio()) +
+                  ", r = " + short_number(scenario_.capture_radius) + " m",
+              s.small_font(), Anchor::centre, {0.35, 0.35, 0.35});
+  }
+
+  void draw_colour_bar(cairo_t* cr, const FigureLayout& l) const {
+    const Style& s = style_;
+    const double x = l.arena_left + l.pixels_per_metre * scenario_.width + 22 * s.unit;
+    const double w = 16 * s.unit;
+    const double top = l.arena_top, h = l.pixels_per_metre * scenario_.height;
+    const int bands = 64;
+    for (int b = 0; b < bands; ++b) {
+      set_colour(cr, viridis((b + 0.5) / bands));
+      cairo_rectangle(cr, x, top + h - (b + 1) * h / bands, w, h / bands + 0.3);
+      cairo_fill(cr);
+    }
+    set_colour(cr, {0.2, 0.2, 0.2});
+    cairo_set_line_width(cr, s.thin());
+    cairo_rectangle(cr, x, top, w, h);
+    cairo_stroke(cr);
+    for (int t = 0; t <= 4; ++t) {
+      const double value = top_ * t / 4.0, y = top + h - h * t / 4.0;
+      cairo_move_to(cr, x + w, y);
+      cairo_line_to(cr, x + w + 4 * s.unit, y);
+      cairo_stroke(cr);
+      draw_text(cr, x + w + 6 * s.unit, y + 0.35 * s.small_font(), short_number(value, 3),
+                s.small_font(), Anchor::left, {0.2, 0.2, 0.2});
+    }
+    draw_vertical_text(cr, x + w + 62 * s.unit, top + h / 2, "closest capture distance (m)",
+                       s.small_font(), {0.2, 0.2, 0.2});
+  }
+
+  ScenarioView scenario_;
+  bool vary_evader_ = false;
+  std::size_t varied_ = 0, columns_ = 0, rows_ = 0;
+  std::string method_;
+  std::vector<CellView> cells_;
+  double top_ = 0.0;
+  Style style_;
+  std::vector<LegendEntry> legend_;
+};
+
+}  // namespace
+
+std::unique_ptr<Figure> make_feasibility_figure(const nlohmann::json& result,
+                                                const FigureOptions& options) {
+  return std::make_unique<FeasibilityFigure>(result, options);
+}
+
+}  // namespace sentinel::plot
