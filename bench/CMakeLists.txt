@@ -1,5 +1,5 @@
 # Google Benchmark programs: `build/bench/sentinel_bench` (see README, Performance).
-add_executable(sentinel_bench foundation_bench.cpp planner_bench.cpp core_bench.cpp)
+add_executable(sentinel_bench foundation_bench.cpp planner_bench.cpp core_bench.cpp map_bench.cpp)
 target_link_libraries(sentinel_bench PRIVATE sentinel_core benchmark::benchmark benchmark::benchmark_main)
 target_include_directories(sentinel_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The core benchmarks read the public suite (benchmarks/scenarios).

@@ -15,8 +15,19 @@
 
 namespace sentinel {
 
-/// What a map varies: the pursuer's start, or evader `MapSettings::evader`'s start.
-enum class MapParameter { pursuer, evader };
+/// What a map varies: the pursuer's start, evader `MapSettings::evader`'s start (both over the
+/// arena), or one or two of the game's parameters over ranges (`MapSettings::parameters`).
+enum class MapParameter { pursuer, evader, parameters };
+
+/// A game parameter a map can vary over a range, both ends included: the speed ratio
+/// k = vP/vE (the pursuer's speed changes) or the capture radius r.
+struct ParameterRange {
+  enum class Name { speed_ratio, capture_radius };
+  Name name = Name::speed_ratio;
+  double from = 1.0, to = 2.0;
+};
+/// "k" or "r".
+const char* parameter_symbol(ParameterRange::Name name);
 /// How a cell is judged: `value` plays the one-by-one policy in V's best order (what
 /// `sentinel value` reports: fast); `plan` runs the tree planner (what `sentinel plan` reports).
 enum class MapMethod { value, plan };
@@ -27,7 +38,11 @@ struct MapSettings {
   MapParameter vary = MapParameter::pursuer;
   /// The evader whose start is varied (with `vary == evader`).
   std::size_t evader = 0;
-  /// Cells across the arena's width and height; cell centres are the starts tried.
+  /// With `vary == parameters`: the first varies across the columns, the second (if any) across
+  /// the rows; with one parameter the map is a single row.
+  std::vector<ParameterRange> parameters;
+  /// Cells across the arena's width and height (cell centres are the starts tried), or values
+  /// of the parameters, evenly spaced from `from` to `to`.
   std::size_t columns = 41, rows = 41;
   MapMethod method = MapMethod::value;
   /// The planner's settings for `method == plan` (its seed is used for every cell, so that a
@@ -41,9 +56,10 @@ struct MapSettings {
   void validate(const Scenario& scenario) const;
 };
 
-/// One cell: the start tried and the outcome of the game from it.
+/// One cell: where it lies on the map's axes and the outcome of the game there.
 struct MapCell {
-  Vec2 start;
+  /// The start tried (x, y in metres), or the parameter values (the second 0 for one).
+  Vec2 at;
   /// Empty when the start is outside the model (an evader inside the safe house): then
   /// `invalid_reason` says why, and the figure leaves the cell blank.
   std::optional<Outcome> outcome;
@@ -62,13 +78,14 @@ struct FeasibilityMap {
   }
 };
 
-/// The centre of cell (column, row): ((column + ½)·W/columns, (row + ½)·H/rows).
-Vec2 map_cell_centre(const Scenario& scenario, const MapSettings& settings, std::size_t column,
-                     std::size_t row);
+/// Where cell (column, row) lies: for starts its centre ((column + ½)·W/columns, (row + ½)·H/rows);
+/// for parameters from + column·(to − from)/(columns − 1), and likewise by row.
+Vec2 map_cell_point(const Scenario& scenario, const MapSettings& settings, std::size_t column,
+                    std::size_t row);
 
-/// The scenario of one cell: `scenario` with the varied start moved to `start`.
-Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings,
-                           const Vec2& start);
+/// The scenario of one cell: `scenario` with the varied start moved to `at`, or with the
+/// varied parameters set to `at` (k through the pursuer's speed, vP = k·vE).
+Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings, const Vec2& at);
 
 /// Computes every cell (validating the settings first).
 FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings);

@@ -23,15 +23,18 @@ std::uint64_t parse_whole(const std::string& flag, const std::string& text, std:
 }
 
 double parse_real(const std::string& flag, const std::string& text, const RealRule& rule) {
-  std::string allowed = "must be a number " + std::string(rule.min_inclusive ? ">= " : "> ") +
-                        format_number(rule.min);
+  std::string allowed = rule.unbounded
+                            ? std::string("must be a number")
+                            : "must be a number " + std::string(rule.min_inclusive ? ">= " : "> ") +
+                                  format_number(rule.min);
   if (rule.infinity) allowed += " (or inf: no limit)";
   if (rule.infinity && text == "inf") return INFINITY;
   double value = 0.0;
   // from_chars takes no leading '+' or spaces and no "nan"/"inf" spelled any other way.
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
-      !std::isfinite(value) || (rule.min_inclusive ? value < rule.min : value <= rule.min))
+      !std::isfinite(value) ||
+      (!rule.unbounded && (rule.min_inclusive ? value < rule.min : value <= rule.min)))
     throw InputError(flag, text, allowed);
   return value;
 }

@@ -17,6 +17,7 @@ struct RealRule {
   double min = 0.0;
   bool min_inclusive = true;  ///< whether `min` itself is allowed
   bool infinity = false;      ///< whether "inf" is allowed (e.g. "no limit")
+  bool unbounded = false;     ///< any finite number (the caller checks the range itself)
 };
 
 /// A real number (decimal or scientific notation) that satisfies `rule`.

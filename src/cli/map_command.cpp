@@ -1,4 +1,5 @@
 // `sentinel map`: a capture-feasibility map over a grid of pursuer (or one evader's) starts.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -25,9 +26,34 @@ struct MapOptions {
 };
 
 void parse_vary(const std::string& text, MapSettings& s) {
-  const std::string rule = "must be pursuer or evader:I (I an evader index, e.g. evader:0)";
+  const std::string rule =
+      "must be pursuer, evader:I (I an evader index, e.g. evader:0), or one or two parameter "
+      "ranges k=FROM:TO and r=FROM:TO (e.g. k=1.1:2,r=0:0.5)";
   if (text == "pursuer") {
     s.vary = MapParameter::pursuer;
+    return;
+  }
+  if (text.rfind("k=", 0) == 0 || text.rfind("r=", 0) == 0) {
+    s.vary = MapParameter::parameters;
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+      const std::size_t comma = std::min(text.find(',', begin), text.size());
+      const std::string item = text.substr(begin, comma - begin);
+      const std::size_t colon = item.find(':');
+      if (item.size() < 5 || item[1] != '=' || (item[0] != 'k' && item[0] != 'r') ||
+          colon == std::string::npos)
+        throw InputError("--vary", text, rule);
+      ParameterRange p;
+      p.name =
+          item[0] == 'k' ? ParameterRange::Name::speed_ratio : ParameterRange::Name::capture_radius;
+      const std::string field = std::string("--vary ") + item[0];
+      RealRule any;
+      any.unbounded = true;
+      p.from = parse_real(field, item.substr(2, colon - 2), any);
+      p.to = parse_real(field, item.substr(colon + 1), any);
+      s.parameters.push_back(p);
+      begin = comma + 1;
+    }
     return;
   }
   if (text.rfind("evader:", 0) != 0) throw InputError("--vary", text, rule);
@@ -58,6 +84,12 @@ MapSettings settings_from(const MapOptions& o, const Scenario& sc) {
   MapSettings s;
   parse_vary(o.vary, s);
   parse_grid(o.grid, s);
+  if (s.vary == MapParameter::parameters && s.parameters.size() == 1) {
+    // One parameter: a single row of values.
+    if (o.grid.find('x') != std::string::npos)
+      throw InputError("--grid", o.grid, "must be one number N with one parameter to vary");
+    s.rows = 1;
+  }
   if (o.method != "value" && o.method != "plan")
     throw InputError("--method", o.method, "must be value (the one-by-one policy) or plan");
   s.method = o.method == "plan" ? MapMethod::plan : MapMethod::value;
@@ -80,7 +112,9 @@ MapSettings settings_from(const MapOptions& o, const Scenario& sc) {
   } catch (const InputError& e) {
     // The library names its own fields; on the command line they are flags.
     std::string field = e.field();
-    if (field == "map.evader") field = "--vary";
+    if (field == "map.evader" || field == "map.parameters") field = "--vary";
+    if (field == "map.k" || field == "map.r") field = "--vary " + field.substr(4);
+    if (field == "map.rows" || field == "map.columns") field = "--grid";
     if (field.rfind("planner.", 0) == 0) field = "--" + field.substr(8);
     throw InputError(field, e.value(), e.rule());
   }
@@ -98,18 +132,27 @@ std::string summary_text(const FeasibilityMap& map) {
     if (!best || c.outcome->better_than(*best->outcome)) best = &c;
   }
   std::ostringstream out;
-  out << "map: "
-      << (s.vary == MapParameter::pursuer ? "pursuer" : "evader " + std::to_string(s.evader))
-      << " start varied over " << s.columns << " x " << s.rows << " cells ("
+  std::string varied;
+  if (s.vary == MapParameter::parameters) {
+    for (const ParameterRange& p : s.parameters)
+      varied += std::string(varied.empty() ? "" : " and ") + parameter_symbol(p.name) + " from " +
+                format_number(p.from) + " to " + format_number(p.to);
+  } else {
+    varied = s.vary == MapParameter::pursuer ? "pursuer start"
+                                             : "evader " + std::to_string(s.evader) + " start";
+  }
+  out << "map: " << varied << " varied over " << s.columns << " x " << s.rows << " cells ("
       << (s.method == MapMethod::value ? "one-by-one policy" : "tree planner") << ") in "
       << fixed(map.seconds, 2) << " s\n";
-  out << "everyone captured from " << everyone << " of " << valid << " starts";
+  const char* what = s.vary == MapParameter::parameters ? "settings" : "starts";
+  out << "everyone captured from " << everyone << " of " << valid << " " << what;
   if (valid > 0) out << " (" << fixed(100.0 * everyone / valid, 1) << "%)";
   out << "\n";
   if (valid < map.cells.size())
-    out << map.cells.size() - valid << " starts are outside the model (left blank)\n";
+    out << map.cells.size() - valid << " " << what << " are outside the model (left blank)\n";
   if (best) {
-    out << "best start " << format_point(best->start) << ": " << best->outcome->escapes << " escape"
+    out << "best " << (s.vary == MapParameter::parameters ? "setting " : "start ")
+        << format_point(best->at) << ": " << best->outcome->escapes << " escape"
         << (best->outcome->escapes == 1 ? "" : "s");
     if (std::isfinite(best->outcome->distance))
       out << ", closest capture " << fixed(best->outcome->distance, 5) << " m";
@@ -169,7 +212,8 @@ void register_map_command(CLI::App& app) {
       "map", "Capture feasibility over a grid of pursuer (or one evader's) starts (docs/maps.md)");
   cmd->add_option("scenario", o.scenario, "Scenario file (the built-in one when left out)");
   cmd->add_option("--vary", o.vary,
-                  "What the grid varies: pursuer, or evader:I (default: pursuer)");
+                  "What the grid varies: pursuer, evader:I (their start over the arena), or "
+                  "k=FROM:TO and/or r=FROM:TO (e.g. k=1.1:2,r=0:0.5) (default: pursuer)");
   cmd->add_option("--grid", o.grid,
                   "Cells: N or NxM, columns x rows, 2 to 1000 each (default: 41)");
   cmd->add_option("--method", o.method,

@@ -16,13 +16,38 @@
 
 namespace sentinel {
 
+const char* parameter_symbol(ParameterRange::Name name) {
+  return name == ParameterRange::Name::speed_ratio ? "k" : "r";
+}
+
 void MapSettings::validate(const Scenario& scenario) const {
+  if (vary == MapParameter::parameters) {
+    if (parameters.empty() || parameters.size() > 2)
+      throw InputError("map.parameters", std::to_string(parameters.size()),
+                       "must name one or two parameters (k, r)");
+    if (parameters.size() == 2 && parameters[0].name == parameters[1].name)
+      throw InputError("map.parameters", parameter_symbol(parameters[0].name),
+                       "names the same parameter twice");
+    for (const ParameterRange& p : parameters) {
+      const std::string field = std::string("map.") + parameter_symbol(p.name);
+      const std::string range = format_number(p.from) + ":" + format_number(p.to);
+      if (!std::isfinite(p.from) || !std::isfinite(p.to) || !(p.from < p.to))
+        throw InputError(field, range, "must be a range FROM:TO of finite numbers, FROM < TO");
+      if (p.name == ParameterRange::Name::speed_ratio && p.from < 1.0)
+        throw InputError(field, range, "k must be at least 1 (a pursuer no slower than evaders)");
+      if (p.name == ParameterRange::Name::capture_radius && p.from < 0.0)
+        throw InputError(field, range, "r must be at least 0");
+    }
+    if (parameters.size() == 1 && rows != 1)
+      throw InputError("map.rows", std::to_string(rows), "must be 1 with one parameter");
+  }
   // 1000 × 1000 cells is a million games: beyond it a sweep belongs on a cluster.
   constexpr std::size_t kMaxSide = 1000;
   if (columns < 2 || columns > kMaxSide)
     throw InputError("map.columns", std::to_string(columns),
                      "must be from 2 to " + std::to_string(kMaxSide));
-  if (rows < 2 || rows > kMaxSide)
+  const bool one_row = vary == MapParameter::parameters && parameters.size() == 1;
+  if (!one_row && (rows < 2 || rows > kMaxSide))
     throw InputError("map.rows", std::to_string(rows),
                      "must be from 2 to " + std::to_string(kMaxSide));
   if (vary == MapParameter::evader && evader >= scenario.evader_count())
@@ -34,30 +59,52 @@ void MapSettings::validate(const Scenario& scenario) const {
   if (method == MapMethod::plan) planner.validate();
 }
 
-Vec2 map_cell_centre(const Scenario& scenario, const MapSettings& settings, std::size_t column,
-                     std::size_t row) {
+Vec2 map_cell_point(const Scenario& scenario, const MapSettings& settings, std::size_t column,
+                    std::size_t row) {
+  if (settings.vary == MapParameter::parameters) {
+    // Both ends included: a user asking for k = 1.1:2 wants 1.1 and 2 on the map.
+    const auto along = [](const ParameterRange& p, std::size_t i, std::size_t n) {
+      return n < 2 ? p.from : p.from + (p.to - p.from) * static_cast<double>(i) / (n - 1);
+    };
+    const double a = along(settings.parameters[0], column, settings.columns);
+    const double b =
+        settings.parameters.size() > 1 ? along(settings.parameters[1], row, settings.rows) : 0.0;
+    return {a, b};
+  }
   return {(static_cast<double>(column) + 0.5) * scenario.arena.width /
               static_cast<double>(settings.columns),
           (static_cast<double>(row) + 0.5) * scenario.arena.height /
               static_cast<double>(settings.rows)};
 }
 
-Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings,
-                           const Vec2& start) {
+Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings, const Vec2& at) {
   Scenario cell = scenario;
-  if (settings.vary == MapParameter::pursuer)
-    cell.pursuer.position = start;
-  else
-    cell.evaders.positions[settings.evader] = start;
+  switch (settings.vary) {
+    case MapParameter::pursuer:
+      cell.pursuer.position = at;
+      break;
+    case MapParameter::evader:
+      cell.evaders.positions[settings.evader] = at;
+      break;
+    case MapParameter::parameters:
+      for (std::size_t j = 0; j < settings.parameters.size(); ++j) {
+        const double value = j == 0 ? at.x() : at.y();
+        if (settings.parameters[j].name == ParameterRange::Name::speed_ratio)
+          cell.pursuer.speed = value * cell.evaders.speed;
+        else
+          cell.pursuer.capture_radius = value;
+      }
+      break;
+  }
   return cell;
 }
 
 namespace {
 
-MapCell compute_cell(const Scenario& scenario, const MapSettings& settings, const Vec2& start) {
+MapCell compute_cell(const Scenario& scenario, const MapSettings& settings, const Vec2& at) {
   MapCell cell;
-  cell.start = start;
-  const Scenario sc = map_cell_scenario(scenario, settings, start);
+  cell.at = at;
+  const Scenario sc = map_cell_scenario(scenario, settings, at);
   try {
     (void)validate(sc);  // warnings (an evader off the entry boundary) do not matter here
   } catch (const InputError& e) {
@@ -89,9 +136,9 @@ FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings
                                              : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
-      const Vec2 centre =
-          map_cell_centre(scenario, settings, k % settings.columns, k / settings.columns);
-      map.cells[k] = compute_cell(scenario, settings, centre);
+      const Vec2 at =
+          map_cell_point(scenario, settings, k % settings.columns, k / settings.columns);
+      map.cells[k] = compute_cell(scenario, settings, at);
     });
   });
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -105,7 +152,7 @@ nlohmann::json map_to_json(const FeasibilityMap& map) {
     const MapCell& c = map.cells[k];
     nlohmann::json cell = {{"column", k % s.columns},
                            {"row", k / s.columns},
-                           {"start", nlohmann::json::array({c.start.x(), c.start.y()})}};
+                           {"at", nlohmann::json::array({c.at.x(), c.at.y()})}};
     if (c.outcome) {
       cell["value"] = outcome_to_json(*c.outcome);
     } else {
@@ -114,13 +161,20 @@ nlohmann::json map_to_json(const FeasibilityMap& map) {
     }
     cells.push_back(std::move(cell));
   }
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const ParameterRange& p : s.parameters)
+    parameters.push_back({{"name", parameter_symbol(p.name)}, {"from", p.from}, {"to", p.to}});
+  const char* vary = s.vary == MapParameter::pursuer  ? "pursuer"
+                     : s.vary == MapParameter::evader ? "evader"
+                                                      : "parameters";
   nlohmann::json j = {
       {"format", kJsonFormat},
       {"kind", "map"},
       {"scenario", scenario_to_json(map.scenario)},
       {"warnings", validate(map.scenario)},
       {"map",
-       {{"vary", s.vary == MapParameter::pursuer ? "pursuer" : "evader"},
+       {{"vary", vary},
+        {"parameters", parameters},
         {"evader", s.vary == MapParameter::evader ? nlohmann::json(s.evader) : nullptr},
         {"method", s.method == MapMethod::value ? "value" : "plan"},
         {"columns", s.columns},
@@ -137,11 +191,18 @@ nlohmann::json map_to_json(const FeasibilityMap& map) {
 
 std::string map_to_csv(const FeasibilityMap& map) {
   std::ostringstream out;
-  out << "column,row,x,y,escapes,distance,invalid\n";
+  // The two coordinates are named after the map's axes: x,y (m) for starts, else k and/or r.
+  std::string a = "x", b = "y";
+  if (map.settings.vary == MapParameter::parameters) {
+    a = parameter_symbol(map.settings.parameters[0].name);
+    b = map.settings.parameters.size() > 1 ? parameter_symbol(map.settings.parameters[1].name)
+                                           : "unused";
+  }
+  out << "column,row," << a << ',' << b << ",escapes,distance,invalid\n";
   for (std::size_t k = 0; k < map.cells.size(); ++k) {
     const MapCell& c = map.cells[k];
     out << k % map.settings.columns << ',' << k / map.settings.columns << ','
-        << format_number(c.start.x()) << ',' << format_number(c.start.y()) << ',';
+        << format_number(c.at.x()) << ',' << format_number(c.at.y()) << ',';
     if (c.outcome) {
       out << c.outcome->escapes << ','
           << (std::isfinite(c.outcome->distance) ? format_number(c.outcome->distance) : "")

@@ -34,7 +34,7 @@ TEST(FeasibilityMap, EveryCellIsTheValueOfItsOwnScenario) {
       const MapCell& cell = map.at(column, row);
       // The cell's start, and its game built here from scratch.
       const Vec2 start{(column + 0.5) * 5.0 / 7.0, (row + 0.5) * 5.0 / 5.0};
-      EXPECT_NEAR((cell.start - start).norm(), 0.0, 1e-12);
+      EXPECT_NEAR((cell.at - start).norm(), 0.0, 1e-12);
       Scenario own = sc;
       own.pursuer.position = start;
       const Outcome expected = play(own, {}).value;
@@ -61,12 +61,12 @@ TEST(FeasibilityMap, PlanCellsAreThePlannersPlanWithTheSameSeed) {
   const FeasibilityMap map = compute_map(sc, settings);
   for (const MapCell& cell : map.cells) {
     Scenario own = sc;
-    own.pursuer.position = cell.start;
+    own.pursuer.position = cell.at;
     const Outcome expected = plan(own, settings.planner).report.value;
     ASSERT_TRUE(cell.outcome);
-    EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.start);
+    EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.at);
     if (std::isfinite(expected.distance)) {
-      EXPECT_EQ(cell.outcome->distance, expected.distance) << format_point(cell.start);
+      EXPECT_EQ(cell.outcome->distance, expected.distance) << format_point(cell.at);
     }
   }
 }
@@ -100,21 +100,58 @@ TEST(FeasibilityMap, OneEvaderAgreesWithTheClosedFormBeyondOneGridStep) {
   const double margin = step / (sc.speed_ratio() - 1.0);
   int predicted_escapes = 0, predicted_captures = 0;
   for (const MapCell& cell : map.cells) {
-    const Apollonius a = apollonius(sc, cell.start);
+    const Apollonius a = apollonius(sc, cell.at);
     // The criterion ignores the arena; where the nearest point leaves it, it does not apply.
     if (!sc.arena.contains(a.nearest, 0.0) || std::abs(a.F) <= margin) continue;
     ASSERT_TRUE(cell.outcome);
     if (a.F > 0) {
       ++predicted_captures;
-      EXPECT_EQ(cell.outcome->escapes, 0) << format_point(cell.start) << " F = " << a.F;
-      EXPECT_NEAR(cell.outcome->distance, a.F, 1e-6) << format_point(cell.start);
+      EXPECT_EQ(cell.outcome->escapes, 0) << format_point(cell.at) << " F = " << a.F;
+      EXPECT_NEAR(cell.outcome->distance, a.F, 1e-6) << format_point(cell.at);
     } else {
       ++predicted_escapes;
-      EXPECT_EQ(cell.outcome->escapes, 1) << format_point(cell.start) << " F = " << a.F;
+      EXPECT_EQ(cell.outcome->escapes, 1) << format_point(cell.at) << " F = " << a.F;
     }
   }
   EXPECT_GT(predicted_escapes, 100);
   EXPECT_GT(predicted_captures, 100);
+}
+
+TEST(FeasibilityMap, ParameterCellsAreTheGameWithThoseParameters) {
+  const Scenario sc = default_scenario();
+  MapSettings settings;
+  settings.vary = MapParameter::parameters;
+  settings.parameters = {{ParameterRange::Name::speed_ratio, 1.1, 1.7},
+                         {ParameterRange::Name::capture_radius, 0.0, 0.3}};
+  settings.columns = 5;
+  settings.rows = 4;
+  const FeasibilityMap map = compute_map(sc, settings);
+  // Both ends of each range are on the map.
+  EXPECT_EQ(map.at(0, 0).at, Vec2(1.1, 0.0));
+  EXPECT_EQ(map.at(4, 3).at, Vec2(1.7, 0.3));
+  int escapes = 0;
+  for (const MapCell& cell : map.cells) {
+    Scenario own = sc;
+    own.pursuer.speed = cell.at.x() * sc.evaders.speed;
+    own.pursuer.capture_radius = cell.at.y();
+    const Outcome expected = play(own, {}).value;
+    ASSERT_TRUE(cell.outcome) << format_point(cell.at);
+    EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.at);
+    if (std::isfinite(expected.distance)) {
+      EXPECT_EQ(cell.outcome->distance, expected.distance) << format_point(cell.at);
+    }
+    escapes += expected.escapes > 0;
+  }
+  EXPECT_GT(escapes, 0);
+  EXPECT_LT(escapes, 20);
+  // One parameter: one row.
+  settings.parameters.pop_back();
+  settings.rows = 1;
+  const FeasibilityMap row = compute_map(sc, settings);
+  ASSERT_EQ(row.cells.size(), 5u);
+  EXPECT_EQ(row.cells[2].at, Vec2(1.4, 0.0));
+  EXPECT_EQ(row.cells[2].outcome->escapes, map.at(2, 0).outcome->escapes);
+  EXPECT_EQ(row.cells[2].outcome->distance, map.at(2, 0).outcome->distance);
 }
 
 TEST(FeasibilityMap, TheThreadCountChangesNothing) {
@@ -140,8 +177,8 @@ TEST(FeasibilityMap, StartsOutsideTheModelAreBlankWithTheReason) {
   const FeasibilityMap map = compute_map(sc, settings);
   int blank = 0;
   for (const MapCell& cell : map.cells) {
-    const bool inside = (cell.start - sc.safe_house.center).norm() <= sc.safe_house.radius;
-    EXPECT_EQ(!cell.outcome, inside) << format_point(cell.start);
+    const bool inside = (cell.at - sc.safe_house.center).norm() <= sc.safe_house.radius;
+    EXPECT_EQ(!cell.outcome, inside) << format_point(cell.at);
     if (!cell.outcome) {
       ++blank;
       EXPECT_NE(cell.invalid_reason.find("evaders.positions[1]"), std::string::npos)
@@ -176,6 +213,17 @@ TEST(FeasibilityMap, BadSettingsNameTheField) {
   s.vary = MapParameter::evader;
   s.evader = 2;
   EXPECT_EQ(message(s).rfind("map.evader = 2", 0), 0u);
+  s = {};
+  s.vary = MapParameter::parameters;
+  EXPECT_EQ(message(s).rfind("map.parameters = 0", 0), 0u);
+  s.parameters = {{ParameterRange::Name::speed_ratio, 0.5, 2.0}};
+  s.rows = 1;
+  EXPECT_EQ(message(s).rfind("map.k = 0.5:2", 0), 0u);
+  s.parameters = {{ParameterRange::Name::capture_radius, 0.3, 0.3}};
+  EXPECT_EQ(message(s).rfind("map.r = 0.3:0.3", 0), 0u);
+  s.parameters = {{ParameterRange::Name::capture_radius, 0.0, 0.3}};
+  s.rows = 5;
+  EXPECT_EQ(message(s).rfind("map.rows = 5", 0), 0u);
   s = {};
   s.method = MapMethod::plan;
   s.planner.max_nodes = 0;

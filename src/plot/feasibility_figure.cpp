@@ -47,6 +47,53 @@ struct CellView {
   double distance = NAN;       ///< NaN when nobody is captured
 };
 
+/// A vertical colour bar of capture distance from 0 (bottom) to `top` metres.
+void draw_distance_bar(cairo_t* cr, double x, double top, double h, double top_value,
+                       const Style& s) {
+  const double w = 16 * s.unit;
+  const int bands = 64;
+  for (int b = 0; b < bands; ++b) {
+    set_colour(cr, viridis((b + 0.5) / bands));
+    cairo_rectangle(cr, x, top + h - (b + 1) * h / bands, w, h / bands + 0.3);
+    cairo_fill(cr);
+  }
+  set_colour(cr, {0.2, 0.2, 0.2});
+  cairo_set_line_width(cr, s.thin());
+  cairo_rectangle(cr, x, top, w, h);
+  cairo_stroke(cr);
+  for (int t = 0; t <= 4; ++t) {
+    const double value = top_value * t / 4.0, y = top + h - h * t / 4.0;
+    cairo_move_to(cr, x + w, y);
+    cairo_line_to(cr, x + w + 4 * s.unit, y);
+    cairo_stroke(cr);
+    draw_text(cr, x + w + 6 * s.unit, y + 0.35 * s.small_font(), short_number(value, 3),
+              s.small_font(), Anchor::left, {0.2, 0.2, 0.2});
+  }
+  draw_vertical_text(cr, x + w + 62 * s.unit, top + h / 2, "closest capture distance (m)",
+                     s.small_font(), {0.2, 0.2, 0.2});
+}
+
+/// Reads a map's cells: their outcome, and the largest capture distance among the cells where
+/// everyone is captured (the colour bar's top).
+std::vector<CellView> read_cells(const Field& map, std::size_t count, double& top) {
+  const Field cells = map.at("cells");
+  if (cells.size() != count) cells.fail("must hold columns × rows cells");
+  std::vector<CellView> out;
+  top = 0.0;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const Field value = cells.at(k).at("value");
+    CellView cell;
+    if (!value.json().is_null()) {
+      cell.escapes = static_cast<int>(value.at("escapes").integer(0, 64));
+      cell.distance = value.at("distance").number_or_null().value_or(NAN);
+      if (*cell.escapes == 0) top = std::max(top, cell.distance);
+    }
+    out.push_back(cell);
+  }
+  if (!(top > 0.0)) top = 1.0;  // nobody captured anywhere: a bar from 0 to 1 m
+  return out;
+}
+
 class FeasibilityFigure final : public Figure {
  public:
   FeasibilityFigure(const nlohmann::json& result, const FigureOptions& options) {
@@ -60,19 +107,7 @@ class FeasibilityFigure final : public Figure {
     method_ = map.at("method").string();
     columns_ = static_cast<std::size_t>(map.at("columns").integer(2, 1000));
     rows_ = static_cast<std::size_t>(map.at("rows").integer(2, 1000));
-    const Field cells = map.at("cells");
-    if (cells.size() != columns_ * rows_) cells.fail("must hold columns × rows cells");
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      const Field value = cells.at(k).at("value");
-      CellView cell;
-      if (!value.json().is_null()) {
-        cell.escapes = static_cast<int>(value.at("escapes").integer(0, 64));
-        cell.distance = value.at("distance").number_or_null().value_or(NAN);
-        if (*cell.escapes == 0) top_ = std::max(top_, cell.distance);
-      }
-      cells_.push_back(cell);
-    }
-    if (!(top_ > 0.0)) top_ = 1.0;  // nobody captured anywhere: a bar from 0 to 1 m
+    cells_ = read_cells(map, columns_ * rows_, top_);
     const double aspect = scenario_.height / scenario_.width;
     const auto size = settle_size(options, true, 800,
                                   SizeRule{[this, aspect](double w, double) {
@@ -220,30 +255,8 @@ class FeasibilityFigure final : public Figure {
   }
 
   void draw_colour_bar(cairo_t* cr, const FigureLayout& l) const {
-    const Style& s = style_;
-    const double x = l.arena_left + l.pixels_per_metre * scenario_.width + 22 * s.unit;
-    const double w = 16 * s.unit;
-    const double top = l.arena_top, h = l.pixels_per_metre * scenario_.height;
-    const int bands = 64;
-    for (int b = 0; b < bands; ++b) {
-      set_colour(cr, viridis((b + 0.5) / bands));
-      cairo_rectangle(cr, x, top + h - (b + 1) * h / bands, w, h / bands + 0.3);
-      cairo_fill(cr);
-    }
-    set_colour(cr, {0.2, 0.2, 0.2});
-    cairo_set_line_width(cr, s.thin());
-    cairo_rectangle(cr, x, top, w, h);
-    cairo_stroke(cr);
-    for (int t = 0; t <= 4; ++t) {
-      const double value = top_ * t / 4.0, y = top + h - h * t / 4.0;
-      cairo_move_to(cr, x + w, y);
-      cairo_line_to(cr, x + w + 4 * s.unit, y);
-      cairo_stroke(cr);
-      draw_text(cr, x + w + 6 * s.unit, y + 0.35 * s.small_font(), short_number(value, 3),
-                s.small_font(), Anchor::left, {0.2, 0.2, 0.2});
-    }
-    draw_vertical_text(cr, x + w + 62 * s.unit, top + h / 2, "closest capture distance (m)",
-                       s.small_font(), {0.2, 0.2, 0.2});
+    draw_distance_bar(cr, l.arena_left + l.pixels_per_metre * scenario_.width + 22 * style_.unit,
+                      l.arena_top, l.pixels_per_metre * scenario_.height, top_, style_);
   }
 
   ScenarioView scenario_;
@@ -256,10 +269,182 @@ class FeasibilityFigure final : public Figure {
   std::vector<LegendEntry> legend_;
 };
 
+/// A map over one or two game parameters (k, r): a heat map over (k, r) with the boundary of
+/// "everyone captured" drawn, or, for one parameter, the capture distance against it with the
+/// values where an evader escapes shaded.
+class ParameterMapFigure final : public Figure {
+ public:
+  ParameterMapFigure(const nlohmann::json& result, const FigureOptions& options) {
+    const Field root(result, "result", kPurpose);
+    scenario_ = read_scenario(root);
+    const Field map = root.at("map");
+    const Field parameters = map.at("parameters");
+    if (parameters.size() < 1 || parameters.size() > 2) parameters.fail("must hold one or two");
+    for (std::size_t j = 0; j < parameters.size(); ++j) {
+      const Field p = parameters.at(j);
+      const std::string name = p.at("name").string();
+      if (name != "k" && name != "r") p.at("name").fail("must be k or r");
+      axes_.push_back({name, p.at("from").number(), p.at("to").number()});
+      if (!(axes_.back().from < axes_.back().to)) p.fail("must have from < to");
+    }
+    method_ = map.at("method").string();
+    columns_ = static_cast<std::size_t>(map.at("columns").integer(2, 1000));
+    rows_ = static_cast<std::size_t>(map.at("rows").integer(1, 1000));
+    if ((axes_.size() == 1) != (rows_ == 1)) map.at("rows").fail("must be 1 for one parameter");
+    cells_ = read_cells(map, columns_ * rows_, top_);
+    const auto size = settle_size(options, true, 800, fixed_aspect(4.0 / 3.0));
+    width_ = size.first;
+    height_ = size.second;
+    style_ = style_for(width_, height_);
+    legend_.emplace_back(LegendEntry::Symbol::patch, escape_shade(), "an evader escapes");
+    if (axes_.size() == 2)
+      legend_.emplace_back(LegendEntry::Symbol::line, Rgb{0, 0, 0},
+                           "boundary of everyone captured");
+    else
+      legend_.emplace_back(LegendEntry::Symbol::line, pursuer_colour(), "closest capture distance");
+  }
+
+  FigureLayout layout(std::size_t) const override {
+    throw InputError("layout", "parameter map", "has no arena to lay out");
+  }
+  FigureContent content(std::size_t panel) const override {
+    if (panel != 0) throw InputError("panel", std::to_string(panel), "the figure has one panel");
+    FigureContent c;
+    c.legend = legend_;
+    return c;
+  }
+
+  void draw(cairo_t* cr) const override {
+    paint_background(cr, width_, height_);
+    const Style& s = style_;
+    ChartFrame f;
+    f.left = 80 * s.unit;
+    f.top = 70 * s.unit;
+    f.width = width_ - f.left - (axes_.size() == 2 ? 130 : 30) * s.unit;
+    f.height = height_ - f.top - 110 * s.unit;
+    // Each value is a cell centred on it: the frame reaches half a step past either end.
+    const double dx = (axes_[0].to - axes_[0].from) / (columns_ - 1);
+    f.x_low = axes_[0].from - dx / 2;
+    f.x_high = axes_[0].to + dx / 2;
+    std::string title = "Capture feasibility · " + axis_label(axes_[0]);
+    if (axes_.size() == 2) {
+      const double dy = (axes_[1].to - axes_[1].from) / (rows_ - 1);
+      f.y_low = axes_[1].from - dy / 2;
+      f.y_high = axes_[1].to + dy / 2;
+      title += " and " + axis_label(axes_[1]);
+      draw_chart_axes(cr, f, axis_label(axes_[0]), axis_label(axes_[1]), "", s);
+      draw_heat_map(cr, f, dx, dy);
+      draw_distance_bar(cr, f.left + f.width + 22 * s.unit, f.top, f.height, top_, s);
+    } else {
+      f.y_low = 0.0;
+      f.y_high = top_ * 1.1;
+      draw_chart_axes(cr, f, axis_label(axes_[0]), "closest capture distance (m)", "", s);
+      draw_curve(cr, f, dx);
+    }
+    draw_text(cr, width_ / 2, 28 * s.unit, title, s.title_font(), Anchor::centre, {0.1, 0.1, 0.1},
+              true);
+    draw_text(cr, width_ / 2, 50 * s.unit,
+              std::to_string(columns_) + (rows_ > 1 ? " × " + std::to_string(rows_) : "") +
+                  " settings, " + (method_ == "plan" ? "tree planner" : "one-by-one policy (V)") +
+                  " · " + std::to_string(scenario_.evader_count()) + " evaders",
+              s.small_font(), Anchor::centre, {0.35, 0.35, 0.35});
+    draw_legend(cr, legend_, f.left, height_ - 45 * s.unit, f.width, s);
+  }
+
+ private:
+  struct Axis {
+    std::string name;
+    double from, to;
+  };
+  static std::string axis_label(const Axis& a) {
+    return a.name == "k" ? "speed ratio k = vP/vE" : "capture radius r (m)";
+  }
+
+  void draw_heat_map(cairo_t* cr, const ChartFrame& f, double dx, double dy) const {
+    cairo_save(cr);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    for (std::size_t r = 0; r < rows_; ++r)
+      for (std::size_t c = 0; c < columns_; ++c) {
+        const CellView& cell = cells_[r * columns_ + c];
+        if (!cell.escapes) continue;
+        set_colour(cr, *cell.escapes > 0 ? escape_shade() : viridis(cell.distance / top_));
+        const Vec2 a = f.to_image(axes_[0].from + (c - 0.5) * dx, axes_[1].from + (r + 0.5) * dy);
+        const Vec2 b = f.to_image(axes_[0].from + (c + 0.5) * dx, axes_[1].from + (r - 0.5) * dy);
+        cairo_rectangle(cr, a.x(), a.y(), b.x() - a.x() + 0.3, b.y() - a.y() + 0.3);
+        cairo_fill(cr);
+      }
+    cairo_restore(cr);
+    std::vector<double> captured(cells_.size());
+    for (std::size_t k = 0; k < cells_.size(); ++k)
+      captured[k] = cells_[k].escapes && *cells_[k].escapes == 0 ? 1.0 : 0.0;
+    set_colour(cr, {0, 0, 0});
+    cairo_set_line_width(cr, style_.line());
+    for (const auto& [a, b] : contour_segments(captured, columns_, rows_, 0.5,
+                                               {axes_[0].from, axes_[1].from}, {dx, dy})) {
+      const Vec2 ia = f.to_image(a.x(), a.y()), ib = f.to_image(b.x(), b.y());
+      cairo_move_to(cr, ia.x(), ia.y());
+      cairo_line_to(cr, ib.x(), ib.y());
+    }
+    cairo_stroke(cr);
+    set_colour(cr, {0.15, 0.15, 0.15});
+    cairo_set_line_width(cr, style_.thin() * 1.2);
+    cairo_rectangle(cr, f.left, f.top, f.width, f.height);
+    cairo_stroke(cr);
+  }
+
+  void draw_curve(cairo_t* cr, const ChartFrame& f, double dx) const {
+    // Escapes: a shaded band over each value where an evader escapes (opaque and without
+    // antialiasing, so that neighbouring bands join without seams).
+    cairo_save(cr);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    for (std::size_t c = 0; c < columns_; ++c) {
+      const CellView& cell = cells_[c];
+      if (!cell.escapes || *cell.escapes == 0) continue;
+      const Vec2 a = f.to_image(axes_[0].from + (c - 0.5) * dx, f.y_high);
+      const Vec2 b = f.to_image(axes_[0].from + (c + 0.5) * dx, f.y_low);
+      set_colour(cr, {0.82, 0.82, 0.82});
+      cairo_rectangle(cr, a.x(), a.y(), b.x() - a.x() + 0.3, b.y() - a.y());
+      cairo_fill(cr);
+    }
+    cairo_restore(cr);
+    // The capture distance where everyone is captured, broken where an evader escapes.
+    set_colour(cr, pursuer_colour());
+    cairo_set_line_width(cr, style_.line());
+    std::vector<Vec2> run;
+    const auto flush = [&] {
+      if (run.size() > 1) stroke_polyline(cr, run);
+      for (const Vec2& p : run)
+        draw_circle_marker(cr, p, 0.4 * style_.marker(), style_.thin(), pursuer_colour(),
+                           pursuer_colour());
+      run.clear();
+    };
+    for (std::size_t c = 0; c < columns_; ++c) {
+      const CellView& cell = cells_[c];
+      if (cell.escapes && *cell.escapes == 0 && std::isfinite(cell.distance))
+        run.push_back(f.to_image(axes_[0].from + c * dx, cell.distance));
+      else
+        flush();
+    }
+    flush();
+  }
+
+  ScenarioView scenario_;
+  std::vector<Axis> axes_;
+  std::string method_;
+  std::size_t columns_ = 0, rows_ = 0;
+  std::vector<CellView> cells_;
+  double top_ = 0.0;
+  Style style_;
+  std::vector<LegendEntry> legend_;
+};
+
 }  // namespace
 
 std::unique_ptr<Figure> make_feasibility_figure(const nlohmann::json& result,
                                                 const FigureOptions& options) {
+  if (result.is_object() && result.contains("map") && result["map"].is_object() &&
+      result["map"].value("vary", "") == "parameters")
+    return std::make_unique<ParameterMapFigure>(result, options);
   return std::make_unique<FeasibilityFigure>(result, options);
 }
 

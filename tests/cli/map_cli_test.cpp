@@ -49,7 +49,7 @@ TEST_F(MapCli, ACellIsWhatSentinelValueSaysOfItsScenario) {
   ASSERT_EQ(cells.size(), 30u);
   int escapes = 0;
   for (std::size_t k : {0u, 7u, 14u, 22u, 29u}) {
-    const std::string own = cell_scenario(map, cells[k]["start"], "cell.json");
+    const std::string own = cell_scenario(map, cells[k]["at"], "cell.json");
     const nlohmann::json value = run_json({"value", own, "--json"});
     EXPECT_EQ(cells[k]["value"], value["value"]) << "cell " << k;
     escapes += cells[k]["value"]["escapes"].get<int>() > 0;
@@ -60,8 +60,28 @@ TEST_F(MapCli, ACellIsWhatSentinelValueSaysOfItsScenario) {
       run_json({"map", sc, "--vary", "evader:0", "--grid", "4", "--json"});
   const auto& cell = evader_map["map"]["cells"][5];
   const nlohmann::json value =
-      run_json({"value", cell_scenario(evader_map, cell["start"], "e.json"), "--json"});
+      run_json({"value", cell_scenario(evader_map, cell["at"], "e.json"), "--json"});
   EXPECT_EQ(cell["value"], value["value"]);
+}
+
+TEST_F(MapCli, AParameterCellIsWhatSentinelValueSaysWithThoseParameters) {
+  const nlohmann::json map =
+      run_json({"map", "--vary", "k=1.1:1.7,r=0:0.3", "--grid", "4x3", "--json"});
+  ASSERT_EQ(map["map"]["cells"].size(), 12u);
+  for (std::size_t k : {0u, 5u, 11u}) {
+    const auto& cell = map["map"]["cells"][k];
+    nlohmann::json sc = map["scenario"];
+    sc["pursuer"]["speed"] = cell["at"][0].get<double>() * sc["evaders"]["speed"].get<double>();
+    sc["pursuer"]["capture_radius"] = cell["at"][1];
+    const nlohmann::json value = run_json({"value", file("cell.json", sc.dump()), "--json"});
+    EXPECT_EQ(cell["value"], value["value"]) << "cell " << k;
+  }
+  EXPECT_EQ(map["map"]["cells"][11]["at"], nlohmann::json::array({1.7, 0.3}));
+  // One parameter, and its figure.
+  const RunResult one = run({"map", "--vary", "r=0:0.4", "--grid", "9", "--figure", path("r.svg")});
+  ASSERT_EQ(one.status, 0) << one.describe();
+  EXPECT_NE(one.out.find("over 9 x 1 cells"), std::string::npos) << one.out;
+  EXPECT_NE(read_text(dir_ / "r.svg").find("<svg"), std::string::npos);
 }
 
 TEST_F(MapCli, PlanCellsAreWhatSentinelPlanSaysWithTheSameSeed) {
@@ -70,7 +90,7 @@ TEST_F(MapCli, PlanCellsAreWhatSentinelPlanSaysWithTheSameSeed) {
       {"map", sc, "--grid", "3x2", "--method", "plan", "--nodes", "40", "--seed", "5", "--json"});
   for (std::size_t k : {0u, 4u}) {
     const auto& cell = map["map"]["cells"][k];
-    const nlohmann::json planned = run_json({"plan", cell_scenario(map, cell["start"], "cell.json"),
+    const nlohmann::json planned = run_json({"plan", cell_scenario(map, cell["at"], "cell.json"),
                                              "--nodes", "40", "--seed", "5", "--json"});
     EXPECT_EQ(cell["value"], planned["value"]) << "cell " << k;
   }
@@ -101,6 +121,12 @@ TEST_F(MapCli, BadFlagsNameThemselvesAndWriteNothing) {
            {{"--grid", "1001x5"}, "--grid = 1001x5"},
            {{"--vary", "speed"}, "--vary = speed"},
            {{"--vary", "evader:7"}, "--vary = 7"},
+           {{"--vary", "k=0.5:2"}, "--vary k = 0.5:2"},
+           {{"--vary", "k=2:1"}, "--vary k = 2:1"},
+           {{"--vary", "r=-1:1"}, "--vary r = -1:1"},
+           {{"--vary", "r=x:1"}, "--vary r = x"},
+           {{"--vary", "k=1:2,k=1:3"}, "--vary = k"},
+           {{"--vary", "k=1:2", "--grid", "4x4"}, "--grid = 4x4"},
            {{"--method", "best"}, "--method = best"},
            {{"--nodes", "50"}, "--nodes = 50"},
            {{"--method", "plan", "--nodes", "-1"}, "--nodes = -1"},

@@ -175,6 +175,8 @@ evaders:
       {"simulate", "--waypoints", path("plan.json"), "--json", "--out", path("replay.json")},
       {"value", file("off.yaml", kOffBoundary), "--json", "--out", path("warned.json")},
       {"map", "--grid", "4x3", "--out", path("map.json")},
+      {"map", "--vary", "k=1:2,r=0:0.2", "--grid", "3", "--out", path("kr.json")},
+      {"map", "--vary", "k=1:2", "--grid", "3", "--out", path("k.json")},
       {"map", "--vary", "evader:1", "--grid", "6", "--method", "plan", "--nodes", "20", "--out",
        path("evader_map.json")}};
   for (const auto& args : runs) ASSERT_EQ(run(args).status, 0) << run(args).describe();
@@ -182,7 +184,7 @@ evaders:
   const std::string schema = std::string(SENTINEL_SOURCE_DIR) + "/docs/sentinel.schema.json";
   std::vector<std::string> args{validator, schema};
   for (const char* name : {"value.json", "short.json", "plan.json", "tree.json", "replay.json",
-                           "warned.json", "map.json", "evader_map.json"})
+                           "warned.json", "map.json", "evader_map.json", "kr.json", "k.json"})
     args.push_back(path(name));
   const RunResult r = run_program("/usr/bin/python3", args, dir_);
   EXPECT_EQ(r.status, 0) << r.describe();
