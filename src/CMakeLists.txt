@@ -17,6 +17,7 @@ add_library(sentinel_core
   io/scenario_io.cpp
   io/result_json.cpp
   feasibility/feasibility_map.cpp
+  io/batch_spec.cpp
 )
 target_include_directories(sentinel_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -27,8 +28,9 @@ target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 add_subdirectory(plot)
 
 add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
-  cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp)
-target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot CLI11::CLI11)
+  cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp
+  cli/batch_command.cpp)
+target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot CLI11::CLI11 TBB::tbb)
 target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The README's build leaves the tool at build/sentinel.
 set_target_properties(sentinel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

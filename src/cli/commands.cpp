@@ -322,6 +322,7 @@ void register_commands(CLI::App& app) {
   register_plan_command(app);
   register_plot_command(app);
   register_map_command(app);
+  register_batch_commands(app);
 }
 
 int run_selected(CLI::App& app) {

@@ -47,6 +47,8 @@ void check_figure_path(const std::string& flag, const std::string& path);
 void register_plot_command(CLI::App& app);
 /// `sentinel map` (cli/map_command.cpp).
 void register_map_command(CLI::App& app);
+/// `sentinel batch` and `sentinel merge` (cli/batch_command.cpp).
+void register_batch_commands(CLI::App& app);
 /// Registers a subcommand's runner; `run_selected` calls it when `app` was parsed.
 void add_command(CLI::App* app, std::function<int()> run);
 }  // namespace sentinel::cli

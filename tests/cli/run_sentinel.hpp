@@ -121,6 +121,25 @@ inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::pa
   return run_program(SENTINEL_BINARY, args, scratch);
 }
 
+/// Starts the sentinel binary without waiting for it (stdin, stdout and stderr on /dev/null);
+/// returns its process id, or -1.
+inline pid_t start_sentinel(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_text{SENTINEL_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
 /// Runs the sentinel binary with stdout and stderr on one pseudo-terminal, as a user at a
 /// terminal sees it; `out` is everything the terminal received, escape sequences and all.
 inline RunResult run_sentinel_on_terminal(const std::vector<std::string>& args) {

@@ -1,0 +1,324 @@
+// `sentinel batch SPEC --out RESULTS.jsonl [--threads T] [--shard I/N]`: a resumable sweep,
+// one JSON line per case; `sentinel merge SHARD.jsonl... --out RESULTS.jsonl`: the shards of a
+// job array put back together, identical to the file one unsharded run writes.
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/flags.hpp"
+#include "cli/outputs.hpp"
+#include "cli/table.hpp"
+#include "sentinel/batch.hpp"
+#include "sentinel/error.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/report.hpp"
+
+namespace sentinel::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Shard {
+  std::size_t index = 0, count = 1;
+};
+
+Shard parse_shard(const std::string& text) {
+  const std::string rule = "must be I/N with 0 <= I < N, e.g. 0/4 (the I-th of N shards)";
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) throw InputError("--shard", text, rule);
+  const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+  for (const std::string& part : {a, b})
+    if (part.empty() || part.size() > 6 ||
+        part.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError("--shard", text, rule);
+  Shard s{std::stoul(a), std::stoul(b)};
+  if (s.count == 0 || s.index >= s.count) throw InputError("--shard", text, rule);
+  return s;
+}
+
+/// The results file's first line: what it holds, so that a resumed run or a merge can check
+/// it continues the very same sweep (the spec, the scenarios' contents, the shard).
+nlohmann::json header_of(const BatchSpec& spec, const std::optional<Shard>& shard) {
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const BatchSpec::Source& s : spec.scenarios)
+    scenarios.push_back(scenario_to_json(s.scenario));
+  return {{"format", kJsonFormat},
+          {"kind", "batch"},
+          {"spec", spec.source},
+          {"scenarios", scenarios},
+          {"cases", spec.case_count()},
+          {"shard", shard ? nlohmann::json::array({shard->index, shard->count}) : nullptr}};
+}
+
+/// The cases this run owns, in order: every case, or those with index ≡ I (mod N).
+std::vector<std::size_t> owned_cases(std::size_t count, const std::optional<Shard>& shard) {
+  std::vector<std::size_t> cases;
+  for (std::size_t i = shard ? shard->index : 0; i < count; i += shard ? shard->count : 1)
+    cases.push_back(i);
+  return cases;
+}
+
+/// Reads a results file: its header and complete result lines. `valid_bytes` is where the
+/// last complete line ends (a killed run may have left half a line after it).
+struct ResultsFile {
+  nlohmann::json header;
+  std::vector<std::string> lines;
+  std::size_t valid_bytes = 0;
+};
+ResultsFile read_results(const std::string& path, const std::string& flag) {
+  const std::string text = read_file_text(path, flag);
+  ResultsFile file;
+  std::size_t start = 0;
+  bool first = true;
+  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+    const std::string line = text.substr(start, end - start);
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) break;  // a torn write: everything from here is redone
+    if (first) {
+      check_json_format(j, flag + " " + path);
+      if (j.value("kind", "") != "batch")
+        throw InputError::plain(flag + " " + path, "is not a batch results file");
+      file.header = j;
+      first = false;
+    } else {
+      file.lines.push_back(line);
+    }
+    file.valid_bytes = end + 1;
+  }
+  if (first) throw InputError::plain(flag + " " + path, "has no header line");
+  return file;
+}
+
+/// A one-line progress bar with the estimated time left, on a terminal's stderr.
+class BatchProgress {
+ public:
+  BatchProgress(std::size_t total, std::size_t done)
+      : total_(total),
+        start_done_(done),
+        enabled_(isatty(STDERR_FILENO)),
+        start_(std::chrono::steady_clock::now()) {}
+  ~BatchProgress() { clear(); }
+  void update(std::size_t done) {
+    if (!enabled_) return;
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (seconds < 1.0) return;
+    shown_ = true;
+    const double rate = (done - start_done_) / std::max(seconds, 1e-9);
+    const double left = rate > 0 ? (total_ - done) / rate : 0.0;
+    const int width = 30, filled = static_cast<int>(30.0 * done / std::max<std::size_t>(total_, 1));
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
+              << done << "/" << total_ << " cases, " << fixed(rate, 1) << "/s, ETA "
+              << fixed(left, 0) << " s\033[K" << std::flush;
+  }
+  void clear() {
+    if (shown_) std::cerr << "\r\033[K" << std::flush;
+    shown_ = false;
+  }
+
+ private:
+  std::size_t total_, start_done_;
+  bool enabled_, shown_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Per method: cases, share with everyone captured, median closest capture distance.
+std::string summary_table(const BatchSpec& spec, const std::vector<std::string>& lines) {
+  std::map<std::string, std::vector<double>> distances;
+  std::map<std::string, std::size_t> cases, captured;
+  for (const std::string& text : lines) {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    std::string method = j["method"].get<std::string>();
+    if (method == "plan")
+      method += " (" + std::to_string(j["nodes"].get<std::size_t>()) + " nodes, seed " +
+                std::to_string(j["seed"].get<std::uint64_t>()) + ")";
+    ++cases[method];
+    if (!j["value"].is_null() && j["value"]["escapes"] == 0) {
+      ++captured[method];
+      distances[method].push_back(j["value"]["distance"].get<double>());
+    }
+  }
+  Table table({"method", "cases", "everyone captured", "median distance (m)"});
+  for (const auto& [method, n] : cases) {
+    std::vector<double>& d = distances[method];
+    std::string median = "-";
+    if (!d.empty()) {
+      std::sort(d.begin(), d.end());
+      median =
+          fixed(d.size() % 2 ? d[d.size() / 2] : 0.5 * (d[d.size() / 2 - 1] + d[d.size() / 2]), 5);
+    }
+    table.add({method, std::to_string(n), fixed(100.0 * captured[method] / n, 1) + "%", median});
+  }
+  std::ostringstream out;
+  table.print(out);
+  (void)spec;
+  return out.str();
+}
+
+struct BatchOptions {
+  std::string spec, out, threads, shard;
+};
+
+int run_batch(const BatchOptions& o) {
+  const std::optional<Shard> shard =
+      o.shard.empty() ? std::nullopt : std::optional<Shard>(parse_shard(o.shard));
+  const std::size_t threads = o.threads.empty() ? 0 : parse_whole("--threads", o.threads, 0, 1024);
+  if (o.out.empty() || o.out == "-")
+    throw InputError("--out", o.out.empty() ? "missing" : o.out,
+                     "give the results file (JSON lines); a run resumes from it");
+  const BatchSpec spec = parse_batch_spec(read_file_text(o.spec, "spec"), o.spec,
+                                          fs::path(o.spec).parent_path().string());
+  const nlohmann::json header = header_of(spec, shard);
+  const std::vector<std::size_t> cases = owned_cases(spec.case_count(), shard);
+
+  // Resume: a results file of this very sweep continues after its last complete line.
+  std::size_t done = 0;
+  std::vector<std::string> lines;
+  std::error_code error;
+  if (fs::exists(o.out, error)) {
+    if (fs::is_directory(o.out, error)) throw InputError("--out", o.out, "is a directory");
+    ResultsFile existing = read_results(o.out, "--out");
+    if (existing.header != header)
+      throw InputError("--out", o.out,
+                       "holds the results of another sweep (spec, scenarios or shard differ); "
+                       "remove it or give another file");
+    for (const std::string& line : existing.lines) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      if (done >= cases.size() || j.value("case", std::size_t{0}) != cases[done]) break;
+      lines.push_back(line);
+      ++done;
+    }
+    // Drop a torn last line (and anything after the last line that fits the sequence).
+    std::string kept = header.dump() + "\n";
+    for (const std::string& line : lines) kept += line + "\n";
+    std::ofstream rewrite(o.out, std::ios::binary | std::ios::trunc);
+    rewrite << kept;
+    if (!rewrite) throw InputError("--out", o.out, "cannot be written");
+  } else {
+    const fs::path parent = fs::path(o.out).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, error))
+      throw InputError("--out", o.out,
+                       "cannot be written: directory " + parent.string() + " does not exist");
+    std::ofstream create(o.out, std::ios::binary);
+    create << header.dump() << "\n";
+    if (!create) throw InputError("--out", o.out, "cannot be written");
+  }
+  if (done > 0 && done < cases.size())
+    std::cerr << "sentinel: resuming " << o.out << " after " << done << " of " << cases.size()
+              << " cases\n";
+
+  // Cases run in parallel in fixed chunks, and each chunk is appended in case order once all
+  // of it is done: the file is the same for any thread count, and a killed run leaves a
+  // prefix of complete lines (at worst one torn line, which the resume drops).
+  std::ofstream out(o.out, std::ios::binary | std::ios::app);
+  tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
+  BatchProgress progress(cases.size(), done);
+  const std::size_t chunk = 16;
+  for (std::size_t begin = done; begin < cases.size(); begin += chunk) {
+    const std::size_t end = std::min(begin + chunk, cases.size());
+    std::vector<std::string> results(end - begin);
+    arena.execute([&] {
+      tbb::parallel_for(begin, end, [&](std::size_t k) {
+        results[k - begin] = run_batch_case(spec, cases[k]).dump();
+      });
+    });
+    for (const std::string& r : results) {
+      out << r << "\n";
+      lines.push_back(r);
+    }
+    out.flush();
+    if (!out) throw InputError("--out", o.out, "cannot be written (is the disk full?)");
+    progress.update(end);
+  }
+  progress.clear();
+  std::cout << "batch: " << cases.size() << " cases" << (shard ? " in shard " + o.shard : "")
+            << " in " << o.out << "\n\n"
+            << summary_table(spec, lines);
+  return 0;
+}
+
+struct MergeOptions {
+  std::vector<std::string> shards;
+  std::string out;
+};
+
+int run_merge(const MergeOptions& o) {
+  if (o.out.empty()) throw InputError("--out", "missing", "give the merged results file");
+  std::optional<nlohmann::json> whole;  // the header of the unsharded run
+  std::size_t count = 0;
+  std::map<std::size_t, std::string> cases;
+  std::vector<bool> seen;
+  for (const std::string& path : o.shards) {
+    const ResultsFile file = read_results(path, "shard");
+    nlohmann::json header = file.header;
+    if (!header["shard"].is_array())
+      throw InputError("shard", path, "is not a shard (it was run without --shard)");
+    const std::size_t index = header["shard"][0], shards = header["shard"][1];
+    header["shard"] = nullptr;
+    if (!whole) {
+      whole = header;
+      count = shards;
+      seen.assign(count, false);
+    } else if (header != *whole || shards != count) {
+      throw InputError("shard", path, "belongs to another sweep than " + o.shards.front());
+    }
+    if (seen[index]) throw InputError("shard", path, "repeats shard " + std::to_string(index));
+    seen[index] = true;
+    const std::size_t expected = owned_cases(header["cases"], Shard{index, shards}).size();
+    if (file.lines.size() != expected)
+      throw InputError("shard", path,
+                       "is incomplete: " + std::to_string(file.lines.size()) + " of " +
+                           std::to_string(expected) + " cases (resume it with sentinel batch)");
+    for (const std::string& line : file.lines)
+      cases[nlohmann::json::parse(line)["case"].get<std::size_t>()] = line;
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    if (!seen[i])
+      throw InputError("shard", std::to_string(i) + "/" + std::to_string(count),
+                       "is missing: give every shard of the sweep");
+  std::string text = whole->dump() + "\n";
+  for (const auto& [index, line] : cases) text += line + "\n";
+  Outputs outputs;
+  outputs.claim("--out", o.out);
+  outputs.set_text("--out", text);
+  outputs.commit();
+  std::cout << "merge: " << cases.size() << " cases from " << count << " shards into " << o.out
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void register_batch_commands(CLI::App& app) {
+  static BatchOptions b;
+  auto* batch = app.add_subcommand(
+      "batch", "Run a sweep described by a spec file, one JSON line per case (docs/maps.md)");
+  batch->add_option("spec", b.spec, "Batch spec (YAML or JSON)")->required();
+  batch
+      ->add_option("--out", b.out,
+                   "Results file (JSON lines); an existing one of the same sweep is resumed")
+      ->required();
+  batch->add_option("--threads", b.threads, "Threads (0: every core; the results are the same)");
+  batch->add_option("--shard", b.shard,
+                    "Run only shard I of N (cases with index mod N = I), e.g. 0/4, for job arrays");
+  add_command(batch, [] { return run_batch(b); });
+
+  static MergeOptions m;
+  auto* merge = app.add_subcommand(
+      "merge", "Put the shards of a sweep back together, as one unsharded run writes it");
+  merge->add_option("shards", m.shards, "Every shard's results file")->required();
+  merge->add_option("--out", m.out, "The merged results file")->required();
+  add_command(merge, [] { return run_merge(m); });
+}
+
+}  // namespace sentinel::cli
