@@ -17,10 +17,18 @@ option(SENTINEL_BUILD_TESTS "Build the test suite" ON)
 option(SENTINEL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Precompiled headers: nlohmann/json, Eigen, GoogleTest and CLI11 are in nearly every
+# translation unit and dominate the build (two builds in the test command, on 2 cores).
+set(SENTINEL_COMMON_PCH <nlohmann/json.hpp> <Eigen/Core> <algorithm> <cmath> <optional>
+  <string> <vector> <filesystem> <functional> <sstream>)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports -Wrestrict for "literal" + std::string inside libstdc++ (GCC bug 105329,
   # fixed in 13): a false positive in the standard library's own code, not in ours.
   add_compile_options(-Wno-restrict)
+  # The same libstdc++ code, inlined differently once the headers are precompiled, trips the
+  # sibling false positive -Wstringop-overflow (GCC bugs 105651, 106199).
+  add_compile_options(-Wno-stringop-overflow)
 endif()
 if(SENTINEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -19,6 +19,7 @@ add_library(sentinel_core
   feasibility/feasibility_map.cpp
   io/batch_spec.cpp
 )
+target_precompile_headers(sentinel_core PRIVATE ${SENTINEL_COMMON_PCH})
 target_include_directories(sentinel_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -31,6 +32,7 @@ add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plan_command.cpp cli/f
   cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp
   cli/batch_command.cpp)
 target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot CLI11::CLI11 TBB::tbb)
+target_precompile_headers(sentinel PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
 target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The README's build leaves the tool at build/sentinel.
 set_target_properties(sentinel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

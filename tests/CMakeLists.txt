@@ -4,6 +4,7 @@ file(GLOB SENTINEL_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*_te
 add_executable(sentinel_tests ${SENTINEL_UNIT_TESTS})
 target_link_libraries(sentinel_tests PRIVATE sentinel_core sentinel_plot GTest::gtest GTest::gtest_main)
 target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_precompile_headers(sentinel_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h> <random>)
 gtest_discover_tests(sentinel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB SENTINEL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
@@ -14,6 +15,8 @@ if(SENTINEL_CLI_TESTS)
     SENTINEL_BINARY="$<TARGET_FILE:sentinel>"
     SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(sentinel_cli_tests sentinel)
+  target_precompile_headers(sentinel_cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <string>
+    <vector> <filesystem>)
   gtest_discover_tests(sentinel_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 add_subdirectory(viewer)

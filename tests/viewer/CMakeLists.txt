@@ -13,4 +13,5 @@ target_compile_definitions(sentinel_viewer_tests PRIVATE
   SENTINEL_BINARY="$<TARGET_FILE:sentinel>"
   SENTINEL_CHROMIUM="${SENTINEL_CHROMIUM}")
 add_dependencies(sentinel_viewer_tests sentinel)
+target_precompile_headers(sentinel_viewer_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h>)
 gtest_discover_tests(sentinel_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
