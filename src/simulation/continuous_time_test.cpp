@@ -93,9 +93,17 @@ Outcome value_of_sets(const Decided& d) {
 
 std::string describe(const Decided& d) {
   std::string s = "captured {";
-  for (const auto& [i, j] : d.captures) s += " " + std::to_string(i) + ": J = " + fmt(j);
+  for (const auto& [i, j] : d.captures) {
+    s += ' ';  // piece by piece: GCC 12 warns falsely on "literal" + std::string (bug 105329)
+    s += std::to_string(i);
+    s += ": J = ";
+    s += fmt(j);
+  }
   s += " }, escaped {";
-  for (int i : d.escapes) s += " " + std::to_string(i);
+  for (int i : d.escapes) {
+    s += ' ';
+    s += std::to_string(i);
+  }
   return s + " }, value " + std::to_string(d.value.escapes) +
          " escapes, JP = " + fmt(d.value.distance);
 }

@@ -22,7 +22,10 @@ inline std::string describe(const Scenario& sc) {
                   ", p = " + fmt(sc.pursuer.position) + ", vP = " + fmt(sc.pursuer.speed) +
                   ", r = " + fmt(sc.pursuer.capture_radius) + ", vE = " + fmt(sc.evaders.speed) +
                   ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
-  for (const Vec2& e : sc.evaders.positions) s += " " + fmt(e);
+  for (const Vec2& e : sc.evaders.positions) {
+    s += ' ';  // piece by piece: GCC 12 warns falsely on "literal" + std::string (bug 105329)
+    s += fmt(e);
+  }
   return s;
 }
 

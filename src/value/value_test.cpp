@@ -32,7 +32,10 @@ std::string fmt(const Vec2& v) {
 }
 std::string fmt(const std::vector<int>& order) {
   std::string s = "[";
-  for (std::size_t j = 0; j < order.size(); ++j) s += (j ? "," : "") + std::to_string(order[j]);
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    if (j) s += ',';  // piece by piece: GCC 12 warns falsely on "literal" + std::string
+    s += std::to_string(order[j]);
+  }
   return s + "]";
 }
 std::string fmt(const Outcome& o) {
@@ -43,7 +46,10 @@ std::string describe(const Scenario& sc) {
   std::string s = "p = " + fmt(sc.pursuer.position) + ", k = " + fmt(sc.speed_ratio()) +
                   ", r = " + fmt(sc.pursuer.capture_radius) +
                   ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
-  for (const Vec2& e : sc.evaders.positions) s += " " + fmt(e);
+  for (const Vec2& e : sc.evaders.positions) {
+    s += ' ';
+    s += fmt(e);
+  }
   return s;
 }
 
