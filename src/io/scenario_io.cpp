@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
+#include "io/yaml_fields.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
-#include "io/yaml_fields.hpp"
 #include "sentinel/io.hpp"
 
 namespace sentinel {

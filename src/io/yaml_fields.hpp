@@ -24,7 +24,7 @@ inline std::string describe(const YAML::Node& node) {
 
 /// Rejects keys outside `allowed`: a typo must not be silently ignored.
 inline void check_keys(const YAML::Node& map, const std::string& path,
-                std::initializer_list<const char*> allowed) {
+                       std::initializer_list<const char*> allowed) {
   std::string list;
   for (const char* key : allowed) list += std::string(list.empty() ? "" : ", ") + key;
   std::set<std::string> seen;
@@ -44,7 +44,8 @@ inline void check_keys(const YAML::Node& map, const std::string& path,
   }
 }
 
-inline YAML::Node require_map(const YAML::Node& parent, const std::string& key, const std::string& path) {
+inline YAML::Node require_map(const YAML::Node& parent, const std::string& key,
+                              const std::string& path) {
   const YAML::Node node = parent[key];
   if (!node.IsDefined()) throw InputError(path, "missing", "is required");
   if (!node.IsMap()) throw InputError(path, describe(node), "must be a mapping");
@@ -84,8 +85,8 @@ inline double read_number(const YAML::Node& node, const std::string& path) {
   return value;
 }
 
-inline double read_number_or(const YAML::Node& parent, const std::string& key, const std::string& path,
-                      double fallback) {
+inline double read_number_or(const YAML::Node& parent, const std::string& key,
+                             const std::string& path, double fallback) {
   const YAML::Node node = parent[key];
   return node.IsDefined() ? read_number(node, path) : fallback;
 }
