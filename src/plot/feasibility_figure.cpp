@@ -94,6 +94,25 @@ std::vector<CellView> read_cells(const Field& map, std::size_t count, double& to
   return out;
 }
 
+/// The boundary of "everyone captured": the 0.5 contour of its indicator sampled at the cells'
+/// points (`origin` + index · `step` in world units), mapped to the image by `to_image`.
+template <class ToImage>
+void draw_captured_boundary(cairo_t* cr, const std::vector<CellView>& cells, std::size_t columns,
+                            std::size_t rows, Vec2 origin, Vec2 step, const ToImage& to_image,
+                            const Style& s) {
+  std::vector<double> captured(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    captured[k] = cells[k].escapes && *cells[k].escapes == 0 ? 1.0 : 0.0;
+  set_colour(cr, {0, 0, 0});
+  cairo_set_line_width(cr, s.line());
+  for (const auto& [a, b] : contour_segments(captured, columns, rows, 0.5, origin, step)) {
+    const Vec2 ia = to_image(a), ib = to_image(b);
+    cairo_move_to(cr, ia.x(), ia.y());
+    cairo_line_to(cr, ib.x(), ib.y());
+  }
+  cairo_stroke(cr);
+}
+
 class FeasibilityFigure final : public Figure {
  public:
   FeasibilityFigure(const nlohmann::json& result, const FigureOptions& options) {
@@ -172,19 +191,10 @@ class FeasibilityFigure final : public Figure {
     }
     cairo_restore(cr);
     // The boundary of "everyone captured": the 0.5 contour of its indicator at cell centres.
-    std::vector<double> captured(cells_.size());
-    for (std::size_t k = 0; k < cells_.size(); ++k)
-      captured[k] = cells_[k].escapes && *cells_[k].escapes == 0 ? 1.0 : 0.0;
     const Vec2 origin(0.5 * scenario_.width / columns_, 0.5 * scenario_.height / rows_);
     const Vec2 step(scenario_.width / columns_, scenario_.height / rows_);
-    set_colour(cr, {0, 0, 0});
-    cairo_set_line_width(cr, s.line());
-    for (const auto& [a, b] : contour_segments(captured, columns_, rows_, 0.5, origin, step)) {
-      const Vec2 ia = l.to_image(a), ib = l.to_image(b);
-      cairo_move_to(cr, ia.x(), ia.y());
-      cairo_line_to(cr, ib.x(), ib.y());
-    }
-    cairo_stroke(cr);
+    draw_captured_boundary(
+        cr, cells_, columns_, rows_, origin, step, [&](const Vec2& x) { return l.to_image(x); }, s);
     // The arena, the safe house and the players that stay put.
     set_colour(cr, {0.2, 0.2, 0.2});
     cairo_set_line_width(cr, s.thin());
@@ -374,18 +384,9 @@ class ParameterMapFigure final : public Figure {
         cairo_fill(cr);
       }
     cairo_restore(cr);
-    std::vector<double> captured(cells_.size());
-    for (std::size_t k = 0; k < cells_.size(); ++k)
-      captured[k] = cells_[k].escapes && *cells_[k].escapes == 0 ? 1.0 : 0.0;
-    set_colour(cr, {0, 0, 0});
-    cairo_set_line_width(cr, style_.line());
-    for (const auto& [a, b] : contour_segments(captured, columns_, rows_, 0.5,
-                                               {axes_[0].from, axes_[1].from}, {dx, dy})) {
-      const Vec2 ia = f.to_image(a.x(), a.y()), ib = f.to_image(b.x(), b.y());
-      cairo_move_to(cr, ia.x(), ia.y());
-      cairo_line_to(cr, ib.x(), ib.y());
-    }
-    cairo_stroke(cr);
+    draw_captured_boundary(
+        cr, cells_, columns_, rows_, {axes_[0].from, axes_[1].from}, {dx, dy},
+        [&](const Vec2& x) { return f.to_image(x.x(), x.y()); }, style_);
     set_colour(cr, {0.15, 0.15, 0.15});
     cairo_set_line_width(cr, style_.thin() * 1.2);
     cairo_rectangle(cr, f.left, f.top, f.width, f.height);

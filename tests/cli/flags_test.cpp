@@ -12,14 +12,6 @@ namespace {
 
 using namespace sentinel_cli_test;
 
-const char* kThreeEvaders = R"(
-arena: {width: 5.0, height: 5.0}
-pursuer: {position: [4.0, 2.5], speed: 1.7, capture_radius: 0.2}
-evaders:
-  speed: 1.0
-  positions: [[0.0, 4.5], [0.0, 2.5], [0.0, 0.5]]
-)";
-
 struct BadFlag {
   std::vector<std::string> args;
   std::string message;  ///< what stderr must hold: "flag = value" as typed

@@ -35,14 +35,6 @@ class PlanCli : public testing::Test {
   fs::path dir_;
 };
 
-const char* kThreeEvaders = R"(
-arena: {width: 5.0, height: 5.0}
-pursuer: {position: [4.0, 2.5], speed: 1.7, capture_radius: 0.2}
-evaders:
-  speed: 1.0
-  positions: [[0.0, 4.5], [0.0, 2.5], [0.0, 0.5]]
-)";
-
 TEST_F(PlanCli, MainJobPlansTheBuiltInScenario) {
   const RunResult r = run({"plan"});
   ASSERT_EQ(r.status, 0) << r.describe();

@@ -26,6 +26,16 @@ namespace sentinel_cli_test {
 
 namespace fs = std::filesystem;
 
+/// A scenario other than the built-in one: another pursuer start, three evaders (so that the
+/// planner spawns capture nodes) and a capture radius.
+inline const char* const kThreeEvaders = R"(
+arena: {width: 5.0, height: 5.0}
+pursuer: {position: [4.0, 2.5], speed: 1.7, capture_radius: 0.2}
+evaders:
+  speed: 1.0
+  positions: [[0.0, 4.5], [0.0, 2.5], [0.0, 0.5]]
+)";
+
 struct RunResult {
   int status = -1;  ///< exit status, or -1 when the process did not exit normally
   int signal = 0;   ///< the signal that ended it, if any
