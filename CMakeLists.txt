@@ -43,6 +43,19 @@ find_package(nanoflann REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# MPI (Open MPI from Debian, installed by scripts/install-deps) lets `mpirun -np N sentinel
+# batch|map` spread a sweep over processes and machines (docs/maps.md); without it Sentinel
+# still builds, and refuses to run under a launcher.
+option(SENTINEL_USE_MPI "Build the MPI runner of map and batch when MPI is found" ON)
+if(SENTINEL_USE_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API; MPI-2's C++ bindings are deprecated
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "Sentinel: map and batch run under MPI (${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "Sentinel: no MPI found; map and batch run on one machine")
+endif()
 
 add_subdirectory(src)
 

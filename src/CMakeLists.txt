@@ -28,10 +28,19 @@ target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 
 add_subdirectory(plot)
 
+# Cases of a map or sweep spread over processes (MPI) and threads.
+add_library(sentinel_distributed distributed/cluster.cpp)
+target_link_libraries(sentinel_distributed PUBLIC sentinel_core PRIVATE TBB::tbb)
+if(MPI_CXX_FOUND)
+  target_link_libraries(sentinel_distributed PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sentinel_distributed PRIVATE SENTINEL_HAVE_MPI)
+endif()
+
 add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp
   cli/batch_command.cpp)
-target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot CLI11::CLI11 TBB::tbb)
+target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot sentinel_distributed CLI11::CLI11
+  TBB::tbb)
 target_precompile_headers(sentinel PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
 target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The README's build leaves the tool at build/sentinel.

@@ -13,7 +13,9 @@ if(SENTINEL_CLI_TESTS)
   target_link_libraries(sentinel_cli_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(sentinel_cli_tests PRIVATE
     SENTINEL_BINARY="$<TARGET_FILE:sentinel>"
-    SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    # Empty without MPI: then the mpirun tests skip themselves.
+    SENTINEL_MPIEXEC="$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>")
   add_dependencies(sentinel_cli_tests sentinel)
   target_precompile_headers(sentinel_cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <string>
     <vector> <filesystem>)

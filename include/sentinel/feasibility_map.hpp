@@ -87,8 +87,16 @@ Vec2 map_cell_point(const Scenario& scenario, const MapSettings& settings, std::
 /// varied parameters set to `at` (k through the pursuer's speed, vP = k·vE).
 Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings, const Vec2& at);
 
-/// Computes every cell (validating the settings first).
+/// Computes cell `index` (row-major, as `FeasibilityMap::cells`) of a map whose settings are
+/// valid: the game of `map_cell_scenario` at `map_cell_point`.
+MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index);
+/// Computes every cell (validating the settings first), in parallel on `settings.threads`.
 FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings);
+
+/// A cell as bytes, to send it between processes (sentinel/cluster.hpp), and back: exact, so
+/// that a map computed by several processes equals one computed by one.
+std::string encode_map_cell(const MapCell& cell);
+MapCell decode_map_cell(const std::string& bytes);
 
 /// A map as JSON (format sentinel/1, kind "map"; docs/json.md).
 nlohmann::json map_to_json(const FeasibilityMap& map);

@@ -1,8 +1,6 @@
 // `sentinel batch SPEC --out RESULTS.jsonl [--threads T] [--shard I/N]`: a resumable sweep,
 // one JSON line per case; `sentinel merge SHARD.jsonl... --out RESULTS.jsonl`: the shards of a
 // job array put back together, identical to the file one unsharded run writes.
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +17,7 @@
 #include "cli/outputs.hpp"
 #include "cli/table.hpp"
 #include "sentinel/batch.hpp"
+#include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/report.hpp"
@@ -27,6 +26,9 @@ namespace sentinel::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// Cases a process computes at a time (and the results file grows by): see kCellsPerChunk.
+constexpr std::size_t kCasesPerChunk = 16;
 
 struct Shard {
   std::size_t index = 0, count = 1;
@@ -102,10 +104,10 @@ ResultsFile read_results(const std::string& path, const std::string& flag) {
 /// A one-line progress bar with the estimated time left, on a terminal's stderr.
 class BatchProgress {
  public:
-  BatchProgress(std::size_t total, std::size_t done)
+  BatchProgress(std::size_t total, std::size_t done, bool shown_here)
       : total_(total),
         start_done_(done),
-        enabled_(isatty(STDERR_FILENO)),
+        enabled_(shown_here && isatty(STDERR_FILENO)),
         start_(std::chrono::steady_clock::now()) {}
   ~BatchProgress() { clear(); }
   void update(std::size_t done) {
@@ -181,11 +183,15 @@ int run_batch(const BatchOptions& o) {
   const nlohmann::json header = header_of(spec, shard);
   const std::vector<std::size_t> cases = owned_cases(spec.case_count(), shard);
 
-  // Resume: a results file of this very sweep continues after its last complete line.
+  // Resume: a results file of this very sweep continues after its last complete line. Under
+  // mpirun the root alone reads and writes it, and tells the others where to start.
+  Cluster& cluster = Cluster::current();
   std::size_t done = 0;
   std::vector<std::string> lines;
   std::error_code error;
-  if (fs::exists(o.out, error)) {
+  if (!cluster.root()) {
+    // Nothing to read: the root's file decides.
+  } else if (fs::exists(o.out, error)) {
     if (fs::is_directory(o.out, error)) throw InputError("--out", o.out, "is a directory");
     ResultsFile existing = read_results(o.out, "--out");
     if (existing.header != header)
@@ -213,36 +219,34 @@ int run_batch(const BatchOptions& o) {
     create << header.dump() << "\n";
     if (!create) throw InputError("--out", o.out, "cannot be written");
   }
-  if (done > 0 && done < cases.size())
+  done = cluster.start(done);
+  if (cluster.root() && done > 0 && done < cases.size())
     std::cerr << "sentinel: resuming " << o.out << " after " << done << " of " << cases.size()
               << " cases\n";
 
   // Cases run in parallel in fixed chunks, and each chunk is appended in case order once all
-  // of it is done: the file is the same for any thread count, and a killed run leaves a
-  // prefix of complete lines (at worst one torn line, which the resume drops).
-  std::ofstream out(o.out, std::ios::binary | std::ios::app);
-  tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
-  BatchProgress progress(cases.size(), done);
-  const std::size_t chunk = 16;
-  for (std::size_t begin = done; begin < cases.size(); begin += chunk) {
-    const std::size_t end = std::min(begin + chunk, cases.size());
-    std::vector<std::string> results(end - begin);
-    arena.execute([&] {
-      tbb::parallel_for(begin, end, [&](std::size_t k) {
-        results[k - begin] = run_batch_case(spec, cases[k]).dump();
+  // of it is done: the file is the same for any thread or process count, and a killed run
+  // leaves a prefix of complete lines (at worst one torn line, which the resume drops).
+  std::ofstream out;
+  if (cluster.root()) out.open(o.out, std::ios::binary | std::ios::app);
+  BatchProgress progress(cases.size(), done, cluster.root());
+  const Cluster::Share share = cluster.run_cases(
+      done, cases.size(), kCasesPerChunk, threads,
+      [&](std::size_t k) { return run_batch_case(spec, cases[k]).dump(); },
+      [&](std::size_t begin, std::vector<std::string>& results) {
+        for (const std::string& r : results) {
+          out << r << "\n";
+          lines.push_back(r);
+        }
+        out.flush();
+        if (!out) throw InputError("--out", o.out, "cannot be written (is the disk full?)");
+        progress.update(begin + results.size());
       });
-    });
-    for (const std::string& r : results) {
-      out << r << "\n";
-      lines.push_back(r);
-    }
-    out.flush();
-    if (!out) throw InputError("--out", o.out, "cannot be written (is the disk full?)");
-    progress.update(end);
-  }
+  if (!cluster.root()) return 0;
   progress.clear();
   std::cout << "batch: " << cases.size() << " cases" << (shard ? " in shard " + o.shard : "")
-            << " in " << o.out << "\n\n"
+            << " in " << o.out << "\n"
+            << processes_line(share) << "\n"
             << summary_table(spec, lines);
   return 0;
 }

@@ -325,6 +325,15 @@ void register_commands(CLI::App& app) {
   register_batch_commands(app);
 }
 
+std::string processes_line(const Cluster::Share& share) {
+  if (share.cases_by_rank.size() < 2) return "";
+  std::string line = "cases per process:";
+  for (std::size_t rank = 0; rank < share.cases_by_rank.size(); ++rank)
+    line +=
+        (rank ? ", " : " ") + std::to_string(share.cases_by_rank[rank]) + (rank ? "" : " (root)");
+  return line + "\n";
+}
+
 int run_selected(CLI::App& app) {
   for (const Command& c : commands())
     if (c.app->parsed()) return c.run();

@@ -9,6 +9,7 @@
 
 #include <string>
 
+#include "sentinel/cluster.hpp"
 #include "sentinel/report.hpp"
 
 namespace sentinel::cli {
@@ -29,6 +30,9 @@ void print_events(std::ostream& out, const Scenario& scenario, const GameReport&
 void print_warnings(const std::vector<std::string>& warnings);
 /// " (proven best of all orders)" or the anytime search's caveat, when V chose the order.
 std::string order_note(const GameReport& report);
+
+/// "cases per process: 120 (root), 100\n" after a run on several processes; "" on one.
+std::string processes_line(const Cluster::Share& share);
 
 /// The whole text of the file `path` ("-": standard input) that `flag` names; InputError with
 /// the reason (no such file, permission denied, a directory) when it cannot be read.

@@ -1,5 +1,6 @@
 // `sentinel map`: a capture-feasibility map over a grid of pursuer (or one evader's) starts.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "cli/flags.hpp"
 #include "cli/outputs.hpp"
 #include "cli/table.hpp"
+#include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/format.hpp"
@@ -18,6 +20,10 @@
 
 namespace sentinel::cli {
 namespace {
+
+/// Cells a process computes at a time: small enough that slow cells spread over processes,
+/// large enough that handing them out costs nothing beside the games.
+constexpr std::size_t kCellsPerChunk = 16;
 
 struct MapOptions {
   std::string scenario, vary = "pursuer", grid = "41", method = "value", out, figure;
@@ -180,26 +186,47 @@ int run_map(const MapOptions& o) {
   if (o.json && format == "csv")
     throw InputError("--json", "given", "conflicts with --out " + o.out + " (CSV); drop one");
   if (!o.figure.empty()) check_figure_path("--figure", o.figure);
-  Outputs outputs;
-  outputs.claim("--out", o.out);
-  if (!o.figure.empty()) outputs.claim("--figure", o.figure);
+  (void)validate(sc);
+  // Under mpirun the root alone writes: only it claims (and so checks) the outputs, before
+  // any process starts on the cells.
+  Cluster& cluster = Cluster::current();
+  std::optional<Outputs> outputs;
+  if (cluster.root()) {
+    outputs.emplace();
+    outputs->claim("--out", o.out);
+    if (!o.figure.empty()) outputs->claim("--figure", o.figure);
+  }
+  cluster.start();
 
-  const FeasibilityMap map = compute_map(sc, settings);
+  const auto start = std::chrono::steady_clock::now();
+  FeasibilityMap map;
+  map.scenario = sc;
+  map.settings = settings;
+  map.cells.resize(settings.columns * settings.rows);
+  const Cluster::Share share = cluster.run_cases(
+      0, map.cells.size(), kCellsPerChunk, settings.threads,
+      [&](std::size_t k) { return encode_map_cell(compute_map_cell(sc, settings, k)); },
+      [&](std::size_t begin, std::vector<std::string>& cells) {
+        for (std::size_t k = 0; k < cells.size(); ++k)
+          map.cells[begin + k] = decode_map_cell(cells[k]);
+      });
+  if (!cluster.root()) return 0;
+  map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json j = map_to_json(map);
   if (format == "json")
-    outputs.set_text("--out", j.dump() + "\n");
+    outputs->set_text("--out", j.dump() + "\n");
   else if (format == "csv")
-    outputs.set_text("--out", map_to_csv(map));
+    outputs->set_text("--out", map_to_csv(map));
   else
-    outputs.set_text("--out", summary_text(map));
+    outputs->set_text("--out", summary_text(map) + processes_line(share));
   if (!o.figure.empty()) {
     FigureOptions figure;
     figure.kind = FigureKind::feasibility;
     figure.output_field = "--figure";
-    outputs.write_file("--figure",
-                       [&](const std::string& temporary) { render_figure(j, temporary, figure); });
+    outputs->write_file("--figure",
+                        [&](const std::string& temporary) { render_figure(j, temporary, figure); });
   }
-  outputs.commit();
+  outputs->commit();
   print_warnings(j["warnings"].get<std::vector<std::string>>());
   return 0;
 }

@@ -5,8 +5,10 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "sentinel/error.hpp"
@@ -99,11 +101,10 @@ Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings
   return cell;
 }
 
-namespace {
-
-MapCell compute_cell(const Scenario& scenario, const MapSettings& settings, const Vec2& at) {
+MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index) {
   MapCell cell;
-  cell.at = at;
+  cell.at = map_cell_point(scenario, settings, index % settings.columns, index / settings.columns);
+  const Vec2& at = cell.at;
   const Scenario sc = map_cell_scenario(scenario, settings, at);
   try {
     (void)validate(sc);  // warnings (an evader off the entry boundary) do not matter here
@@ -121,8 +122,6 @@ MapCell compute_cell(const Scenario& scenario, const MapSettings& settings, cons
   return cell;
 }
 
-}  // namespace
-
 FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings) {
   (void)validate(scenario);
   settings.validate(scenario);
@@ -136,13 +135,59 @@ FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings
                                              : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
-      const Vec2 at =
-          map_cell_point(scenario, settings, k % settings.columns, k / settings.columns);
-      map.cells[k] = compute_cell(scenario, settings, at);
+      map.cells[k] = compute_map_cell(scenario, settings, k);
     });
   });
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return map;
+}
+
+namespace {
+template <typename T>
+void put(std::string& out, const T& v) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &v, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+template <typename T>
+T get(const std::string& in, std::size_t& at) {
+  assert(at + sizeof(T) <= in.size());
+  T v;
+  std::memcpy(&v, in.data() + at, sizeof(T));
+  at += sizeof(T);
+  return v;
+}
+}  // namespace
+
+// Layout: x, y, a flag for the outcome, then escapes and distance or the reason's bytes.
+std::string encode_map_cell(const MapCell& cell) {
+  std::string out;
+  put(out, cell.at.x());
+  put(out, cell.at.y());
+  put(out, static_cast<char>(cell.outcome ? 1 : 0));
+  if (cell.outcome) {
+    put(out, cell.outcome->escapes);
+    put(out, cell.outcome->distance);
+  } else {
+    out += cell.invalid_reason;
+  }
+  return out;
+}
+
+MapCell decode_map_cell(const std::string& bytes) {
+  MapCell cell;
+  std::size_t at = 0;
+  const double x = get<double>(bytes, at), y = get<double>(bytes, at);
+  cell.at = {x, y};
+  if (get<char>(bytes, at)) {
+    Outcome o;
+    o.escapes = get<int>(bytes, at);
+    o.distance = get<double>(bytes, at);
+    cell.outcome = o;
+  } else {
+    cell.invalid_reason = bytes.substr(at);
+  }
+  return cell;
 }
 
 nlohmann::json map_to_json(const FeasibilityMap& map) {
