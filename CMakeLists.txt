@@ -43,6 +43,7 @@ find_package(nanoflann REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # MPI (Open MPI from Debian, installed by scripts/install-deps) lets `mpirun -np N sentinel
 # batch|map` spread a sweep over processes and machines (docs/maps.md); without it Sentinel
 # still builds, and refuses to run under a launcher.

@@ -28,6 +28,13 @@ target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann
 
 add_subdirectory(plot)
 
+# The optimal-control benchmark: Hermite–Simpson collocation solved with Ipopt.
+add_library(sentinel_optimal_control optimal_control/smooth_model.cpp
+  optimal_control/collocation.cpp optimal_control/optimize.cpp)
+target_link_libraries(sentinel_optimal_control PUBLIC sentinel_core PRIVATE PkgConfig::IPOPT)
+target_include_directories(sentinel_optimal_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_precompile_headers(sentinel_optimal_control PRIVATE ${SENTINEL_COMMON_PCH})
+
 # Cases of a map or sweep spread over processes (MPI) and threads.
 add_library(sentinel_distributed distributed/cluster.cpp)
 target_link_libraries(sentinel_distributed PUBLIC sentinel_core PRIVATE TBB::tbb)

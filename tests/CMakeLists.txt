@@ -2,8 +2,10 @@
 # the command-line tool live in tests/cli. All run through CTest.
 file(GLOB SENTINEL_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*_test.cpp)
 add_executable(sentinel_tests ${SENTINEL_UNIT_TESTS})
-target_link_libraries(sentinel_tests PRIVATE sentinel_core sentinel_plot GTest::gtest GTest::gtest_main)
+target_link_libraries(sentinel_tests PRIVATE sentinel_core sentinel_plot sentinel_optimal_control
+  GTest::gtest GTest::gtest_main)
 target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(sentinel_tests PRIVATE SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_precompile_headers(sentinel_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h> <random>)
 gtest_discover_tests(sentinel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -1,0 +1,220 @@
+// Oracle tests of the optimal-control benchmark (docs/optimal_control.md): the transcription's
+// Jacobian against finite differences, the smoothed evader model against the exact one, the
+// one-evader solution against the closed-form SPSE value, and the honesty rules (the report is
+// the exact replay of its path; a polished plan is never worse than the plan).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "optimal_control/collocation.hpp"
+#include "optimal_control/smooth_model.hpp"
+#include "sentinel/error.hpp"
+#include "sentinel/evader_model.hpp"
+#include "sentinel/optimal_control.hpp"
+
+namespace sentinel {
+namespace {
+
+using namespace optimal_control;
+
+SmoothModel model_of(const Game& game, double model_radius) {
+  SmoothModel m;
+  m.k = game.k;
+  m.evader_speed = game.evader_speed;
+  m.pursuer_speed = game.pursuer_speed;
+  m.safe_radius = game.safe_radius;
+  m.safe_center = game.safe_center;
+  m.model_radius = model_radius;
+  m.zeta = 100.0;
+  return m;
+}
+
+TEST(Collocation, JacobianMatchesCentralDifferencesAtRandomPoints) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> inside(0.3, 4.7);
+  for (std::size_t evaders : {2u, 3u}) {
+    for (double r : {0.0, 0.3}) {
+      Problem problem;
+      problem.model.k = 1.5;
+      problem.model.pursuer_speed = 1.5;
+      problem.model.safe_radius = 1.25;
+      problem.model.safe_center = {5.0, 2.5};
+      problem.model.model_radius = r;
+      problem.model.zeta = 10.0;
+      problem.pursuer_start = {4.0, 2.5};
+      for (std::size_t i = 0; i < evaders; ++i) {
+        problem.evader_starts.push_back({0.0, 0.5 + static_cast<double>(i)});
+        problem.order.push_back(static_cast<int>(evaders - 1 - i));
+      }
+      problem.capture_radius = r + 0.05;
+      const Collocation c(problem, std::vector<PhaseMesh>(evaders, PhaseMesh{0, 0.3, 0.6, 1}));
+      for (int trial = 0; trial < 3; ++trial) {
+        std::vector<double> z(static_cast<std::size_t>(c.variable_count()));
+        for (double& v : z) v = inside(rng);
+        std::vector<double> jac(static_cast<std::size_t>(c.jacobian_nonzeros()));
+        c.jacobian_values(z.data(), jac.data());
+        std::vector<std::vector<double>> dense(
+            static_cast<std::size_t>(c.constraint_count()),
+            std::vector<double>(static_cast<std::size_t>(c.variable_count()), 0.0));
+        for (std::size_t k = 0; k < jac.size(); ++k)
+          dense[c.jacobian_rows()[k]][c.jacobian_columns()[k]] += jac[k];
+        // Every column by central differences: values where the structure has entries, and
+        // nothing where it has none.
+        std::vector<double> plus(dense.size()), minus(dense.size());
+        for (int col = 0; col < c.variable_count(); ++col) {
+          const double h = 1e-6;
+          std::vector<double> zp = z, zm = z;
+          zp[col] += h;
+          zm[col] -= h;
+          c.constraints(zp.data(), plus.data());
+          c.constraints(zm.data(), minus.data());
+          for (std::size_t row = 0; row < dense.size(); ++row) {
+            const double fd = (plus[row] - minus[row]) / (2 * h);
+            EXPECT_NEAR(dense[row][col], fd, 1e-6 * (1.0 + std::abs(fd)))
+                << evaders << " evaders, r = " << r << ", trial " << trial << ", row " << row
+                << ", column " << col;
+          }
+        }
+        // The objective's gradient too.
+        std::vector<double> grad(z.size());
+        c.objective_gradient(z.data(), grad.data());
+        for (std::size_t v = 0; v < z.size(); ++v) {
+          std::vector<double> zp = z, zm = z;
+          zp[v] += 1e-6;
+          zm[v] -= 1e-6;
+          EXPECT_NEAR(grad[v], (c.objective(zp.data()) - c.objective(zm.data())) / 2e-6, 1e-7);
+        }
+      }
+    }
+  }
+}
+
+TEST(SmoothModel, HeadsWhereTheExactModelHeadsAwayFromTheSwitch) {
+  // Where the evader is clearly catchable (F > 0.2 m, so the sigmoid is 1 to 1e-8) and its x*
+  // is inside the arena (the smoothed model does not clip), both models agree.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0.0, 5.0);
+  int compared = 0;
+  for (double r : {0.0, 0.2}) {
+    for (double k : {1.0, 1.5}) {
+      Scenario sc = default_scenario();
+      sc.pursuer.speed = k;
+      sc.pursuer.capture_radius = r;
+      const Game game(sc);
+      const SmoothModel m = model_of(game, r);
+      for (int trial = 0; trial < 400; ++trial) {
+        const Vec2 p{x(rng), x(rng)}, e{x(rng) * 0.6, x(rng)};
+        if ((e - p).norm() < r + 0.2 || game.in_safe_house(e)) continue;
+        const EvaderIntent exact = evader_intent(game, p, e);
+        const std::optional<double> spse = spse_value(game, p, e);
+        if (exact.escaping || !spse || *spse < 0.2) continue;
+        if (!game.arena.contains(exact.nearest, -1e-6)) continue;
+        const Vec2 v = evader_velocity<double>(m, p, e) / game.evader_speed;
+        EXPECT_NEAR((v - exact.heading).norm(), 0.0, 1e-7)
+            << "r " << r << " k " << k << " p " << p.transpose() << " e " << e.transpose();
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 300);
+}
+
+TEST(SmoothModel, TheSigmoidNeverOverflows) {
+  EXPECT_EQ(sigmoid(1e6), 1.0);
+  EXPECT_EQ(sigmoid(-1e6), 0.0);
+  EXPECT_DOUBLE_EQ(sigmoid(0.0), 0.5);
+  EXPECT_NEAR(sigmoid(2.0) + sigmoid(-2.0), 1.0, 1e-15);
+}
+
+OptimizeSettings quick_settings() {
+  OptimizeSettings s;
+  s.intervals = 8;
+  s.max_refinements = 1;
+  s.max_iterations = 400;
+  s.planner.max_nodes = 100;
+  return s;
+}
+
+TEST(Optimize, OneEvaderReachesTheClosedFormSpseValue) {
+  Scenario sc = default_scenario();
+  sc.evaders.positions.resize(1);
+  sc.pursuer.capture_radius = 0.3;
+  const Game game(sc);
+  const double spse = *spse_value(game, sc.pursuer.position, sc.evaders.positions[0]);
+  OptimizeSettings s = quick_settings();
+  s.init = InitialGuess::straight;
+  const OptimizeResult result = optimize(sc, s);
+  ASSERT_EQ(result.solves.size(), 1u);
+  const CollocationSolve& solve = result.solves[0];
+  EXPECT_EQ(solve.status, "solved");
+  EXPECT_NEAR(solve.objective, spse, 1e-3);
+  ASSERT_TRUE(solve.replayed);
+  EXPECT_EQ(solve.replayed->escapes, 0);
+  EXPECT_NEAR(solve.replayed->distance, spse, 1e-3);
+  EXPECT_LT(solve.collocation_error, 1e-5);
+}
+
+TEST(Optimize, TheReportIsTheExactReplayOfItsPath) {
+  Scenario sc = default_scenario();
+  sc.pursuer.capture_radius = 0.4;
+  OptimizeSettings s = quick_settings();
+  s.init = InitialGuess::straight;
+  const OptimizeResult result = optimize(sc, s);
+  const GameReport again = play(sc, result.waypoints, result.report.order);
+  EXPECT_EQ(again.value, result.report.value);
+  ASSERT_EQ(result.solves.size(), 2u);  // both orders of two evaders
+  for (const CollocationSolve& solve : result.solves) {
+    ASSERT_TRUE(solve.replayed);
+    EXPECT_EQ(play(sc, solve.waypoints, solve.order).value, *solve.replayed);
+  }
+  ASSERT_GE(result.best_solve, 0);
+  EXPECT_EQ(*result.solves[static_cast<std::size_t>(result.best_solve)].replayed,
+            result.report.value);
+}
+
+TEST(Optimize, APolishedPlanIsNeverWorseThanThePlan) {
+  Scenario sc = default_scenario();
+  sc.pursuer.capture_radius = 0.4;
+  const OptimizeResult result = optimize(sc, quick_settings());
+  ASSERT_TRUE(result.plan_value);
+  EXPECT_FALSE(result.plan_value->better_than(result.report.value));
+  EXPECT_EQ(result.kept_plan, result.best_solve < 0);
+  EXPECT_EQ(play(sc, result.waypoints, result.report.order).value, result.report.value);
+}
+
+TEST(OptimizeSettings, BadSettingsNameTheField) {
+  const auto field_of = [](const OptimizeSettings& s) {
+    try {
+      s.validate();
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  OptimizeSettings s;
+  EXPECT_EQ(field_of(s), "none");
+  s.sharpness = 0.0;
+  EXPECT_EQ(field_of(s), "optimize.sharpness");
+  s = {};
+  s.sharpness = std::nan("");
+  EXPECT_EQ(field_of(s), "optimize.sharpness");
+  s = {};
+  s.intervals = 0;
+  EXPECT_EQ(field_of(s), "optimize.intervals");
+  s = {};
+  s.mesh_tolerance = -1.0;
+  EXPECT_EQ(field_of(s), "optimize.mesh_tolerance");
+  s = {};
+  s.max_iterations = 0;
+  EXPECT_EQ(field_of(s), "optimize.max_iterations");
+  s = {};
+  s.all_orders_up_to = 6;
+  EXPECT_EQ(field_of(s), "optimize.all_orders_up_to");
+  s = {};
+  s.planner.max_nodes = 0;
+  EXPECT_EQ(field_of(s), "planner.max_nodes");
+}
+
+}  // namespace
+}  // namespace sentinel
