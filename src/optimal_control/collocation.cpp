@@ -15,7 +15,8 @@ namespace sentinel::optimal_control {
 namespace {
 
 constexpr int kEvaderLocals = 12;
-constexpr double kTiny = 1e-30;  // keeps |p − e| differentiable at p = e  // p0, p1, e0, e1 (2 each), θ0, θm, θ1, τ
+constexpr double kTiny =
+    1e-30;  // keeps |p − e| differentiable at p = e  // p0, p1, e0, e1 (2 each), θ0, θm, θ1, τ
 using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, kEvaderLocals, 1>>;
 
 template <typename T>
@@ -230,9 +231,9 @@ void Collocation::constraints(const double* z, double* g) const {
       if (!free_in_phase(static_cast<int>(i), in.phase)) continue;
       const int e0 = evader_var(in.first_node, static_cast<int>(i)),
                 e1 = evader_var(in.first_node + 1, static_cast<int>(i));
-      const double x[kEvaderLocals] = {z[p0],         z[p0 + 1],        z[p1],        z[p1 + 1],
-                                       z[e0],         z[e0 + 1],        z[e1],        z[e1 + 1],
-                                       z[in.theta0], z[in.theta_mid], z[in.theta1], z[1 + in.phase]};
+      const double x[kEvaderLocals] = {
+          z[p0], z[p0 + 1], z[p1],        z[p1 + 1],       z[e0],        z[e0 + 1],
+          z[e1], z[e1 + 1], z[in.theta0], z[in.theta_mid], z[in.theta1], z[1 + in.phase]};
       const Vec2 de = evader_defect<double>(problem_.model, vp, in.fraction, x,
                                             captured_at_end(in, static_cast<int>(i)));
       g[r] = de(0);
@@ -243,7 +244,8 @@ void Collocation::constraints(const double* z, double* g) const {
   const double rc = problem_.capture_radius;
   for (int j = 0; j < phases(); ++j) {
     const int end = phase_end_node(j);
-    const Vec2 gap = position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
+    const Vec2 gap =
+        position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
     // |p − e| − rc: a unit gradient wherever p ≠ e (the solution has |p − e| = rc > 0),
     // where the squared form's vanishes with rc.
     g[capture_row_ + j] = std::sqrt(gap.squaredNorm() + kTiny) - rc;
@@ -260,13 +262,25 @@ void Collocation::jacobian_values(const double* z, double* values) const {
     const int p0 = pursuer_var(in.first_node), p1 = pursuer_var(in.first_node + 1);
     const double tau = z[1 + in.phase], h = tau * in.fraction;
     const double t0 = z[in.theta0], tm = z[in.theta_mid], t1 = z[in.theta1];
-    const Vec2 sum = heading_velocity(vp, t0) + 4.0 * heading_velocity(vp, tm) +
-                     heading_velocity(vp, t1);
+    const Vec2 sum =
+        heading_velocity(vp, t0) + 4.0 * heading_velocity(vp, tm) + heading_velocity(vp, t1);
     // d/dθ of (cos θ, sin θ) is (−sin θ, cos θ).
     const double c = h / 6.0 * vp;
-    const double dx[8] = {-1, 0, 1, 0, c * std::sin(t0), 4 * c * std::sin(tm), c * std::sin(t1),
+    const double dx[8] = {-1,
+                          0,
+                          1,
+                          0,
+                          c * std::sin(t0),
+                          4 * c * std::sin(tm),
+                          c * std::sin(t1),
                           -in.fraction / 6.0 * sum(0)};
-    const double dy[8] = {0, -1, 0, 1, -c * std::cos(t0), -4 * c * std::cos(tm), -c * std::cos(t1),
+    const double dy[8] = {0,
+                          -1,
+                          0,
+                          1,
+                          -c * std::cos(t0),
+                          -4 * c * std::cos(tm),
+                          -c * std::cos(t1),
                           -in.fraction / 6.0 * sum(1)};
     for (double v : dx) values[at++] = v;
     for (double v : dy) values[at++] = v;
@@ -274,7 +288,8 @@ void Collocation::jacobian_values(const double* z, double* values) const {
       if (!free_in_phase(static_cast<int>(i), in.phase)) continue;
       const int e0 = evader_var(in.first_node, static_cast<int>(i)),
                 e1 = evader_var(in.first_node + 1, static_cast<int>(i));
-      const int vars[kEvaderLocals] = {p0, p0 + 1, p1, p1 + 1, e0, e0 + 1, e1, e1 + 1,
+      const int vars[kEvaderLocals] = {p0,        p0 + 1,       p1,        p1 + 1,
+                                       e0,        e0 + 1,       e1,        e1 + 1,
                                        in.theta0, in.theta_mid, in.theta1, 1 + in.phase};
       Ad x[kEvaderLocals];
       for (int l = 0; l < kEvaderLocals; ++l) x[l] = Ad(z[vars[l]], kEvaderLocals, l);
@@ -286,7 +301,8 @@ void Collocation::jacobian_values(const double* z, double* values) const {
   }
   for (int j = 0; j < phases(); ++j) {
     const int end = phase_end_node(j);
-    const Vec2 gap = position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
+    const Vec2 gap =
+        position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
     const double norm = std::sqrt(gap.squaredNorm() + kTiny);
     values[at++] = gap(0) / norm;
     values[at++] = gap(1) / norm;
@@ -304,16 +320,14 @@ void Collocation::jacobian_values(const double* z, double* values) const {
 }
 
 std::vector<double> Collocation::point_from(const std::function<Sample(int, double)>& sample,
-                                            const std::vector<double>& durations,
-                                            double s) const {
+                                            const std::vector<double>& durations, double s) const {
   std::vector<double> z(static_cast<std::size_t>(variables_), 0.0);
   z[0] = s;
   for (int j = 0; j < phases(); ++j) z[1 + j] = durations[static_cast<std::size_t>(j)];
   double previous_heading = std::numeric_limits<double>::quiet_NaN();
   const auto unwrap = [&](double theta) {
     if (std::isfinite(previous_heading))
-      theta = previous_heading +
-              std::remainder(theta - previous_heading, 2.0 * std::numbers::pi);
+      theta = previous_heading + std::remainder(theta - previous_heading, 2.0 * std::numbers::pi);
     previous_heading = theta;
     return theta;
   };
@@ -350,7 +364,8 @@ Sample Collocation::sample(const double* z, int phase, double fraction) const {
   while (k + 2 < mesh.size() && fraction > mesh[k + 1]) ++k;
   const Interval* in = nullptr;
   for (const Interval& candidate : intervals_)
-    if (candidate.phase == phase && candidate.first_node == phase_first_node_[phase] + static_cast<int>(k))
+    if (candidate.phase == phase &&
+        candidate.first_node == phase_first_node_[phase] + static_cast<int>(k))
       in = &candidate;
   assert(in);
   const double sigma = (fraction - mesh[k]) / (mesh[k + 1] - mesh[k]);
@@ -369,7 +384,8 @@ Sample Collocation::sample(const double* z, int phase, double fraction) const {
       out.evaders[i] = hermite(e0, evader_velocity<double>(problem_.model, p0, e0), e1,
                                evader_velocity<double>(problem_.model, p1, e1), h, sigma);
     } else {
-      out.evaders[i] = position(z, evader_var(phase_end_node(capture_phase_[i]), static_cast<int>(i)));
+      out.evaders[i] =
+          position(z, evader_var(phase_end_node(capture_phase_[i]), static_cast<int>(i)));
     }
   }
   return out;
@@ -401,8 +417,8 @@ std::vector<std::vector<double>> Collocation::interval_errors(const double* z) c
     std::vector<Vec2> x{position(z, pursuer_var(in.first_node))};
     for (int i : free) x.push_back(position(z, evader_var(in.first_node, i)));
     const auto rate = [&](const std::vector<Vec2>& s, double sigma) {
-      std::vector<Vec2> f{heading_velocity(
-          vp, heading_at(z[in.theta0], z[in.theta_mid], z[in.theta1], sigma))};
+      std::vector<Vec2> f{
+          heading_velocity(vp, heading_at(z[in.theta0], z[in.theta_mid], z[in.theta1], sigma))};
       for (std::size_t q = 1; q < s.size(); ++q)
         f.push_back(evader_velocity<double>(problem_.model, s[0], s[q]));
       return f;
@@ -424,7 +440,8 @@ std::vector<std::vector<double>> Collocation::interval_errors(const double* z) c
     }
     double error = (x[0] - position(z, pursuer_var(in.first_node + 1))).norm();
     for (std::size_t q = 0; q < free.size(); ++q)
-      error = std::max(error, (x[q + 1] - position(z, evader_var(in.first_node + 1, free[q]))).norm());
+      error =
+          std::max(error, (x[q + 1] - position(z, evader_var(in.first_node + 1, free[q]))).norm());
     errors[static_cast<std::size_t>(in.phase)].push_back(error);
   }
   return errors;

@@ -57,8 +57,8 @@ class CollocationNlp final : public Ipopt::TNLP {
   CollocationNlp(const Collocation& c, std::vector<double> start)
       : c_(c), start_(std::move(start)), solution_(start_) {}
 
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac,
-                    Ipopt::Index& nnz_hess, IndexStyleEnum& style) override {
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_hess,
+                    IndexStyleEnum& style) override {
     n = c_.variable_count();
     m = c_.constraint_count();
     nnz_jac = c_.jacobian_nonzeros();
@@ -204,8 +204,8 @@ std::function<Sample(int, double)> trajectory_sampler(const GameReport& report,
     s.pursuer = at_time(t, &s.evaders);
     // The heading of the pursuer's motion around t (held when it stands still).
     const double dt = 1e-3 * std::max(durations[static_cast<std::size_t>(phase)], 1e-3);
-    const Vec2 ahead = at_time(std::min(t + dt, traj.t.back()), nullptr) -
-                       at_time(std::max(t - dt, 0.0), nullptr);
+    const Vec2 ahead =
+        at_time(std::min(t + dt, traj.t.back()), nullptr) - at_time(std::max(t - dt, 0.0), nullptr);
     s.heading = ahead.norm() > 1e-12 ? std::atan2(ahead(1), ahead(0)) : 0.0;
     return s;
   };
@@ -310,9 +310,9 @@ struct OrderSolve {
 
 /// Solves one order from one guess: a first mesh, then refinement until every interval's
 /// error is within tolerance (or the passes run out), then the replay.
-OrderSolve solve_order(const Scenario& scenario, const Game& game,
-                       const OptimizeSettings& settings, const std::vector<int>& order,
-                       const GameReport& guess, InitialGuess guess_kind) {
+OrderSolve solve_order(const Scenario& scenario, const Game& game, const OptimizeSettings& settings,
+                       const std::vector<int>& order, const GameReport& guess,
+                       InitialGuess guess_kind) {
   const auto start = Clock::now();
   Problem problem;
   const Radii radii = radii_for(game);

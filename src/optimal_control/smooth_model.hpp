@@ -19,7 +19,9 @@ namespace sentinel::optimal_control {
 template <typename T>
 using V2 = Eigen::Matrix<T, 2, 1>;
 
-inline double value_of(double x) { return x; }
+inline double value_of(double x) {
+  return x;
+}
 template <typename D>
 double value_of(const Eigen::AutoDiffScalar<D>& x) {
   return x.value();
@@ -115,9 +117,8 @@ void target_and_margin(const SmoothModel& m, const V2<T>& p, const V2<T>& e, V2<
 template <typename T>
 V2<T> evader_velocity(const SmoothModel& m, const V2<T>& p, const V2<T>& e) {
   using std::sqrt;
-  const double gap = std::sqrt((Vec2{value_of(e(0)), value_of(e(1))} -
-                                Vec2{value_of(p(0)), value_of(p(1))})
-                                   .squaredNorm());
+  const double gap = std::sqrt(
+      (Vec2{value_of(e(0)), value_of(e(1))} - Vec2{value_of(p(0)), value_of(p(1))}).squaredNorm());
   if (gap <= m.model_radius + 1e-12) {
     // Inside the model's capture radius (an iterate the solver may visit): no dominance
     // region; the evader flees straight away from the pursuer.
