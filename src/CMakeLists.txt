@@ -45,8 +45,10 @@ endif()
 
 add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp
-  cli/batch_command.cpp)
-target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot sentinel_distributed CLI11::CLI11
+  cli/batch_command.cpp cli/optimize_command.cpp
+  cli/compare_command.cpp)
+target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot sentinel_distributed
+  sentinel_optimal_control CLI11::CLI11
   TBB::tbb)
 target_precompile_headers(sentinel PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
 target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

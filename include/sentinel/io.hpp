@@ -27,3 +27,11 @@ struct Plan;
 /// with `include_tree` every node ("tree") and the snapshots requested.
 nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree);
 }  // namespace sentinel
+
+namespace sentinel {
+struct OptimizeResult;
+/// An optimize() result as JSON, kind "optimization": the fields of report_to_json (the
+/// replayed game) plus "waypoints" (so that `sentinel simulate --waypoints` replays it) and
+/// "optimization": settings, the starting plan, every solve and the collocated trajectory.
+nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResult& result);
+}  // namespace sentinel

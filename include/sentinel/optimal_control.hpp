@@ -99,6 +99,8 @@ struct OptimizeResult {
 OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings);
 
 /// "plan" or "straight".
-const char* initial_guess_name(InitialGuess guess);
+inline const char* initial_guess_name(InitialGuess guess) {
+  return guess == InitialGuess::plan ? "plan" : "straight";
+}
 
 }  // namespace sentinel

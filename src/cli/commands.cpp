@@ -323,6 +323,8 @@ void register_commands(CLI::App& app) {
   register_plot_command(app);
   register_map_command(app);
   register_batch_commands(app);
+  register_optimize_command(app);
+  register_compare_command(app);
 }
 
 std::string processes_line(const Cluster::Share& share) {

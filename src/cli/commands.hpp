@@ -53,6 +53,10 @@ void register_plot_command(CLI::App& app);
 void register_map_command(CLI::App& app);
 /// `sentinel batch` and `sentinel merge` (cli/batch_command.cpp).
 void register_batch_commands(CLI::App& app);
+/// `sentinel optimize` (cli/optimize_command.cpp).
+void register_optimize_command(CLI::App& app);
+/// `sentinel compare` (cli/compare_command.cpp).
+void register_compare_command(CLI::App& app);
 /// Registers a subcommand's runner; `run_selected` calls it when `app` was parsed.
 void add_command(CLI::App* app, std::function<int()> run);
 }  // namespace sentinel::cli

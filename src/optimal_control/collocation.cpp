@@ -118,7 +118,7 @@ Collocation::Collocation(const Problem& problem, std::vector<PhaseMesh> meshes)
     }
   }
   capture_row_ = row;
-  row += n;
+  row += n * capture_rows();
   payoff_row_ = row;
   row += n;
   variables_ = var;
@@ -149,7 +149,12 @@ Collocation::Collocation(const Problem& problem, std::vector<PhaseMesh> meshes)
   }
   for (int j = 0; j < n; ++j) {
     const int end = phase_end_node(j), p = pursuer_var(end), e = evader_var(end, problem_.order[j]);
-    for (int c : {p, p + 1, e, e + 1}) add(capture_row_ + j, c);
+    if (problem_.point_capture) {
+      for (int axis = 0; axis < 2; ++axis)
+        for (int c : {p + axis, e + axis}) add(capture_row_ + 2 * j + axis, c);
+    } else {
+      for (int c : {p, p + 1, e, e + 1}) add(capture_row_ + j, c);
+    }
   }
   for (int j = 0; j < n; ++j) {
     const int e = evader_var(phase_end_node(j), problem_.order[j]);
@@ -246,9 +251,14 @@ void Collocation::constraints(const double* z, double* g) const {
     const int end = phase_end_node(j);
     const Vec2 gap =
         position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
-    // |p − e| − rc: a unit gradient wherever p ≠ e (the solution has |p − e| = rc > 0),
-    // where the squared form's vanishes with rc.
-    g[capture_row_ + j] = std::sqrt(gap.squaredNorm() + kTiny) - rc;
+    if (problem_.point_capture) {
+      g[capture_row_ + 2 * j] = gap(0);
+      g[capture_row_ + 2 * j + 1] = gap(1);
+    } else {
+      // |p − e| − rc: a unit gradient wherever p ≠ e (the solution has |p − e| = rc > 0),
+      // where the squared form's vanishes with rc.
+      g[capture_row_ + j] = std::sqrt(gap.squaredNorm() + kTiny) - rc;
+    }
     const Vec2 e = position(z, evader_var(end, problem_.order[j]));
     g[payoff_row_ + j] =
         (e - problem_.model.safe_center).norm() - problem_.model.safe_radius - z[0];
@@ -303,6 +313,10 @@ void Collocation::jacobian_values(const double* z, double* values) const {
     const int end = phase_end_node(j);
     const Vec2 gap =
         position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
+    if (problem_.point_capture) {
+      for (double v : {1.0, -1.0, 1.0, -1.0}) values[at++] = v;
+      continue;
+    }
     const double norm = std::sqrt(gap.squaredNorm() + kTiny);
     values[at++] = gap(0) / norm;
     values[at++] = gap(1) / norm;
@@ -381,6 +395,11 @@ Sample Collocation::sample(const double* z, int phase, double fraction) const {
     if (free_in_phase(static_cast<int>(i), phase)) {
       const Vec2 e0 = position(z, evader_var(n0, static_cast<int>(i))),
                  e1 = position(z, evader_var(n1, static_cast<int>(i)));
+      if (captured_at_end(*in, static_cast<int>(i))) {
+        // The midpoint rule's straight segment: the heading at the capture is not evaluated.
+        out.evaders[i] = (1.0 - sigma) * e0 + sigma * e1;
+        continue;
+      }
       out.evaders[i] = hermite(e0, evader_velocity<double>(problem_.model, p0, e0), e1,
                                evader_velocity<double>(problem_.model, p1, e1), h, sigma);
     } else {
@@ -416,11 +435,18 @@ std::vector<std::vector<double>> Collocation::interval_errors(const double* z) c
     // State: the pursuer, then each free evader.
     std::vector<Vec2> x{position(z, pursuer_var(in.first_node))};
     for (int i : free) x.push_back(position(z, evader_var(in.first_node, i)));
+    // An evader met by the pursuer (a point capture at the interval's end) keeps the heading
+    // of its approach: its dominance region there has no direction of its own.
+    std::vector<Vec2> held(x.size(), Vec2::Zero());
+    const double met = 1e-9 * std::max(problem_.width, problem_.height);
     const auto rate = [&](const std::vector<Vec2>& s, double sigma) {
       std::vector<Vec2> f{
           heading_velocity(vp, heading_at(z[in.theta0], z[in.theta_mid], z[in.theta1], sigma))};
-      for (std::size_t q = 1; q < s.size(); ++q)
-        f.push_back(evader_velocity<double>(problem_.model, s[0], s[q]));
+      for (std::size_t q = 1; q < s.size(); ++q) {
+        if ((s[q] - s[0]).norm() > met)
+          held[q] = evader_velocity<double>(problem_.model, s[0], s[q]);
+        f.push_back(held[q]);
+      }
       return f;
     };
     const auto plus = [](const std::vector<Vec2>& a, const std::vector<Vec2>& b, double c) {

@@ -22,8 +22,11 @@ struct Problem {
   double width = 5.0, height = 5.0;  ///< the arena [0, W] × [0, H]
   Vec2 pursuer_start{0.0, 0.0};
   std::vector<Vec2> evader_starts;
-  std::vector<int> order;        ///< the capture order: every evader once
-  double capture_radius = 0.0;   ///< capture when |p − e| reaches it (> 0, see optimize.cpp)
+  std::vector<int> order;  ///< the capture order: every evader once
+  /// Capture when |p − e| reaches it (> 0), or, with `point_capture`, when p = e (two
+  /// equations, well conditioned where the one of a tiny circle is not).
+  double capture_radius = 0.0;
+  bool point_capture = false;
   double time_limit = 200.0;     ///< upper bound of every phase's duration
   double regularization = 1e-6;  ///< weight of the heading's smoothness in the objective
 };
@@ -104,6 +107,7 @@ class Collocation {
   std::vector<std::vector<int>> evader_vars_;  ///< [node][evader], −1 when not a variable
   std::vector<std::vector<int>> node_theta_;   ///< [phase][node in phase]
   std::vector<Interval> intervals_;
+  int capture_rows() const { return problem_.point_capture ? 2 : 1; }
   int variables_ = 0, constraints_ = 0, capture_row_ = 0, payoff_row_ = 0;
   std::vector<int> jacobian_rows_, jacobian_columns_;
 };

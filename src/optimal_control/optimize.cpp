@@ -16,10 +16,6 @@
 
 namespace sentinel {
 
-const char* initial_guess_name(InitialGuess guess) {
-  return guess == InitialGuess::plan ? "plan" : "straight";
-}
-
 void OptimizeSettings::validate() const {
   const auto check = [](bool ok, const char* field, const std::string& value, const char* rule) {
     if (!ok) throw InputError(std::string("optimize.") + field, value, rule);
@@ -139,9 +135,8 @@ std::string status_name(Ipopt::SolverReturn status) {
   }
 }
 
-bool usable(Ipopt::SolverReturn status) {
-  return status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT ||
-         status == Ipopt::MAXITER_EXCEEDED;
+bool converged(Ipopt::SolverReturn status) {
+  return status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
 }
 
 struct SolveOutcome {
@@ -218,31 +213,22 @@ std::vector<PhaseMesh> uniform_meshes(std::size_t phases, std::size_t intervals)
   return std::vector<PhaseMesh>(phases, mesh);
 }
 
-/// The capture radii the NLP uses (docs/optimal_control.md "Captures"): the capture at
-/// rc < r, so that the replayed path comes robustly within r; the evader model with rm < rc,
-/// so that the captured evader's dominance region has not shrunk to a point when the phase
-/// ends (its heading is then well defined). r = 0 (or a radius below the margins) is solved
-/// with the Apollonius circle and a capture at a tiny rc; its replay leaves the captures to
-/// the one-by-one policy (an open-loop capture is a coincidence with r = 0).
+/// How the NLP captures (docs/optimal_control.md "Captures"). A radius of a good fraction of
+/// the arena: at |p − e| = rc < r, so that the replayed path comes robustly within r, with the
+/// evader model at rm < rc, so that the captured evader's dominance region has not shrunk to
+/// a point when the phase ends. A small radius (r = 0 among them): the pursuer meets the
+/// evader, p = e, with the evader model of r = 0 (the direction of p − e at a tiny |p − e|
+/// would swing with its last digits: a one-equation capture on a tiny circle does not
+/// converge); then the replay hands the captures over to the one-by-one policy, and with
+/// r = 0 only that, since an open-loop capture is a coincidence.
 struct Radii {
   double model, capture;
-  bool open_loop_captures;
+  bool point_capture, open_loop_captures;
 };
 Radii radii_for(const Game& game) {
   const double depth = game.robust_depth, r = game.capture_radius;
-  if (r > 8.0 * depth) return {r - 8.0 * depth, r - 4.0 * depth, true};
-  return {0.0, 10.0 * depth, false};
-}
-
-/// With r = 0 the capture's geometry is set by the direction of p − e at |p − e| = rc, which
-/// swings with the last digits of both when rc is tiny: the solves start at a capture
-/// distance of 2% of the arena and shrink it to rc, each warm-started from the last.
-std::vector<double> capture_radius_continuation(const Game& game, const Radii& radii) {
-  if (radii.open_loop_captures) return {radii.capture};
-  std::vector<double> steps;
-  for (double rc = 0.02 * game.arena.scale(); rc > radii.capture; rc /= 5.0) steps.push_back(rc);
-  steps.push_back(radii.capture);
-  return steps;
+  if (r >= 0.02 * game.arena.scale()) return {r - 8.0 * depth, r - 4.0 * depth, false, true};
+  return {0.0, 0.0, true, r > 8.0 * depth};
 }
 
 struct Candidate {
@@ -329,6 +315,7 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
   problem.evader_starts = scenario.evaders.positions;
   problem.order = order;
   problem.capture_radius = radii.capture;
+  problem.point_capture = radii.point_capture;
   problem.time_limit = game.time_limit;
   problem.regularization = settings.regularization;
 
@@ -344,16 +331,6 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
   out.summary.order = order;
   out.summary.guess = guess_kind;
   SolveOutcome solved{};
-  const std::vector<double> continuation = capture_radius_continuation(game, radii);
-  for (std::size_t step = 0; step + 1 < continuation.size(); ++step) {
-    problem.capture_radius = continuation[step];
-    Collocation coarse(problem, c->meshes());
-    solved = solve(coarse, z, settings);
-    out.summary.iterations += solved.iterations;
-    if (usable(solved.status)) z = solved.z;
-  }
-  problem.capture_radius = continuation.back();
-  c = std::make_unique<Collocation>(problem, c->meshes());
   for (std::size_t pass = 0;; ++pass) {
     solved = solve(*c, z, settings);
     out.summary.iterations += solved.iterations;
@@ -363,8 +340,10 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
     for (const auto& phase : errors)
       for (double e : phase) worst = std::max(worst, e);
     out.summary.collocation_error = worst;
+    // A mesh is refined only around a converged solution: refining an unconverged one only
+    // makes the next solve larger.
     if (worst <= settings.mesh_tolerance || pass >= settings.max_refinements ||
-        !usable(solved.status))
+        !converged(solved.status))
       break;
     // Bisect every interval over the tolerance, and move the solution onto the new mesh.
     std::vector<PhaseMesh> meshes;
