@@ -140,22 +140,24 @@ OptimizeSettings quick_settings() {
 }
 
 TEST(Optimize, OneEvaderReachesTheClosedFormSpseValue) {
-  Scenario sc = default_scenario();
-  sc.evaders.positions.resize(1);
-  sc.pursuer.capture_radius = 0.3;
-  const Game game(sc);
-  const double spse = *spse_value(game, sc.pursuer.position, sc.evaders.positions[0]);
-  OptimizeSettings s = quick_settings();
-  s.init = InitialGuess::straight;
-  const OptimizeResult result = optimize(sc, s);
-  ASSERT_EQ(result.solves.size(), 1u);
-  const CollocationSolve& solve = result.solves[0];
-  EXPECT_EQ(solve.status, "solved");
-  EXPECT_NEAR(solve.objective, spse, 1e-3);
-  ASSERT_TRUE(solve.replayed);
-  EXPECT_EQ(solve.replayed->escapes, 0);
-  EXPECT_NEAR(solve.replayed->distance, spse, 1e-3);
-  EXPECT_LT(solve.collocation_error, 1e-5);
+  for (double r : {0.0, 0.3}) {
+    Scenario sc = default_scenario();
+    sc.evaders.positions.resize(1);
+    sc.pursuer.capture_radius = r;
+    const Game game(sc);
+    const double spse = *spse_value(game, sc.pursuer.position, sc.evaders.positions[0]);
+    OptimizeSettings s = quick_settings();
+    s.init = InitialGuess::straight;
+    const OptimizeResult result = optimize(sc, s);
+    ASSERT_EQ(result.solves.size(), 1u);
+    const CollocationSolve& solve = result.solves[0];
+    EXPECT_EQ(solve.status, "solved");
+    EXPECT_NEAR(solve.objective, spse, 1e-3);
+    ASSERT_TRUE(solve.replayed);
+    EXPECT_EQ(solve.replayed->escapes, 0);
+    EXPECT_NEAR(solve.replayed->distance, spse, 1e-3);
+    EXPECT_LT(solve.collocation_error, 1e-5);
+  }
 }
 
 TEST(Optimize, TheReportIsTheExactReplayOfItsPath) {
