@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sentinel/scenario.hpp"
 
@@ -30,8 +31,12 @@ nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool inc
 
 namespace sentinel {
 struct OptimizeResult;
+struct PursuerLeg;
 /// An optimize() result as JSON, kind "optimization": the fields of report_to_json (the
-/// replayed game) plus "waypoints" (so that `sentinel simulate --waypoints` replays it) and
-/// "optimization": settings, the starting plan, every solve and the collocated trajectory.
+/// replayed game) plus "legs" (the path `sentinel simulate --waypoints` replays), "waypoints"
+/// (all the legs' points in one list) and "optimization": settings, the starting plan, every
+/// solve and the collocated trajectory.
 nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResult& result);
+/// [{"waypoints": [...], "chase": i or null}, ...]
+nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs);
 }  // namespace sentinel

@@ -70,15 +70,20 @@ struct CollocationSolve {
   /// The exact model's outcome of the solution's pursuer path (the re-simulation): what
   /// counts. Empty when the solver produced no usable path.
   std::optional<Outcome> replayed;
-  std::vector<Vec2> waypoints;  ///< the replayed path
+  /// The replayed path: legs of waypoints, each maybe ending in a chase (a point capture made
+  /// certain), and all their waypoints in one list.
+  std::vector<PursuerLeg> legs;
+  std::vector<Vec2> waypoints;
 };
 
 /// What `optimize` reports: the best re-simulated solution (or the plan it started from).
 struct OptimizeResult {
   OptimizeSettings settings;
-  /// The reported game, replayed with the exact model: `waypoints`, then the one-by-one
-  /// policy in `report.order`.
+  /// The reported game, replayed with the exact model: `legs`, then the one-by-one policy in
+  /// `report.order`.
   GameReport report;
+  /// The reported path (legs, see PursuerLeg) and all its waypoints in one list.
+  std::vector<PursuerLeg> legs;
   std::vector<Vec2> waypoints;
   std::vector<CollocationSolve> solves;  ///< every order tried
   /// The solve reported (index into `solves`), or −1 when none beat the plan it started

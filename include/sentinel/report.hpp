@@ -31,6 +31,21 @@ struct GameReport {
 GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
                 const std::vector<int>& order = {});
 
+/// A stretch of a pursuer's open-loop path: fly `waypoints` at full speed, then, when `chase`
+/// names an evader, pursue it one-on-one (the minimax pursuit) until it is no longer free. The
+/// chase makes a capture certain where flying cannot: with r = 0 an open-loop capture is a
+/// coincidence (docs/model.md §2), so a path that captures evaders along the way and then flies
+/// on is written as legs.
+struct PursuerLeg {
+  std::vector<Vec2> waypoints;
+  int chase = -1;
+};
+
+/// play() of a path in legs: each leg flown (and its chase run) in turn, then the one-by-one
+/// policy. One leg without a chase is play(scenario, waypoints, order), bit for bit.
+GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
+                     const std::vector<int>& order);
+
 /// Checks that `order` lists every evader index exactly once; `field` names it in messages.
 void validate_order(const std::vector<int>& order, std::size_t evader_count,
                     const std::string& field);

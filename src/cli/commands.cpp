@@ -39,6 +39,8 @@ Scenario scenario_or_default(const std::string& path) {
 /// scenario and capture order, so that a plan replays as it was made.
 struct WaypointFile {
   std::vector<nlohmann::json> points;  ///< checked against the arena once the scenario is known
+  /// A result's "legs" (waypoints, then a chase), when it has them: then they are flown.
+  std::vector<std::pair<std::vector<nlohmann::json>, nlohmann::json>> legs;
   std::optional<Scenario> scenario;
   std::vector<int> order;
 };
@@ -60,6 +62,21 @@ WaypointFile read_waypoint_file(const std::string& path) {
         else
           throw InputError(source + ": order", i.dump(), "must list evader indices");
     }
+    if (j.contains("legs")) {
+      if (!j["legs"].is_array())
+        throw InputError(source + ": legs", j["legs"].dump().substr(0, 60), "must be a list");
+      for (std::size_t k = 0; k < j["legs"].size(); ++k) {
+        const nlohmann::json& leg = j["legs"][k];
+        const std::string field = source + ": legs[" + std::to_string(k) + "]";
+        if (!leg.is_object() || !leg.contains("waypoints") || !leg["waypoints"].is_array() ||
+            !leg.contains("chase") || !(leg["chase"].is_null() || leg["chase"].is_number_integer()))
+          throw InputError(field, leg.dump().substr(0, 60),
+                           "must be {\"waypoints\": [[x, y], ...], \"chase\": i or null}");
+        file.legs.push_back(
+            {std::vector<nlohmann::json>(leg["waypoints"].begin(), leg["waypoints"].end()),
+             leg["chase"]});
+      }
+    }
     j = j["waypoints"];
   }
   if (!j.is_array())
@@ -69,10 +86,11 @@ WaypointFile read_waypoint_file(const std::string& path) {
   return file;
 }
 
-std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena) {
+std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena,
+                                    const std::string& name = "waypoints") {
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::string field = "waypoints[" + std::to_string(i) + "]";
+    const std::string field = name + "[" + std::to_string(i) + "]";
     const auto& w = points[i];
     if (!w.is_array() || w.size() != 2 || !w[0].is_number() || !w[1].is_number())
       throw InputError(field, w.dump(), "must be a point [x, y] of two numbers");
@@ -210,12 +228,22 @@ void add_simulate(CLI::App& app) {
          } else if (!order.empty()) {
            validate_order(order, sc.evader_count(), "--waypoints order");
          }
-         const GameReport report = play(sc, waypoints, order);
+         // A result in legs is flown leg by leg, each chase included.
+         std::vector<PursuerLeg> legs;
+         for (std::size_t k = 0; k < file.legs.size(); ++k) {
+           const auto& [points, chase] = file.legs[k];
+           legs.push_back(
+               {checked_waypoints(points, sc.arena, "legs[" + std::to_string(k) + "].waypoints"),
+                chase.is_null() ? -1 : chase.get<int>()});
+         }
+         const GameReport report =
+             file.legs.empty() ? play(sc, waypoints, order) : play_legs(sc, legs, order);
          std::ostringstream out;
          if (json) {
            nlohmann::json j = report_to_json(sc, report, "simulation");
            j["waypoints"] = nlohmann::json::array();
            for (const Vec2& w : waypoints) j["waypoints"].push_back({w.x(), w.y()});
+           if (!file.legs.empty()) j["legs"] = legs_to_json(legs);
            out << j.dump() << "\n";
          } else {
            out << "scenario: " << used << "\n";

@@ -173,9 +173,18 @@ nlohmann::json points_json(const std::vector<Vec2>& points) {
 }
 }  // namespace
 
+nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PursuerLeg& leg : legs)
+    out.push_back({{"waypoints", points_json(leg.waypoints)},
+                   {"chase", leg.chase >= 0 ? nlohmann::json(leg.chase) : nullptr}});
+  return out;
+}
+
 nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResult& result) {
   nlohmann::json j = report_to_json(scenario, result.report, "optimization");
   j["waypoints"] = points_json(result.waypoints);
+  j["legs"] = legs_to_json(result.legs);
   const OptimizeSettings& s = result.settings;
   nlohmann::json solves = nlohmann::json::array();
   for (const CollocationSolve& c : result.solves)
@@ -188,7 +197,8 @@ nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResu
                       {"collocation_error", c.collocation_error},
                       {"mesh", c.mesh},
                       {"replayed", c.replayed ? outcome_to_json(*c.replayed) : nullptr},
-                      {"waypoints", points_json(c.waypoints)}});
+                      {"waypoints", points_json(c.waypoints)},
+                      {"legs", legs_to_json(c.legs)}});
   nlohmann::json collocation = nullptr;
   if (!result.collocation.t.empty()) {
     nlohmann::json evaders = nlohmann::json::array();

@@ -487,9 +487,19 @@ void Collocation::pursuer_path(const double* z, std::vector<double>& times,
         points.push_back(position(z, pursuer_var(phase_first_node_[j] + static_cast<int>(k))));
       }
       if (k + 1 < mesh.size()) {
-        const double mid = 0.5 * (mesh[k] + mesh[k + 1]);
-        times.push_back(phase_start + tau * mid);
-        points.push_back(sample(z, j, mid).pursuer);
+        // Inside the interval; the interval that ends in a capture is sampled ever closer
+        // to it, so that a replay handing over to a chase just before the capture hands over
+        // where the solution's approach, not the chase's, has brought the pursuer.
+        // Eight points per interval: flown as straight chords at full speed, a coarser
+        // polyline runs ahead of the solution's timing (a chord is shorter than its arc), and
+        // the evaders answer the pursuer's position at each instant.
+        std::vector<double> at{0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
+        if (k + 2 == mesh.size()) at.insert(at.end(), {0.9, 0.97, 0.99, 0.997, 0.999});
+        for (double sigma : at) {
+          const double f = mesh[k] + sigma * (mesh[k + 1] - mesh[k]);
+          times.push_back(phase_start + tau * f);
+          points.push_back(sample(z, j, f).pursuer);
+        }
       }
     }
     phase_start += tau;

@@ -77,7 +77,8 @@ class Collocation {
   /// holds at the interval's end and the smoothed dynamics integrated across it (RK4, the
   /// heading interpolated as the collocation does): the transcription's error, metres.
   std::vector<std::vector<double>> interval_errors(const double* z) const;
-  /// The pursuer's path through every node and interval midpoint, with their times.
+  /// The pursuer's path through every node and interval midpoint (and, in each phase's last
+  /// interval, points ever closer to its capture), with their times.
   void pursuer_path(const double* z, std::vector<double>& times, std::vector<Vec2>& points) const;
 
  private:

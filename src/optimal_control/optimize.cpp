@@ -232,13 +232,16 @@ Radii radii_for(const Game& game) {
 }
 
 struct Candidate {
-  std::vector<Vec2> waypoints;
+  std::vector<PursuerLeg> legs;
   GameReport report;
 };
 
-/// The exact model's verdict on a solution: its path flown as waypoints, then the one-by-one
-/// policy in its order; of the ways to hand over to the policy (after the whole path, before
-/// the last phase, before the first capture) the best.
+/// The exact model's verdict on a solution: its path flown, then the one-by-one policy in its
+/// order. Of the ways to hand over to the policy the best counts: after the whole path, or
+/// before its last phase (whose optimum is the one-on-one pursuit the policy flies exactly) —
+/// both when open-loop captures are sound (r > 0) — and, for a point capture, the path of
+/// each phase up to just before its capture followed by the chase that makes the capture
+/// certain, phase after phase.
 std::optional<Candidate> replay(const Scenario& scenario, const Collocation& c,
                                 const std::vector<double>& z, bool open_loop_captures) {
   std::vector<double> times;
@@ -247,26 +250,53 @@ std::optional<Candidate> replay(const Scenario& scenario, const Collocation& c,
   const std::vector<double> durations = c.durations(z.data());
   std::vector<double> ends;
   std::partial_sum(durations.begin(), durations.end(), std::back_inserter(ends));
-  std::vector<double> cuts;
-  if (open_loop_captures) {
-    cuts.push_back(std::numeric_limits<double>::infinity());
-    if (ends.size() >= 2) cuts.push_back(ends[ends.size() - 2]);
-  }
-  cuts.push_back(ends.front() * (1.0 - 1e-9));  // strictly before the first capture
-  std::optional<Candidate> best;
-  for (double cut : cuts) {
-    Candidate candidate;
+  const std::vector<int>& order = c.problem().order;
+  // The path's points in (from, to), without repeats.
+  const auto stretch = [&](double from, double to, Vec2 at) {
+    std::vector<Vec2> out;
     for (std::size_t k = 0; k < points.size(); ++k) {
-      if (times[k] > cut) break;
-      if (candidate.waypoints.empty() ? (points[k] - scenario.pursuer.position).norm() > 1e-12
-                                      : (points[k] - candidate.waypoints.back()).norm() > 1e-12)
-        candidate.waypoints.push_back(points[k]);
+      if (times[k] <= from || times[k] >= to) continue;
+      if ((points[k] - (out.empty() ? at : out.back())).norm() > 1e-12) out.push_back(points[k]);
     }
-    candidate.report = play(scenario, candidate.waypoints, c.problem().order);
+    return out;
+  };
+  constexpr double kBefore = 1.0 - 1e-9;  // strictly before an instant
+  std::vector<std::vector<PursuerLeg>> candidates;
+  const Vec2 start = scenario.pursuer.position;
+  if (open_loop_captures) {
+    candidates.push_back({{stretch(-1.0, std::numeric_limits<double>::infinity(), start), -1}});
+    if (ends.size() >= 2)
+      candidates.push_back({{stretch(-1.0, ends[ends.size() - 2] * (1.0 + 1e-12), start), -1}});
+  }
+  candidates.push_back({{stretch(-1.0, ends.front() * kBefore, start), -1}});
+  if (c.problem().point_capture && ends.size() >= 2) {
+    std::vector<PursuerLeg> legs;
+    double from = -1.0;
+    Vec2 at = start;
+    for (std::size_t j = 0; j + 1 < ends.size(); ++j) {
+      PursuerLeg leg{stretch(from, ends[j] * kBefore, at), order[j]};
+      if (!leg.waypoints.empty()) at = leg.waypoints.back();
+      legs.push_back(std::move(leg));
+      from = ends[j] * (1.0 + 1e-12);  // the next phase, after its shared capture node
+    }
+    candidates.push_back(std::move(legs));
+  }
+  std::optional<Candidate> best;
+  for (std::vector<PursuerLeg>& legs : candidates) {
+    Candidate candidate{std::move(legs), {}};
+    candidate.report = play_legs(scenario, candidate.legs, order);
     if (!best || candidate.report.value.better_than(best->report.value))
       best = std::move(candidate);
   }
   return best;
+}
+
+/// Every leg's waypoints, one after the other (what a figure marks as waypoints).
+std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs) {
+  std::vector<Vec2> out;
+  for (const PursuerLeg& leg : legs)
+    out.insert(out.end(), leg.waypoints.begin(), leg.waypoints.end());
+  return out;
 }
 
 Trajectory collocated_trajectory(const Collocation& c, const std::vector<double>& z) {
@@ -373,7 +403,8 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
   out.replayed = replay(scenario, *c, z, radii.open_loop_captures);
   if (out.replayed) {
     out.summary.replayed = out.replayed->report.value;
-    out.summary.waypoints = out.replayed->waypoints;
+    out.summary.legs = out.replayed->legs;
+    out.summary.waypoints = all_waypoints(out.replayed->legs);
   }
   out.collocation = collocated_trajectory(*c, z);
   out.summary.seconds = since(start);
@@ -447,9 +478,11 @@ OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settin
     result.best_solve = -1;
     result.report = plan_made->report;
     result.waypoints = plan_made->waypoints;
+    result.legs = {{plan_made->waypoints, -1}};
   } else if (best) {
     result.report = best->replayed->report;
-    result.waypoints = best->replayed->waypoints;
+    result.legs = best->replayed->legs;
+    result.waypoints = all_waypoints(result.legs);
   } else {
     result.report = policy;  // no solve gave a path: the one-by-one policy
   }

@@ -166,12 +166,12 @@ TEST(Optimize, TheReportIsTheExactReplayOfItsPath) {
   OptimizeSettings s = quick_settings();
   s.init = InitialGuess::straight;
   const OptimizeResult result = optimize(sc, s);
-  const GameReport again = play(sc, result.waypoints, result.report.order);
+  const GameReport again = play_legs(sc, result.legs, result.report.order);
   EXPECT_EQ(again.value, result.report.value);
   ASSERT_EQ(result.solves.size(), 2u);  // both orders of two evaders
   for (const CollocationSolve& solve : result.solves) {
     ASSERT_TRUE(solve.replayed);
-    EXPECT_EQ(play(sc, solve.waypoints, solve.order).value, *solve.replayed);
+    EXPECT_EQ(play_legs(sc, solve.legs, solve.order).value, *solve.replayed);
   }
   ASSERT_GE(result.best_solve, 0);
   EXPECT_EQ(*result.solves[static_cast<std::size_t>(result.best_solve)].replayed,
@@ -185,7 +185,25 @@ TEST(Optimize, APolishedPlanIsNeverWorseThanThePlan) {
   ASSERT_TRUE(result.plan_value);
   EXPECT_FALSE(result.plan_value->better_than(result.report.value));
   EXPECT_EQ(result.kept_plan, result.best_solve < 0);
-  EXPECT_EQ(play(sc, result.waypoints, result.report.order).value, result.report.value);
+  EXPECT_EQ(play_legs(sc, result.legs, result.report.order).value, result.report.value);
+}
+
+TEST(Optimize, WithRZeroTheCapturesAreLeftToChasesAndThePlanIsNeverBeaten) {
+  // The built-in scenario, r = 0: an open-loop capture is a coincidence, so every reported
+  // path ends its legs before a capture and leaves it to a chase or the policy.
+  const Scenario sc = default_scenario();
+  const OptimizeResult result = optimize(sc, quick_settings());
+  ASSERT_TRUE(result.plan_value);
+  EXPECT_FALSE(result.plan_value->better_than(result.report.value));
+  EXPECT_EQ(play_legs(sc, result.legs, result.report.order).value, result.report.value);
+  for (const CaptureEvent& capture : result.report.captures) EXPECT_FALSE(capture.knife_edge);
+  for (const CollocationSolve& solve : result.solves) {
+    EXPECT_EQ(solve.status, "solved");
+    ASSERT_TRUE(solve.replayed);
+    EXPECT_EQ(solve.replayed->escapes, 0);
+    // The replay comes within a centimetre of the NLP's own value.
+    EXPECT_NEAR(solve.replayed->distance, solve.objective, 0.01);
+  }
 }
 
 TEST(OptimizeSettings, BadSettingsNameTheField) {

@@ -26,7 +26,17 @@ void validate_order(const std::vector<int>& order, std::size_t evader_count,
 
 GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
                 const std::vector<int>& order) {
+  return play_legs(scenario, {{waypoints, -1}}, order);
+}
+
+GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
+                     const std::vector<int>& order) {
   if (!order.empty()) validate_order(order, scenario.evader_count(), "order");
+  for (std::size_t j = 0; j < legs.size(); ++j)
+    if (legs[j].chase < -1 || legs[j].chase >= static_cast<int>(scenario.evader_count()))
+      throw InputError("legs[" + std::to_string(j) + "].chase", std::to_string(legs[j].chase),
+                       "must be an evader index of the scenario, 0 to " +
+                           std::to_string(scenario.evader_count() - 1) + ", or none");
   const Game game(scenario);
   const Simulator simulator(game);
   GameReport report;
@@ -34,8 +44,16 @@ GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
 
   RunOptions recording;
   recording.trajectory = &report.trajectory;
-  WaypointDriver waypoint_driver(waypoints);
-  simulator.run(state, waypoint_driver, recording);
+  for (const PursuerLeg& leg : legs) {
+    WaypointDriver waypoint_driver(leg.waypoints);
+    simulator.run(state, waypoint_driver, recording);
+    if (leg.chase >= 0) {
+      // The one-by-one policy for one evader: the minimax pursuit until it is caught (or
+      // abandoned, when it can escape).
+      PolicyDriver chase({leg.chase});
+      simulator.run(state, chase, recording);
+    }
+  }
 
   // Evaders already out of the game lead the order, by the time they left it.
   const std::vector<int> gone = evaders_out_of_game(state);

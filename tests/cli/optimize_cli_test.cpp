@@ -47,6 +47,7 @@ TEST_F(OptimizeCli, TheReportedValueIsWhatSimulateReplaysAndNeverBelowThePlan) {
   for (const nlohmann::json& solve : opt["optimization"]["solves"]) {
     nlohmann::json path_only = {{"format", "sentinel/1"},
                                 {"waypoints", solve["waypoints"]},
+                                {"legs", solve["legs"]},
                                 {"scenario", opt["scenario"]},
                                 {"order", solve["order"]}};
     write_text(dir_ / "solve.json", path_only.dump());
@@ -95,6 +96,37 @@ TEST_F(OptimizeCli, BadFlagsNameThemselvesAndWriteNothing) {
     EXPECT_EQ(r.status, 2) << r.describe();
     EXPECT_NE(r.err.find(name + " = "), std::string::npos) << r.describe();
     EXPECT_TRUE(files().empty()) << r.describe();
+  }
+}
+
+TEST_F(OptimizeCli, SimulateFliesLegsWithTheirChasesAndRefusesBadOnes) {
+  // Chase evader 1 after a waypoint, fly on, chase evader 0: a path with two certain r = 0
+  // captures, which plain waypoints cannot express.
+  const std::string legs = file("legs.json", R"({"format": "sentinel/1", "order": [1, 0],
+      "waypoints": [[3, 2], [2.5, 3.5]],
+      "legs": [{"waypoints": [[3, 2]], "chase": 1}, {"waypoints": [[2.5, 3.5]], "chase": 0}]})");
+  const RunResult r = run({"simulate", "--waypoints", legs, "--json"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["captures"].size(), 2u);
+  EXPECT_EQ(j["captures"][0]["evader"], 1);
+  EXPECT_EQ(j["captures"][0]["knife_edge"], false);
+  EXPECT_EQ(j["legs"].size(), 2u);
+  // Without the legs the same waypoints fly past both evaders and the policy captures them.
+  const std::string plain = file("plain.json", R"({"format": "sentinel/1", "order": [1, 0],
+      "waypoints": [[3, 2], [2.5, 3.5]]})");
+  const RunResult p = run({"simulate", "--waypoints", plain, "--json"});
+  ASSERT_EQ(p.status, 0) << p.describe();
+  EXPECT_NE(nlohmann::json::parse(p.out)["value"], j["value"]);
+  for (const char* bad : {R"({"format": "sentinel/1", "waypoints": [], "legs": {}})",
+                          R"({"format": "sentinel/1", "waypoints": [], "legs": [{"chase": 0}]})",
+                          R"({"format": "sentinel/1", "waypoints": [],
+                              "legs": [{"waypoints": [], "chase": 7}]})",
+                          R"({"format": "sentinel/1", "waypoints": [],
+                              "legs": [{"waypoints": [[9, 9]], "chase": null}]})"}) {
+    const RunResult refused = run({"simulate", "--waypoints", file("bad.json", bad)});
+    EXPECT_EQ(refused.status, 2) << bad << "\n" << refused.describe();
+    EXPECT_NE(refused.err.find("legs"), std::string::npos) << refused.describe();
   }
 }
 
