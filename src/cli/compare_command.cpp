@@ -19,7 +19,7 @@ namespace {
 
 struct CompareOptions {
   std::vector<std::string> scenarios;
-  std::string nodes, seed, out;
+  std::string nodes, seed, iterations, out;
   bool json = false;
 };
 
@@ -45,6 +45,8 @@ int run_compare(const CompareOptions& o) {
   if (!o.seed.empty())
     settings.planner.seed =
         parse_whole("--seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max());
+  if (!o.iterations.empty())
+    settings.max_iterations = parse_whole("--max-iterations", o.iterations, 1, 1'000'000);
   settings.validate();
   Outputs outputs;
   outputs.claim("--out", o.out);
@@ -88,6 +90,7 @@ int run_compare(const CompareOptions& o) {
                                              {"kind", "comparison"},
                                              {"planner_nodes", settings.planner.max_nodes},
                                              {"planner_seed", settings.planner.seed},
+                                             {"max_iterations", settings.max_iterations},
                                              {"scenarios", rows}}
                                       .dump() +
                                   "\n");
@@ -113,6 +116,8 @@ void register_compare_command(CLI::App& app) {
   cmd->add_option("scenarios", o.scenarios, "Scenario files")->required();
   cmd->add_option("--nodes", o.nodes, "The plans' nodes (default 1000)");
   cmd->add_option("--seed", o.seed, "The plans' seed (default 1)");
+  cmd->add_option("--max-iterations", o.iterations,
+                  "Ipopt iterations per solve (default 3000)");
   cmd->add_flag("--json", o.json, "Print the table as JSON");
   cmd->add_option("--out", o.out, "Write to this file instead of stdout");
   add_command(cmd, [] { return run_compare(o); });

@@ -155,6 +155,7 @@ evaders: {speed: 1.0, positions: [[0.0, 1.0]]}
   EXPECT_GE(from_plan, plan);
   EXPECT_DOUBLE_EQ(row["polish_gain"].get<double>(), from_plan - plan);
   EXPECT_EQ(run({"compare", sc, "--nodes", "0"}).status, 2);
+  EXPECT_EQ(run({"compare", sc, "--max-iterations", "0"}).status, 2);
   EXPECT_EQ(run({"compare"}).status, 2);
 }
 
