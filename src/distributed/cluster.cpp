@@ -103,11 +103,12 @@ bool Cluster::mpi_built_in() {
 }
 
 Cluster& Cluster::current() {
-  static int argc = 0;
-  static char** argv = nullptr;
   if (!current_cluster) {
     // A library user who never made one: this process alone (no launcher is asked).
+    static int argc = 0;
+    static char** argv = nullptr;
     static Cluster plain(argc, argv);
+    current_cluster = &plain;
   }
   return *current_cluster;
 }
