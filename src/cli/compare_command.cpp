@@ -116,8 +116,7 @@ void register_compare_command(CLI::App& app) {
   cmd->add_option("scenarios", o.scenarios, "Scenario files")->required();
   cmd->add_option("--nodes", o.nodes, "The plans' nodes (default 1000)");
   cmd->add_option("--seed", o.seed, "The plans' seed (default 1)");
-  cmd->add_option("--max-iterations", o.iterations,
-                  "Ipopt iterations per solve (default 3000)");
+  cmd->add_option("--max-iterations", o.iterations, "Ipopt iterations per solve (default 3000)");
   cmd->add_flag("--json", o.json, "Print the table as JSON");
   cmd->add_option("--out", o.out, "Write to this file instead of stdout");
   add_command(cmd, [] { return run_compare(o); });
