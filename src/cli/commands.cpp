@@ -355,6 +355,12 @@ void register_commands(CLI::App& app) {
   register_compare_command(app);
 }
 
+std::string outcome_text(const Outcome& o) {
+  std::string text = std::to_string(o.escapes) + " escape" + (o.escapes == 1 ? "" : "s");
+  if (std::isfinite(o.distance)) text += ", closest capture " + fixed(o.distance, 5) + " m";
+  return text;
+}
+
 std::string processes_line(const Cluster::Share& share) {
   if (share.cases_by_rank.size() < 2) return "";
   std::string line = "cases per process:";

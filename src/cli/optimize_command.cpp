@@ -50,12 +50,6 @@ OptimizeSettings settings_from(const OptimizeOptions& o) {
   return s;
 }
 
-std::string outcome_text(const Outcome& o) {
-  std::string text = std::to_string(o.escapes) + " escape" + (o.escapes == 1 ? "" : "s");
-  if (std::isfinite(o.distance)) text += ", closest capture " + fixed(o.distance, 5) + " m";
-  return text;
-}
-
 std::string order_text(const std::vector<int>& order) {
   std::string text;
   for (int i : order) {

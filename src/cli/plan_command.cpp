@@ -142,12 +142,6 @@ void check_flag_uses(const PlanOptions& o, const std::vector<std::size_t>& snaps
                          " the run will grow (--nodes); every count must be at most that");
 }
 
-std::string outcome_text(const Outcome& o) {
-  std::string text = std::to_string(o.escapes) + " escape" + (o.escapes == 1 ? "" : "s");
-  if (std::isfinite(o.distance)) text += ", closest capture " + fixed(o.distance, 5) + " m";
-  return text;
-}
-
 /// A one-line bar on a terminal's stderr, shown once the run has lasted a second.
 class ProgressBar {
  public:

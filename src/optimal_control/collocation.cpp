@@ -376,12 +376,10 @@ Sample Collocation::sample(const double* z, int phase, double fraction) const {
   const PhaseMesh& mesh = meshes_[static_cast<std::size_t>(phase)];
   std::size_t k = 0;
   while (k + 2 < mesh.size() && fraction > mesh[k + 1]) ++k;
-  const Interval* in = nullptr;
-  for (const Interval& candidate : intervals_)
-    if (candidate.phase == phase &&
-        candidate.first_node == phase_first_node_[phase] + static_cast<int>(k))
-      in = &candidate;
-  assert(in);
+  // Intervals are numbered like the nodes they start from: phase after phase, no gaps.
+  const Interval* in =
+      &intervals_[static_cast<std::size_t>(phase_first_node_[phase] + static_cast<int>(k))];
+  assert(in->phase == phase);
   const double sigma = (fraction - mesh[k]) / (mesh[k + 1] - mesh[k]);
   const double h = z[1 + phase] * in->fraction, vp = problem_.model.pursuer_speed;
   const int n0 = in->first_node, n1 = n0 + 1;
