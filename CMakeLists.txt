@@ -30,6 +30,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # sibling false positive -Wstringop-overflow (GCC bugs 105651, 106199).
   add_compile_options(-Wno-stringop-overflow)
 endif()
+# The command-line glue and the tests are compiled at -O1 in Release: they are most of the
+# build's translation units, and at -O3 three quarters of their compile time went to
+# optimising inlined JSON, CLI11 and GoogleTest code that runs once per command or test. The
+# libraries (the game, the planner, the solver) keep Release's -O3.
+set(SENTINEL_GLUE_OPTIONS $<$<CONFIG:Release>:-O1>)
 if(SENTINEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -51,6 +51,7 @@ target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot sentinel_dist
   sentinel_optimal_control CLI11::CLI11
   TBB::tbb)
 target_precompile_headers(sentinel PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
+target_compile_options(sentinel PRIVATE ${SENTINEL_GLUE_OPTIONS})
 target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The README's build leaves the tool at build/sentinel.
 set_target_properties(sentinel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
