@@ -37,6 +37,12 @@ struct PursuerLeg;
 /// (all the legs' points in one list) and "optimization": settings, the starting plan, every
 /// solve and the collocated trajectory.
 nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResult& result);
-/// [{"waypoints": [...], "chase": i or null}, ...]
+/// [{"waypoints": [...], "chase": i or null, "t": [...] when timed}, ...]
 nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs);
+struct Solution;
+/// Any method's result (a plan's, a solver's): the fields of report_to_json (its replay) with
+/// `kind`, plus "method", "legs" (what `sentinel simulate --waypoints` flies) and "waypoints"
+/// (all the legs' points in one list).
+nlohmann::json solution_to_json(const Scenario& scenario, const Solution& solution,
+                                const std::string& kind);
 }  // namespace sentinel

@@ -275,6 +275,9 @@ struct Plan {
   std::vector<TreePlanner::Node> tree;    ///< the tree, for drawing
   int best_node = -1;
   std::vector<Plan> snapshots;  ///< the plan as it was at each requested node count
+
+  /// The plan as every method's result: one leg of its waypoints, method "tree".
+  Solution solution() const { return {"tree", {{waypoints, -1, {}}}, report}; }
 };
 
 /// Builds the plan of the planner's best node (docs/planner.md Result), with a copy of the tree.

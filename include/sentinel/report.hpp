@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "sentinel/simulation.hpp"
@@ -31,15 +32,39 @@ struct GameReport {
 GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
                 const std::vector<int>& order = {});
 
-/// A stretch of a pursuer's open-loop path: fly `waypoints` at full speed, then, when `chase`
-/// names an evader, pursue it one-on-one (the minimax pursuit) until it is no longer free. The
-/// chase makes a capture certain where flying cannot: with r = 0 an open-loop capture is a
-/// coincidence (docs/model.md §2), so a path that captures evaders along the way and then flies
-/// on is written as legs.
+/// A stretch of a pursuer's open-loop path: fly `waypoints` at full speed — or, when `times`
+/// is given, as a timed trajectory — then, when `chase` names an evader, pursue it one-on-one
+/// (the minimax pursuit) until it is no longer free. The chase makes a capture certain where
+/// flying cannot: with r = 0 an open-loop capture is a coincidence (docs/model.md §2), so a
+/// path that captures evaders along the way and then flies on is written as legs.
 struct PursuerLeg {
+  PursuerLeg() = default;
+  PursuerLeg(std::vector<Vec2> waypoints_, int chase_ = -1, std::vector<double> times_ = {})
+      : waypoints(std::move(waypoints_)), chase(chase_), times(std::move(times_)) {}
+
   std::vector<Vec2> waypoints;
   int chase = -1;
+  /// Empty: the waypoints are flown at full speed. Otherwise one time per waypoint, seconds
+  /// after the leg starts, increasing from > 0: the pursuer is at waypoints[k] at times[k],
+  /// moving straight and evenly in between (from where the leg starts before the first), at
+  /// no more than vP. A solver's path flown on its own schedule, not only along its shape.
+  std::vector<double> times;
 };
+
+/// What every method produces, whichever made it (the tree planner, the collocation solver):
+/// the pursuer's open-loop path as legs, and the exact model's replay of it, `report` ==
+/// play_legs(scenario, legs, report.order). `sentinel simulate`, `plot` and the viewer read
+/// it from the JSON of any of them (docs/json.md).
+struct Solution {
+  /// "tree", "collocation", or "policy" (the one-by-one policy from the start, when no
+  /// method produced a path).
+  std::string method;
+  std::vector<PursuerLeg> legs;
+  GameReport report;
+};
+
+/// The solution's path flown again: play_legs(scenario, solution.legs, solution.report.order).
+GameReport replay(const Scenario& scenario, const Solution& solution);
 
 /// play() of a path in legs: each leg flown (and its chase run) in turn, then the one-by-one
 /// policy. One leg without a chase is play(scenario, waypoints, order), bit for bit.

@@ -39,8 +39,14 @@ Scenario scenario_or_default(const std::string& path) {
 /// scenario and capture order, so that a plan replays as it was made.
 struct WaypointFile {
   std::vector<nlohmann::json> points;  ///< checked against the arena once the scenario is known
-  /// A result's "legs" (waypoints, then a chase), when it has them: then they are flown.
-  std::vector<std::pair<std::vector<nlohmann::json>, nlohmann::json>> legs;
+  /// A result's "legs" (waypoints, maybe timed, then a chase), when it has them: then they
+  /// are flown.
+  struct Leg {
+    std::vector<nlohmann::json> points;
+    nlohmann::json chase;
+    std::vector<double> times;
+  };
+  std::vector<Leg> legs;
   std::optional<Scenario> scenario;
   std::vector<int> order;
 };
@@ -71,10 +77,23 @@ WaypointFile read_waypoint_file(const std::string& path) {
         if (!leg.is_object() || !leg.contains("waypoints") || !leg["waypoints"].is_array() ||
             !leg.contains("chase") || !(leg["chase"].is_null() || leg["chase"].is_number_integer()))
           throw InputError(field, leg.dump().substr(0, 60),
-                           "must be {\"waypoints\": [[x, y], ...], \"chase\": i or null}");
+                           "must be {\"waypoints\": [[x, y], ...], \"chase\": i or null} "
+                           "and maybe \"t\": [seconds, ...]");
+        std::vector<double> times;
+        if (leg.contains("t")) {
+          if (!leg["t"].is_array())
+            throw InputError(field + ".t", leg["t"].dump().substr(0, 60),
+                             "must be a list of seconds");
+          for (std::size_t q = 0; q < leg["t"].size(); ++q) {
+            if (!leg["t"][q].is_number())
+              throw InputError(field + ".t[" + std::to_string(q) + "]", leg["t"][q].dump(),
+                               "must be a number of seconds");
+            times.push_back(leg["t"][q].get<double>());
+          }
+        }
         file.legs.push_back(
             {std::vector<nlohmann::json>(leg["waypoints"].begin(), leg["waypoints"].end()),
-             leg["chase"]});
+             leg["chase"], std::move(times)});
       }
     }
     j = j["waypoints"];
@@ -231,10 +250,10 @@ void add_simulate(CLI::App& app) {
          // A result in legs is flown leg by leg, each chase included.
          std::vector<PursuerLeg> legs;
          for (std::size_t k = 0; k < file.legs.size(); ++k) {
-           const auto& [points, chase] = file.legs[k];
-           legs.push_back(
-               {checked_waypoints(points, sc.arena, "legs[" + std::to_string(k) + "].waypoints"),
-                chase.is_null() ? -1 : chase.get<int>()});
+           const WaypointFile::Leg& leg = file.legs[k];
+           legs.push_back({checked_waypoints(leg.points, sc.arena,
+                                             "legs[" + std::to_string(k) + "].waypoints"),
+                           leg.chase.is_null() ? -1 : leg.chase.get<int>(), leg.times});
          }
          const GameReport report =
              file.legs.empty() ? play(sc, waypoints, order) : play_legs(sc, legs, order);

@@ -118,9 +118,7 @@ nlohmann::json tree_to_json(const Plan& plan) {
 }  // namespace
 
 nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree) {
-  nlohmann::json j = report_to_json(scenario, plan.report, "plan");
-  j["waypoints"] = nlohmann::json::array();
-  for (const Vec2& w : plan.waypoints) j["waypoints"].push_back(point(w));
+  nlohmann::json j = solution_to_json(scenario, plan.solution(), "plan");
   const PlannerSettings& s = plan.settings;
   // Everything a user needs to reproduce the plan: with "max_nodes" set to stats.nodes, a
   // time-budget run is reproduced exactly (docs/json.md).
@@ -175,16 +173,29 @@ nlohmann::json points_json(const std::vector<Vec2>& points) {
 
 nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs) {
   nlohmann::json out = nlohmann::json::array();
-  for (const PursuerLeg& leg : legs)
-    out.push_back({{"waypoints", points_json(leg.waypoints)},
-                   {"chase", leg.chase >= 0 ? nlohmann::json(leg.chase) : nullptr}});
+  for (const PursuerLeg& leg : legs) {
+    nlohmann::json j = {{"waypoints", points_json(leg.waypoints)},
+                        {"chase", leg.chase >= 0 ? nlohmann::json(leg.chase) : nullptr}};
+    if (!leg.times.empty()) j["t"] = leg.times;
+    out.push_back(std::move(j));
+  }
   return out;
 }
 
+nlohmann::json solution_to_json(const Scenario& scenario, const Solution& solution,
+                                const std::string& kind) {
+  nlohmann::json j = report_to_json(scenario, solution.report, kind);
+  j["method"] = solution.method;
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (const PursuerLeg& leg : solution.legs)
+    for (const Vec2& w : leg.waypoints) waypoints.push_back(point(w));
+  j["waypoints"] = std::move(waypoints);
+  j["legs"] = legs_to_json(solution.legs);
+  return j;
+}
+
 nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResult& result) {
-  nlohmann::json j = report_to_json(scenario, result.report, "optimization");
-  j["waypoints"] = points_json(result.waypoints);
-  j["legs"] = legs_to_json(result.legs);
+  nlohmann::json j = solution_to_json(scenario, result.solution(), "optimization");
   const OptimizeSettings& s = result.settings;
   nlohmann::json solves = nlohmann::json::array();
   for (const CollocationSolve& c : result.solves)

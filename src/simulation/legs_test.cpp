@@ -3,6 +3,9 @@
 // chase is play() itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "sentinel/error.hpp"
 #include "sentinel/report.hpp"
 
@@ -70,6 +73,76 @@ TEST(PlayLegs, AChaseOfNoEvaderIsRefusedByName) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "legs[0].chase");
   }
+}
+
+// A timed leg (PursuerLeg::times): the pursuer is at each waypoint at its time. At full speed
+// that is the untimed leg's flight; slower, the same path later; faster than vP, refused.
+TEST(PlayLegs, ATimedLegAtFullSpeedFliesLikeItsWaypoints) {
+  const Scenario sc = default_scenario();
+  const std::vector<Vec2> waypoints{{3.0, 3.0}, {2.0, 2.0}};
+  const double vp = sc.pursuer.speed;
+  const double t1 = (waypoints[0] - sc.pursuer.position).norm() / vp,
+               t2 = t1 + (waypoints[1] - waypoints[0]).norm() / vp;
+  const GameReport untimed = play_legs(sc, {{waypoints, 1}}, {1, 0});
+  const GameReport timed = play_legs(sc, {{waypoints, 1, {t1, t2}}}, {1, 0});
+  ASSERT_EQ(timed.captures.size(), untimed.captures.size());
+  ASSERT_FALSE(timed.captures.empty());
+  EXPECT_EQ(timed.value.escapes, untimed.value.escapes);
+  EXPECT_NEAR(timed.value.distance, untimed.value.distance, 1e-9);
+  ASSERT_EQ(timed.trajectory.t.size(), untimed.trajectory.t.size());
+  for (std::size_t k = 0; k < timed.trajectory.t.size(); ++k)
+    EXPECT_LT((timed.trajectory.pursuer[k] - untimed.trajectory.pursuer[k]).norm(), 1e-7);
+  for (std::size_t k = 0; k < timed.captures.size(); ++k)
+    EXPECT_NEAR(timed.captures[k].time, untimed.captures[k].time, 1e-9);
+}
+
+TEST(PlayLegs, ATimedLegIsFlownOnItsSchedule) {
+  const Scenario sc = default_scenario();
+  const Vec2 w{3.0, 3.0};
+  const double at = 2.0 * (w - sc.pursuer.position).norm() / sc.pursuer.speed;  // half speed
+  const GameReport report = play_legs(sc, {{{w}, -1, {at}}, {{{2.5, 2.0}}, -1, {at}}}, {1, 0});
+  // At `at` the pursuer is at w, on the way at the fraction t / at of it before (straight and
+  // even in between).
+  const auto position_at = [&](double t) {
+    const auto& tr = report.trajectory;
+    const auto it = std::lower_bound(tr.t.begin(), tr.t.end(), t - 1e-12);
+    EXPECT_NE(it, tr.t.end());
+    const std::size_t k = static_cast<std::size_t>(it - tr.t.begin());
+    EXPECT_NEAR(tr.t[k], t, 1e-9);
+    return tr.pursuer[k];
+  };
+  EXPECT_LT((position_at(at) - w).norm(), 1e-9);
+  // The second leg's clock starts where the first one ends.
+  EXPECT_LT((position_at(2.0 * at) - Vec2(2.5, 2.0)).norm(), 1e-9);
+  const auto& tr = report.trajectory;
+  int between = 0;
+  for (std::size_t k = 0; k < tr.t.size() && tr.t[k] < at; ++k, ++between) {
+    const Vec2 expected = sc.pursuer.position + (tr.t[k] / at) * (w - sc.pursuer.position);
+    EXPECT_LT((tr.pursuer[k] - expected).norm(), 1e-9) << "t = " << tr.t[k];
+  }
+  EXPECT_GT(between, 3);
+}
+
+TEST(PlayLegs, BadTimesAreRefusedByName) {
+  const Scenario sc = default_scenario();
+  const auto field_of = [&](const std::vector<PursuerLeg>& legs) {
+    try {
+      (void)play_legs(sc, legs, {});
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  const std::vector<Vec2> two{{3.0, 3.0}, {2.0, 2.0}};
+  EXPECT_EQ(field_of({{two, -1, {5.0}}}), "legs[0].t");
+  EXPECT_EQ(field_of({{two, -1, {5.0, 5.0}}}), "legs[0].t[1]");
+  EXPECT_EQ(field_of({{two, -1, {-1.0, 5.0}}}), "legs[0].t[0]");
+  EXPECT_EQ(field_of({{two, -1, {5.0, std::nan("")}}}), "legs[0].t[1]");
+  // A hair faster than vP on the first segment; a later leg is timed from where it starts.
+  const double first = (two[0] - sc.pursuer.position).norm() / sc.pursuer.speed;
+  EXPECT_EQ(field_of({{two, -1, {first * 0.999, 100.0}}}), "legs[0].waypoints[0]");
+  EXPECT_EQ(field_of({{{}, -1, {}}, {two, -1, {first, first + 0.1}}}), "legs[1].waypoints[1]");
+  EXPECT_EQ(field_of({{two, -1, {first, 100.0}}}), "no error");
 }
 
 }  // namespace

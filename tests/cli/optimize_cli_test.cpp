@@ -3,6 +3,7 @@
 // `sentinel plan`, the JSON follows the schema, and bad flags name themselves.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -13,7 +14,8 @@ namespace {
 
 using namespace sentinel_cli_test;
 
-// Two evaders, a slow pursuer with a large radius: the collocation converges in about a second.
+// Two evaders, a slow pursuer with a large radius: one order converges in a fraction of a
+// second, the other does not (from the straight chase), so the iteration limit bounds it.
 const char* kLargeRadius = R"(
 arena: {width: 5.0, height: 5.0}
 pursuer: {position: [4.0, 2.5], speed: 1.2, capture_radius: 0.5}
@@ -26,8 +28,9 @@ class OptimizeCli : public ScratchTest {};
 
 TEST_F(OptimizeCli, TheReportedValueIsWhatSimulateReplaysAndNeverBelowThePlan) {
   const std::string sc = file("sc.yaml", kLargeRadius);
-  const RunResult r = run({"optimize", sc, "--nodes", "100", "--seed", "4", "--intervals", "8",
-                           "--max-refinements", "1", "--json", "--out", path("opt.json")});
+  const RunResult r =
+      run({"optimize", sc, "--nodes", "100", "--seed", "4", "--intervals", "8", "--max-refinements",
+           "1", "--max-iterations", "300", "--json", "--out", path("opt.json")});
   ASSERT_EQ(r.status, 0) << r.describe();
   const nlohmann::json opt = nlohmann::json::parse(read_text(dir_ / "opt.json"));
   EXPECT_EQ(opt["kind"], "optimization");
@@ -65,8 +68,9 @@ TEST_F(OptimizeCli, TheReportedValueIsWhatSimulateReplaysAndNeverBelowThePlan) {
 
 TEST_F(OptimizeCli, TheTextNamesEverySolveAndTheResult) {
   const std::string sc = file("sc.yaml", kLargeRadius);
-  const RunResult r = run({"optimize", sc, "--init", "straight", "--intervals", "8",
-                           "--max-refinements", "1", "--figure", path("opt.svg")});
+  const RunResult r =
+      run({"optimize", sc, "--init", "straight", "--intervals", "8", "--max-refinements", "1",
+           "--max-iterations", "300", "--figure", path("opt.svg")});
   ASSERT_EQ(r.status, 0) << r.describe();
   EXPECT_NE(r.out.find("0,1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1,0"), std::string::npos) << r.out;
@@ -127,6 +131,38 @@ TEST_F(OptimizeCli, SimulateFliesLegsWithTheirChasesAndRefusesBadOnes) {
     const RunResult refused = run({"simulate", "--waypoints", file("bad.json", bad)});
     EXPECT_EQ(refused.status, 2) << bad << "\n" << refused.describe();
     EXPECT_NE(refused.err.find("legs"), std::string::npos) << refused.describe();
+  }
+}
+
+TEST_F(OptimizeCli, SimulateFliesTimedLegsOnTheirScheduleAndRefusesImpossibleOnes) {
+  // The built-in scenario's pursuer starts at (3.5, 2.5) with vP = 1.5: (3.5, 4) is 1.5 m away,
+  // reached at 2 s (half speed), then (2, 4) at 4 s (1.5 m in 2 s).
+  const std::string timed = file("timed.json", R"({"format": "sentinel/1", "order": [1, 0],
+      "waypoints": [[3.5, 4], [2, 4]],
+      "legs": [{"waypoints": [[3.5, 4], [2, 4]], "t": [2, 4], "chase": null}]})");
+  const RunResult r = run({"simulate", "--waypoints", timed, "--json"});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["legs"][0]["t"], nlohmann::json::parse("[2.0, 4.0]"));
+  bool at_first = false, at_second = false;
+  const nlohmann::json& t = j["trajectory"]["t"];
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double x = j["trajectory"]["pursuer"][k][0], y = j["trajectory"]["pursuer"][k][1];
+    if (std::abs(t[k].get<double>() - 2.0) < 1e-9) at_first = std::hypot(x - 3.5, y - 4) < 1e-9;
+    if (std::abs(t[k].get<double>() - 4.0) < 1e-9) at_second = std::hypot(x - 2, y - 4) < 1e-9;
+  }
+  EXPECT_TRUE(at_first && at_second) << r.out.substr(0, 2000);
+  for (const auto& [bad, field] : std::vector<std::pair<std::string, std::string>>{
+           {R"("t": [0.5, 4])", "legs[0].waypoints[0]"},  // 3 m/s > vP
+           {R"("t": [2, 2])", "legs[0].t[1]"},
+           {R"("t": [2])", "legs[0].t"},
+           {R"("t": [2, "x"])", "legs[0].t[1]"}}) {
+    const std::string doc = R"({"format": "sentinel/1", "waypoints": [],
+        "legs": [{"waypoints": [[3.5, 4], [2, 4]], )" +
+                            bad + R"(, "chase": null}]})";
+    const RunResult refused = run({"simulate", "--waypoints", file("bad.json", doc)});
+    EXPECT_EQ(refused.status, 2) << doc << "\n" << refused.describe();
+    EXPECT_NE(refused.err.find(field), std::string::npos) << field << "\n" << refused.describe();
   }
 }
 
