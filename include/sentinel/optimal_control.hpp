@@ -27,16 +27,18 @@ struct OptimizeSettings {
   /// The planner that makes the plan (`init == plan`), and whose value the result never
   /// falls below.
   PlannerSettings planner;
-  /// ζ, 1/m: sharpness of the sigmoid that smooths the evader's switch between "run to x*"
-  /// and "run to the safe house" (thesis eq. 5.3), applied to the one-on-one value F in
-  /// metres. Larger is closer to the exact model and harder to solve. > 0.
-  double sharpness = 100.0;
+  /// ζ: sharpness of the sigmoid that smooths the evader's switch between "run to x*" and
+  /// "run to the safe house" (thesis eq. 5.3), applied to the one-on-one value F measured in
+  /// arena scales L (the arena's longer side): the switch is about L/ζ wide, 1 cm on a 5 m
+  /// arena by default. Larger is closer to the exact model and harder to solve. > 0.
+  double sharpness = 500.0;
   /// Collocation intervals per phase on the first mesh; refinement bisects the intervals
   /// whose error exceeds `mesh_tolerance`. 2 to 1000.
   std::size_t intervals = 10;
-  /// Largest transcription error allowed in any interval, metres (the distance between the
-  /// collocated state and the smoothed dynamics integrated across the interval). > 0.
-  double mesh_tolerance = 1e-6;
+  /// Largest transcription error allowed in any interval (the distance between the
+  /// collocated state and the smoothed dynamics integrated across the interval), in arena
+  /// scales L: 2e-7 is 1 µm on a 5 m arena, 0.4 mm on a 2 km one. > 0.
+  double mesh_tolerance = 2e-7;
   /// Mesh refinement passes after the first solve (0: the first mesh only). At most 20.
   std::size_t max_refinements = 4;
   /// Ipopt's iteration limit per solve (≥ 1) and its convergence tolerance (> 0).
@@ -97,6 +99,12 @@ struct OptimizeResult {
   /// The best solve's collocated trajectory (smoothed model), for drawing beside the replay.
   Trajectory collocation;
   double seconds = 0.0;  ///< the whole call
+
+  /// The result as every method's result: method "collocation" for a solve's path, "tree"
+  /// when the plan was kept, "policy" when no method gave a path.
+  Solution solution() const {
+    return {best_solve >= 0 ? "collocation" : kept_plan ? "tree" : "policy", legs, report};
+  }
 };
 
 /// Solves the game (docs/optimal_control.md). Throws InputError for an invalid scenario or

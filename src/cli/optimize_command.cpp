@@ -76,8 +76,8 @@ void print_text(std::ostream& out, const std::string& scenario_name, const Scena
     }
     table.add({order_text(c.order), initial_guess_name(c.guess), c.status,
                std::to_string(c.iterations), fixed(c.objective, 5),
-               c.replayed ? outcome_text(*c.replayed) : "-", mesh,
-               format_number(c.collocation_error), fixed(c.seconds, 2)});
+               c.replayed ? outcome_text(*c.replayed) : "-", mesh, scientific(c.collocation_error),
+               fixed(c.seconds, 2)});
   }
   table.print(out);
   out << "\n";
@@ -159,11 +159,11 @@ void register_optimize_command(CLI::App& app) {
   cmd->add_option("--nodes", o.nodes, "With --init plan: the plan's nodes (default 1000)");
   cmd->add_option("--seed", o.seed, "With --init plan: the plan's seed (default 1)");
   cmd->add_option("--sharpness", o.sharpness,
-                  "zeta, 1/m: sharpness of the evader's smoothed switch (default 100)");
+                  "zeta, per arena scale: sharpness of the evader's smoothed switch (default 500)");
   cmd->add_option("--intervals", o.intervals,
                   "Collocation intervals per phase on the first mesh (default 10)");
   cmd->add_option("--mesh-tolerance", o.mesh_tolerance,
-                  "Largest interval error, m, before refining (default 1e-6)");
+                  "Largest interval error, in arena scales, before refining (default 2e-7)");
   cmd->add_option("--max-refinements", o.refinements, "Mesh refinement passes (default 4)");
   cmd->add_option("--max-iterations", o.iterations, "Ipopt iterations per solve (default 3000)");
   cmd->add_flag("--json", o.json, "Print the result as JSON (kind optimization, docs/json.md)");

@@ -14,6 +14,13 @@ inline std::string fixed(double value, int decimals) {
   return buffer;
 }
 
+/// Two significant digits in exponent form (errors, tolerances): 1.1e-02.
+inline std::string scientific(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.1e", value);
+  return buffer;
+}
+
 class Table {
  public:
   explicit Table(std::vector<std::string> header) : rows_{std::move(header)} {}

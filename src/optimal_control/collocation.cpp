@@ -6,6 +6,7 @@
 // the evader model, by forward-mode automatic differentiation over the interval's 12 inputs.
 #include "optimal_control/collocation.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -50,8 +51,15 @@ V2<T> evader_defect(const SmoothModel& m, double pursuer_speed, double fraction,
   return e1 - e0 - h / T(6.0) * (f0 + T(4.0) * fm + f1);
 }
 
-/// θ(σ) through (0, θ0), (½, θm), (1, θ1): the heading between collocation points.
+/// θ(σ) through (0, θ0), (½, θm), (1, θ1): the heading between collocation points. The
+/// collocation sees only cos θ and sin θ at those points, so each is first taken within π of
+/// the one before: a heading stored 2π away must not be read as a full turn in between.
 double heading_at(double theta0, double theta_mid, double theta1, double sigma) {
+  const auto near = [](double theta, double to) {
+    return theta - 2.0 * std::numbers::pi * std::round((theta - to) / (2.0 * std::numbers::pi));
+  };
+  theta_mid = near(theta_mid, theta0);
+  theta1 = near(theta1, theta_mid);
   const double l0 = 2.0 * (sigma - 0.5) * (sigma - 1.0), lm = -4.0 * sigma * (sigma - 1.0),
                l1 = 2.0 * sigma * (sigma - 0.5);
   return l0 * theta0 + lm * theta_mid + l1 * theta1;
@@ -418,6 +426,15 @@ std::vector<double> Collocation::capture_distances(const double* z) const {
     const Vec2 e = position(z, evader_var(phase_end_node(j), problem_.order[j]));
     out.push_back((e - problem_.model.safe_center).norm() - problem_.model.safe_radius);
   }
+  return out;
+}
+
+std::vector<int> Collocation::heading_variables() const {
+  std::vector<int> out;
+  for (const auto& phase : node_theta_) out.insert(out.end(), phase.begin(), phase.end());
+  for (const Interval& in : intervals_) out.push_back(in.theta_mid);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

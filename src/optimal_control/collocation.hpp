@@ -75,11 +75,14 @@ class Collocation {
   std::vector<double> capture_distances(const double* z) const;
   /// Per phase and interval, the largest distance between the node state the collocation
   /// holds at the interval's end and the smoothed dynamics integrated across it (RK4, the
-  /// heading interpolated as the collocation does): the transcription's error, metres.
+  /// heading interpolated as the collocation does): the transcription's error, in the
+  /// problem's unit of length.
   std::vector<std::vector<double>> interval_errors(const double* z) const;
   /// The pursuer's path through every node and interval midpoint (and, in each phase's last
   /// interval, points ever closer to its capture), with their times.
   void pursuer_path(const double* z, std::vector<double>& times, std::vector<Vec2>& points) const;
+  /// The variables that hold headings (at nodes and interval midpoints), each once.
+  std::vector<int> heading_variables() const;
 
  private:
   struct Interval {

@@ -1,11 +1,15 @@
 // optimize(): guesses, Ipopt solves with mesh refinement, and the honest re-simulation of
 // every solution (docs/optimal_control.md).
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
 #include <IpIpoptData.hpp>
+#include <IpOrigIpoptNLP.hpp>
 #include <IpTNLP.hpp>
+#include <IpTNLPAdapter.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "optimal_control/collocation.hpp"
@@ -21,11 +25,11 @@ void OptimizeSettings::validate() const {
     if (!ok) throw InputError(std::string("optimize.") + field, value, rule);
   };
   check(std::isfinite(sharpness) && sharpness > 0.0, "sharpness", format_number(sharpness),
-        "must be a finite number > 0 (1/m)");
+        "must be a finite number > 0 (per arena scale)");
   check(intervals >= 2 && intervals <= 1000, "intervals", std::to_string(intervals),
         "must be from 2 to 1000 per phase");
   check(std::isfinite(mesh_tolerance) && mesh_tolerance > 0.0, "mesh_tolerance",
-        format_number(mesh_tolerance), "must be a finite number > 0 (m)");
+        format_number(mesh_tolerance), "must be a finite number > 0 (per arena scale)");
   check(max_refinements <= 20, "max_refinements", std::to_string(max_refinements),
         "must be at most 20");
   check(max_iterations >= 1 && max_iterations <= 1'000'000, "max_iterations",
@@ -96,6 +100,26 @@ class CollocationNlp final : public Ipopt::TNLP {
     c_.jacobian_values(x, values);
     return std::all_of(values, values + nele, [](double v) { return std::isfinite(v); });
   }
+  /// Keeps the best feasible iterate: a solve that ends unconverged (the iteration limit, a
+  /// failed restoration) has often passed a good point on its way, and the replay judges any
+  /// path honestly. Ipopt 3.11 has no get_curr_iterate; its adapter maps the iterate back.
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index, Ipopt::Number objective,
+                             Ipopt::Number infeasibility, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Index, const Ipopt::IpoptData* data,
+                             Ipopt::IpoptCalculatedQuantities* quantities) override {
+    if (mode != Ipopt::RegularMode || !data || !quantities || !(infeasibility <= kFeasible) ||
+        !(objective < best_objective_))
+      return true;
+    auto* original = dynamic_cast<Ipopt::OrigIpoptNLP*>(GetRawPtr(quantities->GetIpoptNLP()));
+    auto* adapter =
+        original ? dynamic_cast<Ipopt::TNLPAdapter*>(GetRawPtr(original->nlp())) : nullptr;
+    if (!adapter || !IsValid(data->curr())) return true;
+    best_.resize(start_.size());
+    adapter->ResortX(*data->curr()->x(), best_.data());
+    best_objective_ = objective;
+    return true;
+  }
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
@@ -105,13 +129,18 @@ class CollocationNlp final : public Ipopt::TNLP {
     iterations_ = data ? static_cast<std::size_t>(data->iter_count()) : 0;
   }
 
+  /// Largest constraint violation (in arena units) of an iterate worth keeping.
+  static constexpr double kFeasible = 1e-7;
   const std::vector<double>& solution() const { return solution_; }
+  /// The best feasible iterate seen (empty when none was).
+  const std::vector<double>& best_feasible() const { return best_; }
   Ipopt::SolverReturn status() const { return status_; }
   std::size_t iterations() const { return iterations_; }
 
  private:
   const Collocation& c_;
-  std::vector<double> start_, solution_;
+  std::vector<double> start_, solution_, best_;
+  double best_objective_ = std::numeric_limits<double>::infinity();
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
   std::size_t iterations_ = 0;
 };
@@ -143,6 +172,7 @@ struct SolveOutcome {
   std::vector<double> z;
   Ipopt::SolverReturn status;
   std::size_t iterations;
+  bool from_best_iterate = false;  ///< z is the best feasible iterate of an unconverged solve
 };
 
 SolveOutcome solve(const Collocation& c, std::vector<double> start, const OptimizeSettings& s) {
@@ -153,12 +183,14 @@ SolveOutcome solve(const Collocation& c, std::vector<double> start, const Optimi
   app->Options()->SetNumericValue("tol", s.tolerance);
   app->Options()->SetIntegerValue("max_iter", static_cast<int>(s.max_iterations));
   app->Options()->SetStringValue("mu_strategy", "adaptive");
-  SolveOutcome out{start, Ipopt::INTERNAL_ERROR, 0};
+  SolveOutcome out{start, Ipopt::INTERNAL_ERROR, 0, false};
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
   Ipopt::SmartPtr<CollocationNlp> nlp = new CollocationNlp(c, std::move(start));
   app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   out.z = nlp->solution();
   out.status = nlp->status();
+  out.from_best_iterate = !converged(out.status) && !nlp->best_feasible().empty();
+  if (out.from_best_iterate) out.z = nlp->best_feasible();
   out.iterations = nlp->iterations();
   return out;
 }
@@ -231,6 +263,14 @@ Radii radii_for(const Game& game) {
   return {0.0, 0.0, true, r > 8.0 * depth};
 }
 
+/// The NLP is solved in the arena's own units: lengths in arena scales L (the longer side) and
+/// times in L / vP, so that every variable and every defect is of order one whether the arena
+/// is a 5 m lab or a 2 km border (Ipopt's tolerances and step rules are not scale-free).
+struct Units {
+  double length = 1.0;  ///< metres per unit
+  double time = 1.0;    ///< seconds per unit
+};
+
 struct Candidate {
   std::vector<PursuerLeg> legs;
   GameReport report;
@@ -243,48 +283,77 @@ struct Candidate {
 /// each phase up to just before its capture followed by the chase that makes the capture
 /// certain, phase after phase.
 std::optional<Candidate> replay(const Scenario& scenario, const Collocation& c,
-                                const std::vector<double>& z, bool open_loop_captures) {
+                                const std::vector<double>& z, const Units& units,
+                                bool open_loop_captures) {
   std::vector<double> times;
   std::vector<Vec2> points;
   c.pursuer_path(z.data(), times, points);
-  const std::vector<double> durations = c.durations(z.data());
+  for (double& t : times) t *= units.time;
+  for (Vec2& x : points) x *= units.length;
+  std::vector<double> durations = c.durations(z.data());
+  for (double& d : durations) d *= units.time;
   std::vector<double> ends;
   std::partial_sum(durations.begin(), durations.end(), std::back_inserter(ends));
   const std::vector<int>& order = c.problem().order;
-  // The path's points in (from, to), without repeats.
-  const auto stretch = [&](double from, double to, Vec2 at) {
-    std::vector<Vec2> out;
+  const double vp = scenario.pursuer.speed;
+  constexpr double timed_spacing = 1e-5;
+  // The path's points in (from, to), without repeats; `timed`: with their times after `from`
+  // (or 0), each interval stretched where the chord would be flown faster than vP (the
+  // collocation meets its dynamics to its tolerance, not exactly), and without points closer
+  // than 1e-5 L (the samples crowd towards each capture), whose times' rounding would exceed
+  // the speed check's tolerance.
+  const double closest = timed_spacing * scenario.arena.scale();
+  const auto stretch = [&](double from, double to, Vec2 at, bool timed) {
+    PursuerLeg leg;
+    double clock = 0.0, last = std::max(from, 0.0);
     for (std::size_t k = 0; k < points.size(); ++k) {
       if (times[k] <= from || times[k] >= to) continue;
-      if ((points[k] - (out.empty() ? at : out.back())).norm() > 1e-12) out.push_back(points[k]);
+      const Vec2& previous = leg.waypoints.empty() ? at : leg.waypoints.back();
+      const double chord = (points[k] - previous).norm();
+      if (chord <= (timed ? closest : 1e-12)) continue;
+      leg.waypoints.push_back(points[k]);
+      if (timed) {
+        clock += std::max(times[k] - last, chord / vp * (1.0 + 1e-12));
+        leg.times.push_back(clock);
+        last = times[k];
+      }
     }
-    return out;
+    return leg;
   };
   constexpr double kBefore = 1.0 - 1e-9;  // strictly before an instant
   std::vector<std::vector<PursuerLeg>> candidates;
   const Vec2 start = scenario.pursuer.position;
-  if (open_loop_captures) {
-    candidates.push_back({{stretch(-1.0, std::numeric_limits<double>::infinity(), start), -1}});
-    if (ends.size() >= 2)
-      candidates.push_back({{stretch(-1.0, ends[ends.size() - 2] * (1.0 + 1e-12), start), -1}});
-  }
-  candidates.push_back({{stretch(-1.0, ends.front() * kBefore, start), -1}});
-  if (c.problem().point_capture && ends.size() >= 2) {
-    std::vector<PursuerLeg> legs;
-    double from = -1.0;
-    Vec2 at = start;
-    for (std::size_t j = 0; j + 1 < ends.size(); ++j) {
-      PursuerLeg leg{stretch(from, ends[j] * kBefore, at), order[j]};
-      if (!leg.waypoints.empty()) at = leg.waypoints.back();
-      legs.push_back(std::move(leg));
-      from = ends[j] * (1.0 + 1e-12);  // the next phase, after its shared capture node
+  for (bool timed : {false, true}) {
+    if (open_loop_captures) {
+      candidates.push_back({stretch(-1.0, std::numeric_limits<double>::infinity(), start, timed)});
+      if (ends.size() >= 2)
+        candidates.push_back({stretch(-1.0, ends[ends.size() - 2] * (1.0 + 1e-12), start, timed)});
     }
-    candidates.push_back(std::move(legs));
+    candidates.push_back({stretch(-1.0, ends.front() * kBefore, start, timed)});
+    if (c.problem().point_capture && ends.size() >= 2) {
+      std::vector<PursuerLeg> legs;
+      double from = -1.0;
+      Vec2 at = start;
+      for (std::size_t j = 0; j + 1 < ends.size(); ++j) {
+        PursuerLeg leg = stretch(from, ends[j] * kBefore, at, timed);
+        leg.chase = order[j];
+        if (!leg.waypoints.empty()) at = leg.waypoints.back();
+        legs.push_back(std::move(leg));
+        from = ends[j] * (1.0 + 1e-12);  // the next phase, after its shared capture node
+      }
+      candidates.push_back(std::move(legs));
+    }
   }
   std::optional<Candidate> best;
   for (std::vector<PursuerLeg>& legs : candidates) {
     Candidate candidate{std::move(legs), {}};
-    candidate.report = play_legs(scenario, candidate.legs, order);
+    try {
+      candidate.report = play_legs(scenario, candidate.legs, order);
+    } catch (const InputError&) {
+      // A timed leg after a chase starts where the chase ended, not where the NLP's capture
+      // was; when its first waypoint is then out of reach on time, it is no candidate.
+      continue;
+    }
     if (!best || candidate.report.value.better_than(best->report.value))
       best = std::move(candidate);
   }
@@ -299,19 +368,22 @@ std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs) {
   return out;
 }
 
-Trajectory collocated_trajectory(const Collocation& c, const std::vector<double>& z) {
+Trajectory collocated_trajectory(const Collocation& c, const std::vector<double>& z,
+                                 const Units& units) {
   Trajectory t;
   double start = 0.0;
-  const std::vector<double> durations = c.durations(z.data());
+  std::vector<double> durations = c.durations(z.data());
+  for (double& d : durations) d *= units.time;
   for (int j = 0; j < c.phases(); ++j) {
     constexpr int kPerPhase = 60;
     for (int q = (j == 0 ? 0 : 1); q <= kPerPhase; ++q) {
       const double f = static_cast<double>(q) / kPerPhase;
       const Sample s = c.sample(z.data(), j, f);
       t.t.push_back(start + f * durations[static_cast<std::size_t>(j)]);
-      t.pursuer.push_back(s.pursuer);
+      t.pursuer.push_back(units.length * s.pursuer);
       if (t.evaders.empty()) t.evaders.resize(s.evaders.size());
-      for (std::size_t i = 0; i < s.evaders.size(); ++i) t.evaders[i].push_back(s.evaders[i]);
+      for (std::size_t i = 0; i < s.evaders.size(); ++i)
+        t.evaders[i].push_back(units.length * s.evaders[i]);
     }
     start += durations[static_cast<std::size_t>(j)];
   }
@@ -330,27 +402,36 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
                        const std::vector<int>& order, const GameReport& guess,
                        InitialGuess guess_kind) {
   const auto start = Clock::now();
-  Problem problem;
   const Radii radii = radii_for(game);
+  const Units units{game.arena.scale(), game.arena.scale() / game.pursuer_speed};
+  const double per_length = 1.0 / units.length, per_time = 1.0 / units.time;
+  Problem problem;
   problem.model.k = game.k;
-  problem.model.evader_speed = game.evader_speed;
-  problem.model.pursuer_speed = game.pursuer_speed;
-  problem.model.safe_radius = game.safe_radius;
-  problem.model.safe_center = game.safe_center;
-  problem.model.model_radius = radii.model;
-  problem.model.zeta = settings.sharpness;
-  problem.width = game.arena.width;
-  problem.height = game.arena.height;
-  problem.pursuer_start = scenario.pursuer.position;
-  problem.evader_starts = scenario.evaders.positions;
+  problem.model.evader_speed = game.evader_speed * units.time * per_length;
+  problem.model.pursuer_speed = 1.0;
+  problem.model.safe_radius = game.safe_radius * per_length;
+  problem.model.safe_center = game.safe_center * per_length;
+  problem.model.model_radius = radii.model * per_length;
+  problem.model.zeta = settings.sharpness;  // per arena scale, as the setting is defined
+  problem.width = game.arena.width * per_length;
+  problem.height = game.arena.height * per_length;
+  problem.pursuer_start = scenario.pursuer.position * per_length;
+  for (const Vec2& e : scenario.evaders.positions) problem.evader_starts.push_back(e * per_length);
   problem.order = order;
-  problem.capture_radius = radii.capture;
+  problem.capture_radius = radii.capture * per_length;
   problem.point_capture = radii.point_capture;
-  problem.time_limit = game.time_limit;
+  problem.time_limit = game.time_limit * per_time;
   problem.regularization = settings.regularization;
 
   std::vector<double> durations;
-  const auto sampler = trajectory_sampler(guess, order, durations);
+  const auto in_metres = trajectory_sampler(guess, order, durations);
+  for (double& d : durations) d *= per_time;
+  const auto sampler = [&](int phase, double fraction) {
+    Sample s = in_metres(phase, fraction);
+    s.pursuer *= per_length;
+    for (Vec2& e : s.evaders) e *= per_length;
+    return s;
+  };
   auto c = std::make_unique<Collocation>(problem, uniform_meshes(order.size(), settings.intervals));
   std::vector<double> z = c->point_from(sampler, durations, 0.0);
   // s starts at the guess's smallest capture distance.
@@ -360,6 +441,7 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
   OrderSolve out;
   out.summary.order = order;
   out.summary.guess = guess_kind;
+  const double tolerance = settings.mesh_tolerance;  // per arena scale, as the setting is defined
   SolveOutcome solved{};
   for (std::size_t pass = 0;; ++pass) {
     solved = solve(*c, z, settings);
@@ -369,12 +451,10 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
     double worst = 0.0;
     for (const auto& phase : errors)
       for (double e : phase) worst = std::max(worst, e);
-    out.summary.collocation_error = worst;
+    out.summary.collocation_error = worst * units.length;
     // A mesh is refined only around a converged solution: refining an unconverged one only
     // makes the next solve larger.
-    if (worst <= settings.mesh_tolerance || pass >= settings.max_refinements ||
-        !converged(solved.status))
-      break;
+    if (worst <= tolerance || pass >= settings.max_refinements || !converged(solved.status)) break;
     // Bisect every interval over the tolerance, and move the solution onto the new mesh.
     std::vector<PhaseMesh> meshes;
     bool capped = false;
@@ -382,7 +462,7 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
       const PhaseMesh& old = c->meshes()[j];
       PhaseMesh mesh{0.0};
       for (std::size_t k = 0; k + 1 < old.size(); ++k) {
-        if (errors[j][k] > settings.mesh_tolerance) mesh.push_back(0.5 * (old[k] + old[k + 1]));
+        if (errors[j][k] > tolerance) mesh.push_back(0.5 * (old[k] + old[k + 1]));
         mesh.push_back(old[k + 1]);
       }
       capped = capped || mesh.size() > 2001;
@@ -398,15 +478,16 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
     c = std::move(refined);
   }
   out.summary.status = status_name(solved.status);
-  out.summary.objective = z[0];
+  if (solved.from_best_iterate) out.summary.status += " (best feasible iterate kept)";
+  out.summary.objective = z[0] * units.length;
   for (const PhaseMesh& mesh : c->meshes()) out.summary.mesh.push_back(mesh.size() - 1);
-  out.replayed = replay(scenario, *c, z, radii.open_loop_captures);
+  out.replayed = replay(scenario, *c, z, units, radii.open_loop_captures);
   if (out.replayed) {
     out.summary.replayed = out.replayed->report.value;
     out.summary.legs = out.replayed->legs;
     out.summary.waypoints = all_waypoints(out.replayed->legs);
   }
-  out.collocation = collocated_trajectory(*c, z);
+  out.collocation = collocated_trajectory(*c, z, units);
   out.summary.seconds = since(start);
   return out;
 }
@@ -429,6 +510,83 @@ std::vector<std::vector<int>> orders_to_try(std::size_t n, const OptimizeSetting
   for (const auto& o : preferred)
     if (std::find(orders.begin(), orders.end(), o) == orders.end()) orders.push_back(o);
   return orders;
+}
+
+/// The evaders the NLP models. Those that escape in the game the solver starts from (the
+/// plan's, or the one-by-one policy's with `init = straight`) are left out: the NLP asks for
+/// every modelled evader's capture, and one that escaped there is most often one that escapes
+/// whatever the pursuer does (the tree and the order search already looked). The NLP then
+/// polishes the captures of the others, and every path is replayed in the full game, where
+/// the left-out evaders play too: the replay says what the path is worth.
+struct Catchable {
+  std::vector<int> index;     ///< the NLP's evader k is the scenario's index[k]
+  std::vector<int> escapers;  ///< the scenario's indices of the others
+  Scenario scenario;          ///< the scenario without the escapers
+
+  Catchable(const Scenario& full, const std::vector<int>& left_out) : scenario(full) {
+    scenario.evaders.positions.clear();
+    for (std::size_t i = 0; i < full.evader_count(); ++i) {
+      const int e = static_cast<int>(i);
+      if (std::find(left_out.begin(), left_out.end(), e) != left_out.end()) {
+        escapers.push_back(e);
+      } else {
+        index.push_back(e);
+        scenario.evaders.positions.push_back(full.evaders.positions[i]);
+      }
+    }
+  }
+  /// A full order without the escapers, in the NLP's indices.
+  std::vector<int> reduced(const std::vector<int>& order) const {
+    std::vector<int> out;
+    for (int i : order) {
+      const auto at = std::find(index.begin(), index.end(), i);
+      if (at != index.end()) out.push_back(static_cast<int>(at - index.begin()));
+    }
+    return out;
+  }
+  /// An NLP order in the scenario's indices, the escapers last (the policy abandons them).
+  std::vector<int> full(const std::vector<int>& order) const {
+    std::vector<int> out;
+    for (int k : order) out.push_back(index[static_cast<std::size_t>(k)]);
+    out.insert(out.end(), escapers.begin(), escapers.end());
+    return out;
+  }
+};
+
+/// Where evader i of a played trajectory is at time t (linear between samples).
+Vec2 evader_at(const Trajectory& trajectory, std::size_t i, double t) {
+  const auto it = std::upper_bound(trajectory.t.begin(), trajectory.t.end(), t);
+  const std::size_t hi = std::min<std::size_t>(it - trajectory.t.begin(), trajectory.t.size() - 1);
+  const std::size_t lo = hi == 0 ? 0 : hi - 1;
+  const double span = trajectory.t[hi] - trajectory.t[lo];
+  const double a = span > 0.0 ? std::clamp((t - trajectory.t[lo]) / span, 0.0, 1.0) : 0.0;
+  return (1 - a) * trajectory.evaders[i][lo] + a * trajectory.evaders[i][hi];
+}
+
+/// A solve of the catchable evaders' game, told in the full game's terms: its order and chases
+/// in the scenario's indices, its path replayed with every evader, and the collocated
+/// trajectory completed with the escapers' own paths (which no pursuer changes).
+void lift(OrderSolve& solve, const Catchable& catchable, const Scenario& full) {
+  if (catchable.escapers.empty()) return;
+  solve.summary.order = catchable.full(solve.summary.order);
+  const auto lift_legs = [&](std::vector<PursuerLeg>& legs) {
+    for (PursuerLeg& leg : legs)
+      if (leg.chase >= 0) leg.chase = catchable.index[static_cast<std::size_t>(leg.chase)];
+  };
+  lift_legs(solve.summary.legs);
+  if (!solve.replayed) return;
+  lift_legs(solve.replayed->legs);
+  solve.replayed->report = play_legs(full, solve.replayed->legs, solve.summary.order);
+  solve.summary.replayed = solve.replayed->report.value;
+  Trajectory& c = solve.collocation;
+  std::vector<std::vector<Vec2>> evaders(full.evader_count());
+  for (std::size_t k = 0; k < catchable.index.size(); ++k)
+    evaders[static_cast<std::size_t>(catchable.index[k])] = std::move(c.evaders[k]);
+  for (int e : catchable.escapers)
+    for (double t : c.t)
+      evaders[static_cast<std::size_t>(e)].push_back(
+          evader_at(solve.replayed->report.trajectory, static_cast<std::size_t>(e), t));
+  c.evaders = std::move(evaders);
 }
 
 }  // namespace
@@ -456,13 +614,24 @@ OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settin
   const GameReport policy = play(scenario, {});  // V's order, the one-by-one chase
   preferred.push_back(policy.order);
 
+  const Catchable catchable(scenario, plan_made ? plan_made->report.escapes : policy.escapes);
+  const Scenario& modelled = catchable.scenario;
+  const Game modelled_game(modelled);
+  for (std::vector<int>& order : preferred) order = catchable.reduced(order);
   std::optional<OrderSolve> best;
-  for (const std::vector<int>& order :
-       orders_to_try(scenario.evaders.positions.size(), settings, preferred)) {
-    const bool from_plan = plan_made && order == plan_made->report.order;
-    const GameReport guess = from_plan ? plan_made->report : play(scenario, {}, order);
-    OrderSolve solved = solve_order(scenario, game, settings, order, guess,
+  const std::vector<std::vector<int>> orders =
+      catchable.index.empty() ? std::vector<std::vector<int>>{}
+                              : orders_to_try(catchable.index.size(), settings, preferred);
+  for (const std::vector<int>& order : orders) {
+    const bool from_plan = plan_made && order == preferred.front();
+    // The plan's path flown in the modelled game is the plan's (the escapers steer nothing).
+    const GameReport guess = !from_plan ? play(modelled, {}, order)
+                             : catchable.escapers.empty()
+                                 ? plan_made->report
+                                 : play(modelled, plan_made->waypoints, order);
+    OrderSolve solved = solve_order(modelled, modelled_game, settings, order, guess,
                                     from_plan ? InitialGuess::plan : InitialGuess::straight);
+    lift(solved, catchable, scenario);
     result.solves.push_back(solved.summary);
     if (solved.replayed &&
         (!best || solved.replayed->report.value.better_than(best->replayed->report.value))) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "optimal_control/collocation.hpp"
@@ -91,6 +92,42 @@ TEST(Collocation, JacobianMatchesCentralDifferencesAtRandomPoints) {
       }
     }
   }
+}
+
+// The NLP sees a heading only through cos θ and sin θ: headings stored 2π apart describe the
+// same path, and the mesh error (which interpolates them) must say so.
+TEST(Collocation, HeadingsTwoPiApartAreTheSamePath) {
+  Problem problem;
+  problem.model.k = 1.5;
+  problem.model.pursuer_speed = 1.5;
+  problem.model.safe_radius = 1.25;
+  problem.model.safe_center = {5.0, 2.5};
+  problem.model.zeta = 10.0;
+  problem.pursuer_start = {4.0, 2.5};
+  problem.evader_starts = {{0.0, 2.4}};
+  problem.order = {0};
+  problem.point_capture = true;
+  const Collocation c(problem, {PhaseMesh{0, 0.25, 0.5, 0.75, 1}});
+  // The pursuer flies left (heading π, where ±π meet), the evader runs right to meet it.
+  const auto sample = [&](int, double f) {
+    Sample s;
+    s.pursuer = {4.0 - 1.5 * f, 2.5 - 0.05 * f};
+    s.evaders = {{0.0 + 1.0 * f, 2.4}};
+    s.heading = std::numbers::pi + 0.03 * std::sin(6.0 * f);
+    return s;
+  };
+  std::vector<double> z = c.point_from(sample, {1.6}, 0.0);
+  std::vector<double> turned = z;
+  const std::vector<int> headings = c.heading_variables();
+  ASSERT_EQ(headings.size(), 9u);  // 5 nodes, 4 midpoints
+  for (std::size_t k = 0; k < headings.size(); k += 2)
+    turned[headings[k]] -= 2.0 * std::numbers::pi;
+  std::vector<double> g(static_cast<std::size_t>(c.constraint_count())), h(g.size());
+  c.constraints(z.data(), g.data());
+  c.constraints(turned.data(), h.data());
+  for (std::size_t row = 0; row < g.size(); ++row) EXPECT_NEAR(g[row], h[row], 1e-12) << row;
+  const auto a = c.interval_errors(z.data()), b = c.interval_errors(turned.data());
+  for (std::size_t k = 0; k < a[0].size(); ++k) EXPECT_NEAR(a[0][k], b[0][k], 1e-12) << k;
 }
 
 TEST(SmoothModel, HeadsWhereTheExactModelHeadsAwayFromTheSwitch) {
@@ -204,6 +241,81 @@ TEST(Optimize, WithRZeroTheCapturesAreLeftToChasesAndThePlanIsNeverBeaten) {
     // The replay comes within a centimetre of the NLP's own value.
     EXPECT_NEAR(solve.replayed->distance, solve.objective, 0.01);
   }
+}
+
+// One result type for every method: the tree's plan and the solver's polish are both a
+// Solution, and replaying either gives its report.
+TEST(Optimize, EveryMethodsSolutionReplaysToItsReport) {
+  Scenario sc = default_scenario();
+  sc.pursuer.capture_radius = 0.4;
+  const OptimizeResult polished = optimize(sc, quick_settings());
+  const Plan plan_made = plan(sc, quick_settings().planner);
+  for (const Solution& solution : {polished.solution(), plan_made.solution()}) {
+    EXPECT_EQ(replay(sc, solution).value, solution.report.value) << solution.method;
+    EXPECT_FALSE(solution.legs.empty()) << solution.method;
+  }
+  EXPECT_EQ(plan_made.solution().method, "tree");
+  EXPECT_EQ(polished.solution().method, polished.kept_plan ? "tree" : "collocation");
+}
+
+// An evader that escapes in the plan is left out of the NLP, which polishes the others'
+// captures; every path is still replayed with it in the game, and named in its indices.
+TEST(Optimize, AnEvaderThatEscapesInThePlanIsLeftOutOfTheNlpButNotOfTheReplay) {
+  Scenario sc = default_scenario();  // benchmarks/scenarios/e02_k1.0_r0.2_thesis
+  sc.pursuer.position = {4.0, 2.5};
+  sc.pursuer.speed = 1.0;
+  sc.pursuer.capture_radius = 0.2;
+  sc.evaders.positions = {{0.0, 0.28}, {0.0, 4.78}};
+  const OptimizeResult result = optimize(sc, quick_settings());
+  ASSERT_TRUE(result.plan_value);
+  ASSERT_EQ(result.plan_value->escapes, 1);
+  ASSERT_FALSE(result.solves.empty());
+  for (const CollocationSolve& solve : result.solves) {
+    EXPECT_EQ(solve.mesh.size(), 1u);   // one phase: the escaper has none
+    EXPECT_EQ(solve.order.size(), 2u);  // both evaders, in the scenario's indices
+    ASSERT_TRUE(solve.replayed);
+    EXPECT_EQ(play_legs(sc, solve.legs, solve.order).value, *solve.replayed);
+    EXPECT_EQ(solve.replayed->escapes, 1);
+  }
+  EXPECT_FALSE(result.plan_value->better_than(result.report.value));
+  EXPECT_EQ(replay(sc, result.solution()).value, result.report.value);
+}
+
+// Arena units: the same game drawn 400 times larger (lengths and speeds scaled, times
+// unchanged) has the same solution, scaled. Two evaders, a slow pursuer with a large radius,
+// from the straight chase: both orders converge.
+TEST(Optimize, TheSolutionScalesWithTheArena) {
+  Scenario small = default_scenario();
+  small.pursuer.position = {4.0, 2.5};
+  small.pursuer.speed = 1.2;
+  small.pursuer.capture_radius = 0.5;
+  small.evaders.speed = 1.0;
+  small.evaders.positions = {{0.0, 1.0}, {0.0, 3.0}};
+  Scenario large = small;
+  const double f = 400.0;
+  large.arena.width *= f;
+  large.arena.height *= f;
+  large.safe_house.center *= f;
+  large.safe_house.radius *= f;
+  large.pursuer.position *= f;
+  large.pursuer.speed *= f;
+  large.pursuer.capture_radius *= f;
+  large.evaders.speed *= f;
+  for (Vec2& e : large.evaders.positions) e *= f;
+  OptimizeSettings s = quick_settings();
+  s.init = InitialGuess::straight;
+  const OptimizeResult a = optimize(small, s), b = optimize(large, s);
+  ASSERT_EQ(a.solves.size(), b.solves.size());
+  int solved = 0;
+  for (std::size_t k = 0; k < a.solves.size(); ++k) {
+    EXPECT_EQ(a.solves[k].status, b.solves[k].status);
+    if (a.solves[k].status != "solved") continue;
+    ++solved;
+    EXPECT_NEAR(b.solves[k].objective / f, a.solves[k].objective, 1e-6);
+  }
+  EXPECT_GE(solved, 1);
+  EXPECT_EQ(a.report.value.escapes, b.report.value.escapes);
+  EXPECT_NEAR(b.report.value.distance / f, a.report.value.distance, 1e-6);
 }
 
 TEST(OptimizeSettings, BadSettingsNameTheField) {
