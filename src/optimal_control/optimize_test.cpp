@@ -36,57 +36,59 @@ TEST(Collocation, JacobianMatchesCentralDifferencesAtRandomPoints) {
   std::uniform_real_distribution<double> inside(0.3, 4.7);
   for (std::size_t evaders : {2u, 3u}) {
     for (double r : {0.0, 0.3}) {
-      for (bool point : {false, true}) {
-        Problem problem;
-        problem.point_capture = point;
-        problem.model.k = 1.5;
-        problem.model.pursuer_speed = 1.5;
-        problem.model.safe_radius = 1.25;
-        problem.model.safe_center = {5.0, 2.5};
-        problem.model.model_radius = r;
-        problem.model.zeta = 10.0;
-        problem.pursuer_start = {4.0, 2.5};
-        for (std::size_t i = 0; i < evaders; ++i) {
-          problem.evader_starts.push_back({0.0, 0.5 + static_cast<double>(i)});
-          problem.order.push_back(static_cast<int>(evaders - 1 - i));
-        }
-        problem.capture_radius = r + 0.05;
-        const Collocation c(problem, std::vector<PhaseMesh>(evaders, PhaseMesh{0, 0.3, 0.6, 1}));
-        for (int trial = 0; trial < 3; ++trial) {
-          std::vector<double> z(static_cast<std::size_t>(c.variable_count()));
-          for (double& v : z) v = inside(rng);
-          std::vector<double> jac(static_cast<std::size_t>(c.jacobian_nonzeros()));
-          c.jacobian_values(z.data(), jac.data());
-          std::vector<std::vector<double>> dense(
-              static_cast<std::size_t>(c.constraint_count()),
-              std::vector<double>(static_cast<std::size_t>(c.variable_count()), 0.0));
-          for (std::size_t k = 0; k < jac.size(); ++k)
-            dense[c.jacobian_rows()[k]][c.jacobian_columns()[k]] += jac[k];
-          // Every column by central differences: values where the structure has entries, and
-          // nothing where it has none.
-          std::vector<double> plus(dense.size()), minus(dense.size());
-          for (int col = 0; col < c.variable_count(); ++col) {
-            const double h = 1e-6;
-            std::vector<double> zp = z, zm = z;
-            zp[col] += h;
-            zm[col] -= h;
-            c.constraints(zp.data(), plus.data());
-            c.constraints(zm.data(), minus.data());
-            for (std::size_t row = 0; row < dense.size(); ++row) {
-              const double fd = (plus[row] - minus[row]) / (2 * h);
-              EXPECT_NEAR(dense[row][col], fd, 1e-6 * (1.0 + std::abs(fd)))
-                  << evaders << " evaders, r = " << r << ", trial " << trial << ", row " << row
-                  << ", column " << col;
-            }
+      for (double k : {1.5, 1.0}) {  // the Apollonius circle, the bisector
+        for (bool point : {false, true}) {
+          Problem problem;
+          problem.point_capture = point;
+          problem.model.k = k;
+          problem.model.pursuer_speed = 1.5;
+          problem.model.safe_radius = 1.25;
+          problem.model.safe_center = {5.0, 2.5};
+          problem.model.model_radius = r;
+          problem.model.zeta = 10.0;
+          problem.pursuer_start = {4.0, 2.5};
+          for (std::size_t i = 0; i < evaders; ++i) {
+            problem.evader_starts.push_back({0.0, 0.5 + static_cast<double>(i)});
+            problem.order.push_back(static_cast<int>(evaders - 1 - i));
           }
-          // The objective's gradient too.
-          std::vector<double> grad(z.size());
-          c.objective_gradient(z.data(), grad.data());
-          for (std::size_t v = 0; v < z.size(); ++v) {
-            std::vector<double> zp = z, zm = z;
-            zp[v] += 1e-6;
-            zm[v] -= 1e-6;
-            EXPECT_NEAR(grad[v], (c.objective(zp.data()) - c.objective(zm.data())) / 2e-6, 1e-7);
+          problem.capture_radius = r + 0.05;
+          const Collocation c(problem, std::vector<PhaseMesh>(evaders, PhaseMesh{0, 0.3, 0.6, 1}));
+          for (int trial = 0; trial < 3; ++trial) {
+            std::vector<double> z(static_cast<std::size_t>(c.variable_count()));
+            for (double& v : z) v = inside(rng);
+            std::vector<double> jac(static_cast<std::size_t>(c.jacobian_nonzeros()));
+            c.jacobian_values(z.data(), jac.data());
+            std::vector<std::vector<double>> dense(
+                static_cast<std::size_t>(c.constraint_count()),
+                std::vector<double>(static_cast<std::size_t>(c.variable_count()), 0.0));
+            for (std::size_t k = 0; k < jac.size(); ++k)
+              dense[c.jacobian_rows()[k]][c.jacobian_columns()[k]] += jac[k];
+            // Every column by central differences: values where the structure has entries, and
+            // nothing where it has none.
+            std::vector<double> plus(dense.size()), minus(dense.size());
+            for (int col = 0; col < c.variable_count(); ++col) {
+              const double h = 1e-6;
+              std::vector<double> zp = z, zm = z;
+              zp[col] += h;
+              zm[col] -= h;
+              c.constraints(zp.data(), plus.data());
+              c.constraints(zm.data(), minus.data());
+              for (std::size_t row = 0; row < dense.size(); ++row) {
+                const double fd = (plus[row] - minus[row]) / (2 * h);
+                EXPECT_NEAR(dense[row][col], fd, 1e-6 * (1.0 + std::abs(fd)))
+                    << evaders << " evaders, r = " << r << ", trial " << trial << ", row " << row
+                    << ", column " << col;
+              }
+            }
+            // The objective's gradient too.
+            std::vector<double> grad(z.size());
+            c.objective_gradient(z.data(), grad.data());
+            for (std::size_t v = 0; v < z.size(); ++v) {
+              std::vector<double> zp = z, zm = z;
+              zp[v] += 1e-6;
+              zm[v] -= 1e-6;
+              EXPECT_NEAR(grad[v], (c.objective(zp.data()) - c.objective(zm.data())) / 2e-6, 1e-7);
+            }
           }
         }
       }
