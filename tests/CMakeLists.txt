@@ -1,11 +1,20 @@
 # Unit tests live beside the code they cover (src/<module>/*_test.cpp); the tests that drive
 # the command-line tool live in tests/cli. All run through CTest.
 file(GLOB SENTINEL_UNIT_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*_test.cpp)
+# The sanitizer pass looks for memory errors and undefined behaviour, which a quarter of the
+# heaviest oracle tests' random cases exercise as well as all of them; it runs 5 to 10 times
+# slower, and the test command must stay under 20 minutes. The Release pass runs every case.
+if(SENTINEL_SANITIZE)
+  set(SENTINEL_TEST_SCALE 4)
+else()
+  set(SENTINEL_TEST_SCALE 1)
+endif()
 add_executable(sentinel_tests ${SENTINEL_UNIT_TESTS})
 target_link_libraries(sentinel_tests PRIVATE sentinel_core sentinel_plot sentinel_optimal_control
-  GTest::gtest GTest::gtest_main)
+  sentinel_closed_loop GTest::gtest GTest::gtest_main)
 target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(sentinel_tests PRIVATE SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(sentinel_tests PRIVATE SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SENTINEL_TEST_SCALE=${SENTINEL_TEST_SCALE})
 target_precompile_headers(sentinel_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h> <random>)
 target_compile_options(sentinel_tests PRIVATE ${SENTINEL_GLUE_OPTIONS})
 gtest_discover_tests(sentinel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -17,6 +26,7 @@ if(SENTINEL_CLI_TESTS)
   target_compile_definitions(sentinel_cli_tests PRIVATE
     SENTINEL_BINARY="$<TARGET_FILE:sentinel>"
     SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SENTINEL_TEST_SCALE=${SENTINEL_TEST_SCALE}
     # Empty without MPI: then the mpirun tests skip themselves.
     SENTINEL_MPIEXEC="$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>")
   add_dependencies(sentinel_cli_tests sentinel)

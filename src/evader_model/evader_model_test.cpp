@@ -812,7 +812,8 @@ struct FailureLog {
   }
 };
 
-// The brute-force comparison: ≥ 10,000 cases in all (the model's promise), of which an explicit
+// The brute-force comparison: ≥ 10,000 cases in all (the model's promise; the sanitizer pass
+// runs a quarter of them, tests/CMakeLists.txt), of which an explicit
 // family with k = 1 exactly and r > 0, where D is bounded by one branch of a hyperbola and
 // is open towards the arena edges.
 constexpr int kCasesWithoutRadius = 5000;
@@ -955,18 +956,20 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
 }
 
 TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithoutCaptureRadius) {
-  check_against_brute_force(0x5e7717e1ULL, kCasesWithoutRadius, CaseGenerator::Radius::zero);
+  check_against_brute_force(0x5e7717e1ULL, kCasesWithoutRadius / SENTINEL_TEST_SCALE,
+                            CaseGenerator::Radius::zero);
 }
 
 TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithCaptureRadius) {
-  check_against_brute_force(0x5e7717e2ULL, kCasesWithRadius, CaseGenerator::Radius::positive);
+  check_against_brute_force(0x5e7717e2ULL, kCasesWithRadius / SENTINEL_TEST_SCALE,
+                            CaseGenerator::Radius::positive);
 }
 
 TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithEqualSpeedsAndCaptureRadius) {
   // k = 1 with r > 0: D is the side of a hyperbola branch around e (foci p and e), unbounded,
   // so the arena always clips it; with |e − p| just above r the branch's vertex sits almost
   // at e and the region is very sharp there.
-  check_against_brute_force(0x5e7717e3ULL, kCasesEqualSpeedsWithRadius,
+  check_against_brute_force(0x5e7717e3ULL, kCasesEqualSpeedsWithRadius / SENTINEL_TEST_SCALE,
                             CaseGenerator::Radius::positive, CaseGenerator::Speed::equal);
 }
 

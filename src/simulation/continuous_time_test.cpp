@@ -162,7 +162,7 @@ struct PlanCase {
   PlannerSettings settings;
 };
 
-constexpr int kPlanCases = 300;
+constexpr int kPlanCases = 300 / SENTINEL_TEST_SCALE;  // see tests/CMakeLists.txt
 
 /// Case `index` of the random suite: thesis arena, 2–5 evaders on the entry boundary (left
 /// edge, left halves of top and bottom edges), the pursuer in the right half, k = 1 exactly

@@ -84,12 +84,14 @@ TEST_F(BatchCli, ThreadsAndShardsChangeNothing) {
 }
 
 TEST_F(BatchCli, AKilledRunResumesToTheSameFileNothingLostNothingTwice) {
-  // Enough planning that the run is still going when it is killed.
+  // Enough planning that the run is still going when it is killed (under the sanitizers,
+  // which run it several times slower, a quarter of it is enough).
   const std::string spec = file("spec.yaml", R"(
 vary:
   k: {from: 1.2, to: 1.8, steps: 8}
   r: {from: 0.05, to: 0.3, steps: 6}
-methods: [{plan: {nodes: 150, seed: 2}}]
+methods: [{plan: {nodes: )" + std::to_string(150 / SENTINEL_TEST_SCALE) +
+                                                 R"(, seed: 2}}]
 )");
   ASSERT_EQ(run({"batch", spec, "--out", path("whole.jsonl"), "--threads", "2"}).status, 0);
   const std::string whole = read_text(dir_ / "whole.jsonl");
