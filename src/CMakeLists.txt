@@ -35,6 +35,12 @@ target_link_libraries(sentinel_optimal_control PUBLIC sentinel_core PRIVATE PkgC
 target_include_directories(sentinel_optimal_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(sentinel_optimal_control PRIVATE ${SENTINEL_COMMON_PCH})
 
+# The closed loop's parts (docs/closed-loop.md): robots, motion capture, estimation, control.
+add_library(sentinel_closed_loop closed_loop/robot.cpp closed_loop/motion_capture.cpp
+  closed_loop/estimation.cpp closed_loop/polar_controller.cpp closed_loop/closed_loop.cpp)
+target_link_libraries(sentinel_closed_loop PUBLIC sentinel_core)
+target_precompile_headers(sentinel_closed_loop PRIVATE ${SENTINEL_COMMON_PCH})
+
 # Cases of a map or sweep spread over processes (MPI) and threads.
 add_library(sentinel_distributed distributed/cluster.cpp)
 target_link_libraries(sentinel_distributed PUBLIC sentinel_core PRIVATE TBB::tbb)
