@@ -76,6 +76,24 @@ std::pair<double, double> closest_approach(const Vec2& a0, const Vec2& a1, const
 
 enum class Status { free, captured, escaped };
 
+/// What the guidance of both sides makes of a measured pair. The evader model needs
+/// |e − p| > r; noise or latency can put the measured pair within r while the true one is
+/// not (yet) a capture, and then there is no dominance region: the evader flees straight away
+/// from where it sees the pursuer, and the pursuer makes for where it sees the evader.
+struct MeasuredIntent {
+  Vec2 evader_goal, pursuer_goal;
+  bool escaping = false;
+};
+MeasuredIntent measured_intent(const Game& game, const Vec2& p, const Vec2& e) {
+  const Vec2 away = e - p;
+  if (away.norm() > game.capture_radius + game.epsilon) {
+    const EvaderIntent intent = evader_intent(game, p, e);
+    return {intent.target, intent.target, intent.escaping};
+  }
+  const Vec2 direction = away.norm() > 0.0 ? Vec2(away.normalized()) : Vec2(-1.0, 0.0);
+  return {e + game.arena.scale() * direction, e, false};
+}
+
 }  // namespace
 
 ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
@@ -105,12 +123,13 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
   };
   for (std::size_t i = 0; i < n; ++i)
     face(robots[1 + i],
-         evader_intent(game, scenario.pursuer.position, scenario.evaders.positions[i]).target);
+         measured_intent(game, scenario.pursuer.position, scenario.evaders.positions[i])
+             .evader_goal);
   if (!steps.empty())
     face(robots[0], steps.front().chase
-                        ? evader_intent(game, scenario.pursuer.position,
-                                        scenario.evaders.positions[steps.front().evader])
-                              .target
+                        ? measured_intent(game, scenario.pursuer.position,
+                                          scenario.evaders.positions[steps.front().evader])
+                              .pursuer_goal
                         : steps.front().point);
 
   PolarController pursuer_control(settings.gains(scenario.pursuer.speed));
@@ -192,22 +211,22 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
           continue;
         }
         if (!seen[1 + e]) break;  // not seen yet: wait
-        const EvaderIntent intent =
-            evader_intent(game, measured[0].position, measured[1 + e].position);
+        const MeasuredIntent intent =
+            measured_intent(game, measured[0].position, measured[1 + e].position);
         if (intent.escaping) {  // abandoned, as the one-by-one policy abandons it
           ++step;
           continue;
         }
-        pursuer_control.set_goal(intent.target, measured[0]);
+        pursuer_control.set_goal(intent.pursuer_goal, measured[0]);
         commands[0] = pursuer_control.command(measured[0]);
         break;
       }
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (status[i] != Status::free || !seen[0] || !seen[1 + i]) continue;
-      const EvaderIntent intent =
-          evader_intent(game, measured[0].position, measured[1 + i].position);
-      evader_control[i].set_goal(intent.target, measured[1 + i]);
+      const MeasuredIntent intent =
+          measured_intent(game, measured[0].position, measured[1 + i].position);
+      evader_control[i].set_goal(intent.evader_goal, measured[1 + i]);
       commands[1 + i] = evader_control[i].command(measured[1 + i]);
     }
     const bool turning = commands[0].stationary_turn;

@@ -195,6 +195,20 @@ SolveOutcome solve(const Collocation& c, std::vector<double> start, const Optimi
   return out;
 }
 
+/// The samples of a played trajectory around time t, and the weight of the later one: the
+/// trajectory is linear between samples and held beyond its ends.
+struct Bracket {
+  std::size_t lo, hi;
+  double a;
+};
+Bracket bracket(const Trajectory& traj, double t) {
+  const auto it = std::upper_bound(traj.t.begin(), traj.t.end(), t);
+  const std::size_t hi = std::min<std::size_t>(it - traj.t.begin(), traj.t.size() - 1);
+  const std::size_t lo = hi == 0 ? 0 : hi - 1;
+  const double span = traj.t[hi] - traj.t[lo];
+  return {lo, hi, span > 0.0 ? std::clamp((t - traj.t[lo]) / span, 0.0, 1.0) : 0.0};
+}
+
 /// The sampler of a played game's trajectory, cut into phases at the capture times of
 /// `order` (an evader that escaped instead ends its phase at its escape).
 std::function<Sample(int, double)> trajectory_sampler(const GameReport& report,
@@ -213,11 +227,7 @@ std::function<Sample(int, double)> trajectory_sampler(const GameReport& report,
     previous = end;
   }
   const auto at_time = [&traj](double t, std::vector<Vec2>* evaders) {
-    const auto it = std::upper_bound(traj.t.begin(), traj.t.end(), t);
-    const std::size_t hi = std::min<std::size_t>(it - traj.t.begin(), traj.t.size() - 1);
-    const std::size_t lo = hi == 0 ? 0 : hi - 1;
-    const double span = traj.t[hi] - traj.t[lo];
-    const double a = span > 0.0 ? std::clamp((t - traj.t[lo]) / span, 0.0, 1.0) : 0.0;
+    const auto [lo, hi, a] = bracket(traj, t);
     if (evaders) {
       evaders->clear();
       for (const auto& e : traj.evaders) evaders->push_back((1 - a) * e[lo] + a * e[hi]);
@@ -555,11 +565,7 @@ struct Catchable {
 
 /// Where evader i of a played trajectory is at time t (linear between samples).
 Vec2 evader_at(const Trajectory& trajectory, std::size_t i, double t) {
-  const auto it = std::upper_bound(trajectory.t.begin(), trajectory.t.end(), t);
-  const std::size_t hi = std::min<std::size_t>(it - trajectory.t.begin(), trajectory.t.size() - 1);
-  const std::size_t lo = hi == 0 ? 0 : hi - 1;
-  const double span = trajectory.t[hi] - trajectory.t[lo];
-  const double a = span > 0.0 ? std::clamp((t - trajectory.t[lo]) / span, 0.0, 1.0) : 0.0;
+  const auto [lo, hi, a] = bracket(trajectory, t);
   return (1 - a) * trajectory.evaders[i][lo] + a * trajectory.evaders[i][hi];
 }
 
