@@ -35,6 +35,17 @@ endif()
 # optimising inlined JSON, CLI11 and GoogleTest code that runs once per command or test. The
 # libraries (the game, the planner, the solver) keep Release's -O3.
 set(SENTINEL_GLUE_OPTIONS $<$<CONFIG:Release>:-O1>)
+# The tests' own translation units. In the sanitizer build they carry no debug info (a test's
+# failures name their file and line through GoogleTest; the libraries and the tool keep -g1
+# for the sanitizers' reports), and the tests that drive the tool, which only start it and
+# read what it writes, are not optimised: a third of that build's time went to them.
+if(SENTINEL_SANITIZE)
+  set(SENTINEL_UNIT_TEST_OPTIONS -g0)
+  set(SENTINEL_DRIVER_TEST_OPTIONS -O0 -g0)
+else()
+  set(SENTINEL_UNIT_TEST_OPTIONS ${SENTINEL_GLUE_OPTIONS})
+  set(SENTINEL_DRIVER_TEST_OPTIONS ${SENTINEL_GLUE_OPTIONS})
+endif()
 if(SENTINEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

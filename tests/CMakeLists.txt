@@ -16,7 +16,7 @@ target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(sentinel_tests PRIVATE SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SENTINEL_TEST_SCALE=${SENTINEL_TEST_SCALE})
 target_precompile_headers(sentinel_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h> <random>)
-target_compile_options(sentinel_tests PRIVATE ${SENTINEL_GLUE_OPTIONS})
+target_compile_options(sentinel_tests PRIVATE ${SENTINEL_UNIT_TEST_OPTIONS})
 gtest_discover_tests(sentinel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 file(GLOB SENTINEL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
@@ -30,7 +30,7 @@ if(SENTINEL_CLI_TESTS)
     # Empty without MPI: then the mpirun tests skip themselves.
     SENTINEL_MPIEXEC="$<$<BOOL:${MPI_CXX_FOUND}>:${MPIEXEC_EXECUTABLE}>")
   add_dependencies(sentinel_cli_tests sentinel)
-  target_compile_options(sentinel_cli_tests PRIVATE ${SENTINEL_GLUE_OPTIONS})
+  target_compile_options(sentinel_cli_tests PRIVATE ${SENTINEL_DRIVER_TEST_OPTIONS})
   target_precompile_headers(sentinel_cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <string>
     <vector> <filesystem>)
   gtest_discover_tests(sentinel_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -88,7 +88,10 @@ TEST_F(MpiCli, TwoRanksResumeAnInterruptedSweep) {
 
 TEST_F(MpiCli, OneAndTwoRanksDrawTheSameMap) {
   const std::string scenario = file("three.yaml", kThreeEvaders);
-  const std::vector<std::string> map{"map",  scenario,  "--grid", "7x5",    "--method",
+  // A smaller grid under the sanitizers (tests/CMakeLists.txt), still two chunks of 16 cells:
+  // work for both ranks.
+  const std::string grid = SENTINEL_TEST_SCALE == 1 ? "7x5" : "5x4";
+  const std::vector<std::string> map{"map",  scenario,  "--grid", grid,     "--method",
                                      "plan", "--nodes", "40",     "--seed", "2"};
   std::vector<std::string> args = map;
   args.insert(args.end(), {"--out", path("plain.json")});

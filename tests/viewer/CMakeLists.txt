@@ -14,5 +14,5 @@ target_compile_definitions(sentinel_viewer_tests PRIVATE
   SENTINEL_CHROMIUM="${SENTINEL_CHROMIUM}")
 add_dependencies(sentinel_viewer_tests sentinel)
 target_precompile_headers(sentinel_viewer_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h>)
-target_compile_options(sentinel_viewer_tests PRIVATE ${SENTINEL_GLUE_OPTIONS})
+target_compile_options(sentinel_viewer_tests PRIVATE ${SENTINEL_DRIVER_TEST_OPTIONS})
 gtest_discover_tests(sentinel_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
