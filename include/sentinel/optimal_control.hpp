@@ -73,9 +73,8 @@ struct CollocationSolve {
   /// counts. Empty when the solver produced no usable path.
   std::optional<Outcome> replayed;
   /// The replayed path: legs of waypoints, each maybe ending in a chase (a point capture made
-  /// certain), and all their waypoints in one list.
+  /// certain).
   std::vector<PursuerLeg> legs;
-  std::vector<Vec2> waypoints;
 };
 
 /// What `optimize` reports: the best re-simulated solution (or the plan it started from).
@@ -84,9 +83,8 @@ struct OptimizeResult {
   /// The reported game, replayed with the exact model: `legs`, then the one-by-one policy in
   /// `report.order`.
   GameReport report;
-  /// The reported path (legs, see PursuerLeg) and all its waypoints in one list.
+  /// The reported path (legs, see PursuerLeg).
   std::vector<PursuerLeg> legs;
-  std::vector<Vec2> waypoints;
   std::vector<CollocationSolve> solves;  ///< every order tried
   /// The solve reported (index into `solves`), or −1 when none beat the plan it started
   /// from (`init == plan`): the plan's own path is reported, and `kept_plan` says so.

@@ -51,6 +51,10 @@ struct PursuerLeg {
   std::vector<double> times;
 };
 
+/// Every leg's waypoints, one after the other (what a figure marks and the JSON lists as a
+/// path's "waypoints").
+std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs);
+
 /// What every method produces, whichever made it (the tree planner, the collocation solver):
 /// the pursuer's open-loop path as legs, and the exact model's replay of it, `report` ==
 /// play_legs(scenario, legs, report.order). `sentinel simulate`, `plot` and the viewer read

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "sentinel/evader_model.hpp"
@@ -62,17 +63,30 @@ class WaypointDriver final : public PursuerDriver {
   std::size_t next_ = 0;
 };
 
+/// How the samples of a trajectory are named in errors: `<times>[k]` and `<points>[k]`, with k
+/// the sample's index minus `skipped` (a leg's first sample, where it starts, is not the
+/// user's).
+struct TrajectoryNames {
+  std::string times = "trajectory.t";
+  std::string points = "trajectory.pursuer";
+  std::size_t skipped = 0;
+};
+
 /// Follows a time-sampled trajectory, linear between samples (speeds must not exceed vP).
 class TrajectoryDriver final : public PursuerDriver {
  public:
-  /// Throws InputError when times are not increasing or a segment is faster than vP.
-  TrajectoryDriver(const Game& game, std::vector<double> times, std::vector<Vec2> positions);
+  /// `times` are seconds after `start` (game time). Throws InputError, naming the sample by
+  /// `names`, when times are not finite and increasing, a point is outside the arena, or a
+  /// segment is faster than vP.
+  TrajectoryDriver(const Game& game, std::vector<double> times, std::vector<Vec2> positions,
+                   double start = 0.0, const TrajectoryNames& names = {});
   bool command(const Game&, const GameState&, std::span<const EvaderIntent>,
                PursuerCommand&) override;
 
  private:
   std::vector<double> times_;
   std::vector<Vec2> positions_;
+  double start_ = 0.0;
 };
 
 /// The one-by-one policy πS for a given order (thesis §4.2): one-on-one minimax pursuit of

@@ -186,10 +186,7 @@ nlohmann::json solution_to_json(const Scenario& scenario, const Solution& soluti
                                 const std::string& kind) {
   nlohmann::json j = report_to_json(scenario, solution.report, kind);
   j["method"] = solution.method;
-  nlohmann::json waypoints = nlohmann::json::array();
-  for (const PursuerLeg& leg : solution.legs)
-    for (const Vec2& w : leg.waypoints) waypoints.push_back(point(w));
-  j["waypoints"] = std::move(waypoints);
+  j["waypoints"] = points_json(all_waypoints(solution.legs));
   j["legs"] = legs_to_json(solution.legs);
   return j;
 }
@@ -208,7 +205,7 @@ nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResu
                       {"collocation_error", c.collocation_error},
                       {"mesh", c.mesh},
                       {"replayed", c.replayed ? outcome_to_json(*c.replayed) : nullptr},
-                      {"waypoints", points_json(c.waypoints)},
+                      {"waypoints", points_json(all_waypoints(c.legs))},
                       {"legs", legs_to_json(c.legs)}});
   nlohmann::json collocation = nullptr;
   if (!result.collocation.t.empty()) {

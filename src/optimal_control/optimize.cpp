@@ -370,14 +370,6 @@ std::optional<Candidate> replay(const Scenario& scenario, const Collocation& c,
   return best;
 }
 
-/// Every leg's waypoints, one after the other (what a figure marks as waypoints).
-std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs) {
-  std::vector<Vec2> out;
-  for (const PursuerLeg& leg : legs)
-    out.insert(out.end(), leg.waypoints.begin(), leg.waypoints.end());
-  return out;
-}
-
 Trajectory collocated_trajectory(const Collocation& c, const std::vector<double>& z,
                                  const Units& units) {
   Trajectory t;
@@ -495,7 +487,6 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
   if (out.replayed) {
     out.summary.replayed = out.replayed->report.value;
     out.summary.legs = out.replayed->legs;
-    out.summary.waypoints = all_waypoints(out.replayed->legs);
   }
   out.collocation = collocated_trajectory(*c, z, units);
   out.summary.seconds = since(start);
@@ -652,12 +643,10 @@ OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settin
     result.kept_plan = true;
     result.best_solve = -1;
     result.report = plan_made->report;
-    result.waypoints = plan_made->waypoints;
     result.legs = {{plan_made->waypoints, -1}};
   } else if (best) {
     result.report = best->replayed->report;
     result.legs = best->replayed->legs;
-    result.waypoints = all_waypoints(result.legs);
   } else {
     result.report = policy;  // no solve gave a path: the one-by-one policy
   }

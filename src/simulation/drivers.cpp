@@ -31,19 +31,26 @@ void WaypointDriver::advanced(const GameState&, bool completed) {
 }
 
 TrajectoryDriver::TrajectoryDriver(const Game& game, std::vector<double> times,
-                                   std::vector<Vec2> positions)
-    : times_(std::move(times)), positions_(std::move(positions)) {
+                                   std::vector<Vec2> positions, double start,
+                                   const TrajectoryNames& names)
+    : times_(std::move(times)), positions_(std::move(positions)), start_(start) {
   if (times_.size() != positions_.size() || times_.size() < 2)
-    throw InputError("trajectory",
-                     std::to_string(times_.size()) + " times, " +
-                         std::to_string(positions_.size()) + " positions",
+    throw InputError(names.times,
+                     std::to_string(times_.size() - names.skipped) + " times, " +
+                         std::to_string(positions_.size() - names.skipped) + " positions",
                      "needs at least two samples, as many times as positions");
+  const auto index = [&](std::size_t j) {
+    std::string text = "[";  // piece by piece: GCC 12 warns falsely on "lit" + std::string
+    text += std::to_string(j - names.skipped);
+    text += ']';
+    return text;
+  };
   for (std::size_t j = 0; j + 1 < times_.size(); ++j) {
     const double dt = times_[j + 1] - times_[j];
     if (!(dt > 0.0) || !std::isfinite(dt))
-      throw InputError("trajectory.t[" + std::to_string(j + 1) + "]", format_number(times_[j + 1]),
+      throw InputError(names.times + index(j + 1), format_number(times_[j + 1]),
                        "times must be finite and increase strictly");
-    const std::string field = "trajectory.pursuer[" + std::to_string(j + 1) + "]";
+    const std::string field = names.points + index(j + 1);
     for (const Vec2& x : {positions_[j], positions_[j + 1]})
       if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !game.arena.contains(x, game.epsilon))
         throw InputError(field, format_point(x), "must be a finite point inside the arena");
@@ -57,7 +64,7 @@ TrajectoryDriver::TrajectoryDriver(const Game& game, std::vector<double> times,
 
 bool TrajectoryDriver::command(const Game&, const GameState& state, std::span<const EvaderIntent>,
                                PursuerCommand& out) {
-  const double t = state.time;
+  const double t = state.time - start_;
   std::size_t j = 0;
   while (j + 1 < times_.size() && times_[j + 1] <= t) ++j;
   if (j + 1 >= times_.size()) return false;

@@ -27,38 +27,6 @@ void validate_order(const std::vector<int>& order, std::size_t evader_count,
   }
 }
 
-namespace {
-
-/// The game times of a timed leg that starts now, its start included, after checking it as
-/// the user's input: `legs[j].times` and `legs[j].waypoints` name what is wrong.
-std::vector<double> timed_leg_times(const Game& game, const GameState& state, const PursuerLeg& leg,
-                                    std::size_t j) {
-  const std::string name = "legs[" + std::to_string(j) + "]";
-  if (leg.times.size() != leg.waypoints.size())
-    throw InputError(name + ".t", std::to_string(leg.times.size()) + " times",
-                     "needs one time per waypoint (" + std::to_string(leg.waypoints.size()) + ")");
-  std::vector<double> times{state.time};
-  Vec2 from = state.pursuer;
-  for (std::size_t k = 0; k < leg.times.size(); ++k) {
-    const double previous = k == 0 ? 0.0 : leg.times[k - 1], dt = leg.times[k] - previous;
-    const std::string field = name + ".t[" + std::to_string(k) + "]";
-    if (!std::isfinite(leg.times[k]) || !(dt > 0.0))
-      throw InputError(field, format_number(leg.times[k]),
-                       "times must be finite, > 0 and increase strictly");
-    const double speed = (leg.waypoints[k] - from).norm() / dt;
-    if (!(speed <= game.pursuer_speed * (1.0 + 1e-9)))
-      throw InputError(name + ".waypoints[" + std::to_string(k) + "]",
-                       format_point(leg.waypoints[k]),
-                       "is reached at " + format_number(speed) +
-                           " m/s, above vP = " + format_number(game.pursuer_speed));
-    from = leg.waypoints[k];
-    times.push_back(state.time + leg.times[k]);
-  }
-  return times;
-}
-
-}  // namespace
-
 GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
                 const std::vector<int>& order) {
   return play_legs(scenario, {{waypoints, -1}}, order);
@@ -82,10 +50,18 @@ GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& le
   for (std::size_t j = 0; j < legs.size(); ++j) {
     const PursuerLeg& leg = legs[j];
     if (!leg.times.empty()) {
-      const std::vector<double> times = timed_leg_times(game, state, leg, j);
+      // The leg starts where the pursuer is, now: that sample is its own, not the user's.
+      const std::string name = "legs[" + std::to_string(j) + "]";
+      if (leg.times.size() != leg.waypoints.size())
+        throw InputError(
+            name + ".t", std::to_string(leg.times.size()) + " times",
+            "needs one time per waypoint (" + std::to_string(leg.waypoints.size()) + ")");
+      std::vector<double> times{0.0};
+      times.insert(times.end(), leg.times.begin(), leg.times.end());
       std::vector<Vec2> points{state.pursuer};
       points.insert(points.end(), leg.waypoints.begin(), leg.waypoints.end());
-      TrajectoryDriver trajectory_driver(game, times, std::move(points));
+      TrajectoryDriver trajectory_driver(game, std::move(times), std::move(points), state.time,
+                                         {name + ".t", name + ".waypoints", 1});
       simulator.run(state, trajectory_driver, recording);
     } else {
       WaypointDriver waypoint_driver(leg.waypoints);
@@ -125,6 +101,13 @@ GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& le
   report.escapes = escapes_of(state);
   report.final_state = state;
   return report;
+}
+
+std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs) {
+  std::vector<Vec2> out;
+  for (const PursuerLeg& leg : legs)
+    out.insert(out.end(), leg.waypoints.begin(), leg.waypoints.end());
+  return out;
 }
 
 GameReport replay(const Scenario& scenario, const Solution& solution) {
