@@ -61,6 +61,18 @@ struct Outcome {
 /// the free ones listed in `doomed_free` (those that can no longer be caught).
 Outcome outcome_of(const Game& game, const GameState& state, int doomed_free = 0);
 
+/// The game from a mid-game state on, as a scenario of its own: the planner's root when it
+/// replans while the pursuer moves (thesis §7.2). The game is Markov in the positions, so the
+/// rest of it is the scenario with the pursuer where it is, the free evaders only and the time
+/// limit less the time gone; captured and escaped evaders keep the outcome they have.
+struct Continuation {
+  Scenario scenario;
+  std::vector<int> evaders;  ///< the original index of each of its evaders
+};
+/// Needs a free evader and time left (asserted); positions must be in the arena and outside
+/// the safe house, as any scenario's.
+Continuation continuation(const Scenario& scenario, const GameState& state);
+
 /// One capture as reported: evader index, time, point and capture distance J.
 struct CaptureEvent {
   int evader;

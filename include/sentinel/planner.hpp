@@ -11,6 +11,7 @@
 // with three or more free evaders spawns, as docs/planner.md extends it.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -104,25 +105,32 @@ class StopCondition {
  public:
   static StopCondition nodes(std::size_t count);
   static StopCondition seconds(double budget);
+  /// Stops once `flag` is set (by another thread, or a progress callback): the closed loop
+  /// cancels a replan whose state is out of date. The flag must outlive the solve; the
+  /// iteration under way when it is set is finished first.
+  static StopCondition cancelled(const std::atomic<bool>& flag);
   /// Stops as soon as either condition holds.
   friend StopCondition operator||(const StopCondition& a, const StopCondition& b);
   /// The settings' limits (max_nodes, time_budget), composed with ||.
   static StopCondition from(const PlannerSettings& settings);
 
   bool reached(std::size_t nodes, double seconds) const;
+  /// Whether the cancel flag (if any) is set.
+  bool is_cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   /// The time limit in seconds (0: none).
   double seconds_limit() const { return max_seconds_; }
   /// Which limit was reached first, for the summary.
   std::string describe(std::size_t nodes, double seconds) const;
 
  private:
-  std::size_t max_nodes_ = 0;  // 0: none
-  double max_seconds_ = 0.0;   // 0: none
+  std::size_t max_nodes_ = 0;                  // 0: none
+  double max_seconds_ = 0.0;                   // 0: none
+  const std::atomic<bool>* cancel_ = nullptr;  // none
 };
 
 /// How a run ended (Ceres' Solver::Summary idea).
 struct PlannerSummary {
-  enum class Termination { node_limit, time_budget, game_over_at_start };
+  enum class Termination { node_limit, time_budget, cancelled, game_over_at_start };
   Termination termination = Termination::node_limit;
   std::string message;
   std::size_t nodes = 0;
@@ -192,6 +200,12 @@ class TreePlanner {
   /// the best value. May be called again to grow further: node counts and seconds are
   /// cumulative.
   PlannerSummary solve(const StopCondition& stop, const ProgressCallback& progress = {});
+  /// Warm start (thesis §7.2, replanning): after setup(), adds the straight flight through
+  /// `waypoints` from the root as a chain of tree nodes, so that the tree holds the previous
+  /// plan's path from the current state and its best value is at least that path's (re-steered
+  /// from here, then the one-by-one policy). Stops early at the node limit or when the game
+  /// ends on the way; returns the number of nodes added. Sets the tree up first if needed.
+  std::size_t warm_start(const std::vector<Vec2>& waypoints);
   /// Forgets the tree (setup() again before solving).
   void clear();
 
@@ -295,5 +309,12 @@ std::vector<int> root_policy_order(const TreePlanner& planner);
 Plan plan(const Scenario& scenario, const PlannerSettings& settings,
           const ProgressCallback& progress = {},
           const std::vector<std::size_t>& snapshot_nodes = {});
+
+/// Replanning from a mid-game state (thesis §7.2): `scenario` is the game from here on
+/// (continuation()); the tree is warm-started with `previous` (the waypoints of the plan being
+/// flown that are still ahead, TreePlanner::warm_start) and grows until the settings' limits
+/// or until `cancel` (when given) is set. Summary termination `cancelled` then.
+Plan replan(const Scenario& scenario, const PlannerSettings& settings,
+            const std::vector<Vec2>& previous, const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace sentinel

@@ -123,4 +123,19 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
   return result;
 }
 
+Plan replan(const Scenario& scenario, const PlannerSettings& settings,
+            const std::vector<Vec2>& previous, const std::atomic<bool>* cancel) {
+  settings.validate();
+  TreePlanner planner(scenario, settings);
+  planner.warm_start(previous);
+  StopCondition stop = StopCondition::from(settings);
+  if (cancel) stop = stop || StopCondition::cancelled(*cancel);
+  PlannerSummary summary = planner.solve(stop);
+  Plan result = make_plan(planner, scenario);
+  summary.best = result.report.value;
+  result.summary = summary;
+  result.progress = {{summary.nodes, summary.seconds, summary.best}};
+  return result;
+}
+
 }  // namespace sentinel

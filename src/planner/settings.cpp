@@ -1,4 +1,5 @@
 // Planner settings, stop conditions and summaries.
+#include <cassert>
 #include <cmath>
 #include <string>
 
@@ -54,8 +55,17 @@ StopCondition StopCondition::seconds(double budget) {
   return c;
 }
 
+StopCondition StopCondition::cancelled(const std::atomic<bool>& flag) {
+  StopCondition c;
+  c.cancel_ = &flag;
+  return c;
+}
+
 StopCondition operator||(const StopCondition& a, const StopCondition& b) {
   StopCondition c;
+  // (Two different flags cannot be composed: one condition watches one flag.)
+  assert(!(a.cancel_ && b.cancel_ && a.cancel_ != b.cancel_));
+  c.cancel_ = a.cancel_ ? a.cancel_ : b.cancel_;
   c.max_nodes_ = a.max_nodes_ == 0   ? b.max_nodes_
                  : b.max_nodes_ == 0 ? a.max_nodes_
                                      : std::min(a.max_nodes_, b.max_nodes_);
@@ -70,7 +80,8 @@ StopCondition StopCondition::from(const PlannerSettings& settings) {
 }
 
 bool StopCondition::reached(std::size_t nodes, double seconds) const {
-  return (max_nodes_ > 0 && nodes >= max_nodes_) || (max_seconds_ > 0.0 && seconds >= max_seconds_);
+  return (max_nodes_ > 0 && nodes >= max_nodes_) ||
+         (max_seconds_ > 0.0 && seconds >= max_seconds_) || is_cancelled();
 }
 
 std::string StopCondition::describe(std::size_t nodes, double seconds) const {
@@ -79,6 +90,7 @@ std::string StopCondition::describe(std::size_t nodes, double seconds) const {
            ")";
   if (max_seconds_ > 0.0 && seconds >= max_seconds_)
     return "time budget spent (" + format_number(max_seconds_) + " s)";
+  if (is_cancelled()) return "cancelled";
   return "running";
 }
 

@@ -199,6 +199,28 @@ void TreePlanner::setup() {
   }
 }
 
+std::size_t TreePlanner::warm_start(const std::vector<Vec2>& waypoints) {
+  if (nodes_.empty()) setup();
+  std::size_t added = 0;
+  int parent = 0;
+  for (const Vec2& w : waypoints) {
+    if (!room_for_node() || nodes_[parent].state.over()) break;
+    // The sample's own rules: inside the arena (a plan's waypoints are), and not a repeat of
+    // where the pursuer already is (an edge that goes nowhere adds nothing).
+    if ((w - nodes_[parent].state.pursuer).norm() <= game_.epsilon) continue;
+    Node node;
+    node.kind = EdgeKind::move;
+    node.target = w;
+    node.parent = node.first_parent = parent;
+    node.state = steer(nodes_[parent].state, node);
+    node.bound = upper_bound(node.state);
+    node.value = value_of(node.state);
+    parent = add_node(std::move(node));
+    ++added;
+  }
+  return added;
+}
+
 int TreePlanner::add_node(Node node) {
   const int id = static_cast<int>(nodes_.size());
   node.added = nodes_.size();
@@ -645,7 +667,8 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
         report(false);
     }
     summary.message = stop.describe(nodes_.size(), stopping_time());
-    summary.termination = stop.reached(nodes_.size(), 0.0)
+    summary.termination = stop.is_cancelled() ? PlannerSummary::Termination::cancelled
+                          : stop.reached(nodes_.size(), 0.0)
                               ? PlannerSummary::Termination::node_limit
                               : PlannerSummary::Termination::time_budget;
   }

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cassert>
 
 #include "sentinel/game_state.hpp"
 
@@ -14,6 +15,21 @@ GameState GameState::initial(const Scenario& scenario, const Game& game) {
     state.evaders.push_back(ev);
   }
   return state;
+}
+
+Continuation continuation(const Scenario& scenario, const GameState& state) {
+  assert(state.free_count() > 0 && state.time < scenario.simulation.time_limit);
+  Continuation out;
+  out.scenario = scenario;
+  out.scenario.pursuer.position = state.pursuer;
+  out.scenario.evaders.positions.clear();
+  for (std::size_t i = 0; i < state.evaders.size(); ++i) {
+    if (state.evaders[i].status != EvaderStatus::free) continue;
+    out.scenario.evaders.positions.push_back(state.evaders[i].position);
+    out.evaders.push_back(static_cast<int>(i));
+  }
+  out.scenario.simulation.time_limit = scenario.simulation.time_limit - state.time;
+  return out;
 }
 
 std::size_t GameState::free_count() const {
