@@ -37,8 +37,11 @@ target_precompile_headers(sentinel_optimal_control PRIVATE ${SENTINEL_COMMON_PCH
 
 # The closed loop's parts (docs/closed-loop.md): robots, motion capture, estimation, control.
 add_library(sentinel_closed_loop closed_loop/robot.cpp closed_loop/motion_capture.cpp
-  closed_loop/estimation.cpp closed_loop/polar_controller.cpp closed_loop/closed_loop.cpp)
-target_link_libraries(sentinel_closed_loop PUBLIC sentinel_core)
+  closed_loop/estimation.cpp closed_loop/polar_controller.cpp closed_loop/evader_policy.cpp
+  closed_loop/closed_loop.cpp closed_loop/closed_loop_json.cpp
+  closed_loop/closed_loop_settings_io.cpp)
+target_link_libraries(sentinel_closed_loop PUBLIC sentinel_core PRIVATE TBB::tbb yaml-cpp)
+target_include_directories(sentinel_closed_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(sentinel_closed_loop PRIVATE ${SENTINEL_COMMON_PCH})
 
 # Cases of a map or sweep spread over processes (MPI) and threads.
@@ -52,9 +55,9 @@ endif()
 add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp
   cli/batch_command.cpp cli/optimize_command.cpp
-  cli/compare_command.cpp)
+  cli/compare_command.cpp cli/run_command.cpp)
 target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot sentinel_distributed
-  sentinel_optimal_control CLI11::CLI11
+  sentinel_optimal_control sentinel_closed_loop CLI11::CLI11
   TBB::tbb)
 target_precompile_headers(sentinel PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
 target_compile_options(sentinel PRIVATE ${SENTINEL_GLUE_OPTIONS})

@@ -35,25 +35,11 @@ Scenario scenario_or_default(const std::string& path) {
   return path.empty() ? default_scenario() : load_scenario(path);
 }
 
-/// What `simulate --waypoints FILE` flies: the points, and from a Sentinel result its own
-/// scenario and capture order, so that a plan replays as it was made.
-struct WaypointFile {
-  std::vector<nlohmann::json> points;  ///< checked against the arena once the scenario is known
-  /// A result's "legs" (waypoints, maybe timed, then a chase), when it has them: then they
-  /// are flown.
-  struct Leg {
-    std::vector<nlohmann::json> points;
-    nlohmann::json chase;
-    std::vector<double> times;
-  };
-  std::vector<Leg> legs;
-  std::optional<Scenario> scenario;
-  std::vector<int> order;
-};
+}  // namespace
 
-WaypointFile read_waypoint_file(const std::string& path) {
-  const std::string source = "--waypoints " + path;
-  nlohmann::json j = parse_json_text(read_file_text(path, "--waypoints"), source);
+WaypointFile read_waypoint_file(const std::string& path, const std::string& flag) {
+  const std::string source = flag + " " + path;
+  nlohmann::json j = parse_json_text(read_file_text(path, flag), source);
   WaypointFile file;
   if (j.is_object()) {
     check_json_format(j, source);
@@ -106,7 +92,7 @@ WaypointFile read_waypoint_file(const std::string& path) {
 }
 
 std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena,
-                                    const std::string& name = "waypoints") {
+                                    const std::string& name) {
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string field = name + "[" + std::to_string(i) + "]";
@@ -121,6 +107,8 @@ std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, c
   }
   return out;
 }
+
+namespace {
 
 std::vector<int> parse_order(const std::string& text) {
   const std::vector<std::size_t> items =
@@ -218,7 +206,7 @@ void add_simulate(CLI::App& app) {
          if (override_scenario && path.empty())
            throw InputError("--scenario-override", "given",
                             "needs a SCENARIO argument to fly the waypoints on");
-         const WaypointFile file = read_waypoint_file(waypoints_path);
+         const WaypointFile file = read_waypoint_file(waypoints_path, "--waypoints");
          Scenario sc;
          std::string used;
          if (!path.empty()) {
@@ -239,7 +227,7 @@ void add_simulate(CLI::App& app) {
            sc = default_scenario();
            used = "built-in";
          }
-         const std::vector<Vec2> waypoints = checked_waypoints(file.points, sc.arena);
+         const std::vector<Vec2> waypoints = checked_waypoints(file.points, sc.arena, "waypoints");
          std::vector<int> order = file.order;
          if (order_given) {
            order = parse_order(order_text);
@@ -372,6 +360,7 @@ void register_commands(CLI::App& app) {
   register_batch_commands(app);
   register_optimize_command(app);
   register_compare_command(app);
+  register_run_command(app);
 }
 
 std::string outcome_text(const Outcome& o) {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -42,6 +43,29 @@ std::string read_file_text(const std::string& path, const std::string& flag);
 /// Parses JSON; InputError naming `source` with the line, column and reason when it is not.
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
+/// What `simulate --waypoints FILE` (and `run --plan FILE`) flies: the points, and from a Sentinel
+/// result its own scenario and capture order, so that a plan replays as it was made.
+struct WaypointFile {
+  std::vector<nlohmann::json> points;  ///< checked against the arena once the scenario is known
+  /// A result's "legs" (waypoints, maybe timed, then a chase), when it has them: then they
+  /// are flown.
+  struct Leg {
+    std::vector<nlohmann::json> points;
+    nlohmann::json chase;
+    std::vector<double> times;
+  };
+  std::vector<Leg> legs;
+  std::optional<Scenario> scenario;
+  std::vector<int> order;
+};
+
+/// Reads the file that `flag` names: a JSON list of points, or a Sentinel result.
+WaypointFile read_waypoint_file(const std::string& path, const std::string& flag);
+/// The points as waypoints, each checked to be a finite point inside the arena (a hair outside
+/// is rounding in a written plan); InputError naming `name`[k] otherwise.
+std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena,
+                                    const std::string& name);
+
 }  // namespace sentinel::cli
 
 namespace sentinel::cli {
@@ -59,6 +83,8 @@ void register_batch_commands(CLI::App& app);
 void register_optimize_command(CLI::App& app);
 /// `sentinel compare` (cli/compare_command.cpp).
 void register_compare_command(CLI::App& app);
+/// `sentinel run` (cli/run_command.cpp).
+void register_run_command(CLI::App& app);
 /// Registers a subcommand's runner; `run_selected` calls it when `app` was parsed.
 void add_command(CLI::App* app, std::function<int()> run);
 }  // namespace sentinel::cli

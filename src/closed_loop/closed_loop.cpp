@@ -1,12 +1,19 @@
 // run_closed_loop(): the loop of thesis Fig. 6.2 in simulation (docs/closed-loop.md "The loop").
 #include "sentinel/closed_loop.hpp"
 
+#include <cassert>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <set>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/format.hpp"
+#include "sentinel/planner.hpp"
 
 namespace sentinel {
 
@@ -39,6 +46,42 @@ void ClosedLoopSettings::validate(const Scenario& scenario) const {
   fast_enough(evader_robot, "closed_loop.evader_robot", scenario.evaders.speed, "evaders.speed");
   // Both robots' laws must be in the stability range (the faster one binds arrival_radius).
   gains(std::max(scenario.pursuer.speed, scenario.evaders.speed)).validate("closed_loop");
+  // The robots touch before a smaller capture radius is reached (thesis §6.3: with 0.35 m
+  // Creates, 0.5 m was the smallest it could fly).
+  const double contact = 0.5 * (pursuer_robot.diameter + evader_robot.diameter);
+  if (!(scenario.pursuer.capture_radius >= contact))
+    throw InputError("pursuer.capture_radius", format_number(scenario.pursuer.capture_radius),
+                     "must be >= " + format_number(contact) +
+                         " m for the closed loop: the robots (closed_loop.*_robot.diameter) "
+                         "touch at that distance, before a capture");
+  replan.validate("closed_loop.replan", control_rate);
+  std::set<int> assigned;
+  for (const EvaderPolicyAssignment& a : evader_policies) {
+    if (a.evader < 0 || static_cast<std::size_t>(a.evader) >= scenario.evader_count())
+      throw InputError(a.field, std::to_string(a.evader) + "=" + a.policy.text(),
+                       "the evader index must be 0 to " +
+                           std::to_string(scenario.evader_count() - 1) + " (the scenario's)");
+    if (!assigned.insert(a.evader).second)
+      throw InputError(a.field, std::to_string(a.evader) + "=" + a.policy.text(),
+                       "evader " + std::to_string(a.evader) + " is given a policy twice");
+    a.policy.validate(scenario, a.field);
+  }
+}
+
+void ReplanSettings::validate(const std::string& prefix, double control_rate) const {
+  if (!(std::isfinite(rate) && rate >= 0.0 && rate <= control_rate))
+    throw InputError(prefix + ".rate", format_number(rate),
+                     "must be a number of replans per second >= 0 (0: open loop) and <= the "
+                     "control rate " +
+                         format_number(control_rate));
+  if (rate == 0.0) return;
+  if (!(std::isfinite(budget) && budget > 0.0 && budget <= 1.0 / rate))
+    throw InputError(prefix + ".budget", format_number(budget),
+                     "must be a number of seconds > 0 and <= the replan period 1/rate = " +
+                         format_number(1.0 / rate) + " s");
+  if (nodes < 2 || nodes > 10000000)
+    throw InputError(prefix + ".nodes", std::to_string(nodes),
+                     "must be a node count >= 2 and <= 10000000");
 }
 
 namespace {
@@ -76,25 +119,35 @@ std::pair<double, double> closest_approach(const Vec2& a0, const Vec2& a1, const
 
 enum class Status { free, captured, escaped };
 
-/// What the guidance of both sides makes of a measured pair. The evader model needs
-/// |e − p| > r; noise or latency can put the measured pair within r while the true one is
-/// not (yet) a capture, and then there is no dominance region: the evader flees straight away
-/// from where it sees the pursuer, and the pursuer makes for where it sees the evader.
-struct MeasuredIntent {
-  Vec2 evader_goal, pursuer_goal;
-  bool escaping = false;
-};
-MeasuredIntent measured_intent(const Game& game, const Vec2& p, const Vec2& e) {
-  const Vec2 away = e - p;
-  if (away.norm() > game.capture_radius + game.epsilon) {
-    const EvaderIntent intent = evader_intent(game, p, e);
-    return {intent.target, intent.target, intent.escaping};
-  }
-  const Vec2 direction = away.norm() > 0.0 ? Vec2(away.normalized()) : Vec2(-1.0, 0.0);
-  return {e + game.arena.scale() * direction, e, false};
+/// Independent seeds for the loop's random streams, from its one seed (SplitMix64's mixer).
+std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+/// The waypoints of `steps` still ahead from `step`: the plan being flown, for a replan's warm
+/// start (up to its first chase, which the tree's own chase edges stand for).
+std::vector<Vec2> waypoints_ahead(const std::vector<PursuerStep>& steps, std::size_t step) {
+  std::vector<Vec2> ahead;
+  for (std::size_t j = step; j < steps.size() && !steps[j].chase; ++j)
+    ahead.push_back(steps[j].point);
+  return ahead;
 }
 
 }  // namespace
+
+Scenario default_robot_scenario() {
+  Scenario sc = default_scenario();
+  sc.pursuer.position = {4.0, 2.5};
+  sc.pursuer.speed = 0.15;
+  sc.pursuer.capture_radius = 0.5;
+  sc.evaders.speed = 0.1;
+  sc.evaders.positions = {{0.0, 1.5}, {0.0, 4.0}};
+  sc.simulation.time_step = automatic_time_step(sc);
+  return sc;
+}
 
 ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
                                  const ClosedLoopSettings& settings) {
@@ -121,10 +174,15 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
     const Vec2 to = goal - robot.pose.position;
     if (to.norm() > 0.0) robot.pose.heading = std::atan2(to.y(), to.x());
   };
+  std::vector<std::unique_ptr<EvaderPolicy>> policies(n);
+  for (std::size_t i = 0; i < n; ++i) policies[i] = EvaderPolicySpec{}.make(0, 0.0);
+  for (const EvaderPolicyAssignment& a : settings.evader_policies)
+    policies[a.evader] =
+        a.policy.make(stream_seed(settings.seed, 1 + static_cast<std::uint64_t>(a.evader)),
+                      settings.arrival_radius);
   for (std::size_t i = 0; i < n; ++i)
     face(robots[1 + i],
-         measured_intent(game, scenario.pursuer.position, scenario.evaders.positions[i])
-             .evader_goal);
+         policies[i]->goal(game, 0.0, scenario.pursuer.position, scenario.evaders.positions[i]));
   if (!steps.empty())
     face(robots[0], steps.front().chase
                         ? measured_intent(game, scenario.pursuer.position,
@@ -166,6 +224,89 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
     result.series.push_back(std::move(s));
   };
 
+  // The state as the estimators see it, and a replan from it (nothing when some player has
+  // not been seen yet, or no evader is left).
+  const bool replanning = settings.replan.rate > 0.0;
+  double next_replan = replanning ? 1.0 / settings.replan.rate : 0.0;
+  std::optional<std::vector<PursuerStep>> pending;
+  double pending_at = 0.0;
+  const auto inside = [&](const Vec2& x) {
+    return Vec2(std::clamp(x.x(), 0.0, game.arena.width),
+                std::clamp(x.y(), 0.0, game.arena.height));
+  };
+  const auto replan_from =
+      [&](double t) -> std::optional<std::pair<ReplanRecord, std::vector<PursuerStep>>> {
+    for (std::size_t r = 0; r <= n; ++r)
+      if (!filters[r].started() && (r == 0 || status[r - 1] == Status::free)) return std::nullopt;
+    // The plan takes over `budget` from now: it is made for the state predicted for then.
+    // Each evader goes on at its estimated velocity; the pursuer flies on along its current
+    // goals at full speed (the last of them a chase's x*, as the guidance would).
+    const double then = t + settings.replan.budget;
+    GameState now;
+    now.time = then;
+    Vec2 pursuer = filters[0].position(t);
+    double travel = scenario.pursuer.speed * settings.replan.budget;
+    for (std::size_t j = step; j < steps.size() && travel > 0.0; ++j) {
+      Vec2 goal = steps[j].point;
+      if (steps[j].chase) {
+        const auto e = static_cast<std::size_t>(steps[j].evader);
+        if (status[e] != Status::free) continue;
+        goal = measured_intent(game, pursuer, filters[1 + e].position(t)).pursuer_goal;
+      }
+      const Vec2 to = goal - pursuer;
+      const double leg = to.norm();
+      if (leg > 0.0) pursuer += std::min(travel, leg) / leg * to;
+      travel -= leg;
+      if (steps[j].chase) break;
+    }
+    now.pursuer = inside(pursuer);
+    for (std::size_t i = 0; i < n; ++i) {
+      EvaderState ev;
+      ev.status = status[i] == Status::captured  ? EvaderStatus::captured
+                  : status[i] == Status::escaped ? EvaderStatus::escaped
+                                                 : EvaderStatus::free;
+      ev.position = robots[1 + i].pose.position;
+      if (ev.status == EvaderStatus::free) {
+        ev.position = inside(filters[1 + i].position(then));
+        // An estimate inside the safe house: that evader is as good as home.
+        if (game.in_safe_house(ev.position, game.epsilon)) ev.status = EvaderStatus::escaped;
+      }
+      now.evaders.push_back(ev);
+    }
+    if (now.free_count() == 0 || then >= game.time_limit) return std::nullopt;
+    const Continuation rest = continuation(scenario, now);
+    PlannerSettings planner;
+    planner.max_nodes = settings.replan.nodes;
+    planner.time_budget = settings.replan.budget;
+    planner.seed = stream_seed(settings.seed, 1000 + result.replans.size());
+    planner.threads = 1;  // trials run side by side (run_trials), one per core
+    const auto started = std::chrono::steady_clock::now();
+    Plan fresh;
+    try {
+      (void)validate(rest.scenario);
+      fresh = replan(rest.scenario, planner, waypoints_ahead(steps, step));
+    } catch (const InputError&) {
+      return std::nullopt;  // (an estimate no scenario allows: fly on with the plan in hand)
+    }
+    ReplanRecord entry;
+    entry.time = t;
+    entry.applied = t + settings.replan.budget;
+    entry.nodes = fresh.summary.nodes;
+    entry.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    entry.cut_short = fresh.summary.termination == PlannerSummary::Termination::time_budget;
+    entry.value = fresh.report.value;
+    entry.evaders = rest.evaders;
+    entry.waypoints = fresh.waypoints;
+    std::vector<PursuerStep> next;
+    for (const Vec2& w : fresh.waypoints) next.push_back({false, w, -1, false});
+    for (int j : fresh.report.order) {
+      entry.order.push_back(rest.evaders[j]);
+      next.push_back({true, Vec2::Zero(), rest.evaders[j], false});
+    }
+    return std::pair{std::move(entry), std::move(next)};
+  };
+
   std::size_t frame = 0;
   record(0.0, false);
   for (std::size_t tick = 0;; ++tick) {
@@ -188,6 +329,22 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
           filters[r].start(f.time, measured[r].position);
         else
           filters[r].update(f.time, measured[r].position);
+      }
+    }
+
+    // Replanning (thesis §7.2), from the estimated state: its plan takes over `budget` later
+    // (a plan due now takes over before the next replan starts, which warm-starts from it).
+    if (pending && t + 1e-12 >= pending_at) {
+      steps = std::move(*pending);
+      pending.reset();
+      step = 0;
+    }
+    if (replanning && t + 1e-12 >= next_replan) {
+      while (next_replan <= t + 1e-12) next_replan += 1.0 / settings.replan.rate;
+      if (auto made = replan_from(t)) {
+        result.replans.push_back(std::move(made->first));
+        pending = std::move(made->second);
+        pending_at = result.replans.back().applied;
       }
     }
 
@@ -224,9 +381,9 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (status[i] != Status::free || !seen[0] || !seen[1 + i]) continue;
-      const MeasuredIntent intent =
-          measured_intent(game, measured[0].position, measured[1 + i].position);
-      evader_control[i].set_goal(intent.evader_goal, measured[1 + i]);
+      evader_control[i].set_goal(
+          policies[i]->goal(game, t, measured[0].position, measured[1 + i].position),
+          measured[1 + i]);
       commands[1 + i] = evader_control[i].command(measured[1 + i]);
     }
     const bool turning = commands[0].stationary_turn;
@@ -271,6 +428,50 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
   for (const CaptureEvent& c : result.captures)
     result.achieved.distance = std::min(result.achieved.distance, c.distance);
   return result;
+}
+
+Outcome outcome_percentile(std::vector<Outcome> outcomes, double p) {
+  assert(!outcomes.empty() && p > 0.0 && p <= 100.0);
+  std::sort(outcomes.begin(), outcomes.end(),
+            [](const Outcome& a, const Outcome& b) { return b.better_than(a); });
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(outcomes.size())));
+  return outcomes[std::clamp<std::size_t>(rank, 1, outcomes.size()) - 1];
+}
+
+TrialsSummary run_trials(const Scenario& scenario, const Solution& plan,
+                         const ClosedLoopSettings& settings, std::size_t count,
+                         std::size_t threads) {
+  if (count < 1 || count > 1000000)
+    throw InputError("--trials", std::to_string(count),
+                     "must be a number of runs >= 1 and <= 1000000");
+  (void)validate(scenario);
+  settings.validate(scenario);
+  std::vector<ClosedLoopResult> runs(count);
+  tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+      ClosedLoopSettings trial = settings;
+      trial.seed = settings.seed + k;
+      runs[k] = run_closed_loop(scenario, plan, trial);
+      runs[k].series.clear();  // (only the outcome is kept: a long run's series is large)
+      runs[k].series.shrink_to_fit();
+    });
+  });
+  TrialsSummary summary;
+  std::size_t escaped = 0, replans = 0;
+  for (const ClosedLoopResult& r : runs) {
+    summary.outcomes.push_back(r.achieved);
+    if (r.achieved.escapes > 0) ++escaped;
+    replans += r.replans.size();
+    for (const ReplanRecord& record : r.replans) summary.replans_cut_short += record.cut_short;
+  }
+  summary.median = outcome_percentile(summary.outcomes, 50.0);
+  summary.p5 = outcome_percentile(summary.outcomes, 5.0);
+  summary.p95 = outcome_percentile(summary.outcomes, 95.0);
+  summary.escape_rate = static_cast<double>(escaped) / static_cast<double>(count);
+  summary.mean_replans = static_cast<double>(replans) / static_cast<double>(count);
+  return summary;
 }
 
 }  // namespace sentinel

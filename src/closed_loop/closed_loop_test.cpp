@@ -7,6 +7,7 @@
 
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
 
 namespace sentinel {
@@ -141,6 +142,73 @@ TEST(ClosedLoop, BadSettingsNameTheField) {
   s = {};
   s.kalman.measurement_noise = 0.0;
   EXPECT_EQ(field_of(s), "closed_loop.kalman.measurement_noise");
+}
+
+TEST(ClosedLoopSettingsFile, TheScenarioFilesSectionSetsEveryField) {
+  const std::string text = R"(
+arena: {width: 5, height: 5}
+pursuer: {position: [4, 2.5], speed: 0.15, capture_radius: 0.5}
+evaders: {speed: 0.1, positions: [[0, 1.5], [0, 4]]}
+closed_loop:
+  control_rate: 40
+  motion_capture: {rate: 120, position_noise: 0.001, heading_noise: 0.01, latency: 0.02, dropout: 0.1}
+  kalman: {process_noise: 0.2, measurement_noise: 0.02}
+  pursuer_robot: {diameter: 0.3, max_speed: 0.4, max_turn_rate: 1.5, max_acceleration: 0.8, max_turn_acceleration: 5}
+  evader_robot: {max_speed: 0.3}
+  k_alpha: 2.5
+  k_beta: -0.4
+  arrival_radius: 0.07
+  replan: {rate: 1, budget: 0.25, nodes: 80}
+  evader_policies: ["1=straight", "0=noisy:0.2:1"]
+)";
+  const ClosedLoopSettings s = read_closed_loop_settings(text, "test");
+  EXPECT_EQ(s.control_rate, 40.0);
+  EXPECT_EQ(s.motion_capture.rate, 120.0);
+  EXPECT_EQ(s.motion_capture.position_noise, 0.001);
+  EXPECT_EQ(s.motion_capture.heading_noise, 0.01);
+  EXPECT_EQ(s.motion_capture.latency, 0.02);
+  EXPECT_EQ(s.motion_capture.dropout, 0.1);
+  EXPECT_EQ(s.kalman.process_noise, 0.2);
+  EXPECT_EQ(s.kalman.measurement_noise, 0.02);
+  EXPECT_EQ(s.pursuer_robot.diameter, 0.3);
+  EXPECT_EQ(s.pursuer_robot.max_speed, 0.4);
+  EXPECT_EQ(s.pursuer_robot.max_turn_rate, 1.5);
+  EXPECT_EQ(s.pursuer_robot.max_acceleration, 0.8);
+  EXPECT_EQ(s.pursuer_robot.max_turn_acceleration, 5.0);
+  EXPECT_EQ(s.evader_robot.max_speed, 0.3);
+  EXPECT_EQ(s.evader_robot.diameter, RobotLimits{}.diameter);  // left out: the default
+  EXPECT_EQ(s.k_alpha, 2.5);
+  EXPECT_EQ(s.k_beta, -0.4);
+  EXPECT_EQ(s.arrival_radius, 0.07);
+  EXPECT_EQ(s.replan.rate, 1.0);
+  EXPECT_EQ(s.replan.budget, 0.25);
+  EXPECT_EQ(s.replan.nodes, 80u);
+  ASSERT_EQ(s.evader_policies.size(), 2u);
+  EXPECT_EQ(s.evader_policies[0].evader, 1);
+  EXPECT_EQ(s.evader_policies[0].policy.kind, EvaderPolicySpec::Kind::straight);
+  EXPECT_EQ(s.evader_policies[1].policy.text(), "noisy:0.2:1");
+  EXPECT_EQ(s.evader_policies[1].field, "closed_loop.evader_policies[1]");
+  s.validate(parse_scenario(text, "test"));  // and the scenario reader takes the section
+}
+
+TEST(ClosedLoopSettingsFile, UnknownKeysAndBadValuesAreNamed) {
+  const auto field_of = [](const std::string& section) {
+    try {
+      (void)read_closed_loop_settings("closed_loop:\n" + section, "test");
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  EXPECT_EQ(field_of("  control_rte: 50\n"), "closed_loop.control_rte");
+  EXPECT_EQ(field_of("  replan: {rate: 1, nodez: 3}\n"), "closed_loop.replan.nodez");
+  EXPECT_EQ(field_of("  replan: {nodes: 2.5}\n"), "closed_loop.replan.nodes");
+  EXPECT_EQ(field_of("  motion_capture: {rate: fast}\n"), "closed_loop.motion_capture.rate");
+  EXPECT_EQ(field_of("  pursuer_robot: {max_speed: [1]}\n"), "closed_loop.pursuer_robot.max_speed");
+  EXPECT_EQ(field_of("  evader_policies: [\"0=zigzag\"]\n"), "closed_loop.evader_policies[0]");
+  EXPECT_EQ(field_of("  evader_policies: 0=straight\n"), "closed_loop.evader_policies");
+  EXPECT_EQ(field_of("  k_alpha: 3\n"), "none");
+  EXPECT_EQ(read_closed_loop_settings("arena: {width: 5}", "t").control_rate, 50.0);
 }
 
 }  // namespace

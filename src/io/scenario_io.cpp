@@ -22,7 +22,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   const YAML::Node root = parse_yaml(text, source);
   if (!root.IsMap())
     throw InputError::plain(source, "must be a mapping with arena, pursuer and evaders");
-  check_keys(root, "", {"arena", "safe_house", "pursuer", "evaders", "simulation"});
+  // "closed_loop" is read by `sentinel run` (read_closed_loop_settings, docs/closed-loop.md).
+  check_keys(root, "", {"arena", "safe_house", "pursuer", "evaders", "simulation", "closed_loop"});
 
   Scenario sc;
   const YAML::Node arena = require_map(root, "arena", "arena");

@@ -1,0 +1,186 @@
+// A closed-loop run as JSON, kind "run" (docs/json.md "Closed-loop runs").
+#include <cmath>
+
+#include "sentinel/closed_loop.hpp"
+#include "sentinel/io.hpp"
+
+namespace sentinel {
+namespace {
+
+nlohmann::json point(const Vec2& x) {
+  return nlohmann::json::array({x.x(), x.y()});
+}
+
+nlohmann::json outcome_json(const Outcome& outcome) {
+  nlohmann::json j = {{"escapes", outcome.escapes}};
+  j["distance"] = std::isfinite(outcome.distance) ? nlohmann::json(outcome.distance) : nullptr;
+  return j;
+}
+
+nlohmann::json points(const std::vector<Vec2>& xs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Vec2& x : xs) out.push_back(point(x));
+  return out;
+}
+
+nlohmann::json settings_json(const ClosedLoopSettings& s) {
+  const auto robot = [](const RobotLimits& r) {
+    return nlohmann::json{{"diameter", r.diameter},
+                          {"max_speed", r.max_speed},
+                          {"max_turn_rate", r.max_turn_rate},
+                          {"max_acceleration", r.max_acceleration},
+                          {"max_turn_acceleration", r.max_turn_acceleration}};
+  };
+  nlohmann::json policies = nlohmann::json::array();
+  for (const EvaderPolicyAssignment& a : s.evader_policies)
+    policies.push_back(std::to_string(a.evader) + "=" + a.policy.text());
+  return {
+      {"control_rate", s.control_rate},
+      {"motion_capture",
+       {{"rate", s.motion_capture.rate},
+        {"position_noise", s.motion_capture.position_noise},
+        {"heading_noise", s.motion_capture.heading_noise},
+        {"latency", s.motion_capture.latency},
+        {"dropout", s.motion_capture.dropout}}},
+      {"kalman",
+       {{"process_noise", s.kalman.process_noise},
+        {"measurement_noise", s.kalman.measurement_noise}}},
+      {"pursuer_robot", robot(s.pursuer_robot)},
+      {"evader_robot", robot(s.evader_robot)},
+      {"k_alpha", s.k_alpha},
+      {"k_beta", s.k_beta},
+      {"arrival_radius", s.arrival_radius},
+      {"replan", {{"rate", s.replan.rate}, {"budget", s.replan.budget}, {"nodes", s.replan.nodes}}},
+      {"evader_policies", policies},
+      {"seed", s.seed}};
+}
+
+}  // namespace
+
+nlohmann::json trials_to_json(const TrialsSummary& trials) {
+  nlohmann::json outcomes = nlohmann::json::array();
+  for (const Outcome& o : trials.outcomes) outcomes.push_back(outcome_json(o));
+  return {{"count", trials.outcomes.size()},
+          {"median", outcome_json(trials.median)},
+          {"p5", outcome_json(trials.p5)},
+          {"p95", outcome_json(trials.p95)},
+          {"escape_rate", trials.escape_rate},
+          {"mean_replans", trials.mean_replans},
+          {"replans_cut_short", trials.replans_cut_short},
+          {"outcomes", outcomes}};
+}
+
+nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
+                           const ClosedLoopSettings& settings, const ClosedLoopResult& result,
+                           const TrialsSummary* trials) {
+  // The plan's fields (method, legs, waypoints) and its model replay under "planned"; the
+  // flown game at the top level, in the fields every result has, so that each figure kind
+  // and the viewer draw what was flown.
+  nlohmann::json j = solution_to_json(scenario, {plan.method, plan.legs, result.planned}, "run");
+  nlohmann::json planned;
+  // ("order" stays at the top level too: `sentinel simulate --waypoints` replays the plan
+  // from this file with it.)
+  planned["order"] = j["order"];
+  for (const char* key : {"value", "exact", "captures", "escape_events", "trajectory"}) {
+    planned[key] = std::move(j[key]);
+    j.erase(key);
+  }
+  j["planned"] = std::move(planned);
+  j["exact"] = nullptr;  // (the flown game's order was the plan's, not chosen by V)
+  j["value"] = outcome_json(result.achieved);
+  nlohmann::json captures = nlohmann::json::array();
+  for (const CaptureEvent& c : result.captures)
+    captures.push_back({{"evader", c.evader},
+                        {"time", c.time},
+                        {"point", point(c.point)},
+                        {"distance", c.distance},
+                        {"knife_edge", false}});
+  j["captures"] = captures;
+  const std::size_t n = scenario.evader_count();
+  nlohmann::json escapes = nlohmann::json::array();
+  const ClosedLoopSample* last = result.series.empty() ? nullptr : &result.series.back();
+  for (int i : result.escapes) {
+    const Vec2 at = last ? last->evaders[i].position : scenario.evaders.positions[i];
+    const bool home = (at - scenario.safe_house.center).norm() <=
+                      scenario.safe_house.radius + 1e-6 * scenario.arena.scale();
+    escapes.push_back({{"evader", i},
+                       {"time", result.seconds},
+                       {"point", point(at)},
+                       {"reason", home ? "safe_house" : "time_limit"}});
+  }
+  j["escape_events"] = escapes;
+  // Side by side, per evader: what the plan promised and what the loop achieved.
+  nlohmann::json comparison = nlohmann::json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto capture_json = [&](const std::vector<CaptureEvent>& events) {
+      for (const CaptureEvent& c : events)
+        if (c.evader == static_cast<int>(i))
+          return nlohmann::json{{"distance", c.distance}, {"time", c.time}};
+      return nlohmann::json(nullptr);
+    };
+    comparison.push_back({{"evader", i},
+                          {"planned", capture_json(result.planned.captures)},
+                          {"achieved", capture_json(result.captures)}});
+  }
+  j["comparison"] = comparison;
+
+  // The series: true and estimated states at every control instant. "trajectory" holds the
+  // true positions in the shape every result has.
+  nlohmann::json t = nlohmann::json::array(), pursuer = nlohmann::json::array();
+  std::vector<nlohmann::json> evader_paths(n, nlohmann::json::array());
+  nlohmann::json p_heading = nlohmann::json::array(), p_speed = nlohmann::json::array(),
+                 p_estimate = nlohmann::json::array(), p_speed_estimate = nlohmann::json::array(),
+                 turning = nlohmann::json::array();
+  std::vector<nlohmann::json> e_heading(n, nlohmann::json::array()),
+      e_estimate(n, nlohmann::json::array()), e_speed_estimate(n, nlohmann::json::array());
+  for (const ClosedLoopSample& s : result.series) {
+    t.push_back(s.time);
+    pursuer.push_back(point(s.pursuer.position));
+    p_heading.push_back(s.pursuer.heading);
+    p_speed.push_back(s.pursuer_speed);
+    p_estimate.push_back(point(s.pursuer_estimate));
+    p_speed_estimate.push_back(s.pursuer_speed_estimate);
+    turning.push_back(s.stationary_turn);
+    for (std::size_t i = 0; i < n; ++i) {
+      evader_paths[i].push_back(point(s.evaders[i].position));
+      e_heading[i].push_back(s.evaders[i].heading);
+      e_estimate[i].push_back(point(s.evader_estimates[i]));
+      e_speed_estimate[i].push_back(s.evader_speed_estimates[i]);
+    }
+  }
+  nlohmann::json evaders = nlohmann::json::array(), evader_series = nlohmann::json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    evaders.push_back(evader_paths[i]);
+    evader_series.push_back({{"heading", e_heading[i]},
+                             {"estimate", e_estimate[i]},
+                             {"speed_estimate", e_speed_estimate[i]}});
+  }
+  j["trajectory"] = {{"t", t}, {"pursuer", pursuer}, {"evaders", evaders}};
+  j["series"] = {{"t", t},
+                 {"pursuer",
+                  {{"heading", p_heading},
+                   {"speed", p_speed},
+                   {"estimate", p_estimate},
+                   {"speed_estimate", p_speed_estimate},
+                   {"stationary_turn", turning}}},
+                 {"evaders", evader_series}};
+  nlohmann::json replans = nlohmann::json::array();
+  for (const ReplanRecord& r : result.replans)
+    replans.push_back({{"time", r.time},
+                       {"applied", r.applied},
+                       {"nodes", r.nodes},
+                       {"seconds", r.seconds},
+                       {"cut_short", r.cut_short},
+                       {"value", outcome_json(r.value)},
+                       {"evaders", r.evaders},
+                       {"waypoints", points(r.waypoints)},
+                       {"order", r.order}});
+  j["replans"] = replans;
+  j["stationary_turns"] = result.stationary_turns;
+  j["seconds"] = result.seconds;
+  j["closed_loop"] = settings_json(settings);
+  if (trials) j["trials"] = trials_to_json(*trials);
+  return j;
+}
+
+}  // namespace sentinel

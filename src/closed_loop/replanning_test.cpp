@@ -1,0 +1,176 @@
+// Replanning while the pursuer moves (thesis §7.2), against evaders that do not play as the
+// planner assumes: over 50 seeded runs per deviating policy, replanning's median achieved
+// distance is at least the open-loop plan's and its escape rate at most open loop's. The
+// numbers are printed (docs/closed-loop.md "Replanning" quotes them).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "sentinel/closed_loop.hpp"
+#include "sentinel/error.hpp"
+#include "sentinel/planner.hpp"
+
+namespace sentinel {
+namespace {
+
+Solution robot_plan(const Scenario& sc) {
+  PlannerSettings s;
+  s.max_nodes = 200;
+  s.seed = 3;
+  return plan(sc, s).solution();
+}
+
+struct PolicyCase {
+  const char* name;
+  const char* policy;  ///< evader 0's; evader 1 plays Isaacs
+  /// The open-loop plan loses this evader and replanning must not (a plan that is never
+  /// replaced would pass the other checks).
+  bool open_loop_escapes = false;
+};
+
+class ReplanningAgainst : public testing::TestWithParam<PolicyCase> {};
+
+TEST_P(ReplanningAgainst, DoesAtLeastAsWellAsTheOpenLoopPlan) {
+  const Scenario sc = default_robot_scenario();
+  const Solution p = robot_plan(sc);
+  ClosedLoopSettings open;  // a Create's limits, Vicon-class noise
+  const auto [evader, policy] = parse_evader_policy(std::string("0=") + GetParam().policy, "test");
+  open.evader_policies.push_back({evader, policy, "test"});
+  ClosedLoopSettings replanning = open;
+  replanning.replan.rate = 0.5;
+  // A budget that the 50-node trees (0.12 s at most in a Release build) never use up: the
+  // runs are then reproducible from their seeds.
+  replanning.replan.budget = 1.0;
+  replanning.replan.nodes = 50;
+  // (The sanitizer build flies a quarter of the runs: it looks for memory errors, not medians.)
+  const std::size_t runs = 52 / SENTINEL_TEST_SCALE;
+  const TrialsSummary a = run_trials(sc, p, open, runs, 1);
+  const TrialsSummary b = run_trials(sc, p, replanning, runs, 1);
+  std::printf("%-10s open loop: median %.4f m, p5 %.4f, p95 %.4f, escape rate %.3f\n",
+              GetParam().name, a.median.distance, a.p5.distance, a.p95.distance, a.escape_rate);
+  std::printf(
+      "%-10s replanning: median %.4f m, p5 %.4f, p95 %.4f, escape rate %.3f (%.1f "
+      "replans per run)\n",
+      GetParam().name, b.median.distance, b.p5.distance, b.p95.distance, b.escape_rate,
+      b.mean_replans);
+  EXPECT_FALSE(a.median.better_than(b.median));
+  EXPECT_LE(b.escape_rate, a.escape_rate);
+  EXPECT_GT(b.mean_replans, 5.0);
+  if (GetParam().open_loop_escapes) {
+    EXPECT_EQ(a.escape_rate, 1.0);
+    EXPECT_EQ(b.escape_rate, 0.0);
+  }
+  if (SENTINEL_TEST_SCALE == 1) EXPECT_EQ(b.replans_cut_short, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPolicy, ReplanningAgainst,
+                         testing::Values(PolicyCase{"isaacs", "isaacs"},
+                                         PolicyCase{"straight", "straight"},
+                                         PolicyCase{"noisy", "noisy:0.5:0.5"},
+                                         PolicyCase{"scripted", "scripted:1,0.5;2.5,0.5", true}),
+                         [](const testing::TestParamInfo<PolicyCase>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(Replanning, ItsPlansStartFromTheEstimatedStateAndTakeOverABudgetLater) {
+  const Scenario sc = default_robot_scenario();
+  const Solution p = robot_plan(sc);
+  ClosedLoopSettings s;
+  s.replan.rate = 0.5;
+  s.replan.budget = 0.4;
+  s.replan.nodes = 40;
+  const ClosedLoopResult r = run_closed_loop(sc, p, s);
+  ASSERT_GE(r.replans.size(), 5u);
+  double previous = 0.0;
+  for (const ReplanRecord& record : r.replans) {
+    EXPECT_NEAR(record.applied - record.time, 0.4, 1e-12);
+    EXPECT_GE(record.time - previous, 2.0 - 1e-9);  // one per period (2 s at 0.5 Hz)
+    previous = record.time;
+    EXPECT_LE(record.nodes, 40u);
+    // It plans for the evaders still free when it starts, and chases them in its order.
+    for (int i : record.evaders) {
+      bool captured_before = false;
+      for (const CaptureEvent& c : r.captures)
+        captured_before |= c.evader == i && c.time <= record.time;
+      EXPECT_FALSE(captured_before) << record.time;
+    }
+    EXPECT_EQ(record.order.size(), record.evaders.size());
+  }
+  // Same seed, same run.
+  const ClosedLoopResult again = run_closed_loop(sc, p, s);
+  ASSERT_EQ(again.captures.size(), r.captures.size());
+  for (std::size_t k = 0; k < r.captures.size(); ++k)
+    EXPECT_EQ(again.captures[k].distance, r.captures[k].distance);
+}
+
+TEST(Replanning, BadSettingsNameTheField) {
+  const Scenario sc = default_robot_scenario();
+  const Solution p = robot_plan(sc);
+  const auto field_of = [&](const ClosedLoopSettings& s) {
+    try {
+      (void)run_closed_loop(sc, p, s);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("none");
+  };
+  ClosedLoopSettings s;
+  s.replan.rate = 1.0;
+  s.replan.budget = 1.5;  // longer than the 1 s period
+  EXPECT_EQ(field_of(s), "closed_loop.replan.budget");
+  s.replan.budget = 1.0;
+  EXPECT_EQ(field_of(s), "none");
+  s.replan.nodes = 1;
+  EXPECT_EQ(field_of(s), "closed_loop.replan.nodes");
+  s = {};
+  s.replan.rate = -1.0;
+  EXPECT_EQ(field_of(s), "closed_loop.replan.rate");
+  s = {};
+  s.evader_policies.push_back({2, {}, "closed_loop.evader_policies[0]"});  // two evaders only
+  EXPECT_EQ(field_of(s), "closed_loop.evader_policies[0]");
+  s = {};
+  s.evader_policies.push_back({0, {}, "a"});
+  s.evader_policies.push_back({0, {}, "b"});
+  EXPECT_EQ(field_of(s), "b");
+  s = {};
+  Scenario small = sc;
+  small.pursuer.capture_radius = 0.3;  // the 0.35 m robots touch first
+  try {
+    (void)run_closed_loop(small, p, s);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "pursuer.capture_radius");
+  }
+}
+
+TEST(Trials, PercentilesAreNearestRankWorstFirst) {
+  std::vector<Outcome> outcomes;
+  for (int k = 1; k <= 20; ++k) outcomes.push_back({0, 0.1 * k});
+  outcomes.push_back({1, 9.0});                             // an escape ranks below every capture
+  EXPECT_EQ(outcome_percentile(outcomes, 4.0).escapes, 1);  // rank ceil(0.84) = 1
+  EXPECT_DOUBLE_EQ(outcome_percentile(outcomes, 5.0).distance, 0.1);   // rank ceil(1.05) = 2
+  EXPECT_DOUBLE_EQ(outcome_percentile(outcomes, 10.0).distance, 0.2);  // rank ceil(2.1) = 3
+  EXPECT_DOUBLE_EQ(outcome_percentile(outcomes, 50.0).distance, 1.0);  // rank 11
+  EXPECT_DOUBLE_EQ(outcome_percentile(outcomes, 100.0).distance, 2.0);
+}
+
+TEST(Trials, TheSummaryDoesNotDependOnTheThreads) {
+  const Scenario sc = default_robot_scenario();
+  const Solution p = robot_plan(sc);
+  ClosedLoopSettings s;
+  s.motion_capture.position_noise = 0.01;
+  s.seed = 11;
+  const TrialsSummary one = run_trials(sc, p, s, 6, 1);
+  const TrialsSummary two = run_trials(sc, p, s, 6, 2);
+  ASSERT_EQ(one.outcomes.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(one.outcomes[k], two.outcomes[k]);
+    ClosedLoopSettings single = s;
+    single.seed = s.seed + k;
+    EXPECT_EQ(one.outcomes[k], run_closed_loop(sc, p, single).achieved) << k;
+  }
+  EXPECT_NE(one.outcomes[0], one.outcomes[1]);  // the noise differs from seed to seed
+}
+
+}  // namespace
+}  // namespace sentinel
