@@ -60,7 +60,9 @@ TEST_P(ReplanningAgainst, DoesAtLeastAsWellAsTheOpenLoopPlan) {
     EXPECT_EQ(a.escape_rate, 1.0);
     EXPECT_EQ(b.escape_rate, 0.0);
   }
-  if (SENTINEL_TEST_SCALE == 1) EXPECT_EQ(b.replans_cut_short, 0u);
+  if (SENTINEL_TEST_SCALE == 1) {
+    EXPECT_EQ(b.replans_cut_short, 0u);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryPolicy, ReplanningAgainst,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 #include "plot/figures.hpp"
 #include "plot/painter.hpp"
@@ -166,7 +167,7 @@ class ConvergenceFigure : public Figure {
       throw InputError("panel", std::to_string(panel), "a convergence figure has panels 0 and 1");
     FigureContent content;
     content.legend = legend();
-    content.curves.push_back({"P", pursuer_colour(), {}});
+    content.curves.push_back({"P", pursuer_colour(), {}, {}});
     return content;
   }
 
@@ -227,7 +228,19 @@ class ConvergenceFigure : public Figure {
   Style style_;
 };
 
-/// Every player's speed and distance travelled against time, from the sampled trajectory.
+/// A closed-loop run's extra curves on the timeseries charts, thin so that the true curves
+/// stay in front and drawn over them so that they stay visible: the Kalman filter's speed
+/// estimate (what thesis Fig. 6.5 plots) in short dashes, and the distance the plan's own
+/// model promised in long ones. One stroke for every player: the colour says whose it is.
+const LineStyle kEstimateLine{0.6, {2, 1.5}};
+const LineStyle kPlannedLine{0.6, {6, 2}};
+/// The shading of the pursuer's stationary turns (thesis eq. 6.9): its speed drops to zero
+/// there by design, not by a fault of the controller.
+const Rgb kTurnBand{0.86, 0.9, 0.97};
+
+/// Every player's speed and distance travelled against time, from the sampled trajectory;
+/// for a closed-loop run (thesis Fig. 6.5) also the Kalman filter's speed estimate, the
+/// pursuer's stationary turns and the planned distance travelled.
 class TimeseriesFigure : public Figure {
  public:
   TimeseriesFigure(const nlohmann::json& result, const FigureOptions& options) {
@@ -251,6 +264,10 @@ class TimeseriesFigure : public Figure {
                      [](const Mark& a, const Mark& b) { return a.time < b.time; });
     players_.push_back(plan.trajectory.pursuer);
     for (const auto& path : plan.trajectory.evaders) players_.push_back(path);
+    series_ = read_series(root, evaders);
+    if (std::optional<PlanView> planned = read_planned(root, counts))
+      planned_ = std::move(planned->trajectory);
+    if (series_) turns_ = series_->stationary_turns();
     summary_ = scenario_summary(result);
     // A side given alone keeps the natural 900 × 720 shape.
     std::tie(width_, height_) = settle_size(options, true, 900, fixed_aspect(900.0 / 720.0));
@@ -264,14 +281,20 @@ class TimeseriesFigure : public Figure {
     const Panels panels = layout_panels(page);
     for (int panel = 0; panel < 2; ++panel) {
       const ChartFrame& frame = panels.frames[panel];
+      // Under the grid, so that the grid still reads across a turn.
+      for (const auto& [from, to] : turns_) draw_band(cr, frame, from, to);
       draw_chart_axes(cr, frame, "time (s)", panel == 0 ? "speed (m/s)" : "distance travelled (m)",
                       panel == 0 ? "speed" : "distance travelled", style_);
       for (const Mark& mark : marks_) draw_marker_line(cr, frame, mark.time, mark.colour, style_);
-      const std::vector<Series>& series = panel == 0 ? panels.speeds : panels.distances;
-      // Evaders first so that the pursuer stays on top; where evaders' curves coincide, the
-      // gaps of the later ones' dashes show the earlier ones beneath.
-      for (std::size_t i = 1; i < series.size(); ++i) draw_series(cr, frame, series[i], style_);
-      draw_series(cr, frame, series[0], style_);
+      const std::vector<Curve>& curves = panels.curves[panel];
+      // Per group (the true curves, then a run's thin extras over them): evaders first so that
+      // the pursuer stays on top; where evaders' curves coincide, the gaps of the later ones'
+      // dashes show the earlier ones beneath.
+      const std::size_t players = players_.size();
+      for (std::size_t group = 0; group < curves.size(); group += players) {
+        for (std::size_t i = 1; i < players; ++i) draw_curve(cr, frame, curves[group + i]);
+        draw_curve(cr, frame, curves[group]);
+      }
       // Labels last, so that no curve covers them.
       for (const PlacedLabel& label : mark_labels(cr, frame))
         draw_text(cr, label.x, label.baseline, label.text, label.size, Anchor::left, label.colour,
@@ -293,7 +316,8 @@ class TimeseriesFigure : public Figure {
     content.legend = legend();
     const Panels panels = layout_panels(chart_page(measure.get(), width_, content.legend, style_));
     content.labels = mark_labels(measure.get(), panels.frames[panel]);
-    for (std::size_t i = 0; i < players_.size(); ++i) content.curves.push_back(curve(i));
+    content.curves = panels.curves[panel];
+    content.spans = turns_;
     return content;
   }
 
@@ -307,34 +331,79 @@ class TimeseriesFigure : public Figure {
 
   struct Panels {
     ChartFrame frames[2];  // speed above, distance below
-    std::vector<Series> speeds, distances;
+    /// Each panel's curves in legend order: the true ones, one per player (the pursuer first),
+    /// then a run's extras (speed: the Kalman estimates; distance: the planned distances).
+    std::vector<Curve> curves[2];
   };
 
   /// Player i's stroke (0 the pursuer): the evaders share one speed, so their curves often
   /// coincide; a colour and a dash pattern of its own keeps each one recognisable.
   static Curve curve(std::size_t player) {
-    if (player == 0) return {"P", pursuer_colour(), {1.2, {}}};
+    if (player == 0) return {"P", pursuer_colour(), {1.2, {}}, {}};
     const std::size_t evader = player - 1;
-    return {evader_name(evader), evader_colour(evader), {1.0, evader_dash(evader)}};
+    return {evader_name(evader), evader_colour(evader), {1.0, evader_dash(evader)}, {}};
+  }
+  /// A run's extra curve of player i: its colour, the extra's stroke, named "P <what>".
+  static Curve extra_curve(std::size_t player, const std::string& what, const LineStyle& line) {
+    const Curve own = curve(player);
+    return {own.name + " " + what, own.colour, line, {}};
+  }
+
+  void draw_curve(cairo_t* cr, const ChartFrame& frame, const Curve& curve) const {
+    draw_series(cr, frame, {curve.points, curve.colour, curve.line}, style_);
+  }
+
+  void draw_band(cairo_t* cr, const ChartFrame& frame, double from, double to) const {
+    const double x0 = std::max(frame.to_image(from, 0).x(), frame.left);
+    const double x1 = std::min(frame.to_image(to, 0).x(), frame.left + frame.width);
+    if (!(x1 > x0)) return;
+    cairo_save(cr);
+    set_colour(cr, kTurnBand);
+    cairo_rectangle(cr, x0, frame.top, x1 - x0, frame.height);
+    cairo_fill(cr);
+    cairo_restore(cr);
   }
 
   Panels layout_panels(const ChartPage& page) const {
     Panels panels;
     double top_speed = 0, top_distance = 0;
+    std::vector<Curve>& speeds = panels.curves[0];
+    std::vector<Curve>& distances = panels.curves[1];
     for (std::size_t i = 0; i < players_.size(); ++i) {
-      const Curve stroke = curve(i);
-      panels.speeds.push_back(speed_series(players_[i], stroke));
-      panels.distances.push_back(distance_series(players_[i], stroke));
-      for (const Vec2& p : panels.speeds.back().points) top_speed = std::max(top_speed, p.y());
-      top_distance = std::max(top_distance, panels.distances.back().points.back().y());
+      speeds.push_back(speed_curve(t_, players_[i], curve(i)));
+      distances.push_back(distance_curve(t_, players_[i], curve(i)));
     }
+    if (series_)
+      for (std::size_t i = 0; i < players_.size(); ++i) {
+        const PlayerSeriesView& player = i == 0 ? series_->pursuer : series_->evaders[i - 1];
+        Curve estimate = extra_curve(i, "Kalman estimate", kEstimateLine);
+        for (std::size_t k = 0; k < series_->t.size(); ++k)
+          estimate.points.push_back({series_->t[k], player.speed_estimate[k]});
+        speeds.push_back(std::move(estimate));
+      }
+    if (planned_)
+      for (std::size_t i = 0; i < players_.size(); ++i)
+        distances.push_back(distance_curve(planned_->t,
+                                           i == 0 ? planned_->pursuer : planned_->evaders[i - 1],
+                                           extra_curve(i, "planned", kPlannedLine)));
+    for (const Curve& c : speeds)
+      for (const Vec2& p : c.points) top_speed = std::max(top_speed, p.y());
+    for (const Curve& c : distances) top_distance = std::max(top_distance, c.points.back().y());
     const ChartMargins m = chart_margins(style_);
     const double panels_top = page.margin + page.title_height;
     const double panel_height = (height_ - panels_top - page.legend_space - page.margin) / 2;
-    double t_low = t_.front(), t_high = t_.back();
+    // A run's series and plan share the flight's clock but need not end with it.
+    double t_first = t_.front(), t_last = t_.back();
+    for (const std::vector<double>* t :
+         {series_ ? &series_->t : nullptr, planned_ ? &planned_->t : nullptr})
+      if (t) {
+        t_first = std::min(t_first, t->front());
+        t_last = std::max(t_last, t->back());
+      }
+    double t_low = t_first, t_high = t_last;
     if (!(t_high > t_low)) t_high = t_low + 1;
     nice_range(t_low, t_high);
-    t_low = std::max(t_low, std::min(0.0, t_.front()));
+    t_low = std::max(t_low, std::min(0.0, t_first));
     for (int panel = 0; panel < 2; ++panel) {
       ChartFrame& frame = panels.frames[panel];
       frame.left = m.left;
@@ -379,40 +448,59 @@ class TimeseriesFigure : public Figure {
     return placed;
   }
 
-  /// Speed over each sampling interval as a step line. Intervals shorter than a nanosecond
-  /// (the simulator ends a step at a capture, so some are empty or nearly so) are skipped:
-  /// their finite differences are dominated by rounding.
-  Series speed_series(const std::vector<Vec2>& path, const Curve& stroke) const {
-    Series series{{}, stroke.colour, stroke.line};
-    const double shortest = 1e-9 * std::max(1.0, std::abs(t_.back()));
-    for (std::size_t i = 1; i < t_.size(); ++i) {
-      const double dt = t_[i] - t_[i - 1];
+  /// Speed over each sampling interval of `t` as a step line. Intervals shorter than a
+  /// nanosecond (the simulator ends a step at a capture, so some are empty or nearly so) are
+  /// skipped: their finite differences are dominated by rounding.
+  static Curve speed_curve(const std::vector<double>& t, const std::vector<Vec2>& path,
+                           Curve stroke) {
+    const double shortest = 1e-9 * std::max(1.0, std::abs(t.back()));
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const double dt = t[i] - t[i - 1];
       if (dt <= shortest) continue;
       const double speed = (path[i] - path[i - 1]).norm() / dt;
-      series.points.push_back({t_[i - 1], speed});
-      series.points.push_back({t_[i], speed});
+      stroke.points.push_back({t[i - 1], speed});
+      stroke.points.push_back({t[i], speed});
     }
-    return series;
+    return stroke;
   }
 
-  Series distance_series(const std::vector<Vec2>& path, const Curve& stroke) const {
-    Series series{{}, stroke.colour, stroke.line};
+  static Curve distance_curve(const std::vector<double>& t, const std::vector<Vec2>& path,
+                              Curve stroke) {
     double travelled = 0;
-    series.points.push_back({t_[0], 0});
-    for (std::size_t i = 1; i < t_.size(); ++i) {
+    stroke.points.push_back({t[0], 0});
+    for (std::size_t i = 1; i < t.size(); ++i) {
       travelled += (path[i] - path[i - 1]).norm();
-      series.points.push_back({t_[i], travelled});
+      stroke.points.push_back({t[i], travelled});
     }
-    return series;
+    return stroke;
   }
 
   std::vector<LegendEntry> legend() const {
     std::vector<LegendEntry> entries;
+    // With a run's extras beside them, the plain curves need saying what they are.
+    const std::string whose = series_ && planned_ ? " (true, flown)"
+                              : series_           ? " (true)"
+                              : planned_          ? " (flown)"
+                                                  : "";
     for (std::size_t i = 0; i < players_.size(); ++i) {
       const Curve stroke = curve(i);
       entries.emplace_back(LegendEntry::Symbol::line, stroke.colour,
-                           i == 0 ? "pursuer P" : "evader " + stroke.name, stroke.line);
+                           (i == 0 ? "pursuer P" : "evader " + stroke.name) + whose, stroke.line);
     }
+    if (series_)
+      for (std::size_t i = 0; i < players_.size(); ++i) {
+        const Curve stroke = extra_curve(i, "Kalman estimate", kEstimateLine);
+        entries.emplace_back(LegendEntry::Symbol::line, stroke.colour, stroke.name + " (speed)",
+                             stroke.line);
+      }
+    if (planned_)
+      for (std::size_t i = 0; i < players_.size(); ++i) {
+        const Curve stroke = extra_curve(i, "planned", kPlannedLine);
+        entries.emplace_back(LegendEntry::Symbol::line, stroke.colour,
+                             stroke.name + " (model, distance)", stroke.line);
+      }
+    if (!turns_.empty())
+      entries.emplace_back(LegendEntry::Symbol::patch, kTurnBand, "P turning on the spot");
     const auto has = [&](Rgb colour) {
       return std::any_of(marks_.begin(), marks_.end(), [&](const Mark& m) {
         return m.colour.r == colour.r && m.colour.g == colour.g && m.colour.b == colour.b;
@@ -426,8 +514,11 @@ class TimeseriesFigure : public Figure {
   }
 
   std::vector<double> t_;
-  std::vector<std::vector<Vec2>> players_;  // the pursuer, then the evaders
-  std::vector<Mark> marks_;                 // by time
+  std::vector<std::vector<Vec2>> players_;        // the pursuer, then the evaders
+  std::vector<Mark> marks_;                       // by time
+  std::optional<RunSeriesView> series_;           // a closed-loop run's controller view
+  std::optional<TrajectoryView> planned_;         // a closed-loop run's plan, replayed by its model
+  std::vector<std::pair<double, double>> turns_;  // the pursuer's stationary turns
   std::string summary_;
   Style style_;
 };

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <tuple>
+#include <utility>
 
 #include "plot/figures.hpp"
 #include "plot/plot_test_support.hpp"
@@ -611,6 +613,269 @@ TEST(FigureTimeseries, EveryEvaderHasItsOwnColourAndDash) {
       EXPECT_FALSE(same_colour(many[i].colour, many[j].colour) &&
                    many[i].line.dash == many[j].line.dash)
           << many[i].name << " and " << many[j].name << " look alike";
+}
+
+// ---- closed-loop runs ("kind": "run"): thesis Fig. 6.5 (speed, with the Kalman estimate)
+// and Figs. 6.4/6.6 (the flown paths thick over the planned ones, thin).
+
+using plot_test::RunFixture;
+
+const nlohmann::json& run_for(std::size_t evaders) {
+  static std::map<std::size_t, nlohmann::json> cache;
+  auto it = cache.find(evaders);
+  if (it == cache.end()) it = cache.emplace(evaders, plot_test::run_result(evaders)).first;
+  return it->second;
+}
+
+/// The curve named `name`, or nullptr.
+const plot::Curve* curve_named(const plot::FigureContent& content, const std::string& name) {
+  const auto it = std::find_if(content.curves.begin(), content.curves.end(),
+                               [&](const plot::Curve& c) { return c.name == name; });
+  return it == content.curves.end() ? nullptr : &*it;
+}
+
+/// The legend entry whose label contains `text`, or nullptr.
+const plot::LegendEntry* entry_saying(const plot::FigureContent& content, const std::string& text) {
+  const auto it = std::find_if(
+      content.legend.begin(), content.legend.end(),
+      [&](const plot::LegendEntry& e) { return e.label.find(text) != std::string::npos; });
+  return it == content.legend.end() ? nullptr : &*it;
+}
+
+Vec2 point_of(const nlohmann::json& xy) {
+  return {xy[0].get<double>(), xy[1].get<double>()};
+}
+
+bool same_colour(const plot::Rgb& a, const plot::Rgb& b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+
+TEST(FigureRun, EveryKindThatDrawsARunIsAWellFormedFile) {
+  TempDir dir;
+  for (FigureKind kind : {FigureKind::plan, FigureKind::timeseries, FigureKind::comparison})
+    for (const char* extension : {"svg", "png", "pdf"}) {
+      const std::string path = dir.file(std::string(figure_kind_name(kind)) + "." + extension);
+      render_figure(run_for(3), path, options_for(kind, 3));
+      const std::string bytes = plot_test::read_file(path);
+      ASSERT_GT(bytes.size(), 1000u) << path;
+      if (std::string(extension) == "svg") {
+        EXPECT_EQ(plot_test::xml_error(bytes), "") << path;
+      }
+    }
+}
+
+TEST(FigureRun, TimeseriesDrawsTheKalmanSpeedEstimateDashedInEachPlayersColour) {
+  const nlohmann::json& run = run_for(2);
+  const plot::FigureContent speed =
+      figure_of(run, kind_options(FigureKind::timeseries))->content(0);
+  const std::vector<double> t = run["series"]["t"];
+  ASSERT_GT(t.size(), RunFixture::kTurnLast + 2);
+  const plot::Curve* truth = curve_named(speed, "P");
+  const plot::Curve* estimate = curve_named(speed, "P Kalman estimate");
+  ASSERT_NE(truth, nullptr);
+  ASSERT_NE(estimate, nullptr);
+  // Every sample of the estimate, in order: the curve is the series, not a recomputation.
+  ASSERT_EQ(estimate->points.size(), t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(estimate->points[i].x(), t[i]);
+    EXPECT_DOUBLE_EQ(estimate->points[i].y(), RunFixture::pursuer_speed_estimate(t[i])) << i;
+  }
+  EXPECT_TRUE(same_colour(estimate->colour, truth->colour));
+  EXPECT_FALSE(estimate->line.dash.empty());
+  EXPECT_LT(estimate->line.width, truth->line.width) << "the true speed stays in front";
+  // The true speed is still the trajectory's, as for any result.
+  EXPECT_TRUE(truth->line.dash.empty());
+  EXPECT_FALSE(truth->points.empty());
+  for (std::size_t e = 0; e < 2; ++e) {
+    const plot::Curve* evader = curve_named(speed, plot::evader_name(e) + " Kalman estimate");
+    ASSERT_NE(evader, nullptr) << e;
+    EXPECT_TRUE(same_colour(evader->colour, plot::evader_colour(e))) << e;
+    for (const Vec2& p : evader->points) EXPECT_EQ(p.y(), RunFixture::kEvaderSpeedEstimate);
+  }
+  // The legend tells the true curves from the estimates, with the strokes drawn.
+  for (const plot::Curve& curve : speed.curves) {
+    const auto entry =
+        std::find_if(speed.legend.begin(), speed.legend.end(), [&](const plot::LegendEntry& e) {
+          return e.label.find(curve.name) != std::string::npos && e.line == curve.line &&
+                 same_colour(e.colour, curve.colour);
+        });
+    EXPECT_NE(entry, speed.legend.end()) << curve.name << " has no legend entry of its stroke";
+  }
+  ASSERT_NE(entry_saying(speed, "pursuer P (true"), nullptr);
+  ASSERT_NE(entry_saying(speed, "P Kalman estimate"), nullptr);
+  // The estimate is not drawn into the distance panel.
+  EXPECT_EQ(curve_named(figure_of(run, kind_options(FigureKind::timeseries))->content(1),
+                        "P Kalman estimate"),
+            nullptr);
+}
+
+TEST(FigureRun, TimeseriesShadesThePursuersStationaryTurns) {
+  const nlohmann::json& run = run_for(2);
+  const auto figure = figure_of(run, kind_options(FigureKind::timeseries));
+  const std::vector<double> t = run["series"]["t"];
+  const std::vector<std::pair<double, double>> turn{
+      {t[RunFixture::kTurnFirst], t[RunFixture::kTurnLast + 1]}};
+  for (std::size_t panel : {0, 1}) EXPECT_EQ(figure->content(panel).spans, turn) << panel;
+  const plot::LegendEntry* entry = entry_saying(figure->content(0), "turning on the spot");
+  ASSERT_NE(entry, nullptr);
+  EXPECT_EQ(entry->symbol, plot::LegendEntry::Symbol::patch);
+
+  // A turn running to the last sample ends there; none flagged, none shaded.
+  nlohmann::json to_the_end = run;
+  nlohmann::json& flags = to_the_end["series"]["pursuer"]["stationary_turn"];
+  for (auto& flag : flags) flag = false;
+  flags.back() = true;
+  EXPECT_EQ(figure_of(to_the_end, kind_options(FigureKind::timeseries))->content(0).spans,
+            (std::vector<std::pair<double, double>>{{t.back(), t.back()}}));
+  flags.back() = false;
+  const plot::FigureContent none =
+      figure_of(to_the_end, kind_options(FigureKind::timeseries))->content(0);
+  EXPECT_TRUE(none.spans.empty());
+  EXPECT_EQ(entry_saying(none, "turning on the spot"), nullptr);
+}
+
+TEST(FigureRun, TimeseriesDrawsThePlannedDistanceBesideTheFlownOne) {
+  const nlohmann::json& run = run_for(2);
+  const plot::FigureContent distance =
+      figure_of(run, kind_options(FigureKind::timeseries))->content(1);
+  const plot::Curve* flown = curve_named(distance, "P");
+  const plot::Curve* planned = curve_named(distance, "P planned");
+  ASSERT_NE(flown, nullptr);
+  ASSERT_NE(planned, nullptr);
+  // The fixture's plan flies straight from the start to the end: one leg.
+  const Vec2 start = point_of(run["trajectory"]["pursuer"].front());
+  const Vec2 end = point_of(run["trajectory"]["pursuer"].back());
+  ASSERT_EQ(planned->points.size(), 2u);
+  EXPECT_DOUBLE_EQ(planned->points.back().y(), (end - start).norm());
+  EXPECT_EQ(planned->points.back().x(), run["trajectory"]["t"].back().get<double>());
+  EXPECT_GT(flown->points.back().y(), planned->points.back().y() + 1e-6)
+      << "the fixture's flight is no straight line";
+  EXPECT_TRUE(same_colour(planned->colour, flown->colour));
+  EXPECT_FALSE(planned->line.dash.empty());
+  EXPECT_LT(planned->line.width, flown->line.width);
+  ASSERT_NE(entry_saying(distance, "P planned (model"), nullptr);
+  EXPECT_TRUE(entry_saying(distance, "P planned (model")->line == planned->line);
+  ASSERT_NE(entry_saying(distance, "pursuer P (true, flown)"), nullptr);
+  EXPECT_EQ(
+      curve_named(figure_of(run, kind_options(FigureKind::timeseries))->content(0), "P planned"),
+      nullptr);
+}
+
+TEST(FigureRun, ResultsWithoutSeriesOrPlanDrawNoExtras) {
+  const auto has_extra = [](const plot::FigureContent& content, const std::string& what) {
+    return std::any_of(
+               content.curves.begin(), content.curves.end(),
+               [&](const plot::Curve& c) { return c.name.find(what) != std::string::npos; }) ||
+           std::any_of(
+               content.legend.begin(), content.legend.end(),
+               [&](const plot::LegendEntry& e) { return e.label.find(what) != std::string::npos; });
+  };
+  for (std::size_t panel : {0, 1}) {
+    const plot::FigureContent plain =
+        figure_of(result_for(2), kind_options(FigureKind::timeseries))->content(panel);
+    EXPECT_EQ(plain.curves.size(), 3u);
+    for (const char* what : {"Kalman", "planned", "true", "flown", "turning"})
+      EXPECT_FALSE(has_extra(plain, what)) << what << " in panel " << panel;
+    EXPECT_TRUE(plain.spans.empty());
+    EXPECT_EQ(plain.legend.front().label, "pursuer P");
+  }
+  // Each extra follows its own field: a run without "series" keeps its plan, and vice versa.
+  nlohmann::json no_series = run_for(2);
+  no_series.erase("series");
+  const auto without_series = figure_of(no_series, kind_options(FigureKind::timeseries));
+  EXPECT_FALSE(has_extra(without_series->content(0), "Kalman"));
+  EXPECT_TRUE(without_series->content(0).spans.empty());
+  EXPECT_TRUE(has_extra(without_series->content(1), "P planned"));
+  nlohmann::json no_plan = run_for(2);
+  no_plan.erase("planned");
+  const auto without_plan = figure_of(no_plan, kind_options(FigureKind::timeseries));
+  EXPECT_TRUE(has_extra(without_plan->content(0), "Kalman"));
+  EXPECT_FALSE(has_extra(without_plan->content(1), "planned"));
+  EXPECT_FALSE(has_extra(figure_of(no_plan, {})->content(0), "planned"));
+}
+
+TEST(FigurePlan, ARunDrawsThePlannedPathsThinAndDashedUnderTheFlownOnes) {
+  const nlohmann::json& run = run_for(2);
+  const plot::FigureContent content = figure_of(run, {})->content(0);
+  // Drawing order: the plan's three paths first (beneath), then the flown ones.
+  std::vector<std::string> names;
+  for (const plot::Curve& c : content.curves) names.push_back(c.name);
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"E0 planned", "E1 planned", "P planned", "E0", "E1", "P"}));
+  ASSERT_EQ(content.curves.size(), 6u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const plot::Curve& planned = content.curves[i];
+    const plot::Curve& flown = content.curves[i + 3];
+    EXPECT_TRUE(same_colour(planned.colour, flown.colour)) << planned.name;
+    EXPECT_FALSE(planned.line.dash.empty()) << planned.name;
+    EXPECT_TRUE(flown.line.dash.empty()) << flown.name;
+    EXPECT_LT(planned.line.width, flown.line.width) << planned.name;
+  }
+  // The planned paths are the plan's ("planned.trajectory"), not the flight's.
+  const nlohmann::json& plan = run["planned"]["trajectory"]["pursuer"];
+  ASSERT_EQ(content.curves[2].points.size(), plan.size());
+  EXPECT_EQ(content.curves[2].points.back(), point_of(plan.back()));
+  EXPECT_EQ(content.curves[5].points.size(), run["trajectory"]["t"].size());
+  const plot::LegendEntry* flown = entry_saying(content, "flown");
+  const plot::LegendEntry* planned = entry_saying(content, "planned (model)");
+  ASSERT_NE(flown, nullptr);
+  ASSERT_NE(planned, nullptr);
+  EXPECT_TRUE(planned->line == content.curves[0].line);
+  EXPECT_TRUE(flown->line == content.curves[3].line);
+
+  // A plan (no "planned") draws its own paths only, with no such legend entries.
+  const plot::FigureContent plain = figure_of(result_for(2), {})->content(0);
+  EXPECT_EQ(plain.curves.size(), 3u);
+  EXPECT_EQ(entry_saying(plain, "planned"), nullptr);
+  EXPECT_EQ(entry_saying(plain, "flown"), nullptr);
+}
+
+TEST(FigureErrors, MalformedRunSeriesAndPlansAreNamed) {
+  TempDir dir;
+  const std::string svg = dir.file("figure.svg");
+  const auto broken = [](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json run = run_for(2);
+    edit(run);
+    return run;
+  };
+  const std::vector<std::pair<std::string, nlohmann::json>> cases = {
+      {"series.pursuer.speed_estimate",
+       broken([](nlohmann::json& r) { r["series"]["pursuer"]["speed_estimate"].erase(0); })},
+      {"series.pursuer.speed_estimate",
+       broken([](nlohmann::json& r) { r["series"]["pursuer"].erase("speed_estimate"); })},
+      {"series.pursuer.speed_estimate[3]",
+       broken([](nlohmann::json& r) { r["series"]["pursuer"]["speed_estimate"][3] = "fast"; })},
+      {"series.pursuer.stationary_turn[1]",
+       broken([](nlohmann::json& r) { r["series"]["pursuer"]["stationary_turn"][1] = 1; })},
+      {"series.pursuer.heading",
+       broken([](nlohmann::json& r) { r["series"]["pursuer"]["heading"].push_back(0.0); })},
+      {"series.evaders[1].estimate",
+       broken([](nlohmann::json& r) { r["series"]["evaders"][1].erase("estimate"); })},
+      {"series.evaders[0].estimate[2]",
+       broken([](nlohmann::json& r) { r["series"]["evaders"][0]["estimate"][2] = {1.0}; })},
+      {"series.evaders", broken([](nlohmann::json& r) { r["series"]["evaders"].erase(1); })},
+      {"series.t[2]", broken([](nlohmann::json& r) { r["series"]["t"][2] = -1.0; })},
+      {"series.t", broken([](nlohmann::json& r) { r["series"].erase("t"); })},
+      {"planned.trajectory.pursuer",
+       broken([](nlohmann::json& r) { r["planned"]["trajectory"]["pursuer"].erase(0); })},
+      {"planned.trajectory.evaders",
+       broken([](nlohmann::json& r) { r["planned"]["trajectory"]["evaders"].erase(0); })},
+      {"planned.captures", broken([](nlohmann::json& r) { r["planned"].erase("captures"); })},
+  };
+  for (const auto& [field, run] : cases) {
+    SCOPED_TRACE(field);
+    expect_input_error(dir, field,
+                       [&] { render_figure(run, svg, kind_options(FigureKind::timeseries)); });
+    // The plan figure draws "planned" only; the viewer checks both.
+    if (field.rfind("planned", 0) == 0)
+      expect_input_error(dir, field, [&] { render_figure(run, svg, {}); });
+    try {
+      viewer_html(run);
+      ADD_FAILURE() << "viewer_html: expected InputError naming " << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  }
 }
 
 TEST(XmlCheck, CatchesWhatIsNotWellFormed) {

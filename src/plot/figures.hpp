@@ -28,21 +28,26 @@ struct PlacedLabel {
   Vec2 anchor{0, 0};
 };
 
-/// A chart curve: whose it is and how it is stroked.
+/// A drawn curve: whose it is, how it is stroked and what it passes through.
 struct Curve {
-  std::string name;  ///< "P", "E0", ...
+  std::string name;  ///< "P", "E0", ...; "P Kalman estimate", "P planned" for a run's extras
   Rgb colour;
   LineStyle line;
+  /// The vertices as drawn, in data coordinates: (time, value) on a chart, metres on a map.
+  std::vector<Vec2> points;
 };
 
 /// What one panel of a figure shows and where, worked out by the code that draws it (so that
 /// tests check what is drawn): the legend, the text labels, the boxes of the markers that labels
-/// keep clear of, and the chart curves' strokes.
+/// keep clear of, the curves (a chart's in legend order, a map's in drawing order, bottom
+/// first), and a chart's shaded time spans.
 struct FigureContent {
   std::vector<LegendEntry> legend;
   std::vector<PlacedLabel> labels;
   std::vector<ImageBox> markers;
   std::vector<Curve> curves;
+  /// [from, to] in data coordinates: a run's stationary turns shaded on the timeseries charts.
+  std::vector<std::pair<double, double>> spans;
 };
 
 class Figure {

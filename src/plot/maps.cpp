@@ -1,5 +1,6 @@
-// The map figures: plan (thesis Fig. 5.3), tree (Fig. 5.5), comparison (Fig. 5.3's solid and
-// dashed lines) and progression (Fig. 5.2/5.5's panels).
+// The map figures: plan (thesis Fig. 5.3; for a closed-loop run the flown paths over the
+// planned ones, as Figs. 6.4/6.6 draw experiment thick and simulation thin), tree (Fig. 5.5),
+// comparison (Fig. 5.3's solid and dashed lines) and progression (Fig. 5.2/5.5's panels).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -22,6 +23,9 @@ const Rgb kBlack{0, 0, 0};
 const LineStyle kPursuerPath{1.2, {}};
 const LineStyle kEvaderPath{1.0, {}};
 const LineStyle kComparedPath{1.0, {4, 2.5}};  // the second result of a comparison
+// A closed-loop run's plan as its own model replays it, thin and dashed under the flown paths:
+// thesis Figs. 6.4 and 6.6 draw the experiment thick and the simulation thin.
+const LineStyle kPlannedPath{0.6, {3, 2}};
 const LineStyle kEntryBoundary{1.6, {5, 3}};
 
 // Marker sizes, shared by the drawing and by label placement's marker boxes.
@@ -260,22 +264,35 @@ void draw_best_node(cairo_t* cr, const FigureLayout& layout, const TreeView& tre
   cairo_restore(cr);
 }
 
-void draw_paths(cairo_t* cr, const FigureLayout& layout, const PlanView& plan, const Style& style,
-                bool dashed) {
+/// One plan's paths in drawing order, each player's in its colour and stroked with `evader`'s
+/// dash: the evaders, then the pursuer last and `pursuer_width` wide (its path is the plan).
+/// `what` follows the players' names ("P", "E0", or "P planned" with what = " planned").
+std::vector<Curve> path_curves(const PlanView& plan, const LineStyle& evader, double pursuer_width,
+                               const std::string& what) {
+  std::vector<Curve> curves;
+  for (std::size_t e = 0; e < plan.trajectory.evaders.size(); ++e)
+    curves.push_back({evader_name(e) + what, evader_colour(e), evader, plan.trajectory.evaders[e]});
+  curves.push_back(
+      {"P" + what, pursuer_colour(), {pursuer_width, evader.dash}, plan.trajectory.pursuer});
+  return curves;
+}
+
+/// The main result's paths; a comparison's second result dashed.
+std::vector<Curve> path_curves(const PlanView& plan, bool dashed) {
+  return path_curves(plan, dashed ? kComparedPath : kEvaderPath, kPursuerPath.width, "");
+}
+
+void draw_paths(cairo_t* cr, const FigureLayout& layout, const std::vector<Curve>& curves,
+                const Style& style) {
   cairo_save(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, dashed ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
-  set_line_style(cr, dashed ? kComparedPath : kEvaderPath, style);
-  for (std::size_t e = 0; e < plan.trajectory.evaders.size(); ++e) {
-    set_colour(cr, evader_colour(e));
-    stroke_polyline(cr, to_image(layout, plan.trajectory.evaders[e]));
+  for (const Curve& curve : curves) {
+    // Round caps would fill a dash's gaps.
+    cairo_set_line_cap(cr, curve.line.dash.empty() ? CAIRO_LINE_CAP_ROUND : CAIRO_LINE_CAP_BUTT);
+    set_colour(cr, curve.colour);
+    set_line_style(cr, curve.line, style);
+    stroke_polyline(cr, to_image(layout, curve.points));
   }
-  // The pursuer last and a little wider: its path is the plan.
-  set_colour(cr, pursuer_colour());
-  LineStyle pursuer = kPursuerPath;
-  if (dashed) pursuer.dash = kComparedPath.dash;
-  set_line_style(cr, pursuer, style);
-  stroke_polyline(cr, to_image(layout, plan.trajectory.pursuer));
   cairo_restore(cr);
 }
 
@@ -595,6 +612,8 @@ class MapFigure : public Figure {
     const Field root(result, "", purpose);
     scenario_ = read_scenario(root);
     plan_ = read_plan(root, scenario_, kind_ == FigureKind::tree);
+    // A comparison already draws a second result dashed; a run's plan there would be a third.
+    if (kind_ != FigureKind::comparison) planned_ = read_planned(root, scenario_);
     if (plan_.tree) colours_.add(*plan_.tree);
     if (kind_ == FigureKind::comparison) {
       if (!options.compare)
@@ -647,8 +666,7 @@ class MapFigure : public Figure {
               {0.3, 0.3, 0.3});
     draw_arena(cr, layout, scenario_, style_);
     if (plan_.tree) draw_tree(cr, layout, *plan_.tree, colours_, style_);
-    if (other_) draw_paths(cr, layout, *other_, style_, true);
-    draw_paths(cr, layout, plan_, style_, false);
+    draw_paths(cr, layout, curves(), style_);
     draw_starts(cr, layout, scenario_, style_);
     if (plan_.tree) draw_best_node(cr, layout, *plan_.tree, style_);
     draw_overlays(cr, layout, layers, labels, style_);
@@ -672,10 +690,24 @@ class MapFigure : public Figure {
     const std::vector<EventLayer> layers = event_layers();
     content.markers = marker_boxes(measure.get(), map, scenario_, tree(), layers, style_);
     content.labels = place_capture_labels(measure.get(), map, layers, content.markers, style_);
+    content.curves = curves();
     return content;
   }
 
  private:
+  /// Every path in drawing order: a run's plan lowest, then a compared result, then the main
+  /// result on top.
+  std::vector<Curve> curves() const {
+    std::vector<Curve> all;
+    const auto add = [&all](std::vector<Curve> more) {
+      all.insert(all.end(), more.begin(), more.end());
+    };
+    if (planned_) add(path_curves(*planned_, kPlannedPath, kPlannedPath.width, " planned"));
+    if (other_) add(path_curves(*other_, true));
+    add(path_curves(plan_, false));
+    return all;
+  }
+
   MapFrame map_frame(cairo_t* measure, const std::vector<LegendEntry>& entries, double width,
                      double height, const Style& style) const {
     return frame_map(measure, {0, 0, width, height}, width, height, scenario_, style, 2, &entries);
@@ -705,6 +737,10 @@ class MapFigure : public Figure {
       entries.emplace_back(LegendEntry::Symbol::line, kInk, label_, kEvaderPath);
       entries.emplace_back(LegendEntry::Symbol::line, kInk, other_label_, kComparedPath);
     }
+    if (planned_) {
+      entries.emplace_back(LegendEntry::Symbol::line, kInk, "flown", kEvaderPath);
+      entries.emplace_back(LegendEntry::Symbol::line, kInk, "planned (model)", kPlannedPath);
+    }
     const bool escapes = !plan_.escapes.empty() || (other_ && !other_->escapes.empty());
     const bool waypoints = !plan_.waypoints.empty() || (other_ && !other_->waypoints.empty());
     add_common_legend(entries, scenario_, escapes, waypoints);
@@ -733,13 +769,14 @@ class MapFigure : public Figure {
       case FigureKind::comparison:
         return label_ + " (solid) vs " + other_label_ + " (dashed) · " + scenario_text(scenario_);
       default:
-        return "Plan · " + scenario_text(scenario_);
+        return (planned_ ? "Closed-loop run · " : "Plan · ") + scenario_text(scenario_);
     }
   }
 
   std::string subtitle() const {
     if (other_)
       return label_ + ": " + value_text(plan_) + " · " + other_label_ + ": " + value_text(*other_);
+    if (planned_) return "flown: " + value_text(plan_) + " · planned: " + value_text(*planned_);
     return value_text(plan_);
   }
 
@@ -748,6 +785,7 @@ class MapFigure : public Figure {
   PlanView plan_;
   std::optional<ScenarioView> other_scenario_;
   std::optional<PlanView> other_;
+  std::optional<PlanView> planned_;  ///< a closed-loop run's plan, replayed by its model
   std::string label_, other_label_;
   CaptureSetColours colours_;
   Style style_;
@@ -797,7 +835,7 @@ class ProgressionFigure : public Figure {
                 Anchor::centre, kInk, true);
       draw_arena(cr, frame.layout, scenario_, style_);
       draw_tree(cr, frame.layout, *snapshot.tree, colours_, style_);
-      draw_paths(cr, frame.layout, snapshot, style_, false);
+      draw_paths(cr, frame.layout, path_curves(snapshot, false), style_);
       draw_starts(cr, frame.layout, scenario_, style_);
       draw_best_node(cr, frame.layout, *snapshot.tree, style_);
       const std::vector<EventLayer> layers = event_layers(snapshot);

@@ -51,6 +51,61 @@ inline nlohmann::json played_result(std::size_t evaders) {
   return result;
 }
 
+/// What the run fixture's series says, so that tests can check the drawing against it.
+struct RunFixture {
+  /// The pursuer's Kalman speed estimate at time t: a ramp, unlike any true speed.
+  static double pursuer_speed_estimate(double t) { return 0.05 + 0.02 * t; }
+  static constexpr double kEvaderSpeedEstimate = 0.37;
+  /// The samples (of series.t) flagged as the pursuer's stationary turn.
+  static constexpr std::size_t kTurnFirst = 2, kTurnLast = 4;
+};
+
+/// A closed-loop run's result in the shape `sentinel run --json` writes ("kind": "run"), built
+/// from a played plan: the flight is the played trajectory; "planned" is a two-sample straight
+/// replay from each start to each end (so its distances are known and differ from the flown
+/// ones); "series" samples the flight with the speed estimates of RunFixture and a stationary
+/// turn over samples kTurnFirst..kTurnLast.
+inline nlohmann::json run_result(std::size_t evaders = 2) {
+  nlohmann::json result = played_result(evaders);
+  result["kind"] = "run";
+  const nlohmann::json& flown = result["trajectory"];
+  const std::size_t samples = flown["t"].size();
+  const auto ends = [](const nlohmann::json& path) {
+    return nlohmann::json::array({path.front(), path.back()});
+  };
+  nlohmann::json planned_evaders = nlohmann::json::array();
+  for (const auto& path : flown["evaders"]) planned_evaders.push_back(ends(path));
+  result["planned"] = {{"value", result["value"]},
+                       {"exact", nullptr},
+                       {"captures", result["captures"]},
+                       {"escape_events", result["escape_events"]},
+                       {"trajectory",
+                        {{"t", {flown["t"].front(), flown["t"].back()}},
+                         {"pursuer", ends(flown["pursuer"])},
+                         {"evaders", planned_evaders}}}};
+  nlohmann::json pursuer = {{"heading", nlohmann::json::array()},
+                            {"speed", nlohmann::json::array()},
+                            {"estimate", flown["pursuer"]},
+                            {"speed_estimate", nlohmann::json::array()},
+                            {"stationary_turn", nlohmann::json::array()}};
+  for (std::size_t i = 0; i < samples; ++i) {
+    pursuer["heading"].push_back(0.0);
+    pursuer["speed"].push_back(0.0);
+    pursuer["speed_estimate"].push_back(
+        RunFixture::pursuer_speed_estimate(flown["t"][i].get<double>()));
+    pursuer["stationary_turn"].push_back(i >= RunFixture::kTurnFirst && i <= RunFixture::kTurnLast);
+  }
+  nlohmann::json series_evaders = nlohmann::json::array();
+  for (const auto& path : flown["evaders"])
+    series_evaders.push_back(
+        {{"heading", std::vector<double>(samples, 0.0)},
+         {"estimate", path},
+         {"speed_estimate", std::vector<double>(samples, RunFixture::kEvaderSpeedEstimate)}});
+  result["series"] = {{"t", flown["t"]}, {"pursuer", pursuer}, {"evaders", series_evaders}};
+  result["stationary_turns"] = 1;
+  return result;
+}
+
 /// A random tree in the planner's format: nodes sampled uniformly, each attached to its
 /// nearest node, some spawning a capture (kind "spawn"), some rewired to a later node.
 inline nlohmann::json synthetic_tree(const nlohmann::json& result, int node_count, unsigned seed) {

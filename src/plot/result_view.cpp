@@ -145,7 +145,7 @@ TrajectoryView read_trajectory(const Field& field, std::size_t evader_count) {
   }
   const Field pursuer = field.at("pursuer");
   if (pursuer.size() != samples)
-    pursuer.fail("must have as many samples as trajectory.t (" + std::to_string(samples) + ")");
+    pursuer.fail("must have as many samples as " + t.path() + " (" + std::to_string(samples) + ")");
   for (std::size_t i = 0; i < samples; ++i) view.pursuer.push_back(pursuer.at(i).point());
   const Field evaders = field.at("evaders");
   if (evaders.size() != evader_count)
@@ -154,7 +154,7 @@ TrajectoryView read_trajectory(const Field& field, std::size_t evader_count) {
   for (std::size_t e = 0; e < evader_count; ++e) {
     const Field path = evaders.at(e);
     if (path.size() != samples)
-      path.fail("must have as many samples as trajectory.t (" + std::to_string(samples) + ")");
+      path.fail("must have as many samples as " + t.path() + " (" + std::to_string(samples) + ")");
     std::vector<Vec2> points;
     points.reserve(samples);
     for (std::size_t i = 0; i < samples; ++i) points.push_back(path.at(i).point());
@@ -246,6 +246,82 @@ PlanView read_plan(const Field& holder, const ScenarioView& scenario, bool need_
   if (holder.has("stats") && holder.at("stats").has("nodes"))
     plan.node_count = holder.at("stats").at("nodes").integer(0, std::numeric_limits<long>::max());
   return plan;
+}
+
+namespace {
+
+/// A list as long as `samples` (a run's series.t): every series entry is sampled with it.
+Field series_list(const Field& holder, const std::string& key, std::size_t samples) {
+  const Field list = holder.at(key);
+  if (list.size() != samples)
+    list.fail("must have as many samples as series.t (" + std::to_string(samples) + ")");
+  return list;
+}
+
+PlayerSeriesView read_player_series(const Field& field, std::size_t samples, bool pursuer) {
+  PlayerSeriesView view;
+  const Field estimate = series_list(field, "estimate", samples);
+  const Field speed = series_list(field, "speed_estimate", samples);
+  for (std::size_t i = 0; i < samples; ++i) {
+    view.estimate.push_back(estimate.at(i).point());
+    view.speed_estimate.push_back(speed.at(i).number());
+  }
+  // Only the pursuer's controller turns on the spot (eq. 6.9 of the thesis, docs/closed-loop.md).
+  if (pursuer) {
+    const Field turns = series_list(field, "stationary_turn", samples);
+    for (std::size_t i = 0; i < samples; ++i) {
+      if (!turns.at(i).json().is_boolean()) turns.at(i).fail("must be true or false");
+      view.stationary_turn.push_back(turns.at(i).json().get<bool>());
+    }
+  }
+  // Not drawn, but part of the format: checked so that a truncated series is caught whole.
+  for (const char* key : {"heading", "speed"})
+    if (field.has(key)) {
+      const Field list = series_list(field, key, samples);
+      for (std::size_t i = 0; i < samples; ++i) list.at(i).number();
+    }
+  return view;
+}
+
+}  // namespace
+
+std::vector<std::pair<double, double>> RunSeriesView::stationary_turns() const {
+  std::vector<std::pair<double, double>> spans;
+  const std::vector<bool>& turning = pursuer.stationary_turn;
+  for (std::size_t i = 0; i < turning.size(); ++i) {
+    if (!turning[i]) continue;
+    std::size_t end = i;
+    while (end + 1 < turning.size() && turning[end + 1]) ++end;
+    spans.emplace_back(t[i], t[std::min(end + 1, t.size() - 1)]);
+    i = end;
+  }
+  return spans;
+}
+
+std::optional<RunSeriesView> read_series(const Field& result, std::size_t evader_count) {
+  if (!result.has("series")) return std::nullopt;
+  const Field series = result.at("series");
+  RunSeriesView view;
+  const Field t = series.at("t");
+  const std::size_t samples = t.size();
+  if (samples == 0) t.fail("must hold at least one sample");
+  for (std::size_t i = 0; i < samples; ++i) {
+    const double time = t.at(i).number();
+    if (i > 0 && time < view.t.back()) t.at(i).fail("must not be earlier than the sample before");
+    view.t.push_back(time);
+  }
+  view.pursuer = read_player_series(series.at("pursuer"), samples, true);
+  const Field evaders = series.at("evaders");
+  if (evaders.size() != evader_count)
+    evaders.fail("must hold one entry per evader (" + std::to_string(evader_count) + ")");
+  for (std::size_t e = 0; e < evader_count; ++e)
+    view.evaders.push_back(read_player_series(evaders.at(e), samples, false));
+  return view;
+}
+
+std::optional<PlanView> read_planned(const Field& result, const ScenarioView& scenario) {
+  if (!result.has("planned")) return std::nullopt;
+  return read_plan(result.at("planned"), scenario, false);
 }
 
 std::vector<ProgressPoint> read_progress(const Field& result) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sentinel/geometry.hpp"
@@ -109,6 +110,24 @@ struct PlanView {
   std::optional<long> node_count;  ///< stats.nodes, when present
 };
 
+/// One player's entries of a closed-loop run's "series" (sampled at RunSeriesView::t).
+struct PlayerSeriesView {
+  std::vector<Vec2> estimate;          ///< the Kalman filter's position estimate
+  std::vector<double> speed_estimate;  ///< the Kalman filter's speed estimate (m/s)
+  std::vector<bool> stationary_turn;   ///< the pursuer only: turning on the spot
+};
+
+/// A closed-loop run's "series": what the robots' controllers saw at each control instant.
+struct RunSeriesView {
+  std::vector<double> t;
+  PlayerSeriesView pursuer;
+  std::vector<PlayerSeriesView> evaders;  ///< one per evader
+
+  /// The time intervals [from, to] during which the pursuer turned on the spot: each run of
+  /// flagged samples, up to the next sample (the turn lasts until the control instant after).
+  std::vector<std::pair<double, double>> stationary_turns() const;
+};
+
 struct ProgressPoint {
   long nodes = 0;
   double seconds = 0;
@@ -119,6 +138,11 @@ struct ProgressPoint {
 ScenarioView read_scenario(const Field& result);
 /// The plan held by `holder` (the result or a snapshot); the tree is read when `need_tree`.
 PlanView read_plan(const Field& holder, const ScenarioView& scenario, bool need_tree);
+/// A closed-loop run's "series" when the result has one (nullopt otherwise), every list as long
+/// as series.t and one entry per evader; InputError naming the field otherwise.
+std::optional<RunSeriesView> read_series(const Field& result, std::size_t evader_count);
+/// A closed-loop run's "planned" (the plan's own model replay) when the result has one.
+std::optional<PlanView> read_planned(const Field& result, const ScenarioView& scenario);
 /// "progress": at least one point.
 std::vector<ProgressPoint> read_progress(const Field& result);
 /// "snapshots": at least one, each with its tree.

@@ -51,6 +51,9 @@ std::string viewer_html(const nlohmann::json& result) {
   plot::read_plan(root, scenario, root.has("tree"));
   if (!root.has("tree") && root.has("snapshots") && root.at("snapshots").size() > 0)
     plot::read_plan(root.at("snapshots").at(root.at("snapshots").size() - 1), scenario, true);
+  // A closed-loop run's plan and its filters' estimates, drawn beside the flown chase.
+  plot::read_planned(root, scenario);
+  plot::read_series(root, scenario.evader_count());
 
   // Inside <script> only "</script" could end the block early; JSON allows "<" to be written
   // as \u003c in strings, the only place it can occur, so no "<" is left at all.

@@ -1,6 +1,13 @@
 // The viewer page is self-contained and carries the result intact. (That it runs is checked in
-// a real browser by tests/viewer.)
+// a real browser by tests/viewer; a closed-loop run's extras are run in one here, when there is
+// a Chromium.)
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "plot/plot_test_support.hpp"
 #include "sentinel/error.hpp"
@@ -58,6 +65,77 @@ TEST(ViewerHtml, MalformedResultsAreInputErrors) {
   bad_tree["tree"]["nodes"][4]["parent"] = "root";
   EXPECT_THROW(viewer_html(bad_tree), InputError);
   EXPECT_THROW(viewer_html(nlohmann::json(3)), InputError);
+}
+
+TEST(ViewerHtml, EmbedsARunWithItsPlanAndSeriesAndHasTheirControls) {
+  const nlohmann::json run = plot_test::run_result(2);
+  const std::string page = viewer_html(run);
+  EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), run);
+  EXPECT_NE(page.find("id=\"show-planned\""), std::string::npos);
+  EXPECT_NE(page.find("id=\"show-estimate\""), std::string::npos);
+}
+
+/// A Chromium to run pages in: $SENTINEL_CHROMIUM, else a usual install; "" when none.
+std::string chromium() {
+  if (const char* path = std::getenv("SENTINEL_CHROMIUM"))
+    return access(path, X_OK) == 0 ? path : "";
+  for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
+    if (access(path, X_OK) == 0) return path;
+  return "";
+}
+
+/// The DOM of `html` after its #selftest ran in headless Chromium (5 s of virtual time).
+std::string selftest_dom(const std::string& html) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("sentinel_viewer_html_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path page = dir / "run.html";
+  std::ofstream(page) << html;
+  const std::string command =
+      "timeout 90 '" + chromium() +
+      "' --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking"
+      " --disable-component-update --disable-sync --user-data-dir='" +
+      (dir / "profile").string() + "' --virtual-time-budget=5000 --dump-dom 'file://" +
+      page.string() + "#selftest' 2>/dev/null";
+  std::string dom;
+  if (FILE* out = popen(command.c_str(), "r")) {
+    char buffer[65536];
+    for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, out)) > 0;) dom.append(buffer, n);
+    pclose(out);
+  }
+  std::error_code ignored;
+  fs::remove_all(dir, ignored);
+  return dom;
+}
+
+/// The text of the page's #selftest element (its report), "" when missing.
+std::string selftest_report(const std::string& dom) {
+  const std::size_t start = dom.find("<pre id=\"selftest\"");
+  if (start == std::string::npos) return "";
+  return dom.substr(start, dom.find("</pre>", start) - start);
+}
+
+TEST(ViewerHtml, ARunsPlannedPathsAndKalmanEstimatesAreDrawnInABrowser) {
+  if (chromium().empty()) GTEST_SKIP() << "no Chromium: the run's drawing was NOT tested";
+  // The page's self-test hides each extra and expects the canvas to change, then shows it
+  // again and expects the first drawing back: so each is drawn, and drawn from the data.
+  const std::string run = selftest_report(selftest_dom(viewer_html(plot_test::run_result(2))));
+  EXPECT_NE(run.find("data-result=\"pass\""), std::string::npos) << run;
+  for (const char* check :
+       {"ok hiding the planned paths redraws",
+        "ok showing the planned paths again restores the drawing",
+        "ok hiding the Kalman estimates redraws",
+        "ok showing the Kalman estimates again restores the drawing", "ok no script errors"})
+    EXPECT_NE(run.find(check), std::string::npos) << check << "\n" << run;
+  // Without the fields there is nothing to hide, and the page says nothing about it.
+  nlohmann::json plain = plot_test::run_result(2);
+  plain.erase("planned");
+  plain.erase("series");
+  const std::string report = selftest_report(selftest_dom(viewer_html(plain)));
+  EXPECT_NE(report.find("data-result=\"pass\""), std::string::npos) << report;
+  EXPECT_EQ(report.find("planned"), std::string::npos) << report;
+  EXPECT_EQ(report.find("Kalman"), std::string::npos) << report;
 }
 
 }  // namespace

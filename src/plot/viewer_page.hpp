@@ -90,6 +90,10 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       <label><input id="show-tree" type="checkbox" checked> show tree</label>
       <label title="edges as they are after rewiring, instead of as inserted"><input id="rewired" type="checkbox"> final edges</label>
     </div>
+    <div class="controls" id="run-controls" hidden>
+      <label id="planned-control" hidden title="the plan as its own model replays it"><input id="show-planned" type="checkbox" checked> planned paths</label>
+      <label id="estimate-control" hidden title="where the Kalman filters put the robots"><input id="show-estimate" type="checkbox" checked> Kalman estimates</label>
+    </div>
   </div>
   <div id="side">
     <ul id="legend"></ul>
@@ -116,6 +120,14 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   const captures = result.captures || [];
   const escapes = (result.escape_events || []).map((e) => e.evader);
   const waypoints = result.waypoints || [];
+  // A closed-loop run: "trajectory" holds the true, flown positions; "planned" what the plan's
+  // own model promised, and "series" what the Kalman filters made of the noisy motion capture.
+  const planned = result.planned && result.planned.trajectory
+    ? [result.planned.trajectory.pursuer].concat(result.planned.trajectory.evaders) : null;
+  const series = result.series && Array.isArray(result.series.t) && result.series.t.length
+    ? result.series : null;
+  const estimates = series
+    ? [series.pursuer.estimate].concat((series.evaders || []).map((e) => e.estimate)) : null;
 
   // The palettes of the figures (src/plot/painter.cpp).
   const PURSUER = '#1f5fbf';
@@ -189,6 +201,7 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   const state = {
     time: tStart, playing: false, growing: false, speed: 1,
     treeCount: treeSize, showTree: true, rewired: false, lastTick: 0, timer: 0, frame: 0,
+    showPlanned: true, showEstimate: true,
   };
 
   // ---- drawing ----
@@ -273,6 +286,13 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       }
       if (bestNode && revealed(bestNode)) circle(c, bestNode.x, bestNode.y, 7, null, '#000', 2);
     }
+    // A run's plan beneath everything the robots did, thin and dashed (thesis Figs. 6.4/6.6:
+    // the experiment thick, the simulation thin).
+    if (planned && state.showPlanned) {
+      c.globalAlpha = 0.7;
+      for (let p = planned.length - 1; p >= 0; --p) line(c, planned[p], colourOf(p), 1.2, [5, 4]);
+      c.globalAlpha = 1;
+    }
     // The whole chase, faint, so that the course is visible before it is replayed.
     c.globalAlpha = 0.28;
     for (let p = players.length - 1; p >= 0; --p) line(c, players[p], colourOf(p), 2);
@@ -304,18 +324,21 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
     c.fillText(bar + ' m', px(bar) + 6, y0 + 4);
   }
 
-  function sampleIndex(t) {
-    let lo = 0, hi = last;
-    if (t >= times[last]) return last;
+  // The last sample of `at` (the trajectory's times unless given) not after t.
+  function sampleIndex(t, at) {
+    const ts = at || times, end = ts.length - 1;
+    let lo = 0, hi = end;
+    if (t >= ts[end]) return end;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
-      if (times[mid] <= t) lo = mid; else hi = mid - 1;
+      if (ts[mid] <= t) lo = mid; else hi = mid - 1;
     }
     return lo;
   }
-  function positionAt(path, i, t) {
-    if (i >= last) return path[last];
-    const t0 = times[i], t1 = times[i + 1];
+  function positionAt(path, i, t, at) {
+    const ts = at || times, end = ts.length - 1;
+    if (i >= end) return path[end];
+    const t0 = ts[i], t1 = ts[i + 1];
     const f = t1 > t0 ? Math.min(1, Math.max(0, (t - t0) / (t1 - t0))) : 0;
     return [path[i][0] + f * (path[i + 1][0] - path[i][0]), path[i][1] + f * (path[i + 1][1] - path[i][1])];
   }
@@ -339,6 +362,17 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
                             (escapeTimes.has(p - 1) && escapeTimes.get(p - 1) <= t));
       circle(ctx, now[p][0], now[p][1], p === 0 ? 6.5 : 5.5, out ? '#fff' : colourOf(p), colourOf(p), 2);
       label(ctx, nameOf(p), px(now[p][0]) + 9, py(now[p][1]) - 8, colourOf(p), true);
+    }
+    // Each robot's Kalman estimate: a hollow ring wider than its dot, so that it shows even
+    // when the filter is right on the true position, and its offset is the filter's error.
+    if (estimates && state.showEstimate) {
+      const j = sampleIndex(t, series.t);
+      for (let p = estimates.length - 1; p >= 0; --p) {
+        const at = positionAt(estimates[p], j, t, series.t);
+        ctx.setLineDash([2, 2]);
+        circle(ctx, at[0], at[1], 10, null, colourOf(p), 1.4);
+        ctx.setLineDash([]);
+      }
     }
     let closest = -1;
     captures.forEach((c, k) => { if (closest < 0 || c.distance < captures[closest].distance) closest = k; });
@@ -454,6 +488,21 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
     });
   }
 
+  if (planned || estimates) {
+    $('run-controls').hidden = false;
+    $('planned-control').hidden = !planned;
+    $('estimate-control').hidden = !estimates;
+    $('show-planned').addEventListener('change', function () {
+      state.showPlanned = $('show-planned').checked;
+      drawBackground();
+      draw();
+    });
+    $('show-estimate').addEventListener('change', function () {
+      state.showEstimate = $('show-estimate').checked;
+      draw();
+    });
+  }
+
   // ---- text around the canvas ----
   function valueText(value) {
     if (!value) return '';
@@ -467,11 +516,15 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       ' · k = ' + Number(k.toPrecision(4)) + ' · r = ' + captureRadius + ' m · ' + valueText(result.value) +
       (result.stats && result.stats.nodes !== undefined ? ' · ' + result.stats.nodes + ' nodes' : '');
   const legend = $('legend');
-  // kind: 'swatch' (a line), 'dot', 'patch' (an area) or a character to show in `colour`.
+  // kind: 'swatch' (a line), 'dashed' (a dashed line), 'dot', 'patch' (an area) or a
+  // character to show in `colour`.
   function addLegend(colour, text, kind) {
     const item = document.createElement('li');
     const mark = document.createElement('span');
-    if (kind === undefined || kind === 'swatch' || kind === 'dot' || kind === 'patch') {
+    if (kind === 'dashed') {
+      mark.className = 'swatch';
+      mark.style.background = 'repeating-linear-gradient(90deg, ' + colour + ' 0 5px, transparent 5px 9px)';
+    } else if (kind === undefined || kind === 'swatch' || kind === 'dot' || kind === 'patch') {
       mark.className = kind || 'swatch';
       mark.style.background = colour;
     } else {
@@ -483,7 +536,10 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
     item.appendChild(document.createTextNode(text));
     legend.appendChild(item);
   }
-  for (let p = 0; p < players.length; ++p) addLegend(colourOf(p), (p === 0 ? 'pursuer ' : 'evader ') + nameOf(p));
+  for (let p = 0; p < players.length; ++p)
+    addLegend(colourOf(p), (p === 0 ? 'pursuer ' : 'evader ') + nameOf(p) + (planned || estimates ? ' (flown)' : ''));
+  if (planned) addLegend('#555', 'planned (model), in each robot\'s colour', 'dashed');
+  if (estimates) addLegend('#555', 'Kalman estimate (from motion capture)', '\u25CC');
   addLegend('#000', 'capture (distance to the safe house)', '\u2715');
   if (escapes.length) addLegend('#555', 'escape', '\u25B2');
   addLegend(SAFE_FILL, 'safe house', 'patch');
@@ -555,6 +611,22 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       slide(timeSlider, 1000);
     } else {
       notes.push('time checks skipped: the game lasts no time');
+    }
+    if (planned) {
+      const shown = canvasHash();
+      $('show-planned').click();
+      expect(canvasHash() !== shown, 'hiding the planned paths redraws');
+      $('show-planned').click();
+      expect(canvasHash() === shown, 'showing the planned paths again restores the drawing');
+    }
+    if (estimates && tEnd > tStart) {
+      slide(timeSlider, 500);
+      const shown = canvasHash();
+      $('show-estimate').click();
+      expect(canvasHash() !== shown, 'hiding the Kalman estimates redraws');
+      $('show-estimate').click();
+      expect(canvasHash() === shown, 'showing the Kalman estimates again restores the drawing');
+      slide(timeSlider, 1000);
     }
     if (tree) {
       const full = canvasHash();
