@@ -716,7 +716,8 @@ TEST(FigureRun, TimeseriesShadesThePursuersStationaryTurns) {
   const std::vector<std::pair<double, double>> turn{
       {t[RunFixture::kTurnFirst], t[RunFixture::kTurnLast + 1]}};
   for (std::size_t panel : {0, 1}) EXPECT_EQ(figure->content(panel).spans, turn) << panel;
-  const plot::LegendEntry* entry = entry_saying(figure->content(0), "turning on the spot");
+  const plot::FigureContent speed = figure->content(0);  // (entry points into it)
+  const plot::LegendEntry* entry = entry_saying(speed, "turning on the spot");
   ASSERT_NE(entry, nullptr);
   EXPECT_EQ(entry->symbol, plot::LegendEntry::Symbol::patch);
 
