@@ -5,6 +5,7 @@ add_library(sentinel_core
   evader_model/dominance_geometry.cpp
   evader_model/oval_region.cpp
   evader_model/evader_model.cpp
+  evader_model/evader_policy.cpp
   simulation/game_state.cpp
   simulation/simulator.cpp
   simulation/drivers.cpp
@@ -37,7 +38,7 @@ target_precompile_headers(sentinel_optimal_control PRIVATE ${SENTINEL_COMMON_PCH
 
 # The closed loop's parts (docs/closed-loop.md): robots, motion capture, estimation, control.
 add_library(sentinel_closed_loop closed_loop/robot.cpp closed_loop/motion_capture.cpp
-  closed_loop/estimation.cpp closed_loop/polar_controller.cpp closed_loop/evader_policy.cpp
+  closed_loop/estimation.cpp closed_loop/polar_controller.cpp
   closed_loop/closed_loop.cpp closed_loop/closed_loop_json.cpp
   closed_loop/closed_loop_settings_io.cpp)
 target_link_libraries(sentinel_closed_loop PUBLIC sentinel_core PRIVATE TBB::tbb yaml-cpp)

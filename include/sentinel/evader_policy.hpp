@@ -1,7 +1,8 @@
-// How an evader of the closed loop behaves (docs/closed-loop.md "Evaders that deviate"): the
-// Isaacs model the planner assumes, or one of the deviations the thesis' robots never tried —
-// straight for the safe house, Isaacs with heading noise, or a scripted path. Every policy sees
-// what the evader's guidance sees (measured positions), never the true state.
+// How an evader behaves (docs/closed-loop.md "Evaders that deviate"): the Isaacs model the
+// planner assumes, or one of the deviations the thesis' robots never tried — straight for the
+// safe house, Isaacs with heading noise, or a scripted path. One interface for the closed loop
+// (where a policy sees measured positions, never the true state) and the simulator
+// (Simulator::set_evader_policies, `sentinel simulate --evader-policy`).
 #pragma once
 
 #include <cstdint>

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sentinel/random.hpp"
 #include "sentinel/robot.hpp"
 
 namespace sentinel {
@@ -34,10 +35,6 @@ struct MotionCaptureFrame {
   double time = 0.0;
   std::vector<std::optional<Pose>> poses;
 };
-
-/// A normal deviate from a 64-bit Mersenne Twister by the Box–Muller transform: the same
-/// numbers on every platform (std::normal_distribution is implementation-defined).
-double standard_normal(std::mt19937_64& rng);
 
 class MotionCapture {
  public:

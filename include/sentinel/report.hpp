@@ -74,6 +74,11 @@ GameReport replay(const Scenario& scenario, const Solution& solution);
 /// policy. One leg without a chase is play(scenario, waypoints, order), bit for bit.
 GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
                      const std::vector<int>& order);
+/// play_legs against evaders that may deviate from the model: `policies[i]`, when set, steers
+/// evader i (Simulator::set_evader_policies); the pursuer's path and policy are unchanged, and
+/// an order left empty is still V's, the model's.
+GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
+                     const std::vector<int>& order, const std::vector<EvaderPolicy*>& policies);
 
 /// Checks that `order` lists every evader index exactly once; `field` names it in messages.
 void validate_order(const std::vector<int>& order, std::size_t evader_count,

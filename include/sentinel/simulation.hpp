@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sentinel/evader_model.hpp"
+#include "sentinel/evader_policy.hpp"
 #include "sentinel/game_state.hpp"
 
 namespace sentinel {
@@ -161,6 +162,15 @@ class Simulator {
  public:
   explicit Simulator(const Game& game) : game_(game) {}
 
+  /// Evaders that deviate from the model (docs/closed-loop.md "Evaders that deviate"): entry i,
+  /// when set, steers evader i instead of Isaacs' target. Such an evader runs straight for its
+  /// policy's goal over each step (exact captures, escapes and arrivals, as for any straight
+  /// mover), its goal asked again at every step of at most the scenario's time step; the
+  /// pursuer's drivers still assume the model and re-aim every step. The policies must outlive
+  /// the simulator; an empty list (the default) is the model's game.
+  void set_evader_policies(std::vector<EvaderPolicy*> policies) { policies_ = std::move(policies); }
+  bool has_evader_policies() const;
+
   /// Every free evader's intent at the current state; the entry of evader `keep` (if free) is
   /// left as it is in `out`.
   void intents(const GameState& state, std::vector<EvaderIntent>& out, int keep = -1) const;
@@ -183,7 +193,12 @@ class Simulator {
   const Game& game() const { return game_; }
 
  private:
+  EvaderPolicy* policy_of(std::size_t evader) const {
+    return evader < policies_.size() ? policies_[evader] : nullptr;
+  }
+
   const Game& game_;
+  std::vector<EvaderPolicy*> policies_;
 };
 
 /// How deep inside the capture radius an open-loop capture must go to count as robust: a

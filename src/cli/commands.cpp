@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/flags.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -8,6 +9,8 @@
 #include <functional>
 #include <iostream>
 #include <iterator>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "cli/outputs.hpp"
 #include "cli/table.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/evader_policy.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/report.hpp"
@@ -197,6 +201,12 @@ void add_simulate(CLI::App& app) {
       ->each([](const std::string&) { order_given = true; });
   cmd->add_flag("--scenario-override", override_scenario,
                 "Fly a result's waypoints on the SCENARIO given instead of the result's own");
+  static std::vector<std::string> policy_texts;
+  static std::string seed_text;
+  cmd->add_option("--evader-policy", policy_texts,
+                  "I=KIND: evader I deviates from the model: straight, noisy[:SIGMA[:HOLD]] or "
+                  "scripted:X,Y;X,Y;... (repeatable; docs/closed-loop.md)");
+  cmd->add_option("--seed", seed_text, "Seed of the noisy evaders (default 1)");
   cmd->add_flag("--json", json, "Print JSON (docs/json.md)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back(
@@ -243,14 +253,36 @@ void add_simulate(CLI::App& app) {
                                              "legs[" + std::to_string(k) + "].waypoints"),
                            leg.chase.is_null() ? -1 : leg.chase.get<int>(), leg.times});
          }
-         const GameReport report =
-             file.legs.empty() ? play(sc, waypoints, order) : play_legs(sc, legs, order);
+         // Evaders that deviate from the model: each steered by its policy.
+         std::uint64_t seed = 1;
+         if (!seed_text.empty())
+           seed = parse_whole("--seed", seed_text, 0, std::numeric_limits<std::uint64_t>::max());
+         std::vector<std::unique_ptr<EvaderPolicy>> owned;
+         std::vector<EvaderPolicy*> policies(sc.evader_count(), nullptr);
+         nlohmann::json policy_names = nlohmann::json::array();
+         for (const std::string& text : policy_texts) {
+           const auto [evader, spec] = parse_evader_policy(text, "--evader-policy");
+           if (static_cast<std::size_t>(evader) >= sc.evader_count() || policies[evader])
+             throw InputError(
+                 "--evader-policy", text,
+                 policies.size() > static_cast<std::size_t>(evader)
+                     ? "evader " + std::to_string(evader) + " is given a policy twice"
+                     : "the evader index must be 0 to " + std::to_string(sc.evader_count() - 1));
+           spec.validate(sc, "--evader-policy");
+           owned.push_back(
+               spec.make(seed + static_cast<std::uint64_t>(evader), 1e-6 * sc.arena.scale()));
+           policies[evader] = owned.back().get();
+           policy_names.push_back(std::to_string(evader) + "=" + spec.text());
+         }
+         if (file.legs.empty()) legs = {{waypoints, -1, {}}};
+         const GameReport report = play_legs(sc, legs, order, policies);
          std::ostringstream out;
          if (json) {
            nlohmann::json j = report_to_json(sc, report, "simulation");
            j["waypoints"] = nlohmann::json::array();
            for (const Vec2& w : waypoints) j["waypoints"].push_back({w.x(), w.y()});
            if (!file.legs.empty()) j["legs"] = legs_to_json(legs);
+           if (!policy_names.empty()) j["evader_policies"] = policy_names;
            out << j.dump() << "\n";
          } else {
            out << "scenario: " << used << "\n";

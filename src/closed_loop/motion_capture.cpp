@@ -24,14 +24,6 @@ void MotionCaptureSettings::validate(const std::string& prefix) const {
         "must be a probability >= 0 and < 1");
 }
 
-double standard_normal(std::mt19937_64& rng) {
-  // Two uniforms in (0, 1] and [0, 1) from the top 53 bits; one of the pair is used, so that
-  // each call consumes exactly two draws.
-  const double u1 = (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;
-  const double u2 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
 MotionCapture::MotionCapture(const MotionCaptureSettings& settings, std::uint64_t seed)
     : settings_(settings), rng_(seed) {
   settings_.validate("motion_capture");

@@ -34,6 +34,11 @@ GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
 
 GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
                      const std::vector<int>& order) {
+  return play_legs(scenario, legs, order, {});
+}
+
+GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
+                     const std::vector<int>& order, const std::vector<EvaderPolicy*>& policies) {
   if (!order.empty()) validate_order(order, scenario.evader_count(), "order");
   for (std::size_t j = 0; j < legs.size(); ++j)
     if (legs[j].chase < -1 || legs[j].chase >= static_cast<int>(scenario.evader_count()))
@@ -41,7 +46,8 @@ GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& le
                        "must be an evader index of the scenario, 0 to " +
                            std::to_string(scenario.evader_count() - 1) + ", or none");
   const Game game(scenario);
-  const Simulator simulator(game);
+  Simulator simulator(game);
+  simulator.set_evader_policies(policies);
   GameReport report;
   GameState state = GameState::initial(scenario, game);
 

@@ -258,6 +258,17 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   for (std::size_t i = 0; i < n; ++i) {
     EvaderState& ev = state.evaders[i];
     if (ev.status != EvaderStatus::free) continue;
+    if (EvaderPolicy* policy = policy_of(i)) {
+      // A deviating evader runs straight for its policy's goal over the step (asked once per
+      // step: a stateful policy sees each step once); reaching the goal ends the step.
+      const Vec2 to_goal = policy->goal(g, state.time, p0, ev.position) - ev.position;
+      is_straight[i] = true;
+      if (to_goal.norm() > g.epsilon) {
+        straight[i] = (g.evader_speed / to_goal.norm()) * to_goal;
+        h = std::min(h, to_goal.norm() / g.evader_speed);
+      }
+      continue;
+    }
     const bool chased = static_cast<int>(i) == command.chased_evader;
     // The chased evader's intent is the held one; the others' is computed here (or known from
     // the last stage of the previous step, which ended at this very state).
@@ -475,7 +486,14 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   return tau;
 }
 
+bool Simulator::has_evader_policies() const {
+  return std::any_of(policies_.begin(), policies_.end(), [](EvaderPolicy* p) { return p; });
+}
+
 void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& options) const {
+  // With an evader that deviates from the model, no x* stays put and no step may run past the
+  // time step: the pursuer's driver sees fresh intents and re-aims every step.
+  const bool deviating = has_evader_policies();
   std::vector<EvaderIntent> current;
   if (options.trajectory && options.trajectory->t.empty()) options.trajectory->record(state);
   bool driving = true;
@@ -514,14 +532,14 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
       std::fill(memory.fresh.begin(), memory.fresh.end(), false);
     }
     previous_leg = command.leg;
-    const double max_duration = options.fast_forward ? kInf : game_.time_step;
+    const double max_duration = options.fast_forward && !deviating ? kInf : game_.time_step;
     const std::size_t free_before = state.free_count();
     bool completed = false;
     step(state, command, current, max_duration, completed, &memory);
     if (driving) driver.advanced(state, completed);
     const int now_held = driving ? command.chased_evader : -1;
-    refresh = state.free_count() != free_before || now_held != held || now_held < 0;
-    held = now_held;
+    refresh = state.free_count() != free_before || now_held != held || now_held < 0 || deviating;
+    held = deviating ? -1 : now_held;
     state.step_hint = memory.hint;
     if (options.trajectory) options.trajectory->record(state);
     if (options.monitor && !options.monitor(state, memory)) return;

@@ -3,6 +3,7 @@
 // from the seed, the Monte Carlo, the scenario file's closed_loop section, and bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -183,6 +184,44 @@ evaders: {speed: 0.1, positions: [[0.0, 1.5]]}
     EXPECT_NE(r.err.find(name + " = "), std::string::npos) << r.describe();
     EXPECT_FALSE(std::filesystem::exists(path("out.txt"))) << r.describe();
     EXPECT_FALSE(std::filesystem::exists(path("out.html"))) << r.describe();
+  }
+}
+
+TEST_F(RunCli, SimulateReplaysAPlanAgainstAnEvaderThatDeviates) {
+  const std::string plan = path("plan.json");
+  ASSERT_EQ(run({"plan", "--nodes", "50", "--json", "--out", plan}).status, 0);
+  const auto j =
+      run_json({"simulate", "--waypoints", plan, "--evader-policy", "0=straight", "--json"});
+  EXPECT_EQ(j["evader_policies"], nlohmann::json::array({"0=straight"}));
+  // Evader 0 runs straight for the nearest point of the safe house at 1 m/s while free.
+  const auto& t = j["trajectory"]["t"];
+  const auto& path0 = j["trajectory"]["evaders"][0];
+  const double x0 = path0[0][0], y0 = path0[0][1];
+  const double cx = j["scenario"]["safe_house"]["center"][0],
+               cy = j["scenario"]["safe_house"]["center"][1];
+  const double ux = (cx - x0) / std::hypot(cx - x0, cy - y0),
+               uy = (cy - y0) / std::hypot(cx - x0, cy - y0);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double tk = t[k];
+    EXPECT_NEAR(path0[k][0].get<double>(), x0 + tk * ux, 1e-9) << k;
+    EXPECT_NEAR(path0[k][1].get<double>(), y0 + tk * uy, 1e-9) << k;
+  }
+  const auto model = run_json({"simulate", "--waypoints", plan, "--json"});
+  EXPECT_FALSE(model.contains("evader_policies"));
+  EXPECT_NE(model["trajectory"]["evaders"][0], path0);
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--evader-policy", "2=straight"},
+        {"--evader-policy", "0=straight", "--evader-policy", "0=isaacs"},
+        {"--evader-policy", "0=scripted:9,9"},
+        {"--evader-policy", "0=noisy", "--seed", "x"}}) {
+    std::vector<std::string> args{"simulate", "--waypoints", plan, "--out", path("out.json")};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const RunResult r = run(args);
+    EXPECT_EQ(r.status, 2) << r.describe();
+    EXPECT_TRUE(r.err.find("--evader-policy = ") != std::string::npos ||
+                r.err.find("--seed = ") != std::string::npos)
+        << r.describe();
+    EXPECT_FALSE(std::filesystem::exists(path("out.json")));
   }
 }
 

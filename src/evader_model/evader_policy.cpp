@@ -1,4 +1,5 @@
-// The closed loop's evader policies (docs/closed-loop.md "Evaders that deviate").
+// Evader policies, for the closed loop and the simulator (docs/closed-loop.md "Evaders that
+// deviate").
 #include "sentinel/evader_policy.hpp"
 
 #include <charconv>
@@ -8,7 +9,7 @@
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/format.hpp"
-#include "sentinel/motion_capture.hpp"
+#include "sentinel/random.hpp"
 
 namespace sentinel {
 
