@@ -161,7 +161,15 @@ int run_run(const RunOptions& o) {
   FigureOptions figure;
   figure.kind = FigureKind::timeseries;
   figure.output_field = "--figure";
-  if (!o.kind.empty()) figure.kind = parse_figure_kind(o.kind, "--kind");
+  if (!o.kind.empty()) {
+    if (o.figure.empty())
+      throw InputError("--kind", o.kind, "only chooses the kind of --figure; give --figure FILE");
+    figure.kind = parse_figure_kind(o.kind, "--kind");
+    if (figure.kind != FigureKind::timeseries && figure.kind != FigureKind::plan)
+      throw InputError("--kind", o.kind, "must be timeseries or plan for a run");
+  }
+  if (!o.threads.empty() && o.trials.empty())
+    throw InputError("--threads", o.threads, "only applies to --trials N; give --trials");
   if (!o.figure.empty()) check_figure_path("--figure", o.figure);
   Outputs outputs;
   outputs.claim("--out", o.out);

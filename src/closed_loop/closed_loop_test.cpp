@@ -13,17 +13,10 @@
 namespace sentinel {
 namespace {
 
-/// A thesis §6.3 robot case: 5 m arena, rs = 1.25 m, pursuer 0.15 m/s, k = 1.5, r = 0.5 m,
-/// the pursuer near the safe house and the evaders on the left.
+/// A thesis §6.3 robot case (5 m arena, rs = 1.25 m, pursuer 0.15 m/s, k = 1.5, r = 0.5 m, the
+/// pursuer near the safe house and the evaders on the left): `sentinel run`'s built-in one.
 Scenario robot_scenario() {
-  Scenario sc = default_scenario();
-  sc.pursuer.position = {4.0, 2.5};
-  sc.pursuer.speed = 0.15;
-  sc.pursuer.capture_radius = 0.5;
-  sc.evaders.speed = 0.1;
-  sc.evaders.positions = {{0.0, 1.5}, {0.0, 4.0}};
-  sc.simulation.time_step = automatic_time_step(sc);
-  return sc;
+  return default_robot_scenario();
 }
 
 Solution robot_plan(const Scenario& sc) {
@@ -142,6 +135,34 @@ TEST(ClosedLoop, BadSettingsNameTheField) {
   s = {};
   s.kalman.measurement_noise = 0.0;
   EXPECT_EQ(field_of(s), "closed_loop.kalman.measurement_noise");
+  // Replanning and the evaders' policies.
+  s = {};
+  s.replan.rate = 1.0;
+  s.replan.budget = 1.5;  // longer than the 1 s period
+  EXPECT_EQ(field_of(s), "closed_loop.replan.budget");
+  s.replan.budget = 1.0;
+  EXPECT_EQ(field_of(s), "none");
+  s.replan.nodes = 1;
+  EXPECT_EQ(field_of(s), "closed_loop.replan.nodes");
+  s = {};
+  s.replan.rate = -1.0;
+  EXPECT_EQ(field_of(s), "closed_loop.replan.rate");
+  s = {};
+  s.evader_policies.push_back({2, {}, "closed_loop.evader_policies[0]"});  // two evaders only
+  EXPECT_EQ(field_of(s), "closed_loop.evader_policies[0]");
+  s = {};
+  s.evader_policies.push_back({0, {}, "a"});
+  s.evader_policies.push_back({0, {}, "b"});
+  EXPECT_EQ(field_of(s), "b");
+  // A capture radius the robots cannot reach: the 0.35 m Creates touch first.
+  Scenario small = sc;
+  small.pursuer.capture_radius = 0.3;
+  try {
+    (void)run_closed_loop(small, p, ClosedLoopSettings{});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "pursuer.capture_radius");
+  }
 }
 
 TEST(ClosedLoopSettingsFile, TheScenarioFilesSectionSetsEveryField) {

@@ -7,7 +7,6 @@
 #include <cstdio>
 
 #include "sentinel/closed_loop.hpp"
-#include "sentinel/error.hpp"
 #include "sentinel/planner.hpp"
 
 namespace sentinel {
@@ -42,8 +41,8 @@ TEST_P(ReplanningAgainst, DoesAtLeastAsWellAsTheOpenLoopPlan) {
   // runs are then reproducible from their seeds.
   replanning.replan.budget = 1.0;
   replanning.replan.nodes = 50;
-  // (The sanitizer build flies a quarter of the runs: it looks for memory errors, not medians.)
-  const std::size_t runs = 52 / SENTINEL_TEST_SCALE;
+  // (The sanitizer build flies 4 runs: it looks for memory errors, not medians.)
+  const std::size_t runs = SENTINEL_TEST_SCALE == 1 ? 52 : 4;
   const TrialsSummary a = run_trials(sc, p, open, runs, 1);
   const TrialsSummary b = run_trials(sc, p, replanning, runs, 1);
   std::printf("%-10s open loop: median %.4f m, p5 %.4f, p95 %.4f, escape rate %.3f\n",
@@ -103,46 +102,6 @@ TEST(Replanning, ItsPlansStartFromTheEstimatedStateAndTakeOverABudgetLater) {
   ASSERT_EQ(again.captures.size(), r.captures.size());
   for (std::size_t k = 0; k < r.captures.size(); ++k)
     EXPECT_EQ(again.captures[k].distance, r.captures[k].distance);
-}
-
-TEST(Replanning, BadSettingsNameTheField) {
-  const Scenario sc = default_robot_scenario();
-  const Solution p = robot_plan(sc);
-  const auto field_of = [&](const ClosedLoopSettings& s) {
-    try {
-      (void)run_closed_loop(sc, p, s);
-    } catch (const InputError& e) {
-      return e.field();
-    }
-    return std::string("none");
-  };
-  ClosedLoopSettings s;
-  s.replan.rate = 1.0;
-  s.replan.budget = 1.5;  // longer than the 1 s period
-  EXPECT_EQ(field_of(s), "closed_loop.replan.budget");
-  s.replan.budget = 1.0;
-  EXPECT_EQ(field_of(s), "none");
-  s.replan.nodes = 1;
-  EXPECT_EQ(field_of(s), "closed_loop.replan.nodes");
-  s = {};
-  s.replan.rate = -1.0;
-  EXPECT_EQ(field_of(s), "closed_loop.replan.rate");
-  s = {};
-  s.evader_policies.push_back({2, {}, "closed_loop.evader_policies[0]"});  // two evaders only
-  EXPECT_EQ(field_of(s), "closed_loop.evader_policies[0]");
-  s = {};
-  s.evader_policies.push_back({0, {}, "a"});
-  s.evader_policies.push_back({0, {}, "b"});
-  EXPECT_EQ(field_of(s), "b");
-  s = {};
-  Scenario small = sc;
-  small.pursuer.capture_radius = 0.3;  // the 0.35 m robots touch first
-  try {
-    (void)run_closed_loop(small, p, s);
-    ADD_FAILURE();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "pursuer.capture_radius");
-  }
 }
 
 TEST(Trials, PercentilesAreNearestRankWorstFirst) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/evader_policy.hpp"
@@ -12,14 +13,9 @@
 namespace sentinel {
 namespace {
 
+/// The thesis §6.3 robot case (5 m arena, k = 1.5, r = 0.5 m).
 Scenario robot_scenario() {
-  Scenario sc = default_scenario();
-  sc.pursuer.position = {4.0, 2.5};
-  sc.pursuer.speed = 0.15;
-  sc.pursuer.capture_radius = 0.5;
-  sc.evaders.speed = 0.1;
-  sc.evaders.positions = {{0.0, 1.5}, {0.0, 4.0}};
-  return sc;
+  return default_robot_scenario();
 }
 
 EvaderPolicySpec spec(const std::string& text) {
