@@ -133,16 +133,23 @@ ScenarioView read_scenario(const Field& result) {
 
 namespace {
 
+/// A list of sample times: at least one, never going back.
+std::vector<double> read_times(const Field& t) {
+  std::vector<double> times;
+  if (t.size() == 0) t.fail("must hold at least one sample");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double time = t.at(i).number();
+    if (i > 0 && time < times.back()) t.at(i).fail("must not be earlier than the sample before");
+    times.push_back(time);
+  }
+  return times;
+}
+
 TrajectoryView read_trajectory(const Field& field, std::size_t evader_count) {
   TrajectoryView view;
   const Field t = field.at("t");
-  const std::size_t samples = t.size();
-  if (samples == 0) t.fail("must hold at least one sample");
-  for (std::size_t i = 0; i < samples; ++i) {
-    const double time = t.at(i).number();
-    if (i > 0 && time < view.t.back()) t.at(i).fail("must not be earlier than the sample before");
-    view.t.push_back(time);
-  }
+  view.t = read_times(t);
+  const std::size_t samples = view.t.size();
   const Field pursuer = field.at("pursuer");
   if (pursuer.size() != samples)
     pursuer.fail("must have as many samples as " + t.path() + " (" + std::to_string(samples) + ")");
@@ -302,14 +309,8 @@ std::optional<RunSeriesView> read_series(const Field& result, std::size_t evader
   if (!result.has("series")) return std::nullopt;
   const Field series = result.at("series");
   RunSeriesView view;
-  const Field t = series.at("t");
-  const std::size_t samples = t.size();
-  if (samples == 0) t.fail("must hold at least one sample");
-  for (std::size_t i = 0; i < samples; ++i) {
-    const double time = t.at(i).number();
-    if (i > 0 && time < view.t.back()) t.at(i).fail("must not be earlier than the sample before");
-    view.t.push_back(time);
-  }
+  view.t = read_times(series.at("t"));
+  const std::size_t samples = view.t.size();
   view.pursuer = read_player_series(series.at("pursuer"), samples, true);
   const Field evaders = series.at("evaders");
   if (evaders.size() != evader_count)
