@@ -17,7 +17,9 @@ target_compile_definitions(sentinel_tests PRIVATE SENTINEL_SOURCE_DIR="${PROJECT
   SENTINEL_TEST_SCALE=${SENTINEL_TEST_SCALE})
 target_precompile_headers(sentinel_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h> <random>)
 target_compile_options(sentinel_tests PRIVATE ${SENTINEL_UNIT_TEST_OPTIONS})
-gtest_discover_tests(sentinel_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# NO_PRETTY_VALUES: a parameter's bytes (addresses among them) would name the test, a name that
+# changes from build to build; the index or the suite's own name generator names it instead.
+gtest_discover_tests(sentinel_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 
 file(GLOB SENTINEL_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 if(SENTINEL_CLI_TESTS)
@@ -33,6 +35,6 @@ if(SENTINEL_CLI_TESTS)
   target_compile_options(sentinel_cli_tests PRIVATE ${SENTINEL_DRIVER_TEST_OPTIONS})
   target_precompile_headers(sentinel_cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <string>
     <vector> <filesystem>)
-  gtest_discover_tests(sentinel_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(sentinel_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endif()
 add_subdirectory(viewer)

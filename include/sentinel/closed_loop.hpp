@@ -96,10 +96,11 @@ struct ReplanRecord {
   double time = 0.0;     ///< game time it started (from the estimates then)
   double applied = 0.0;  ///< game time its plan took over (time + budget), and planned from
   std::size_t nodes = 0;
-  double seconds = 0.0;      ///< wall-clock time it took
-  bool cut_short = false;    ///< the budget stopped it before its node limit
-  Outcome value;             ///< its plan's value from that state, under the model (these evaders)
-  std::vector<int> evaders;  ///< the evaders it planned for (free then)
+  double seconds = 0.0;     ///< wall-clock time it took
+  bool cut_short = false;   ///< the budget stopped it before its node limit
+  bool taken_over = false;  ///< its plan replaced the one being flown (false: the game ended first)
+  Outcome value;            ///< its plan's value from that state, under the model (these evaders)
+  std::vector<int> evaders;     ///< the evaders it planned for (free then)
   std::vector<Vec2> waypoints;  ///< its plan's path
   std::vector<int> order;       ///< then the one-by-one policy, in this order
 };
@@ -110,9 +111,13 @@ struct ClosedLoopResult {
   Outcome achieved;
   std::vector<CaptureEvent> captures;  ///< by time
   std::vector<int> escapes;            ///< reached the safe house, or free at the time limit
+  std::vector<double> escape_times;    ///< of each escape: the period it got home in, or the end
   std::vector<ClosedLoopSample> series;
   int stationary_turns = 0;  ///< how often the pursuer started a turn on the spot
   std::vector<ReplanRecord> replans;
+  /// Replans not made because the estimated state was no scenario (e.g. the pursuer's
+  /// estimate where no game can start): the plan in hand was flown on.
+  int replans_skipped = 0;
   double seconds = 0.0;  ///< game time flown
 };
 

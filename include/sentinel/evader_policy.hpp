@@ -50,7 +50,7 @@ struct EvaderPolicySpec {
   };
   Kind kind = Kind::isaacs;
   double heading_noise = 0.3;  ///< noisy: σ of the heading's turn, radians, >= 0 and <= π
-  double hold = 0.5;           ///< noisy: seconds each turn is held, > 0
+  double hold = 0.5;           ///< noisy: seconds each turn is held, >= 0.001
   std::vector<Vec2> path;      ///< scripted: the waypoints, at least one, each in the arena
 
   /// Throws InputError naming `field` (e.g. "--evader-policy" or

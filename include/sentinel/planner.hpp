@@ -105,9 +105,10 @@ class StopCondition {
  public:
   static StopCondition nodes(std::size_t count);
   static StopCondition seconds(double budget);
-  /// Stops once `flag` is set (by another thread, or a progress callback): the closed loop
-  /// cancels a replan whose state is out of date. The flag must outlive the solve; the
-  /// iteration under way when it is set is finished first.
+  /// Stops once `flag` is set (by another thread, or a progress callback): a loop that plans
+  /// on a thread of its own cancels a replan whose state is out of date (the simulated loop
+  /// plans in step and never needs to). The flag must outlive the solve; the iteration under
+  /// way when it is set is finished first.
   static StopCondition cancelled(const std::atomic<bool>& flag);
   /// Stops as soon as either condition holds.
   friend StopCondition operator||(const StopCondition& a, const StopCondition& b);

@@ -53,7 +53,8 @@ WaypointFile read_waypoint_file(const std::string& path, const std::string& flag
       file.scenario = parse_scenario(j["scenario"].dump(), source + ": scenario");
     if (j.contains("order") && j["order"].is_array()) {
       for (const auto& i : j["order"])
-        if (i.is_number_integer())
+        // (Checked as a wide integer first: a huge one must not wrap into a valid index.)
+        if (i.is_number_integer() && i.get<long long>() >= 0 && i.get<long long>() < 64)
           file.order.push_back(i.get<int>());
         else
           throw InputError(source + ": order", i.dump(), "must list evader indices");
@@ -65,7 +66,10 @@ WaypointFile read_waypoint_file(const std::string& path, const std::string& flag
         const nlohmann::json& leg = j["legs"][k];
         const std::string field = source + ": legs[" + std::to_string(k) + "]";
         if (!leg.is_object() || !leg.contains("waypoints") || !leg["waypoints"].is_array() ||
-            !leg.contains("chase") || !(leg["chase"].is_null() || leg["chase"].is_number_integer()))
+            !leg.contains("chase") ||
+            !(leg["chase"].is_null() ||
+              (leg["chase"].is_number_integer() && leg["chase"].get<long long>() >= -1 &&
+               leg["chase"].get<long long>() < 64)))
           throw InputError(field, leg.dump().substr(0, 60),
                            "must be {\"waypoints\": [[x, y], ...], \"chase\": i or null} "
                            "and maybe \"t\": [seconds, ...]");

@@ -246,18 +246,22 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
     now.time = then;
     Vec2 pursuer = filters[0].position(t);
     double travel = scenario.pursuer.speed * settings.replan.budget;
-    for (std::size_t j = step; j < steps.size() && travel > 0.0; ++j) {
-      Vec2 goal = steps[j].point;
-      if (steps[j].chase) {
-        const auto e = static_cast<std::size_t>(steps[j].evader);
+    std::size_t ahead = step;  // the first of the plan's steps not reached by then
+    for (; ahead < steps.size() && travel > 0.0; ++ahead) {
+      Vec2 goal = steps[ahead].point;
+      if (steps[ahead].chase) {
+        const auto e = static_cast<std::size_t>(steps[ahead].evader);
         if (status[e] != Status::free) continue;
         goal = measured_intent(game, pursuer, filters[1 + e].position(t)).pursuer_goal;
       }
       const Vec2 to = goal - pursuer;
       const double leg = to.norm();
-      if (leg > 0.0) pursuer += std::min(travel, leg) / leg * to;
+      if (steps[ahead].chase || travel < leg) {
+        if (leg > 0.0) pursuer += std::min(travel, leg) / leg * to;
+        break;
+      }
+      pursuer = goal;  // a waypoint passed by then: the warm start begins after it
       travel -= leg;
-      if (steps[j].chase) break;
     }
     now.pursuer = inside(pursuer);
     for (std::size_t i = 0; i < n; ++i) {
@@ -281,13 +285,13 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
     planner.seed = stream_seed(settings.seed, 1000 + result.replans.size());
     planner.threads = 1;  // trials run side by side (run_trials), one per core
     const auto started = std::chrono::steady_clock::now();
-    Plan fresh;
     try {
       (void)validate(rest.scenario);
-      fresh = replan(rest.scenario, planner, waypoints_ahead(steps, step));
     } catch (const InputError&) {
-      return std::nullopt;  // (an estimate no scenario allows: fly on with the plan in hand)
+      ++result.replans_skipped;  // an estimate no scenario allows: fly on with the plan in hand
+      return std::nullopt;
     }
+    const Plan fresh = replan(rest.scenario, planner, waypoints_ahead(steps, ahead));
     ReplanRecord entry;
     entry.time = t;
     entry.applied = t + settings.replan.budget;
@@ -312,7 +316,7 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
   for (std::size_t tick = 0;; ++tick) {
     const double t = static_cast<double>(tick) * dt;
     if (free_count() == 0 || t >= game.time_limit) {
-      result.seconds = t;
+      result.seconds = std::min(t, game.time_limit);  // (the last period ends at the limit)
       break;
     }
     // Sensing: every frame exposed by now, and what has been delivered.
@@ -338,9 +342,13 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
       steps = std::move(*pending);
       pending.reset();
       step = 0;
+      result.replans.back().taken_over = true;
     }
     if (replanning && t + 1e-12 >= next_replan) {
-      while (next_replan <= t + 1e-12) next_replan += 1.0 / settings.replan.rate;
+      // The next one a whole period after this one started (not on a fixed schedule, which
+      // the control periods may lag by up to one): the budget is at most the period, so this
+      // plan always takes over before the next replan starts.
+      next_replan = t + 1.0 / settings.replan.rate;
       if (auto made = replan_from(t)) {
         result.replans.push_back(std::move(made->first));
         pending = std::move(made->second);
@@ -390,13 +398,15 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
     if (turning && !was_turning) ++result.stationary_turns;
     was_turning = turning;
 
-    // The robots move (a captured or escaped evader stops where it is).
+    // The robots move (a captured or escaped evader stops where it is); the last period ends
+    // at the time limit.
+    const double h = std::min(dt, game.time_limit - t);
     const std::vector<RobotState> before = robots;
     robots[0] =
-        advance(robots[0], commands[0].speed, commands[0].turn_rate, dt, settings.pursuer_robot);
+        advance(robots[0], commands[0].speed, commands[0].turn_rate, h, settings.pursuer_robot);
     for (std::size_t i = 0; i < n; ++i)
       if (status[i] == Status::free)
-        robots[1 + i] = advance(robots[1 + i], commands[1 + i].speed, commands[1 + i].turn_rate, dt,
+        robots[1 + i] = advance(robots[1 + i], commands[1 + i].speed, commands[1 + i].turn_rate, h,
                                 settings.evader_robot);
 
     // Events, on the true state: a capture at the step's closest approach within r, an escape
@@ -411,17 +421,21 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
                         s * (robots[1 + i].pose.position - before[1 + i].pose.position);
         status[i] = Status::captured;
         result.captures.push_back(
-            {static_cast<int>(i), t + s * dt, at, game.capture_distance(at), false});
+            {static_cast<int>(i), t + s * h, at, game.capture_distance(at), false});
       } else if (game.in_safe_house(robots[1 + i].pose.position, game.epsilon)) {
         status[i] = Status::escaped;
         result.escapes.push_back(static_cast<int>(i));
+        result.escape_times.push_back(t + h);  // (found at the period's end)
       }
     }
-    record(t + dt, turning);
+    record(t + h, turning);
   }
   // Evaders still free at the time limit count as escapes (docs/model.md §2).
   for (std::size_t i = 0; i < n; ++i)
-    if (status[i] == Status::free) result.escapes.push_back(static_cast<int>(i));
+    if (status[i] == Status::free) {
+      result.escapes.push_back(static_cast<int>(i));
+      result.escape_times.push_back(result.seconds);
+    }
   std::sort(result.captures.begin(), result.captures.end(),
             [](const CaptureEvent& a, const CaptureEvent& b) { return a.time < b.time; });
   result.achieved.escapes = static_cast<int>(result.escapes.size());

@@ -99,12 +99,13 @@ nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
   const std::size_t n = scenario.evader_count();
   nlohmann::json escapes = nlohmann::json::array();
   const ClosedLoopSample* last = result.series.empty() ? nullptr : &result.series.back();
-  for (int i : result.escapes) {
+  for (std::size_t k = 0; k < result.escapes.size(); ++k) {
+    const int i = result.escapes[k];
     const Vec2 at = last ? last->evaders[i].position : scenario.evaders.positions[i];
     const bool home = (at - scenario.safe_house.center).norm() <=
                       scenario.safe_house.radius + 1e-6 * scenario.arena.scale();
     escapes.push_back({{"evader", i},
-                       {"time", result.seconds},
+                       {"time", result.escape_times[k]},
                        {"point", point(at)},
                        {"reason", home ? "safe_house" : "time_limit"}});
   }
@@ -171,11 +172,13 @@ nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
                        {"nodes", r.nodes},
                        {"seconds", r.seconds},
                        {"cut_short", r.cut_short},
+                       {"taken_over", r.taken_over},
                        {"value", outcome_json(r.value)},
                        {"evaders", r.evaders},
                        {"waypoints", points(r.waypoints)},
                        {"order", r.order}});
   j["replans"] = replans;
+  j["replans_skipped"] = result.replans_skipped;
   j["stationary_turns"] = result.stationary_turns;
   j["seconds"] = result.seconds;
   j["closed_loop"] = settings_json(settings);

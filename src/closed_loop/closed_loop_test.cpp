@@ -109,6 +109,51 @@ TEST(ClosedLoop, TheEstimatesFollowTheRobotsAndTheSpeedIsThePursuers) {
   EXPECT_GT(cruising, 100);
 }
 
+TEST(ClosedLoop, AnEscapeIsTimedWhenTheEvaderGetsHome) {
+  // Evader 0 starts 0.15 m from the safe house, out of the pursuer's reach, and is home in
+  // 1.5 s; the game goes on until evader 1 is caught.
+  Scenario sc = robot_scenario();
+  sc.pursuer.position = {0.5, 4.5};
+  sc.evaders.positions = {{3.6, 2.5}, {0.0, 0.5}};
+  const ClosedLoopSettings s;
+  const ClosedLoopResult r = run_closed_loop(sc, robot_plan(sc), s);
+  ASSERT_EQ(r.escapes, std::vector<int>{0});
+  ASSERT_EQ(r.escape_times.size(), 1u);
+  ASSERT_EQ(r.captures.size(), 1u);
+  EXPECT_LT(r.escape_times[0], 2.0);
+  EXPECT_GT(r.seconds, 10.0);
+  // Home at the end of that period, and not at the end of the one before.
+  const Game game(sc);
+  int checked = 0;
+  for (const ClosedLoopSample& x : r.series) {
+    const double gap = r.escape_times[0] - x.time;
+    if (std::abs(gap) < 1e-9) {
+      EXPECT_TRUE(game.in_safe_house(x.evaders[0].position, game.epsilon));
+      ++checked;
+    } else if (std::abs(gap - 1.0 / s.control_rate) < 1e-9) {
+      EXPECT_FALSE(game.in_safe_house(x.evaders[0].position, game.epsilon));
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 2);
+}
+
+TEST(ClosedLoop, TheLastPeriodEndsAtTheTimeLimit) {
+  // A limit that is no whole number of 50 Hz periods, long before any capture: every evader is
+  // free at the limit, which ends the game there (docs/model.md §2: they count as escaped).
+  Scenario sc = robot_scenario();
+  sc.simulation.time_limit = 5.01;
+  const ClosedLoopResult r =
+      run_closed_loop(sc, robot_plan(robot_scenario()), ClosedLoopSettings{});
+  EXPECT_TRUE(r.captures.empty());
+  EXPECT_EQ(r.escapes.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.seconds, 5.01);
+  for (double t : r.escape_times) EXPECT_DOUBLE_EQ(t, 5.01);
+  ASSERT_FALSE(r.series.empty());
+  EXPECT_DOUBLE_EQ(r.series.back().time, 5.01);
+  EXPECT_EQ(r.achieved.escapes, 2);
+}
+
 TEST(ClosedLoop, BadSettingsNameTheField) {
   const Scenario sc = robot_scenario();
   const Solution p = robot_plan(sc);

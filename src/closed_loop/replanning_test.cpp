@@ -22,8 +22,8 @@ Solution robot_plan(const Scenario& sc) {
 struct PolicyCase {
   const char* name;
   const char* policy;  ///< evader 0's; evader 1 plays Isaacs
-  /// The open-loop plan loses this evader and replanning must not (a plan that is never
-  /// replaced would pass the other checks).
+  /// The open-loop plan loses an evader to this policy and replanning must not (a plan that
+  /// is never replaced would pass the other checks).
   bool open_loop_escapes = false;
 };
 
@@ -52,8 +52,11 @@ TEST_P(ReplanningAgainst, DoesAtLeastAsWellAsTheOpenLoopPlan) {
       "replans per run)\n",
       GetParam().name, b.median.distance, b.p5.distance, b.p95.distance, b.escape_rate,
       b.mean_replans);
-  EXPECT_FALSE(a.median.better_than(b.median));
-  EXPECT_LE(b.escape_rate, a.escape_rate);
+  // (Medians of 4 runs say nothing: the sanitizer pass checks only what any run must show.)
+  if (SENTINEL_TEST_SCALE == 1) {
+    EXPECT_FALSE(a.median.better_than(b.median));
+    EXPECT_LE(b.escape_rate, a.escape_rate);
+  }
   EXPECT_GT(b.mean_replans, 5.0);
   if (GetParam().open_loop_escapes) {
     EXPECT_EQ(a.escape_rate, 1.0);
@@ -97,6 +100,22 @@ TEST(Replanning, ItsPlansStartFromTheEstimatedStateAndTakeOverABudgetLater) {
     }
     EXPECT_EQ(record.order.size(), record.evaders.size());
   }
+  for (std::size_t k = 0; k + 1 < r.replans.size(); ++k) EXPECT_TRUE(r.replans[k].taken_over) << k;
+
+  // A period that is no whole number of control periods, and a budget of the whole period:
+  // each plan still takes over before the next replan starts (none is lost).
+  ClosedLoopSettings tight = s;
+  tight.replan.rate = 3.0;
+  tight.replan.budget = 1.0 / 3.0;
+  tight.replan.nodes = 10;
+  const ClosedLoopResult t = run_closed_loop(sc, p, tight);
+  ASSERT_GE(t.replans.size(), 20u);
+  for (std::size_t k = 0; k + 1 < t.replans.size(); ++k) {
+    EXPECT_TRUE(t.replans[k].taken_over) << k;
+    EXPECT_GE(t.replans[k + 1].time - t.replans[k].time, 1.0 / 3.0 - 1e-9) << k;
+    EXPECT_LE(t.replans[k].applied, t.replans[k + 1].time + 1e-9) << k;
+  }
+
   // Same seed, same run.
   const ClosedLoopResult again = run_closed_loop(sc, p, s);
   ASSERT_EQ(again.captures.size(), r.captures.size());

@@ -128,8 +128,9 @@ void EvaderPolicySpec::validate(const Scenario& scenario, const std::string& fie
   if (kind == Kind::noisy) {
     if (!(heading_noise >= 0.0 && heading_noise <= std::numbers::pi))
       throw InputError(field, text(), "the heading noise σ must be >= 0 and <= π radians");
-    if (!(hold > 0.0 && std::isfinite(hold)))
-      throw InputError(field, text(), "the hold time must be a number of seconds > 0");
+    // (At least a millisecond: one draw per hold, so a vanishing hold would draw forever.)
+    if (!(hold >= 1e-3 && std::isfinite(hold)))
+      throw InputError(field, text(), "the hold time must be a number of seconds >= 0.001");
   }
   if (kind == Kind::scripted) {
     if (path.empty())

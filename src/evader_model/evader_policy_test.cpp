@@ -131,6 +131,8 @@ TEST(EvaderPolicy, BadPoliciesAreNamed) {
   EXPECT_TRUE(rule_broken("noisy:-0.1"));
   EXPECT_TRUE(rule_broken("noisy:4"));  // > π
   EXPECT_TRUE(rule_broken("noisy:0.3:0"));
+  EXPECT_TRUE(rule_broken("noisy:0.3:1e-300"));  // one draw per hold: it would never end
+  EXPECT_FALSE(rule_broken("noisy:0.3:0.001"));
   EXPECT_TRUE(rule_broken("scripted:6,1"));  // outside the 5 m arena
   EXPECT_FALSE(rule_broken("scripted:5,1"));
   EXPECT_FALSE(rule_broken("noisy:3.14"));

@@ -137,8 +137,9 @@ TEST(Replan, ACancelledSolveStops) {
   r.max_nodes = 10'000'000;
   const Plan p = replan(sc, r, {}, &later);
   canceller.join();
+  // (No time limit, and a node limit hours away: only the flag can have stopped it.)
   EXPECT_EQ(p.summary.termination, PlannerSummary::Termination::cancelled);
-  EXPECT_LT(p.summary.nodes, r.max_nodes);
+  EXPECT_LT(p.summary.seconds, 30.0);
 }
 
 }  // namespace

@@ -15,4 +15,4 @@ target_compile_definitions(sentinel_viewer_tests PRIVATE
 add_dependencies(sentinel_viewer_tests sentinel)
 target_precompile_headers(sentinel_viewer_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h>)
 target_compile_options(sentinel_viewer_tests PRIVATE ${SENTINEL_DRIVER_TEST_OPTIONS})
-gtest_discover_tests(sentinel_viewer_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+gtest_discover_tests(sentinel_viewer_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 120)
