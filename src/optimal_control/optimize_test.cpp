@@ -200,6 +200,10 @@ TEST(Optimize, OneEvaderReachesTheClosedFormSpseValue) {
 }
 
 TEST(Optimize, TheReportIsTheExactReplayOfItsPath) {
+  // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
+  // errors, which the lighter tests of the same code find as well) leaves it out.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+
   Scenario sc = default_scenario();
   sc.pursuer.capture_radius = 0.4;
   OptimizeSettings s = quick_settings();
@@ -218,6 +222,10 @@ TEST(Optimize, TheReportIsTheExactReplayOfItsPath) {
 }
 
 TEST(Optimize, APolishedPlanIsNeverWorseThanThePlan) {
+  // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
+  // errors, which the lighter tests of the same code find as well) leaves it out.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+
   Scenario sc = default_scenario();
   sc.pursuer.capture_radius = 0.4;
   const OptimizeResult result = optimize(sc, quick_settings());
@@ -287,6 +295,10 @@ TEST(Optimize, AnEvaderThatEscapesInThePlanIsLeftOutOfTheNlpButNotOfTheReplay) {
 // unchanged) has the same solution, scaled. Two evaders, a slow pursuer with a large radius,
 // from the straight chase: both orders converge.
 TEST(Optimize, TheSolutionScalesWithTheArena) {
+  // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
+  // errors, which the lighter tests of the same code find as well) leaves it out.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+
   Scenario small = default_scenario();
   small.pursuer.position = {4.0, 2.5};
   small.pursuer.speed = 1.2;

@@ -244,6 +244,10 @@ TEST(Planner, SameSeedSameJsonOtherSeedOtherTree) {
 // the plan, the tree and the work counted must be the same bit for bit for any thread
 // count, with and without capture subtrees.
 TEST(Planner, ThreadCountChangesNothing) {
+  // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
+  // errors, which the lighter tests of the same code find as well) leaves it out.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+
   struct Case {
     int evaders;
     double capture_radius;
@@ -749,6 +753,10 @@ TEST(Planner, ChooseTypeSpawnsInProportionToSubtreeSize) {
 }
 
 TEST(Planner, MoreNodesNeverGiveAWorsePlan) {
+  // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
+  // errors, which the lighter tests of the same code find as well) leaves it out.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+
   // Anytime: with a fixed seed the 300-node tree is the 100-node tree grown further, and the
   // subtree rule never lets the best node get worse, so neither may the replayed plan (up to
   // the 1e-6 m by which the tree's tolerance and the replay's differ). The chain starts at the
@@ -882,6 +890,10 @@ TwoWaypointOptimum two_waypoint_optimum(const Scenario& sc) {
 }
 
 TEST(Planner, TwoEvaderPlansComeNearAnIndependentOptimum) {
+  // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
+  // errors, which the lighter tests of the same code find as well) leaves it out.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+
   // The plan at 3000 nodes against the best two-waypoint plan (two_waypoint_optimum; a finer
   // grid or more starts change it by < 2e-5 m), on the built-in scenario and on the hardest of
   // six random two-evader scenarios tried. The tree's paths have any number of waypoints, so
