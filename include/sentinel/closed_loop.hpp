@@ -38,13 +38,6 @@ struct ReplanSettings {
   void validate(const std::string& prefix, double control_rate) const;
 };
 
-/// Evader `evader` behaves as `policy`; `field` names the setting in errors.
-struct EvaderPolicyAssignment {
-  int evader = 0;
-  EvaderPolicySpec policy;
-  std::string field = "closed_loop.evader_policies";
-};
-
 /// How the loop is flown. The robots' forward speeds are the scenario's vP and vE (the polar
 /// law's constant kcρ); everything else is here. validate() names `closed_loop.<field>`.
 struct ClosedLoopSettings {

@@ -63,6 +63,18 @@ struct EvaderPolicySpec {
   std::string text() const;
 };
 
+/// Evader `evader` behaves as `policy`; `field` names the setting in errors.
+struct EvaderPolicyAssignment {
+  int evader = 0;
+  EvaderPolicySpec policy;
+  std::string field = "closed_loop.evader_policies";
+};
+
+/// Checks each assignment against `scenario`: an evader index of the scenario, each evader at
+/// most once, the policy's own rules. InputError naming the assignment's field otherwise.
+void validate_evader_policies(const Scenario& scenario,
+                              const std::vector<EvaderPolicyAssignment>& assignments);
+
 /// One evader's policy as the CLI and the scenario file spell it: "I=KIND[:PARAMETERS]" with I
 /// the evader's index and KIND isaacs | straight | noisy[:σ[:hold]] | scripted:x,y;x,y;...
 /// Throws InputError naming `field`, the text and the syntax.

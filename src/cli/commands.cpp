@@ -261,22 +261,20 @@ void add_simulate(CLI::App& app) {
          std::uint64_t seed = 1;
          if (!seed_text.empty())
            seed = parse_whole("--seed", seed_text, 0, std::numeric_limits<std::uint64_t>::max());
+         std::vector<EvaderPolicyAssignment> assignments;
+         for (const std::string& text : policy_texts) {
+           const auto [evader, spec] = parse_evader_policy(text, "--evader-policy");
+           assignments.push_back({evader, spec, "--evader-policy"});
+         }
+         validate_evader_policies(sc, assignments);
          std::vector<std::unique_ptr<EvaderPolicy>> owned;
          std::vector<EvaderPolicy*> policies(sc.evader_count(), nullptr);
          nlohmann::json policy_names = nlohmann::json::array();
-         for (const std::string& text : policy_texts) {
-           const auto [evader, spec] = parse_evader_policy(text, "--evader-policy");
-           if (static_cast<std::size_t>(evader) >= sc.evader_count() || policies[evader])
-             throw InputError(
-                 "--evader-policy", text,
-                 policies.size() > static_cast<std::size_t>(evader)
-                     ? "evader " + std::to_string(evader) + " is given a policy twice"
-                     : "the evader index must be 0 to " + std::to_string(sc.evader_count() - 1));
-           spec.validate(sc, "--evader-policy");
+         for (const EvaderPolicyAssignment& a : assignments) {
            owned.push_back(
-               spec.make(seed + static_cast<std::uint64_t>(evader), 1e-6 * sc.arena.scale()));
-           policies[evader] = owned.back().get();
-           policy_names.push_back(std::to_string(evader) + "=" + spec.text());
+               a.policy.make(seed + static_cast<std::uint64_t>(a.evader), 1e-6 * sc.arena.scale()));
+           policies[a.evader] = owned.back().get();
+           policy_names.push_back(std::to_string(a.evader) + "=" + a.policy.text());
          }
          if (file.legs.empty()) legs = {{waypoints, -1, {}}};
          const GameReport report = play_legs(sc, legs, order, policies);

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -55,17 +54,7 @@ void ClosedLoopSettings::validate(const Scenario& scenario) const {
                          " m for the closed loop: the robots (closed_loop.*_robot.diameter) "
                          "touch at that distance, before a capture");
   replan.validate("closed_loop.replan", control_rate);
-  std::set<int> assigned;
-  for (const EvaderPolicyAssignment& a : evader_policies) {
-    if (a.evader < 0 || static_cast<std::size_t>(a.evader) >= scenario.evader_count())
-      throw InputError(a.field, std::to_string(a.evader) + "=" + a.policy.text(),
-                       "the evader index must be 0 to " +
-                           std::to_string(scenario.evader_count() - 1) + " (the scenario's)");
-    if (!assigned.insert(a.evader).second)
-      throw InputError(a.field, std::to_string(a.evader) + "=" + a.policy.text(),
-                       "evader " + std::to_string(a.evader) + " is given a policy twice");
-    a.policy.validate(scenario, a.field);
-  }
+  validate_evader_policies(scenario, evader_policies);
 }
 
 void ReplanSettings::validate(const std::string& prefix, double control_rate) const {

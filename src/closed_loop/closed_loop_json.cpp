@@ -3,18 +3,13 @@
 
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/io.hpp"
+#include "sentinel/report.hpp"
 
 namespace sentinel {
 namespace {
 
 nlohmann::json point(const Vec2& x) {
   return nlohmann::json::array({x.x(), x.y()});
-}
-
-nlohmann::json outcome_json(const Outcome& outcome) {
-  nlohmann::json j = {{"escapes", outcome.escapes}};
-  j["distance"] = std::isfinite(outcome.distance) ? nlohmann::json(outcome.distance) : nullptr;
-  return j;
 }
 
 nlohmann::json points(const std::vector<Vec2>& xs) {
@@ -59,11 +54,11 @@ nlohmann::json settings_json(const ClosedLoopSettings& s) {
 
 nlohmann::json trials_to_json(const TrialsSummary& trials) {
   nlohmann::json outcomes = nlohmann::json::array();
-  for (const Outcome& o : trials.outcomes) outcomes.push_back(outcome_json(o));
+  for (const Outcome& o : trials.outcomes) outcomes.push_back(outcome_to_json(o));
   return {{"count", trials.outcomes.size()},
-          {"median", outcome_json(trials.median)},
-          {"p5", outcome_json(trials.p5)},
-          {"p95", outcome_json(trials.p95)},
+          {"median", outcome_to_json(trials.median)},
+          {"p5", outcome_to_json(trials.p5)},
+          {"p95", outcome_to_json(trials.p95)},
           {"escape_rate", trials.escape_rate},
           {"mean_replans", trials.mean_replans},
           {"replans_cut_short", trials.replans_cut_short},
@@ -87,7 +82,7 @@ nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
   }
   j["planned"] = std::move(planned);
   j["exact"] = nullptr;  // (the flown game's order was the plan's, not chosen by V)
-  j["value"] = outcome_json(result.achieved);
+  j["value"] = outcome_to_json(result.achieved);
   nlohmann::json captures = nlohmann::json::array();
   for (const CaptureEvent& c : result.captures)
     captures.push_back({{"evader", c.evader},
@@ -173,7 +168,7 @@ nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
                        {"seconds", r.seconds},
                        {"cut_short", r.cut_short},
                        {"taken_over", r.taken_over},
-                       {"value", outcome_json(r.value)},
+                       {"value", outcome_to_json(r.value)},
                        {"evaders", r.evaders},
                        {"waypoints", points(r.waypoints)},
                        {"order", r.order}});

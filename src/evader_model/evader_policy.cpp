@@ -144,6 +144,23 @@ void EvaderPolicySpec::validate(const Scenario& scenario, const std::string& fie
   }
 }
 
+void validate_evader_policies(const Scenario& scenario,
+                              const std::vector<EvaderPolicyAssignment>& assignments) {
+  std::vector<bool> assigned(scenario.evader_count(), false);
+  for (const EvaderPolicyAssignment& a : assignments) {
+    const std::string value = std::to_string(a.evader) + "=" + a.policy.text();
+    if (a.evader < 0 || static_cast<std::size_t>(a.evader) >= scenario.evader_count())
+      throw InputError(a.field, value,
+                       "the evader index must be 0 to " +
+                           std::to_string(scenario.evader_count() - 1) + " (the scenario's)");
+    if (assigned[a.evader])
+      throw InputError(a.field, value,
+                       "evader " + std::to_string(a.evader) + " is given a policy twice");
+    assigned[a.evader] = true;
+    a.policy.validate(scenario, a.field);
+  }
+}
+
 std::unique_ptr<EvaderPolicy> EvaderPolicySpec::make(std::uint64_t seed, double arrival) const {
   switch (kind) {
     case Kind::isaacs:
