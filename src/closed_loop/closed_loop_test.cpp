@@ -8,6 +8,7 @@
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
+#include "closed_loop/closed_loop_test_support.hpp"
 #include "sentinel/planner.hpp"
 
 namespace sentinel {
@@ -19,12 +20,7 @@ Scenario robot_scenario() {
   return default_robot_scenario();
 }
 
-Solution robot_plan(const Scenario& sc) {
-  PlannerSettings s;
-  s.max_nodes = 200;
-  s.seed = 3;
-  return plan(sc, s).solution();
-}
+using closed_loop_test::robot_plan;
 
 /// No noise, no latency, no limits, and a dead-beat heading loop (kα = control rate: the
 /// heading error is gone one period after it appears).

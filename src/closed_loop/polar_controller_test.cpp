@@ -13,7 +13,6 @@
 namespace sentinel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 TEST(PolarError, IsThesisEquations6_4To6_6) {
   // Robot at the origin facing +x; the goal frame faces +x too.
@@ -22,13 +21,13 @@ TEST(PolarError, IsThesisEquations6_4To6_6) {
   EXPECT_DOUBLE_EQ(e.alpha, 0.0);
   EXPECT_DOUBLE_EQ(e.beta, 0.0);
   // The goal to the left: α = π/2; β = −θ_G − α with the robot's heading in the goal frame.
-  e = polar_error({{0.0, 0.0}, 0.0}, {0.0, 3.0}, kPi / 2);
+  e = polar_error({{0.0, 0.0}, 0.0}, {0.0, 3.0}, std::numbers::pi / 2);
   EXPECT_DOUBLE_EQ(e.rho, 3.0);
-  EXPECT_NEAR(e.alpha, kPi / 2, 1e-15);
-  EXPECT_NEAR(e.beta, -(0.0 - kPi / 2) - kPi / 2, 1e-15);
+  EXPECT_NEAR(e.alpha, std::numbers::pi / 2, 1e-15);
+  EXPECT_NEAR(e.beta, -(0.0 - std::numbers::pi / 2) - std::numbers::pi / 2, 1e-15);
   // Behind: α = π (the interval's closed end is +π).
-  e = polar_error({{1.0, 1.0}, 0.0}, {0.0, 1.0}, kPi);
-  EXPECT_DOUBLE_EQ(e.alpha, kPi);
+  e = polar_error({{1.0, 1.0}, 0.0}, {0.0, 1.0}, std::numbers::pi);
+  EXPECT_DOUBLE_EQ(e.alpha, std::numbers::pi);
 }
 
 TEST(PolarController, TurnsOnTheSpotWhenTheGoalIsNotAhead) {
@@ -66,7 +65,7 @@ TEST(PolarController, ReachesItsWaypointFromAnyHeadingWithoutStraying) {
       g.arrival_radius = std::max(0.05, g.speed / g.k_alpha);
       PolarController c(g);
       RobotState s;
-      s.pose = {{1.0, 1.0}, -kPi + 2.0 * kPi * h / 36.0};
+      s.pose = {{1.0, 1.0}, -std::numbers::pi + 2.0 * std::numbers::pi * h / 36.0};
       const Vec2 goal{3.0, 2.0};
       c.set_goal(goal, s.pose);
       const double start = (goal - s.pose.position).norm();

@@ -7,17 +7,13 @@
 #include <cstdio>
 
 #include "sentinel/closed_loop.hpp"
+#include "closed_loop/closed_loop_test_support.hpp"
 #include "sentinel/planner.hpp"
 
 namespace sentinel {
 namespace {
 
-Solution robot_plan(const Scenario& sc) {
-  PlannerSettings s;
-  s.max_nodes = 200;
-  s.seed = 3;
-  return plan(sc, s).solution();
-}
+using closed_loop_test::robot_plan;
 
 struct PolicyCase {
   const char* name;

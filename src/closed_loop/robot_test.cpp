@@ -11,13 +11,12 @@
 namespace sentinel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 TEST(WrapAngle, IsInMinusPiExcludedToPiIncluded) {
-  EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);
-  EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);
-  EXPECT_NEAR(wrap_angle(3.0 * kPi), kPi, 1e-12);
-  EXPECT_NEAR(wrap_angle(-0.5 * kPi + 4.0 * kPi), -0.5 * kPi, 1e-12);
+  EXPECT_DOUBLE_EQ(wrap_angle(std::numbers::pi), std::numbers::pi);
+  EXPECT_DOUBLE_EQ(wrap_angle(-std::numbers::pi), std::numbers::pi);
+  EXPECT_NEAR(wrap_angle(3.0 * std::numbers::pi), std::numbers::pi, 1e-12);
+  EXPECT_NEAR(wrap_angle(-0.5 * std::numbers::pi + 4.0 * std::numbers::pi), -0.5 * std::numbers::pi, 1e-12);
   EXPECT_DOUBLE_EQ(wrap_angle(0.25), 0.25);
 }
 
@@ -27,7 +26,7 @@ TEST(Robot, ArcsAreIntegratedExactlyWhateverTheStep) {
   RobotState start;
   start.pose = {{1.0, 2.0}, 0.3};
   const RobotLimits free = RobotLimits::unlimited();
-  const double v = 0.15, w = 0.6, period = 2.0 * kPi / w;
+  const double v = 0.15, w = 0.6, period = 2.0 * std::numbers::pi / w;
   RobotState fine = start, coarse = start;
   for (int k = 0; k < 1000; ++k) fine = advance(fine, v, w, period / 1000, free);
   for (int k = 0; k < 4; ++k) coarse = advance(coarse, v, w, period / 4, free);

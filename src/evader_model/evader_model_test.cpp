@@ -28,11 +28,11 @@
 
 #include "sentinel/evader_model.hpp"
 #include "sentinel/scenario.hpp"
+#include "testing/failure_messages.hpp"
 
 namespace sentinel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Setup {
@@ -54,14 +54,7 @@ struct Case {
   double k, r;
 };
 
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-std::string fmt(const Vec2& v) {
-  return "(" + fmt(v.x()) + ", " + fmt(v.y()) + ")";
-}
+using test_support::fmt;
 
 std::string describe(const Case& c) {
   return "arena " + fmt(c.setup.width) + " x " + fmt(c.setup.height) + ", d = " + fmt(c.setup.d) +
@@ -784,7 +777,7 @@ class CaseGenerator {
 
       if (uniform(0, 1) < 0.3) {  // almost touching: |e − p| slightly above r
         const double delta = std::pow(10.0, uniform(-6.0, -2.0));
-        const double phi = uniform(0, 2 * kPi);
+        const double phi = uniform(0, 2 * std::numbers::pi);
         c.p = c.e + (c.r + delta) * Vec2(std::cos(phi), std::sin(phi));
         if (!(c.p.x() >= 0 && c.p.y() >= 0 && c.p.x() <= W && c.p.y() <= H)) continue;
         if (!((c.e - c.p).norm() > c.r)) continue;
@@ -976,7 +969,7 @@ TEST(EvaderModelOracle, TargetAndEscapeMatchBruteForceWithEqualSpeedsAndCaptureR
 TEST(EvaderModelOracle, BoundaryDistanceMatchesRootOfMargin) {
   CaseGenerator gen(0xb0da7eULL);
   std::mt19937_64 rng(17);
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi);
   FailureLog log;
   int checked = 0;
   for (int n = 0; n < 2000; ++n) {
@@ -1182,7 +1175,7 @@ TEST(EvaderModelInvariance, TranslationWhereTheMovedEdgesDoNotBind) {
     const Brute brute(game, c.p, c.e);
     bool clear = true;  // D (unclipped) keeps off the left and bottom edges
     for (int j = 0; j < 720 && clear; ++j) {
-      const Vec2 u(std::cos(j * kPi / 360), std::sin(j * kPi / 360));
+      const Vec2 u(std::cos(j * std::numbers::pi / 360), std::sin(j * std::numbers::pi / 360));
       const Vec2 x = c.e + brute.unclipped_extent(u) * u;
       clear = x.x() > 1e-3 && x.y() > 1e-3;
     }

@@ -6,9 +6,15 @@
 
 // nanoflann 1.4 leaves a bounding box member uninitialised until its first build; GCC 12
 // flags the copy in the dynamic adaptor's constructor. The value is never read before it is
-// set, so the warning is silenced for this file only.
+// set, so the warning is silenced for nanoflann's header only (clang has no such warning).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <nanoflann.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 namespace sentinel {
 namespace {

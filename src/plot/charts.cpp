@@ -14,8 +14,6 @@
 namespace sentinel::plot {
 namespace {
 
-const Rgb kInk{0.1, 0.1, 0.1};
-const Rgb kWhite{1, 1, 1};
 const Rgb kCaptureLine{0.45, 0.45, 0.45};
 const Rgb kEscapeLine{0.85, 0.2, 0.2};
 

@@ -863,7 +863,11 @@ TEST(FigureErrors, MalformedRunSeriesAndPlansAreNamed) {
        broken([](nlohmann::json& r) { r["planned"]["trajectory"]["evaders"].erase(0); })},
       {"planned.captures", broken([](nlohmann::json& r) { r["planned"].erase("captures"); })},
   };
-  for (const auto& [field, run] : cases) {
+  for (const auto& named_case : cases) {
+    // Not a structured binding: clang 14 (the sanitizer and fuzzing compiler) cannot capture
+    // one in a lambda.
+    const std::string& field = named_case.first;
+    const nlohmann::json& run = named_case.second;
     SCOPED_TRACE(field);
     expect_input_error(dir, field,
                        [&] { render_figure(run, svg, kind_options(FigureKind::timeseries)); });

@@ -15,8 +15,6 @@
 namespace sentinel::plot {
 namespace {
 
-const Rgb kInk{0.1, 0.1, 0.1};
-const Rgb kWhite{1, 1, 1};
 const Rgb kBlack{0, 0, 0};
 
 /// The strokes of the map's lines, shared by draw_paths, draw_arena and the legend.

@@ -18,6 +18,10 @@ struct Rgb {
   double r = 0, g = 0, b = 0;
 };
 
+/// Text, axes and outlines: near-black, softer than pure black on a white page.
+inline constexpr Rgb kInk{0.1, 0.1, 0.1};
+inline constexpr Rgb kWhite{1, 1, 1};
+
 /// Parses "#rrggbb" (the palettes below are written that way to match the viewer's CSS).
 Rgb hex_colour(const char* hex);
 

@@ -43,15 +43,9 @@ std::string describe(const std::vector<Vec2>& waypoints, const std::vector<int>&
   return s + "]";
 }
 
-/// The thesis arena (5 m square, half-disk safe house of radius 1.25 m on the right edge),
-/// evader speed 1, pursuer speed k, at the step a scenario file without one gets.
-Scenario thesis_scenario(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {
-  Scenario sc = default_scenario();
-  sc.pursuer.position = p;
-  sc.pursuer.speed = k;
-  sc.pursuer.capture_radius = r;
-  sc.evaders.speed = 1.0;
-  sc.evaders.positions = std::move(evaders);
+/// The thesis arena at the step a scenario file without one gets.
+Scenario thesis_scenario_at_file_step(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {
+  Scenario sc = simulation_test::thesis_scenario(p, std::move(evaders), k, r);
   sc.simulation.time_step = automatic_time_step(sc);
   return sc;
 }
@@ -175,7 +169,7 @@ PlanCase plan_case(int index) {
   const int evaders = 2 + index % 4;
   const double k = index % 5 < 2 ? 1.0 : 1.0 + u(rng);
   const double r = std::array<double, 3>{0.0, 0.2, 0.5}[(index / 4) % 3];
-  Scenario sc = thesis_scenario({2.5 + 2.5 * u(rng), 5.0 * u(rng)}, {}, k, r);
+  Scenario sc = thesis_scenario_at_file_step({2.5 + 2.5 * u(rng), 5.0 * u(rng)}, {}, k, r);
   while (static_cast<int>(sc.evaders.positions.size()) < evaders) {
     const double s = 10.0 * u(rng);
     const Vec2 e = s < 5.0 ? Vec2(0.0, s) : s < 7.5 ? Vec2(s - 5.0, 5.0) : Vec2(s - 7.5, 0.0);
@@ -661,7 +655,7 @@ void check_plan_against_fine_replays(const Scenario& sc, const std::vector<doubl
 // not. With k = 1 and r = 0 the evaders' fields are at their least well conditioned (§3).
 TEST(ContinuousTimeRegression, ThreeEvadersKOneNoRadius) {
   const Scenario sc =
-      thesis_scenario({2.7816, 4.5006}, {{0.0, 0.5572}, {0.0, 1.8224}, {2.0962, 5.0}}, 1.0, 0.0);
+      thesis_scenario_at_file_step({2.7816, 4.5006}, {{0.0, 0.5572}, {0.0, 1.8224}, {2.0962, 5.0}}, 1.0, 0.0);
   check_plan_against_fine_replays(sc, {0.05, 0.01, 0.002});
 }
 
@@ -670,7 +664,7 @@ TEST(ContinuousTimeRegression, ThreeEvadersKOneNoRadius) {
 // k = 1 with a capture radius (the Departure of docs/model.md §4).
 TEST(ContinuousTimeRegression, ThreeEvadersNearKOneWithRadius) {
   const Scenario sc =
-      thesis_scenario({2.6093, 3.6313}, {{0.0, 4.6941}, {1.1932, 0.0}, {1.5948, 5.0}}, 1.05, 0.2);
+      thesis_scenario_at_file_step({2.6093, 3.6313}, {{0.0, 4.6941}, {1.1932, 0.0}, {1.5948, 5.0}}, 1.05, 0.2);
   check_plan_against_fine_replays(sc, {0.05, 0.01, 0.002, 0.0005});
 }
 
@@ -681,7 +675,7 @@ TEST(ContinuousTimeRegression, ThreeEvadersNearKOneWithRadius) {
 Scenario random_state(std::mt19937_64& rng, double r, int max_evaders = 3) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double k = u(rng) < 1.0 / 3.0 ? 1.0 : 1.0 + u(rng);
-  Scenario sc = thesis_scenario({5.0 * u(rng), 5.0 * u(rng)}, {}, k, r);
+  Scenario sc = thesis_scenario_at_file_step({5.0 * u(rng), 5.0 * u(rng)}, {}, k, r);
   const int evaders = 1 + static_cast<int>(u(rng) * max_evaders);
   while (static_cast<int>(sc.evaders.positions.size()) < evaders) {
     Vec2 e;
@@ -878,7 +872,7 @@ namespace {
 // are caught in passing, none may be flagged, and moving every evader by 1e-4 m (far more
 // than the knife-edge depth, 5e-5 m) must keep every capture.
 TEST(ContinuousTimeKnifeEdge, EvadersRunningIntoTheDiskAreCaughtRobustly) {
-  Scenario sc = thesis_scenario({4.0, 2.5},
+  Scenario sc = thesis_scenario_at_file_step({4.0, 2.5},
                                 {{0, 1.03},
                                  {0, 1.47},
                                  {0, 1.72},

@@ -21,22 +21,12 @@
 namespace sentinel {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 // Shortest round-trip decimals: a failure message reproduces its case exactly.
 using simulation_test::describe;
 using simulation_test::fmt;
 
-/// The thesis arena (5 m square, half-disk safe house on the right edge), evader speed 1.
-Scenario thesis_scenario(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {
-  Scenario sc = default_scenario();
-  sc.pursuer.position = p;
-  sc.pursuer.speed = k;
-  sc.pursuer.capture_radius = r;
-  sc.evaders.speed = 1.0;
-  sc.evaders.positions = std::move(evaders);
-  return sc;
-}
+using simulation_test::thesis_scenario;
 
 double path_length(const Vec2& start, const std::vector<Vec2>& waypoints, std::size_t upto) {
   double length = 0.0;

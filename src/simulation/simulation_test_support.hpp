@@ -6,15 +6,11 @@
 
 #include "sentinel/format.hpp"
 #include "sentinel/scenario.hpp"
+#include "testing/failure_messages.hpp"
 
 namespace sentinel::simulation_test {
 
-inline std::string fmt(double v) {
-  return format_number(v);
-}
-inline std::string fmt(const Vec2& v) {
-  return format_point(v);
-}
+using test_support::fmt;
 
 inline std::string describe(const Scenario& sc) {
   std::string s = "arena " + fmt(sc.arena.width) + " x " + fmt(sc.arena.height) +
@@ -27,6 +23,18 @@ inline std::string describe(const Scenario& sc) {
     s += fmt(e);
   }
   return s;
+}
+
+/// The thesis arena (5 m square, half-disk safe house of radius 1.25 m on the right edge),
+/// evader speed 1, pursuer speed k, capture radius r, at the default scenario's time step.
+inline Scenario thesis_scenario(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {
+  Scenario sc = default_scenario();
+  sc.pursuer.position = p;
+  sc.pursuer.speed = k;
+  sc.pursuer.capture_radius = r;
+  sc.evaders.speed = 1.0;
+  sc.evaders.positions = std::move(evaders);
+  return sc;
 }
 
 }  // namespace sentinel::simulation_test

@@ -17,6 +17,7 @@
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
 #include "sentinel/value.hpp"
+#include "testing/failure_messages.hpp"
 
 namespace sentinel {
 namespace {
@@ -24,12 +25,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Shortest round-trip decimals: a failure message reproduces its case exactly.
-std::string fmt(double v) {
-  return format_number(v);
-}
-std::string fmt(const Vec2& v) {
-  return format_point(v);
-}
+using test_support::fmt;
 std::string fmt(const std::vector<int>& order) {
   std::string s = "[";
   for (std::size_t j = 0; j < order.size(); ++j) {
@@ -42,7 +38,7 @@ std::string fmt(const Outcome& o) {
   return "{escapes " + std::to_string(o.escapes) + ", distance " + fmt(o.distance) + "}";
 }
 
-std::string describe(const Scenario& sc) {
+std::string describe_state(const Scenario& sc) {
   std::string s = "p = " + fmt(sc.pursuer.position) + ", k = " + fmt(sc.speed_ratio()) +
                   ", r = " + fmt(sc.pursuer.capture_radius) +
                   ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
@@ -119,7 +115,7 @@ void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, doubl
   for (int s = 0; s < states; ++s) {
     Scenario sc = random_scenario(rng, n);
     if (time_step > 0) sc.simulation.time_step = time_step;
-    ASSERT_NO_THROW(validate(sc)) << describe(sc);
+    ASSERT_NO_THROW(validate(sc)) << describe_state(sc);
     const Game game(sc);
     const GameState state = GameState::initial(sc, game);
     ASSERT_EQ(state.free_count(), static_cast<std::size_t>(n));
@@ -148,7 +144,7 @@ void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, doubl
     if (!same && ++mismatches <= 10)
       ADD_FAILURE() << "n = " << n << ", state " << s << ": pruned " << fmt(pruned.outcome)
                     << " order " << fmt(pruned.order) << ", exhaustive " << fmt(exhaustive.outcome)
-                    << " order " << fmt(exhaustive.order) << "; " << describe(sc);
+                    << " order " << fmt(exhaustive.order) << "; " << describe_state(sc);
     ASSERT_EQ(pruned.order.size(), static_cast<std::size_t>(n));
   }
   const double seconds =
@@ -200,7 +196,7 @@ TEST(ValuePrunedSearch, MirrorSymmetricStatesTieToTheSmallestOrder) {
         const GameState state = GameState::initial(sc, game);
         const ValueResult pruned = state_value(game, state);
         const ValueResult exhaustive = state_value_exhaustive(game, state);
-        SCOPED_TRACE(describe(sc));
+        SCOPED_TRACE(describe_state(sc));
         EXPECT_EQ(pruned.outcome.escapes, exhaustive.outcome.escapes);
         if (std::isfinite(exhaustive.outcome.distance)) {
           EXPECT_NEAR(pruned.outcome.distance, exhaustive.outcome.distance, 1e-6);
@@ -242,7 +238,7 @@ TEST(ValuePrunedSearch, ThresholdedSearchAgrees) {
     const Game game(sc);
     const GameState state = GameState::initial(sc, game);
     const ValueResult v = state_value(game, state);
-    SCOPED_TRACE(describe(sc) + ", V = " + fmt(v.outcome));
+    SCOPED_TRACE(describe_state(sc) + ", V = " + fmt(v.outcome));
     // Not strictly better than itself.
     EXPECT_FALSE(state_value_above(game, state, v.outcome).has_value());
     // Strictly better than a worse threshold: the very same result.
@@ -277,7 +273,7 @@ TEST(ValueOneEvader, EqualsSpseValue) {
     const GameState state = GameState::initial(sc, game);
     const Vec2 p = sc.pursuer.position, e = sc.evaders.positions[0];
     const ValueResult v = state_value(game, state);
-    SCOPED_TRACE(describe(sc));
+    SCOPED_TRACE(describe_state(sc));
     EXPECT_EQ(v.order, std::vector<int>{0});
     const std::optional<double> spse = spse_value(game, p, e);
     if (spse) {
@@ -327,7 +323,7 @@ TEST(ValueTwoEvaders, IsTheBetterOfBothOrdersSimulatedSeparately) {
     const OrderRun a = run_order(game, state, {0, 1});
     const OrderRun b = run_order(game, state, {1, 0});
     const OrderRun& best = b.outcome.better_than(a.outcome) ? b : a;
-    SCOPED_TRACE(describe(sc) + ": [0,1] gives " + fmt(a.outcome) + ", [1,0] gives " +
+    SCOPED_TRACE(describe_state(sc) + ": [0,1] gives " + fmt(a.outcome) + ", [1,0] gives " +
                  fmt(b.outcome) + ", V = " + fmt(v.outcome) + " order " + fmt(v.order));
     EXPECT_EQ(v.outcome.escapes, best.outcome.escapes);
     if (std::isfinite(best.outcome.distance)) {
@@ -397,9 +393,9 @@ TEST(ValueRanking, ValuePrefersTheOrderWithFewerEscapes) {
     if (!fewer || !std::isfinite(farther->outcome.distance)) continue;
     ++found;
     const ValueResult v = state_value(game, state);
-    EXPECT_EQ(v.outcome.escapes, fewer->outcome.escapes) << describe(sc);
-    EXPECT_NEAR(v.outcome.distance, fewer->outcome.distance, 1e-6) << describe(sc);
-    EXPECT_EQ(v.order, fewer->order) << describe(sc);
+    EXPECT_EQ(v.outcome.escapes, fewer->outcome.escapes) << describe_state(sc);
+    EXPECT_NEAR(v.outcome.distance, fewer->outcome.distance, 1e-6) << describe_state(sc);
+    EXPECT_EQ(v.order, fewer->order) << describe_state(sc);
     EXPECT_TRUE(fewer->outcome.better_than(farther->outcome));
   }
   EXPECT_GE(found, 3) << "setup: too few states where the two orders trade escapes for distance";
@@ -422,7 +418,7 @@ TEST(ValueAnytime, ReportedOrderReplaysToTheReportedValue) {
     const Scenario sc = random_scenario(rng, 8 + n % 5);
     const Game game(sc);
     const GameState state = GameState::initial(sc, game);
-    SCOPED_TRACE(describe(sc));
+    SCOPED_TRACE(describe_state(sc));
     for (const bool robust : {false, true}) {
       ValueOptions options;
       options.robust_only = robust;

@@ -15,7 +15,7 @@ namespace {
 
 using namespace sentinel_cli_test;
 
-const char* kSpec = R"(
+const char* kBatchSpec = R"(
 vary:
   k: {from: 1.1, to: 1.9, steps: 4}
   r: {from: 0, to: 0.3, steps: 3}
@@ -33,7 +33,7 @@ std::vector<nlohmann::json> result_lines(const std::string& text) {
 class BatchCli : public ScratchTest {};
 
 TEST_F(BatchCli, EveryCaseIsTheGameItNames) {
-  const std::string spec = file("spec.yaml", kSpec);
+  const std::string spec = file("spec.yaml", kBatchSpec);
   const RunResult r = run({"batch", spec, "--out", path("all.jsonl")});
   ASSERT_EQ(r.status, 0) << r.describe();
   EXPECT_NE(r.out.find("everyone captured"), std::string::npos) << r.out;
@@ -61,7 +61,7 @@ TEST_F(BatchCli, EveryCaseIsTheGameItNames) {
 }
 
 TEST_F(BatchCli, ThreadsAndShardsChangeNothing) {
-  const std::string spec = file("spec.yaml", kSpec);
+  const std::string spec = file("spec.yaml", kBatchSpec);
   ASSERT_EQ(run({"batch", spec, "--out", path("one.jsonl"), "--threads", "1"}).status, 0);
   ASSERT_EQ(run({"batch", spec, "--out", path("two.jsonl"), "--threads", "2"}).status, 0);
   const std::string whole = read_text(dir_ / "one.jsonl");
@@ -125,7 +125,7 @@ methods: [{plan: {nodes: )" + std::to_string(150 / SENTINEL_TEST_SCALE) +
   ASSERT_EQ(run({"batch", spec, "--out", path("torn.jsonl")}).status, 0);
   EXPECT_EQ(read_text(dir_ / "torn.jsonl"), whole);
   // Another sweep's file is not resumed into.
-  const std::string other = file("other.yaml", kSpec);
+  const std::string other = file("other.yaml", kBatchSpec);
   const RunResult refused = run({"batch", other, "--out", path("whole.jsonl")});
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("another sweep"), std::string::npos) << refused.err;
@@ -152,7 +152,7 @@ TEST_F(BatchCli, BadSpecsNameTheField) {
     EXPECT_NE(r.err.find(field), std::string::npos) << text << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir_ / "r.jsonl")) << text;
   }
-  const std::string spec = file("spec.yaml", kSpec);
+  const std::string spec = file("spec.yaml", kBatchSpec);
   for (const char* shard : {"2/2", "1/0", "x/2", "3"}) {
     const RunResult r = run({"batch", spec, "--out", path("r.jsonl"), "--shard", shard});
     EXPECT_EQ(r.status, 2) << shard;

@@ -17,7 +17,7 @@ namespace {
 
 using namespace sentinel_cli_test;
 
-const char* kSpec = R"(
+const char* kMpiSpec = R"(
 vary:
   k: {from: 1.1, to: 1.9, steps: 5}
   r: {from: 0, to: 0.3, steps: 4}
@@ -55,7 +55,7 @@ class MpiCli : public ScratchTest {
 };
 
 TEST_F(MpiCli, OneAndTwoRanksWriteTheSameResultsAsOneProcess) {
-  const std::string spec = file("spec.yaml", kSpec);
+  const std::string spec = file("spec.yaml", kMpiSpec);
   const RunResult plain = run({"batch", spec, "--out", path("plain.jsonl"), "--threads", "2"});
   ASSERT_EQ(plain.status, 0) << plain.describe();
   const std::string whole = read_text(dir_ / "plain.jsonl");
@@ -73,7 +73,7 @@ TEST_F(MpiCli, OneAndTwoRanksWriteTheSameResultsAsOneProcess) {
 }
 
 TEST_F(MpiCli, TwoRanksResumeAnInterruptedSweep) {
-  const std::string spec = file("spec.yaml", kSpec);
+  const std::string spec = file("spec.yaml", kMpiSpec);
   ASSERT_EQ(run({"batch", spec, "--out", path("whole.jsonl")}).status, 0);
   const std::string whole = read_text(dir_ / "whole.jsonl");
   // The header and 21 cases, then a torn line: what a killed run leaves.
@@ -128,7 +128,7 @@ TEST_F(MpiCli, AFailureOnAnyProcessEndsTheJobWithOneMessageAndNothingWritten) {
   EXPECT_EQ(count_of(r.err, "vary.q"), 1u) << r.err;
   // Only the root can tell that its output is a directory: the others must not wait forever.
   fs::create_directory(dir_ / "a-directory");
-  const std::string spec = file("spec.yaml", kSpec);
+  const std::string spec = file("spec.yaml", kMpiSpec);
   r = mpirun(2, {"batch", spec, "--out", path("a-directory")});
   EXPECT_EQ(r.status, 2) << r.describe();
   EXPECT_FALSE(r.timed_out);

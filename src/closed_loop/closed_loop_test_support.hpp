@@ -1,0 +1,17 @@
+// Shared by the closed-loop tests.
+#pragma once
+
+#include "sentinel/planner.hpp"
+#include "sentinel/scenario.hpp"
+
+namespace sentinel::closed_loop_test {
+
+/// The plan the closed-loop tests fly: 200 nodes, a fixed seed.
+inline Solution robot_plan(const Scenario& sc) {
+  PlannerSettings s;
+  s.max_nodes = 200;
+  s.seed = 3;
+  return plan(sc, s).solution();
+}
+
+}  // namespace sentinel::closed_loop_test
