@@ -13,7 +13,6 @@
 namespace sentinel {
 namespace {
 
-
 TEST(PolarError, IsThesisEquations6_4To6_6) {
   // Robot at the origin facing +x; the goal frame faces +x too.
   PolarError e = polar_error({{0.0, 0.0}, 0.0}, {2.0, 0.0}, 0.0);

@@ -6,8 +6,8 @@
 
 #include <cstdio>
 
-#include "sentinel/closed_loop.hpp"
 #include "closed_loop/closed_loop_test_support.hpp"
+#include "sentinel/closed_loop.hpp"
 #include "sentinel/planner.hpp"
 
 namespace sentinel {

@@ -11,12 +11,12 @@
 namespace sentinel {
 namespace {
 
-
 TEST(WrapAngle, IsInMinusPiExcludedToPiIncluded) {
   EXPECT_DOUBLE_EQ(wrap_angle(std::numbers::pi), std::numbers::pi);
   EXPECT_DOUBLE_EQ(wrap_angle(-std::numbers::pi), std::numbers::pi);
   EXPECT_NEAR(wrap_angle(3.0 * std::numbers::pi), std::numbers::pi, 1e-12);
-  EXPECT_NEAR(wrap_angle(-0.5 * std::numbers::pi + 4.0 * std::numbers::pi), -0.5 * std::numbers::pi, 1e-12);
+  EXPECT_NEAR(wrap_angle(-0.5 * std::numbers::pi + 4.0 * std::numbers::pi), -0.5 * std::numbers::pi,
+              1e-12);
   EXPECT_DOUBLE_EQ(wrap_angle(0.25), 0.25);
 }
 

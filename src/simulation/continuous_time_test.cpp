@@ -44,7 +44,8 @@ std::string describe(const std::vector<Vec2>& waypoints, const std::vector<int>&
 }
 
 /// The thesis arena at the step a scenario file without one gets.
-Scenario thesis_scenario_at_file_step(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {
+Scenario thesis_scenario_at_file_step(const Vec2& p, std::vector<Vec2> evaders, double k,
+                                      double r) {
   Scenario sc = simulation_test::thesis_scenario(p, std::move(evaders), k, r);
   sc.simulation.time_step = automatic_time_step(sc);
   return sc;
@@ -654,8 +655,8 @@ void check_plan_against_fine_replays(const Scenario& sc, const std::vector<doubl
 // planner's coarse simulation had a capture that the continuous game (docs/model.md §4) does
 // not. With k = 1 and r = 0 the evaders' fields are at their least well conditioned (§3).
 TEST(ContinuousTimeRegression, ThreeEvadersKOneNoRadius) {
-  const Scenario sc =
-      thesis_scenario_at_file_step({2.7816, 4.5006}, {{0.0, 0.5572}, {0.0, 1.8224}, {2.0962, 5.0}}, 1.0, 0.0);
+  const Scenario sc = thesis_scenario_at_file_step(
+      {2.7816, 4.5006}, {{0.0, 0.5572}, {0.0, 1.8224}, {2.0962, 5.0}}, 1.0, 0.0);
   check_plan_against_fine_replays(sc, {0.05, 0.01, 0.002});
 }
 
@@ -663,8 +664,8 @@ TEST(ContinuousTimeRegression, ThreeEvadersKOneNoRadius) {
 // 0.0005 s gave 1.6642, 1.6611, 1.6610 and 1.6610 m: a midpoint rule at a fixed step near
 // k = 1 with a capture radius (the Departure of docs/model.md §4).
 TEST(ContinuousTimeRegression, ThreeEvadersNearKOneWithRadius) {
-  const Scenario sc =
-      thesis_scenario_at_file_step({2.6093, 3.6313}, {{0.0, 4.6941}, {1.1932, 0.0}, {1.5948, 5.0}}, 1.05, 0.2);
+  const Scenario sc = thesis_scenario_at_file_step(
+      {2.6093, 3.6313}, {{0.0, 4.6941}, {1.1932, 0.0}, {1.5948, 5.0}}, 1.05, 0.2);
   check_plan_against_fine_replays(sc, {0.05, 0.01, 0.002, 0.0005});
 }
 
@@ -873,17 +874,17 @@ namespace {
 // than the knife-edge depth, 5e-5 m) must keep every capture.
 TEST(ContinuousTimeKnifeEdge, EvadersRunningIntoTheDiskAreCaughtRobustly) {
   Scenario sc = thesis_scenario_at_file_step({4.0, 2.5},
-                                {{0, 1.03},
-                                 {0, 1.47},
-                                 {0, 1.72},
-                                 {0, 2.01},
-                                 {0, 2.53},
-                                 {0, 3.04},
-                                 {0, 3.21},
-                                 {0, 3.39},
-                                 {0, 3.64},
-                                 {0, 3.90}},
-                                1.0, 0.5);
+                                             {{0, 1.03},
+                                              {0, 1.47},
+                                              {0, 1.72},
+                                              {0, 2.01},
+                                              {0, 2.53},
+                                              {0, 3.04},
+                                              {0, 3.21},
+                                              {0, 3.39},
+                                              {0, 3.64},
+                                              {0, 3.90}},
+                                             1.0, 0.5);
   const GameReport report = play(sc, {}, {});
   const Decided base = decided(report);
   ASSERT_EQ(base.escapes.size(), 0u);

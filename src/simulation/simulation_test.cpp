@@ -21,7 +21,6 @@
 namespace sentinel {
 namespace {
 
-
 // Shortest round-trip decimals: a failure message reproduces its case exactly.
 using simulation_test::describe;
 using simulation_test::fmt;
