@@ -50,6 +50,15 @@ if(SENTINEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (fuzz/, docs/hardening.md): clang only. Every library is built with the
+# fuzzer's coverage instrumentation; only the fuzz targets link libFuzzer's main.
+option(SENTINEL_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(SENTINEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SENTINEL_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -81,6 +90,10 @@ if(SENTINEL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(SENTINEL_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(SENTINEL_BUILD_BENCHMARKS)

@@ -53,15 +53,19 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(sentinel_distributed PRIVATE SENTINEL_HAVE_MPI)
 endif()
 
-add_executable(sentinel cli/main.cpp cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
+# The command-line tool: its commands as a library (the CLI's fuzz target parses argv with
+# them), and main().
+add_library(sentinel_cli STATIC cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp
   cli/batch_command.cpp cli/optimize_command.cpp
   cli/compare_command.cpp cli/run_command.cpp)
-target_link_libraries(sentinel PRIVATE sentinel_core sentinel_plot sentinel_distributed
-  sentinel_optimal_control sentinel_closed_loop CLI11::CLI11
-  TBB::tbb)
-target_precompile_headers(sentinel PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
+target_link_libraries(sentinel_cli PUBLIC sentinel_core sentinel_plot sentinel_distributed
+  sentinel_optimal_control sentinel_closed_loop CLI11::CLI11 PRIVATE TBB::tbb)
+target_precompile_headers(sentinel_cli PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
+target_compile_options(sentinel_cli PRIVATE ${SENTINEL_GLUE_OPTIONS})
+target_include_directories(sentinel_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(sentinel cli/main.cpp)
+target_link_libraries(sentinel PRIVATE sentinel_cli)
 target_compile_options(sentinel PRIVATE ${SENTINEL_GLUE_OPTIONS})
-target_include_directories(sentinel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The README's build leaves the tool at build/sentinel.
 set_target_properties(sentinel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -42,8 +42,11 @@ Scenario scenario_or_default(const std::string& path) {
 }  // namespace
 
 WaypointFile read_waypoint_file(const std::string& path, const std::string& flag) {
-  const std::string source = flag + " " + path;
-  nlohmann::json j = parse_json_text(read_file_text(path, flag), source);
+  return parse_waypoint_text(read_file_text(path, flag), flag + " " + path);
+}
+
+WaypointFile parse_waypoint_text(const std::string& text, const std::string& source) {
+  nlohmann::json j = parse_json_text(text, source);
   WaypointFile file;
   if (j.is_object()) {
     check_json_format(j, source);
@@ -97,6 +100,22 @@ WaypointFile read_waypoint_file(const std::string& path, const std::string& flag
                      "must be a JSON list of points [x, y], or a Sentinel result");
   file.points.assign(j.begin(), j.end());
   return file;
+}
+
+std::vector<PursuerLeg> waypoint_file_legs(const WaypointFile& file, const Arena& arena,
+                                           const std::string& prefix) {
+  std::vector<PursuerLeg> legs;
+  if (file.legs.empty()) {
+    legs.push_back({checked_waypoints(file.points, arena, prefix + "waypoints"), -1, {}});
+    return legs;
+  }
+  for (std::size_t k = 0; k < file.legs.size(); ++k) {
+    const WaypointFile::Leg& leg = file.legs[k];
+    legs.push_back(
+        {checked_waypoints(leg.points, arena, prefix + "legs[" + std::to_string(k) + "].waypoints"),
+         leg.chase.is_null() ? -1 : leg.chase.get<int>(), leg.times});
+  }
+  return legs;
 }
 
 std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena,
@@ -250,13 +269,7 @@ void add_simulate(CLI::App& app) {
            validate_order(order, sc.evader_count(), "--waypoints order");
          }
          // A result in legs is flown leg by leg, each chase included.
-         std::vector<PursuerLeg> legs;
-         for (std::size_t k = 0; k < file.legs.size(); ++k) {
-           const WaypointFile::Leg& leg = file.legs[k];
-           legs.push_back({checked_waypoints(leg.points, sc.arena,
-                                             "legs[" + std::to_string(k) + "].waypoints"),
-                           leg.chase.is_null() ? -1 : leg.chase.get<int>(), leg.times});
-         }
+         const std::vector<PursuerLeg> legs = waypoint_file_legs(file, sc.arena, "");
          // Evaders that deviate from the model: each steered by its policy.
          std::uint64_t seed = 1;
          if (!seed_text.empty())
@@ -276,7 +289,6 @@ void add_simulate(CLI::App& app) {
            policies[a.evader] = owned.back().get();
            policy_names.push_back(std::to_string(a.evader) + "=" + a.policy.text());
          }
-         if (file.legs.empty()) legs = {{waypoints, -1, {}}};
          const GameReport report = play_legs(sc, legs, order, policies);
          std::ostringstream out;
          if (json) {
@@ -345,29 +357,15 @@ void print_warnings(const std::vector<std::string>& warnings) {
 }
 
 std::string read_file_text(const std::string& path, const std::string& flag) {
-  std::string text;
-  if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    return text;
-  }
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(flag, path, "cannot be read: it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(
-        flag, path,
-        std::string("cannot be read: ") + (errno ? std::strerror(errno) : "cannot open the file"));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return read_text_file(path, flag, kMaxResultBytes);
 }
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // A syntax error, or a number too large for a double (out_of_range.406, found by the
+    // result_reader fuzz target; fuzz/corpus/*/regression-number-overflow.json).
     // nlohmann's text starts "[json.exception.parse_error.101] parse error at line 1, column
     // 2: ..."; the user needs the place and the reason only.
     std::string reason = e.what();

@@ -37,8 +37,7 @@ std::string order_note(const GameReport& report);
 /// "cases per process: 120 (root), 100\n" after a run on several processes; "" on one.
 std::string processes_line(const Cluster::Share& share);
 
-/// The whole text of the file `path` ("-": standard input) that `flag` names; InputError with
-/// the reason (no such file, permission denied, a directory) when it cannot be read.
+/// read_text_file with the result files' limit (kMaxResultBytes).
 std::string read_file_text(const std::string& path, const std::string& flag);
 /// Parses JSON; InputError naming `source` with the line, column and reason when it is not.
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
@@ -61,10 +60,18 @@ struct WaypointFile {
 
 /// Reads the file that `flag` names: a JSON list of points, or a Sentinel result.
 WaypointFile read_waypoint_file(const std::string& path, const std::string& flag);
+/// The same from the file's text; `source` names it in messages ("--waypoints plan.json").
+WaypointFile parse_waypoint_text(const std::string& text, const std::string& source);
 /// The points as waypoints, each checked to be a finite point inside the arena (a hair outside
 /// is rounding in a written plan); InputError naming `name`[k] otherwise.
 std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena,
                                     const std::string& name);
+
+/// The legs a waypoint file flies in `arena`: its own legs, or one leg of its points with no
+/// chase. Each point checked as checked_waypoints does; `prefix` starts the names in messages
+/// ("" for `simulate`, "--plan " for `run`).
+std::vector<PursuerLeg> waypoint_file_legs(const WaypointFile& file, const Arena& arena,
+                                           const std::string& prefix);
 
 }  // namespace sentinel::cli
 

@@ -206,17 +206,7 @@ int run_run(const RunOptions& o) {
       throw InputError(
           "--plan", o.plan,
           "was made for another scenario than " + name + " (give the scenario it was made for)");
-    std::vector<PursuerLeg> legs;
-    if (file->legs.empty()) {
-      legs.push_back({checked_waypoints(file->points, sc.arena, "--plan waypoints"), -1, {}});
-    } else {
-      for (std::size_t k = 0; k < file->legs.size(); ++k) {
-        const WaypointFile::Leg& leg = file->legs[k];
-        legs.push_back({checked_waypoints(leg.points, sc.arena,
-                                          "--plan legs[" + std::to_string(k) + "].waypoints"),
-                        leg.chase.is_null() ? -1 : leg.chase.get<int>(), leg.times});
-      }
-    }
+    std::vector<PursuerLeg> legs = waypoint_file_legs(*file, sc.arena, "--plan ");
     if (!file->order.empty()) validate_order(file->order, sc.evader_count(), "--plan order");
     plan.method = "file";
     plan.legs = std::move(legs);

@@ -55,6 +55,17 @@ void ClosedLoopSettings::validate(const Scenario& scenario) const {
                          "touch at that distance, before a capture");
   replan.validate("closed_loop.replan", control_rate);
   validate_evader_policies(scenario, evader_policies);
+  // Every control period is recorded (the series): refused up front rather than run out of
+  // memory (docs/hardening.md). 10^7 periods is 55 hours of game time at 50 Hz.
+  constexpr double kMaxControlPeriods = 1e7;
+  if (!(scenario.simulation.time_limit * control_rate <= kMaxControlPeriods))
+    throw InputError("simulation.time_limit", format_number(scenario.simulation.time_limit),
+                     "is " + format_number(scenario.simulation.time_limit * control_rate) +
+                         " control periods at closed_loop.control_rate = " +
+                         format_number(control_rate) +
+                         " Hz; the closed loop records each, and at most 1e7 are allowed "
+                         "(lower the time limit: the run ends when every evader is caught "
+                         "or home)");
 }
 
 void ReplanSettings::validate(const std::string& prefix, double control_rate) const {

@@ -94,6 +94,16 @@ std::vector<std::string> validate(const Scenario& sc) {
     throw InputError(
         "simulation.time_step", format_number(sc.simulation.time_step),
         "must not exceed simulation.time_limit = " + format_number(sc.simulation.time_limit));
+  // A bound on the work of one replay, checked before any is done (docs/hardening.md): the
+  // simulator re-aims the pursuer every step, so a game can take time_limit / time_step steps.
+  constexpr double kMaxSteps = 1e9;
+  const double steps = sc.simulation.time_limit / sc.simulation.time_step;
+  if (!(steps <= kMaxSteps))
+    throw InputError("simulation.time_step", format_number(sc.simulation.time_step),
+                     "with simulation.time_limit = " + format_number(sc.simulation.time_limit) +
+                         " a game may take " + format_number(steps) +
+                         " steps; at most 1e9 are allowed (raise the step or lower the time "
+                         "limit: a game ends when every evader is caught or home)");
   return warnings;
 }
 

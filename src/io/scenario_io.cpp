@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -84,16 +85,46 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   return sc;
 }
 
-Scenario load_scenario(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored))
-    throw InputError("scenario file", path, "cannot be read: it is a directory");
+std::string read_text_file(const std::string& path, const std::string& field,
+                           std::size_t max_bytes) {
+  const auto too_large = [&](const std::string& size) {
+    return InputError(
+        field, path,
+        "is too large (" + size + "): at most " + std::to_string(max_bytes >> 20) + " MiB is read");
+  };
+  // Read in pieces, stopping one piece past the limit: standard input has no size up front,
+  // and a file may grow while it is read.
+  const auto read_bounded = [&](std::istream& in, std::string& text) {
+    char piece[1 << 16];
+    while (in.read(piece, sizeof piece) || in.gcount() > 0) {
+      text.append(piece, static_cast<std::size_t>(in.gcount()));
+      if (text.size() > max_bytes) throw too_large("more than that");
+    }
+  };
+  std::string text;
+  if (path == "-") {
+    read_bounded(std::cin, text);
+    return text;
+  }
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(field, path, "cannot be read: it is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw InputError("scenario file", path, std::string("cannot be read: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+    throw InputError(
+        field, path,
+        std::string("cannot be read: ") + (errno ? std::strerror(errno) : "cannot open the file"));
+  // A regular file too large is refused before any of it is read.
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > max_bytes) throw too_large(std::to_string(size) + " bytes");
+  if (!error) text.reserve(static_cast<std::size_t>(size));
+  read_bounded(in, text);
+  return text;
+}
+
+Scenario load_scenario(const std::string& path) {
+  return parse_scenario(read_text_file(path, "scenario file", kMaxScenarioBytes), path);
 }
 
 nlohmann::json scenario_to_json(const Scenario& sc) {

@@ -1,0 +1,10 @@
+# Thesis Fig. 6.6 (chapter 6, SP2E: iRobot Creates under Vicon, vP/vE = 1.7, r = 0.5 m; the
+# thesis' experiment captured the closest evader 1.335 m from the safe house). The thesis prints
+# no initial positions; as its figures place them: the pursuer near the safe house, the
+# evaders on the left edge (docs/closed-loop.md "The thesis' robot cases").
+arena: {width: 5.0, height: 5.0}
+safe_house: {center: [5.0, 2.5], radius: 1.25}
+pursuer: {position: [4.0, 2.5], speed: 0.15, capture_radius: 0.5}
+evaders:
+  speed: 0.0882352941176
+  positions: [[0.0, 1.5], [0.0, 4.0]]
