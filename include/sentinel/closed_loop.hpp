@@ -146,6 +146,13 @@ TrialsSummary run_trials(const Scenario& scenario, const Solution& plan,
                          const ClosedLoopSettings& settings, std::size_t count,
                          std::size_t threads = 0);
 
+class FiniteCheck;
+/// Throw NumericalError (assert without NDEBUG) naming the first number of a loop's result that
+/// is NaN or infinite where it must be finite (docs/numerics.md); run_closed_loop and run_trials
+/// check their results with them.
+void check_finite(const FiniteCheck& check, const ClosedLoopResult& result);
+void check_finite(const FiniteCheck& check, const TrialsSummary& summary);
+
 /// The nearest-rank percentile `p` (0 < p <= 100) of `outcomes`, ranked worst first.
 Outcome outcome_percentile(std::vector<Outcome> outcomes, double p);
 

@@ -93,6 +93,13 @@ MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, 
 /// Computes every cell (validating the settings first), in parallel on `settings.threads`.
 FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings);
 
+class FiniteCheck;
+/// Throw NumericalError (assert without NDEBUG) naming the first number of a cell or a map that
+/// is NaN or infinite where it must be finite (docs/numerics.md); compute_map_cell and
+/// compute_map check their results with them.
+void check_finite(const FiniteCheck& check, const MapCell& cell);
+void check_finite(const FiniteCheck& check, const FeasibilityMap& map);
+
 /// A cell as bytes, to send it between processes (sentinel/cluster.hpp), and back: exact, so
 /// that a map computed by several processes equals one computed by one.
 std::string encode_map_cell(const MapCell& cell);

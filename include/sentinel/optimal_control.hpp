@@ -105,8 +105,13 @@ struct OptimizeResult {
   }
 };
 
+class FiniteCheck;
+/// Throws NumericalError (asserts without NDEBUG) naming the first number of `result` that is
+/// NaN or infinite where it must be finite (docs/numerics.md); optimize checks its result.
+void check_finite(const FiniteCheck& check, const OptimizeResult& result);
+
 /// Solves the game (docs/optimal_control.md). Throws InputError for an invalid scenario or
-/// settings.
+/// settings; NumericalError if its result would hold a NaN (docs/numerics.md).
 OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings);
 
 /// "plan" or "straight".

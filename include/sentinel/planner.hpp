@@ -295,6 +295,12 @@ struct Plan {
   Solution solution() const { return {"tree", {{waypoints, -1, {}}}, report}; }
 };
 
+class FiniteCheck;
+/// Throws NumericalError (asserts without NDEBUG) naming the first number of `plan` (its report,
+/// waypoints, summary, progress, tree and snapshots) that is NaN or infinite where it must be
+/// finite (docs/numerics.md). make_plan, plan and replan check their results with it.
+void check_finite(const FiniteCheck& check, const Plan& plan);
+
 /// Builds the plan of the planner's best node (docs/planner.md Result), with a copy of the tree.
 /// When the best node's value is within a hair of the root's, the root policy's replay (given, or
 /// computed here) is reported instead if it is better.

@@ -80,6 +80,14 @@ GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& le
 GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
                      const std::vector<int>& order, const std::vector<EvaderPolicy*>& policies);
 
+class FiniteCheck;
+/// Throws NumericalError (asserts without NDEBUG) naming the first number of `report` that is
+/// NaN or infinite (only an outcome's distance may be +∞: no capture), docs/numerics.md. play,
+/// play_legs and replay check their reports with it before returning.
+void check_finite(const FiniteCheck& check, const Trajectory& trajectory);
+void check_finite(const FiniteCheck& check, const GameReport& report);
+void check_finite(const FiniteCheck& check, const std::vector<PursuerLeg>& legs);
+
 /// Checks that `order` lists every evader index exactly once; `field` names it in messages.
 void validate_order(const std::vector<int>& order, std::size_t evader_count,
                     const std::string& field);

@@ -65,4 +65,9 @@ ValueResult state_value_exhaustive(const Game& game, const GameState& state);
 /// last free evader.
 void chase(const Game& game, GameState& state, int evader);
 
+class FiniteCheck;
+/// Throws NumericalError (asserts without NDEBUG) when the value's outcome holds a NaN or −∞
+/// (docs/numerics.md); every function above checks its result with it before returning.
+void check_finite(const FiniteCheck& check, const ValueResult& value);
+
 }  // namespace sentinel

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/finite.hpp"
 
 namespace {
 
@@ -71,6 +72,9 @@ int run(CLI::App& app, int argc, char** argv) {
       std::cerr << "sentinel: stopped: another process of the job failed (its message is "
                    "above); nothing was written\n";
     return stopped.status;
+  } catch (const sentinel::NumericalError& e) {
+    // A result held a NaN (docs/numerics.md): an internal failure, not bad input.
+    return fail(1, std::string("sentinel: error: ") + e.what() + "\n");
   } catch (const std::exception& e) {
     // Not bad input but a failure of the environment (memory, a file system error): still
     // one message, never an abort.

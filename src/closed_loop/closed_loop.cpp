@@ -11,6 +11,7 @@
 
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
+#include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/planner.hpp"
 
@@ -59,13 +60,13 @@ void ClosedLoopSettings::validate(const Scenario& scenario) const {
   // memory (docs/hardening.md). 10^7 periods is 55 hours of game time at 50 Hz.
   constexpr double kMaxControlPeriods = 1e7;
   if (!(scenario.simulation.time_limit * control_rate <= kMaxControlPeriods))
-    throw InputError("simulation.time_limit", format_number(scenario.simulation.time_limit),
-                     "is " + format_number(scenario.simulation.time_limit * control_rate) +
-                         " control periods at closed_loop.control_rate = " +
-                         format_number(control_rate) +
-                         " Hz; the closed loop records each, and at most 1e7 are allowed "
-                         "(lower the time limit: the run ends when every evader is caught "
-                         "or home)");
+    throw InputError(
+        "simulation.time_limit", format_number(scenario.simulation.time_limit),
+        "is " + format_number(scenario.simulation.time_limit * control_rate) +
+            " control periods at closed_loop.control_rate = " + format_number(control_rate) +
+            " Hz; the closed loop records each, and at most 1e7 are allowed "
+            "(lower the time limit: the run ends when every evader is caught "
+            "or home)");
 }
 
 void ReplanSettings::validate(const std::string& prefix, double control_rate) const {
@@ -441,7 +442,59 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
   result.achieved.escapes = static_cast<int>(result.escapes.size());
   for (const CaptureEvent& c : result.captures)
     result.achieved.distance = std::min(result.achieved.distance, c.distance);
+  check_finite(FiniteCheck("run_closed_loop()", "result."), result);  // docs/numerics.md
   return result;
+}
+
+void check_finite(const FiniteCheck& check, const ClosedLoopResult& result) {
+  check_finite(check.member("planned"), result.planned);
+  check.outcome("achieved", result.achieved);
+  for (std::size_t j = 0; j < result.captures.size(); ++j) {
+    const FiniteCheck event = check.member("captures", j);
+    event.number("time", result.captures[j].time);
+    event.point("point", result.captures[j].point);
+    event.number("distance", result.captures[j].distance);
+  }
+  for (std::size_t j = 0; j < result.escape_times.size(); ++j)
+    check.number("escape_times", j, result.escape_times[j]);
+  for (std::size_t j = 0; j < result.series.size(); ++j) {
+    const ClosedLoopSample& s = result.series[j];
+    bool finite = std::isfinite(s.time) && std::isfinite(s.pursuer_speed) &&
+                  std::isfinite(s.pursuer_speed_estimate) && s.pursuer.position.allFinite() &&
+                  std::isfinite(s.pursuer.heading) && s.pursuer_estimate.allFinite();
+    for (const Pose& e : s.evaders)
+      finite = finite && e.position.allFinite() && std::isfinite(e.heading);
+    for (const Vec2& e : s.evader_estimates) finite = finite && e.allFinite();
+    for (double v : s.evader_speed_estimates) finite = finite && std::isfinite(v);
+    if (finite) continue;
+    // Named only for the sample that fails (one comparison per number otherwise).
+    const FiniteCheck sample = check.member("series", j);
+    sample.number("time", s.time);
+    sample.point("pursuer.position", s.pursuer.position);
+    sample.number("pursuer.heading", s.pursuer.heading);
+    sample.number("pursuer_speed", s.pursuer_speed);
+    sample.point("pursuer_estimate", s.pursuer_estimate);
+    sample.number("pursuer_speed_estimate", s.pursuer_speed_estimate);
+    for (std::size_t i = 0; i < s.evaders.size(); ++i) {
+      sample.point("evaders", i, s.evaders[i].position);
+      sample.number("evader_headings", i, s.evaders[i].heading);
+    }
+    for (std::size_t i = 0; i < s.evader_estimates.size(); ++i)
+      sample.point("evader_estimates", i, s.evader_estimates[i]);
+    for (std::size_t i = 0; i < s.evader_speed_estimates.size(); ++i)
+      sample.number("evader_speed_estimates", i, s.evader_speed_estimates[i]);
+  }
+  for (std::size_t j = 0; j < result.replans.size(); ++j) {
+    const ReplanRecord& r = result.replans[j];
+    const FiniteCheck replan = check.member("replans", j);
+    replan.number("time", r.time);
+    replan.number("applied", r.applied);
+    replan.number("seconds", r.seconds);
+    replan.outcome("value", r.value);
+    for (std::size_t w = 0; w < r.waypoints.size(); ++w)
+      replan.point("waypoints", w, r.waypoints[w]);
+  }
+  check.number("seconds", result.seconds);
 }
 
 Outcome outcome_percentile(std::vector<Outcome> outcomes, double p) {
@@ -485,7 +538,19 @@ TrialsSummary run_trials(const Scenario& scenario, const Solution& plan,
   summary.p95 = outcome_percentile(summary.outcomes, 95.0);
   summary.escape_rate = static_cast<double>(escaped) / static_cast<double>(count);
   summary.mean_replans = static_cast<double>(replans) / static_cast<double>(count);
+  check_finite(FiniteCheck("run_trials()", "summary."), summary);  // docs/numerics.md
   return summary;
+}
+
+void check_finite(const FiniteCheck& check, const TrialsSummary& summary) {
+  for (std::size_t j = 0; j < summary.outcomes.size(); ++j)
+    if (!(summary.outcomes[j].distance > -std::numeric_limits<double>::infinity()))
+      check.outcome("outcomes[" + std::to_string(j) + "]", summary.outcomes[j]);
+  check.outcome("median", summary.median);
+  check.outcome("p5", summary.p5);
+  check.outcome("p95", summary.p95);
+  check.number("escape_rate", summary.escape_rate);
+  check.number("mean_replans", summary.mean_replans);
 }
 
 }  // namespace sentinel

@@ -9,9 +9,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "sentinel/error.hpp"
+#include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/report.hpp"
@@ -119,7 +121,22 @@ MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, 
     planner.threads = 1;  // the cells are the parallel work; the plan does not depend on it
     cell.outcome = plan(sc, planner).report.value;
   }
+  check_finite(FiniteCheck("compute_map_cell()", "cell."), cell);  // docs/numerics.md
   return cell;
+}
+
+void check_finite(const FiniteCheck& check, const MapCell& cell) {
+  check.point("at", cell.at);
+  if (cell.outcome) check.outcome("outcome", *cell.outcome);
+}
+
+void check_finite(const FiniteCheck& check, const FeasibilityMap& map) {
+  for (std::size_t j = 0; j < map.cells.size(); ++j)
+    if (!map.cells[j].at.allFinite() ||
+        (map.cells[j].outcome &&
+         !(map.cells[j].outcome->distance > -std::numeric_limits<double>::infinity())))
+      check_finite(check.member("cells", j), map.cells[j]);
+  check.number("seconds", map.seconds);
 }
 
 FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings) {
@@ -139,6 +156,7 @@ FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings
     });
   });
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  check_finite(FiniteCheck("compute_map()", "map."), map);  // docs/numerics.md
   return map;
 }
 

@@ -64,6 +64,12 @@ std::vector<std::string> validate(const Scenario& sc) {
     throw InputError("pursuer.speed / evaders.speed", format_number(k),
                      "the speed ratio k must be >= 1 (the pursuer may not be slower than the "
                      "evaders)");
+  // The evader model squares k (the Apollonius circle); beyond 1e12 that loses every digit of
+  // the evader's own speed, and past 1.3e154 it overflows and lets every evader escape (found
+  // by the edge sweeps: src/testing/edge_cases_test.cpp).
+  if (!(k <= 1e12))
+    throw InputError("pursuer.speed / evaders.speed", format_number(k),
+                     "the speed ratio k must be <= 1e12 (a finite ratio the model can square)");
   if (sc.evaders.positions.empty())
     throw InputError("evaders.positions", "[]", "must list at least one evader");
   if (sc.evaders.positions.size() > 64)

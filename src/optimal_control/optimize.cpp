@@ -14,6 +14,7 @@
 
 #include "optimal_control/collocation.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/optimal_control.hpp"
 #include "sentinel/value.hpp"
@@ -589,6 +590,26 @@ void lift(OrderSolve& solve, const Catchable& catchable, const Scenario& full) {
 }  // namespace
 }  // namespace optimal_control
 
+void check_finite(const FiniteCheck& check, const OptimizeResult& result) {
+  check_finite(check.member("report"), result.report);
+  check_finite(check, result.legs);
+  for (std::size_t j = 0; j < result.solves.size(); ++j) {
+    const CollocationSolve& solve = result.solves[j];
+    const FiniteCheck one = check.member("solves", j);
+    one.number("seconds", solve.seconds);
+    one.number("objective", solve.objective);
+    one.number("collocation_error", solve.collocation_error);
+    if (solve.replayed) one.outcome("replayed", *solve.replayed);
+    check_finite(one, solve.legs);
+  }
+  if (result.plan_value) check.outcome("plan_value", *result.plan_value);
+  check.number("plan_seconds", result.plan_seconds);
+  for (std::size_t j = 0; j < result.plan_waypoints.size(); ++j)
+    check.point("plan_waypoints", j, result.plan_waypoints[j]);
+  check_finite(check.member("collocation"), result.collocation);
+  check.number("seconds", result.seconds);
+}
+
 OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings) {
   using namespace optimal_control;
   (void)validate(scenario);
@@ -652,6 +673,7 @@ OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settin
   }
   if (best) result.collocation = best->collocation;
   result.seconds = since(start);
+  check_finite(FiniteCheck("optimize()", "result."), result);  // docs/numerics.md
   return result;
 }
 

@@ -1,8 +1,10 @@
 // From the planner's best node to a replayable plan (docs/planner.md Result).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <optional>
 
+#include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 
 #include "sentinel/planner.hpp"
@@ -11,9 +13,47 @@ namespace sentinel {
 
 std::vector<int> root_policy_order(const TreePlanner& planner) {
   const TreePlanner::Node& root = planner.nodes().front();
+  // Why: a root the tree cannot rank (a free evader within the knife-edge tie of the pursuer at
+  // the start) has no order of V; the evaders out of the game alone are no permutation, and
+  // play() refused them (edge_cases_test, PlannerWithThePursuerWithinTheKnifeEdgeTie). The empty
+  // order lets play() take V's.
+  if (root.value.order.size() != root.state.free_count()) return {};
   std::vector<int> order = evaders_out_of_game(root.state);
   order.insert(order.end(), root.value.order.begin(), root.value.order.end());
   return order;
+}
+
+void check_finite(const FiniteCheck& check, const Plan& plan) {
+  check_finite(check.member("report"), plan.report);
+  for (std::size_t j = 0; j < plan.waypoints.size(); ++j)
+    check.point("waypoints", j, plan.waypoints[j]);
+  check.number("summary.seconds", plan.summary.seconds);
+  check.outcome("summary.best", plan.summary.best);
+  for (std::size_t j = 0; j < plan.progress.size(); ++j) {
+    const FiniteCheck progress = check.member("progress", j);
+    progress.number("seconds", plan.progress[j].seconds);
+    progress.outcome("best", plan.progress[j].best);
+  }
+  for (std::size_t j = 0; j < plan.tree.size(); ++j) {
+    const TreePlanner::Node& node = plan.tree[j];
+    // The node's strings are built only for a node that fails (one comparison per number).
+    const auto bad = [](double v) { return !std::isfinite(v); };
+    if (bad(node.target.x()) || bad(node.target.y()) || bad(node.state.time) ||
+        bad(node.state.pursuer.x()) || bad(node.state.pursuer.y()) ||
+        std::isnan(node.value.outcome.distance) || std::isnan(node.bound.distance) ||
+        std::any_of(node.state.evaders.begin(), node.state.evaders.end(),
+                    [&](const EvaderState& e) {
+                      return bad(e.position.x()) || bad(e.position.y()) || bad(e.event_time);
+                    })) {
+      const FiniteCheck tree = check.member("tree", j);
+      tree.point("target", node.target);
+      check_finite(tree.member("state"), node.state);
+      tree.outcome("value", node.value.outcome);
+      tree.outcome("bound", node.bound);
+    }
+  }
+  for (std::size_t j = 0; j < plan.snapshots.size(); ++j)
+    check_finite(check.member("snapshots", j), plan.snapshots[j]);
 }
 
 Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
@@ -38,8 +78,12 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
   const TreePlanner::Node& best = nodes[planner.best_node()];
   std::vector<int> order = evaders_out_of_game(best.state);
   order.insert(order.end(), best.value.order.begin(), best.value.order.end());
+  // Why: a best node the tree could not rank (only the root, a knife-edge at the start) has no
+  // order of V: the empty order lets play() take V's (a partial one it refuses).
+  const bool ranked = best.value.order.size() == best.state.free_count();
+  if (!ranked) order.clear();
   plan.report = play(scenario, plan.waypoints, order);
-  plan.report.exact = best.value.exact;
+  if (ranked) plan.report.exact = best.value.exact;
   // The tree ranks nodes at the planner's own integration tolerance; the replay above is at
   // the reporting one. Where the two disagree in the last digits, a plan that the tree found a
   // hair better than the one-by-one policy from the start could come out a hair worse: in such
@@ -48,17 +92,24 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
   const bool near_tie = best.value.outcome.escapes == root.value.outcome.escapes &&
                         best.value.outcome.distance - root.value.outcome.distance <
                             1e-4 * planner.game().arena.scale();
-  if (!plan.waypoints.empty() && near_tie) {
+  // Why: a root the tree cannot rank (its value the placeholder of more escapes than evaders: a
+  // free evader within the knife-edge tie at the start) says nothing of the policy from it,
+  // which catches that evader by feedback; without this a plan could be worse than no
+  // planning (edge_cases_test, PlannerWithThePursuerWithinTheKnifeEdgeTie).
+  const bool root_unranked =
+      root.value.outcome.escapes > static_cast<int>(root.state.evaders.size());
+  if (!plan.waypoints.empty() && (near_tie || root_unranked)) {
     GameReport root_policy =
         root_policy_replay ? *root_policy_replay : play(scenario, {}, root_policy_order(planner));
     if (root_policy.value.better_than(plan.report.value)) {
       plan.report = std::move(root_policy);
-      plan.report.exact = root.value.exact;
+      if (!root_unranked) plan.report.exact = root.value.exact;
       plan.waypoints.clear();
     }
   }
   plan.tree = nodes;
   plan.best_node = planner.best_node();
+  check_finite(FiniteCheck("make_plan()", "plan."), plan);  // docs/numerics.md
   return plan;
 }
 
@@ -120,6 +171,7 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
   result.summary = summary;
   history.push_back({summary.nodes, summary.seconds, summary.best});
   result.progress = std::move(history);
+  check_finite(FiniteCheck("plan()", "plan."), result);  // docs/numerics.md
   return result;
 }
 
@@ -135,6 +187,7 @@ Plan replan(const Scenario& scenario, const PlannerSettings& settings,
   summary.best = result.report.value;
   result.summary = summary;
   result.progress = {{summary.nodes, summary.seconds, summary.best}};
+  check_finite(FiniteCheck("replan()", "plan."), result);  // docs/numerics.md
   return result;
 }
 

@@ -649,6 +649,11 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
   double last_report = 0.0;
   auto report = [&](bool improved) {
     if (!progress) return;
+    // Why: while every node is a knife-edge (a pursuer starting within the tie distance of a
+    // free evader), the best value is the placeholder `unusable` ({n + 1 escapes, −∞}), the
+    // outcome of no game: there is nothing to report yet (docs/numerics.md).
+    if (nodes_[best_].value.outcome.escapes > static_cast<int>(nodes_[best_].state.evaders.size()))
+      return;
     last_report = seconds_since(clock_start);
     progress({nodes_.size(), offset + last_report, nodes_[best_].value.outcome, improved});
   };

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "sentinel/error.hpp"
+#include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/report.hpp"
 
@@ -106,6 +107,7 @@ GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& le
   report.captures = captures_of(game, state);
   report.escapes = escapes_of(state);
   report.final_state = state;
+  check_finite(FiniteCheck("play_legs()", "report."), report);  // docs/numerics.md
   return report;
 }
 
@@ -114,6 +116,37 @@ std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs) {
   for (const PursuerLeg& leg : legs)
     out.insert(out.end(), leg.waypoints.begin(), leg.waypoints.end());
   return out;
+}
+
+void check_finite(const FiniteCheck& check, const Trajectory& trajectory) {
+  for (std::size_t j = 0; j < trajectory.t.size(); ++j) check.number("t", j, trajectory.t[j]);
+  for (std::size_t j = 0; j < trajectory.pursuer.size(); ++j)
+    check.point("pursuer", j, trajectory.pursuer[j]);
+  for (std::size_t i = 0; i < trajectory.evaders.size(); ++i)
+    for (std::size_t j = 0; j < trajectory.evaders[i].size(); ++j)
+      check.point("evaders", i, j, trajectory.evaders[i][j]);
+}
+
+void check_finite(const FiniteCheck& check, const GameReport& report) {
+  check.outcome("value", report.value);
+  for (std::size_t j = 0; j < report.captures.size(); ++j) {
+    const CaptureEvent& capture = report.captures[j];
+    const FiniteCheck event = check.member("captures", j);
+    event.number("time", capture.time);
+    event.point("point", capture.point);
+    event.number("distance", capture.distance);
+  }
+  check_finite(check.member("trajectory"), report.trajectory);
+  check_finite(check.member("final_state"), report.final_state);
+}
+
+void check_finite(const FiniteCheck& check, const std::vector<PursuerLeg>& legs) {
+  for (std::size_t j = 0; j < legs.size(); ++j) {
+    const FiniteCheck leg = check.member("legs", j);
+    for (std::size_t w = 0; w < legs[j].waypoints.size(); ++w)
+      leg.point("waypoints", w, legs[j].waypoints[w]);
+    for (std::size_t w = 0; w < legs[j].times.size(); ++w) leg.number("t", w, legs[j].times[w]);
+  }
 }
 
 GameReport replay(const Scenario& scenario, const Solution& solution) {

@@ -193,6 +193,12 @@ double crossing_just_past_end(const OdeEvader& ev, const Vec2& p0, const Vec2& v
 
 double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, double tolerance,
                           double horizon) {
+  // Why: a contact at the start (an evader placed within the tolerance of the safe disk) is one
+  // now, even standing still; it used to wait for the step's end and report its escape a whole
+  // time step late (edge_cases_test, AnEvaderOnTheRimIsRefusedAndAHairOutsideItEscapes). The
+  // test is the step's own status test, |rel| <= radius + tolerance to the last bit, so that
+  // the zero-length step it ends always changes a status (else the run would not progress).
+  if (rel.norm() <= radius + tolerance) return 0.0;
   // |rel + t v|² = radius²: a t² + 2 b t + c = 0, first root in the cancellation-free form.
   const double a = velocity.squaredNorm();
   if (a == 0.0) return kInf;

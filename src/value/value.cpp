@@ -7,6 +7,7 @@
 #include <numeric>
 #include <optional>
 
+#include "sentinel/finite.hpp"
 #include "sentinel/simulation.hpp"
 
 namespace sentinel {
@@ -340,14 +341,22 @@ void chase(const Game& game, GameState& state, int evader) {
   Simulator(game).run(state, driver, options);
 }
 
+void check_finite(const FiniteCheck& check, const ValueResult& value) {
+  check.outcome("outcome", value.outcome);
+}
+
 ValueResult state_value(const Game& game, const GameState& state, const ValueOptions& options) {
-  return *OrderSearch(game, state, nullptr, options).run();
+  ValueResult value = *OrderSearch(game, state, nullptr, options).run();
+  check_finite(FiniteCheck("state_value()"), value);  // docs/numerics.md
+  return value;
 }
 
 std::optional<ValueResult> state_value_above(const Game& game, const GameState& state,
                                              const Outcome& threshold,
                                              const ValueOptions& options) {
-  return OrderSearch(game, state, &threshold, options).run();
+  std::optional<ValueResult> value = OrderSearch(game, state, &threshold, options).run();
+  if (value) check_finite(FiniteCheck("state_value_above()"), *value);  // docs/numerics.md
+  return value;
 }
 
 ValueResult state_value_exhaustive(const Game& game, const GameState& state) {
@@ -366,6 +375,7 @@ ValueResult state_value_exhaustive(const Game& game, const GameState& state) {
     best.offer(outcome_of(game, run, static_cast<int>(run.free_count())),
                canonical_order(driver.chased(), state));
   } while (std::next_permutation(free.begin(), free.end()));
+  check_finite(FiniteCheck("state_value_exhaustive()"), best.result);  // docs/numerics.md
   return best.result;
 }
 
