@@ -77,6 +77,26 @@ struct ResultsFile {
   std::vector<std::string> lines;
   std::size_t valid_bytes = 0;
 };
+/// A whole line that is not the result line Sentinel writes (the fields that resume, merge and
+/// the summary read) is bad input naming its line, not an internal error.
+void check_result_line(const nlohmann::json& j, const std::string& field) {
+  const auto bad = [&](const std::string& rule) {
+    throw InputError(field, j.dump().substr(0, 60), rule);
+  };
+  if (!j.is_object()) bad("must be a result object, as sentinel batch writes one per line");
+  if (!j.contains("case") || !j["case"].is_number_unsigned()) bad("must have a \"case\" index");
+  if (!j.contains("method") || !j["method"].is_string()) bad("must name its \"method\"");
+  if (j["method"] == "plan" && !(j.contains("nodes") && j["nodes"].is_number_unsigned() &&
+                                 j.contains("seed") && j["seed"].is_number_unsigned()))
+    bad("a plan's line must have its \"nodes\" and \"seed\"");
+  if (!j.contains("value")) bad("must have a \"value\" (null when the case failed)");
+  const nlohmann::json& v = j["value"];
+  if (!v.is_null() &&
+      !(v.is_object() && v.contains("escapes") && v["escapes"].is_number_unsigned() &&
+        v.contains("distance") && (v["distance"].is_null() || v["distance"].is_number())))
+    bad("\"value\" must be null or {\"escapes\": n, \"distance\": metres or null}");
+}
+
 ResultsFile read_results(const std::string& path, const std::string& flag) {
   const std::string text = read_file_text(path, flag);
   ResultsFile file;
@@ -93,6 +113,7 @@ ResultsFile read_results(const std::string& path, const std::string& flag) {
       file.header = j;
       first = false;
     } else {
+      check_result_line(j, flag + " " + path + " line " + std::to_string(file.lines.size() + 2));
       file.lines.push_back(line);
     }
     file.valid_bytes = end + 1;

@@ -132,6 +132,26 @@ methods: [{plan: {nodes: )" + std::to_string(150 / SENTINEL_TEST_SCALE) +
   EXPECT_EQ(read_text(dir_ / "whole.jsonl"), whole);
 }
 
+// A results file edited by hand (or by another program) is bad input naming its line, not an
+// internal error: before, a line without "method" ended resume and merge with status 1.
+TEST_F(BatchCli, AResultLineThatIsNotSentinelsIsNamedByItsLine) {
+  const std::string spec = file("spec.yaml", kBatchSpec);
+  const std::string out = path("all.jsonl");
+  ASSERT_EQ(run({"batch", spec, "--out", out}).status, 0);
+  const std::string text = read_text(out);
+  const std::size_t first_end = text.find('\n');
+  for (const std::string& line :
+       {std::string("{\"case\": 0}"), std::string("[1, 2]"),
+        std::string("{\"case\": 0, \"method\": \"value\", \"value\": {\"escapes\": \"x\"}}")}) {
+    SCOPED_TRACE(line);
+    write_text(out, text.substr(0, first_end + 1) + line + "\n");
+    const RunResult r = run({"batch", spec, "--out", out});
+    EXPECT_EQ(r.status, 2) << r.describe();
+    EXPECT_NE(r.err.find("--out " + out + " line 2 = "), std::string::npos) << r.describe();
+    EXPECT_EQ(r.err.find("error:"), std::string::npos) << r.describe();
+  }
+}
+
 TEST_F(BatchCli, BadSpecsNameTheField) {
   for (const auto& [text, field] : std::vector<std::pair<std::string, std::string>>{
            {"vary: {speed: {from: 1, to: 2, steps: 3}}", "vary.speed"},
