@@ -117,9 +117,14 @@ TEST_F(Flags, ATimedRunIsReproducedByItsNodeCountAndSeed) {
   EXPECT_FALSE(b["stats"]["cut_short"].get<bool>()) << "only a deadline cuts short";
   if (a["stats"]["cut_short"].get<bool>()) {
     // A loaded machine made the last iteration outlast the grace period: it alone may differ
-    // (reported so); every node's position, drawn from the seed, is still the same.
+    // (reported so). Its sample may get another parent and bring fewer spawned nodes along, so
+    // the nodes from its sample on may differ; every node before it, drawn from the seed, is
+    // the same.
     ASSERT_EQ(a["tree"]["nodes"].size(), b["tree"]["nodes"].size());
+    std::size_t last_sample = 0;
     for (std::size_t i = 0; i < a["tree"]["nodes"].size(); ++i)
+      if (a["tree"]["nodes"][i]["kind"] == "sample") last_sample = i;
+    for (std::size_t i = 0; i < last_sample; ++i)
       EXPECT_EQ(a["tree"]["nodes"][i]["position"], b["tree"]["nodes"][i]["position"]) << i;
     return;
   }
