@@ -28,6 +28,10 @@ class MpiCli : public ScratchTest {
  protected:
   void SetUp() override {
     if (std::string(SENTINEL_MPIEXEC).empty()) GTEST_SKIP() << "built without MPI";
+    // The sanitizers cannot check Open MPI's processes for leaks (below), and the batch and map
+    // code these jobs run is checked on one process by the other tests; the mpirun jobs were
+    // a minute of the sanitizer pass on 2 cores. The Release pass runs them.
+    if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
     ScratchTest::SetUp();
     // Open MPI refuses to start as root (CI containers) unless told, and by default refuses
     // more ranks than cores.
