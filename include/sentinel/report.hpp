@@ -85,6 +85,8 @@ class FiniteCheck;
 /// NaN or infinite (only an outcome's distance may be +∞: no capture), docs/numerics.md. play,
 /// play_legs and replay check their reports with it before returning.
 void check_finite(const FiniteCheck& check, const Trajectory& trajectory);
+/// Each capture's time, point and distance, named "captures[j].…".
+void check_finite(const FiniteCheck& check, const std::vector<CaptureEvent>& captures);
 void check_finite(const FiniteCheck& check, const GameReport& report);
 void check_finite(const FiniteCheck& check, const std::vector<PursuerLeg>& legs);
 

@@ -449,12 +449,7 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
 void check_finite(const FiniteCheck& check, const ClosedLoopResult& result) {
   check_finite(check.member("planned"), result.planned);
   check.outcome("achieved", result.achieved);
-  for (std::size_t j = 0; j < result.captures.size(); ++j) {
-    const FiniteCheck event = check.member("captures", j);
-    event.number("time", result.captures[j].time);
-    event.point("point", result.captures[j].point);
-    event.number("distance", result.captures[j].distance);
-  }
+  check_finite(check, result.captures);
   for (std::size_t j = 0; j < result.escape_times.size(); ++j)
     check.number("escape_times", j, result.escape_times[j]);
   for (std::size_t j = 0; j < result.series.size(); ++j) {

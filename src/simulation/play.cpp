@@ -127,15 +127,18 @@ void check_finite(const FiniteCheck& check, const Trajectory& trajectory) {
       check.point("evaders", i, j, trajectory.evaders[i][j]);
 }
 
+void check_finite(const FiniteCheck& check, const std::vector<CaptureEvent>& captures) {
+  for (std::size_t j = 0; j < captures.size(); ++j) {
+    const FiniteCheck event = check.member("captures", j);
+    event.number("time", captures[j].time);
+    event.point("point", captures[j].point);
+    event.number("distance", captures[j].distance);
+  }
+}
+
 void check_finite(const FiniteCheck& check, const GameReport& report) {
   check.outcome("value", report.value);
-  for (std::size_t j = 0; j < report.captures.size(); ++j) {
-    const CaptureEvent& capture = report.captures[j];
-    const FiniteCheck event = check.member("captures", j);
-    event.number("time", capture.time);
-    event.point("point", capture.point);
-    event.number("distance", capture.distance);
-  }
+  check_finite(check, report.captures);
   check_finite(check.member("trajectory"), report.trajectory);
   check_finite(check.member("final_state"), report.final_state);
 }

@@ -29,6 +29,7 @@
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
 #include "sentinel/value.hpp"
+#include "simulation/simulation_test_support.hpp"
 #include "testing/failure_messages.hpp"
 
 namespace sentinel {
@@ -59,12 +60,7 @@ std::string edge_describe(const Scenario& sc) {
 
 /// The thesis arena (5 m, half-disk safe house of radius 1.25 m at (5, 2.5)), vE = 1, vP = k.
 Scenario edge_thesis(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {
-  Scenario sc = default_scenario();
-  sc.pursuer.position = p;
-  sc.pursuer.speed = k;
-  sc.pursuer.capture_radius = r;
-  sc.evaders.speed = 1.0;
-  sc.evaders.positions = std::move(evaders);
+  Scenario sc = simulation_test::thesis_scenario(p, std::move(evaders), k, r);
   sc.simulation.time_step = 0.1;
   return sc;
 }
