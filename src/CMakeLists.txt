@@ -17,12 +17,14 @@ add_library(sentinel_core
   planner/plan.cpp
   io/scenario_io.cpp
   io/result_json.cpp
+  io/waypoint_file.cpp
+  io/number_text.cpp
   feasibility/feasibility_map.cpp
   io/batch_spec.cpp
 )
 target_precompile_headers(sentinel_core PRIVATE ${SENTINEL_COMMON_PCH})
 target_include_directories(sentinel_core
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp nanoflann::nanoflann TBB::tbb)
@@ -56,7 +58,7 @@ endif()
 # The command-line tool: its commands as a library (the CLI's fuzz target parses argv with
 # them), and main().
 add_library(sentinel_cli STATIC cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
-  cli/plot_command.cpp cli/outputs.cpp cli/flags.cpp cli/map_command.cpp
+  cli/plot_command.cpp cli/outputs.cpp cli/map_command.cpp
   cli/batch_command.cpp cli/optimize_command.cpp
   cli/compare_command.cpp cli/run_command.cpp)
 target_link_libraries(sentinel_cli PUBLIC sentinel_core sentinel_plot sentinel_distributed

@@ -166,5 +166,8 @@ nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
                            const ClosedLoopSettings& settings, const ClosedLoopResult& result,
                            const TrialsSummary* trials = nullptr);
 nlohmann::json trials_to_json(const TrialsSummary& trials);
+/// Every field of `settings` by the names of the scenario file's closed_loop section, and its
+/// seed (what a run's JSON holds under "closed_loop").
+nlohmann::json closed_loop_settings_to_json(const ClosedLoopSettings& settings);
 
 }  // namespace sentinel

@@ -78,6 +78,14 @@ struct FeasibilityMap {
   }
 };
 
+/// What a map varies and its grid, as `sentinel map --vary V --grid G` and the Python module's
+/// map(vary=V, grid=G) spell them, into `settings` (vary, evader, parameters, columns, rows):
+/// V is pursuer, evader:I, or one or two ranges k=FROM:TO and r=FROM:TO (comma-separated); G
+/// is N or NxM, 2 to 1000 each (one number N, a single row, with one parameter). InputError
+/// naming `vary_field` or `grid_field` otherwise; the ranges' own rules are validate()'s.
+void parse_map_layout(const std::string& vary, const std::string& grid, MapSettings& settings,
+                      const std::string& vary_field, const std::string& grid_field);
+
 /// Where cell (column, row) lies: for starts its centre ((column + ½)·W/columns, (row + ½)·H/rows);
 /// for parameters from + column·(to − from)/(columns − 1), and likewise by row.
 Vec2 map_cell_point(const Scenario& scenario, const MapSettings& settings, std::size_t column,

@@ -40,6 +40,11 @@ struct Plan;
 /// A plan as JSON: the fields of report_to_json plus "waypoints", "stats", "progress", and
 /// with `include_tree` every node ("tree") and the snapshots requested.
 nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree);
+/// `sentinel plan --json`: plan_to_json with the tree when asked for or when snapshots were
+/// (`snapshot_nodes`, what plan() was asked for), and a warning for each requested snapshot
+/// the run stopped before (a time budget, a cancel).
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree,
+                            const std::vector<std::size_t>& snapshot_nodes);
 }  // namespace sentinel
 
 namespace sentinel {

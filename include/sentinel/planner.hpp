@@ -313,9 +313,12 @@ std::vector<int> root_policy_order(const TreePlanner& planner);
 /// Plans `scenario` with `settings` (validated) from scratch: setup, solve, make_plan. A time
 /// budget bounds the whole call's wall time, replays included.
 /// `snapshot_nodes` (ascending node counts) adds the plan as it stood at each of them.
+/// `cancel`, when given, stops the growth once set (by another thread, or by the progress
+/// callback): the plan of the tree grown so far is returned, summary termination `cancelled`.
 Plan plan(const Scenario& scenario, const PlannerSettings& settings,
           const ProgressCallback& progress = {},
-          const std::vector<std::size_t>& snapshot_nodes = {});
+          const std::vector<std::size_t>& snapshot_nodes = {},
+          const std::atomic<bool>* cancel = nullptr);
 
 /// Replanning from a mid-game state (thesis §7.2): `scenario` is the game from here on
 /// (continuation()); the tree is warm-started with `previous` (the waypoints of the plan being

@@ -80,6 +80,15 @@ GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& le
 GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
                      const std::vector<int>& order, const std::vector<EvaderPolicy*>& policies);
 
+/// What `sentinel simulate` flies: play_legs with the evaders of `assignments` steered by their
+/// policies (validated against `scenario` first; InputError naming the assignment's field),
+/// each one's randomness drawn from `seed` + its evader index. The CLI and the Python module
+/// both call it, so that they replay the same game.
+GameReport simulate_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
+                         const std::vector<int>& order,
+                         const std::vector<EvaderPolicyAssignment>& assignments = {},
+                         std::uint64_t seed = 1);
+
 class FiniteCheck;
 /// Throws NumericalError (asserts without NDEBUG) naming the first number of `report` that is
 /// NaN or infinite (only an outcome's distance may be +∞: no capture), docs/numerics.md. play,
@@ -108,6 +117,13 @@ inline constexpr const char* kJsonFormat = "sentinel/1";
 /// Checks that `j` is a Sentinel JSON object of a version this build reads; throws
 /// InputError naming `source` otherwise.
 void check_json_format(const nlohmann::json& j, const std::string& source);
+
+/// `sentinel simulate --json`: report_to_json of kind "simulation", plus "waypoints" (every
+/// leg's points), "legs" when `write_legs` (the path was given in legs), and "evader_policies"
+/// ("I=KIND" of each assignment) when there are any.
+nlohmann::json simulation_to_json(const Scenario& scenario, const GameReport& report,
+                                  const std::vector<PursuerLeg>& legs, bool write_legs,
+                                  const std::vector<EvaderPolicyAssignment>& assignments = {});
 
 /// {"escapes": n, "distance": JP or null when no evader is captured}
 nlohmann::json outcome_to_json(const Outcome& outcome);

@@ -12,6 +12,7 @@
 
 #include "sentinel/cluster.hpp"
 #include "sentinel/report.hpp"
+#include "sentinel/waypoint_file.hpp"
 
 namespace sentinel::cli {
 
@@ -39,39 +40,15 @@ std::string processes_line(const Cluster::Share& share);
 
 /// read_text_file with the result files' limit (kMaxResultBytes).
 std::string read_file_text(const std::string& path, const std::string& flag);
-/// Parses JSON; InputError naming `source` with the line, column and reason when it is not.
-nlohmann::json parse_json_text(const std::string& text, const std::string& source);
-
-/// What `simulate --waypoints FILE` (and `run --plan FILE`) flies: the points, and from a Sentinel
-/// result its own scenario and capture order, so that a plan replays as it was made.
-struct WaypointFile {
-  std::vector<nlohmann::json> points;  ///< checked against the arena once the scenario is known
-  /// A result's "legs" (waypoints, maybe timed, then a chase), when it has them: then they
-  /// are flown.
-  struct Leg {
-    std::vector<nlohmann::json> points;
-    nlohmann::json chase;
-    std::vector<double> times;
-  };
-  std::vector<Leg> legs;
-  std::optional<Scenario> scenario;
-  std::vector<int> order;
-};
+/// Reading results back as paths (sentinel/waypoint_file.hpp), as every command does.
+using sentinel::checked_waypoints;
+using sentinel::parse_json_text;
+using sentinel::parse_waypoint_text;
+using sentinel::waypoint_file_legs;
+using sentinel::WaypointFile;
 
 /// Reads the file that `flag` names: a JSON list of points, or a Sentinel result.
 WaypointFile read_waypoint_file(const std::string& path, const std::string& flag);
-/// The same from the file's text; `source` names it in messages ("--waypoints plan.json").
-WaypointFile parse_waypoint_text(const std::string& text, const std::string& source);
-/// The points as waypoints, each checked to be a finite point inside the arena (a hair outside
-/// is rounding in a written plan); InputError naming `name`[k] otherwise.
-std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, const Arena& arena,
-                                    const std::string& name);
-
-/// The legs a waypoint file flies in `arena`: its own legs, or one leg of its points with no
-/// chase. Each point checked as checked_waypoints does; `prefix` starts the names in messages
-/// ("" for `simulate`, "--plan " for `run`).
-std::vector<PursuerLeg> waypoint_file_legs(const WaypointFile& file, const Arena& arena,
-                                           const std::string& prefix);
 
 }  // namespace sentinel::cli
 

@@ -1,26 +1,11 @@
-// Numbers given on the command line. CLI11 would wrap "-5" into a huge unsigned count and
-// report its own wording; the tool reads every numeric flag as text and converts it here, so
-// that an error names the flag as typed, its value and the rule (exit status 2).
+// Numbers given on the command line: read as text and converted by the library
+// (sentinel/number_text.hpp), so that an error names the flag as typed.
 #pragma once
 
-#include <cstdint>
-#include <string>
+#include "sentinel/number_text.hpp"
 
 namespace sentinel::cli {
-
-/// A whole number from `min` to `max`, written in plain decimal digits.
-std::uint64_t parse_whole(const std::string& flag, const std::string& text, std::uint64_t min,
-                          std::uint64_t max);
-
-/// Which real numbers a flag takes.
-struct RealRule {
-  double min = 0.0;
-  bool min_inclusive = true;  ///< whether `min` itself is allowed
-  bool infinity = false;      ///< whether "inf" is allowed (e.g. "no limit")
-  bool unbounded = false;     ///< any finite number (the caller checks the range itself)
-};
-
-/// A real number (decimal or scientific notation) that satisfies `rule`.
-double parse_real(const std::string& flag, const std::string& text, const RealRule& rule);
-
+using sentinel::parse_real;
+using sentinel::parse_whole;
+using sentinel::RealRule;
 }  // namespace sentinel::cli

@@ -31,71 +31,9 @@ struct MapOptions {
   bool json = false;
 };
 
-void parse_vary(const std::string& text, MapSettings& s) {
-  const std::string rule =
-      "must be pursuer, evader:I (I an evader index, e.g. evader:0), or one or two parameter "
-      "ranges k=FROM:TO and r=FROM:TO (e.g. k=1.1:2,r=0:0.5)";
-  if (text == "pursuer") {
-    s.vary = MapParameter::pursuer;
-    return;
-  }
-  if (text.rfind("k=", 0) == 0 || text.rfind("r=", 0) == 0) {
-    s.vary = MapParameter::parameters;
-    std::size_t begin = 0;
-    while (begin <= text.size()) {
-      const std::size_t comma = std::min(text.find(',', begin), text.size());
-      const std::string item = text.substr(begin, comma - begin);
-      const std::size_t colon = item.find(':');
-      if (item.size() < 5 || item[1] != '=' || (item[0] != 'k' && item[0] != 'r') ||
-          colon == std::string::npos)
-        throw InputError("--vary", text, rule);
-      ParameterRange p;
-      p.name =
-          item[0] == 'k' ? ParameterRange::Name::speed_ratio : ParameterRange::Name::capture_radius;
-      const std::string field = std::string("--vary ") + item[0];
-      RealRule any;
-      any.unbounded = true;
-      p.from = parse_real(field, item.substr(2, colon - 2), any);
-      p.to = parse_real(field, item.substr(colon + 1), any);
-      s.parameters.push_back(p);
-      begin = comma + 1;
-    }
-    return;
-  }
-  if (text.rfind("evader:", 0) != 0) throw InputError("--vary", text, rule);
-  s.vary = MapParameter::evader;
-  const std::string index = text.substr(7);
-  if (index.empty() || index.size() > 2 ||
-      index.find_first_not_of("0123456789") != std::string::npos)
-    throw InputError("--vary", text, rule);
-  s.evader = std::stoul(index);
-}
-
-void parse_grid(const std::string& text, MapSettings& s) {
-  const std::string rule = "must be N or NxM cells (columns x rows), each from 2 to 1000";
-  const std::size_t x = text.find('x');
-  const std::string first = text.substr(0, x),
-                    second = x == std::string::npos ? first : text.substr(x + 1);
-  for (const std::string& part : {first, second})
-    if (part.empty() || part.size() > 4 ||
-        part.find_first_not_of("0123456789") != std::string::npos)
-      throw InputError("--grid", text, rule);
-  s.columns = std::stoul(first);
-  s.rows = std::stoul(second);
-  if (s.columns < 2 || s.columns > 1000 || s.rows < 2 || s.rows > 1000)
-    throw InputError("--grid", text, rule);
-}
-
 MapSettings settings_from(const MapOptions& o, const Scenario& sc) {
   MapSettings s;
-  parse_vary(o.vary, s);
-  parse_grid(o.grid, s);
-  if (s.vary == MapParameter::parameters && s.parameters.size() == 1) {
-    // One parameter: a single row of values.
-    if (o.grid.find('x') != std::string::npos)
-      throw InputError("--grid", o.grid, "must be one number N with one parameter to vary");
-    s.rows = 1;
-  }
+  parse_map_layout(o.vary, o.grid, s, "--vary", "--grid");
   if (o.method != "value" && o.method != "plan")
     throw InputError("--method", o.method, "must be value (the one-by-one policy) or plan");
   s.method = o.method == "plan" ? MapMethod::plan : MapMethod::value;

@@ -204,12 +204,7 @@ int run_plan(const PlanOptions& o) {
       snapshots);
   bar.clear();  // before anything else is printed
 
-  nlohmann::json j = plan_to_json(sc, result, o.tree || !snapshots.empty());
-  // A time budget may end the run before a requested snapshot: say so rather than drop it.
-  for (std::size_t k = result.snapshots.size(); k < snapshots.size(); ++k)
-    j["warnings"].push_back("--snapshots " + std::to_string(snapshots[k]) +
-                            ": not taken, the run stopped at " +
-                            std::to_string(result.summary.nodes) + " nodes");
+  const nlohmann::json j = plan_to_json(sc, result, o.tree, snapshots);
   std::ostringstream progress_text;
   if (o.progress) {
     progress_text << "progress (best value as the tree grows)\n";

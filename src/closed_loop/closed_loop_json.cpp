@@ -18,7 +18,9 @@ nlohmann::json points(const std::vector<Vec2>& xs) {
   return out;
 }
 
-nlohmann::json settings_json(const ClosedLoopSettings& s) {
+}  // namespace
+
+nlohmann::json closed_loop_settings_to_json(const ClosedLoopSettings& s) {
   const auto robot = [](const RobotLimits& r) {
     return nlohmann::json{{"diameter", r.diameter},
                           {"max_speed", r.max_speed},
@@ -49,8 +51,6 @@ nlohmann::json settings_json(const ClosedLoopSettings& s) {
       {"evader_policies", policies},
       {"seed", s.seed}};
 }
-
-}  // namespace
 
 nlohmann::json trials_to_json(const TrialsSummary& trials) {
   nlohmann::json outcomes = nlohmann::json::array();
@@ -176,7 +176,7 @@ nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
   j["replans_skipped"] = result.replans_skipped;
   j["stationary_turns"] = result.stationary_turns;
   j["seconds"] = result.seconds;
-  j["closed_loop"] = settings_json(settings);
+  j["closed_loop"] = closed_loop_settings_to_json(settings);
   if (trials) j["trials"] = trials_to_json(*trials);
   return j;
 }

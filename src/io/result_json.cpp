@@ -163,6 +163,17 @@ nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool inc
   return j;
 }
 
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree,
+                            const std::vector<std::size_t>& snapshot_nodes) {
+  nlohmann::json j = plan_to_json(scenario, plan, include_tree || !snapshot_nodes.empty());
+  // A time budget may end the run before a requested snapshot: say so rather than drop it.
+  for (std::size_t k = plan.snapshots.size(); k < snapshot_nodes.size(); ++k)
+    j["warnings"].push_back("snapshot at " + std::to_string(snapshot_nodes[k]) +
+                            " nodes: not taken, the run stopped at " +
+                            std::to_string(plan.summary.nodes) + " nodes");
+  return j;
+}
+
 namespace {
 nlohmann::json points_json(const std::vector<Vec2>& points) {
   nlohmann::json out = nlohmann::json::array();
@@ -180,6 +191,21 @@ nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs) {
     out.push_back(std::move(j));
   }
   return out;
+}
+
+nlohmann::json simulation_to_json(const Scenario& scenario, const GameReport& report,
+                                  const std::vector<PursuerLeg>& legs, bool write_legs,
+                                  const std::vector<EvaderPolicyAssignment>& assignments) {
+  nlohmann::json j = report_to_json(scenario, report, "simulation");
+  j["waypoints"] = points_json(all_waypoints(legs));
+  if (write_legs) j["legs"] = legs_to_json(legs);
+  if (!assignments.empty()) {
+    nlohmann::json names = nlohmann::json::array();
+    for (const EvaderPolicyAssignment& a : assignments)
+      names.push_back(std::to_string(a.evader) + "=" + a.policy.text());
+    j["evader_policies"] = names;
+  }
+  return j;
 }
 
 nlohmann::json solution_to_json(const Scenario& scenario, const Solution& solution,

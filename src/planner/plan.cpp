@@ -114,7 +114,8 @@ Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
 }
 
 Plan plan(const Scenario& scenario, const PlannerSettings& settings,
-          const ProgressCallback& progress, const std::vector<std::size_t>& snapshot_nodes) {
+          const ProgressCallback& progress, const std::vector<std::size_t>& snapshot_nodes,
+          const std::atomic<bool>* cancel) {
   settings.validate();
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
@@ -134,9 +135,9 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
   const double budget = settings.time_budget;
   if (budget > 0.0) {
     // (The setup, which spawns a subtree per first capture, may take half of it at most.)
-    planner_seconds =
-        planner.solve(StopCondition::nodes(1) || StopCondition::seconds(0.5 * budget), record)
-            .seconds;
+    StopCondition setup_stop = StopCondition::nodes(1) || StopCondition::seconds(0.5 * budget);
+    if (cancel) setup_stop = setup_stop || StopCondition::cancelled(*cancel);
+    planner_seconds = planner.solve(setup_stop, record).seconds;
     const double before = wall();
     root_policy = play(scenario, {}, root_policy_order(planner));
     reserve = 1.5 * (wall() - before) + 1e-3;
@@ -146,6 +147,7 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
     if (budget > 0.0)
       stop = stop ||
              StopCondition::seconds(std::max(planner_seconds + (budget - wall() - reserve), 1e-6));
+    if (cancel) stop = stop || StopCondition::cancelled(*cancel);
     return stop;
   };
   std::vector<Plan> snapshots;
@@ -163,8 +165,9 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
   result.snapshots = std::move(snapshots);
   // What the plan achieves when replayed (the tree's own estimate differs in the last digits).
   summary.best = result.report.value;
-  if (budget > 0.0 && (summary.termination == PlannerSummary::Termination::time_budget ||
-                       wall() >= budget - reserve)) {
+  if (budget > 0.0 && summary.termination != PlannerSummary::Termination::cancelled &&
+      (summary.termination == PlannerSummary::Termination::time_budget ||
+       wall() >= budget - reserve)) {
     summary.termination = PlannerSummary::Termination::time_budget;
     summary.message = "time budget spent (" + format_number(budget) + " s)";
   }

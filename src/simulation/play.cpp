@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "sentinel/error.hpp"
@@ -36,6 +37,21 @@ GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
 GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
                      const std::vector<int>& order) {
   return play_legs(scenario, legs, order, {});
+}
+
+GameReport simulate_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
+                         const std::vector<int>& order,
+                         const std::vector<EvaderPolicyAssignment>& assignments,
+                         std::uint64_t seed) {
+  validate_evader_policies(scenario, assignments);
+  std::vector<std::unique_ptr<EvaderPolicy>> owned;
+  std::vector<EvaderPolicy*> policies(scenario.evader_count(), nullptr);
+  for (const EvaderPolicyAssignment& a : assignments) {
+    owned.push_back(
+        a.policy.make(seed + static_cast<std::uint64_t>(a.evader), 1e-6 * scenario.arena.scale()));
+    policies[static_cast<std::size_t>(a.evader)] = owned.back().get();
+  }
+  return play_legs(scenario, legs, order, policies);
 }
 
 GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
