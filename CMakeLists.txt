@@ -15,6 +15,9 @@ endif()
 option(SENTINEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SENTINEL_BUILD_TESTS "Build the test suite" ON)
 option(SENTINEL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SENTINEL_BUILD_PYTHON "Build the Python module (pybind11; docs/python.md)" ON)
+# The libraries are linked into the Python module (a shared object) as well as into the tool.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -84,6 +87,32 @@ else()
 endif()
 
 add_subdirectory(src)
+
+if(SENTINEL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# `cmake --install`: the libraries, their public headers, the tool, the Python module and a
+# package config, so that C++ projects can `find_package(Sentinel)` (docs/python.md,
+# "Installing"; tests/package builds such a project).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS sentinel_core sentinel_plot sentinel_optimal_control sentinel_closed_loop
+  EXPORT SentinelTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS sentinel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/sentinel DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT SentinelTargets NAMESPACE Sentinel::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Sentinel)
+configure_package_config_file(cmake/SentinelConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/SentinelConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Sentinel)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/SentinelConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/SentinelConfig.cmake
+  ${PROJECT_BINARY_DIR}/SentinelConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Sentinel)
 
 if(SENTINEL_BUILD_TESTS)
   enable_testing()

@@ -38,3 +38,8 @@ if(SENTINEL_CLI_TESTS)
   gtest_discover_tests(sentinel_cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endif()
 add_subdirectory(viewer)
+
+# The Python module's tests and examples, and the installed package (tests/python).
+if(SENTINEL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

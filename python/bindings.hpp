@@ -1,0 +1,94 @@
+// The Python module's private parts (docs/python.md): the scenario and result objects it hands
+// out, and the conversions every binding shares.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sentinel/closed_loop.hpp"
+#include "sentinel/error.hpp"
+#include "sentinel/report.hpp"
+#include "sentinel/scenario.hpp"
+
+namespace sentinel::python {
+namespace py = pybind11;
+
+/// A scenario as the module holds it: the validated game, and the `closed_loop` section of the
+/// file or dict it was read from (docs/closed-loop.md "Settings"), which `run()` flies with as
+/// `sentinel run` does.
+struct PyScenario {
+  Scenario scenario;
+  std::optional<ClosedLoopSettings> closed_loop;
+};
+
+/// A result of any method: the JSON document the CLI's `--json` writes for it, held without
+/// its trajectory, whose samples live in flat arrays that NumPy views without copying
+/// (`Result.trajectory`); `document()` puts them back, number for number.
+class Result {
+ public:
+  /// From a method's document as the CLI builds it (its trajectory is moved into the arrays).
+  explicit Result(nlohmann::json document);
+
+  /// The document as the CLI writes it.
+  nlohmann::json document() const;
+  /// The document without its trajectory (for the small fields).
+  const nlohmann::json& fields() const { return fields_; }
+  const std::string& kind() const { return kind_; }
+
+  bool has_trajectory() const { return has_trajectory_; }
+  std::size_t samples() const { return t_.size(); }
+  std::size_t evader_count() const { return evader_count_; }
+  const std::vector<double>& times() const { return t_; }
+  /// (samples, 2) doubles, row-major.
+  const std::vector<double>& pursuer() const { return pursuer_; }
+  /// (evaders, samples, 2) doubles, row-major.
+  const std::vector<double>& evaders() const { return evaders_; }
+
+ private:
+  nlohmann::json fields_;
+  std::string kind_;
+  bool has_trajectory_ = false;
+  std::size_t evader_count_ = 0;
+  std::vector<double> t_, pursuer_, evaders_;
+};
+
+/// The JSON value as Python objects (dict, list, float, int, str, bool, None).
+py::object to_python(const nlohmann::json& value);
+/// A Python value (dicts, lists, tuples, numbers, strings, NumPy arrays) as JSON; InputError
+/// naming `field` when it holds something JSON cannot (a set, an object).
+nlohmann::json to_json(const py::handle& value, const std::string& field);
+
+/// The keyword argument `name` as a whole number from `min` to `max`; InputError naming it
+/// with its value and the rule otherwise (a bool, a float, a string are refused, not cast).
+std::uint64_t whole_argument(const std::string& name, const py::handle& value, std::uint64_t min,
+                             std::uint64_t max);
+/// The keyword argument `name` as a real number: finite, and at least `min` (more than it when
+/// `!min_inclusive`), or +inf when `infinity`; `unbounded`: any finite number.
+double real_argument(const std::string& name, const py::handle& value, double min,
+                     bool min_inclusive, bool infinity = false, bool unbounded = false);
+/// The keyword argument `name` as a string.
+std::string text_argument(const std::string& name, const py::handle& value);
+
+/// `error` with the library's field names (e.g. "planner.max_nodes") replaced by the keyword
+/// arguments that set them ("nodes"), in its field and its rule.
+InputError in_argument_terms(const InputError& error,
+                             const std::vector<std::pair<std::string, std::string>>& names);
+
+/// The scenario argument of a method: a Scenario, a path (str or os.PathLike) or a dict; None
+/// gives `fallback`.
+PyScenario scenario_argument(const py::handle& value, const Scenario& fallback);
+
+void bind_scenario(py::module_& m);
+void bind_results(py::module_& m);
+void bind_methods(py::module_& m);
+
+}  // namespace sentinel::python

@@ -1,0 +1,480 @@
+// The methods (docs/python.md "Methods"): value, simulate, plan, optimize, run and map, each the
+// library call its CLI command makes, with the command's flags as keyword arguments (same
+// defaults, same rules, errors naming the keyword), its JSON as the Result, and the GIL released
+// while it computes.
+#include <atomic>
+#include <exception>
+#include <limits>
+
+#include "bindings.hpp"
+#include "sentinel/feasibility_map.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/optimal_control.hpp"
+#include "sentinel/planner.hpp"
+#include "sentinel/waypoint_file.hpp"
+
+namespace sentinel::python {
+namespace {
+
+constexpr std::uint64_t kAnySeed = std::numeric_limits<std::uint64_t>::max();
+
+bool given(const py::object& value) {
+  return !value.is_none();
+}
+
+/// "I=KIND" texts (a list), or {I: "KIND"} (a dict), as `--evader-policy` takes them.
+std::vector<EvaderPolicyAssignment> policy_assignments(const py::object& value) {
+  std::vector<EvaderPolicyAssignment> out;
+  if (value.is_none()) return out;
+  std::vector<std::string> texts;
+  if (py::isinstance<py::dict>(value)) {
+    for (const auto& [evader, kind] : value.cast<py::dict>())
+      texts.push_back(std::string(py::str(evader)) + "=" + text_argument("evader_policies", kind));
+  } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    for (const py::handle& text : value) texts.push_back(text_argument("evader_policies", text));
+  } else {
+    throw InputError("evader_policies", std::string(py::repr(value)).substr(0, 60),
+                     "must be a list of \"I=KIND\" texts or a dict {I: \"KIND\"}");
+  }
+  for (const std::string& text : texts) {
+    const auto [evader, policy] = parse_evader_policy(text, "evader_policies");
+    out.push_back({evader, policy, "evader_policies"});
+  }
+  return out;
+}
+
+/// A waypoints argument as `--waypoints`/`--plan` files are read: a Result, a dict of one, or
+/// a list (or (k, 2) array) of points.
+WaypointFile path_argument(const py::object& value, const std::string& name) {
+  if (value.is_none()) return parse_waypoint_text("[]", name);
+  if (py::isinstance<Result>(value))
+    return parse_waypoint_text(value.cast<const Result&>().document().dump(), name);
+  return parse_waypoint_text(to_json(value, name).dump(), name);
+}
+
+std::vector<int> order_argument(const py::object& value, std::size_t evaders) {
+  std::vector<int> order;
+  if (value.is_none()) return order;
+  if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value))
+    throw InputError("order", std::string(py::repr(value)).substr(0, 60),
+                     "must be a list of evader indices, each evader once");
+  for (const py::handle& i : value)
+    order.push_back(static_cast<int>(whole_argument("order", i, 0, 63)));
+  validate_order(order, evaders, "order");
+  return order;
+}
+
+std::shared_ptr<Result> value_method(const py::object& scenario) {
+  const PyScenario s = scenario_argument(scenario, default_scenario());
+  nlohmann::json j;
+  {
+    py::gil_scoped_release unlocked;
+    j = report_to_json(s.scenario, play(s.scenario, {}), "value");
+  }
+  return std::make_shared<Result>(std::move(j));
+}
+
+std::shared_ptr<Result> simulate_method(const py::object& scenario, const py::object& waypoints,
+                                        const py::object& order, const py::object& evader_policies,
+                                        const py::object& seed, bool scenario_override) {
+  const WaypointFile file = path_argument(waypoints, "waypoints");
+  if (scenario_override && scenario.is_none())
+    throw InputError("scenario_override", "True", "needs a scenario to fly the waypoints on");
+  Scenario sc;
+  if (given(scenario)) {
+    sc = scenario_argument(scenario, default_scenario()).scenario;
+    if (file.scenario && !scenario_override &&
+        scenario_to_json(sc) != scenario_to_json(*file.scenario))
+      throw InputError("scenario", "given",
+                       "differs from the scenario of the waypoints' result (the one it was made "
+                       "for); leave it out to replay the result as made, or pass "
+                       "scenario_override=True to fly its waypoints on it");
+  } else {
+    sc = file.scenario ? *file.scenario : default_scenario();
+  }
+  (void)checked_waypoints(file.points, sc.arena, "waypoints");
+  std::vector<int> played = file.order;
+  if (given(order))
+    played = order_argument(order, sc.evader_count());
+  else if (!played.empty())
+    validate_order(played, sc.evader_count(), "waypoints order");
+  const std::vector<PursuerLeg> legs = waypoint_file_legs(file, sc.arena, "");
+  const std::uint64_t policy_seed = given(seed) ? whole_argument("seed", seed, 0, kAnySeed) : 1;
+  const std::vector<EvaderPolicyAssignment> assignments = policy_assignments(evader_policies);
+  nlohmann::json j;
+  {
+    py::gil_scoped_release unlocked;
+    const GameReport report = simulate_legs(sc, legs, played, assignments, policy_seed);
+    j = simulation_to_json(sc, report, legs, !file.legs.empty(), assignments);
+  }
+  return std::make_shared<Result>(std::move(j));
+}
+
+/// The planner's settings from plan()'s keywords, as `sentinel plan` reads its flags.
+PlannerSettings planner_settings(const py::object& nodes, const py::object& time_budget,
+                                 const py::object& seed, const py::object& min_spacing,
+                                 const py::object& gamma, const py::object& epsilon,
+                                 const py::object& rewire, const py::object& connect_candidates,
+                                 const py::object& rewire_lateness, const py::object& threads) {
+  PlannerSettings s;  // every default is the library's own
+  if (given(nodes))
+    s.max_nodes = whole_argument("nodes", nodes, 0, 10'000'000);
+  else if (given(time_budget))
+    s.max_nodes = 0;  // a time budget alone means "plan for that long"
+  if (given(time_budget)) s.time_budget = real_argument("time_budget", time_budget, 0.0, true);
+  if (s.max_nodes == 0 && s.time_budget == 0.0)
+    throw InputError(given(nodes) ? "nodes" : "time_budget", "0",
+                     "a run needs a node limit (nodes=N), a time budget (time_budget=S), or both");
+  if (given(seed)) s.seed = whole_argument("seed", seed, 0, kAnySeed);
+  if (given(min_spacing)) s.min_spacing = real_argument("min_spacing", min_spacing, 0.0, true);
+  if (given(gamma)) s.gamma = real_argument("gamma", gamma, 0.0, true);
+  if (given(epsilon)) s.choose_type_epsilon = real_argument("epsilon", epsilon, 0.0, false);
+  if (given(rewire)) {
+    const std::string rule = text_argument("rewire", rewire);
+    if (rule != "subtree" && rule != "node")
+      throw InputError("rewire", rule, "must be subtree or node");
+    s.rewire_rule = rule == "node" ? RewireRule::node : RewireRule::subtree;
+  }
+  if (given(connect_candidates))
+    s.connect_candidates = whole_argument("connect_candidates", connect_candidates, 0, 1'000'000);
+  if (given(rewire_lateness))
+    s.rewire_lateness = real_argument("rewire_lateness", rewire_lateness, 0.0, true, true);
+  if (given(threads)) s.threads = whole_argument("threads", threads, 0, 1024);
+  try {
+    s.validate();
+  } catch (const InputError& e) {
+    throw in_argument_terms(e, {{"planner.max_nodes", "nodes"},
+                                {"planner.time_budget", "time_budget"},
+                                {"planner.seed", "seed"},
+                                {"planner.min_spacing", "min_spacing"},
+                                {"planner.gamma", "gamma"},
+                                {"planner.choose_type_epsilon", "epsilon"},
+                                {"planner.connect_candidates", "connect_candidates"},
+                                {"planner.rewire_lateness", "rewire_lateness"},
+                                {"planner.threads", "threads"}});
+  }
+  return s;
+}
+
+std::shared_ptr<Result> plan_method(const py::object& scenario, const PlannerSettings& settings,
+                                    bool tree, const py::object& snapshots,
+                                    const py::object& progress, const py::object& progress_type) {
+  std::vector<std::size_t> counts;
+  if (given(snapshots)) {
+    const std::string rule = "must be increasing positive node counts, e.g. [80, 200, 400]";
+    if (!py::isinstance<py::sequence>(snapshots) || py::isinstance<py::str>(snapshots))
+      throw InputError("snapshots", std::string(py::repr(snapshots)).substr(0, 60), rule);
+    for (const py::handle& count : snapshots) {
+      counts.push_back(whole_argument("snapshots", count, 1, 10'000'000));
+      if (counts.size() > 1 && counts.back() <= counts[counts.size() - 2])
+        throw InputError("snapshots", std::string(py::repr(snapshots)).substr(0, 60), rule);
+    }
+    if (settings.max_nodes > 0 && !counts.empty() && counts.back() > settings.max_nodes)
+      throw InputError("snapshots", std::to_string(counts.back()),
+                       "asks for more nodes than the run will grow (nodes=" +
+                           std::to_string(settings.max_nodes) + ")");
+  }
+  if (given(progress) && !PyCallable_Check(progress.ptr()))
+    throw InputError("progress", std::string(py::repr(progress)).substr(0, 60),
+                     "must be callable: progress(p) with p a sentinel.Progress");
+  const PyScenario s = scenario_argument(scenario, default_scenario());
+
+  // The callback runs on this thread, with the GIL taken back for it. An exception it raises
+  // (KeyboardInterrupt from Ctrl-C among them: signals are checked at every report, at least
+  // every 0.1 s) stops the growth and is raised again once the planner has returned; a
+  // callback that returns False stops it too, and the plan of the tree so far is returned.
+  std::atomic<bool> cancel{false};
+  std::exception_ptr failure;
+  const ProgressCallback report = [&](const PlannerProgress& p) {
+    if (cancel.load()) return;
+    py::gil_scoped_acquire locked;
+    try {
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      if (given(progress)) {
+        const py::object answer = progress(progress_type(p.nodes, p.seconds, p.best, p.improved));
+        if (answer.ptr() == Py_False) cancel = true;
+      }
+    } catch (...) {
+      failure = std::current_exception();
+      cancel = true;
+    }
+  };
+  nlohmann::json j;
+  {
+    py::gil_scoped_release unlocked;
+    const Plan result = plan(s.scenario, settings, report, counts, &cancel);
+    j = plan_to_json(s.scenario, result, tree, counts);
+  }
+  if (failure) std::rethrow_exception(failure);
+  return std::make_shared<Result>(std::move(j));
+}
+
+std::shared_ptr<Result> optimize_method(const py::object& scenario, const py::object& init,
+                                        const py::object& nodes, const py::object& seed,
+                                        const py::object& sharpness, const py::object& intervals,
+                                        const py::object& mesh_tolerance,
+                                        const py::object& max_refinements,
+                                        const py::object& max_iterations) {
+  OptimizeSettings s;
+  const std::string guess = text_argument("init", init);
+  if (guess != "plan" && guess != "straight")
+    throw InputError("init", guess,
+                     "must be plan (start from a tree plan) or straight (the one-by-one chase)");
+  s.init = guess == "plan" ? InitialGuess::plan : InitialGuess::straight;
+  if (s.init == InitialGuess::straight) {
+    if (given(nodes)) throw InputError("nodes", py::repr(nodes), "only applies to init=\"plan\"");
+    if (given(seed)) throw InputError("seed", py::repr(seed), "only applies to init=\"plan\"");
+  }
+  if (given(nodes)) s.planner.max_nodes = whole_argument("nodes", nodes, 1, 10'000'000);
+  if (given(seed)) s.planner.seed = whole_argument("seed", seed, 0, kAnySeed);
+  if (given(sharpness)) s.sharpness = real_argument("sharpness", sharpness, 0.0, false);
+  if (given(intervals)) s.intervals = whole_argument("intervals", intervals, 2, 1000);
+  if (given(mesh_tolerance))
+    s.mesh_tolerance = real_argument("mesh_tolerance", mesh_tolerance, 0.0, false);
+  if (given(max_refinements))
+    s.max_refinements = whole_argument("max_refinements", max_refinements, 0, 20);
+  if (given(max_iterations))
+    s.max_iterations = whole_argument("max_iterations", max_iterations, 1, 1'000'000);
+  try {
+    s.validate();
+  } catch (const InputError& e) {
+    throw in_argument_terms(e, {{"optimize.sharpness", "sharpness"},
+                                {"optimize.intervals", "intervals"},
+                                {"optimize.mesh_tolerance", "mesh_tolerance"},
+                                {"optimize.max_refinements", "max_refinements"},
+                                {"optimize.max_iterations", "max_iterations"},
+                                {"planner.max_nodes", "nodes"},
+                                {"planner.seed", "seed"}});
+  }
+  const PyScenario sc = scenario_argument(scenario, default_scenario());
+  nlohmann::json j;
+  {
+    py::gil_scoped_release unlocked;
+    j = optimization_to_json(sc.scenario, optimize(sc.scenario, s));
+  }
+  return std::make_shared<Result>(std::move(j));
+}
+
+struct RunArguments {
+  py::object scenario, plan, nodes, seed, replan_hz, replan_budget, replan_nodes, noise,
+      heading_noise, latency, dropout, control_rate, evader_policies, trials, threads;
+};
+
+std::shared_ptr<Result> run_method(const RunArguments& a) {
+  if (given(a.plan) && given(a.nodes))
+    throw InputError("nodes", py::repr(a.nodes),
+                     "plans the run; with plan=... the plan is flown instead: give one");
+  std::optional<WaypointFile> file;
+  if (given(a.plan)) file = path_argument(a.plan, "plan");
+  PyScenario s;
+  if (given(a.scenario))
+    s = scenario_argument(a.scenario, default_robot_scenario());
+  else if (file && file->scenario)
+    s.scenario = *file->scenario;
+  else
+    s.scenario = default_robot_scenario();
+
+  // The scenario's closed_loop section, then the keywords over it, as `sentinel run` reads a
+  // file's section and its flags; an error about a value a keyword set names the keyword.
+  ClosedLoopSettings settings = s.closed_loop.value_or(ClosedLoopSettings{});
+  std::vector<std::pair<std::string, std::string>> names;
+  const auto real = [&](const py::object& value, const char* keyword, const char* field,
+                        double& target) {
+    if (!given(value)) return;
+    target = real_argument(keyword, value, 0.0, true, false, true);
+    names.emplace_back(field, keyword);
+  };
+  real(a.replan_hz, "replan_hz", "closed_loop.replan.rate", settings.replan.rate);
+  real(a.replan_budget, "replan_budget", "closed_loop.replan.budget", settings.replan.budget);
+  real(a.noise, "noise", "closed_loop.motion_capture.position_noise",
+       settings.motion_capture.position_noise);
+  real(a.heading_noise, "heading_noise", "closed_loop.motion_capture.heading_noise",
+       settings.motion_capture.heading_noise);
+  real(a.latency, "latency", "closed_loop.motion_capture.latency", settings.motion_capture.latency);
+  real(a.dropout, "dropout", "closed_loop.motion_capture.dropout", settings.motion_capture.dropout);
+  real(a.control_rate, "control_rate", "closed_loop.control_rate", settings.control_rate);
+  if (given(a.replan_nodes)) {
+    settings.replan.nodes = whole_argument("replan_nodes", a.replan_nodes, 2, 10'000'000);
+    names.emplace_back("closed_loop.replan.nodes", "replan_nodes");
+  }
+  if (given(a.seed)) settings.seed = whole_argument("seed", a.seed, 0, kAnySeed);
+  if (given(a.evader_policies)) settings.evader_policies = policy_assignments(a.evader_policies);
+  const std::size_t trials = given(a.trials) ? whole_argument("trials", a.trials, 1, 1'000'000) : 0;
+  if (given(a.threads) && !given(a.trials))
+    throw InputError("threads", py::repr(a.threads), "only applies to trials=N; give trials");
+  const std::size_t threads = given(a.threads) ? whole_argument("threads", a.threads, 0, 1024) : 0;
+  try {
+    settings.validate(s.scenario);
+  } catch (const InputError& e) {
+    throw in_argument_terms(e, names);
+  }
+
+  Solution flown;
+  PlannerSettings planner;
+  if (file) {
+    if (file->scenario && scenario_to_json(*file->scenario) != scenario_to_json(s.scenario))
+      throw InputError("plan", "given",
+                       "was made for another scenario than the one given (give the scenario it "
+                       "was made for)");
+    flown.method = "file";
+    flown.legs = waypoint_file_legs(*file, s.scenario.arena, "plan ");
+    if (!file->order.empty()) validate_order(file->order, s.scenario.evader_count(), "plan order");
+  } else {
+    planner.max_nodes = given(a.nodes) ? whole_argument("nodes", a.nodes, 1, 10'000'000) : 200;
+    planner.seed = settings.seed;
+  }
+  nlohmann::json j;
+  {
+    py::gil_scoped_release unlocked;
+    if (file)
+      flown.report = play_legs(s.scenario, flown.legs, file->order);
+    else
+      flown = sentinel::plan(s.scenario, planner).solution();
+    const ClosedLoopResult result = run_closed_loop(s.scenario, flown, settings);
+    std::optional<TrialsSummary> summary;
+    if (trials > 0) summary = run_trials(s.scenario, flown, settings, trials, threads);
+    j = run_to_json(s.scenario, flown, settings, result, summary ? &*summary : nullptr);
+  }
+  return std::make_shared<Result>(std::move(j));
+}
+
+std::string grid_text(const py::object& grid) {
+  if (PyIndex_Check(grid.ptr()) && !PyBool_Check(grid.ptr()))
+    return std::to_string(whole_argument("grid", grid, 0, 1'000'000));
+  if (py::isinstance<py::tuple>(grid) || py::isinstance<py::list>(grid)) {
+    const py::sequence pair = grid.cast<py::sequence>();
+    if (pair.size() != 2)
+      throw InputError("grid", py::repr(grid), "must be N, (columns, rows) or \"NxM\"");
+    return std::to_string(whole_argument("grid", pair[0], 0, 1'000'000)) + "x" +
+           std::to_string(whole_argument("grid", pair[1], 0, 1'000'000));
+  }
+  return text_argument("grid", grid);
+}
+
+std::string vary_text(const py::object& vary) {
+  if (!py::isinstance<py::dict>(vary)) return text_argument("vary", vary);
+  // {"k": (1.1, 2), "r": (0, 0.5)}: the CLI's "k=1.1:2,r=0:0.5", each number written exactly.
+  std::string text;
+  for (const auto& [name, range] : vary.cast<py::dict>()) {
+    const std::string key = py::str(name);
+    const std::string field = "vary " + key;
+    if (!py::isinstance<py::sequence>(range) || py::len(range) != 2)
+      throw InputError(field, py::repr(range), "must be a range (from, to)");
+    const py::sequence ends = range.cast<py::sequence>();
+    const auto exact = [&](const py::handle& x) {
+      return std::string(py::repr(py::float_(real_argument(field, x, 0.0, true, false, true))));
+    };
+    text += (text.empty() ? "" : ",") + key + "=" + exact(ends[0]) + ":" + exact(ends[1]);
+  }
+  return text;
+}
+
+std::shared_ptr<Result> map_method(const py::object& scenario, const py::object& vary,
+                                   const py::object& grid, const py::object& method,
+                                   const py::object& nodes, const py::object& time_budget,
+                                   const py::object& seed, const py::object& threads) {
+  const PyScenario sc = scenario_argument(scenario, default_scenario());
+  MapSettings s;
+  parse_map_layout(vary_text(vary), grid_text(grid), s, "vary", "grid");
+  const std::string how = text_argument("method", method);
+  if (how != "value" && how != "plan")
+    throw InputError("method", how, "must be value (the one-by-one policy) or plan");
+  s.method = how == "plan" ? MapMethod::plan : MapMethod::value;
+  if (s.method == MapMethod::value)
+    for (const auto& [keyword, value] : {std::pair<const char*, const py::object&>{"nodes", nodes},
+                                         {"time_budget", time_budget},
+                                         {"seed", seed}})
+      if (given(value))
+        throw InputError(keyword, py::repr(value), "only applies to method=\"plan\"");
+  if (given(nodes)) s.planner.max_nodes = whole_argument("nodes", nodes, 1, 10'000'000);
+  if (given(time_budget)) {
+    s.planner.time_budget = real_argument("time_budget", time_budget, 0.0, false);
+    if (!given(nodes)) s.planner.max_nodes = 0;  // a budget alone: that long per cell
+  }
+  if (given(seed)) s.planner.seed = whole_argument("seed", seed, 0, kAnySeed);
+  if (given(threads)) s.threads = whole_argument("threads", threads, 0, 1024);
+  try {
+    s.validate(sc.scenario);
+  } catch (const InputError& e) {
+    std::string field = e.field();
+    if (field == "map.evader" || field == "map.parameters") field = "vary";
+    if (field == "map.k" || field == "map.r") field = "vary " + field.substr(4);
+    if (field == "map.rows" || field == "map.columns") field = "grid";
+    if (field.rfind("planner.", 0) == 0)
+      field = field.substr(8) == "max_nodes" ? "nodes" : field.substr(8);
+    throw InputError(field, e.value(), e.rule());
+  }
+  (void)validate(sc.scenario);
+  nlohmann::json j;
+  {
+    py::gil_scoped_release unlocked;
+    j = map_to_json(compute_map(sc.scenario, s));
+  }
+  return std::make_shared<Result>(std::move(j));
+}
+
+}  // namespace
+
+void bind_methods(py::module_& m) {
+  const py::none none;
+  m.def("value", &value_method, py::arg("scenario") = none,
+        "V of the initial state: the one-by-one policy in the best order (`sentinel value`).");
+  m.def("simulate", &simulate_method, py::arg("scenario") = none, py::arg("waypoints") = none,
+        py::kw_only(), py::arg("order") = none, py::arg("evader_policies") = none,
+        py::arg("seed") = none, py::arg("scenario_override") = false,
+        "Flies waypoints (points, or a Result: its legs, order and scenario), then the one-by-one "
+        "policy in `order` or the best one (`sentinel simulate`).");
+  const py::object progress_type = m.attr("Progress");
+  m.def(
+      "plan",
+      [progress_type](
+          const py::object& scenario, const py::object& nodes, const py::object& time_budget,
+          const py::object& seed, const py::object& min_spacing, const py::object& gamma,
+          const py::object& epsilon, const py::object& rewire, const py::object& connect_candidates,
+          const py::object& rewire_lateness, const py::object& threads, bool tree,
+          const py::object& snapshots, const py::object& progress) {
+        const PlannerSettings settings =
+            planner_settings(nodes, time_budget, seed, min_spacing, gamma, epsilon, rewire,
+                             connect_candidates, rewire_lateness, threads);
+        return plan_method(scenario, settings, tree, snapshots, progress, progress_type);
+      },
+      py::arg("scenario") = none, py::kw_only(), py::arg("nodes") = none,
+      py::arg("time_budget") = none, py::arg("seed") = none, py::arg("min_spacing") = none,
+      py::arg("gamma") = none, py::arg("epsilon") = none, py::arg("rewire") = none,
+      py::arg("connect_candidates") = none, py::arg("rewire_lateness") = none,
+      py::arg("threads") = none, py::arg("tree") = false, py::arg("snapshots") = none,
+      py::arg("progress") = none,
+      "Plans with the anytime tree planner (`sentinel plan`); progress(p) is called with each "
+      "improvement and every 0.1 s, and stops the run by returning False or by raising.");
+  m.def("optimize", &optimize_method, py::arg("scenario") = none, py::kw_only(),
+        py::arg("init") = "plan", py::arg("nodes") = none, py::arg("seed") = none,
+        py::arg("sharpness") = none, py::arg("intervals") = none, py::arg("mesh_tolerance") = none,
+        py::arg("max_refinements") = none, py::arg("max_iterations") = none,
+        "Solves the game by collocation with Ipopt, from a plan or the straight chase, every "
+        "solution re-simulated (`sentinel optimize`).");
+  m.def(
+      "run",
+      [](const py::object& scenario, const py::object& plan, const py::object& nodes,
+         const py::object& seed, const py::object& replan_hz, const py::object& replan_budget,
+         const py::object& replan_nodes, const py::object& noise, const py::object& heading_noise,
+         const py::object& latency, const py::object& dropout, const py::object& control_rate,
+         const py::object& evader_policies, const py::object& trials, const py::object& threads) {
+        return run_method({scenario, plan, nodes, seed, replan_hz, replan_budget, replan_nodes,
+                           noise, heading_noise, latency, dropout, control_rate, evader_policies,
+                           trials, threads});
+      },
+      py::arg("scenario") = none, py::kw_only(), py::arg("plan") = none, py::arg("nodes") = none,
+      py::arg("seed") = none, py::arg("replan_hz") = none, py::arg("replan_budget") = none,
+      py::arg("replan_nodes") = none, py::arg("noise") = none, py::arg("heading_noise") = none,
+      py::arg("latency") = none, py::arg("dropout") = none, py::arg("control_rate") = none,
+      py::arg("evader_policies") = none, py::arg("trials") = none, py::arg("threads") = none,
+      "Flies a plan with simulated robots under noisy motion capture, open loop or replanning, "
+      "maybe as a Monte Carlo over noise seeds (`sentinel run`; the built-in robot case when "
+      "no scenario is given).");
+  m.def("map", &map_method, py::arg("scenario") = none, py::kw_only(), py::arg("vary") = "pursuer",
+        py::arg("grid") = 41, py::arg("method") = "value", py::arg("nodes") = none,
+        py::arg("time_budget") = none, py::arg("seed") = none, py::arg("threads") = none,
+        "A capture-feasibility map over a grid of starts or of k and r (`sentinel map`).");
+}
+
+}  // namespace sentinel::python

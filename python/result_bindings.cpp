@@ -1,0 +1,374 @@
+// `sentinel.Result` (docs/python.md "Results"): what every method returns, the same document
+// the CLI's `--json` writes, with its trajectory as NumPy views of the samples.
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "bindings.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/plot.hpp"
+#include "sentinel/waypoint_file.hpp"
+
+namespace sentinel::python {
+namespace {
+
+/// Reads `points` ("<field>[k]" in errors) as [x, y] pairs appended to `out`.
+void read_points(const nlohmann::json& points, const std::string& field, std::vector<double>& out) {
+  if (!points.is_array()) throw InputError(field, points.dump().substr(0, 60), "must be a list");
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const nlohmann::json& p = points[k];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw InputError(field + "[" + std::to_string(k) + "]", p.dump().substr(0, 60),
+                       "must be a point [x, y]");
+    out.push_back(p[0].get<double>());
+    out.push_back(p[1].get<double>());
+  }
+}
+
+nlohmann::json points_json(const double* xy, std::size_t count) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t k = 0; k < count; ++k) out.push_back({xy[2 * k], xy[2 * k + 1]});
+  return out;
+}
+
+}  // namespace
+
+Result::Result(nlohmann::json document) : fields_(std::move(document)) {
+  if (!fields_.is_object() || !fields_.contains("kind") || !fields_["kind"].is_string())
+    throw InputError("kind", fields_.dump().substr(0, 60), "a Sentinel result names its kind");
+  kind_ = fields_["kind"].get<std::string>();
+  const auto it = fields_.find("trajectory");
+  if (it == fields_.end() || it->is_null()) return;
+  const nlohmann::json& tr = *it;
+  if (!tr.is_object() || !tr.contains("t") || !tr["t"].is_array() || !tr.contains("pursuer") ||
+      !tr.contains("evaders") || !tr["evaders"].is_array())
+    throw InputError("trajectory", tr.dump().substr(0, 60),
+                     "must be {\"t\": [...], \"pursuer\": [[x, y], ...], \"evaders\": [...]}");
+  for (std::size_t k = 0; k < tr["t"].size(); ++k) {
+    if (!tr["t"][k].is_number())
+      throw InputError("trajectory.t[" + std::to_string(k) + "]", tr["t"][k].dump(),
+                       "must be a number of seconds");
+    t_.push_back(tr["t"][k].get<double>());
+  }
+  read_points(tr["pursuer"], "trajectory.pursuer", pursuer_);
+  const std::string samples_rule = "must have one sample per time in trajectory.t";
+  if (pursuer_.size() != 2 * t_.size())
+    throw InputError("trajectory.pursuer", std::to_string(pursuer_.size() / 2) + " samples",
+                     samples_rule);
+  evader_count_ = tr["evaders"].size();
+  evaders_.reserve(2 * t_.size() * evader_count_);
+  for (std::size_t i = 0; i < evader_count_; ++i) {
+    const std::string field = "trajectory.evaders[" + std::to_string(i) + "]";
+    const std::size_t before = evaders_.size();
+    read_points(tr["evaders"][i], field, evaders_);
+    if (evaders_.size() - before != 2 * t_.size())
+      throw InputError(field, std::to_string((evaders_.size() - before) / 2) + " samples",
+                       samples_rule);
+  }
+  has_trajectory_ = true;
+  fields_.erase("trajectory");  // the arrays are its only copy
+}
+
+nlohmann::json Result::document() const {
+  nlohmann::json j = fields_;
+  if (!has_trajectory_) return j;
+  nlohmann::json evaders = nlohmann::json::array();
+  for (std::size_t i = 0; i < evader_count_; ++i)
+    evaders.push_back(points_json(evaders_.data() + 2 * t_.size() * i, t_.size()));
+  j["trajectory"] = {
+      {"t", t_}, {"pursuer", points_json(pursuer_.data(), t_.size())}, {"evaders", evaders}};
+  return j;
+}
+
+namespace {
+
+/// A read-only NumPy view of `data` with `shape`, kept alive by `owner` (the Result).
+py::array view(const std::vector<double>& data, std::vector<py::ssize_t> shape,
+               const py::object& owner) {
+  std::vector<py::ssize_t> strides(shape.size(), static_cast<py::ssize_t>(sizeof(double)));
+  for (std::size_t d = shape.size(); d-- > 1;) strides[d - 1] = strides[d] * shape[d];
+  py::array out(py::dtype::of<double>(), shape, strides, data.data(), owner);
+  out.attr("flags").attr("writeable") = false;
+  return out;
+}
+
+std::shared_ptr<Result> result_from_json(const py::object& source) {
+  nlohmann::json j;
+  std::string name = "result";
+  if (py::isinstance<py::str>(source) || py::isinstance<py::bytes>(source))
+    j = parse_json_text(source.cast<std::string>(), name);
+  else if (py::isinstance<py::dict>(source))
+    j = to_json(source, name);
+  else
+    throw InputError(name, std::string(py::repr(source)).substr(0, 60),
+                     "must be a Sentinel result's JSON text or its dict");
+  if (!j.is_object()) throw InputError(name, j.dump().substr(0, 60), "must be a JSON object");
+  check_json_format(j, name);
+  return std::make_shared<Result>(std::move(j));
+}
+
+py::object field_or_none(const Result& r, const char* key) {
+  const auto it = r.fields().find(key);
+  return it == r.fields().end() ? py::none() : to_python(*it);
+}
+
+Outcome outcome_of(const nlohmann::json& value) {
+  Outcome o;
+  o.escapes = value.at("escapes").get<int>();
+  if (!value.at("distance").is_null()) o.distance = value.at("distance").get<double>();
+  return o;
+}
+
+std::string outcome_repr(const Outcome& o) {
+  std::string text = "Outcome(escapes=" + std::to_string(o.escapes) + ", distance=";
+  text += std::isfinite(o.distance) ? std::string(py::repr(py::float_(o.distance))) : "inf";
+  return text + ")";
+}
+
+}  // namespace
+
+void bind_results(py::module_& m) {
+  py::class_<Outcome>(m, "Outcome", R"doc(
+The value of a game (docs/model.md §2): `escapes`, then `distance`, the closest capture's
+distance from the safe house (math.inf when no evader is captured). Games rank by fewer
+escapes first, then the larger distance: `a.better_than(b)`, or compare with < and >.)doc")
+      .def(py::init([](int escapes, double distance) {
+             return Outcome{escapes, distance};
+           }),
+           py::arg("escapes"), py::arg("distance") = std::numeric_limits<double>::infinity())
+      .def_readonly("escapes", &Outcome::escapes)
+      .def_readonly("distance", &Outcome::distance)
+      .def("better_than", &Outcome::better_than, py::arg("other"))
+      .def("__lt__", [](const Outcome& a, const Outcome& b) { return b.better_than(a); })
+      .def("__gt__", [](const Outcome& a, const Outcome& b) { return a.better_than(b); })
+      .def("__eq__",
+           [](const Outcome& a, const py::object& b) {
+             return py::isinstance<Outcome>(b) && a == b.cast<Outcome>();
+           })
+      .def("__hash__",
+           [](const Outcome& o) { return py::hash(py::make_tuple(o.escapes, o.distance)); })
+      .def("__repr__", &outcome_repr);
+
+  const py::object namedtuple = py::module_::import("collections").attr("namedtuple");
+  m.attr("Capture") = namedtuple("Capture", "evader time point distance knife_edge");
+  m.attr("Escape") = namedtuple("Escape", "evader time point reason");
+  m.attr("Progress") = namedtuple("Progress", "nodes seconds value improved");
+  m.attr("MapGrid") = namedtuple("MapGrid", "x y escapes distance");
+  m.attr("Capture").attr("__module__") = "sentinel";
+  m.attr("Escape").attr("__module__") = "sentinel";
+  m.attr("Progress").attr("__module__") = "sentinel";
+  m.attr("MapGrid").attr("__module__") = "sentinel";
+
+  py::class_<Result, std::shared_ptr<Result>>(m, "Result", R"doc(
+What every method returns (value, simulate, plan, optimize, run, map): the document the CLI's
+--json writes for the same call (docs/json.md), `to_json()` byte for byte. Its small fields
+are attributes or `result["member"]`; its trajectory is read-only NumPy views of the samples
+(`result.trajectory.t`, `.pursuer`, `.evaders`), never copied.)doc")
+      .def_static("from_json", &result_from_json, py::arg("source"),
+                  "A result from its JSON text (or dict), as `sentinel ... --json` wrote it.")
+      .def_static(
+          "load",
+          [](const py::object& path) {
+            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+            return result_from_json(py::str(read_text_file(name, "result", kMaxResultBytes)));
+          },
+          py::arg("path"), "Reads a result file (`sentinel ... --json --out FILE`).")
+      .def(
+          "to_json",
+          [](const Result& r, const py::object& indent) {
+            return r.document().dump(indent.is_none() ? -1 : indent.cast<int>());
+          },
+          py::arg("indent") = py::none(),
+          "The CLI's JSON for this result (its --json output without the final newline).")
+      .def("to_dict", [](const Result& r) { return to_python(r.document()); })
+      .def(
+          "save",
+          [](const Result& r, const py::object& path) {
+            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+            const std::string text = r.document().dump() + "\n";
+            std::ofstream out(name, std::ios::binary);
+            if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");
+          },
+          py::arg("path"), "Writes to_json() and a newline, as `--json --out FILE` does.")
+      .def_property_readonly("kind", &Result::kind,
+                             "value, simulation, plan, optimization, run or map")
+      .def_property_readonly(
+          "method", [](const Result& r) { return field_or_none(r, "method"); },
+          "tree, collocation, policy or file: the method whose path it is (None: no path)")
+      .def_property_readonly(
+          "value",
+          [](const Result& r) -> py::object {
+            const auto it = r.fields().find("value");
+            if (it == r.fields().end()) return py::none();
+            return py::cast(outcome_of(*it));
+          },
+          "The game's Outcome (a map: None; see grid)")
+      .def_property_readonly(
+          "order", [](const Result& r) { return field_or_none(r, "order"); },
+          "Every evader once: the capture order played")
+      .def_property_readonly(
+          "exact", [](const Result& r) { return field_or_none(r, "exact"); },
+          "Whether V proved the policy's order best (None: the order was given)")
+      .def_property_readonly("warnings",
+                             [](const Result& r) { return field_or_none(r, "warnings"); })
+      .def_property_readonly(
+          "scenario",
+          [](const Result& r) -> py::object {
+            const auto it = r.fields().find("scenario");
+            if (it == r.fields().end()) return py::none();
+            return py::cast(
+                PyScenario{parse_scenario(it->dump(), "result scenario"), std::nullopt});
+          },
+          "The Scenario the result was computed for")
+      .def_property_readonly(
+          "captures",
+          [m](const Result& r) {
+            py::list out;
+            const auto it = r.fields().find("captures");
+            if (it == r.fields().end()) return out;
+            for (const nlohmann::json& c : *it)
+              out.append(m.attr("Capture")(
+                  c.at("evader").get<int>(), c.at("time").get<double>(),
+                  py::make_tuple(c.at("point")[0].get<double>(), c.at("point")[1].get<double>()),
+                  c.at("distance").get<double>(), c.value("knife_edge", false)));
+            return out;
+          },
+          "Capture(evader, time, point, distance, knife_edge) for each capture, by time")
+      .def_property_readonly(
+          "escapes",
+          [m](const Result& r) {
+            py::list out;
+            const auto it = r.fields().find("escape_events");
+            if (it == r.fields().end()) return out;
+            for (const nlohmann::json& e : *it)
+              out.append(m.attr("Escape")(
+                  e.at("evader").get<int>(), e.at("time").get<double>(),
+                  py::make_tuple(e.at("point")[0].get<double>(), e.at("point")[1].get<double>()),
+                  e.at("reason").get<std::string>()));
+            return out;
+          },
+          "Escape(evader, time, point, reason) for each escape (reason: safe_house or "
+          "time_limit)")
+      .def_property_readonly(
+          "waypoints",
+          [](const Result& r) -> py::object {
+            const auto it = r.fields().find("waypoints");
+            if (it == r.fields().end()) return py::none();
+            std::vector<double> xy;
+            read_points(*it, "waypoints", xy);
+            py::array_t<double> out({static_cast<py::ssize_t>(xy.size() / 2), py::ssize_t{2}});
+            std::copy(xy.begin(), xy.end(), out.mutable_data());
+            return out;
+          },
+          "The pursuer's path: every leg's waypoints, a (k, 2) float64 array (None: no path)")
+      .def_property_readonly(
+          "trajectory",
+          [](const py::object& self) -> py::object {
+            const Result& r = self.cast<const Result&>();
+            if (!r.has_trajectory()) return py::none();
+            const auto n = static_cast<py::ssize_t>(r.samples());
+            py::object tr = py::module_::import("types").attr("SimpleNamespace")(
+                py::arg("t") = view(r.times(), {n}, self),
+                py::arg("pursuer") = view(r.pursuer(), {n, 2}, self),
+                py::arg("evaders") =
+                    view(r.evaders(), {static_cast<py::ssize_t>(r.evader_count()), n, 2}, self));
+            return tr;
+          },
+          "Every player at every sample: t (n,), pursuer (n, 2), evaders (m, n, 2), float64, "
+          "read-only views of the result's own samples (their .base is the Result)")
+      .def_property_readonly(
+          "grid",
+          [m](const Result& r) -> py::object {
+            if (r.kind() != "map") return py::none();
+            const nlohmann::json& map = r.fields().at("map");
+            const auto columns = map.at("columns").get<py::ssize_t>(),
+                       rows = map.at("rows").get<py::ssize_t>();
+            py::array_t<double> x(columns), y(rows), distance({rows, columns});
+            py::array_t<std::int64_t> escapes({rows, columns});
+            const nlohmann::json& cells = map.at("cells");
+            for (py::ssize_t row = 0; row < rows; ++row)
+              for (py::ssize_t column = 0; column < columns; ++column) {
+                const nlohmann::json& cell =
+                    cells.at(static_cast<std::size_t>(row * columns + column));
+                if (row == 0) x.mutable_at(column) = cell.at("at")[0].get<double>();
+                if (column == 0) y.mutable_at(row) = cell.at("at")[1].get<double>();
+                const nlohmann::json& value = cell.at("value");
+                escapes.mutable_at(row, column) =
+                    value.is_null() ? -1 : value.at("escapes").get<std::int64_t>();
+                distance.mutable_at(row, column) = value.is_null() || value.at("distance").is_null()
+                                                       ? std::nan("")
+                                                       : value.at("distance").get<double>();
+              }
+            return m.attr("MapGrid")(x, y, escapes, distance);
+          },
+          "A map's cells as arrays: x (columns,), y (rows,) — the starts or the parameter "
+          "values — and escapes (rows, columns; -1 outside the model) and distance (rows, "
+          "columns; NaN without a capture), row 0 at the bottom")
+      .def(
+          "__getitem__",
+          [](const Result& r, const std::string& key) -> py::object {
+            if (key == "trajectory" && r.has_trajectory())
+              return to_python(r.document().at("trajectory"));
+            const auto it = r.fields().find(key);
+            if (it == r.fields().end()) throw py::key_error(key);
+            return to_python(*it);
+          },
+          py::arg("member"), "A member of the JSON document, as Python objects")
+      .def("__contains__",
+           [](const Result& r, const std::string& key) {
+             return r.fields().contains(key) || (key == "trajectory" && r.has_trajectory());
+           })
+      .def("keys",
+           [](const Result& r) {
+             std::vector<std::string> keys;
+             for (const auto& [key, value] : r.fields().items()) keys.push_back(key);
+             if (r.has_trajectory()) keys.push_back("trajectory");
+             std::sort(keys.begin(), keys.end());
+             return keys;
+           })
+      .def(
+          "figure",
+          [](const Result& r, const py::object& path, const py::object& kind, int width, int height,
+             const std::shared_ptr<Result>& compare, const std::string& label,
+             const std::string& compare_label) {
+            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+            const nlohmann::json j = r.document();
+            FigureOptions options;
+            options.kind = kind.is_none() ? default_figure_kind(j)
+                                          : parse_figure_kind(text_argument("kind", kind), "kind");
+            options.width = width;
+            options.height = height;
+            options.output_field = "path";
+            nlohmann::json other;
+            if (compare) {
+              other = compare->document();
+              options.compare = &other;
+            }
+            options.label = label;
+            options.compare_label = compare_label;
+            py::gil_scoped_release unlocked;
+            render_figure(j, name, options);
+          },
+          py::arg("path"), py::kw_only(), py::arg("kind") = py::none(), py::arg("width") = 0,
+          py::arg("height") = 0, py::arg("compare") = nullptr, py::arg("label") = "",
+          py::arg("compare_label") = "",
+          "Draws the result as `sentinel plot` does (.svg, .png or .pdf; kind: plan, tree, "
+          "progression, comparison (with compare=), convergence, timeseries, feasibility)")
+      .def(
+          "html",
+          [](const Result& r, const py::object& path) {
+            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+            const std::string text = viewer_html(r.document());
+            std::ofstream out(name, std::ios::binary);
+            if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");
+          },
+          py::arg("path"), "Writes the animated viewer (as `sentinel plot --html`)")
+      .def("__repr__", [](const Result& r) {
+        std::string text = "<sentinel.Result " + r.kind();
+        const auto it = r.fields().find("value");
+        if (it != r.fields().end()) text += ": " + outcome_repr(outcome_of(*it));
+        return text + ">";
+      });
+}
+
+}  // namespace sentinel::python

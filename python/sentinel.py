@@ -1,0 +1,95 @@
+"""Sentinel: one fast pursuer against several evaders (G. Lau, 2012), from Python.
+
+The methods are the CLI's commands, their flags as keyword arguments (docs/python.md)::
+
+    import sentinel
+    scenario = sentinel.Scenario("game.yaml")          # or Scenario(), a dict, keywords
+    plan = sentinel.plan(scenario, nodes=400, seed=7)  # as `sentinel plan game.yaml ...`
+    plan.value                 # Outcome(escapes=0, distance=0.98...)
+    plan.trajectory.pursuer    # (n, 2) float64, a read-only view
+    plan.to_json()             # what `sentinel plan --json` prints
+    sentinel.draw(plan)        # matplotlib
+
+Every method returns a `Result`; bad input raises `InputError` naming the field, its value
+and the rule.
+"""
+
+from _sentinel import (  # noqa: F401  (re-exported)
+    JSON_FORMAT,
+    Capture,
+    Escape,
+    InputError,
+    MapGrid,
+    NumericalError,
+    Outcome,
+    Progress,
+    Result,
+    Scenario,
+    map,
+    optimize,
+    plan,
+    run,
+    simulate,
+    value,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "JSON_FORMAT", "Capture", "Escape", "InputError", "MapGrid", "NumericalError", "Outcome",
+    "Progress", "Result", "Scenario", "draw", "map", "optimize", "plan", "run", "simulate",
+    "value",
+]
+
+# Player colours of the CLI's figures (src/plot/painter.hpp), so that a notebook's drawing and
+# `sentinel plot`'s look alike.
+_PURSUER = "#1f4e9c"
+_EVADERS = ["#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#7f8c8d"]
+
+
+def draw(result, ax=None, *, label=None, linestyle="-", legend=True):
+    """Draws a result's game with matplotlib: the arena, the safe house, every player's path,
+    the waypoints and each capture and escape. Returns the axes.
+
+    `ax`: the axes to draw on (a new figure's when None). `linestyle`: "--" draws a second
+    result dashed over a first, as `sentinel plot --compare` does.
+    """
+    import matplotlib.patches as patches
+    import matplotlib.pyplot as plt
+
+    if result.trajectory is None:
+        raise InputError("result", result.kind, "has no trajectory to draw")
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6, 6))
+    scenario = result.scenario
+    if ax.get_title() == "":
+        ax.add_patch(patches.Rectangle((0, 0), scenario.width, scenario.height, fill=False,
+                                       color="black", linewidth=1))
+        ax.add_patch(patches.Circle(scenario.safe_center, scenario.safe_radius, color="#f1c40f",
+                                    alpha=0.35, linewidth=0))
+        ax.set_xlim(-0.02 * scenario.width, 1.02 * scenario.width)
+        ax.set_ylim(-0.02 * scenario.height, 1.02 * scenario.height)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        v = result.value
+        ax.set_title(f"{result.kind}: {v.escapes} escapes" +
+                     (f", closest capture {v.distance:.4f} m" if v.distance != float("inf")
+                      else ""))
+    tr = result.trajectory
+    name = f" ({label})" if label else ""
+    ax.plot(tr.pursuer[:, 0], tr.pursuer[:, 1], linestyle, color=_PURSUER,
+            label="pursuer" + name)
+    for i, path in enumerate(tr.evaders):
+        ax.plot(path[:, 0], path[:, 1], linestyle, color=_EVADERS[i % len(_EVADERS)],
+                label=f"evader {i}" + name)
+    if result.waypoints is not None and len(result.waypoints):
+        ax.plot(result.waypoints[:, 0], result.waypoints[:, 1], "o", color=_PURSUER,
+                markersize=3, alpha=0.6)
+    for c in result.captures:
+        ax.plot(*c.point, "x", color="black", markersize=8)
+    for e in result.escapes:
+        ax.plot(*e.point, "*", color="black", markersize=9)
+    if legend:
+        ax.legend(loc="best", fontsize="small")
+    return ax
