@@ -363,6 +363,11 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
             if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");
           },
           py::arg("path"), "Writes the animated viewer (as `sentinel plot --html`)")
+      // Pickled as its JSON, so that results cross multiprocessing's process boundaries.
+      .def(py::pickle([](const Result& r) { return r.document().dump(); },
+                      [](const std::string& text) {
+                        return std::make_shared<Result>(parse_json_text(text, "pickled result"));
+                      }))
       .def("__repr__", [](const Result& r) {
         std::string text = "<sentinel.Result " + r.kind();
         const auto it = r.fields().find("value");

@@ -3,6 +3,8 @@
 // scenario means in Python exactly what it means to the CLI.
 #include <algorithm>
 #include <array>
+#include <iomanip>
+#include <sstream>
 
 #include "bindings.hpp"
 #include "sentinel/format.hpp"
@@ -223,6 +225,8 @@ file schema's defaults. Bad values raise InputError naming the field.)doc")
       .def_property_readonly(
           "warnings", [](const PyScenario& s) { return validate(s.scenario); },
           "What `sentinel check` warns of (e.g. an evader off the entry boundary).")
+      .def(py::pickle([](const PyScenario& s) { return schema_of(s).dump(); },
+                      [](const std::string& text) { return from_text(text, "pickled scenario"); }))
       .def("__eq__",
            [](const PyScenario& a, const py::object& b) {
              return py::isinstance<PyScenario>(b) &&
@@ -230,8 +234,10 @@ file schema's defaults. Bad values raise InputError naming the field.)doc")
            })
       .def("__repr__", [](const PyScenario& s) {
         const Scenario& sc = s.scenario;
+        std::ostringstream k;
+        k << std::setprecision(6) << sc.speed_ratio();  // 0.15 / 0.1 is 1.4999999999999998
         return "<sentinel.Scenario " + format_number(sc.arena.width) + " x " +
-               format_number(sc.arena.height) + " m, k = " + format_number(sc.speed_ratio()) +
+               format_number(sc.arena.height) + " m, k = " + k.str() +
                ", r = " + format_number(sc.pursuer.capture_radius) + ", " +
                std::to_string(sc.evader_count()) + " evader" + (sc.evader_count() == 1 ? "" : "s") +
                ">";

@@ -35,10 +35,11 @@ from _sentinel import (  # noqa: F401  (re-exported)
 
 __version__ = "0.1.0"
 
+# `map` is left out of `from sentinel import *`, which would hide Python's own map();
+# sentinel.map is the command's name all the same.
 __all__ = [
     "JSON_FORMAT", "Capture", "Escape", "InputError", "MapGrid", "NumericalError", "Outcome",
-    "Progress", "Result", "Scenario", "draw", "map", "optimize", "plan", "run", "simulate",
-    "value",
+    "Progress", "Result", "Scenario", "draw", "optimize", "plan", "run", "simulate", "value",
 ]
 
 # Player colours of the CLI's figures (src/plot/painter.hpp), so that a notebook's drawing and
