@@ -61,6 +61,20 @@ class Result {
   std::vector<double> t_, pursuer_, evaders_;
 };
 
+/// What a value that JSON cannot hold breaks.
+inline constexpr const char* kJsonRule =
+    "must be made of dicts, lists, finite numbers within a double's range, and strings";
+/// A Python value as JSON text (json.dumps; NumPy arrays as lists): NaN written as NaN when
+/// `allow_nan`; InputError naming `field` when the value holds something JSON cannot.
+std::string json_text(const py::handle& value, const std::string& field, bool allow_nan);
+/// `text` as a Python str, bytes that are not UTF-8 escaped.
+py::str decoded(const std::string& text);
+
+/// A path argument (str, bytes or os.PathLike) as the file system's text.
+inline std::string path_text(const py::handle& path) {
+  return py::module_::import("os").attr("fsdecode")(path).cast<std::string>();
+}
+
 /// The JSON value as Python objects (dict, list, float, int, str, bool, None).
 py::object to_python(const nlohmann::json& value);
 /// A Python value (dicts, lists, tuples, numbers, strings, NumPy arrays) as JSON; InputError

@@ -216,7 +216,7 @@ std::shared_ptr<Result> optimize_method(const py::object& scenario, const py::ob
                                         const py::object& max_refinements,
                                         const py::object& max_iterations) {
   OptimizeSettings s;
-  const std::string guess = text_argument("init", init);
+  const std::string guess = given(init) ? text_argument("init", init) : "plan";
   if (guess != "plan" && guess != "straight")
     throw InputError("init", guess,
                      "must be plan (start from a tree plan) or straight (the one-by-one chase)");
@@ -375,8 +375,9 @@ std::shared_ptr<Result> map_method(const py::object& scenario, const py::object&
                                    const py::object& seed, const py::object& threads) {
   const PyScenario sc = scenario_argument(scenario, default_scenario());
   MapSettings s;
-  parse_map_layout(vary_text(vary), grid_text(grid), s, "vary", "grid");
-  const std::string how = text_argument("method", method);
+  parse_map_layout(given(vary) ? vary_text(vary) : "pursuer", given(grid) ? grid_text(grid) : "41",
+                   s, "vary", "grid");
+  const std::string how = given(method) ? text_argument("method", method) : "value";
   if (how != "value" && how != "plan")
     throw InputError("method", how, "must be value (the one-by-one policy) or plan");
   s.method = how == "plan" ? MapMethod::plan : MapMethod::value;

@@ -16,24 +16,36 @@ py::object to_python(const nlohmann::json& value) {
   return py::module_::import("json").attr("loads")(value.dump());
 }
 
-nlohmann::json to_json(const py::handle& value, const std::string& field) {
-  // NumPy arrays and scalars become lists and numbers; NaN and infinities are refused, as no
-  // field of Sentinel's JSON holds one.
+std::string json_text(const py::handle& value, const std::string& field, bool allow_nan) {
+  // NumPy arrays and scalars become lists and numbers, paths their text.
   const py::cpp_function plain([](const py::handle& object) -> py::object {
     if (py::hasattr(object, "tolist")) return object.attr("tolist")();
     if (py::hasattr(object, "__fspath__")) return py::module_::import("os").attr("fspath")(object);
     throw py::type_error("not JSON");
   });
-  std::string text;
   try {
-    text = py::module_::import("json")
-               .attr("dumps")(value, py::arg("default") = plain, py::arg("allow_nan") = false)
-               .cast<std::string>();
+    return py::module_::import("json")
+        .attr("dumps")(value, py::arg("default") = plain, py::arg("allow_nan") = allow_nan)
+        .cast<std::string>();
   } catch (const py::error_already_set&) {
-    throw InputError(field, std::string(py::repr(value)).substr(0, 80),
-                     "must be made of dicts, lists, finite numbers and strings");
+    throw InputError(field, std::string(py::repr(value)).substr(0, 80), kJsonRule);
   }
-  return nlohmann::json::parse(text);
+}
+
+nlohmann::json to_json(const py::handle& value, const std::string& field) {
+  // NaN and infinities are refused, as no field of Sentinel's JSON holds one.
+  const std::string text = json_text(value, field, false);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {  // an int beyond a double's range: 10**400
+    throw InputError(field, std::string(py::repr(value)).substr(0, 80), kJsonRule);
+  }
+}
+
+py::str decoded(const std::string& text) {
+  // Messages may quote the bytes of a file that is not UTF-8: shown escaped, never an error.
+  return py::reinterpret_steal<py::str>(
+      PyUnicode_DecodeUTF8(text.data(), static_cast<py::ssize_t>(text.size()), "backslashreplace"));
 }
 
 namespace {
@@ -109,17 +121,17 @@ PyObject* input_error_type = nullptr;
 PyObject* numerical_error_type = nullptr;
 
 void raise_input_error(const InputError& e) {
-  py::object error = py::reinterpret_borrow<py::object>(input_error_type)(e.what());
-  error.attr("field") = e.field();
-  error.attr("value") = e.value();
-  error.attr("rule") = e.rule();
+  py::object error = py::reinterpret_borrow<py::object>(input_error_type)(decoded(e.what()));
+  error.attr("field") = decoded(e.field());
+  error.attr("value") = decoded(e.value());
+  error.attr("rule") = decoded(e.rule());
   PyErr_SetObject(input_error_type, error.ptr());
 }
 
 void raise_numerical_error(const NumericalError& e) {
-  py::object error = py::reinterpret_borrow<py::object>(numerical_error_type)(e.what());
-  error.attr("computation") = e.computation();
-  error.attr("field") = e.field();
+  py::object error = py::reinterpret_borrow<py::object>(numerical_error_type)(decoded(e.what()));
+  error.attr("computation") = decoded(e.computation());
+  error.attr("field") = decoded(e.field());
   error.attr("value") = e.value();
   PyErr_SetObject(numerical_error_type, error.ptr());
 }

@@ -92,19 +92,32 @@ py::array view(const std::vector<double>& data, std::vector<py::ssize_t> shape,
   return out;
 }
 
-std::shared_ptr<Result> result_from_json(const py::object& source) {
-  nlohmann::json j;
-  std::string name = "result";
-  if (py::isinstance<py::str>(source) || py::isinstance<py::bytes>(source))
-    j = parse_json_text(source.cast<std::string>(), name);
-  else if (py::isinstance<py::dict>(source))
-    j = to_json(source, name);
-  else
-    throw InputError(name, std::string(py::repr(source)).substr(0, 60),
-                     "must be a Sentinel result's JSON text or its dict");
-  if (!j.is_object()) throw InputError(name, j.dump().substr(0, 60), "must be a JSON object");
+std::shared_ptr<Result> result_from_text(const std::string& text, const std::string& name) {
+  nlohmann::json j = parse_json_text(text, name);
+  if (!j.is_object()) throw InputError(name, j.type_name(), "must be a JSON object");
   check_json_format(j, name);
   return std::make_shared<Result>(std::move(j));
+}
+
+std::shared_ptr<Result> result_from_json(const py::object& source) {
+  const std::string name = "result";
+  if (py::isinstance<py::str>(source) || py::isinstance<py::bytes>(source))
+    return result_from_text(source.cast<std::string>(), name);
+  if (py::isinstance<py::dict>(source)) return result_from_text(to_json(source, name).dump(), name);
+  throw InputError(name, std::string(py::repr(source)).substr(0, 60),
+                   "must be a Sentinel result's JSON text or its dict");
+}
+
+/// Runs `read` on a member of a result, turning nlohmann's complaints about a document that
+/// is not as Sentinel writes it (a hand-edited file given to from_json) into InputError.
+template <typename Read>
+auto reading(const std::string& member, Read&& read) {
+  try {
+    return read();
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(member, "in this result",
+                     "is not as Sentinel writes it (docs/json.md), so it cannot be read");
+  }
 }
 
 py::object field_or_none(const Result& r, const char* key) {
@@ -169,8 +182,8 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def_static(
           "load",
           [](const py::object& path) {
-            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
-            return result_from_json(py::str(read_text_file(name, "result", kMaxResultBytes)));
+            const std::string name = path_text(path);
+            return result_from_text(read_text_file(name, "result", kMaxResultBytes), name);
           },
           py::arg("path"), "Reads a result file (`sentinel ... --json --out FILE`).")
       .def(
@@ -184,7 +197,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def(
           "save",
           [](const Result& r, const py::object& path) {
-            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+            const std::string name = path_text(path);
             const std::string text = r.document().dump() + "\n";
             std::ofstream out(name, std::ios::binary);
             if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");
@@ -200,7 +213,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           [](const Result& r) -> py::object {
             const auto it = r.fields().find("value");
             if (it == r.fields().end()) return py::none();
-            return py::cast(outcome_of(*it));
+            return py::cast(reading("value", [&] { return outcome_of(*it); }));
           },
           "The game's Outcome (a map: None; see grid)")
       .def_property_readonly(
@@ -216,8 +229,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           [](const Result& r) -> py::object {
             const auto it = r.fields().find("scenario");
             if (it == r.fields().end()) return py::none();
-            return py::cast(
-                PyScenario{parse_scenario(it->dump(), "result scenario"), std::nullopt});
+            return py::cast(PyScenario{parse_scenario(it->dump(), "scenario"), std::nullopt});
           },
           "The Scenario the result was computed for")
       .def_property_readonly(
@@ -226,11 +238,15 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
             py::list out;
             const auto it = r.fields().find("captures");
             if (it == r.fields().end()) return out;
-            for (const nlohmann::json& c : *it)
-              out.append(m.attr("Capture")(
-                  c.at("evader").get<int>(), c.at("time").get<double>(),
-                  py::make_tuple(c.at("point")[0].get<double>(), c.at("point")[1].get<double>()),
-                  c.at("distance").get<double>(), c.value("knife_edge", false)));
+            reading("captures", [&] {
+              for (const nlohmann::json& c : *it)
+                out.append(m.attr("Capture")(c.at("evader").get<int>(), c.at("time").get<double>(),
+                                             py::make_tuple(c.at("point").at(0).get<double>(),
+                                                            c.at("point").at(1).get<double>()),
+                                             c.at("distance").get<double>(),
+                                             c.value("knife_edge", false)));
+              return 0;
+            });
             return out;
           },
           "Capture(evader, time, point, distance, knife_edge) for each capture, by time")
@@ -240,11 +256,14 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
             py::list out;
             const auto it = r.fields().find("escape_events");
             if (it == r.fields().end()) return out;
-            for (const nlohmann::json& e : *it)
-              out.append(m.attr("Escape")(
-                  e.at("evader").get<int>(), e.at("time").get<double>(),
-                  py::make_tuple(e.at("point")[0].get<double>(), e.at("point")[1].get<double>()),
-                  e.at("reason").get<std::string>()));
+            reading("escape_events", [&] {
+              for (const nlohmann::json& e : *it)
+                out.append(m.attr("Escape")(e.at("evader").get<int>(), e.at("time").get<double>(),
+                                            py::make_tuple(e.at("point").at(0).get<double>(),
+                                                           e.at("point").at(1).get<double>()),
+                                            e.at("reason").get<std::string>()));
+              return 0;
+            });
             return out;
           },
           "Escape(evader, time, point, reason) for each escape (reason: safe_house or "
@@ -280,26 +299,33 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "grid",
           [m](const Result& r) -> py::object {
             if (r.kind() != "map") return py::none();
-            const nlohmann::json& map = r.fields().at("map");
-            const auto columns = map.at("columns").get<py::ssize_t>(),
-                       rows = map.at("rows").get<py::ssize_t>();
-            py::array_t<double> x(columns), y(rows), distance({rows, columns});
-            py::array_t<std::int64_t> escapes({rows, columns});
-            const nlohmann::json& cells = map.at("cells");
-            for (py::ssize_t row = 0; row < rows; ++row)
-              for (py::ssize_t column = 0; column < columns; ++column) {
-                const nlohmann::json& cell =
-                    cells.at(static_cast<std::size_t>(row * columns + column));
-                if (row == 0) x.mutable_at(column) = cell.at("at")[0].get<double>();
-                if (column == 0) y.mutable_at(row) = cell.at("at")[1].get<double>();
-                const nlohmann::json& value = cell.at("value");
-                escapes.mutable_at(row, column) =
-                    value.is_null() ? -1 : value.at("escapes").get<std::int64_t>();
-                distance.mutable_at(row, column) = value.is_null() || value.at("distance").is_null()
-                                                       ? std::nan("")
-                                                       : value.at("distance").get<double>();
-              }
-            return m.attr("MapGrid")(x, y, escapes, distance);
+            return reading("map", [&]() -> py::object {
+              const nlohmann::json& map = r.fields().at("map");
+              const auto columns = map.at("columns").get<py::ssize_t>(),
+                         rows = map.at("rows").get<py::ssize_t>();
+              if (columns < 1 || rows < 1 || columns > 1000 || rows > 1000 ||
+                  map.at("cells").size() != static_cast<std::size_t>(columns * rows))
+                throw InputError("map.cells", std::to_string(map.at("cells").size()) + " cells",
+                                 "must be map.columns x map.rows (at most 1000 x 1000)");
+              py::array_t<double> x(columns), y(rows), distance({rows, columns});
+              py::array_t<std::int64_t> escapes({rows, columns});
+              const nlohmann::json& cells = map.at("cells");
+              for (py::ssize_t row = 0; row < rows; ++row)
+                for (py::ssize_t column = 0; column < columns; ++column) {
+                  const nlohmann::json& cell =
+                      cells.at(static_cast<std::size_t>(row * columns + column));
+                  if (row == 0) x.mutable_at(column) = cell.at("at").at(0).get<double>();
+                  if (column == 0) y.mutable_at(row) = cell.at("at").at(1).get<double>();
+                  const nlohmann::json& value = cell.at("value");
+                  escapes.mutable_at(row, column) =
+                      value.is_null() ? -1 : value.at("escapes").get<std::int64_t>();
+                  distance.mutable_at(row, column) =
+                      value.is_null() || value.at("distance").is_null()
+                          ? std::nan("")
+                          : value.at("distance").get<double>();
+                }
+              return m.attr("MapGrid")(x, y, escapes, distance);
+            });
           },
           "A map's cells as arrays: x (columns,), y (rows,) — the starts or the parameter "
           "values — and escapes (rows, columns; -1 outside the model) and distance (rows, "
@@ -331,7 +357,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           [](const Result& r, const py::object& path, const py::object& kind, int width, int height,
              const std::shared_ptr<Result>& compare, const std::string& label,
              const std::string& compare_label) {
-            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+            const std::string name = path_text(path);
             const nlohmann::json j = r.document();
             FigureOptions options;
             options.kind = kind.is_none() ? default_figure_kind(j)
@@ -357,7 +383,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def(
           "html",
           [](const Result& r, const py::object& path) {
-            const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+            const std::string name = path_text(path);
             const std::string text = viewer_html(r.document());
             std::ofstream out(name, std::ios::binary);
             if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");

@@ -51,17 +51,8 @@ InputError in_keyword_terms(const InputError& error) {
   return in_argument_terms(error, exact);
 }
 
-bool has_section(const ClosedLoopSettings& settings) {
-  // Only how the loop flies matters: a section equal to the defaults flies as none.
-  return closed_loop_settings_to_json(settings) != closed_loop_settings_to_json({});
-}
-
 PyScenario from_text(const std::string& text, const std::string& source) {
-  PyScenario s;
-  s.scenario = parse_scenario(text, source);
-  const ClosedLoopSettings loop = read_closed_loop_settings(text, source);
-  if (has_section(loop)) s.closed_loop = loop;
-  return s;
+  return {parse_scenario(text, source), read_closed_loop_section(text, source)};
 }
 
 /// The scenario in the file schema, with its closed_loop section when it has one (its seed is
@@ -76,21 +67,24 @@ nlohmann::json schema_of(const PyScenario& s) {
 }
 
 PyScenario from_dict(const py::handle& dict, const std::string& source) {
-  return from_text(to_json(dict, source).dump(), source);
+  // NaN written as NaN, so that the reader names the field that holds it, as in a file.
+  return from_text(json_text(dict, source, true), source);
 }
 
 PyScenario from_path(const py::handle& path) {
-  const std::string name = py::str(py::module_::import("os").attr("fspath")(path));
+  const std::string name = path_text(path);
   return from_text(read_text_file(name, "scenario file", kMaxScenarioBytes), name);
 }
 
 /// `base` (in the schema) with the keyword arguments set; the result read as any file is.
 PyScenario with_fields(nlohmann::json base, const py::kwargs& fields) {
   std::optional<double> k;
+  std::string k_given;
   for (const auto& [key, value] : fields) {
     const std::string name = py::str(key);
     if (name == "k") {
       k = real_argument("k", value, 1.0, true);
+      k_given = py::repr(value);
       continue;
     }
     const auto* match = std::find_if(kFields.begin(), kFields.end(),
@@ -104,8 +98,12 @@ PyScenario with_fields(nlohmann::json base, const py::kwargs& fields) {
   }
   if (k) {
     if (fields.contains("pursuer_speed"))
-      throw InputError("k", std::to_string(*k), "sets pursuer_speed (k·evader_speed): give one");
-    base["pursuer"]["speed"] = nlohmann::json(*k * base["evaders"]["speed"].get<double>());
+      throw InputError("k", k_given, "sets pursuer_speed (k·evader_speed): give one");
+    const nlohmann::json& evader_speed = base["evaders"]["speed"];
+    if (!evader_speed.is_number())
+      throw InputError("k", k_given,
+                       "sets pursuer_speed to k·evader_speed: give evader_speed (a number) too");
+    base["pursuer"]["speed"] = nlohmann::json(*k * evader_speed.get<double>());
   }
   try {
     return from_text(base.dump(), "Scenario");

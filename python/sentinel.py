@@ -48,6 +48,12 @@ _PURSUER = "#1f4e9c"
 _EVADERS = ["#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#7f8c8d"]
 
 
+def _input_error(field, value, rule):
+    error = InputError(f"{field} = {value}: {rule}")
+    error.field, error.value, error.rule = field, str(value), rule
+    return error
+
+
 def draw(result, ax=None, *, label=None, linestyle="-", legend=True):
     """Draws a result's game with matplotlib: the arena, the safe house, every player's path,
     the waypoints and each capture and escape. Returns the axes.
@@ -59,7 +65,7 @@ def draw(result, ax=None, *, label=None, linestyle="-", legend=True):
     import matplotlib.pyplot as plt
 
     if result.trajectory is None:
-        raise InputError("result", result.kind, "has no trajectory to draw")
+        raise _input_error("result", result.kind, "has no trajectory to draw (a map: result.grid)")
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 6))
     scenario = result.scenario

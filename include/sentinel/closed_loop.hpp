@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,9 @@ struct ClosedLoopSettings {
 /// when the section is). Throws InputError naming `closed_loop.<field>` for an unknown key or
 /// a value that is not a number; the rules themselves are ClosedLoopSettings::validate's.
 ClosedLoopSettings read_closed_loop_settings(const std::string& text, const std::string& source);
+/// The section when the text has one (even one that only restates defaults), else nothing.
+std::optional<ClosedLoopSettings> read_closed_loop_section(const std::string& text,
+                                                           const std::string& source);
 
 /// The loop at one control instant: the true state, and what the estimators made of it.
 struct ClosedLoopSample {

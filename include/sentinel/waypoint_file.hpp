@@ -13,7 +13,10 @@
 
 namespace sentinel {
 
-/// Parses JSON; InputError naming `source` with the line, column and reason when it is not.
+/// How deep a JSON document Sentinel reads may nest (its own nest about six levels).
+inline constexpr int kMaxJsonDepth = 256;
+/// Parses JSON; InputError naming `source` with the line, column and reason when it is not,
+/// or when it nests deeper than kMaxJsonDepth.
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
 /// What `simulate --waypoints FILE` (and `run --plan FILE`) flies: the points, and from a Sentinel

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -31,6 +32,15 @@ void ClosedLoopSettings::validate(const Scenario& scenario) const {
     throw InputError("closed_loop.control_rate", format_number(control_rate),
                      "must be a number of control periods per second > 0 and <= 10000");
   motion_capture.validate("closed_loop.motion_capture");
+  // Noise beyond these is no measurement at all, and its squares overflow the Kalman filter's
+  // covariances into NaN (found by the Python module's tests: --noise 1e308).
+  if (motion_capture.position_noise > scenario.arena.scale())
+    throw InputError(
+        "closed_loop.motion_capture.position_noise", format_number(motion_capture.position_noise),
+        "must be at most the arena's larger side, " + format_number(scenario.arena.scale()) + " m");
+  if (motion_capture.heading_noise > std::numbers::pi)
+    throw InputError("closed_loop.motion_capture.heading_noise",
+                     format_number(motion_capture.heading_noise), "must be at most pi (rad)");
   kalman.validate("closed_loop.kalman");
   pursuer_robot.validate("closed_loop.pursuer_robot");
   evader_robot.validate("closed_loop.evader_robot");

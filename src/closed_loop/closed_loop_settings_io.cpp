@@ -98,4 +98,11 @@ ClosedLoopSettings read_closed_loop_settings(const std::string& text, const std:
   return s;
 }
 
+std::optional<ClosedLoopSettings> read_closed_loop_section(const std::string& text,
+                                                           const std::string& source) {
+  const YAML::Node root = parse_yaml(text, source);
+  if (!root.IsMap() || !root["closed_loop"].IsDefined()) return std::nullopt;
+  return read_closed_loop_settings(text, source);
+}
+
 }  // namespace sentinel

@@ -273,5 +273,26 @@ TEST(ClosedLoopSettingsFile, UnknownKeysAndBadValuesAreNamed) {
   EXPECT_EQ(read_closed_loop_settings("arena: {width: 5}", "t").control_rate, 50.0);
 }
 
+TEST(ClosedLoopSettingsFile, ASectionIsThereEvenWhenItRestatesTheDefaults) {
+  EXPECT_FALSE(read_closed_loop_section("arena: {width: 5}", "t"));
+  const auto restated = read_closed_loop_section("closed_loop: {control_rate: 50}", "t");
+  ASSERT_TRUE(restated);
+  EXPECT_EQ(restated->control_rate, 50.0);
+  EXPECT_EQ(read_closed_loop_section("closed_loop: {control_rate: 20}", "t")->control_rate, 20.0);
+}
+
+TEST(ClosedLoop, NoiseBeyondTheArenaOrAHalfTurnIsRefused) {
+  // Larger noise overflowed the Kalman filter into NaN (found by the Python module's tests).
+  const Scenario sc = default_robot_scenario();
+  ClosedLoopSettings s;
+  s.motion_capture.position_noise = sc.arena.scale();
+  EXPECT_NO_THROW(s.validate(sc));
+  s.motion_capture.position_noise = 1.01 * sc.arena.scale();
+  EXPECT_THROW(s.validate(sc), InputError);
+  s.motion_capture.position_noise = 0.0;
+  s.motion_capture.heading_noise = 3.2;
+  EXPECT_THROW(s.validate(sc), InputError);
+}
+
 }  // namespace
 }  // namespace sentinel

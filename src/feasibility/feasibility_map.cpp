@@ -40,6 +40,9 @@ void MapSettings::validate(const Scenario& scenario) const {
         throw InputError(field, range, "must be a range FROM:TO of finite numbers, FROM < TO");
       if (p.name == ParameterRange::Name::speed_ratio && p.from < 1.0)
         throw InputError(field, range, "k must be at least 1 (a pursuer no slower than evaders)");
+      // The scenario's own limit (validate(): a k beyond it cannot be squared in the model).
+      if (p.name == ParameterRange::Name::speed_ratio && p.to > 1e12)
+        throw InputError(field, range, "k must be at most 1e12");
       if (p.name == ParameterRange::Name::capture_radius && p.from < 0.0)
         throw InputError(field, range, "r must be at least 0");
     }
@@ -69,7 +72,10 @@ Vec2 map_cell_point(const Scenario& scenario, const MapSettings& settings, std::
   if (settings.vary == MapParameter::parameters) {
     // Both ends included: a user asking for k = 1.1:2 wants 1.1 and 2 on the map.
     const auto along = [](const ParameterRange& p, std::size_t i, std::size_t n) {
-      return n < 2 ? p.from : p.from + (p.to - p.from) * static_cast<double>(i) / (n - 1);
+      // (The fraction first: i·(to − from) can overflow where to − from does not.)
+      return n < 2
+                 ? p.from
+                 : p.from + (p.to - p.from) * (static_cast<double>(i) / static_cast<double>(n - 1));
     };
     const double a = along(settings.parameters[0], column, settings.columns);
     const double b =

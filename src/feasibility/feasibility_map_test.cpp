@@ -154,6 +154,23 @@ TEST(FeasibilityMap, ParameterCellsAreTheGameWithThoseParameters) {
   EXPECT_EQ(row.cells[2].outcome->distance, map.at(2, 0).outcome->distance);
 }
 
+TEST(FeasibilityMap, ParameterRangesNearTheLimitsGiveFiniteCellPoints) {
+  // column·(to − from) overflowed for to near the largest double (found by the Python
+  // module's tests); k beyond 1e12 is refused as the scenario refuses it.
+  const Scenario sc = default_scenario();
+  MapSettings settings;
+  settings.vary = MapParameter::parameters;
+  settings.parameters = {{ParameterRange::Name::capture_radius, 0.0, 1e308}};
+  settings.columns = 3;
+  settings.rows = 1;
+  EXPECT_EQ(map_cell_point(sc, settings, 2, 0).x(), 1e308);
+  EXPECT_EQ(map_cell_point(sc, settings, 1, 0).x(), 5e307);
+  settings.parameters = {{ParameterRange::Name::speed_ratio, 1.1, 1e13}};
+  EXPECT_THROW(settings.validate(sc), InputError);
+  settings.parameters[0].to = 1e12;
+  EXPECT_NO_THROW(settings.validate(sc));
+}
+
 TEST(FeasibilityMap, TheThreadCountChangesNothing) {
   const Scenario sc = two_evaders();
   MapSettings settings;

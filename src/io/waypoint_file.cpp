@@ -101,8 +101,21 @@ std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, c
 }
 
 nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  // Sentinel's documents nest a few levels deep; writing or converting a value nested 10^5
+  // deep recurses once per level and overflowed the stack (found by the Python module's
+  // tests: from_json("[" * 100000 + "]" * 100000)). Deeper input is refused as it is read.
+  struct TooDeep {};
+  const auto limit_depth = [](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+    if (depth > kMaxJsonDepth && (event == nlohmann::json::parse_event_t::object_start ||
+                                  event == nlohmann::json::parse_event_t::array_start))
+      throw TooDeep{};
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, limit_depth);
+  } catch (const TooDeep&) {
+    throw InputError::plain(source, "is not a Sentinel document: nested more than " +
+                                        std::to_string(kMaxJsonDepth) + " levels deep");
   } catch (const nlohmann::json::exception& e) {
     // A syntax error, or a number too large for a double (out_of_range.406, found by the
     // result_reader fuzz target; fuzz/corpus/*/regression-number-overflow.json).

@@ -123,9 +123,14 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
   TreePlanner planner(scenario, settings);
   std::vector<PlannerProgress> history;
   const auto record = [&](const PlannerProgress& p) {
-    if (p.improved && (history.empty() || p.best.better_than(history.back().best)))
-      history.push_back(p);
-    if (progress) progress(p);
+    const bool better = history.empty() || p.best.better_than(history.back().best);
+    if (p.improved && better) history.push_back(p);
+    if (!progress) return;
+    // Each solve() reports its start as an improvement; under a time budget the setup's solve
+    // and the main one both do, with the same value. The caller hears of an improvement once.
+    PlannerProgress report = p;
+    report.improved = p.improved && better;
+    progress(report);
   };
   // Under a time budget the replays must fit in it too (the budget is wall time for the whole
   // call): right after the setup, the root policy is replayed (what any plan's replay costs,

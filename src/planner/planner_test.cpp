@@ -354,6 +354,15 @@ TEST(Planner, StopsAtNodeCountOrTimeWhicheverFirst) {
   // The budget covers the whole call: the tree stops early enough for the final replay.
   EXPECT_EQ(timed.summary.termination, PlannerSummary::Termination::time_budget);
   EXPECT_GT(timed.summary.nodes, 1u);
+  // Each report marked improved is one (under a budget the setup and the main run both
+  // report their start: the second, a repeat, was reported as an improvement too).
+  std::vector<PlannerProgress> improvements;
+  (void)plan(sc, settings, [&](const PlannerProgress& p) {
+    if (p.improved) improvements.push_back(p);
+  });
+  ASSERT_FALSE(improvements.empty());
+  for (std::size_t k = 1; k < improvements.size(); ++k)
+    EXPECT_TRUE(improvements[k].best.better_than(improvements[k - 1].best)) << k;
   const StopCondition either = StopCondition::nodes(10) || StopCondition::seconds(100.0);
   EXPECT_TRUE(either.reached(10, 0.0));
   EXPECT_TRUE(either.reached(3, 100.0));

@@ -147,7 +147,9 @@ TEST_F(Flags, ASnapshotATimedRunDidNotReachIsAWarningNotASilentDrop) {
   EXPECT_EQ(j["snapshots"].size(), 1u);
   ASSERT_EQ(j["warnings"].size(), 1u) << j["warnings"];
   EXPECT_NE(j["warnings"][0].get<std::string>().find("9000000"), std::string::npos);
-  EXPECT_NE(r.err.find("sentinel: warning: snapshot at 9000000 nodes: not taken"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sentinel: warning: snapshot at 9000000 nodes: not taken"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(Flags, FlagsThatWouldDoNothingAreRefused) {

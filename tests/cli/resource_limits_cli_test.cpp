@@ -89,4 +89,19 @@ TEST_F(ResourceLimits, ANumberTooLargeForADoubleIsBadJsonNamingTheFile) {
   EXPECT_FALSE(fs::exists(path("out.svg")));
 }
 
+// Found by the Python module's tests: a document nested 10^5 deep overflowed the stack when
+// it was written back or converted (a crash, in the tool as in the module).
+TEST_F(ResourceLimits, AJsonDocumentNestedTooDeepIsRefusedNotACrash) {
+  const std::string deep = file("deep.json", std::string(100000, '[') + std::string(100000, ']'));
+  expect_refused(run({"simulate", "--waypoints", deep}), "--waypoints " + deep,
+                 "nested more than 256 levels deep");
+  expect_refused(run({"plot", deep, "-o", path("out.svg")}), deep, "nested more than 256");
+  // Sentinel's own documents nest far less: a 256-deep list is still read (and refused as
+  // what it is, not as too deep).
+  const RunResult r = run(
+      {"simulate", "--waypoints", file("ok.json", std::string(256, '[') + std::string(256, ']'))});
+  EXPECT_EQ(r.status, 2) << r.describe();
+  EXPECT_EQ(r.err.find("levels deep"), std::string::npos) << r.describe();
+}
+
 }  // namespace

@@ -161,6 +161,10 @@ evaders: {speed: 0.1, positions: [[0.0, 1.5]]}
       {{"--replan-hz", "1", "--replan-nodes", "1"}, "--replan-nodes"},
       {{"--noise", "-1"}, "--noise"},
       {{"--noise", "nan"}, "--noise"},
+      // Beyond the arena (or pi for a heading) noise is no measurement, and it overflowed the
+      // Kalman filter into a NaN (found by the Python module's tests).
+      {{"--noise", "1e308"}, "--noise"},
+      {{"--heading-noise", "3.2"}, "--heading-noise"},
       {{"--control-rate", "0"}, "--control-rate"},
       {{"--dropout", "1"}, "--dropout"},
       {{"--latency", "-0.1"}, "--latency"},
