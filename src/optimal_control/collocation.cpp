@@ -72,14 +72,51 @@ Vec2 hermite(const Vec2& x0, const Vec2& f0, const Vec2& x1, const Vec2& f1, dou
          (s3 - s2) * h * f1;
 }
 
+/// The chase form's capture (docs/optimal_control.md "Captures"): from the approach's end
+/// (p_A, e_A), the exact one-on-one game's last stage flies both players straight to x*, which
+/// stays put (r = 0: it is equidistant from both at the speed ratio), so the chase ends at
+/// X = x*(p_A, e_A) with J = F(p_A, e_A) (thesis eq. 3.35). Derivatives in the four inputs.
+using Ad4 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 4, 1>>;
+void chase_target(const SmoothModel& m, const Vec2& p, const Vec2& e, V2<Ad4>& x, Ad4& value) {
+  V2<Ad4> pa, ea;
+  for (int a = 0; a < 2; ++a) {
+    pa(a) = Ad4(p(a), 4, a);
+    ea(a) = Ad4(e(a), 4, 2 + a);
+  }
+  target_and_margin<Ad4>(m, pa, ea, x, value);
+}
+
 }  // namespace
 
 Collocation::Collocation(const Problem& problem, std::vector<PhaseMesh> meshes)
     : problem_(problem), meshes_(std::move(meshes)) {
+  const int captures = static_cast<int>(problem_.order.size());
+  assert(captures >= 1);
+  assert(!problem_.chase_captures || problem_.model.model_radius == 0.0);
+  // The phases: one per capture, or in the chase form an approach and a chase per capture
+  // but the last. The last capture has neither: its chase has no other evader to collocate,
+  // and an approach before it could only lower its value (F is the one-on-one game's value,
+  // which no pursuer path raises; thesis chapter 3), while its headings would be variables
+  // the payoff does not see, flat directions that kept Ipopt from converging.
+  for (int q = 0; q < captures; ++q) {
+    if (!problem_.chase_captures) {
+      phase_capture_.push_back(q);
+      phase_is_chase_.push_back(false);
+      continue;
+    }
+    if (q + 1 == captures && q > 0) break;
+    phase_capture_.push_back(q);
+    phase_is_chase_.push_back(false);
+    if (q + 1 < captures) {
+      phase_capture_.push_back(q);
+      phase_is_chase_.push_back(true);
+    }
+  }
   const int n = phases();
-  assert(static_cast<int>(meshes_.size()) == n && n >= 1);
+  assert(static_cast<int>(meshes_.size()) == n);
   capture_phase_.assign(problem_.evader_starts.size(), -1);
-  for (int q = 0; q < n; ++q) capture_phase_[static_cast<std::size_t>(problem_.order[q])] = q;
+  for (int q = 0; q < captures; ++q)
+    capture_phase_[static_cast<std::size_t>(problem_.order[q])] = handover_phase(q);
 
   phase_first_node_.resize(static_cast<std::size_t>(n));
   int nodes = 0;
@@ -102,9 +139,14 @@ Collocation::Collocation(const Problem& problem, std::vector<PhaseMesh> meshes)
         var += 2;
       }
   }
+  // A chase phase has one heading, at every node and midpoint: the pursuer flies straight.
   node_theta_.resize(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j)
-    for (std::size_t k = 0; k < meshes_[j].size(); ++k) node_theta_[j].push_back(var++);
+  std::vector<int> chase_theta(static_cast<std::size_t>(n), -1);
+  for (int j = 0; j < n; ++j) {
+    if (chase_phase(j)) chase_theta[j] = var++;
+    for (std::size_t k = 0; k < meshes_[j].size(); ++k)
+      node_theta_[j].push_back(chase_phase(j) ? chase_theta[j] : var++);
+  }
 
   int row = 0;
   for (int j = 0; j < n; ++j) {
@@ -119,20 +161,23 @@ Collocation::Collocation(const Problem& problem, std::vector<PhaseMesh> meshes)
       in.fraction = mesh[k + 1] - mesh[k];
       in.theta0 = node_theta_[j][k];
       in.theta1 = node_theta_[j][k + 1];
-      in.theta_mid = var++;
+      in.theta_mid = chase_phase(j) ? chase_theta[j] : var++;
       in.row = row;
       row += 2 + 2 * free_evaders;
       intervals_.push_back(in);
     }
   }
   capture_row_ = row;
-  row += n * capture_rows();
+  row += capture_conditions() * capture_rows();
   payoff_row_ = row;
-  row += n;
+  row += captures;
+  separation_row_ = row;
+  if (problem_.chase_captures) row += captures;
   variables_ = var;
   constraints_ = row;
 
-  // The Jacobian's structure, in the order jacobian_values fills it.
+  // The Jacobian's structure, in the order jacobian_values fills it. A chase phase's one
+  // heading appears three times in each of its defects' rows; the entries add up.
   const auto add = [&](int r, int c) {
     jacobian_rows_.push_back(r);
     jacobian_columns_.push_back(c);
@@ -155,19 +200,36 @@ Collocation::Collocation(const Problem& problem, std::vector<PhaseMesh> meshes)
       r += 2;
     }
   }
-  for (int j = 0; j < n; ++j) {
-    const int end = phase_end_node(j), p = pursuer_var(end), e = evader_var(end, problem_.order[j]);
-    if (problem_.point_capture) {
+  for (int q = 0; q < capture_conditions(); ++q) {
+    const int end = phase_end_node(handover_phase(q)), p = pursuer_var(end),
+              e = evader_var(end, problem_.order[q]);
+    if (problem_.chase_captures) {
+      // p at the chase's end − x*(p_A, e_A).
+      const int pc = pursuer_var(phase_end_node(handover_phase(q) + 1));
       for (int axis = 0; axis < 2; ++axis)
-        for (int c : {p + axis, e + axis}) add(capture_row_ + 2 * j + axis, c);
+        for (int c : {pc + axis, p, p + 1, e, e + 1}) add(capture_row_ + 2 * q + axis, c);
+    } else if (problem_.point_capture) {
+      for (int axis = 0; axis < 2; ++axis)
+        for (int c : {p + axis, e + axis}) add(capture_row_ + 2 * q + axis, c);
     } else {
-      for (int c : {p, p + 1, e, e + 1}) add(capture_row_ + j, c);
+      for (int c : {p, p + 1, e, e + 1}) add(capture_row_ + q, c);
     }
   }
-  for (int j = 0; j < n; ++j) {
-    const int e = evader_var(phase_end_node(j), problem_.order[j]);
-    for (int c : {e, e + 1, 0}) add(payoff_row_ + j, c);
+  for (int q = 0; q < captures; ++q) {
+    const int end = phase_end_node(handover_phase(q)), e = evader_var(end, problem_.order[q]);
+    if (problem_.chase_captures) {
+      const int p = pursuer_var(end);
+      for (int c : {p, p + 1, e, e + 1, 0}) add(payoff_row_ + q, c);
+    } else {
+      for (int c : {e, e + 1, 0}) add(payoff_row_ + q, c);
+    }
   }
+  if (problem_.chase_captures)
+    for (int q = 0; q < captures; ++q) {
+      const int end = phase_end_node(handover_phase(q)), p = pursuer_var(end),
+                e = evader_var(end, problem_.order[q]);
+      for (int c : {p, p + 1, e, e + 1}) add(separation_row_ + q, c);
+    }
 }
 
 int Collocation::evader_var(int node, int evader) const {
@@ -182,7 +244,10 @@ int Collocation::phase_end_node(int phase) const {
 void Collocation::variable_bounds(double* lower, double* upper) const {
   constexpr double kFree = 1e20;  // beyond Ipopt's nlp_upper_bound_inf: no bound
   for (int v = 0; v < variables_; ++v) lower[v] = -kFree, upper[v] = kFree;
-  for (int j = 0; j < phases(); ++j) lower[1 + j] = 0.0, upper[1 + j] = problem_.time_limit;
+  for (int j = 0; j < phases(); ++j) {
+    lower[1 + j] = chase_phase(j) ? problem_.min_chase : 0.0;
+    upper[1 + j] = problem_.time_limit;
+  }
   // Every player stays in the arena (at the nodes).
   const auto box = [&](int var) {
     lower[var] = 0.0, upper[var] = problem_.width;
@@ -204,7 +269,9 @@ void Collocation::variable_bounds(double* lower, double* upper) const {
 
 void Collocation::constraint_bounds(double* lower, double* upper) const {
   for (int r = 0; r < payoff_row_; ++r) lower[r] = upper[r] = 0.0;  // defects, captures
-  for (int j = 0; j < phases(); ++j) lower[payoff_row_ + j] = 0.0, upper[payoff_row_ + j] = 1e20;
+  for (int r = payoff_row_; r < separation_row_; ++r) lower[r] = 0.0, upper[r] = 1e20;
+  for (int r = separation_row_; r < constraints_; ++r)
+    lower[r] = problem_.min_separation, upper[r] = 1e20;
 }
 
 double Collocation::objective(const double* z) const {
@@ -213,7 +280,11 @@ double Collocation::objective(const double* z) const {
     const double a = z[in.theta_mid] - z[in.theta0], b = z[in.theta1] - z[in.theta_mid];
     smooth += a * a + b * b;
   }
-  return -z[0] + problem_.regularization * smooth;
+  double approach = 0.0;
+  if (problem_.chase_captures)
+    for (int j = 0; j < phases(); ++j)
+      if (!chase_phase(j)) approach += z[1 + j];
+  return -z[0] + problem_.regularization * smooth + problem_.approach_weight * approach;
 }
 
 void Collocation::objective_gradient(const double* z, double* gradient) const {
@@ -226,6 +297,9 @@ void Collocation::objective_gradient(const double* z, double* gradient) const {
     gradient[in.theta_mid] += w * (a - b);
     gradient[in.theta1] += w * b;
   }
+  if (problem_.chase_captures)
+    for (int j = 0; j < phases(); ++j)
+      if (!chase_phase(j)) gradient[1 + j] += problem_.approach_weight;
 }
 
 void Collocation::constraints(const double* z, double* g) const {
@@ -255,20 +329,34 @@ void Collocation::constraints(const double* z, double* g) const {
     }
   }
   const double rc = problem_.capture_radius;
-  for (int j = 0; j < phases(); ++j) {
-    const int end = phase_end_node(j);
-    const Vec2 gap =
-        position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
+  const int captures = static_cast<int>(problem_.order.size());
+  for (int q = 0; q < captures; ++q) {
+    const int end = phase_end_node(handover_phase(q));
+    const Vec2 p = position(z, pursuer_var(end)),
+               e = position(z, evader_var(end, problem_.order[q]));
+    if (problem_.chase_captures) {
+      V2<Ad4> x;
+      Ad4 value;
+      chase_target(problem_.model, p, e, x, value);
+      if (q + 1 < captures) {
+        const Vec2 pc = position(z, pursuer_var(phase_end_node(handover_phase(q) + 1)));
+        g[capture_row_ + 2 * q] = pc(0) - x(0).value();
+        g[capture_row_ + 2 * q + 1] = pc(1) - x(1).value();
+      }
+      g[payoff_row_ + q] = value.value() - z[0];
+      g[separation_row_ + q] = std::sqrt((p - e).squaredNorm() + kTiny);
+      continue;
+    }
+    const Vec2 gap = p - e;
     if (problem_.point_capture) {
-      g[capture_row_ + 2 * j] = gap(0);
-      g[capture_row_ + 2 * j + 1] = gap(1);
+      g[capture_row_ + 2 * q] = gap(0);
+      g[capture_row_ + 2 * q + 1] = gap(1);
     } else {
       // |p − e| − rc: a unit gradient wherever p ≠ e (the solution has |p − e| = rc > 0),
       // where the squared form's vanishes with rc.
-      g[capture_row_ + j] = std::sqrt(gap.squaredNorm() + kTiny) - rc;
+      g[capture_row_ + q] = std::sqrt(gap.squaredNorm() + kTiny) - rc;
     }
-    const Vec2 e = position(z, evader_var(end, problem_.order[j]));
-    g[payoff_row_ + j] =
+    g[payoff_row_ + q] =
         (e - problem_.model.safe_center).norm() - problem_.model.safe_radius - z[0];
   }
 }
@@ -317,10 +405,41 @@ void Collocation::jacobian_values(const double* z, double* values) const {
         for (int l = 0; l < kEvaderLocals; ++l) values[at++] = de(axis).derivatives()(l);
     }
   }
-  for (int j = 0; j < phases(); ++j) {
-    const int end = phase_end_node(j);
+  const int captures = static_cast<int>(problem_.order.size());
+  if (problem_.chase_captures) {
+    // In the structure's order: every chase's p_C − X rows, then every payoff row.
+    std::vector<Eigen::Matrix<double, 4, 1>> dvalue;
+    for (int q = 0; q < captures; ++q) {
+      const int end = phase_end_node(handover_phase(q));
+      V2<Ad4> x;
+      Ad4 value;
+      chase_target(problem_.model, position(z, pursuer_var(end)),
+                   position(z, evader_var(end, problem_.order[q])), x, value);
+      dvalue.push_back(value.derivatives());
+      if (q + 1 == captures) break;
+      for (int axis = 0; axis < 2; ++axis) {
+        values[at++] = 1.0;
+        for (int l = 0; l < 4; ++l) values[at++] = -x(axis).derivatives()(l);
+      }
+    }
+    for (int q = 0; q < captures; ++q) {
+      for (int l = 0; l < 4; ++l) values[at++] = dvalue[static_cast<std::size_t>(q)](l);
+      values[at++] = -1.0;
+    }
+    for (int q = 0; q < captures; ++q) {
+      const int end = phase_end_node(handover_phase(q));
+      const Vec2 gap =
+          position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[q]));
+      const Vec2 u = gap / std::sqrt(gap.squaredNorm() + kTiny);
+      for (double v : {u(0), u(1), -u(0), -u(1)}) values[at++] = v;
+    }
+    assert(at == jacobian_rows_.size());
+    return;
+  }
+  for (int q = 0; q < captures; ++q) {
+    const int end = phase_end_node(q);
     const Vec2 gap =
-        position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[j]));
+        position(z, pursuer_var(end)) - position(z, evader_var(end, problem_.order[q]));
     if (problem_.point_capture) {
       for (double v : {1.0, -1.0, 1.0, -1.0}) values[at++] = v;
       continue;
@@ -331,8 +450,8 @@ void Collocation::jacobian_values(const double* z, double* values) const {
     values[at++] = -gap(0) / norm;
     values[at++] = -gap(1) / norm;
   }
-  for (int j = 0; j < phases(); ++j) {
-    const Vec2 e = position(z, evader_var(phase_end_node(j), problem_.order[j]));
+  for (int q = 0; q < captures; ++q) {
+    const Vec2 e = position(z, evader_var(phase_end_node(q), problem_.order[q]));
     const Vec2 u = (e - problem_.model.safe_center).normalized();
     values[at++] = u(0);
     values[at++] = u(1);
@@ -408,6 +527,18 @@ Sample Collocation::sample(const double* z, int phase, double fraction) const {
       }
       out.evaders[i] = hermite(e0, evader_velocity<double>(problem_.model, p0, e0), e1,
                                evader_velocity<double>(problem_.model, p1, e1), h, sigma);
+    } else if (problem_.chase_captures) {
+      // Chased straight to X (the pursuer's position at the chase's end), at the pursuer's
+      // pace, then held there.
+      const int chase = capture_phase_[i] + 1;
+      const Vec2 x = position(z, pursuer_var(phase_end_node(chase)));
+      if (phase == chase) {
+        const Vec2 ea =
+            position(z, evader_var(phase_end_node(capture_phase_[i]), static_cast<int>(i)));
+        out.evaders[i] = (1.0 - fraction) * ea + fraction * x;
+      } else {
+        out.evaders[i] = x;
+      }
     } else {
       out.evaders[i] =
           position(z, evader_var(phase_end_node(capture_phase_[i]), static_cast<int>(i)));
@@ -422,11 +553,31 @@ std::vector<double> Collocation::durations(const double* z) const {
 
 std::vector<double> Collocation::capture_distances(const double* z) const {
   std::vector<double> out;
-  for (int j = 0; j < phases(); ++j) {
-    const Vec2 e = position(z, evader_var(phase_end_node(j), problem_.order[j]));
+  for (std::size_t q = 0; q < problem_.order.size(); ++q) {
+    const int end = phase_end_node(handover_phase(static_cast<int>(q)));
+    const Vec2 e = position(z, evader_var(end, problem_.order[q]));
+    if (problem_.chase_captures) {
+      V2<Ad4> x;
+      Ad4 value;
+      chase_target(problem_.model, position(z, pursuer_var(end)), e, x, value);
+      out.push_back(value.value());
+      continue;
+    }
     out.push_back((e - problem_.model.safe_center).norm() - problem_.model.safe_radius);
   }
   return out;
+}
+
+Vec2 Collocation::last_chase_target(const double* z, double& duration) const {
+  const int end = phase_end_node(phases() - 1);
+  const Vec2 p = position(z, pursuer_var(end)),
+             e = position(z, evader_var(end, problem_.order.back()));
+  V2<Ad4> x;
+  Ad4 value;
+  chase_target(problem_.model, p, e, x, value);
+  const Vec2 target{x(0).value(), x(1).value()};
+  duration = (target - p).norm() / problem_.model.pursuer_speed;
+  return target;
 }
 
 std::vector<int> Collocation::heading_variables() const {
@@ -509,7 +660,8 @@ void Collocation::pursuer_path(const double* z, std::vector<double>& times,
         // polyline runs ahead of the solution's timing (a chord is shorter than its arc), and
         // the evaders answer the pursuer's position at each instant.
         std::vector<double> at{0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
-        if (k + 2 == mesh.size()) at.insert(at.end(), {0.9, 0.97, 0.99, 0.997, 0.999});
+        if (k + 2 == mesh.size() && !problem_.chase_captures)
+          at.insert(at.end(), {0.9, 0.97, 0.99, 0.997, 0.999});
         for (double sigma : at) {
           const double f = mesh[k] + sigma * (mesh[k + 1] - mesh[k]);
           times.push_back(phase_start + tau * f);

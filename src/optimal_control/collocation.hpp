@@ -1,6 +1,7 @@
 // The multi-phase game of thesis chapter 5 transcribed by Hermite–Simpson collocation
 // (docs/optimal_control.md "Transcription"): phase j ends with the capture of the j-th evader
-// of a fixed order; the states are every player's position at the mesh nodes, the control is
+// of a fixed order (or, in the chase form, each capture but the last is an approach phase and
+// a chase phase); the states are every player's position at the mesh nodes, the control is
 // the pursuer's heading at the nodes and interval midpoints, and each phase's duration is
 // free. Private to the optimal-control module; optimize() is its public face.
 #pragma once
@@ -27,6 +28,25 @@ struct Problem {
   /// equations, well conditioned where the one of a tiny circle is not).
   double capture_radius = 0.0;
   bool point_capture = false;
+  /// The chase form (docs/optimal_control.md "Captures", for r = 0): each capture but the
+  /// last is an approach phase with no capture condition, whose end (p_A, e_A) fixes
+  /// X = x*(p_A, e_A), then a chase phase in which the pursuer flies straight to X (one
+  /// heading for the whole phase, ending at p = X) while the chased evader, no longer a
+  /// state, runs to X too; J = the one-on-one value F(p_A, e_A). The last capture is the
+  /// one-on-one game from the last chase's end (no approach: F never grows along it), with
+  /// J = F there; a single evader has one approach phase. Requires model radius 0.
+  bool chase_captures = false;
+  /// Chase form: the least distance |p − e| from which a capture is decided (each approach's
+  /// end), in the problem's unit of length. At p_A = e_A, x* is undefined (for k = 1 the
+  /// bisector of two coincident points may turn freely, and X with it); an approach may end
+  /// anywhere along its chase's straight line, so that the bound costs nothing.
+  double min_separation = 0.02;
+  /// Shortest chase phase (time units).
+  double min_chase = 1e-4;
+  /// Weight of the approach phases' durations in the objective (chase form): the split
+  /// between an approach and its chase is free along the chase's straight line, where
+  /// x* stays put; this picks the earliest split and makes the optimum unique.
+  double approach_weight = 1e-6;
   double time_limit = 200.0;     ///< upper bound of every phase's duration
   double regularization = 1e-6;  ///< weight of the heading's smoothness in the objective
 };
@@ -48,7 +68,12 @@ class Collocation {
   int variable_count() const { return variables_; }
   int constraint_count() const { return constraints_; }
   int jacobian_nonzeros() const { return static_cast<int>(jacobian_rows_.size()); }
-  int phases() const { return static_cast<int>(problem_.order.size()); }
+  /// Collocated phases: one per capture, or in the chase form 2n − 2 (approach, chase, …,
+  /// the last chase; one approach for n = 1).
+  int phases() const { return static_cast<int>(phase_capture_.size()); }
+  /// The capture (index into the order) a phase belongs to, and whether it is a chase.
+  int phase_capture(int phase) const { return phase_capture_[static_cast<std::size_t>(phase)]; }
+  bool chase_phase(int phase) const { return phase_is_chase_[static_cast<std::size_t>(phase)]; }
 
   void variable_bounds(double* lower, double* upper) const;
   void constraint_bounds(double* lower, double* upper) const;
@@ -71,8 +96,12 @@ class Collocation {
 
   double payoff(const double* z) const { return z[0]; }
   std::vector<double> durations(const double* z) const;
-  /// Each capture's distance J (|e − d| − rs at its phase's end), in capture order.
+  /// Each capture's distance J (|e − d| − rs at its phase's end; in the chase form the
+  /// one-on-one value F at its approach's end), in capture order.
   std::vector<double> capture_distances(const double* z) const;
+  /// Chase form: where the last capture's (uncollocated) chase ends, x* at the last phase's
+  /// end, and how long it takes.
+  Vec2 last_chase_target(const double* z, double& duration) const;
   /// Per phase and interval, the largest distance between the node state the collocation
   /// holds at the interval's end and the smoothed dynamics integrated across it (RK4, the
   /// heading interpolated as the collocation does): the transcription's error, in the
@@ -96,23 +125,40 @@ class Collocation {
   /// Whether evader i is free (a state variable) during phase j.
   bool free_in_phase(int evader, int phase) const { return capture_phase_[evader] >= phase; }
   int phase_end_node(int phase) const;
-  /// Whether `in` is the interval that ends with evader `evader`'s capture.
+  /// Whether `in` is the interval that ends with evader `evader`'s capture (never in the
+  /// chase form, whose approaches end before it).
   bool captured_at_end(const Interval& in, int evader) const {
-    return problem_.order[static_cast<std::size_t>(in.phase)] == evader &&
+    return !problem_.chase_captures &&
+           capture_phase_[static_cast<std::size_t>(evader)] == in.phase &&
            in.first_node + 1 == phase_end_node(in.phase);
+  }
+  /// The phase whose end node holds the state a capture is decided from: the capture's own
+  /// phase; in the chase form its approach (p_A, e_A), or for the last of several captures
+  /// the previous chase's end, where the last chase starts.
+  int handover_phase(int q) const {
+    if (!problem_.chase_captures) return q;
+    return q + 1 == static_cast<int>(problem_.order.size()) && q > 0 ? 2 * q - 1 : 2 * q;
   }
   Vec2 position(const double* z, int var) const { return {z[var], z[var + 1]}; }
 
   Problem problem_;
   std::vector<PhaseMesh> meshes_;
-  std::vector<int> capture_phase_;  ///< per evader: the phase its capture ends
+  std::vector<int> capture_phase_;  ///< per evader: the last phase it is a state in
+  std::vector<int> phase_capture_;  ///< per phase: its capture's index in the order
+  std::vector<bool> phase_is_chase_;
   std::vector<int> phase_first_node_;
   std::vector<int> pursuer_vars_;
   std::vector<std::vector<int>> evader_vars_;  ///< [node][evader], −1 when not a variable
   std::vector<std::vector<int>> node_theta_;   ///< [phase][node in phase]
   std::vector<Interval> intervals_;
-  int capture_rows() const { return problem_.point_capture ? 2 : 1; }
-  int variables_ = 0, constraints_ = 0, capture_row_ = 0, payoff_row_ = 0;
+  /// Rows per capture condition: p = e (2), |p − e| = rc (1), or in the chase form p = X at
+  /// each chase's end (2, none for the last capture).
+  int capture_rows() const { return problem_.point_capture || problem_.chase_captures ? 2 : 1; }
+  int capture_conditions() const {
+    return problem_.chase_captures ? static_cast<int>(problem_.order.size()) - 1
+                                   : static_cast<int>(problem_.order.size());
+  }
+  int variables_ = 0, constraints_ = 0, capture_row_ = 0, payoff_row_ = 0, separation_row_ = 0;
   std::vector<int> jacobian_rows_, jacobian_columns_;
 };
 

@@ -184,6 +184,13 @@ SolveOutcome solve(const Collocation& c, std::vector<double> start, const Optimi
   app->Options()->SetNumericValue("tol", s.tolerance);
   app->Options()->SetIntegerValue("max_iter", static_cast<int>(s.max_iterations));
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  if (c.problem().chase_captures && c.problem().model.k == 1.0) {
+    // Equal speeds (docs/optimal_control.md "Measured"): with the BFGS update the thesis'
+    // SP2E (docs/scenarios/thesis-fig5.3a.yaml) from the plan slid to the pure chase's
+    // worse local optimum (0.335 m against the plan's 0.579 m); with SR1 it converges to
+    // a point that beats the plan.
+    app->Options()->SetStringValue("limited_memory_update_type", "sr1");
+  }
   SolveOutcome out{start, Ipopt::INTERNAL_ERROR, 0, false};
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
   Ipopt::SmartPtr<CollocationNlp> nlp = new CollocationNlp(c, std::move(start));
@@ -274,6 +281,37 @@ Radii radii_for(const Game& game) {
   return {0.0, 0.0, true, r > 8.0 * depth};
 }
 
+/// Whether the NLP captures in the chase form (docs/optimal_control.md "Captures"): for a
+/// point capture with equal speeds, where p = e at a phase's end is degenerate (the pursuer
+/// catches an evader only by mirroring it), each capture is an approach and then the exact
+/// game's own last stage, the straight chase to x*.
+bool chase_form(const Game& game, const Radii& radii) {
+  return radii.point_capture && radii.model == 0.0 && game.k == 1.0;
+}
+
+/// Where, as a fraction of capture q's phase of a guess, its final chase starts: the earliest
+/// time from which x*(p, e) of the evader stays (within L/1000) at the capture point, the
+/// pursuer then flying straight to it. At most 0.9, so that the chase phase is not empty and
+/// the approach does not end at the capture, where x* is undefined.
+double chase_start(const SmoothModel& model, const std::function<Sample(int, double)>& sample,
+                   int capture, int evader) {
+  constexpr int kSteps = 200;
+  const Vec2 capture_point = sample(capture, 1.0).pursuer;
+  double start = 0.9;
+  for (int q = kSteps * 9 / 10; q >= 0; --q) {
+    const double f = static_cast<double>(q) / kSteps;
+    const Sample s = sample(capture, f);
+    const Vec2 e = s.evaders[static_cast<std::size_t>(evader)];
+    if ((e - s.pursuer).norm() < 1e-9) break;
+    V2<double> x;
+    double margin = 0.0;
+    target_and_margin<double>(model, s.pursuer, e, x, margin);
+    if (!x.allFinite() || (x - capture_point).norm() > 1e-3) break;
+    start = f;
+  }
+  return start;
+}
+
 /// The NLP is solved in the arena's own units: lengths in arena scales L (the longer side) and
 /// times in L / vP, so that every variable and every defect is of order one whether the arena
 /// is a 5 m lab or a 2 km border (Ipopt's tolerances and step rules are not scale-free).
@@ -341,7 +379,26 @@ std::optional<Candidate> replay(const Scenario& scenario, const Collocation& c,
         candidates.push_back({stretch(-1.0, ends[ends.size() - 2] * (1.0 + 1e-12), start, timed)});
     }
     candidates.push_back({stretch(-1.0, ends.front() * kBefore, start, timed)});
-    if (c.problem().point_capture && ends.size() >= 2) {
+    if (c.problem().chase_captures) {
+      // The chase form's own legs: each approach up to its end node, then the exact
+      // one-on-one chase of its evader (which the NLP's chase phase models: straight to x*),
+      // then the next approach from the chase phase's end.
+      std::vector<PursuerLeg> legs;
+      double from = -1.0;
+      Vec2 at = start;
+      for (int j = 0; j < c.phases(); ++j) {
+        const std::size_t phase = static_cast<std::size_t>(j);
+        if (c.chase_phase(j)) {
+          from = ends[phase] * (1.0 + 1e-12);  // after the chase's end node
+          continue;
+        }
+        PursuerLeg leg = stretch(from, ends[phase] * (1.0 + 1e-12) + 1e-300, at, timed);
+        leg.chase = order[static_cast<std::size_t>(c.phase_capture(j))];
+        if (!leg.waypoints.empty()) at = leg.waypoints.back();
+        legs.push_back(std::move(leg));
+      }
+      candidates.push_back(std::move(legs));
+    } else if (c.problem().point_capture && ends.size() >= 2) {
       std::vector<PursuerLeg> legs;
       double from = -1.0;
       Vec2 at = start;
@@ -390,6 +447,22 @@ Trajectory collocated_trajectory(const Collocation& c, const std::vector<double>
     }
     start += durations[static_cast<std::size_t>(j)];
   }
+  if (c.problem().chase_captures) {
+    // The last capture's chase, which the NLP does not collocate: both players straight to X.
+    double chase = 0.0;
+    const Vec2 x = units.length * c.last_chase_target(z.data(), chase);
+    chase *= units.time;
+    const std::size_t last = static_cast<std::size_t>(c.problem().order.back());
+    const Vec2 p = t.pursuer.back(), e = t.evaders[last].back();
+    constexpr int kChase = 20;
+    for (int q = 1; q <= kChase; ++q) {
+      const double f = static_cast<double>(q) / kChase;
+      t.t.push_back(start + f * chase);
+      t.pursuer.push_back((1.0 - f) * p + f * x);
+      for (std::size_t i = 0; i < t.evaders.size(); ++i)
+        t.evaders[i].push_back(i == last ? Vec2((1.0 - f) * e + f * x) : t.evaders[i].back());
+    }
+  }
   return t;
 }
 
@@ -423,19 +496,49 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
   problem.order = order;
   problem.capture_radius = radii.capture * per_length;
   problem.point_capture = radii.point_capture;
+  problem.chase_captures = chase_form(game, radii);
   problem.time_limit = game.time_limit * per_time;
   problem.regularization = settings.regularization;
 
-  std::vector<double> durations;
-  const auto in_metres = trajectory_sampler(guess, order, durations);
-  for (double& d : durations) d *= per_time;
-  const auto sampler = [&](int phase, double fraction) {
-    Sample s = in_metres(phase, fraction);
+  std::vector<double> capture_durations;
+  const auto in_metres = trajectory_sampler(guess, order, capture_durations);
+  for (double& d : capture_durations) d *= per_time;
+  const auto capture_sampler = [&](int capture, double fraction) {
+    Sample s = in_metres(capture, fraction);
     s.pursuer *= per_length;
     for (Vec2& e : s.evaders) e *= per_length;
     return s;
   };
-  auto c = std::make_unique<Collocation>(problem, uniform_meshes(order.size(), settings.intervals));
+  // The guess's phase of each capture, or in the chase form its approach and its chase: the
+  // phase split where the guess's final straight chase starts (from there on, x* stays at
+  // the capture point).
+  std::vector<double> split(order.size(), 1.0);
+  if (problem.chase_captures)
+    for (std::size_t q = 0; q + 1 < order.size() || q == 0; ++q)
+      split[q] = chase_start(problem.model, capture_sampler, static_cast<int>(q), order[q]);
+  std::vector<int> phase_capture;
+  std::vector<double> durations, phase_from, phase_to;
+  for (std::size_t q = 0; q < order.size(); ++q) {
+    if (problem.chase_captures && q + 1 == order.size() && q > 0) break;  // no phase of its own
+    phase_capture.push_back(static_cast<int>(q));
+    phase_from.push_back(0.0);
+    phase_to.push_back(split[q]);
+    if (problem.chase_captures && q + 1 < order.size()) {
+      phase_capture.push_back(static_cast<int>(q));
+      phase_from.push_back(split[q]);
+      phase_to.push_back(1.0);
+    }
+  }
+  for (std::size_t j = 0; j < phase_capture.size(); ++j)
+    durations.push_back((phase_to[j] - phase_from[j]) *
+                        capture_durations[static_cast<std::size_t>(phase_capture[j])]);
+  const auto sampler = [&](int phase, double fraction) {
+    const std::size_t j = static_cast<std::size_t>(phase);
+    return capture_sampler(phase_capture[j],
+                           phase_from[j] + fraction * (phase_to[j] - phase_from[j]));
+  };
+  auto c = std::make_unique<Collocation>(problem,
+                                         uniform_meshes(phase_capture.size(), settings.intervals));
   std::vector<double> z = c->point_from(sampler, durations, 0.0);
   // s starts at the guess's smallest capture distance.
   const std::vector<double> j0 = c->capture_distances(z.data());

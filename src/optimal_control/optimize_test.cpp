@@ -12,6 +12,7 @@
 #include "optimal_control/smooth_model.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
+#include "sentinel/io.hpp"
 #include "sentinel/optimal_control.hpp"
 
 namespace sentinel {
@@ -37,9 +38,12 @@ TEST(Collocation, JacobianMatchesCentralDifferencesAtRandomPoints) {
   for (std::size_t evaders : {2u, 3u}) {
     for (double r : {0.0, 0.3}) {
       for (double k : {1.5, 1.0}) {  // the Apollonius circle, the bisector
-        for (bool point : {false, true}) {
+        // The capture forms: |p − e| = rc, p = e, and (r = 0 only) approach and chase.
+        for (int form : {0, 1, 2}) {
+          if (form == 2 && r > 0.0) continue;
           Problem problem;
-          problem.point_capture = point;
+          problem.point_capture = form == 1;
+          problem.chase_captures = form == 2;
           problem.model.k = k;
           problem.model.pursuer_speed = 1.5;
           problem.model.safe_radius = 1.25;
@@ -52,7 +56,8 @@ TEST(Collocation, JacobianMatchesCentralDifferencesAtRandomPoints) {
             problem.order.push_back(static_cast<int>(evaders - 1 - i));
           }
           problem.capture_radius = r + 0.05;
-          const Collocation c(problem, std::vector<PhaseMesh>(evaders, PhaseMesh{0, 0.3, 0.6, 1}));
+          const std::size_t phases = form == 2 ? 2 * evaders - 1 : evaders;
+          const Collocation c(problem, std::vector<PhaseMesh>(phases, PhaseMesh{0, 0.3, 0.6, 1}));
           for (int trial = 0; trial < 3; ++trial) {
             std::vector<double> z(static_cast<std::size_t>(c.variable_count()));
             for (double& v : z) v = inside(rng);
@@ -76,8 +81,8 @@ TEST(Collocation, JacobianMatchesCentralDifferencesAtRandomPoints) {
               for (std::size_t row = 0; row < dense.size(); ++row) {
                 const double fd = (plus[row] - minus[row]) / (2 * h);
                 EXPECT_NEAR(dense[row][col], fd, 1e-6 * (1.0 + std::abs(fd)))
-                    << evaders << " evaders, r = " << r << ", trial " << trial << ", row " << row
-                    << ", column " << col;
+                    << evaders << " evaders, r = " << r << ", k = " << k << ", form " << form
+                    << ", trial " << trial << ", row " << row << ", column " << col;
               }
             }
             // The objective's gradient too.
@@ -179,10 +184,13 @@ OptimizeSettings quick_settings() {
 }
 
 TEST(Optimize, OneEvaderReachesTheClosedFormSpseValue) {
-  for (double r : {0.0, 0.3}) {
+  // k = 1.5 with r = 0 and r = 0.3, and k = 1 with r = 0 (the chase form: one approach, J =
+  // F at its end).
+  for (const auto& [r, k] : {std::pair{0.0, 1.5}, std::pair{0.3, 1.5}, std::pair{0.0, 1.0}}) {
     Scenario sc = default_scenario();
     sc.evaders.positions.resize(1);
     sc.pursuer.capture_radius = r;
+    sc.pursuer.speed = k * sc.evaders.speed;
     const Game game(sc);
     const double spse = *spse_value(game, sc.pursuer.position, sc.evaders.positions[0]);
     OptimizeSettings s = quick_settings();
@@ -251,6 +259,41 @@ TEST(Optimize, WithRZeroTheCapturesAreLeftToChasesAndThePlanIsNeverBeaten) {
     // The replay comes within a centimetre of the NLP's own value.
     EXPECT_NEAR(solve.replayed->distance, solve.objective, 0.01);
   }
+}
+
+// Thesis Fig. 5.3a (SP2E, k = 1, r = 0; docs/scenarios/thesis-fig5.3a.yaml): with equal
+// speeds the point capture p = e never converged (iteration limit from both guesses). In the
+// chase form (docs/optimal_control.md "Captures") the solve from the plan converges, and its
+// replay beats the plan.
+TEST(Optimize, EqualSpeedsWithPointCaptureConvergeInTheChaseForm) {
+  // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
+  // errors, which the lighter tests of the same code find as well) leaves it out.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+
+  const Scenario sc = parse_scenario(R"(
+arena: {width: 5.0, height: 5.0}
+safe_house: {center: [5.0, 2.5], radius: 1.25}
+pursuer: {position: [3.75, 2.5], speed: 1.0, capture_radius: 0.0}
+evaders:
+  speed: 1.0
+  positions: [[0.0, 0.25], [0.0, 1.25]]
+)");
+  OptimizeSettings s;
+  s.planner.max_nodes = 200;
+  const OptimizeResult result = optimize(sc, s);
+  ASSERT_TRUE(result.plan_value);
+  ASSERT_EQ(result.plan_value->escapes, 0);
+  int converged_beyond_the_plan = 0;
+  for (const CollocationSolve& solve : result.solves) {
+    ASSERT_TRUE(solve.replayed);
+    EXPECT_EQ(play_legs(sc, solve.legs, solve.order).value, *solve.replayed);
+    if ((solve.status == "solved" || solve.status == "acceptable") &&
+        !result.plan_value->better_than(*solve.replayed) && solve.replayed->escapes == 0)
+      ++converged_beyond_the_plan;
+  }
+  EXPECT_GE(converged_beyond_the_plan, 1);
+  EXPECT_FALSE(result.kept_plan);
+  EXPECT_EQ(replay(sc, result.solution()).value, result.report.value);
 }
 
 // One result type for every method: the tree's plan and the solver's polish are both a
