@@ -56,7 +56,8 @@ TEST(Collocation, JacobianMatchesCentralDifferencesAtRandomPoints) {
             problem.order.push_back(static_cast<int>(evaders - 1 - i));
           }
           problem.capture_radius = r + 0.05;
-          const std::size_t phases = form == 2 ? 2 * evaders - 1 : evaders;
+          // The chase form: an approach and a chase per capture but the last, which has none.
+          const std::size_t phases = form == 2 ? 2 * evaders - 2 : evaders;
           const Collocation c(problem, std::vector<PhaseMesh>(phases, PhaseMesh{0, 0.3, 0.6, 1}));
           for (int trial = 0; trial < 3; ++trial) {
             std::vector<double> z(static_cast<std::size_t>(c.variable_count()));
