@@ -117,11 +117,12 @@ PlannerSettings planner_settings(const py::object& nodes, const py::object& time
                                  const py::object& rewire, const py::object& connect_candidates,
                                  const py::object& rewire_lateness, const py::object& threads) {
   PlannerSettings s;  // every default is the library's own
-  if (given(nodes))
-    s.max_nodes = whole_argument("nodes", nodes, 0, 10'000'000);
-  else if (given(time_budget))
-    s.max_nodes = 0;  // a time budget alone means "plan for that long"
-  if (given(time_budget)) s.time_budget = real_argument("time_budget", time_budget, 0.0, true);
+  s.set_limits(given(nodes)
+                   ? std::optional<std::size_t>(whole_argument("nodes", nodes, 0, 10'000'000))
+                   : std::nullopt,
+               given(time_budget)
+                   ? std::optional<double>(real_argument("time_budget", time_budget, 0.0, true))
+                   : std::nullopt);
   if (s.max_nodes == 0 && s.time_budget == 0.0)
     throw InputError(given(nodes) ? "nodes" : "time_budget", "0",
                      "a run needs a node limit (nodes=N), a time budget (time_budget=S), or both");
@@ -309,27 +310,22 @@ std::shared_ptr<Result> run_method(const RunArguments& a) {
     throw in_argument_terms(e, names);
   }
 
-  Solution flown;
   PlannerSettings planner;
   if (file) {
     if (file->scenario && scenario_to_json(*file->scenario) != scenario_to_json(s.scenario))
       throw InputError("plan", "given",
                        "was made for another scenario than the one given (give the scenario it "
                        "was made for)");
-    flown.method = "file";
-    flown.legs = waypoint_file_legs(*file, s.scenario.arena, "plan ");
-    if (!file->order.empty()) validate_order(file->order, s.scenario.evader_count(), "plan order");
   } else {
-    planner.max_nodes = given(a.nodes) ? whole_argument("nodes", a.nodes, 1, 10'000'000) : 200;
+    planner.max_nodes =
+        given(a.nodes) ? whole_argument("nodes", a.nodes, 1, 10'000'000) : kRunPlanNodes;
     planner.seed = settings.seed;
   }
   nlohmann::json j;
   {
     py::gil_scoped_release unlocked;
-    if (file)
-      flown.report = play_legs(s.scenario, flown.legs, file->order);
-    else
-      flown = sentinel::plan(s.scenario, planner).solution();
+    const Solution flown = file ? waypoint_file_solution(s.scenario, *file, "plan ")
+                                : sentinel::plan(s.scenario, planner).solution();
     const ClosedLoopResult result = run_closed_loop(s.scenario, flown, settings);
     std::optional<TrialsSummary> summary;
     if (trials > 0) summary = run_trials(s.scenario, flown, settings, trials, threads);
@@ -387,11 +383,13 @@ std::shared_ptr<Result> map_method(const py::object& scenario, const py::object&
                                          {"seed", seed}})
       if (given(value))
         throw InputError(keyword, py::repr(value), "only applies to method=\"plan\"");
-  if (given(nodes)) s.planner.max_nodes = whole_argument("nodes", nodes, 1, 10'000'000);
-  if (given(time_budget)) {
-    s.planner.time_budget = real_argument("time_budget", time_budget, 0.0, false);
-    if (!given(nodes)) s.planner.max_nodes = 0;  // a budget alone: that long per cell
-  }
+  // A budget alone: that long per cell.
+  s.planner.set_limits(
+      given(nodes) ? std::optional<std::size_t>(whole_argument("nodes", nodes, 1, 10'000'000))
+                   : std::nullopt,
+      given(time_budget)
+          ? std::optional<double>(real_argument("time_budget", time_budget, 0.0, false))
+          : std::nullopt);
   if (given(seed)) s.planner.seed = whole_argument("seed", seed, 0, kAnySeed);
   if (given(threads)) s.threads = whole_argument("threads", threads, 0, 1024);
   try {

@@ -120,6 +120,12 @@ auto reading(const std::string& member, Read&& read) {
   }
 }
 
+/// A member's point [x, y] as the tuple (x, y).
+py::tuple point_of(const nlohmann::json& event) {
+  const nlohmann::json& p = event.at("point");
+  return py::make_tuple(p.at(0).get<double>(), p.at(1).get<double>());
+}
+
 py::object field_or_none(const Result& r, const char* key) {
   const auto it = r.fields().find(key);
   return it == r.fields().end() ? py::none() : to_python(*it);
@@ -241,9 +247,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
             reading("captures", [&] {
               for (const nlohmann::json& c : *it)
                 out.append(m.attr("Capture")(c.at("evader").get<int>(), c.at("time").get<double>(),
-                                             py::make_tuple(c.at("point").at(0).get<double>(),
-                                                            c.at("point").at(1).get<double>()),
-                                             c.at("distance").get<double>(),
+                                             point_of(c), c.at("distance").get<double>(),
                                              c.value("knife_edge", false)));
               return 0;
             });
@@ -259,9 +263,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
             reading("escape_events", [&] {
               for (const nlohmann::json& e : *it)
                 out.append(m.attr("Escape")(e.at("evader").get<int>(), e.at("time").get<double>(),
-                                            py::make_tuple(e.at("point").at(0).get<double>(),
-                                                           e.at("point").at(1).get<double>()),
-                                            e.at("reason").get<std::string>()));
+                                            point_of(e), e.at("reason").get<std::string>()));
               return 0;
             });
             return out;

@@ -123,6 +123,10 @@ struct ClosedLoopResult {
 /// (the smallest the 0.35 m Creates allow), two evaders on the left.
 Scenario default_robot_scenario();
 
+/// The tree nodes of the plan `sentinel run` (and the Python module's run()) grows when it is
+/// given none to fly: 200, as the thesis' robot runs.
+inline constexpr std::size_t kRunPlanNodes = 200;
+
 /// Flies `plan` (its legs' waypoints, then its report's order; timed legs are flown along
 /// their waypoints) on `scenario`. Throws InputError for bad settings.
 ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
@@ -138,11 +142,6 @@ struct TrialsSummary {
   double mean_replans = 0.0;          ///< replans per trial
   std::size_t replans_cut_short = 0;  ///< over all trials (then not reproducible by seed)
 };
-
-/// `sentinel run`'s built-in scenario: thesis §6.3's first robot case (Fig. 6.4): the 5 m
-/// arena, safe house radius 1.25 m, pursuer 0.15 m/s near the safe house, k = 1.5, r = 0.5 m
-/// (the smallest the 0.35 m Creates allow), two evaders on the left.
-Scenario default_robot_scenario();
 
 /// Flies `plan` `count` times (>= 1), trial k with seed settings.seed + k, on `threads` threads
 /// (0: every core). The result does not depend on the number of threads.

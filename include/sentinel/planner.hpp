@@ -88,6 +88,10 @@ struct PlannerSettings {
 
   /// Throws InputError for a setting out of range.
   void validate() const;
+  /// The run's limits as `--nodes`/`--time-budget` (and the Python module's nodes=/
+  /// time_budget=) give them, each maybe left out: a time budget alone means "plan for that
+  /// long", with no node limit; neither keeps the defaults.
+  void set_limits(std::optional<std::size_t> nodes, std::optional<double> budget);
 };
 
 /// Best value so far, reported as the tree grows.

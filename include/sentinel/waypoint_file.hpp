@@ -49,4 +49,10 @@ std::vector<Vec2> checked_waypoints(const std::vector<nlohmann::json>& points, c
 std::vector<PursuerLeg> waypoint_file_legs(const WaypointFile& file, const Arena& arena,
                                            const std::string& prefix);
 
+/// A waypoint file as the solution `sentinel run --plan FILE` flies (method "file"): its legs
+/// (checked as waypoint_file_legs does, names starting with `prefix`) and their replay in the
+/// file's order, which is checked first (named `prefix` + "order").
+Solution waypoint_file_solution(const Scenario& scenario, const WaypointFile& file,
+                                const std::string& prefix);
+
 }  // namespace sentinel

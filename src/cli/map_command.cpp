@@ -43,11 +43,13 @@ MapSettings settings_from(const MapOptions& o, const Scenario& sc) {
           {"--time-budget", o.time_budget},
           {"--seed", o.seed}})
       if (!value.empty()) throw InputError(flag, value, "only applies to --method plan");
-  if (!o.nodes.empty()) s.planner.max_nodes = parse_whole("--nodes", o.nodes, 1, 10'000'000);
-  if (!o.time_budget.empty()) {
-    s.planner.time_budget = parse_real("--time-budget", o.time_budget, {0.0, false});
-    if (o.nodes.empty()) s.planner.max_nodes = 0;  // a budget alone: that long per cell
-  }
+  // A budget alone: that long per cell.
+  s.planner.set_limits(
+      o.nodes.empty() ? std::nullopt
+                      : std::optional<std::size_t>(parse_whole("--nodes", o.nodes, 1, 10'000'000)),
+      o.time_budget.empty()
+          ? std::nullopt
+          : std::optional<double>(parse_real("--time-budget", o.time_budget, {0.0, false})));
   if (!o.seed.empty())
     s.planner.seed = parse_whole("--seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max());
   if (!o.threads.empty()) s.threads = parse_whole("--threads", o.threads, 0, 1024);

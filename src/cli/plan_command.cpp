@@ -63,11 +63,12 @@ InputError in_flag_terms(const InputError& e) {
 
 PlannerSettings settings_from(const PlanOptions& o) {
   PlannerSettings s;  // every default is the library's own
-  if (!o.nodes.empty())
-    s.max_nodes = parse_whole("--nodes", o.nodes, 0, 10'000'000);
-  else if (!o.time_budget.empty())
-    s.max_nodes = 0;  // a time budget alone means "plan for that long"
-  if (!o.time_budget.empty()) s.time_budget = parse_real("--time-budget", o.time_budget, {});
+  s.set_limits(o.nodes.empty()
+                   ? std::nullopt
+                   : std::optional<std::size_t>(parse_whole("--nodes", o.nodes, 0, 10'000'000)),
+               o.time_budget.empty()
+                   ? std::nullopt
+                   : std::optional<double>(parse_real("--time-budget", o.time_budget, {})));
   if (s.max_nodes == 0 && s.time_budget == 0.0)
     throw InputError(o.nodes.empty() ? "--time-budget" : "--nodes",
                      o.nodes.empty() ? o.time_budget : o.nodes,

@@ -206,15 +206,12 @@ int run_run(const RunOptions& o) {
       throw InputError(
           "--plan", o.plan,
           "was made for another scenario than " + name + " (give the scenario it was made for)");
-    std::vector<PursuerLeg> legs = waypoint_file_legs(*file, sc.arena, "--plan ");
-    if (!file->order.empty()) validate_order(file->order, sc.evader_count(), "--plan order");
-    plan.method = "file";
-    plan.legs = std::move(legs);
-    plan.report = play_legs(sc, plan.legs, file->order);
+    plan = waypoint_file_solution(sc, *file, "--plan ");
     plan_line = o.plan + ": " + outcome_text(plan.report.value);
   } else {
     PlannerSettings planner;
-    planner.max_nodes = o.nodes.empty() ? 200 : parse_whole("--nodes", o.nodes, 1, 10'000'000);
+    planner.max_nodes =
+        o.nodes.empty() ? kRunPlanNodes : parse_whole("--nodes", o.nodes, 1, 10'000'000);
     planner.seed = settings.seed;
     const Plan grown = sentinel::plan(sc, planner);
     plan = grown.solution();

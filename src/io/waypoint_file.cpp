@@ -131,4 +131,14 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
   }
 }
 
+Solution waypoint_file_solution(const Scenario& scenario, const WaypointFile& file,
+                                const std::string& prefix) {
+  Solution solution;
+  solution.method = "file";
+  solution.legs = waypoint_file_legs(file, scenario.arena, prefix);
+  if (!file.order.empty()) validate_order(file.order, scenario.evader_count(), prefix + "order");
+  solution.report = play_legs(scenario, solution.legs, file.order);
+  return solution;
+}
+
 }  // namespace sentinel

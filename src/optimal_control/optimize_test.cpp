@@ -14,6 +14,7 @@
 #include "sentinel/evader_model.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/optimal_control.hpp"
+#include "simulation/simulation_test_support.hpp"
 
 namespace sentinel {
 namespace {
@@ -349,17 +350,9 @@ TEST(Optimize, TheSolutionScalesWithTheArena) {
   small.pursuer.capture_radius = 0.5;
   small.evaders.speed = 1.0;
   small.evaders.positions = {{0.0, 1.0}, {0.0, 3.0}};
-  Scenario large = small;
   const double f = 400.0;
-  large.arena.width *= f;
-  large.arena.height *= f;
-  large.safe_house.center *= f;
-  large.safe_house.radius *= f;
-  large.pursuer.position *= f;
-  large.pursuer.speed *= f;
-  large.pursuer.capture_radius *= f;
-  large.evaders.speed *= f;
-  for (Vec2& e : large.evaders.positions) e *= f;
+  // Lengths and speeds both times f: the same game, its times unchanged.
+  const Scenario large = simulation_test::in_other_units(small, f, f);
   OptimizeSettings s = quick_settings();
   s.init = InitialGuess::straight;
   const OptimizeResult a = optimize(small, s), b = optimize(large, s);

@@ -17,6 +17,14 @@ void require_non_negative(const std::string& field, double value) {
 
 }  // namespace
 
+void PlannerSettings::set_limits(std::optional<std::size_t> nodes, std::optional<double> budget) {
+  if (nodes)
+    max_nodes = *nodes;
+  else if (budget)
+    max_nodes = 0;
+  if (budget) time_budget = *budget;
+}
+
 void PlannerSettings::validate() const {
   constexpr std::size_t kMaxNodes = 10'000'000;
   if (max_nodes > kMaxNodes)

@@ -25,6 +25,23 @@ inline std::string describe(const Scenario& sc) {
   return s;
 }
 
+/// Every length times `length`, every speed times `speed`, every time (the step and the limit)
+/// times length / speed: the same game in other units (docs/model.md §1 has no absolute scale).
+inline Scenario in_other_units(Scenario sc, double length, double speed) {
+  sc.arena.width *= length;
+  sc.arena.height *= length;
+  sc.safe_house.center *= length;
+  sc.safe_house.radius *= length;
+  sc.pursuer.position *= length;
+  sc.pursuer.capture_radius *= length;
+  for (Vec2& e : sc.evaders.positions) e *= length;
+  sc.pursuer.speed *= speed;
+  sc.evaders.speed *= speed;
+  sc.simulation.time_step *= length / speed;
+  sc.simulation.time_limit *= length / speed;
+  return sc;
+}
+
 /// The thesis arena (5 m square, half-disk safe house of radius 1.25 m on the right edge),
 /// evader speed 1, pursuer speed k, capture radius r, at the default scenario's time step.
 inline Scenario thesis_scenario(const Vec2& p, std::vector<Vec2> evaders, double k, double r) {

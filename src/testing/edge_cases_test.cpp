@@ -65,23 +65,6 @@ Scenario edge_thesis(const Vec2& p, std::vector<Vec2> evaders, double k, double 
   return sc;
 }
 
-/// Every length times `length`, every speed times `speed`, every time (the step and the limit)
-/// times length / speed: the same game in other units (docs/model.md §1 has no absolute scale).
-Scenario edge_scaled(Scenario sc, double length, double speed) {
-  sc.arena.width *= length;
-  sc.arena.height *= length;
-  sc.safe_house.center *= length;
-  sc.safe_house.radius *= length;
-  sc.pursuer.position *= length;
-  sc.pursuer.capture_radius *= length;
-  for (Vec2& e : sc.evaders.positions) e *= length;
-  sc.pursuer.speed *= speed;
-  sc.evaders.speed *= speed;
-  sc.simulation.time_step *= length / speed;
-  sc.simulation.time_limit *= length / speed;
-  return sc;
-}
-
 // ----- An independent walk over the numbers of each result ---------------------------------
 
 void edge_note(std::vector<std::string>& bad, const std::string& name, double v) {
@@ -668,7 +651,7 @@ TEST(EdgeCasesScale, TheGameIsTheSameInEveryUnitOfLengthAndSpeed) {
     for (const double length : lengths)
       for (const double speed : speeds) {
         if (length == 1.0 && speed == 1.0) continue;
-        const Scenario sc = edge_scaled(base.scenario, length, speed);
+        const Scenario sc = simulation_test::in_other_units(base.scenario, length, speed);
         SCOPED_TRACE(edge_describe(sc));
         std::vector<Vec2> waypoints = base.waypoints;
         for (Vec2& w : waypoints) w *= length;
@@ -710,7 +693,8 @@ TEST(EdgeCasesScale, PlannerInATinyAndAHugeArena) {
   const Scenario base = edge_thesis({4.0, 2.5}, {{0.0, 4.5}, {0.0, 2.5}, {0.0, 0.5}}, 1.7, 0.2);
   for (const double length : {2e-4, 2e5})
     for (const double speed : {1e-3, 1e3})
-      edge_sweep(edge_scaled(base, length, speed), {.grid = false, .planner = true});
+      edge_sweep(simulation_test::in_other_units(base, length, speed),
+                 {.grid = false, .planner = true});
 }
 
 // ----- Inputs outside the model ----------------------------------------------------------------
