@@ -70,6 +70,8 @@ find_package(CLI11 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
+# Boost.Container's small_vector holds a game state's evaders (header-only).
+find_package(Boost 1.74 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # MPI (Open MPI from Debian, installed by scripts/install-deps) lets `mpirun -np N sentinel
@@ -86,6 +88,8 @@ else()
   message(STATUS "Sentinel: no MPI found; map and batch run on one machine")
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 add_subdirectory(src)
 
 if(SENTINEL_BUILD_PYTHON)
@@ -95,14 +99,16 @@ endif()
 # `cmake --install`: the libraries, their public headers, the tool, the Python module and a
 # package config, so that C++ projects can `find_package(Sentinel)` (docs/python.md,
 # "Installing"; tests/package builds such a project).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS sentinel_core sentinel_plot sentinel_optimal_control sentinel_closed_loop
+# Every library module (each installs its own headers, cmake/SentinelModules.cmake).
+set(SENTINEL_LIBRARIES sentinel_game sentinel_evader_model sentinel_simulation sentinel_value
+  sentinel_flight sentinel_io sentinel_planner sentinel_optimal_control sentinel_closed_loop
+  sentinel_feasibility sentinel_distributed sentinel_plot)
+install(TARGETS ${SENTINEL_LIBRARIES}
   EXPORT SentinelTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS sentinel RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/sentinel DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT SentinelTargets NAMESPACE Sentinel::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Sentinel)
 configure_package_config_file(cmake/SentinelConfig.cmake.in

@@ -1,6 +1,6 @@
 // The core-speed benchmarks of docs/benchmarks.md: the evader model per call (median and worst
 // over random positions), V for many evaders, the planner on the public suite
-// (benchmarks/scenarios), and how closely `plan` keeps a time budget.
+// (bench/scenarios), and how closely `plan` keeps a time budget.
 //
 //   build/bench/sentinel_bench --benchmark_filter='BM_Core'
 #include <benchmark/benchmark.h>
@@ -26,7 +26,7 @@ double seconds_since(Clock::time_point start) {
 }
 
 Scenario suite(const std::string& name) {
-  return load_scenario(std::string(SENTINEL_SOURCE_DIR) + "/benchmarks/scenarios/" + name +
+  return load_scenario(std::string(SENTINEL_SOURCE_DIR) + "/bench/scenarios/" + name +
                        ".yaml");
 }
 

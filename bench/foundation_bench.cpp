@@ -4,7 +4,7 @@
 #include <random>
 
 #include "sentinel/evader_model.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/simulation.hpp"
 #include "sentinel/value.hpp"
 

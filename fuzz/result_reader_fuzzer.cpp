@@ -10,7 +10,7 @@
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sentinel;

@@ -7,7 +7,7 @@
 #include "fuzz/fuzz_support.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -16,7 +16,7 @@
 
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/scenario.hpp"
 
 namespace sentinel::python {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "bindings.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/optimal_control.hpp"

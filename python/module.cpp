@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bindings.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bindings.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
 #include "sentinel/waypoint_file.hpp"

@@ -1,73 +1,98 @@
-# The Sentinel library: one folder per module, each named for what it holds.
-add_library(sentinel_core
-  game/scenario.cpp
-  game/format.cpp
-  evader_model/dominance_geometry.cpp
-  evader_model/oval_region.cpp
-  evader_model/evader_model.cpp
-  evader_model/evader_policy.cpp
-  simulation/game_state.cpp
-  simulation/simulator.cpp
-  simulation/drivers.cpp
-  value/value.cpp
-  simulation/play.cpp
-  planner/nearest_neighbors.cpp
-  planner/tree_planner.cpp
-  planner/settings.cpp
-  planner/plan.cpp
-  io/scenario_io.cpp
-  io/result_json.cpp
-  io/waypoint_file.cpp
-  io/number_text.cpp
-  feasibility/feasibility_map.cpp
-  io/batch_spec.cpp
-)
-target_precompile_headers(sentinel_core PRIVATE ${SENTINEL_COMMON_PCH})
-target_include_directories(sentinel_core
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sentinel_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp nanoflann::nanoflann TBB::tbb)
+# The Sentinel library: one module per folder, each its own target, from the game up to the
+# command-line tool (docs/architecture.md has the picture). A module lists the modules it may
+# use in DEPENDS, all of them below it; the include paths enforce it (cmake/SentinelModules.cmake)
+# and the layering test checks every include.
+include(SentinelModules)
 
-add_subdirectory(plot)
+# The game: geometry, scenarios and their rules, the state of a game and its outcome, the
+# error types, number formatting and parsing, seeds.
+sentinel_module(game
+  SOURCES game/scenario.cpp game/format.cpp game/game_state.cpp game/number_text.cpp
+  PUBLIC_LIBS Eigen3::Eigen Boost::headers)
+
+# Isaacs' evader (docs/model.md §3): dominance regions, x*, and the evaders that deviate.
+sentinel_module(evader_model
+  SOURCES evader_model/dominance_geometry.cpp evader_model/oval_region.cpp
+    evader_model/evader_model.cpp evader_model/evader_policy.cpp
+  DEPENDS game)
+
+# The game integrated in continuous time, and the pursuer's drivers (docs/model.md §2).
+sentinel_module(simulation
+  SOURCES simulation/simulator.cpp simulation/drivers.cpp
+  DEPENDS evader_model)
+
+# V: the one-by-one policy's best capture order (docs/model.md §5).
+sentinel_module(value SOURCES value/value.cpp DEPENDS simulation)
+
+# Flying a path: legs of waypoints, then the one-by-one policy (docs/model.md §6).
+sentinel_module(flight SOURCES flight/flight.cpp DEPENDS value)
+
+# Reading scenarios and results, writing results: the codecs every method shares.
+sentinel_module(io
+  SOURCES io/scenario_io.cpp io/result_json.cpp io/waypoint_file.cpp
+  DEPENDS flight
+  PUBLIC_LIBS nlohmann_json::nlohmann_json yaml-cpp)
+
+# The anytime tree planner (docs/planner.md).
+sentinel_module(planner
+  SOURCES planner/nearest_neighbors.cpp planner/tree_planner.cpp planner/settings.cpp
+    planner/plan.cpp planner/plan_json.cpp
+  DEPENDS flight io
+  PRIVATE_LIBS nanoflann::nanoflann TBB::tbb)
 
 # The optimal-control benchmark: Hermite–Simpson collocation solved with Ipopt.
-add_library(sentinel_optimal_control optimal_control/smooth_model.cpp
-  optimal_control/collocation.cpp optimal_control/optimize.cpp)
-target_link_libraries(sentinel_optimal_control PUBLIC sentinel_core PRIVATE PkgConfig::IPOPT)
-target_include_directories(sentinel_optimal_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_precompile_headers(sentinel_optimal_control PRIVATE ${SENTINEL_COMMON_PCH})
+sentinel_module(optimal_control
+  SOURCES optimal_control/smooth_model.cpp optimal_control/collocation.cpp
+    optimal_control/optimize.cpp optimal_control/optimization_json.cpp
+  DEPENDS planner io
+  PRIVATE_LIBS PkgConfig::IPOPT)
 
-# The closed loop's parts (docs/closed-loop.md): robots, motion capture, estimation, control.
-add_library(sentinel_closed_loop closed_loop/robot.cpp closed_loop/motion_capture.cpp
-  closed_loop/estimation.cpp closed_loop/polar_controller.cpp
-  closed_loop/closed_loop.cpp closed_loop/closed_loop_json.cpp
-  closed_loop/closed_loop_settings_io.cpp)
-target_link_libraries(sentinel_closed_loop PUBLIC sentinel_core PRIVATE TBB::tbb yaml-cpp)
-target_include_directories(sentinel_closed_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_precompile_headers(sentinel_closed_loop PRIVATE ${SENTINEL_COMMON_PCH})
+# The closed loop (docs/closed-loop.md): robots, motion capture, estimation, control, replanning.
+sentinel_module(closed_loop
+  SOURCES closed_loop/robot.cpp closed_loop/motion_capture.cpp closed_loop/estimation.cpp
+    closed_loop/polar_controller.cpp closed_loop/closed_loop.cpp closed_loop/closed_loop_json.cpp
+    closed_loop/closed_loop_settings_io.cpp
+  DEPENDS planner io
+  PRIVATE_LIBS TBB::tbb)
+
+# Feasibility maps and sweeps: many games, one per cell or case (docs/maps.md).
+sentinel_module(feasibility
+  SOURCES feasibility/feasibility_map.cpp feasibility/batch_spec.cpp
+  DEPENDS planner io
+  PRIVATE_LIBS TBB::tbb)
 
 # Cases of a map or sweep spread over processes (MPI) and threads.
-add_library(sentinel_distributed distributed/cluster.cpp)
-target_link_libraries(sentinel_distributed PUBLIC sentinel_core PRIVATE TBB::tbb)
+sentinel_module(distributed SOURCES distributed/cluster.cpp DEPENDS game PRIVATE_LIBS TBB::tbb)
 if(MPI_CXX_FOUND)
   target_link_libraries(sentinel_distributed PRIVATE MPI::MPI_CXX)
   target_compile_definitions(sentinel_distributed PRIVATE SENTINEL_HAVE_MPI)
 endif()
 
+# Figures (Cairo: SVG, PNG, PDF) and the self-contained HTML viewer of results.
+sentinel_module(plot
+  SOURCES plot/result_view.cpp plot/painter.cpp plot/maps.cpp plot/charts.cpp plot/contour.cpp
+    plot/feasibility_figure.cpp plot/render.cpp plot/viewer.cpp
+  DEPENDS io
+  PUBLIC_LIBS PkgConfig::CAIRO)
+
 # The command-line tool: its commands as a library (the CLI's fuzz target parses argv with
-# them), and main().
+# them), and main(). The tool's own headers are "cli/...".
 add_library(sentinel_cli STATIC cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/map_command.cpp
   cli/batch_command.cpp cli/optimize_command.cpp
   cli/compare_command.cpp cli/run_command.cpp)
-target_link_libraries(sentinel_cli PUBLIC sentinel_core sentinel_plot sentinel_distributed
+target_link_libraries(sentinel_cli PUBLIC sentinel_plot sentinel_distributed sentinel_feasibility
   sentinel_optimal_control sentinel_closed_loop CLI11::CLI11 PRIVATE TBB::tbb)
 target_precompile_headers(sentinel_cli PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
 target_compile_options(sentinel_cli PRIVATE ${SENTINEL_GLUE_OPTIONS})
 target_include_directories(sentinel_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_property(GLOBAL APPEND PROPERTY SENTINEL_MODULES cli)
+set_property(GLOBAL PROPERTY SENTINEL_MODULE_DEPENDS_cli
+  "plot;distributed;feasibility;optimal_control;closed_loop")
 add_executable(sentinel cli/main.cpp)
 target_link_libraries(sentinel PRIVATE sentinel_cli)
 target_compile_options(sentinel PRIVATE ${SENTINEL_GLUE_OPTIONS})
 # The README's build leaves the tool at build/sentinel.
 set_target_properties(sentinel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+sentinel_write_layers(${PROJECT_BINARY_DIR}/layers.json)

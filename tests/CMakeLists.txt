@@ -10,7 +10,7 @@ else()
   set(SENTINEL_TEST_SCALE 1)
 endif()
 add_executable(sentinel_tests ${SENTINEL_UNIT_TESTS})
-target_link_libraries(sentinel_tests PRIVATE sentinel_core sentinel_plot sentinel_optimal_control
+target_link_libraries(sentinel_tests PRIVATE sentinel_feasibility sentinel_plot sentinel_optimal_control
   sentinel_closed_loop GTest::gtest GTest::gtest_main)
 target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(sentinel_tests PRIVATE SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -43,3 +43,13 @@ add_subdirectory(viewer)
 if(SENTINEL_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+# The layers (docs/architecture.md): every include of the library goes down the modules'
+# declared dependencies (build/layers.json, from src/CMakeLists.txt), checked file by file; the
+# checker's own test plants an upward include, a private one and a cycle, and expects each to fail.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Layering.includes
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
+    ${PROJECT_BINARY_DIR}/layers.json ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME Layering.checker_catches_upward_includes
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)

@@ -12,15 +12,16 @@
 #include <map>
 #include <sstream>
 
-#include "cli/commands.hpp"
-#include "cli/flags.hpp"
-#include "cli/outputs.hpp"
-#include "cli/table.hpp"
+#include "commands.hpp"
+#include "flags.hpp"
+#include "outputs.hpp"
+#include "table.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/batch.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 namespace sentinel::cli {
 namespace {

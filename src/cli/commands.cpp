@@ -1,5 +1,5 @@
-#include "cli/commands.hpp"
-#include "cli/flags.hpp"
+#include "commands.hpp"
+#include "flags.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -15,13 +15,14 @@
 #include <sstream>
 #include <vector>
 
-#include "cli/outputs.hpp"
-#include "cli/table.hpp"
+#include "outputs.hpp"
+#include "table.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_policy.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 namespace sentinel::cli {
 namespace {

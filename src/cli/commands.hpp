@@ -11,7 +11,7 @@
 #include <string>
 
 #include "sentinel/cluster.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/waypoint_file.hpp"
 
 namespace sentinel::cli {

@@ -5,10 +5,11 @@
 #include <iostream>
 #include <limits>
 
-#include "cli/commands.hpp"
-#include "cli/flags.hpp"
-#include "cli/outputs.hpp"
-#include "cli/table.hpp"
+#include "commands.hpp"
+#include "flags.hpp"
+#include "outputs.hpp"
+#include "table.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"

@@ -3,7 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "cli/commands.hpp"
+#include "commands.hpp"
 #include "sentinel/error.hpp"
 
 namespace sentinel::cli {

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <optional>
 
-#include "cli/commands.hpp"
+#include "commands.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/finite.hpp"

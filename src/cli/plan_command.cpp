@@ -6,10 +6,10 @@
 #include <limits>
 #include <sstream>
 
-#include "cli/commands.hpp"
-#include "cli/flags.hpp"
-#include "cli/outputs.hpp"
-#include "cli/table.hpp"
+#include "commands.hpp"
+#include "flags.hpp"
+#include "outputs.hpp"
+#include "table.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"

@@ -4,12 +4,13 @@
 #include <sstream>
 #include <utility>
 
-#include "cli/commands.hpp"
-#include "cli/flags.hpp"
-#include "cli/outputs.hpp"
+#include "commands.hpp"
+#include "flags.hpp"
+#include "outputs.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 namespace sentinel::cli {
 namespace {

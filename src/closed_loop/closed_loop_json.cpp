@@ -1,9 +1,10 @@
 // A closed-loop run as JSON, kind "run" (docs/json.md "Closed-loop runs").
 #include <cmath>
 
+#include "sentinel/result_json.hpp"
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 namespace sentinel {
 namespace {

@@ -2,7 +2,7 @@
 // field by field like the rest of the scenario: unknown keys and bad values are named.
 #include <limits>
 
-#include "io/yaml_fields.hpp"
+#include "sentinel/yaml_fields.hpp"
 #include "sentinel/closed_loop.hpp"
 
 namespace sentinel {

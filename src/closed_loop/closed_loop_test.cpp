@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "closed_loop/closed_loop_test_support.hpp"
+#include "closed_loop_test_support.hpp"
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"

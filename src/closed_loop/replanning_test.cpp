@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "closed_loop/closed_loop_test_support.hpp"
+#include "closed_loop_test_support.hpp"
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/planner.hpp"
 

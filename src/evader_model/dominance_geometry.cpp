@@ -1,4 +1,4 @@
-#include "evader_model/dominance_geometry.hpp"
+#include "dominance_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "evader_model/dominance_geometry.hpp"
-#include "evader_model/oval_region.hpp"
+#include "dominance_geometry.hpp"
+#include "oval_region.hpp"
 
 namespace sentinel {
 

@@ -1,4 +1,4 @@
-#include "evader_model/oval_region.hpp"
+#include "oval_region.hpp"
 
 #include <algorithm>
 #include <cassert>

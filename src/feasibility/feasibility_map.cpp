@@ -1,4 +1,5 @@
 // Capture-feasibility maps: one independent game per cell, run in parallel.
+#include "sentinel/result_json.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/number_text.hpp"
 
@@ -17,7 +18,7 @@
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 namespace sentinel {
 

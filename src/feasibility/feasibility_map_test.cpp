@@ -9,7 +9,7 @@
 #include "sentinel/error.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/format.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 namespace sentinel {
 namespace {

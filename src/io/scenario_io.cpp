@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "io/yaml_fields.hpp"
+#include "sentinel/yaml_fields.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"

@@ -4,7 +4,7 @@
 // x_k+1 − x_k − h/6·(f_k + 4 f_m + f_k+1) = 0 (Betts, Practical Methods for Optimal Control,
 // §4.6). The pursuer's defects are differentiated by hand; each evader's, which run through
 // the evader model, by forward-mode automatic differentiation over the interval's 12 inputs.
-#include "optimal_control/collocation.hpp"
+#include "collocation.hpp"
 
 #include <algorithm>
 #include <cassert>

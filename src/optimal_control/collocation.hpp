@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-#include "optimal_control/smooth_model.hpp"
+#include "smooth_model.hpp"
 #include "sentinel/geometry.hpp"
 
 namespace sentinel::optimal_control {

@@ -12,7 +12,7 @@
 #include <limits>
 #include <numeric>
 
-#include "optimal_control/collocation.hpp"
+#include "collocation.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"

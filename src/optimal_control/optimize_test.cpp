@@ -8,8 +8,8 @@
 #include <numbers>
 #include <random>
 
-#include "optimal_control/collocation.hpp"
-#include "optimal_control/smooth_model.hpp"
+#include "collocation.hpp"
+#include "smooth_model.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/io.hpp"
@@ -316,7 +316,7 @@ TEST(Optimize, EveryMethodsSolutionReplaysToItsReport) {
 // An evader that escapes in the plan is left out of the NLP, which polishes the others'
 // captures; every path is still replayed with it in the game, and named in its indices.
 TEST(Optimize, AnEvaderThatEscapesInThePlanIsLeftOutOfTheNlpButNotOfTheReplay) {
-  Scenario sc = default_scenario();  // benchmarks/scenarios/e02_k1.0_r0.2_thesis
+  Scenario sc = default_scenario();  // bench/scenarios/e02_k1.0_r0.2_thesis
   sc.pursuer.position = {4.0, 2.5};
   sc.pursuer.speed = 1.0;
   sc.pursuer.capture_radius = 0.2;

@@ -1,5 +1,5 @@
 // x* of the smoothed model for r > 0: the point of the Cartesian oval nearest the safe house.
-#include "optimal_control/smooth_model.hpp"
+#include "smooth_model.hpp"
 
 #include <limits>
 #include <numbers>

@@ -11,10 +11,11 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/simulation.hpp"
 
 namespace sentinel {

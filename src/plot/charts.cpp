@@ -6,9 +6,9 @@
 #include <tuple>
 #include <utility>
 
-#include "plot/figures.hpp"
-#include "plot/painter.hpp"
-#include "plot/result_view.hpp"
+#include "figures.hpp"
+#include "painter.hpp"
+#include "result_view.hpp"
 #include "sentinel/error.hpp"
 
 namespace sentinel::plot {

@@ -1,4 +1,4 @@
-#include "plot/contour.hpp"
+#include "contour.hpp"
 
 #include <array>
 #include <cassert>

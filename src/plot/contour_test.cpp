@@ -11,8 +11,8 @@
 #include <iterator>
 #include <map>
 
-#include "plot/contour.hpp"
-#include "plot/plot_test_support.hpp"
+#include "contour.hpp"
+#include "plot_test_support.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/plot.hpp"

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <optional>
 
-#include "plot/contour.hpp"
-#include "plot/figures.hpp"
-#include "plot/painter.hpp"
-#include "plot/result_view.hpp"
+#include "contour.hpp"
+#include "figures.hpp"
+#include "painter.hpp"
+#include "result_view.hpp"
 #include "sentinel/error.hpp"
 
 namespace sentinel::plot {

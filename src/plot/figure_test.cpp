@@ -12,8 +12,8 @@
 #include <tuple>
 #include <utility>
 
-#include "plot/figures.hpp"
-#include "plot/plot_test_support.hpp"
+#include "figures.hpp"
+#include "plot_test_support.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
 

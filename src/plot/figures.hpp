@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "plot/painter.hpp"
+#include "painter.hpp"
 #include "sentinel/plot.hpp"
 
 namespace sentinel::plot {

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "plot/figures.hpp"
-#include "plot/painter.hpp"
-#include "plot/plot_test_support.hpp"
+#include "figures.hpp"
+#include "painter.hpp"
+#include "plot_test_support.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
 

@@ -7,9 +7,9 @@
 #include <optional>
 #include <set>
 
-#include "plot/figures.hpp"
-#include "plot/painter.hpp"
-#include "plot/result_view.hpp"
+#include "figures.hpp"
+#include "painter.hpp"
+#include "result_view.hpp"
 #include "sentinel/error.hpp"
 
 namespace sentinel::plot {

@@ -1,4 +1,4 @@
-#include "plot/painter.hpp"
+#include "painter.hpp"
 
 #include <algorithm>
 #include <array>

@@ -18,8 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "sentinel/result_json.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/scenario.hpp"
 
 namespace sentinel::plot_test {

@@ -13,8 +13,8 @@
 #include <filesystem>
 #include <system_error>
 
-#include "plot/figures.hpp"
-#include "plot/painter.hpp"
+#include "figures.hpp"
+#include "painter.hpp"
 #include "sentinel/error.hpp"
 
 namespace sentinel {

@@ -1,4 +1,4 @@
-#include "plot/result_view.hpp"
+#include "result_view.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,9 +1,9 @@
 // viewer_html: the replay page with the result embedded in it.
 #include <string>
 
-#include "plot/figures.hpp"
-#include "plot/result_view.hpp"
-#include "plot/viewer_page.hpp"
+#include "figures.hpp"
+#include "result_view.hpp"
+#include "viewer_page.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
 

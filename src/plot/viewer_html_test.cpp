@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "plot/plot_test_support.hpp"
+#include "plot_test_support.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
 

@@ -18,14 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "sentinel/result_json.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
-#include "simulation/simulation_test_support.hpp"
+#include "simulation_test_support.hpp"
 
 namespace sentinel {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "sentinel/evader_policy.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 
 namespace sentinel {
 namespace {

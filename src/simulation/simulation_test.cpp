@@ -13,10 +13,10 @@
 
 #include "sentinel/evader_model.hpp"
 #include "sentinel/format.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
-#include "simulation/simulation_test_support.hpp"
+#include "simulation_test_support.hpp"
 
 namespace sentinel {
 namespace {

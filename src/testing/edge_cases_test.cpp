@@ -25,12 +25,12 @@
 #include "sentinel/evader_model.hpp"
 #include "sentinel/finite.hpp"
 #include "sentinel/planner.hpp"
-#include "sentinel/report.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
 #include "sentinel/value.hpp"
 #include "simulation/simulation_test_support.hpp"
-#include "testing/failure_messages.hpp"
+#include "failure_messages.hpp"
 
 namespace sentinel {
 namespace {

@@ -8,5 +8,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(Sentinel 0.1 REQUIRED)
 add_executable(sentinel_consumer main.cpp)
-target_link_libraries(sentinel_consumer PRIVATE Sentinel::sentinel_core Sentinel::sentinel_plot
-  Sentinel::sentinel_optimal_control Sentinel::sentinel_closed_loop)
+# Every installed library, each by its own target: a target the package does not export, or one
+# whose dependencies it does not find, fails this build.
+target_link_libraries(sentinel_consumer PRIVATE Sentinel::sentinel_game
+  Sentinel::sentinel_evader_model Sentinel::sentinel_simulation Sentinel::sentinel_value
+  Sentinel::sentinel_flight Sentinel::sentinel_io Sentinel::sentinel_planner
+  Sentinel::sentinel_optimal_control Sentinel::sentinel_closed_loop Sentinel::sentinel_feasibility
+  Sentinel::sentinel_distributed Sentinel::sentinel_plot)

@@ -6,7 +6,7 @@ if(NOT SENTINEL_CHROMIUM)
 endif()
 
 add_executable(sentinel_viewer_tests viewer_test.cpp plot_cli_test.cpp)
-target_link_libraries(sentinel_viewer_tests PRIVATE sentinel_core sentinel_plot
+target_link_libraries(sentinel_viewer_tests PRIVATE sentinel_plot
   GTest::gtest GTest::gtest_main)
 target_include_directories(sentinel_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(sentinel_viewer_tests PRIVATE

@@ -1,0 +1,176 @@
+// The closed loop (docs/closed-loop.md): a plan flown by simulated robots that see each other
+// only through motion capture. Each evader's guidance runs the Isaacs model on the measured
+// poses; the pursuer's waypoint planner follows the plan's waypoints, then hands over to the
+// one-on-one Isaacs guidance for each capture (thesis Fig. 6.2); the polar law drives every
+// robot to its current goal; a Kalman filter estimates every robot's velocity.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sentinel/estimation.hpp"
+#include "sentinel/evader_policy.hpp"
+#include "sentinel/motion_capture.hpp"
+#include "sentinel/polar_controller.hpp"
+#include "sentinel/flight.hpp"
+#include "sentinel/robot.hpp"
+
+namespace sentinel {
+
+/// Replanning while the pursuer moves (thesis §7.2, docs/closed-loop.md "Replanning"): every
+/// 1/rate seconds of game time the tree planner starts afresh from the state estimated for
+/// `budget` seconds ahead (the game's continuation from then), warm-started with the waypoints
+/// of the plan being flown that are still ahead, and its plan replaces that one then.
+struct ReplanSettings {
+  /// Replans per second of game time; 0 flies the plan open loop, as the thesis did. <= the
+  /// control rate.
+  double rate = 0.0;
+  /// Seconds each replan may take: its planner's wall-clock limit, and the latency with which
+  /// its plan takes over (the plan made from what was seen at t is flown from t + budget, as
+  /// on a vehicle whose planner runs for its budget). > 0 and <= 1/rate.
+  double budget = 0.5;
+  /// Node limit of each replan's tree (the tree planner's max_nodes); >= 2. With a budget that
+  /// the planner does not use up, the loop is reproducible from its seed.
+  std::size_t nodes = 150;
+
+  void validate(const std::string& prefix, double control_rate) const;
+};
+
+/// How the loop is flown. The robots' forward speeds are the scenario's vP and vE (the polar
+/// law's constant kcρ); everything else is here. validate() names `closed_loop.<field>`.
+struct ClosedLoopSettings {
+  /// Control periods per second: guidance and control run, and the robots are integrated
+  /// (exactly, as arcs), once per period. > 0, at most 10000.
+  double control_rate = 50.0;
+  MotionCaptureSettings motion_capture;
+  KalmanSettings kalman;
+  RobotLimits pursuer_robot;  ///< a Create by default
+  RobotLimits evader_robot;   ///< a Create by default
+  /// The polar law's gains (its speed comes from the scenario): kα, kβ and the arrival radius
+  /// (PolarGains), the same for every robot.
+  double k_alpha = 3.0;
+  double k_beta = -0.5;
+  double arrival_radius = 0.05;
+  ReplanSettings replan;
+  /// Evaders not listed follow the Isaacs model; each evader at most once.
+  std::vector<EvaderPolicyAssignment> evader_policies;
+  /// Every random choice (the motion capture's noise, noisy evaders, replans' trees) flows
+  /// from it.
+  std::uint64_t seed = 1;
+
+  /// Checks every field against `scenario` (the polar law's stability range uses its speeds).
+  void validate(const Scenario& scenario) const;
+  PolarGains gains(double speed) const;
+};
+
+/// The scenario file's optional "closed_loop" section (docs/closed-loop.md "Settings"): every
+/// field of ClosedLoopSettings but the seed, by the same names; defaults where left out (and
+/// when the section is). Throws InputError naming `closed_loop.<field>` for an unknown key or
+/// a value that is not a number; the rules themselves are ClosedLoopSettings::validate's.
+ClosedLoopSettings read_closed_loop_settings(const std::string& text, const std::string& source);
+/// The section when the text has one (even one that only restates defaults), else nothing.
+std::optional<ClosedLoopSettings> read_closed_loop_section(const std::string& text,
+                                                           const std::string& source);
+
+/// The loop at one control instant: the true state, and what the estimators made of it.
+struct ClosedLoopSample {
+  double time = 0.0;
+  Pose pursuer;                 ///< true
+  std::vector<Pose> evaders;    ///< true (a captured or escaped evader stays where it ended)
+  double pursuer_speed = 0.0;   ///< true forward speed
+  Vec2 pursuer_estimate{0, 0};  ///< the Kalman filter's position
+  double pursuer_speed_estimate = 0.0;
+  std::vector<Vec2> evader_estimates;
+  std::vector<double> evader_speed_estimates;
+  bool stationary_turn = false;  ///< the pursuer is turning on the spot (eq. 6.9)
+};
+
+/// One replan of the loop.
+struct ReplanRecord {
+  double time = 0.0;     ///< game time it started (from the estimates then)
+  double applied = 0.0;  ///< game time its plan took over (time + budget), and planned from
+  std::size_t nodes = 0;
+  double seconds = 0.0;     ///< wall-clock time it took
+  bool cut_short = false;   ///< the budget stopped it before its node limit
+  bool taken_over = false;  ///< its plan replaced the one being flown (false: the game ended first)
+  Outcome value;            ///< its plan's value from that state, under the model (these evaders)
+  std::vector<int> evaders;     ///< the evaders it planned for (free then)
+  std::vector<Vec2> waypoints;  ///< its plan's path
+  std::vector<int> order;       ///< then the one-by-one policy, in this order
+};
+
+/// What the loop achieved, beside what the plan promised.
+struct ClosedLoopResult {
+  GameReport planned;  ///< the plan replayed by the simulator (the model's own outcome)
+  Outcome achieved;
+  std::vector<CaptureEvent> captures;  ///< by time
+  std::vector<int> escapes;            ///< reached the safe house, or free at the time limit
+  std::vector<double> escape_times;    ///< of each escape: the period it got home in, or the end
+  std::vector<ClosedLoopSample> series;
+  int stationary_turns = 0;  ///< how often the pursuer started a turn on the spot
+  std::vector<ReplanRecord> replans;
+  /// Replans not made because the estimated state was no scenario (e.g. the pursuer's
+  /// estimate where no game can start): the plan in hand was flown on.
+  int replans_skipped = 0;
+  double seconds = 0.0;  ///< game time flown
+};
+
+/// `sentinel run`'s built-in scenario: thesis §6.3's first robot case (Fig. 6.4): the 5 m
+/// arena, safe house radius 1.25 m, pursuer 0.15 m/s near the safe house, k = 1.5, r = 0.5 m
+/// (the smallest the 0.35 m Creates allow), two evaders on the left.
+Scenario default_robot_scenario();
+
+/// The tree nodes of the plan `sentinel run` (and the Python module's run()) grows when it is
+/// given none to fly: 200, as the thesis' robot runs.
+inline constexpr std::size_t kRunPlanNodes = 200;
+
+/// Flies `plan` (its legs' waypoints, then its report's order; timed legs are flown along
+/// their waypoints) on `scenario`. Throws InputError for bad settings.
+ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
+                                 const ClosedLoopSettings& settings);
+
+/// Monte Carlo over the loop's noise (`sentinel run --trials`): the distribution of the achieved
+/// value. Outcomes are ranked as games are (docs/model.md §2: fewer escapes first, then the
+/// larger distance); a percentile is the nearest-rank one of that ranking, worst first.
+struct TrialsSummary {
+  std::vector<Outcome> outcomes;  ///< trial k flown with seed settings.seed + k
+  Outcome median, p5, p95;
+  double escape_rate = 0.0;           ///< fraction of trials in which some evader escaped
+  double mean_replans = 0.0;          ///< replans per trial
+  std::size_t replans_cut_short = 0;  ///< over all trials (then not reproducible by seed)
+};
+
+/// Flies `plan` `count` times (>= 1), trial k with seed settings.seed + k, on `threads` threads
+/// (0: every core). The result does not depend on the number of threads.
+TrialsSummary run_trials(const Scenario& scenario, const Solution& plan,
+                         const ClosedLoopSettings& settings, std::size_t count,
+                         std::size_t threads = 0);
+
+class FiniteCheck;
+/// Throw NumericalError (assert without NDEBUG) naming the first number of a loop's result that
+/// is NaN or infinite where it must be finite (docs/numerics.md); run_closed_loop and run_trials
+/// check their results with them.
+void check_finite(const FiniteCheck& check, const ClosedLoopResult& result);
+void check_finite(const FiniteCheck& check, const TrialsSummary& summary);
+
+/// The nearest-rank percentile `p` (0 < p <= 100) of `outcomes`, ranked worst first.
+Outcome outcome_percentile(std::vector<Outcome> outcomes, double p);
+
+/// A run as JSON, kind "run" (docs/json.md "Closed-loop runs"): the plan's method, legs and
+/// waypoints; its model replay under "planned"; the flown game at the top level in the fields
+/// every result has ("value", "captures", "escape_events", "trajectory": the true positions);
+/// "comparison" (each evader's planned and achieved capture); "series" (true and estimated
+/// states at every control instant); "replans"; the settings under "closed_loop"; and with
+/// `trials`, the Monte-Carlo summary under "trials".
+nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
+                           const ClosedLoopSettings& settings, const ClosedLoopResult& result,
+                           const TrialsSummary* trials = nullptr);
+nlohmann::json trials_to_json(const TrialsSummary& trials);
+/// Every field of `settings` by the names of the scenario file's closed_loop section, and its
+/// seed (what a run's JSON holds under "closed_loop").
+nlohmann::json closed_loop_settings_to_json(const ClosedLoopSettings& settings);
+
+}  // namespace sentinel

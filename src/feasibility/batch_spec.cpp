@@ -1,0 +1,236 @@
+// Batch specs: the cases of a sweep, read from YAML or JSON.
+#include <filesystem>
+#include <random>
+
+#include "sentinel/result_json.hpp"
+#include "sentinel/yaml_fields.hpp"
+#include "sentinel/batch.hpp"
+#include "sentinel/format.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/planner.hpp"
+#include "sentinel/flight.hpp"
+
+namespace sentinel {
+using namespace yaml_fields;
+
+namespace {
+
+constexpr std::size_t kMaxCases = 10'000'000;
+
+std::size_t read_count(const YAML::Node& node, const std::string& path, std::size_t low,
+                       std::size_t high) {
+  const double x = read_number(node, path);
+  if (!(x >= static_cast<double>(low) && x <= static_cast<double>(high)) || x != std::floor(x))
+    throw InputError(
+        path, describe(node),
+        "must be a whole number from " + std::to_string(low) + " to " + std::to_string(high));
+  return static_cast<std::size_t>(x);
+}
+
+nlohmann::json to_json(const YAML::Node& node) {
+  // For the header only: the spec as the user wrote it, every scalar kept as text or number.
+  if (node.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& e : node) j[e.first.Scalar()] = to_json(e.second);
+    return j;
+  }
+  if (node.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& e : node) j.push_back(to_json(e));
+    return j;
+  }
+  if (node.IsScalar()) {
+    const std::string& text = node.Scalar();
+    char* end = nullptr;
+    const double x = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size() && node.Tag() != "!")
+      return nlohmann::json(x);
+    return text;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
+                           const std::string& base_directory) {
+  const YAML::Node root = parse_yaml(text, source);
+  if (!root.IsMap())
+    throw InputError::plain(source, "must be a mapping (scenarios, vary, methods)");
+  check_keys(root, "", {"scenarios", "vary", "random", "methods"});
+  BatchSpec spec;
+  spec.source = to_json(root);
+
+  if (const YAML::Node list = root["scenarios"]; list.IsDefined()) {
+    if (!list.IsSequence() || list.size() == 0)
+      throw InputError("scenarios", describe(list), "must be a non-empty list of scenario files");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string field = "scenarios[" + std::to_string(i) + "]";
+      if (!list[i].IsScalar()) throw InputError(field, describe(list[i]), "must be a file name");
+      const std::string name = list[i].Scalar();
+      const std::filesystem::path path = std::filesystem::path(name).is_absolute()
+                                             ? std::filesystem::path(name)
+                                             : std::filesystem::path(base_directory) / name;
+      spec.scenarios.push_back({name, load_scenario(path.string())});
+    }
+  } else {
+    spec.scenarios.push_back({"built-in", default_scenario()});
+  }
+
+  if (const YAML::Node vary = root["vary"]; vary.IsDefined()) {
+    if (!vary.IsMap() || vary.size() == 0)
+      throw InputError("vary", describe(vary), "must map k and/or r to {from, to, steps}");
+    check_keys(vary, "vary", {"k", "r"});
+    for (const char* name : {"k", "r"}) {
+      const YAML::Node range = vary[name];
+      if (!range.IsDefined()) continue;
+      const std::string path = std::string("vary.") + name;
+      if (!range.IsMap()) throw InputError(path, describe(range), "must be {from, to, steps}");
+      check_keys(range, path, {"from", "to", "steps"});
+      ParameterRange p;
+      p.name =
+          name[0] == 'k' ? ParameterRange::Name::speed_ratio : ParameterRange::Name::capture_radius;
+      p.from = read_number(range["from"], path + ".from");
+      p.to = read_number(range["to"], path + ".to");
+      if (!std::isfinite(p.from) || !std::isfinite(p.to) || !(p.from < p.to))
+        throw InputError(path, format_number(p.from) + ":" + format_number(p.to),
+                         "must be a range with from < to, both finite");
+      if (name[0] == 'k' && p.from < 1.0)
+        throw InputError(path + ".from", format_number(p.from), "k must be at least 1");
+      if (name[0] == 'r' && p.from < 0.0)
+        throw InputError(path + ".from", format_number(p.from), "r must be at least 0");
+      spec.parameters.push_back(p);
+      spec.steps.push_back(
+          range["steps"].IsDefined() ? read_count(range["steps"], path + ".steps", 2, 100'000) : 0);
+    }
+  }
+  if (const YAML::Node random = root["random"]; random.IsDefined()) {
+    if (!random.IsMap()) throw InputError("random", describe(random), "must be {samples, seed}");
+    check_keys(random, "random", {"samples", "seed"});
+    if (spec.parameters.empty())
+      throw InputError("random", describe(random), "samples the ranges of vary: give vary too");
+    spec.samples = read_count(random["samples"], "random.samples", 1, kMaxCases);
+    spec.sample_seed =
+        random["seed"].IsDefined() ? read_count(random["seed"], "random.seed", 0, 1ull << 53) : 1;
+  }
+  // The points: the grid's product (first parameter slowest), or seeded uniform samples.
+  if (spec.parameters.empty()) {
+    spec.points.push_back({});
+  } else if (spec.samples > 0) {
+    std::mt19937_64 rng(spec.sample_seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (std::size_t j = 0; j < spec.samples; ++j) {
+      std::vector<double> point;
+      for (const ParameterRange& p : spec.parameters)
+        point.push_back(p.from + (p.to - p.from) * unit(rng));
+      spec.points.push_back(point);
+    }
+  } else {
+    std::size_t count = 1;
+    for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
+      if (spec.steps[j] == 0)
+        throw InputError(
+            std::string("vary.") + parameter_symbol(spec.parameters[j].name) + ".steps", "missing",
+            "is required for a grid (or give random: {samples})");
+      count *= spec.steps[j];
+    }
+    if (count > kMaxCases) throw InputError("vary", std::to_string(count), "is too many points");
+    for (std::size_t k = 0; k < count; ++k) {
+      std::vector<double> point;
+      std::size_t rest = k;
+      for (std::size_t j = spec.parameters.size(); j-- > 0;) {
+        const std::size_t i = rest % spec.steps[j];
+        rest /= spec.steps[j];
+        const ParameterRange& p = spec.parameters[j];
+        point.insert(point.begin(),
+                     p.from + (p.to - p.from) * static_cast<double>(i) / (spec.steps[j] - 1));
+      }
+      spec.points.push_back(point);
+    }
+  }
+
+  const YAML::Node methods = root["methods"];
+  if (!methods.IsDefined()) {
+    spec.methods.push_back({});
+  } else {
+    if (!methods.IsSequence() || methods.size() == 0)
+      throw InputError("methods", describe(methods), "must be a non-empty list of value or plan");
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      const std::string path = "methods[" + std::to_string(i) + "]";
+      const YAML::Node m = methods[i];
+      BatchMethod method;
+      if (m.IsScalar() && m.Scalar() == "value") {
+        method.method = MapMethod::value;
+      } else if (m.IsScalar() && m.Scalar() == "plan") {
+        method.method = MapMethod::plan;
+      } else if (m.IsMap() && m.size() == 1 && m["plan"].IsDefined()) {
+        method.method = MapMethod::plan;
+        const YAML::Node plan = m["plan"];
+        if (!plan.IsMap())
+          throw InputError(path + ".plan", describe(plan), "must be {nodes, seed}");
+        check_keys(plan, path + ".plan", {"nodes", "seed"});
+        if (plan["nodes"].IsDefined())
+          method.nodes = read_count(plan["nodes"], path + ".plan.nodes", 1, 10'000'000);
+        if (plan["seed"].IsDefined())
+          method.seed = read_count(plan["seed"], path + ".plan.seed", 0, 1ull << 53);
+      } else {
+        throw InputError(path, describe(m), "must be value, plan, or {plan: {nodes, seed}}");
+      }
+      spec.methods.push_back(method);
+    }
+  }
+  if (spec.case_count() > kMaxCases)
+    throw InputError::plain(source, "describes " + std::to_string(spec.case_count()) +
+                                        " cases; at most " + std::to_string(kMaxCases));
+  return spec;
+}
+
+nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index) {
+  const std::size_t m = spec.methods.size(), p = spec.points.size();
+  const std::size_t method_index = index % m, point_index = (index / m) % p,
+                    scenario_index = index / (m * p);
+  const BatchSpec::Source& source = spec.scenarios.at(scenario_index);
+  const BatchMethod& method = spec.methods[method_index];
+  Scenario sc = source.scenario;
+  nlohmann::json parameters = nlohmann::json::object();
+  for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
+    const double value = spec.points[point_index][j];
+    if (spec.parameters[j].name == ParameterRange::Name::speed_ratio)
+      sc.pursuer.speed = value * sc.evaders.speed;
+    else
+      sc.pursuer.capture_radius = value;
+    parameters[parameter_symbol(spec.parameters[j].name)] = value;
+  }
+  nlohmann::json line = {{"case", index},
+                         {"scenario", source.name},
+                         {"parameters", parameters},
+                         {"method", method.method == MapMethod::value ? "value" : "plan"}};
+  if (method.method == MapMethod::plan) {
+    line["nodes"] = method.nodes;
+    line["seed"] = method.seed;
+  }
+  try {
+    (void)validate(sc);
+  } catch (const InputError& e) {
+    // A setting outside the model (an evader already within the capture radius): recorded,
+    // not fatal, so that one case does not stop a sweep.
+    line["value"] = nullptr;
+    line["invalid"] = e.what();
+    return line;
+  }
+  GameReport report;
+  if (method.method == MapMethod::value) {
+    report = play(sc, {});
+  } else {
+    PlannerSettings settings;
+    settings.max_nodes = method.nodes;
+    settings.seed = method.seed;
+    settings.threads = 1;  // the cases are the parallel work; the plan does not depend on it
+    report = plan(sc, settings).report;
+  }
+  line["value"] = outcome_to_json(report.value);
+  line["order"] = report.order;
+  return line;
+}
+
+}  // namespace sentinel

@@ -1,0 +1,149 @@
+// A path in legs (waypoints, then a one-on-one chase): the chase is the one-by-one policy's
+// own pursuit, so a leg that chases evader i equals the policy taking i first; one leg without a
+// chase is play() itself.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sentinel/error.hpp"
+#include "sentinel/flight.hpp"
+
+namespace sentinel {
+namespace {
+
+TEST(PlayLegs, OneLegWithoutAChaseIsPlayBitForBit) {
+  const Scenario sc = default_scenario();
+  const std::vector<Vec2> waypoints{{3.0, 3.0}, {2.0, 2.0}};
+  const GameReport a = play(sc, waypoints, {1, 0});
+  const GameReport b = play_legs(sc, {{waypoints, -1}}, {1, 0});
+  EXPECT_EQ(a.value, b.value);
+  EXPECT_EQ(a.trajectory.t, b.trajectory.t);
+  ASSERT_EQ(a.captures.size(), b.captures.size());
+  for (std::size_t k = 0; k < a.captures.size(); ++k) {
+    EXPECT_EQ(a.captures[k].time, b.captures[k].time);
+    EXPECT_EQ(a.captures[k].point, b.captures[k].point);
+  }
+}
+
+TEST(PlayLegs, AChaseIsThePolicysPursuitOfThatEvader) {
+  for (double r : {0.0, 0.2}) {
+    Scenario sc = default_scenario();
+    sc.pursuer.capture_radius = r;
+    const std::vector<Vec2> waypoints{{3.0, 2.0}};
+    for (int first : {0, 1}) {
+      const std::vector<int> order{first, 1 - first};
+      // Chase `first` after the waypoint, then the policy: the same game as the policy taking
+      // `first` first, to the integrator's tolerance (the runs are split differently).
+      const GameReport legs = play_legs(sc, {{waypoints, first}}, order);
+      const GameReport policy = play(sc, waypoints, order);
+      ASSERT_EQ(legs.captures.size(), 2u);
+      EXPECT_EQ(legs.captures[0].evader, first);
+      EXPECT_EQ(legs.value.escapes, policy.value.escapes);
+      EXPECT_NEAR(legs.value.distance, policy.value.distance, 1e-7) << "r " << r;
+      EXPECT_NEAR(legs.captures[0].time, policy.captures[0].time, 1e-7);
+    }
+  }
+}
+
+TEST(PlayLegs, ChasesOnAfterACaptureAndFliesTheNextLeg) {
+  // r = 0: capture evader 1 by a chase, fly to a point, then chase evader 0.
+  const Scenario sc = default_scenario();
+  const GameReport report = play_legs(sc, {{{{3.0, 2.0}}, 1}, {{{2.5, 3.5}}, 0}}, {1, 0});
+  ASSERT_EQ(report.captures.size(), 2u);
+  EXPECT_EQ(report.captures[0].evader, 1);
+  EXPECT_EQ(report.captures[1].evader, 0);
+  EXPECT_FALSE(report.captures[0].knife_edge);
+  EXPECT_FALSE(report.captures[1].knife_edge);
+  // The pursuer passed the second leg's waypoint between the captures.
+  bool passed = false;
+  for (std::size_t k = 0; k < report.trajectory.t.size(); ++k)
+    if (report.trajectory.t[k] > report.captures[0].time &&
+        report.trajectory.t[k] < report.captures[1].time &&
+        (report.trajectory.pursuer[k] - Vec2(2.5, 3.5)).norm() < 1e-9)
+      passed = true;
+  EXPECT_TRUE(passed);
+}
+
+TEST(PlayLegs, AChaseOfNoEvaderIsRefusedByName) {
+  const Scenario sc = default_scenario();
+  try {
+    (void)play_legs(sc, {{{}, 5}}, {});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "legs[0].chase");
+  }
+}
+
+// A timed leg (PursuerLeg::times): the pursuer is at each waypoint at its time. At full speed
+// that is the untimed leg's flight; slower, the same path later; faster than vP, refused.
+TEST(PlayLegs, ATimedLegAtFullSpeedFliesLikeItsWaypoints) {
+  const Scenario sc = default_scenario();
+  const std::vector<Vec2> waypoints{{3.0, 3.0}, {2.0, 2.0}};
+  const double vp = sc.pursuer.speed;
+  const double t1 = (waypoints[0] - sc.pursuer.position).norm() / vp,
+               t2 = t1 + (waypoints[1] - waypoints[0]).norm() / vp;
+  const GameReport untimed = play_legs(sc, {{waypoints, 1}}, {1, 0});
+  const GameReport timed = play_legs(sc, {{waypoints, 1, {t1, t2}}}, {1, 0});
+  ASSERT_EQ(timed.captures.size(), untimed.captures.size());
+  ASSERT_FALSE(timed.captures.empty());
+  EXPECT_EQ(timed.value.escapes, untimed.value.escapes);
+  EXPECT_NEAR(timed.value.distance, untimed.value.distance, 1e-9);
+  ASSERT_EQ(timed.trajectory.t.size(), untimed.trajectory.t.size());
+  for (std::size_t k = 0; k < timed.trajectory.t.size(); ++k)
+    EXPECT_LT((timed.trajectory.pursuer[k] - untimed.trajectory.pursuer[k]).norm(), 1e-7);
+  for (std::size_t k = 0; k < timed.captures.size(); ++k)
+    EXPECT_NEAR(timed.captures[k].time, untimed.captures[k].time, 1e-9);
+}
+
+TEST(PlayLegs, ATimedLegIsFlownOnItsSchedule) {
+  const Scenario sc = default_scenario();
+  const Vec2 w{3.0, 3.0};
+  const double at = 2.0 * (w - sc.pursuer.position).norm() / sc.pursuer.speed;  // half speed
+  const GameReport report = play_legs(sc, {{{w}, -1, {at}}, {{{2.5, 2.0}}, -1, {at}}}, {1, 0});
+  // At `at` the pursuer is at w, on the way at the fraction t / at of it before (straight and
+  // even in between).
+  const auto position_at = [&](double t) {
+    const auto& tr = report.trajectory;
+    const auto it = std::lower_bound(tr.t.begin(), tr.t.end(), t - 1e-12);
+    EXPECT_NE(it, tr.t.end());
+    const std::size_t k = static_cast<std::size_t>(it - tr.t.begin());
+    EXPECT_NEAR(tr.t[k], t, 1e-9);
+    return tr.pursuer[k];
+  };
+  EXPECT_LT((position_at(at) - w).norm(), 1e-9);
+  // The second leg's clock starts where the first one ends.
+  EXPECT_LT((position_at(2.0 * at) - Vec2(2.5, 2.0)).norm(), 1e-9);
+  const auto& tr = report.trajectory;
+  int between = 0;
+  for (std::size_t k = 0; k < tr.t.size() && tr.t[k] < at; ++k, ++between) {
+    const Vec2 expected = sc.pursuer.position + (tr.t[k] / at) * (w - sc.pursuer.position);
+    EXPECT_LT((tr.pursuer[k] - expected).norm(), 1e-9) << "t = " << tr.t[k];
+  }
+  EXPECT_GT(between, 3);
+}
+
+TEST(PlayLegs, BadTimesAreRefusedByName) {
+  const Scenario sc = default_scenario();
+  const auto field_of = [&](const std::vector<PursuerLeg>& legs) {
+    try {
+      (void)play_legs(sc, legs, {});
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  const std::vector<Vec2> two{{3.0, 3.0}, {2.0, 2.0}};
+  EXPECT_EQ(field_of({{two, -1, {5.0}}}), "legs[0].t");
+  EXPECT_EQ(field_of({{two, -1, {5.0, 5.0}}}), "legs[0].t[1]");
+  EXPECT_EQ(field_of({{two, -1, {-1.0, 5.0}}}), "legs[0].t[0]");
+  EXPECT_EQ(field_of({{two, -1, {5.0, std::nan("")}}}), "legs[0].t[1]");
+  // A hair faster than vP on the first segment; a later leg is timed from where it starts.
+  const double first = (two[0] - sc.pursuer.position).norm() / sc.pursuer.speed;
+  EXPECT_EQ(field_of({{two, -1, {first * 0.999, 100.0}}}), "legs[0].waypoints[0]");
+  EXPECT_EQ(field_of({{{}, -1, {}}, {two, -1, {first, first + 0.1}}}), "legs[1].waypoints[1]");
+  EXPECT_EQ(field_of({{two, -1, {first, 100.0}}}), "no error");
+}
+
+}  // namespace
+}  // namespace sentinel

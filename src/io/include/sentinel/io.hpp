@@ -1,0 +1,37 @@
+// Reading scenarios (YAML or JSON, one schema) and writing results as JSON.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sentinel/scenario.hpp"
+
+namespace sentinel {
+
+/// The largest scenario file Sentinel reads (16 MiB: a scenario of 64 evaders with comments and
+/// its closed-loop settings is a few kilobytes), and the largest result or waypoint file
+/// (512 MiB: a plan JSON with a tree of about two million nodes). Larger inputs are refused
+/// before they are read (docs/hardening.md).
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{16} << 20;
+inline constexpr std::size_t kMaxResultBytes = std::size_t{512} << 20;
+
+/// The whole text of the file `path` ("-": standard input) that `field` names, of at most
+/// `max_bytes`; InputError with the reason (no such file, permission denied, a directory, too
+/// large) when it cannot be read.
+std::string read_text_file(const std::string& path, const std::string& field,
+                           std::size_t max_bytes);
+
+/// Parses a scenario from YAML or JSON text (JSON is YAML, so one parser serves both) and
+/// validates it. `source` names the input in messages. Unknown keys are errors.
+/// Throws InputError naming the field, its value and the rule.
+Scenario parse_scenario(const std::string& text, const std::string& source = "scenario");
+
+/// Reads and parses a scenario file; a missing or unreadable file is an InputError too.
+Scenario load_scenario(const std::string& path);
+
+/// The scenario in the input schema (so that a result can be replayed from its own JSON).
+nlohmann::json scenario_to_json(const Scenario& scenario);
+
+}  // namespace sentinel
+

@@ -1,0 +1,68 @@
+// Optimisation results as JSON (docs/json.md "optimization").
+#include "sentinel/optimal_control.hpp"
+#include "sentinel/result_json.hpp"
+
+namespace sentinel {
+namespace {
+nlohmann::json point(const Vec2& x) {
+  return nlohmann::json::array({x.x(), x.y()});
+}
+nlohmann::json points_json(const std::vector<Vec2>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Vec2& w : points) out.push_back(point(w));
+  return out;
+}
+}  // namespace
+
+nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResult& result) {
+  nlohmann::json j = solution_to_json(scenario, result.solution(), "optimization");
+  const OptimizeSettings& s = result.settings;
+  nlohmann::json solves = nlohmann::json::array();
+  for (const CollocationSolve& c : result.solves)
+    solves.push_back({{"order", c.order},
+                      {"guess", initial_guess_name(c.guess)},
+                      {"status", c.status},
+                      {"iterations", c.iterations},
+                      {"seconds", c.seconds},
+                      {"objective", c.objective},
+                      {"collocation_error", c.collocation_error},
+                      {"mesh", c.mesh},
+                      {"replayed", c.replayed ? outcome_to_json(*c.replayed) : nullptr},
+                      {"waypoints", points_json(all_waypoints(c.legs))},
+                      {"legs", legs_to_json(c.legs)}});
+  nlohmann::json collocation = nullptr;
+  if (!result.collocation.t.empty()) {
+    nlohmann::json evaders = nlohmann::json::array();
+    for (const auto& path : result.collocation.evaders) evaders.push_back(points_json(path));
+    collocation = {{"t", result.collocation.t},
+                   {"pursuer", points_json(result.collocation.pursuer)},
+                   {"evaders", evaders}};
+  }
+  j["optimization"] = {
+      {"settings",
+       {{"init", initial_guess_name(s.init)},
+        {"sharpness", s.sharpness},
+        {"intervals", s.intervals},
+        {"mesh_tolerance", s.mesh_tolerance},
+        {"max_refinements", s.max_refinements},
+        {"max_iterations", s.max_iterations},
+        {"tolerance", s.tolerance},
+        {"all_orders_up_to", s.all_orders_up_to},
+        {"regularization", s.regularization},
+        {"planner_nodes", s.init == InitialGuess::plan ? nlohmann::json(s.planner.max_nodes)
+                                                       : nlohmann::json(nullptr)},
+        {"planner_seed",
+         s.init == InitialGuess::plan ? nlohmann::json(s.planner.seed) : nlohmann::json(nullptr)}}},
+      {"plan", result.plan_value ? nlohmann::json{{"value", outcome_to_json(*result.plan_value)},
+                                                  {"seconds", result.plan_seconds},
+                                                  {"waypoints", points_json(result.plan_waypoints)}}
+                                 : nlohmann::json(nullptr)},
+      {"kept_plan", result.kept_plan},
+      {"best_solve", result.best_solve >= 0 ? nlohmann::json(result.best_solve) : nullptr},
+      {"solves", solves},
+      {"collocation", collocation},
+      {"seconds", result.seconds}};
+  return j;
+}
+
+}  // namespace sentinel

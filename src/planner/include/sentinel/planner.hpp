@@ -1,0 +1,344 @@
+// The tree planner (docs/planner.md; thesis algorithms 4–8): an anytime RRT*-style tree whose nodes
+// are game states and whose edges are straight pursuer moves or one-on-one captures.
+//
+//   G. Lau, "Path Planning Algorithms for Autonomous Border Patrol Vehicles", M.A.Sc. thesis,
+//   University of Toronto, 2012, chapter 4 (SP2E: algorithms 4–5; SP3E: algorithms 6–8).
+//   S. Karaman, E. Frazzoli, "Sampling-based algorithms for optimal motion planning",
+//   IJRR 30(7), 2011 (RRT*).
+//
+// One implementation serves any number of evaders: with two it is the thesis' SP2E; with
+// three its SP3E (subtrees per capture set, SpawnNode, ChooseType); with more, every state
+// with three or more free evaders spawns, as docs/planner.md extends it.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "sentinel/nearest_neighbors.hpp"
+#include "sentinel/flight.hpp"
+#include "sentinel/value.hpp"
+
+namespace sentinel {
+
+class Workers;  // the planner's threads (TBB, private to the planner)
+
+/// How a nearby node is judged when rewiring it to a new parent is considered.
+enum class RewireRule {
+  /// Rewire when the best V anywhere in the node's subtree improves, its descendants
+  /// re-steered with it (thesis §4.4.2, algorithm 8). The tree's best value never decreases.
+  subtree,
+  /// Rewire when the node's own V improves (thesis §4.3.4, algorithm 5, and appendix B);
+  /// descendants are re-steered but may get worse.
+  node,
+};
+
+/// Every setting of the planner, defaulted and documented here; `validate()` names the field,
+/// its value and the rule of a bad one. A value of 0 for `min_spacing` or `gamma` selects the
+/// automatic default described at the field.
+struct PlannerSettings {
+  /// Stop once the tree holds this many nodes (0: no node limit; then time_budget must be set).
+  std::size_t max_nodes = 1000;
+  /// Stop after this many seconds of planning (0: no time limit). With max_nodes too, the
+  /// first limit reached stops the run.
+  double time_budget = 0.0;
+  /// Seeds the one random generator every random choice is drawn from.
+  std::uint64_t seed = 1;
+  /// Minimum distance between a new sample and every node, metres (thesis §4.3.1: 0.25 m).
+  /// 0 = automatic: min(0.05·max(W, H), 0.5·sqrt(W·H / n)) for a tree of n nodes, so that
+  /// the spacing shrinks as the tree grows (a fixed 0.25 m jams a 5 m arena near 250 nodes).
+  double min_spacing = 0.0;
+  /// γ of the near radius γ·sqrt(log n / n), metres. 0 = automatic: sqrt(2·W·H), the
+  /// thesis' 5·sqrt(log(n/2)/(n/2)) for its 5 m arena and RRT*'s bound γ > 2·sqrt(1.5·W·H/π).
+  double gamma = 0.0;
+  /// ε of ChooseType (thesis eq. 4.4): evader i is spawned with probability proportional to
+  /// (nodes in that capture set's subtree + ε); larger ε, less bias to big subtrees.
+  double choose_type_epsilon = 1.0;
+  RewireRule rewire_rule = RewireRule::subtree;
+  /// Connect steers at most this many candidate parents, in order of their arrival at the
+  /// sample (0: all of them, as the thesis does). At equal planning time 8 gave better plans
+  /// than all of them on the thesis-arena suite (docs/benchmarks.md); at equal node counts
+  /// slightly worse ones.
+  std::size_t connect_candidates = 8;
+  /// Rewire tries a near node only when the new parent reaches its position at most this
+  /// many seconds later than its current parent does (+∞: always, as the thesis does; later
+  /// arrivals improved a node in 0.5% of attempts, earlier ones in 22%).
+  double rewire_lateness = 0.0;
+  /// Upper bound of a state's value, used to skip V for candidate parents and rewires that
+  /// cannot win: the one-on-one (SPSE) value of every free evader bounds its capture
+  /// distance whatever the pursuer does. `bound_slack` metres absorb integration error.
+  double bound_slack = 1e-6;
+  /// Local error per integration step of the planner's own simulations, as a fraction of the
+  /// arena's larger side. Looser than the 1e-9 of reported games (docs/planner.md): the plan
+  /// is always replayed at the reporting accuracy, and this only has to keep the tree's
+  /// ranking and knife-edge test sound (the tree's knife-edge depth is 2e-5 of the side,
+  /// twice the reported one, so a capture it counts on is robust in the replay too).
+  double integration_tolerance = 1e-7;
+  /// Threads the planner may use (0: every core). Work is split in fixed batches, so the
+  /// result is the same for any number.
+  std::size_t threads = 0;
+
+  /// Throws InputError for a setting out of range.
+  void validate() const;
+  /// The run's limits as `--nodes`/`--time-budget` (and the Python module's nodes=/
+  /// time_budget=) give them, each maybe left out: a time budget alone means "plan for that
+  /// long", with no node limit; neither keeps the defaults.
+  void set_limits(std::optional<std::size_t> nodes, std::optional<double> budget);
+};
+
+/// Best value so far, reported as the tree grows.
+struct PlannerProgress {
+  std::size_t nodes = 0;
+  double seconds = 0.0;
+  Outcome best;
+  /// False for the periodic heartbeat (every 0.1 s, for progress bars) that repeats the best.
+  bool improved = true;
+};
+using ProgressCallback = std::function<void(const PlannerProgress&)>;
+
+/// When to stop: node count, time, or either (OMPL's PlannerTerminationCondition idea).
+class StopCondition {
+ public:
+  static StopCondition nodes(std::size_t count);
+  static StopCondition seconds(double budget);
+  /// Stops once `flag` is set (by another thread, or a progress callback): a loop that plans
+  /// on a thread of its own cancels a replan whose state is out of date (the simulated loop
+  /// plans in step and never needs to). The flag must outlive the solve; the iteration under
+  /// way when it is set is finished first.
+  static StopCondition cancelled(const std::atomic<bool>& flag);
+  /// Stops as soon as either condition holds.
+  friend StopCondition operator||(const StopCondition& a, const StopCondition& b);
+  /// The settings' limits (max_nodes, time_budget), composed with ||.
+  static StopCondition from(const PlannerSettings& settings);
+
+  bool reached(std::size_t nodes, double seconds) const;
+  /// Whether the cancel flag (if any) is set.
+  bool is_cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  /// The time limit in seconds (0: none).
+  double seconds_limit() const { return max_seconds_; }
+  /// Which limit was reached first, for the summary.
+  std::string describe(std::size_t nodes, double seconds) const;
+
+ private:
+  std::size_t max_nodes_ = 0;                  // 0: none
+  double max_seconds_ = 0.0;                   // 0: none
+  const std::atomic<bool>* cancel_ = nullptr;  // none
+};
+
+/// How a run ended (Ceres' Solver::Summary idea).
+struct PlannerSummary {
+  enum class Termination { node_limit, time_budget, cancelled, game_over_at_start };
+  Termination termination = Termination::node_limit;
+  std::string message;
+  std::size_t nodes = 0;
+  double seconds = 0.0;
+  Outcome best;
+  std::size_t value_evaluations = 0;  ///< V computed (the dominant cost)
+  std::size_t bound_skips = 0;        ///< V skipped thanks to the upper bound
+  std::size_t rewires = 0;
+  /// Whether the time budget's deadline cut an iteration short (a Connect with fewer
+  /// candidates, a partial rewire). The planner stops starting iterations a grace period
+  /// before the deadline, so that this is rare; when it is false, `--nodes nodes` with the
+  /// same seed grows the very same tree (docs/planner.md "Stopping").
+  bool cut_short = false;
+  /// One line: termination, nodes, time, best value.
+  std::string brief_report() const;
+};
+
+/// The anytime tree planner.
+class TreePlanner {
+ public:
+  enum class EdgeKind : std::uint8_t { root, move, chase };
+
+  /// A tree node: a game state reached from the parent by one edge.
+  struct Node {
+    GameState state;
+    int parent = -1;
+    int first_parent = -1;  ///< parent when inserted (for drawing the tree's growth)
+    std::vector<int> children;
+    EdgeKind kind = EdgeKind::root;
+    /// move: the sampled pursuer position; chase: the waypoint flown (chase_waypoint of the
+    /// parent state, recomputed whenever the parent changes).
+    Vec2 target{0.0, 0.0};
+    int chase_evader = -1;  ///< chase (SpawnNode): the evader captured on the edge
+    ValueResult value;      ///< V of `state` (its last known one while `value_known` is false)
+    /// Upper bound of V at this node and every node below it: each free evader's one-on-one
+    /// value, which no pursuer motion can raise (docs/model.md §3).
+    Outcome bound;
+    /// False once an ancestor was rewired: state, bound and value are those of the old path
+    /// until the node is next used, when it is re-steered (lazily, so that a rewire costs
+    /// only what it touches).
+    bool fresh = true;
+    bool value_known = true;  ///< value computed for the current state
+    std::size_t added = 0;    ///< tree size when inserted
+    /// Capture set (captured mask) and escaped mask: nodes rewire only within equal keys.
+    std::uint64_t captured = 0, escaped = 0;
+  };
+
+  /// One accepted rewire, kept so that tests can check what each one improved.
+  struct Rewire {
+    int node, old_parent, new_parent;
+    std::uint64_t node_captured, node_escaped, parent_captured, parent_escaped;
+    Outcome before;     ///< the reference the rule compared against (node or subtree best)
+    Outcome after;      ///< the improved value that justified it
+    int improved_node;  ///< the node whose new value beat the reference
+  };
+
+  TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
+              std::unique_ptr<NearestNeighbors> neighbors = make_kd_tree_neighbors());
+  ~TreePlanner();
+  TreePlanner(const TreePlanner&) = delete;
+  TreePlanner& operator=(const TreePlanner&) = delete;
+
+  /// Builds the root (and, with three or more free evaders and r > 0, its spawned children).
+  void setup();
+  /// Grows the tree until `stop` holds (setting it up first if needed; a time limit then
+  /// covers the setup too, and every evaluation of V inside it); reports every improvement of
+  /// the best value. May be called again to grow further: node counts and seconds are
+  /// cumulative.
+  PlannerSummary solve(const StopCondition& stop, const ProgressCallback& progress = {});
+  /// Warm start (thesis §7.2, replanning): after setup(), adds the straight flight through
+  /// `waypoints` from the root as a chain of tree nodes, so that the tree holds the previous
+  /// plan's path from the current state and its best value is at least that path's (re-steered
+  /// from here, then the one-by-one policy). Stops early at the node limit or when the game
+  /// ends on the way; returns the number of nodes added. Sets the tree up first if needed.
+  std::size_t warm_start(const std::vector<Vec2>& waypoints);
+  /// Forgets the tree (setup() again before solving).
+  void clear();
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  /// Re-steers every node left stale by rewires and computes every unknown value, so that
+  /// nodes() describes the tree exactly (tests, drawings).
+  void refresh_all();
+  int best_node() const { return best_; }
+  const std::vector<Rewire>& rewires() const { return rewires_; }
+  /// Node indices from the root to `node`.
+  std::vector<int> path_to(int node) const;
+  /// Re-steers `node` from `parent_state` along the node's own edge (the planner's Steer and
+  /// SpawnNode; public so that tests can replay a path).
+  GameState steer(const GameState& parent_state, const Node& node) const;
+  const Game& game() const { return game_; }
+  const PlannerSettings& settings() const { return settings_; }
+  /// The Connect and Rewire radius γ·sqrt(log n / n) for the tree's current size n.
+  double near_radius() const;
+  /// The minimum spacing a new sample keeps from every node, at the tree's current size.
+  double spacing() const;
+
+ private:
+  int add_node(Node node);
+  void connect_sample(const Vec2& q);
+  void spawn_from(int parent);
+  bool make_spawn(int parent, int evader, Node& out);
+  Vec2 edge_target(const GameState& from, const Node& node) const;
+  void rewire_near(int candidate_parent);
+  bool try_rewire(int new_parent, int node);
+  void mark_subtree_stale(int node, const std::vector<int>& keep);
+  void refresh(int node);
+  void ensure_value(int node);
+  void set_parent(int node, int parent);
+  void update_masks(int node);
+  Vec2 sample_position();
+  bool spawning() const;
+  /// Whether one more node fits under the node limit: a spawned node counts like any other,
+  /// so a run never ends with more nodes than it was given.
+  bool room_for_node() const { return node_cap_ == 0 || nodes_.size() < node_cap_; }
+  Outcome upper_bound(const GameState& state) const;
+  /// `outcome` with bound_slack more distance: what a Connect candidate or a rewire must beat
+  /// to count as an improvement.
+  Outcome raised(const Outcome& outcome) const;
+  ValueResult value_of(const GameState& state);
+  std::optional<ValueResult> evaluate(const GameState& state) const;
+  std::optional<ValueResult> evaluate_above(const GameState& state, const Outcome& threshold) const;
+  template <class Task>
+  void run_parallel(std::size_t count, Task&& task);
+  std::optional<ValueResult> value_above(const GameState& state, const Outcome& threshold);
+  void note_value(int node);
+  void recompute_best();
+  bool is_ancestor(int ancestor, int node) const;
+  Outcome subtree_best(int node) const;
+  bool past_deadline() const;
+
+  Scenario scenario_;
+  Game game_;
+  PlannerSettings settings_;
+  std::unique_ptr<NearestNeighbors> neighbors_;
+  std::mt19937_64 rng_;
+  std::vector<Node> nodes_;
+  std::unordered_map<std::uint64_t, std::size_t> capture_set_count_;  ///< nodes per capture set
+  int best_ = -1;
+  PlannerSummary stats_;
+  double solved_seconds_ = 0.0;  ///< time spent in earlier solve() calls
+  std::size_t node_cap_ = 0;     ///< settings' max_nodes: never more nodes (0: no cap)
+  std::vector<Rewire> rewires_;
+  std::vector<int> scratch_;
+  /// V's limits: while solve() runs under a time limit, its deadline.
+  ValueOptions value_options_;
+  std::unique_ptr<Workers> workers_;  ///< the threads the planner may use
+};
+
+/// A planned game, ready to report: the tree path's waypoints, then the best order.
+struct Plan {
+  PlannerSettings settings;     ///< what it was planned with (so that it can be reproduced)
+  GameReport report;            ///< the plan replayed from the start (value, captures, ...)
+  std::vector<Vec2> waypoints;  ///< pursuer positions of the path's nodes after the root
+  PlannerSummary summary;
+  std::vector<PlannerProgress> progress;  ///< every improvement, and the end of the run
+  std::vector<TreePlanner::Node> tree;    ///< the tree, for drawing
+  int best_node = -1;
+  std::vector<Plan> snapshots;  ///< the plan as it was at each requested node count
+
+  /// The plan as every method's result: one leg of its waypoints, method "tree".
+  Solution solution() const { return {"tree", {{waypoints, -1, {}}}, report}; }
+};
+
+class FiniteCheck;
+/// Throws NumericalError (asserts without NDEBUG) naming the first number of `plan` (its report,
+/// waypoints, summary, progress, tree and snapshots) that is NaN or infinite where it must be
+/// finite (docs/numerics.md). make_plan, plan and replan check their results with it.
+void check_finite(const FiniteCheck& check, const Plan& plan);
+
+/// Builds the plan of the planner's best node (docs/planner.md Result), with a copy of the tree.
+/// When the best node's value is within a hair of the root's, the root policy's replay (given, or
+/// computed here) is reported instead if it is better.
+Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
+               const GameReport* root_policy_replay = nullptr);
+
+/// The order the one-by-one policy takes from the planner's root: V's order at the root.
+std::vector<int> root_policy_order(const TreePlanner& planner);
+
+/// Plans `scenario` with `settings` (validated) from scratch: setup, solve, make_plan. A time
+/// budget bounds the whole call's wall time, replays included.
+/// `snapshot_nodes` (ascending node counts) adds the plan as it stood at each of them.
+/// `cancel`, when given, stops the growth once set (by another thread, or by the progress
+/// callback): the plan of the tree grown so far is returned, summary termination `cancelled`.
+Plan plan(const Scenario& scenario, const PlannerSettings& settings,
+          const ProgressCallback& progress = {},
+          const std::vector<std::size_t>& snapshot_nodes = {},
+          const std::atomic<bool>* cancel = nullptr);
+
+/// Replanning from a mid-game state (thesis §7.2): `scenario` is the game from here on
+/// (continuation()); the tree is warm-started with `previous` (the waypoints of the plan being
+/// flown that are still ahead, TreePlanner::warm_start) and grows until the settings' limits
+/// or until `cancel` (when given) is set. Summary termination `cancelled` then.
+Plan replan(const Scenario& scenario, const PlannerSettings& settings,
+            const std::vector<Vec2>& previous, const std::atomic<bool>* cancel = nullptr);
+
+/// A plan as JSON (docs/json.md "plan"): the members every result has plus "settings", "stats",
+/// "progress", and with `include_tree` every node ("tree") and the snapshots requested.
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree);
+/// `sentinel plan --json`: plan_to_json with the tree when asked for or when snapshots were
+/// (`snapshot_nodes`, what plan() was asked for), and a warning for each requested snapshot
+/// the run stopped before (a time budget, a cancel).
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree,
+                            const std::vector<std::size_t>& snapshot_nodes);
+
+}  // namespace sentinel
