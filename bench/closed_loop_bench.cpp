@@ -10,18 +10,18 @@ namespace {
 
 using namespace sentinel;
 
-Solution robot_plan(const Scenario& sc) {
+Result robot_plan(const Scenario& sc) {
   PlannerSettings s;
   s.max_nodes = 200;
-  return plan(sc, s).solution();
+  return plan(sc, s).result;
 }
 
 /// One replan, nodes = range(0), from the built-in robot case 8 s in (the pursuer has flown
 /// toward its first waypoint), warm-started with the rest of the plan.
 void BM_Replan(benchmark::State& state) {
   const Scenario sc = default_robot_scenario();
-  const Solution p = robot_plan(sc);
-  const Game game(sc);
+  const Result p = robot_plan(sc);
+  const GameConstants game(sc);
   GameState mid = GameState::initial(sc, game);
   const std::vector<Vec2> path = all_waypoints(p.legs);
   WaypointDriver driver(path);
@@ -40,7 +40,7 @@ BENCHMARK(BM_Replan)->Arg(50)->Arg(150)->Arg(500)->Unit(benchmark::kMillisecond)
 /// loop (range 0 = 0) or replanning at range(0) Hz with 150-node trees.
 void BM_ClosedLoopRun(benchmark::State& state) {
   const Scenario sc = default_robot_scenario();
-  const Solution p = robot_plan(sc);
+  const Result p = robot_plan(sc);
   ClosedLoopSettings s;
   s.replan.rate = static_cast<double>(state.range(0));
   s.replan.budget = s.replan.rate > 0.0 ? 0.5 / s.replan.rate : 0.5;

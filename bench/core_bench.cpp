@@ -26,8 +26,7 @@ double seconds_since(Clock::time_point start) {
 }
 
 Scenario suite(const std::string& name) {
-  return load_scenario(std::string(SENTINEL_SOURCE_DIR) + "/bench/scenarios/" + name +
-                       ".yaml");
+  return load_scenario(std::string(SENTINEL_SOURCE_DIR) + "/bench/scenarios/" + name + ".yaml");
 }
 
 /// The evader model per call, over random (p, e) pairs in the thesis arena on a grid of (k, r):
@@ -47,7 +46,7 @@ void BM_CoreEvaderIntentPerCall(benchmark::State& state) {
         Scenario sc = default_scenario();
         sc.pursuer.speed = k;
         sc.pursuer.capture_radius = r;
-        const Game game(sc);
+        const GameConstants game(sc);
         for (int n = 0; n < (with_radius ? 100 : 400); ++n) {
           const Vec2 p{5.0 * u(rng), 5.0 * u(rng)}, e{5.0 * u(rng), 5.0 * u(rng)};
           if ((e - p).norm() <= r * 1.001 + 1e-6 || game.in_safe_house(e)) continue;
@@ -88,7 +87,7 @@ Scenario sixty_four() {
 }
 
 void BM_CoreValue(benchmark::State& state, const Scenario& sc) {
-  const Game game(sc);
+  const GameConstants game(sc);
   const GameState start = GameState::initial(sc, game);
   ValueResult v;
   for (auto _ : state) {
@@ -120,8 +119,8 @@ void BM_CorePlan(benchmark::State& state, const Scenario& sc) {
     result = plan(sc, settings);
     benchmark::DoNotOptimize(result);
   }
-  state.counters["escapes"] = result.report.value.escapes;
-  state.counters["distance"] = result.report.value.distance;
+  state.counters["escapes"] = result.result.flight.value.escapes;
+  state.counters["distance"] = result.result.flight.value.distance;
   state.counters["V_per_node"] =
       static_cast<double>(result.summary.value_evaluations) / result.summary.nodes;
 }

@@ -21,7 +21,7 @@ Scenario scenario_with(int evaders, double capture_radius) {
 }
 
 /// Random (p, e) pairs in the arena, away from the safe house, fixed seed.
-std::vector<std::pair<Vec2, Vec2>> random_pairs(const Game& game, std::size_t count) {
+std::vector<std::pair<Vec2, Vec2>> random_pairs(const GameConstants& game, std::size_t count) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 5.0);
   std::vector<std::pair<Vec2, Vec2>> pairs;
@@ -35,7 +35,7 @@ std::vector<std::pair<Vec2, Vec2>> random_pairs(const Game& game, std::size_t co
 
 void BM_EvaderIntent(benchmark::State& state) {
   const Scenario sc = scenario_with(1, state.range(0) / 100.0);
-  const Game game(sc);
+  const GameConstants game(sc);
   const auto pairs = random_pairs(game, 1024);
   std::size_t j = 0;
   for (auto _ : state) {
@@ -48,7 +48,7 @@ BENCHMARK(BM_EvaderIntent)->Arg(0)->Arg(30);
 
 void BM_StateValue(benchmark::State& state) {
   const Scenario sc = scenario_with(static_cast<int>(state.range(0)), 0.0);
-  const Game game(sc);
+  const GameConstants game(sc);
   const GameState start = GameState::initial(sc, game);
   std::size_t orders = 0;
   for (auto _ : state) {
@@ -64,7 +64,7 @@ BENCHMARK(BM_StateValue)->Arg(2)->Arg(3)->Arg(5)->Unit(benchmark::kMicrosecond);
 void BM_SimulateOneSecond(benchmark::State& state) {
   Scenario sc = scenario_with(3, 0.0);
   sc.simulation.time_limit = 1.0;  // exactly one simulated second of the 3-evader game
-  const Game game(sc);
+  const GameConstants game(sc);
   const Simulator simulator(game);
   for (auto _ : state) {
     GameState s = GameState::initial(sc, game);

@@ -29,7 +29,7 @@ void BM_Plan(benchmark::State& state) {
     result = plan(sc, settings);
     benchmark::DoNotOptimize(result);
   }
-  state.counters["distance"] = result.report.value.distance;
+  state.counters["distance"] = result.result.flight.value.distance;
   state.counters["V_per_node"] =
       static_cast<double>(result.summary.value_evaluations) / result.summary.nodes;
   state.SetLabel(std::to_string(evaders) + " evaders, " + std::to_string(settings.max_nodes) +
@@ -50,10 +50,12 @@ void BM_BestValueVsNodes(benchmark::State& state) {
   PlannerSettings settings;
   settings.max_nodes = static_cast<std::size_t>(state.range(1));
   Plan result;
-  for (auto _ : state) result = plan(sc, settings);
-  state.counters["distance"] = result.report.value.distance;
-  state.counters["escapes"] = result.report.value.escapes;
-  state.counters["root_distance"] = result.tree.front().value.outcome.distance;
+  PlanOptions keep;
+  keep.keep_tree = true;
+  for (auto _ : state) result = plan(sc, settings, keep);
+  state.counters["distance"] = result.result.flight.value.distance;
+  state.counters["escapes"] = result.result.flight.value.escapes;
+  state.counters["root_distance"] = result.tree->nodes.front().value.distance;
 }
 BENCHMARK(BM_BestValueVsNodes)
     ->ArgsProduct({{2, 3}, {25, 50, 100, 200, 400, 800, 1600, 3200}})

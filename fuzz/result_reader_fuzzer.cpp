@@ -8,9 +8,9 @@
 #include "cli/commands.hpp"
 #include "fuzz/fuzz_support.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
-#include "sentinel/flight.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sentinel;
@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const Scenario& sc = *file.scenario;
       const std::vector<PursuerLeg> legs = cli::waypoint_file_legs(file, sc.arena, "");
       if (!file.order.empty()) validate_order(file.order, sc.evader_count(), "order");
-      const GameReport report = play_legs(sc, legs, file.order);
+      const Flight report = fly(sc, PursuerPath(legs, file.order));
       fuzz::require_finite(report_to_json(sc, report, "simulation"), "the replay");
     }
   } catch (const InputError&) {

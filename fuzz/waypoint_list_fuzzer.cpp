@@ -6,8 +6,8 @@
 #include "cli/commands.hpp"
 #include "fuzz/fuzz_support.hpp"
 #include "sentinel/error.hpp"
-#include "sentinel/io.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/io.hpp"
 #include "sentinel/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const Vec2& w : waypoints)
       if (!scenario.arena.contains(w, 0.0))
         fuzz::fail("checked_waypoints let a point outside the arena through");
-    const GameReport report = play(scenario, waypoints);
+    const Flight report = fly(scenario, PursuerPath(waypoints));
     fuzz::require_finite(report_to_json(scenario, report, "simulation"), "the replay");
   } catch (const InputError&) {
   }

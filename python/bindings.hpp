@@ -32,11 +32,11 @@ struct PyScenario {
 
 /// A result of any method: the JSON document the CLI's `--json` writes for it, held without
 /// its trajectory, whose samples live in flat arrays that NumPy views without copying
-/// (`Result.trajectory`); `document()` puts them back, number for number.
-class Result {
+/// (`PyResult.trajectory`); `document()` puts them back, number for number.
+class PyResult {
  public:
   /// From a method's document as the CLI builds it (its trajectory is moved into the arrays).
-  explicit Result(nlohmann::json document);
+  explicit PyResult(nlohmann::json document);
 
   /// The document as the CLI writes it.
   nlohmann::json document() const;

@@ -1,17 +1,17 @@
 // The methods (docs/python.md "Methods"): value, simulate, plan, optimize, run and map, each the
 // library call its CLI command makes, with the command's flags as keyword arguments (same
-// defaults, same rules, errors naming the keyword), its JSON as the Result, and the GIL released
+// defaults, same rules, errors naming the keyword), its JSON as the PyResult, and the GIL released
 // while it computes.
 #include <atomic>
 #include <exception>
 #include <limits>
 
 #include "bindings.hpp"
-#include "sentinel/result_json.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/optimal_control.hpp"
 #include "sentinel/planner.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/waypoint_file.hpp"
 
 namespace sentinel::python {
@@ -44,12 +44,12 @@ std::vector<EvaderPolicyAssignment> policy_assignments(const py::object& value) 
   return out;
 }
 
-/// A waypoints argument as `--waypoints`/`--plan` files are read: a Result, a dict of one, or
+/// A waypoints argument as `--waypoints`/`--plan` files are read: a PyResult, a dict of one, or
 /// a list (or (k, 2) array) of points.
 WaypointFile path_argument(const py::object& value, const std::string& name) {
   if (value.is_none()) return parse_waypoint_text("[]", name);
-  if (py::isinstance<Result>(value))
-    return parse_waypoint_text(value.cast<const Result&>().document().dump(), name);
+  if (py::isinstance<PyResult>(value))
+    return parse_waypoint_text(value.cast<const PyResult&>().document().dump(), name);
   return parse_waypoint_text(to_json(value, name).dump(), name);
 }
 
@@ -65,19 +65,20 @@ std::vector<int> order_argument(const py::object& value, std::size_t evaders) {
   return order;
 }
 
-std::shared_ptr<Result> value_method(const py::object& scenario) {
+std::shared_ptr<PyResult> value_method(const py::object& scenario) {
   const PyScenario s = scenario_argument(scenario, default_scenario());
   nlohmann::json j;
   {
     py::gil_scoped_release unlocked;
-    j = report_to_json(s.scenario, play(s.scenario, {}), "value");
+    j = result_to_json(s.scenario, policy_result(s.scenario), "value");
   }
-  return std::make_shared<Result>(std::move(j));
+  return std::make_shared<PyResult>(std::move(j));
 }
 
-std::shared_ptr<Result> simulate_method(const py::object& scenario, const py::object& waypoints,
-                                        const py::object& order, const py::object& evader_policies,
-                                        const py::object& seed, bool scenario_override) {
+std::shared_ptr<PyResult> simulate_method(const py::object& scenario, const py::object& waypoints,
+                                          const py::object& order,
+                                          const py::object& evader_policies, const py::object& seed,
+                                          bool scenario_override) {
   const WaypointFile file = path_argument(waypoints, "waypoints");
   if (scenario_override && scenario.is_none())
     throw InputError("scenario_override", "True", "needs a scenario to fly the waypoints on");
@@ -105,10 +106,14 @@ std::shared_ptr<Result> simulate_method(const py::object& scenario, const py::ob
   nlohmann::json j;
   {
     py::gil_scoped_release unlocked;
-    const GameReport report = simulate_legs(sc, legs, played, assignments, policy_seed);
-    j = simulation_to_json(sc, report, legs, !file.legs.empty(), assignments);
+    FlightOptions options;
+    options.evader_policies = assignments;
+    options.seed = policy_seed;
+    j = simulation_to_json(
+        sc, flown_result(sc, file.method.empty() ? "file" : file.method, {legs, played}, options),
+        assignments);
   }
-  return std::make_shared<Result>(std::move(j));
+  return std::make_shared<PyResult>(std::move(j));
 }
 
 /// The planner's settings from plan()'s keywords, as `sentinel plan` reads its flags.
@@ -158,9 +163,9 @@ PlannerSettings planner_settings(const py::object& nodes, const py::object& time
   return s;
 }
 
-std::shared_ptr<Result> plan_method(const py::object& scenario, const PlannerSettings& settings,
-                                    bool tree, const py::object& snapshots,
-                                    const py::object& progress, const py::object& progress_type) {
+std::shared_ptr<PyResult> plan_method(const py::object& scenario, const PlannerSettings& settings,
+                                      bool tree, const py::object& snapshots,
+                                      const py::object& progress, const py::object& progress_type) {
   std::vector<std::size_t> counts;
   if (given(snapshots)) {
     const std::string rule = "must be increasing positive node counts, e.g. [80, 200, 400]";
@@ -204,19 +209,24 @@ std::shared_ptr<Result> plan_method(const py::object& scenario, const PlannerSet
   nlohmann::json j;
   {
     py::gil_scoped_release unlocked;
-    const Plan result = plan(s.scenario, settings, report, counts, &cancel);
-    j = plan_to_json(s.scenario, result, tree, counts);
+    PlanOptions options;
+    options.progress = report;
+    options.snapshot_nodes = counts;
+    options.keep_tree = tree;
+    options.stop = StopCondition::cancelled(cancel);
+    const Plan result = plan(s.scenario, settings, options);
+    j = plan_to_json(s.scenario, result, counts);
   }
   if (failure) std::rethrow_exception(failure);
-  return std::make_shared<Result>(std::move(j));
+  return std::make_shared<PyResult>(std::move(j));
 }
 
-std::shared_ptr<Result> optimize_method(const py::object& scenario, const py::object& init,
-                                        const py::object& nodes, const py::object& seed,
-                                        const py::object& sharpness, const py::object& intervals,
-                                        const py::object& mesh_tolerance,
-                                        const py::object& max_refinements,
-                                        const py::object& max_iterations) {
+std::shared_ptr<PyResult> optimize_method(const py::object& scenario, const py::object& init,
+                                          const py::object& nodes, const py::object& seed,
+                                          const py::object& sharpness, const py::object& intervals,
+                                          const py::object& mesh_tolerance,
+                                          const py::object& max_refinements,
+                                          const py::object& max_iterations) {
   OptimizeSettings s;
   const std::string guess = given(init) ? text_argument("init", init) : "plan";
   if (guess != "plan" && guess != "straight")
@@ -254,7 +264,7 @@ std::shared_ptr<Result> optimize_method(const py::object& scenario, const py::ob
     py::gil_scoped_release unlocked;
     j = optimization_to_json(sc.scenario, optimize(sc.scenario, s));
   }
-  return std::make_shared<Result>(std::move(j));
+  return std::make_shared<PyResult>(std::move(j));
 }
 
 struct RunArguments {
@@ -262,7 +272,7 @@ struct RunArguments {
       heading_noise, latency, dropout, control_rate, evader_policies, trials, threads;
 };
 
-std::shared_ptr<Result> run_method(const RunArguments& a) {
+std::shared_ptr<PyResult> run_method(const RunArguments& a) {
   if (given(a.plan) && given(a.nodes))
     throw InputError("nodes", py::repr(a.nodes),
                      "plans the run; with plan=... the plan is flown instead: give one");
@@ -325,14 +335,14 @@ std::shared_ptr<Result> run_method(const RunArguments& a) {
   nlohmann::json j;
   {
     py::gil_scoped_release unlocked;
-    const Solution flown = file ? waypoint_file_solution(s.scenario, *file, "plan ")
-                                : sentinel::plan(s.scenario, planner).solution();
+    const sentinel::Result flown = file ? waypoint_file_solution(s.scenario, *file, "plan ")
+                                        : sentinel::plan(s.scenario, planner).result;
     const ClosedLoopResult result = run_closed_loop(s.scenario, flown, settings);
     std::optional<TrialsSummary> summary;
     if (trials > 0) summary = run_trials(s.scenario, flown, settings, trials, threads);
     j = run_to_json(s.scenario, flown, settings, result, summary ? &*summary : nullptr);
   }
-  return std::make_shared<Result>(std::move(j));
+  return std::make_shared<PyResult>(std::move(j));
 }
 
 std::string grid_text(const py::object& grid) {
@@ -366,10 +376,10 @@ std::string vary_text(const py::object& vary) {
   return text;
 }
 
-std::shared_ptr<Result> map_method(const py::object& scenario, const py::object& vary,
-                                   const py::object& grid, const py::object& method,
-                                   const py::object& nodes, const py::object& time_budget,
-                                   const py::object& seed, const py::object& threads) {
+std::shared_ptr<PyResult> map_method(const py::object& scenario, const py::object& vary,
+                                     const py::object& grid, const py::object& method,
+                                     const py::object& nodes, const py::object& time_budget,
+                                     const py::object& seed, const py::object& threads) {
   const PyScenario sc = scenario_argument(scenario, default_scenario());
   MapSettings s;
   parse_map_layout(given(vary) ? vary_text(vary) : "pursuer", given(grid) ? grid_text(grid) : "41",
@@ -410,7 +420,7 @@ std::shared_ptr<Result> map_method(const py::object& scenario, const py::object&
     py::gil_scoped_release unlocked;
     j = map_to_json(compute_map(sc.scenario, s));
   }
-  return std::make_shared<Result>(std::move(j));
+  return std::make_shared<PyResult>(std::move(j));
 }
 
 }  // namespace

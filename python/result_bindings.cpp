@@ -5,9 +5,9 @@
 #include <limits>
 
 #include "bindings.hpp"
-#include "sentinel/result_json.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/waypoint_file.hpp"
 
 namespace sentinel::python {
@@ -34,7 +34,7 @@ nlohmann::json points_json(const double* xy, std::size_t count) {
 
 }  // namespace
 
-Result::Result(nlohmann::json document) : fields_(std::move(document)) {
+PyResult::PyResult(nlohmann::json document) : fields_(std::move(document)) {
   if (!fields_.is_object() || !fields_.contains("kind") || !fields_["kind"].is_string())
     throw InputError("kind", fields_.dump().substr(0, 60), "a Sentinel result names its kind");
   kind_ = fields_["kind"].get<std::string>();
@@ -70,7 +70,7 @@ Result::Result(nlohmann::json document) : fields_(std::move(document)) {
   fields_.erase("trajectory");  // the arrays are its only copy
 }
 
-nlohmann::json Result::document() const {
+nlohmann::json PyResult::document() const {
   nlohmann::json j = fields_;
   if (!has_trajectory_) return j;
   nlohmann::json evaders = nlohmann::json::array();
@@ -83,7 +83,7 @@ nlohmann::json Result::document() const {
 
 namespace {
 
-/// A read-only NumPy view of `data` with `shape`, kept alive by `owner` (the Result).
+/// A read-only NumPy view of `data` with `shape`, kept alive by `owner` (the PyResult).
 py::array view(const std::vector<double>& data, std::vector<py::ssize_t> shape,
                const py::object& owner) {
   std::vector<py::ssize_t> strides(shape.size(), static_cast<py::ssize_t>(sizeof(double)));
@@ -93,14 +93,14 @@ py::array view(const std::vector<double>& data, std::vector<py::ssize_t> shape,
   return out;
 }
 
-std::shared_ptr<Result> result_from_text(const std::string& text, const std::string& name) {
+std::shared_ptr<PyResult> result_from_text(const std::string& text, const std::string& name) {
   nlohmann::json j = parse_json_text(text, name);
   if (!j.is_object()) throw InputError(name, j.type_name(), "must be a JSON object");
   check_json_format(j, name);
-  return std::make_shared<Result>(std::move(j));
+  return std::make_shared<PyResult>(std::move(j));
 }
 
-std::shared_ptr<Result> result_from_json(const py::object& source) {
+std::shared_ptr<PyResult> result_from_json(const py::object& source) {
   const std::string name = "result";
   if (py::isinstance<py::str>(source) || py::isinstance<py::bytes>(source))
     return result_from_text(source.cast<std::string>(), name);
@@ -127,7 +127,7 @@ py::tuple point_of(const nlohmann::json& event) {
   return py::make_tuple(p.at(0).get<double>(), p.at(1).get<double>());
 }
 
-py::object field_or_none(const Result& r, const char* key) {
+py::object field_or_none(const PyResult& r, const char* key) {
   const auto it = r.fields().find(key);
   return it == r.fields().end() ? py::none() : to_python(*it);
 }
@@ -179,7 +179,7 @@ escapes first, then the larger distance: `a.better_than(b)`, or compare with < a
   m.attr("Progress").attr("__module__") = "sentinel";
   m.attr("MapGrid").attr("__module__") = "sentinel";
 
-  py::class_<Result, std::shared_ptr<Result>>(m, "Result", R"doc(
+  py::class_<PyResult, std::shared_ptr<PyResult>>(m, "Result", R"doc(
 What every method returns (value, simulate, plan, optimize, run, map): the document the CLI's
 --json writes for the same call (docs/json.md), `to_json()` byte for byte. Its small fields
 are attributes or `result["member"]`; its trajectory is read-only NumPy views of the samples
@@ -195,45 +195,45 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           py::arg("path"), "Reads a result file (`sentinel ... --json --out FILE`).")
       .def(
           "to_json",
-          [](const Result& r, const py::object& indent) {
+          [](const PyResult& r, const py::object& indent) {
             return r.document().dump(indent.is_none() ? -1 : indent.cast<int>());
           },
           py::arg("indent") = py::none(),
           "The CLI's JSON for this result (its --json output without the final newline).")
-      .def("to_dict", [](const Result& r) { return to_python(r.document()); })
+      .def("to_dict", [](const PyResult& r) { return to_python(r.document()); })
       .def(
           "save",
-          [](const Result& r, const py::object& path) {
+          [](const PyResult& r, const py::object& path) {
             const std::string name = path_text(path);
             const std::string text = r.document().dump() + "\n";
             std::ofstream out(name, std::ios::binary);
             if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");
           },
           py::arg("path"), "Writes to_json() and a newline, as `--json --out FILE` does.")
-      .def_property_readonly("kind", &Result::kind,
+      .def_property_readonly("kind", &PyResult::kind,
                              "value, simulation, plan, optimization, run or map")
       .def_property_readonly(
-          "method", [](const Result& r) { return field_or_none(r, "method"); },
+          "method", [](const PyResult& r) { return field_or_none(r, "method"); },
           "tree, collocation, policy or file: the method whose path it is (None: no path)")
       .def_property_readonly(
           "value",
-          [](const Result& r) -> py::object {
+          [](const PyResult& r) -> py::object {
             const auto it = r.fields().find("value");
             if (it == r.fields().end()) return py::none();
             return py::cast(reading("value", [&] { return outcome_of(*it); }));
           },
           "The game's Outcome (a map: None; see grid)")
       .def_property_readonly(
-          "order", [](const Result& r) { return field_or_none(r, "order"); },
+          "order", [](const PyResult& r) { return field_or_none(r, "order"); },
           "Every evader once: the capture order played")
       .def_property_readonly(
-          "exact", [](const Result& r) { return field_or_none(r, "exact"); },
+          "exact", [](const PyResult& r) { return field_or_none(r, "exact"); },
           "Whether V proved the policy's order best (None: the order was given)")
       .def_property_readonly("warnings",
-                             [](const Result& r) { return field_or_none(r, "warnings"); })
+                             [](const PyResult& r) { return field_or_none(r, "warnings"); })
       .def_property_readonly(
           "scenario",
-          [](const Result& r) -> py::object {
+          [](const PyResult& r) -> py::object {
             const auto it = r.fields().find("scenario");
             if (it == r.fields().end()) return py::none();
             return py::cast(PyScenario{parse_scenario(it->dump(), "scenario"), std::nullopt});
@@ -241,7 +241,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "The Scenario the result was computed for")
       .def_property_readonly(
           "captures",
-          [m](const Result& r) {
+          [m](const PyResult& r) {
             py::list out;
             const auto it = r.fields().find("captures");
             if (it == r.fields().end()) return out;
@@ -257,7 +257,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "Capture(evader, time, point, distance, knife_edge) for each capture, by time")
       .def_property_readonly(
           "escapes",
-          [m](const Result& r) {
+          [m](const PyResult& r) {
             py::list out;
             const auto it = r.fields().find("escape_events");
             if (it == r.fields().end()) return out;
@@ -273,7 +273,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "time_limit)")
       .def_property_readonly(
           "waypoints",
-          [](const Result& r) -> py::object {
+          [](const PyResult& r) -> py::object {
             const auto it = r.fields().find("waypoints");
             if (it == r.fields().end()) return py::none();
             std::vector<double> xy;
@@ -286,7 +286,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def_property_readonly(
           "trajectory",
           [](const py::object& self) -> py::object {
-            const Result& r = self.cast<const Result&>();
+            const PyResult& r = self.cast<const PyResult&>();
             if (!r.has_trajectory()) return py::none();
             const auto n = static_cast<py::ssize_t>(r.samples());
             py::object tr = py::module_::import("types").attr("SimpleNamespace")(
@@ -300,7 +300,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "read-only views of the result's own samples (their .base is the Result)")
       .def_property_readonly(
           "grid",
-          [m](const Result& r) -> py::object {
+          [m](const PyResult& r) -> py::object {
             if (r.kind() != "map") return py::none();
             return reading("map", [&]() -> py::object {
               const nlohmann::json& map = r.fields().at("map");
@@ -335,7 +335,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "columns; NaN without a capture), row 0 at the bottom")
       .def(
           "__getitem__",
-          [](const Result& r, const std::string& key) -> py::object {
+          [](const PyResult& r, const std::string& key) -> py::object {
             if (key == "trajectory" && r.has_trajectory())
               return to_python(r.document().at("trajectory"));
             const auto it = r.fields().find(key);
@@ -344,11 +344,11 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           },
           py::arg("member"), "A member of the JSON document, as Python objects")
       .def("__contains__",
-           [](const Result& r, const std::string& key) {
+           [](const PyResult& r, const std::string& key) {
              return r.fields().contains(key) || (key == "trajectory" && r.has_trajectory());
            })
       .def("keys",
-           [](const Result& r) {
+           [](const PyResult& r) {
              std::vector<std::string> keys;
              for (const auto& [key, value] : r.fields().items()) keys.push_back(key);
              if (r.has_trajectory()) keys.push_back("trajectory");
@@ -357,8 +357,8 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
            })
       .def(
           "figure",
-          [](const Result& r, const py::object& path, const py::object& kind, int width, int height,
-             const std::shared_ptr<Result>& compare, const std::string& label,
+          [](const PyResult& r, const py::object& path, const py::object& kind, int width,
+             int height, const std::shared_ptr<PyResult>& compare, const std::string& label,
              const std::string& compare_label) {
             const std::string name = path_text(path);
             const nlohmann::json j = r.document();
@@ -385,7 +385,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "progression, comparison (with compare=), convergence, timeseries, feasibility)")
       .def(
           "html",
-          [](const Result& r, const py::object& path) {
+          [](const PyResult& r, const py::object& path) {
             const std::string name = path_text(path);
             const std::string text = viewer_html(r.document());
             std::ofstream out(name, std::ios::binary);
@@ -393,11 +393,11 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           },
           py::arg("path"), "Writes the animated viewer (as `sentinel plot --html`)")
       // Pickled as its JSON, so that results cross multiprocessing's process boundaries.
-      .def(py::pickle([](const Result& r) { return r.document().dump(); },
+      .def(py::pickle([](const PyResult& r) { return r.document().dump(); },
                       [](const std::string& text) {
-                        return std::make_shared<Result>(parse_json_text(text, "pickled result"));
+                        return std::make_shared<PyResult>(parse_json_text(text, "pickled result"));
                       }))
-      .def("__repr__", [](const Result& r) {
+      .def("__repr__", [](const PyResult& r) {
         std::string text = "<sentinel.Result " + r.kind();
         const auto it = r.fields().find("value");
         if (it != r.fields().end()) text += ": " + outcome_repr(outcome_of(*it));

@@ -8,6 +8,7 @@ include(SentinelModules)
 # error types, number formatting and parsing, seeds.
 sentinel_module(game
   SOURCES game/scenario.cpp game/format.cpp game/game_state.cpp game/number_text.cpp
+    game/stop_condition.cpp
   PUBLIC_LIBS Eigen3::Eigen Boost::headers)
 
 # Isaacs' evader (docs/model.md §3): dominance regions, x*, and the evaders that deviate.

@@ -15,13 +15,13 @@
 #include "commands.hpp"
 #include "flags.hpp"
 #include "outputs.hpp"
-#include "table.hpp"
-#include "sentinel/result_json.hpp"
 #include "sentinel/batch.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
-#include "sentinel/io.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/result_json.hpp"
+#include "table.hpp"
 
 namespace sentinel::cli {
 namespace {
@@ -189,11 +189,11 @@ std::string summary_table(const BatchSpec& spec, const std::vector<std::string>&
   return out.str();
 }
 
-struct BatchOptions {
+struct BatchArguments {
   std::string spec, out, threads, shard;
 };
 
-int run_batch(const BatchOptions& o) {
+int run_batch(const BatchArguments& o) {
   const std::optional<Shard> shard =
       o.shard.empty() ? std::nullopt : std::optional<Shard>(parse_shard(o.shard));
   const std::size_t threads = o.threads.empty() ? 0 : parse_whole("--threads", o.threads, 0, 1024);
@@ -273,12 +273,12 @@ int run_batch(const BatchOptions& o) {
   return 0;
 }
 
-struct MergeOptions {
+struct MergeArguments {
   std::vector<std::string> shards;
   std::string out;
 };
 
-int run_merge(const MergeOptions& o) {
+int run_merge(const MergeArguments& o) {
   if (o.out.empty()) throw InputError("--out", "missing", "give the merged results file");
   std::optional<nlohmann::json> whole;  // the header of the unsharded run
   std::size_t count = 0;
@@ -326,7 +326,7 @@ int run_merge(const MergeOptions& o) {
 }  // namespace
 
 void register_batch_commands(CLI::App& app) {
-  static BatchOptions b;
+  static BatchArguments b;
   auto* batch = app.add_subcommand(
       "batch", "Run a sweep described by a spec file, one JSON line per case (docs/maps.md)");
   batch->add_option("spec", b.spec, "Batch spec (YAML or JSON)")->required();
@@ -339,7 +339,7 @@ void register_batch_commands(CLI::App& app) {
                     "Run only shard I of N (cases with index mod N = I), e.g. 0/4, for job arrays");
   add_command(batch, [] { return run_batch(b); });
 
-  static MergeOptions m;
+  static MergeArguments m;
   auto* merge = app.add_subcommand(
       "merge", "Put the shards of a sweep back together, as one unsharded run writes it");
   merge->add_option("shards", m.shards, "Every shard's results file")->required();

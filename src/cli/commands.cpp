@@ -16,13 +16,13 @@
 #include <vector>
 
 #include "outputs.hpp"
-#include "table.hpp"
-#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_policy.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/flight.hpp"
+#include "sentinel/result_json.hpp"
+#include "table.hpp"
 
 namespace sentinel::cli {
 namespace {
@@ -54,7 +54,7 @@ std::vector<int> parse_order(const std::string& text) {
   return {items.begin(), items.end()};
 }
 
-void print_report(std::ostream& out, const Scenario& scenario, const GameReport& report) {
+void print_report(std::ostream& out, const Scenario& scenario, const Flight& report) {
   out << "value: " << report.value.escapes << " escape" << (report.value.escapes == 1 ? "" : "s");
   if (std::isfinite(report.value.distance))
     out << ", closest capture distance " << fixed(report.value.distance, 5) << " m";
@@ -103,15 +103,16 @@ void add_value(CLI::App& app) {
                           Outputs outputs;
                           outputs.claim("--out", out_path);
                           const Scenario sc = scenario_or_default(path);
-                          const GameReport report = play(sc, {});
+                          const Result result = policy_result(sc);
+                          const Flight& report = result.flight;
                           std::ostringstream out;
                           if (json)
-                            out << report_to_json(sc, report, "value").dump() << "\n";
+                            out << result_to_json(sc, result, "value").dump() << "\n";
                           else
                             print_report(out, sc, report);
                           outputs.set_text("--out", out.str());
                           outputs.commit();
-                          print_warnings(report_warnings(sc, report));
+                          print_warnings(flight_warnings(sc, report));
                           return 0;
                         }});
 }
@@ -191,18 +192,22 @@ void add_simulate(CLI::App& app) {
            const auto [evader, spec] = parse_evader_policy(text, "--evader-policy");
            assignments.push_back({evader, spec, "--evader-policy"});
          }
-         const GameReport report = simulate_legs(sc, legs, order, assignments, seed);
+         FlightOptions options;
+         options.evader_policies = assignments;
+         options.seed = seed;
+         const Result result = flown_result(sc, file.method.empty() ? "file" : file.method,
+                                            PursuerPath(legs, order), options);
+         const Flight& report = result.flight;
          std::ostringstream out;
          if (json) {
-           out << simulation_to_json(sc, report, legs, !file.legs.empty(), assignments).dump()
-               << "\n";
+           out << simulation_to_json(sc, result, assignments).dump() << "\n";
          } else {
            out << "scenario: " << used << "\n";
            print_report(out, sc, report);
          }
          outputs.set_text("--out", out.str());
          outputs.commit();
-         print_warnings(report_warnings(sc, report));
+         print_warnings(flight_warnings(sc, report));
          return 0;
        }});
 }
@@ -227,25 +232,24 @@ std::vector<std::size_t> parse_index_list(const std::string& text, const std::st
   return items;
 }
 
-std::string order_note(const GameReport& report) {
+std::string order_note(const Flight& report) {
   if (!report.exact) return "";
   return *report.exact ? " (proven best of all orders)"
                        : " (best order found by the anytime search; not proven optimal)";
 }
 
-void print_events(std::ostream& out, const Scenario& scenario, const GameReport& report) {
+void print_events(std::ostream& out, const Scenario& /*scenario*/, const Flight& report) {
   Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
   for (const CaptureEvent& c : report.captures)
     table.add({std::to_string(c.evader), "capture", fixed(c.time, 4),
                "(" + fixed(c.point.x(), 4) + ", " + fixed(c.point.y(), 4) + ")",
                fixed(c.distance, 5)});
-  for (int i : report.escapes) {
-    const EvaderState& ev = report.final_state.evaders[i];
+  for (const EscapeEvent& e : report.escape_events) {
     // Still free when the time limit ended the game: counted as an escape (docs/model.md §2),
     // but it is nowhere near the safe house, and the table says so.
-    const bool timed_out = escape_reason(scenario, ev) == EscapeReason::time_limit;
-    table.add({std::to_string(i), timed_out ? "time limit" : "escape", fixed(ev.event_time, 4),
-               "(" + fixed(ev.position.x(), 4) + ", " + fixed(ev.position.y(), 4) + ")", "-"});
+    const bool timed_out = e.reason == EscapeReason::time_limit;
+    table.add({std::to_string(e.evader), timed_out ? "time limit" : "escape", fixed(e.time, 4),
+               "(" + fixed(e.point.x(), 4) + ", " + fixed(e.point.y(), 4) + ")", "-"});
   }
   table.print(out);
 }

@@ -27,13 +27,13 @@ std::vector<std::size_t> parse_index_list(const std::string& text, const std::st
 
 /// The table of captures and escapes (evader, event, time, point, distance); an evader still
 /// free at the time limit is listed as "time limit".
-void print_events(std::ostream& out, const Scenario& scenario, const GameReport& report);
+void print_events(std::ostream& out, const Scenario& scenario, const Flight& report);
 /// "0 escapes, closest capture 0.60540 m": an outcome in the tool's text.
 std::string outcome_text(const Outcome& o);
 /// Each warning on stderr, as "sentinel: warning: ...".
 void print_warnings(const std::vector<std::string>& warnings);
 /// " (proven best of all orders)" or the anytime search's caveat, when V chose the order.
-std::string order_note(const GameReport& report);
+std::string order_note(const Flight& report);
 
 /// "cases per process: 120 (root), 100\n" after a run on several processes; "" on one.
 std::string processes_line(const Cluster::Share& share);

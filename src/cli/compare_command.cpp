@@ -8,17 +8,17 @@
 #include "commands.hpp"
 #include "flags.hpp"
 #include "outputs.hpp"
-#include "table.hpp"
-#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/optimal_control.hpp"
+#include "sentinel/result_json.hpp"
+#include "table.hpp"
 
 namespace sentinel::cli {
 namespace {
 
-struct CompareOptions {
+struct CompareArguments {
   std::vector<std::string> scenarios;
   std::string nodes, seed, iterations, out;
   bool json = false;
@@ -40,7 +40,7 @@ std::string gap_text(const nlohmann::json& g) {
   return g.is_null() ? "-" : fixed(g.get<double>(), 5);
 }
 
-int run_compare(const CompareOptions& o) {
+int run_compare(const CompareArguments& o) {
   OptimizeSettings settings;
   if (!o.nodes.empty()) settings.planner.max_nodes = parse_whole("--nodes", o.nodes, 1, 10'000'000);
   if (!o.seed.empty())
@@ -65,25 +65,25 @@ int run_compare(const CompareOptions& o) {
     naive.init = InitialGuess::straight;
     const OptimizeResult from_straight = optimize(scenarios[k], naive);
     const Outcome& plan_value = *from_plan.plan_value;
-    const double solver_seconds =
-        from_plan.seconds - from_plan.plan_seconds + from_straight.seconds;
-    const nlohmann::json polish_gain = gap(plan_value, from_plan.report.value);
-    const nlohmann::json versus_straight = gap(from_straight.report.value, plan_value);
+    const double solver_seconds = from_plan.result.stats.seconds - from_plan.plan_seconds +
+                                  from_straight.result.stats.seconds;
+    const nlohmann::json polish_gain = gap(plan_value, from_plan.result.value());
+    const nlohmann::json versus_straight = gap(from_straight.result.value(), plan_value);
     rows.push_back(
         {{"scenario", o.scenarios[k]},
          {"plan", {{"value", outcome_to_json(plan_value)}, {"seconds", from_plan.plan_seconds}}},
          {"from_plan",
-          {{"value", outcome_to_json(from_plan.report.value)},
+          {{"value", outcome_to_json(from_plan.result.value())},
            {"kept_plan", from_plan.kept_plan},
-           {"seconds", from_plan.seconds - from_plan.plan_seconds}}},
+           {"seconds", from_plan.result.stats.seconds - from_plan.plan_seconds}}},
          {"from_straight",
-          {{"value", outcome_to_json(from_straight.report.value)},
-           {"seconds", from_straight.seconds}}},
+          {{"value", outcome_to_json(from_straight.result.value())},
+           {"seconds", from_straight.result.stats.seconds}}},
          {"polish_gain", polish_gain},
          {"plan_minus_straight", versus_straight}});
     table.add({o.scenarios[k], value_text(plan_value), fixed(from_plan.plan_seconds, 2),
-               value_text(from_plan.report.value) + (from_plan.kept_plan ? " (plan)" : ""),
-               value_text(from_straight.report.value), fixed(solver_seconds, 2),
+               value_text(from_plan.result.value()) + (from_plan.kept_plan ? " (plan)" : ""),
+               value_text(from_straight.result.value()), fixed(solver_seconds, 2),
                gap_text(polish_gain), gap_text(versus_straight)});
   }
   if (o.json) {
@@ -109,7 +109,7 @@ int run_compare(const CompareOptions& o) {
 }  // namespace
 
 void register_compare_command(CLI::App& app) {
-  static CompareOptions o;
+  static CompareArguments o;
   auto* cmd = app.add_subcommand(
       "compare",
       "Per scenario: the tree planner against the collocation from the plan and from the "

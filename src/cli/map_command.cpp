@@ -10,13 +10,13 @@
 #include "commands.hpp"
 #include "flags.hpp"
 #include "outputs.hpp"
-#include "table.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
+#include "table.hpp"
 
 namespace sentinel::cli {
 namespace {
@@ -25,13 +25,13 @@ namespace {
 /// large enough that handing them out costs nothing beside the games.
 constexpr std::size_t kCellsPerChunk = 16;
 
-struct MapOptions {
+struct MapArguments {
   std::string scenario, vary = "pursuer", grid = "41", method = "value", out, figure;
   std::string nodes, time_budget, seed, threads;  ///< as typed (cli/flags.hpp)
   bool json = false;
 };
 
-MapSettings settings_from(const MapOptions& o, const Scenario& sc) {
+MapSettings settings_from(const MapArguments& o, const Scenario& sc) {
   MapSettings s;
   parse_map_layout(o.vary, o.grid, s, "--vary", "--grid");
   if (o.method != "value" && o.method != "plan")
@@ -107,7 +107,7 @@ std::string summary_text(const FeasibilityMap& map) {
   return out.str();
 }
 
-int run_map(const MapOptions& o) {
+int run_map(const MapArguments& o) {
   const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
   const MapSettings settings = settings_from(o, sc);
   std::string format = "text";
@@ -174,7 +174,7 @@ int run_map(const MapOptions& o) {
 }  // namespace
 
 void register_map_command(CLI::App& app) {
-  static MapOptions o;
+  static MapArguments o;
   auto* cmd = app.add_subcommand(
       "map", "Capture feasibility over a grid of pursuer (or one evader's) starts (docs/maps.md)");
   cmd->add_option("scenario", o.scenario, "Scenario file (the built-in one when left out)");

@@ -9,23 +9,23 @@
 #include "commands.hpp"
 #include "flags.hpp"
 #include "outputs.hpp"
-#include "table.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/optimal_control.hpp"
 #include "sentinel/plot.hpp"
+#include "table.hpp"
 
 namespace sentinel::cli {
 namespace {
 
-struct OptimizeOptions {
+struct OptimizeArguments {
   std::string scenario, init = "plan", out, figure;
   std::string nodes, seed, sharpness, intervals, mesh_tolerance, refinements, iterations;
   bool json = false;
 };
 
-OptimizeSettings settings_from(const OptimizeOptions& o) {
+OptimizeSettings settings_from(const OptimizeArguments& o) {
   OptimizeSettings s;
   if (o.init != "plan" && o.init != "straight")
     throw InputError("--init", o.init,
@@ -87,17 +87,17 @@ void print_text(std::ostream& out, const std::string& scenario_name, const Scena
     out << "best: order " << order_text(r.solves[static_cast<std::size_t>(r.best_solve)].order)
         << " from the "
         << initial_guess_name(r.solves[static_cast<std::size_t>(r.best_solve)].guess) << " guess\n";
-  out << "value (exact model, re-simulated): " << outcome_text(r.report.value) << "\n";
+  out << "value (exact model, re-simulated): " << outcome_text(r.result.value()) << "\n";
   if (r.plan_value && !r.kept_plan && std::isfinite(r.plan_value->distance) &&
-      r.report.value.escapes == r.plan_value->escapes)
-    out << "gain over the plan: " << fixed(r.report.value.distance - r.plan_value->distance, 5)
+      r.result.value().escapes == r.plan_value->escapes)
+    out << "gain over the plan: " << fixed(r.result.value().distance - r.plan_value->distance, 5)
         << " m\n";
   out << "\n";
-  print_events(out, sc, r.report);
-  out << "\ntime: " << fixed(r.seconds, 2) << " s\n";
+  print_events(out, sc, r.result.flight);
+  out << "\ntime: " << fixed(r.result.stats.seconds, 2) << " s\n";
 }
 
-int run_optimize(const OptimizeOptions& o) {
+int run_optimize(const OptimizeArguments& o) {
   const OptimizeSettings settings = [&] {
     try {
       return settings_from(o);
@@ -147,7 +147,7 @@ int run_optimize(const OptimizeOptions& o) {
 }  // namespace
 
 void register_optimize_command(CLI::App& app) {
-  static OptimizeOptions o;
+  static OptimizeArguments o;
   auto* cmd = app.add_subcommand(
       "optimize",
       "Solve the game by collocation with Ipopt from a plan or a naive guess; every solution "

@@ -9,19 +9,19 @@
 #include "commands.hpp"
 #include "flags.hpp"
 #include "outputs.hpp"
-#include "table.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
 #include "sentinel/plot.hpp"
+#include "table.hpp"
 
 namespace sentinel::cli {
 namespace {
 
 /// The flags as typed: numbers are converted (and refused) by the tool, not by CLI11, so that
 /// an error names the flag, its value and the rule. Empty: not given, the default applies.
-struct PlanOptions {
+struct PlanArguments {
   std::string scenario, out, rewire, snapshots, figure, kind, html;
   std::string nodes, time_budget, seed, min_spacing, gamma, epsilon, connect_candidates,
       rewire_lateness, threads;
@@ -61,7 +61,7 @@ InputError in_flag_terms(const InputError& e) {
   return InputError(field, e.value(), rule);
 }
 
-PlannerSettings settings_from(const PlanOptions& o) {
+PlannerSettings settings_from(const PlanArguments& o) {
   PlannerSettings s;  // every default is the library's own
   s.set_limits(o.nodes.empty()
                    ? std::nullopt
@@ -98,7 +98,7 @@ PlannerSettings settings_from(const PlanOptions& o) {
 }
 
 /// What `plan` will draw, checked against the other flags before any work.
-FigureKind figure_kind_of(const PlanOptions& o) {
+FigureKind figure_kind_of(const PlanArguments& o) {
   if (o.kind.empty()) return o.tree ? FigureKind::tree : FigureKind::plan;
   const FigureKind kind = parse_figure_kind(o.kind, "--kind");
   switch (kind) {
@@ -124,7 +124,7 @@ FigureKind figure_kind_of(const PlanOptions& o) {
 }
 
 /// Refuses flags that would otherwise do nothing, with what to do instead.
-void check_flag_uses(const PlanOptions& o, const std::vector<std::size_t>& snapshots,
+void check_flag_uses(const PlanArguments& o, const std::vector<std::size_t>& snapshots,
                      const PlannerSettings& settings) {
   const bool has_result_output = o.json || !o.figure.empty() || !o.html.empty();
   if (o.tree && !has_result_output)
@@ -173,7 +173,7 @@ class ProgressBar {
   bool enabled_, shown_ = false;
 };
 
-int run_plan(const PlanOptions& o) {
+int run_plan(const PlanArguments& o) {
   // Every flag and every output path is checked before the run, which may take long.
   const PlannerSettings settings = settings_from(o);
   const std::vector<std::size_t> snapshots =
@@ -193,19 +193,20 @@ int run_plan(const PlanOptions& o) {
 
   Table progress_table({"nodes", "seconds", "escapes", "distance (m)"});
   ProgressBar bar(settings.max_nodes, settings.time_budget);
-  const Plan result = plan(
-      sc, settings,
-      [&](const PlannerProgress& p) {
-        bar.update(p);
-        if (o.progress && p.improved)
-          progress_table.add({std::to_string(p.nodes), fixed(p.seconds, 4),
-                              std::to_string(p.best.escapes),
-                              std::isfinite(p.best.distance) ? fixed(p.best.distance, 6) : "-"});
-      },
-      snapshots);
+  sentinel::PlanOptions options;
+  options.progress = [&](const PlannerProgress& p) {
+    bar.update(p);
+    if (o.progress && p.improved)
+      progress_table.add({std::to_string(p.nodes), fixed(p.seconds, 4),
+                          std::to_string(p.best.escapes),
+                          std::isfinite(p.best.distance) ? fixed(p.best.distance, 6) : "-"});
+  };
+  options.snapshot_nodes = snapshots;
+  options.keep_tree = o.tree;
+  const Plan result = plan(sc, settings, options);
   bar.clear();  // before anything else is printed
 
-  const nlohmann::json j = plan_to_json(sc, result, o.tree, snapshots);
+  const nlohmann::json j = plan_to_json(sc, result, snapshots);
   std::ostringstream progress_text;
   if (o.progress) {
     progress_text << "progress (best value as the tree grows)\n";
@@ -216,11 +217,11 @@ int run_plan(const PlanOptions& o) {
     out << j.dump() << "\n";
   } else {
     if (o.progress) out << progress_text.str() << "\n";
-    const GameReport& r = result.report;
+    const Flight& r = result.result.flight;
     out << "plan: " << outcome_text(r.value) << "\n";
     out << "order: ";
     for (std::size_t k = 0; k < r.order.size(); ++k) out << (k ? ", " : "") << r.order[k];
-    out << order_note(r) << "\nwaypoints: " << result.waypoints.size() << "\n\n";
+    out << order_note(r) << "\nwaypoints: " << result.waypoints().size() << "\n\n";
     print_events(out, sc, r);
     out << "\n" << result.summary.brief_report() << "\n";
   }
@@ -240,7 +241,7 @@ int run_plan(const PlanOptions& o) {
 }  // namespace
 
 void register_plan_command(CLI::App& app) {
-  static PlanOptions o;
+  static PlanArguments o;
   const PlannerSettings d;  // the help states the library's own defaults
   const auto fallback = [](const std::string& text) { return " (default: " + text + ")"; };
   auto* cmd = app.add_subcommand(

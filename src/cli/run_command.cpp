@@ -9,20 +9,20 @@
 #include "commands.hpp"
 #include "flags.hpp"
 #include "outputs.hpp"
-#include "table.hpp"
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
 #include "sentinel/plot.hpp"
+#include "table.hpp"
 
 namespace sentinel::cli {
 namespace {
 
 /// The flags as typed (empty: not given; the scenario file's closed_loop section, else the
 /// library's default, applies).
-struct RunOptions {
+struct RunArguments {
   std::string scenario, plan, out, figure, kind, html;
   std::string nodes, seed, replan_hz, replan_budget, replan_nodes, noise, heading_noise, latency,
       dropout, control_rate, trials, threads;
@@ -45,7 +45,7 @@ constexpr std::pair<const char*, const char*> kFlags[] = {
 /// The loop's settings: the scenario file's section, then the flags over it. Numbers are read
 /// unchecked here (any finite number, or as the flag's type allows) so that the one validator
 /// states every rule; an error about a value a flag set names the flag.
-ClosedLoopSettings loop_settings(const RunOptions& o, const std::string& scenario_text,
+ClosedLoopSettings loop_settings(const RunArguments& o, const std::string& scenario_text,
                                  std::vector<std::string>& flags_given) {
   ClosedLoopSettings s = scenario_text.empty()
                              ? ClosedLoopSettings{}
@@ -146,7 +146,7 @@ void print_text(std::ostream& out, const std::string& scenario_name, const Scena
   }
 }
 
-int run_run(const RunOptions& o) {
+int run_run(const RunArguments& o) {
   if (!o.plan.empty() && !o.nodes.empty())
     throw InputError("--nodes", o.nodes,
                      "plans the run; with --plan FILE the plan is read instead: give one");
@@ -199,7 +199,7 @@ int run_run(const RunOptions& o) {
   }
 
   // The plan: read (as `simulate --waypoints` reads one), or grown here.
-  Solution plan;
+  Result plan;
   std::string plan_line;
   if (file) {
     if (file->scenario && scenario_to_json(*file->scenario) != scenario_to_json(sc))
@@ -207,16 +207,16 @@ int run_run(const RunOptions& o) {
           "--plan", o.plan,
           "was made for another scenario than " + name + " (give the scenario it was made for)");
     plan = waypoint_file_solution(sc, *file, "--plan ");
-    plan_line = o.plan + ": " + outcome_text(plan.report.value);
+    plan_line = o.plan + ": " + outcome_text(plan.value());
   } else {
     PlannerSettings planner;
     planner.max_nodes =
         o.nodes.empty() ? kRunPlanNodes : parse_whole("--nodes", o.nodes, 1, 10'000'000);
     planner.seed = settings.seed;
     const Plan grown = sentinel::plan(sc, planner);
-    plan = grown.solution();
+    plan = grown.result;
     plan_line = "tree, " + std::to_string(planner.max_nodes) + " nodes (seed " +
-                std::to_string(planner.seed) + "): " + outcome_text(plan.report.value);
+                std::to_string(planner.seed) + "): " + outcome_text(plan.value());
   }
 
   const ClosedLoopResult result = run_closed_loop(sc, plan, settings);
@@ -242,7 +242,7 @@ int run_run(const RunOptions& o) {
 }  // namespace
 
 void register_run_command(CLI::App& app) {
-  static RunOptions o;
+  static RunArguments o;
   auto* cmd = app.add_subcommand(
       "run",
       "Fly a plan with simulated robots under noisy motion capture, open loop or replanning, "

@@ -15,6 +15,7 @@
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/planner.hpp"
+#include "sentinel/random.hpp"
 
 namespace sentinel {
 
@@ -105,7 +106,7 @@ struct PursuerStep {
   bool started = false;
 };
 
-std::vector<PursuerStep> pursuer_steps(const Solution& plan) {
+std::vector<PursuerStep> pursuer_steps(const Result& plan) {
   std::vector<PursuerStep> steps;
   for (const PursuerLeg& leg : plan.legs) {
     for (const Vec2& w : leg.waypoints) steps.push_back({false, w, -1, false});
@@ -114,7 +115,7 @@ std::vector<PursuerStep> pursuer_steps(const Solution& plan) {
   // Then the one-by-one policy in the plan's order (thesis Fig. 6.2: "when the pursuer has
   // completed all waypoints ... the waypoint planner hands control over to the Isaacs
   // algorithm"); evaders already out of the game are skipped when their turn comes.
-  for (int i : plan.report.order) steps.push_back({true, Vec2::Zero(), i, false});
+  for (int i : plan.order()) steps.push_back({true, Vec2::Zero(), i, false});
   return steps;
 }
 
@@ -129,14 +130,6 @@ std::pair<double, double> closest_approach(const Vec2& a0, const Vec2& a1, const
 }
 
 enum class Status { free, captured, escaped };
-
-/// Independent seeds for the loop's random streams, from its one seed (SplitMix64's mixer).
-std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 /// The waypoints of `steps` still ahead from `step`: the plan being flown, for a replan's warm
 /// start (up to its first chase, which the tree's own chase edges stand for).
@@ -160,14 +153,14 @@ Scenario default_robot_scenario() {
   return sc;
 }
 
-ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
+ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
                                  const ClosedLoopSettings& settings) {
   (void)validate(scenario);
   settings.validate(scenario);
-  const Game game(scenario);
+  const GameConstants game(scenario);
   const std::size_t n = scenario.evader_count();
   ClosedLoopResult result;
-  result.planned = replay(scenario, plan);
+  result.planned = fly(scenario, plan.path());
 
   const double dt = 1.0 / settings.control_rate;
   MotionCapture capture(settings.motion_capture, settings.seed);
@@ -188,9 +181,8 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
   std::vector<std::unique_ptr<EvaderPolicy>> policies(n);
   for (std::size_t i = 0; i < n; ++i) policies[i] = EvaderPolicySpec{}.make(0, 0.0);
   for (const EvaderPolicyAssignment& a : settings.evader_policies)
-    policies[a.evader] =
-        a.policy.make(stream_seed(settings.seed, 1 + static_cast<std::uint64_t>(a.evader)),
-                      settings.arrival_radius);
+    policies[a.evader] = a.policy.make(
+        evader_seed(settings.seed, static_cast<std::size_t>(a.evader)), settings.arrival_radius);
   for (std::size_t i = 0; i < n; ++i)
     face(robots[1 + i],
          policies[i]->goal(game, 0.0, scenario.pursuer.position, scenario.evaders.positions[i]));
@@ -309,13 +301,13 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
     entry.nodes = fresh.summary.nodes;
     entry.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    entry.cut_short = fresh.summary.termination == PlannerSummary::Termination::time_budget;
-    entry.value = fresh.report.value;
+    entry.cut_short = fresh.summary.termination == Termination::time_budget;
+    entry.value = fresh.result.value();
     entry.evaders = rest.evaders;
-    entry.waypoints = fresh.waypoints;
+    entry.waypoints = fresh.waypoints();
     std::vector<PursuerStep> next;
-    for (const Vec2& w : fresh.waypoints) next.push_back({false, w, -1, false});
-    for (int j : fresh.report.order) {
+    for (const Vec2& w : fresh.waypoints()) next.push_back({false, w, -1, false});
+    for (int j : fresh.result.order()) {
       entry.order.push_back(rest.evaders[j]);
       next.push_back({true, Vec2::Zero(), rest.evaders[j], false});
     }
@@ -511,7 +503,7 @@ Outcome outcome_percentile(std::vector<Outcome> outcomes, double p) {
   return outcomes[std::clamp<std::size_t>(rank, 1, outcomes.size()) - 1];
 }
 
-TrialsSummary run_trials(const Scenario& scenario, const Solution& plan,
+TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
                          const ClosedLoopSettings& settings, std::size_t count,
                          std::size_t threads) {
   if (count < 1 || count > 1000000)

@@ -1,10 +1,10 @@
 // A closed-loop run as JSON, kind "run" (docs/json.md "Closed-loop runs").
 #include <cmath>
 
-#include "sentinel/result_json.hpp"
 #include "sentinel/closed_loop.hpp"
-#include "sentinel/io.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/result_json.hpp"
 
 namespace sentinel {
 namespace {
@@ -66,22 +66,28 @@ nlohmann::json trials_to_json(const TrialsSummary& trials) {
           {"outcomes", outcomes}};
 }
 
-nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
+nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
                            const ClosedLoopSettings& settings, const ClosedLoopResult& result,
                            const TrialsSummary* trials) {
   // The plan's fields (method, legs, waypoints) and its model replay under "planned"; the
   // flown game at the top level, in the fields every result has, so that each figure kind
   // and the viewer draw what was flown.
-  nlohmann::json j = solution_to_json(scenario, {plan.method, plan.legs, result.planned}, "run");
-  nlohmann::json planned;
+  Result planned;
+  planned.method = plan.method;
+  planned.legs = plan.legs;
+  planned.flight = result.planned;
+  planned.stats.timed = false;
+  planned.stats.iterations = result.series.size();
+  nlohmann::json j = result_to_json(scenario, planned, "run");
+  nlohmann::json planned_json;
   // ("order" stays at the top level too: `sentinel simulate --waypoints` replays the plan
   // from this file with it.)
-  planned["order"] = j["order"];
+  planned_json["order"] = j["order"];
   for (const char* key : {"value", "exact", "captures", "escape_events", "trajectory"}) {
-    planned[key] = std::move(j[key]);
+    planned_json[key] = std::move(j[key]);
     j.erase(key);
   }
-  j["planned"] = std::move(planned);
+  j["planned"] = std::move(planned_json);
   j["exact"] = nullptr;  // (the flown game's order was the plan's, not chosen by V)
   j["value"] = outcome_to_json(result.achieved);
   nlohmann::json captures = nlohmann::json::array();

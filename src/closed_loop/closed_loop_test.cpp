@@ -39,24 +39,24 @@ ClosedLoopSettings ideal(double rate) {
 
 TEST(ClosedLoop, AnIdealLoopAchievesThePlanToWithinItsControlRate) {
   const Scenario sc = robot_scenario();
-  const Solution p = robot_plan(sc);
-  ASSERT_EQ(p.report.value.escapes, 0);
+  const Result p = robot_plan(sc);
+  ASSERT_EQ(p.flight.value.escapes, 0);
   double previous = std::numeric_limits<double>::infinity();
   for (double rate : {100.0, 400.0, 1600.0}) {
     const ClosedLoopResult r = run_closed_loop(sc, p, ideal(rate));
     ASSERT_EQ(r.achieved.escapes, 0) << rate;
-    ASSERT_EQ(r.captures.size(), p.report.captures.size());
+    ASSERT_EQ(r.captures.size(), p.flight.captures.size());
     // Each goal the pursuer is given (a waypoint, or the first x* of a chase) costs at most a
     // period's flight, vP/rate, in reaching it and one more in the heading's one-period lag;
     // the capture is found within a period's relative motion, (vP + vE)/rate.
     const std::size_t goals = p.legs.front().waypoints.size() + sc.evader_count();
     const double tolerance = (2.0 * goals * 0.15 + 0.25) / rate;
     for (std::size_t k = 0; k < r.captures.size(); ++k) {
-      EXPECT_EQ(r.captures[k].evader, p.report.captures[k].evader) << rate;
-      EXPECT_NEAR(r.captures[k].distance, p.report.captures[k].distance, tolerance) << rate;
-      EXPECT_NEAR(r.captures[k].time, p.report.captures[k].time, 2.0 * tolerance / 0.1) << rate;
+      EXPECT_EQ(r.captures[k].evader, p.flight.captures[k].evader) << rate;
+      EXPECT_NEAR(r.captures[k].distance, p.flight.captures[k].distance, tolerance) << rate;
+      EXPECT_NEAR(r.captures[k].time, p.flight.captures[k].time, 2.0 * tolerance / 0.1) << rate;
     }
-    const double error = std::abs(r.achieved.distance - p.report.value.distance);
+    const double error = std::abs(r.achieved.distance - p.flight.value.distance);
     EXPECT_LE(error, tolerance) << rate;
     EXPECT_LT(error, previous + 1e-9) << rate;  // and it shrinks with the period
     previous = error;
@@ -65,12 +65,12 @@ TEST(ClosedLoop, AnIdealLoopAchievesThePlanToWithinItsControlRate) {
 
 TEST(ClosedLoop, ACreateTurnsOnTheSpotAfterACaptureAndGetsNoFartherThanPlanned) {
   const Scenario sc = robot_scenario();
-  const Solution p = robot_plan(sc);
+  const Result p = robot_plan(sc);
   ClosedLoopSettings s;  // a Create's limits, Vicon-class noise, the default gains
   const ClosedLoopResult r = run_closed_loop(sc, p, s);
   ASSERT_EQ(r.achieved.escapes, 0);
   ASSERT_EQ(r.captures.size(), 2u);
-  EXPECT_LE(r.achieved.distance, p.report.value.distance);
+  EXPECT_LE(r.achieved.distance, p.flight.value.distance);
   // The thesis (§6.4): the turns on the spot come right after the first capture, when the
   // next evader is behind.
   EXPECT_GE(r.stationary_turns, 1);
@@ -119,7 +119,7 @@ TEST(ClosedLoop, AnEscapeIsTimedWhenTheEvaderGetsHome) {
   EXPECT_LT(r.escape_times[0], 2.0);
   EXPECT_GT(r.seconds, 10.0);
   // Home at the end of that period, and not at the end of the one before.
-  const Game game(sc);
+  const GameConstants game(sc);
   int checked = 0;
   for (const ClosedLoopSample& x : r.series) {
     const double gap = r.escape_times[0] - x.time;
@@ -152,7 +152,7 @@ TEST(ClosedLoop, TheLastPeriodEndsAtTheTimeLimit) {
 
 TEST(ClosedLoop, BadSettingsNameTheField) {
   const Scenario sc = robot_scenario();
-  const Solution p = robot_plan(sc);
+  const Result p = robot_plan(sc);
   const auto field_of = [&](const ClosedLoopSettings& s) {
     try {
       (void)run_closed_loop(sc, p, s);

@@ -27,7 +27,7 @@ class ReplanningAgainst : public testing::TestWithParam<PolicyCase> {};
 
 TEST_P(ReplanningAgainst, DoesAtLeastAsWellAsTheOpenLoopPlan) {
   const Scenario sc = default_robot_scenario();
-  const Solution p = robot_plan(sc);
+  const Result p = robot_plan(sc);
   ClosedLoopSettings open;  // a Create's limits, Vicon-class noise
   const auto [evader, policy] = parse_evader_policy(std::string("0=") + GetParam().policy, "test");
   open.evader_policies.push_back({evader, policy, "test"});
@@ -74,7 +74,7 @@ INSTANTIATE_TEST_SUITE_P(EveryPolicy, ReplanningAgainst,
 
 TEST(Replanning, ItsPlansStartFromTheEstimatedStateAndTakeOverABudgetLater) {
   const Scenario sc = default_robot_scenario();
-  const Solution p = robot_plan(sc);
+  const Result p = robot_plan(sc);
   ClosedLoopSettings s;
   s.replan.rate = 0.5;
   s.replan.budget = 0.4;
@@ -132,7 +132,7 @@ TEST(Trials, PercentilesAreNearestRankWorstFirst) {
 
 TEST(Trials, TheSummaryDoesNotDependOnTheThreads) {
   const Scenario sc = default_robot_scenario();
-  const Solution p = robot_plan(sc);
+  const Result p = robot_plan(sc);
   ClosedLoopSettings s;
   s.motion_capture.position_noise = 0.01;
   s.seed = 11;

@@ -99,7 +99,7 @@ class BruteT {
  public:
   using V = Eigen::Matrix<Real, 2, 1>;
 
-  BruteT(const Game& game, const Vec2& p, const Vec2& e)
+  BruteT(const GameConstants& game, const Vec2& p, const Vec2& e)
       : game_(&game),
         p0_(p),
         e0_(e),
@@ -710,7 +710,7 @@ class BruteT {
     *out = pick->x;
     return true;
   }
-  const Game* game_;
+  const GameConstants* game_;
   Vec2 p0_, e0_;
   Real W_, H_;
   V d_;
@@ -840,7 +840,7 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
     const Case c = gen.next();
     const Scenario sc = scenario_of(c);
     ASSERT_NO_THROW(validate(sc)) << describe(c);
-    const Game game(sc);
+    const GameConstants game(sc);
     const bool close = (c.e - c.p).norm() - c.r < 1e-2;
     k_one += c.k == 1.0;
     k_near_one += c.k > 1.0 && c.k < 1.0 + 1e-5;
@@ -975,7 +975,7 @@ TEST(EvaderModelOracle, BoundaryDistanceMatchesRootOfMargin) {
   for (int n = 0; n < 2000; ++n) {
     Case c = gen.next();
     if (c.k != 1.0 && c.k < 1.01) c.k = 1.01 + (c.k - 1.0) * 100.0;
-    const Game game(scenario_of(c));
+    const GameConstants game(scenario_of(c));
     const Brute brute(game, c.p, c.e);
     const double a = angle(rng);
     const Vec2 u(std::cos(a), std::sin(a));
@@ -1019,7 +1019,7 @@ TEST(EvaderModelOracle, MarginAndMembershipFollowTheDefinition) {
   FailureLog log;
   for (int n = 0; n < 2000; ++n) {
     const Case c = gen.next();
-    const Game game(scenario_of(c));
+    const GameConstants game(scenario_of(c));
     std::uniform_real_distribution<double> ux(-0.5, c.setup.width + 0.5),
         uy(-0.5, c.setup.height + 0.5);
     const Vec2 x(ux(rng), uy(rng));
@@ -1047,7 +1047,7 @@ TEST(EvaderModelOracle, CatchableIntentAndWarmStartsAgreeWithTheFullModel) {
   IntentWarmStart carried;  // the last case's answer: a start from an unrelated state
   for (int n = 0; n < 3000; ++n) {
     const Case c = gen.next();
-    const Game game(scenario_of(c));
+    const GameConstants game(scenario_of(c));
     const EvaderIntent full = evader_intent(game, c.p, c.e);
     escaping += full.escaping;
     for (const double start : {-1.0, 0.0, 1.0, u(rng), 3.0 * u(rng), carried.parameter}) {
@@ -1104,13 +1104,13 @@ TEST(EvaderModelInvariance, RotationsAndMirrorsTransformTheTarget) {
   int compared = 0, tangent = 0;
   for (int n = 0; n < 1500; ++n) {
     const Case c = gen.next();
-    const Game game(scenario_of(c));
+    const GameConstants game(scenario_of(c));
     const EvaderIntent base = evader_intent(game, c.p, c.e);
     for (const Transform& t : isometries(c.setup.width, c.setup.height)) {
       const Case tc = apply(t, c);
       const Scenario tsc = scenario_of(tc);
       ASSERT_NO_THROW(validate(tsc)) << t.name << "; " << describe(tc);
-      const Game tgame(tsc);
+      const GameConstants tgame(tsc);
       const EvaderIntent got = evader_intent(tgame, tc.p, tc.e);
       if (got.escaping != base.escaping) {
         const double m = Brute(game, c.p, c.e).safe_margin(nullptr);
@@ -1142,12 +1142,12 @@ TEST(EvaderModelInvariance, RotationsOfTheSquareDefaultArena) {
   FailureLog log;
   for (int n = 0; n < 1000; ++n) {
     const Case c = gen.next();
-    const Game game(scenario_of(c));
+    const GameConstants game(scenario_of(c));
     const EvaderIntent base = evader_intent(game, c.p, c.e);
     for (const Transform& t : isometries(5.0, 5.0)) {
       ASSERT_EQ(t.width, 5.0);
       const Case tc = apply(t, c);
-      const Game tgame(scenario_of(tc));
+      const GameConstants tgame(scenario_of(tc));
       const EvaderIntent got = evader_intent(tgame, tc.p, tc.e);
       const Vec2 expected = t.map(base.target);
       if (got.escaping != base.escaping || (got.target - expected).norm() > 1e-9)
@@ -1171,7 +1171,7 @@ TEST(EvaderModelInvariance, TranslationWhereTheMovedEdgesDoNotBind) {
   for (int n = 0; n < 20000 && compared < 1500; ++n) {
     Case c = gen.next();
     if (c.k < 1.05) continue;
-    const Game game(scenario_of(c));
+    const GameConstants game(scenario_of(c));
     const Brute brute(game, c.p, c.e);
     bool clear = true;  // D (unclipped) keeps off the left and bottom edges
     for (int j = 0; j < 720 && clear; ++j) {
@@ -1188,7 +1188,7 @@ TEST(EvaderModelInvariance, TranslationWhereTheMovedEdgesDoNotBind) {
     tc.setup.d += s;
     tc.p += s;
     tc.e += s;
-    const Game tgame(scenario_of(tc));
+    const GameConstants tgame(scenario_of(tc));
     const EvaderIntent got = evader_intent(tgame, tc.p, tc.e);
     const Vec2 expected = base.target + s;
     if (got.escaping != base.escaping || (got.target - expected).norm() > 1e-9)
@@ -1207,7 +1207,7 @@ TEST(EvaderModelClosedForm, ApolloniusCircleInsideTheArena) {
   // r = 0, k = 2, p = (3, 2.5), e = (1, 2.5): c = (k²e − p)/(k² − 1) = (1/3, 2.5),
   // R = k|e − p|/(k² − 1) = 4/3; d = (5, 2.5) lies on the axis, x* = c + R = (5/3, 2.5).
   Case c{kDefaultSetup, {3.0, 2.5}, {1.0, 2.5}, 2.0, 0.0};
-  const Game game(scenario_of(c));
+  const GameConstants game(scenario_of(c));
   const EvaderIntent in = evader_intent(game, c.p, c.e);
   EXPECT_FALSE(in.escaping);
   EXPECT_NEAR(in.target.x(), 5.0 / 3.0, 1e-12);
@@ -1220,7 +1220,7 @@ TEST(EvaderModelClosedForm, EqualSpeedsGiveTheBisector) {
   // k = 1, r = 0, p = (2, 1), e = (2, 3): D is y ≥ 2; d = (5, 2.5) is inside D, so the evader
   // escapes, towards the nearest safe point, on the segment e → d at rs from d.
   Case c{kDefaultSetup, {2.0, 1.0}, {2.0, 3.0}, 1.0, 0.0};
-  const Game game(scenario_of(c));
+  const GameConstants game(scenario_of(c));
   const EvaderIntent in = evader_intent(game, c.p, c.e);
   EXPECT_TRUE(in.escaping);
   const Vec2 d(5.0, 2.5), e(2.0, 3.0);
@@ -1230,7 +1230,7 @@ TEST(EvaderModelClosedForm, EqualSpeedsGiveTheBisector) {
   // Pursuer between evader and safe house, p = (3, 2.5), e = (1, 2.5): D is x ≤ 2 (the
   // bisector), so x* = (2, 2.5) and J = 3 − 1.25.
   Case c2{kDefaultSetup, {3.0, 2.5}, {1.0, 2.5}, 1.0, 0.0};
-  const Game game2(scenario_of(c2));
+  const GameConstants game2(scenario_of(c2));
   const EvaderIntent in2 = evader_intent(game2, c2.p, c2.e);
   EXPECT_FALSE(in2.escaping);
   EXPECT_NEAR((in2.target - Vec2(2.0, 2.5)).norm(), 0.0, 1e-12);

@@ -24,7 +24,7 @@ EvaderPolicySpec spec(const std::string& text) {
 
 TEST(EvaderPolicy, IsaacsMakesForTheModelsTarget) {
   const Scenario sc = robot_scenario();
-  const Game game(sc);
+  const GameConstants game(sc);
   const Vec2 p{4.0, 2.5}, e{0.0, 1.5};
   auto policy = spec("isaacs").make(1, 0.05);
   EXPECT_NEAR((policy->goal(game, 0.0, p, e) - evader_intent(game, p, e).target).norm(), 0.0,
@@ -39,7 +39,7 @@ TEST(EvaderPolicy, IsaacsMakesForTheModelsTarget) {
 
 TEST(EvaderPolicy, StraightMakesForTheNearestSafePoint) {
   const Scenario sc = robot_scenario();
-  const Game game(sc);
+  const GameConstants game(sc);
   auto policy = spec("straight").make(1, 0.05);
   const Vec2 e{1.0, 1.0};
   const Vec2 goal = policy->goal(game, 0.0, {4.0, 2.5}, e);
@@ -53,7 +53,7 @@ TEST(EvaderPolicy, StraightMakesForTheNearestSafePoint) {
 
 TEST(EvaderPolicy, ScriptedFollowsItsPathThenGoesHome) {
   const Scenario sc = robot_scenario();
-  const Game game(sc);
+  const GameConstants game(sc);
   auto policy = spec("scripted:1,1;2,0.5").make(1, 0.05);
   const Vec2 p{4.0, 2.5};
   EXPECT_EQ(policy->goal(game, 0.0, p, {0.0, 1.5}), Vec2(1.0, 1.0));
@@ -65,7 +65,7 @@ TEST(EvaderPolicy, ScriptedFollowsItsPathThenGoesHome) {
 
 TEST(EvaderPolicy, NoisyTurnsIsaacsByAHeldGaussianAngle) {
   const Scenario sc = robot_scenario();
-  const Game game(sc);
+  const GameConstants game(sc);
   const Vec2 p{4.0, 2.5}, e{0.0, 1.5};
   const Vec2 to = evader_intent(game, p, e).target - e;
   const auto angle_of = [&](const Vec2& goal) {

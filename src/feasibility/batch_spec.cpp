@@ -2,13 +2,13 @@
 #include <filesystem>
 #include <random>
 
-#include "sentinel/result_json.hpp"
-#include "sentinel/yaml_fields.hpp"
 #include "sentinel/batch.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
-#include "sentinel/flight.hpp"
+#include "sentinel/result_json.hpp"
+#include "sentinel/yaml_fields.hpp"
 
 namespace sentinel {
 using namespace yaml_fields;
@@ -218,18 +218,12 @@ nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index) {
     line["invalid"] = e.what();
     return line;
   }
-  GameReport report;
-  if (method.method == MapMethod::value) {
-    report = play(sc, {});
-  } else {
-    PlannerSettings settings;
-    settings.max_nodes = method.nodes;
-    settings.seed = method.seed;
-    settings.threads = 1;  // the cases are the parallel work; the plan does not depend on it
-    report = plan(sc, settings).report;
-  }
-  line["value"] = outcome_to_json(report.value);
-  line["order"] = report.order;
+  PlannerSettings settings;
+  settings.max_nodes = method.nodes;
+  settings.seed = method.seed;
+  const Result result = solve_game(sc, method.method, settings);
+  line["value"] = outcome_to_json(result.value());
+  line["order"] = result.order();
   return line;
 }
 

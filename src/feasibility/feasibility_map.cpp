@@ -1,7 +1,7 @@
 // Capture-feasibility maps: one independent game per cell, run in parallel.
-#include "sentinel/result_json.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/number_text.hpp"
+#include "sentinel/result_json.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -16,9 +16,9 @@
 
 #include "sentinel/error.hpp"
 #include "sentinel/finite.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/flight.hpp"
 
 namespace sentinel {
 
@@ -111,6 +111,22 @@ Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings
   return cell;
 }
 
+Result solve_game(const Scenario& scenario, MapMethod method, const PlannerSettings& planner,
+                  const StopCondition& stop) {
+  if (method == MapMethod::value) {
+    Result result;  // the one-by-one policy from the start, in V's best order
+    FlightOptions options;
+    options.record = false;
+    result.flight = fly(scenario, {}, options);
+    return result;
+  }
+  PlannerSettings settings = planner;
+  settings.threads = 1;  // the cells are the parallel work; the plan does not depend on it
+  PlanOptions options;
+  options.stop = stop;
+  return plan(scenario, settings, options).result;
+}
+
 MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index) {
   MapCell cell;
   cell.at = map_cell_point(scenario, settings, index % settings.columns, index / settings.columns);
@@ -122,13 +138,7 @@ MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, 
     cell.invalid_reason = e.what();  // e.g. an evader started inside the safe house
     return cell;
   }
-  if (settings.method == MapMethod::value) {
-    cell.outcome = play(sc, {}).value;
-  } else {
-    PlannerSettings planner = settings.planner;
-    planner.threads = 1;  // the cells are the parallel work; the plan does not depend on it
-    cell.outcome = plan(sc, planner).report.value;
-  }
+  cell.outcome = solve_game(sc, settings.method, settings.planner).value();
   check_finite(FiniteCheck("compute_map_cell()", "cell."), cell);  // docs/numerics.md
   return cell;
 }

@@ -8,8 +8,8 @@
 
 #include "sentinel/error.hpp"
 #include "sentinel/feasibility_map.hpp"
-#include "sentinel/format.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/format.hpp"
 
 namespace sentinel {
 namespace {
@@ -37,7 +37,7 @@ TEST(FeasibilityMap, EveryCellIsTheValueOfItsOwnScenario) {
       EXPECT_NEAR((cell.at - start).norm(), 0.0, 1e-12);
       Scenario own = sc;
       own.pursuer.position = start;
-      const Outcome expected = play(own, {}).value;
+      const Outcome expected = fly(own).value;
       ASSERT_TRUE(cell.outcome) << format_point(start);
       EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(start);
       if (std::isfinite(expected.distance)) {
@@ -62,7 +62,7 @@ TEST(FeasibilityMap, PlanCellsAreThePlannersPlanWithTheSameSeed) {
   for (const MapCell& cell : map.cells) {
     Scenario own = sc;
     own.pursuer.position = cell.at;
-    const Outcome expected = plan(own, settings.planner).report.value;
+    const Outcome expected = plan(own, settings.planner).result.flight.value;
     ASSERT_TRUE(cell.outcome);
     EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.at);
     if (std::isfinite(expected.distance)) {
@@ -134,7 +134,7 @@ TEST(FeasibilityMap, ParameterCellsAreTheGameWithThoseParameters) {
     Scenario own = sc;
     own.pursuer.speed = cell.at.x() * sc.evaders.speed;
     own.pursuer.capture_radius = cell.at.y();
-    const Outcome expected = play(own, {}).value;
+    const Outcome expected = fly(own).value;
     ASSERT_TRUE(cell.outcome) << format_point(cell.at);
     EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.at);
     if (std::isfinite(expected.distance)) {

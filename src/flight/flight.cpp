@@ -1,3 +1,6 @@
+// Flying a path in the exact model (sentinel/flight.hpp).
+#include "sentinel/flight.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -6,7 +9,7 @@
 #include "sentinel/error.hpp"
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
-#include "sentinel/flight.hpp"
+#include "sentinel/random.hpp"
 
 namespace sentinel {
 
@@ -29,102 +32,160 @@ void validate_order(const std::vector<int>& order, std::size_t evader_count,
   }
 }
 
-GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
-                const std::vector<int>& order) {
-  return play_legs(scenario, {{waypoints, -1}}, order);
-}
-
-GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
-                     const std::vector<int>& order) {
-  return play_legs(scenario, legs, order, {});
-}
-
-GameReport simulate_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
-                         const std::vector<int>& order,
-                         const std::vector<EvaderPolicyAssignment>& assignments,
-                         std::uint64_t seed) {
-  validate_evader_policies(scenario, assignments);
-  std::vector<std::unique_ptr<EvaderPolicy>> owned;
-  std::vector<EvaderPolicy*> policies(scenario.evader_count(), nullptr);
-  for (const EvaderPolicyAssignment& a : assignments) {
-    owned.push_back(
-        a.policy.make(seed + static_cast<std::uint64_t>(a.evader), 1e-6 * scenario.arena.scale()));
-    policies[static_cast<std::size_t>(a.evader)] = owned.back().get();
+PursuitProgram::PursuitProgram(const std::vector<PursuerLeg>& legs, const std::vector<int>& order) {
+  for (std::size_t j = 0; j < legs.size(); ++j) {
+    const PursuerLeg& leg = legs[j];
+    for (std::size_t k = 0; k < leg.waypoints.size(); ++k) {
+      Step step;
+      step.point = leg.waypoints[k];
+      if (!leg.times.empty() && k < leg.times.size()) step.time = leg.times[k];
+      step.leg = j;
+      steps_.push_back(step);
+    }
+    if (leg.chase >= 0) {
+      Step step;
+      step.kind = Step::Kind::chase;
+      step.evader = leg.chase;
+      step.leg = j;
+      steps_.push_back(step);
+    }
   }
-  return play_legs(scenario, legs, order, policies);
+  append_policy(order);
 }
 
-GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
-                     const std::vector<int>& order, const std::vector<EvaderPolicy*>& policies) {
-  if (!order.empty()) validate_order(order, scenario.evader_count(), "order");
-  for (std::size_t j = 0; j < legs.size(); ++j)
+void PursuitProgram::append_policy(const std::vector<int>& order) {
+  // The one-by-one policy (thesis Fig. 6.2: "when the pursuer has completed all waypoints ...
+  // the waypoint planner hands control over to the Isaacs algorithm").
+  const std::size_t policy_leg = steps_.empty() ? 0 : steps_.back().leg + 1;
+  for (int i : order) {
+    Step step;
+    step.kind = Step::Kind::chase;
+    step.evader = i;
+    step.leg = policy_leg;
+    steps_.push_back(step);
+  }
+}
+
+std::vector<Vec2> PursuitProgram::waypoints_ahead(std::size_t from) const {
+  std::vector<Vec2> ahead;
+  for (std::size_t j = from; j < steps_.size() && steps_[j].kind == Step::Kind::waypoint; ++j)
+    ahead.push_back(steps_[j].point);
+  return ahead;
+}
+
+namespace {
+
+/// The program's steps [begin, end) that share one leg and one kind: what one driver flies.
+struct Stretch {
+  std::size_t begin, end;
+};
+
+std::vector<Stretch> stretches(const PursuitProgram& program) {
+  std::vector<Stretch> out;
+  for (std::size_t k = 0; k < program.size();) {
+    const auto& first = program[k];
+    std::size_t e = k + 1;
+    while (e < program.size() && program[e].leg == first.leg && program[e].kind == first.kind) ++e;
+    out.push_back({k, e});
+    k = e;
+  }
+  return out;
+}
+
+void check_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs) {
+  for (std::size_t j = 0; j < legs.size(); ++j) {
     if (legs[j].chase < -1 || legs[j].chase >= static_cast<int>(scenario.evader_count()))
       throw InputError("legs[" + std::to_string(j) + "].chase", std::to_string(legs[j].chase),
                        "must be an evader index of the scenario, 0 to " +
                            std::to_string(scenario.evader_count() - 1) + ", or none");
-  const Game game(scenario);
+    if (!legs[j].times.empty() && legs[j].times.size() != legs[j].waypoints.size())
+      throw InputError(
+          "legs[" + std::to_string(j) + "].t", std::to_string(legs[j].times.size()) + " times",
+          "needs one time per waypoint (" + std::to_string(legs[j].waypoints.size()) + ")");
+  }
+}
+
+}  // namespace
+
+Flight fly(const Scenario& scenario, const PursuerPath& path, const FlightOptions& options) {
+  if (!path.order.empty()) validate_order(path.order, scenario.evader_count(), "order");
+  check_legs(scenario, path.legs);
+  validate_evader_policies(scenario, options.evader_policies);
+  const GameConstants game(scenario);
+  // Each deviating evader's randomness from its own stream of the one seed.
+  std::vector<std::unique_ptr<EvaderPolicy>> owned;
+  std::vector<EvaderPolicy*> policies(scenario.evader_count(), nullptr);
+  for (const EvaderPolicyAssignment& a : options.evader_policies) {
+    owned.push_back(a.policy.make(evader_seed(options.seed, static_cast<std::size_t>(a.evader)),
+                                  1e-6 * scenario.arena.scale()));
+    policies[static_cast<std::size_t>(a.evader)] = owned.back().get();
+  }
+  for (std::size_t i = 0; i < options.policies.size() && i < policies.size(); ++i)
+    if (options.policies[i]) policies[i] = options.policies[i];
   Simulator simulator(game);
   simulator.set_evader_policies(policies);
-  GameReport report;
+  Flight flight;
   GameState state = GameState::initial(scenario, game);
 
   RunOptions recording;
-  recording.trajectory = &report.trajectory;
-  for (std::size_t j = 0; j < legs.size(); ++j) {
-    const PursuerLeg& leg = legs[j];
-    if (!leg.times.empty()) {
+  if (options.record) recording.trajectory = &flight.trajectory;
+  // The legs, stretch by stretch: the waypoints of a leg (at full speed, or on its schedule),
+  // then its chase. Each stretch is one run of the simulator, whose step control restarts with
+  // it, so that a path flown in legs and the same path flown leg by leg agree bit for bit.
+  const PursuitProgram legs(path.legs, {});
+  for (const Stretch& s : stretches(legs)) {
+    const PursuitProgram::Step& first = legs[s.begin];
+    if (first.kind == PursuitProgram::Step::Kind::chase) {
+      // The one-by-one policy for one evader: the minimax pursuit until it is caught (or
+      // abandoned, when it can escape).
+      PolicyDriver chase({first.evader});
+      simulator.run(state, chase, recording);
+      continue;
+    }
+    std::vector<Vec2> points;
+    for (std::size_t k = s.begin; k < s.end; ++k) points.push_back(legs[k].point);
+    if (first.timed()) {
       // The leg starts where the pursuer is, now: that sample is its own, not the user's.
-      const std::string name = "legs[" + std::to_string(j) + "]";
-      if (leg.times.size() != leg.waypoints.size())
-        throw InputError(
-            name + ".t", std::to_string(leg.times.size()) + " times",
-            "needs one time per waypoint (" + std::to_string(leg.waypoints.size()) + ")");
+      const std::string name = "legs[" + std::to_string(first.leg) + "]";
       std::vector<double> times{0.0};
-      times.insert(times.end(), leg.times.begin(), leg.times.end());
-      std::vector<Vec2> points{state.pursuer};
-      points.insert(points.end(), leg.waypoints.begin(), leg.waypoints.end());
+      for (std::size_t k = s.begin; k < s.end; ++k) times.push_back(legs[k].time);
+      points.insert(points.begin(), state.pursuer);
       TrajectoryDriver trajectory_driver(game, std::move(times), std::move(points), state.time,
                                          {name + ".t", name + ".waypoints", 1});
       simulator.run(state, trajectory_driver, recording);
     } else {
-      WaypointDriver waypoint_driver(leg.waypoints);
+      WaypointDriver waypoint_driver(std::move(points));
       simulator.run(state, waypoint_driver, recording);
-    }
-    if (leg.chase >= 0) {
-      // The one-by-one policy for one evader: the minimax pursuit until it is caught (or
-      // abandoned, when it can escape).
-      PolicyDriver chase({leg.chase});
-      simulator.run(state, chase, recording);
     }
   }
 
-  // Evaders already out of the game lead the order, by the time they left it.
+  // Then the one-by-one policy: evaders already out of the game lead the order, by the time
+  // they left it; an order left empty is V's at this state.
   const std::vector<int> gone = evaders_out_of_game(state);
-
-  if (order.empty()) {
-    report.order = gone;
+  if (path.order.empty()) {
+    flight.order = gone;
     if (!state.over()) {
       const ValueResult best = state_value(game, state);
-      report.order.insert(report.order.end(), best.order.begin(), best.order.end());
-      report.exact = best.exact;
+      flight.order.insert(flight.order.end(), best.order.begin(), best.order.end());
+      flight.exact = best.exact;
     } else {
-      report.exact = true;  // nothing left to choose
+      flight.exact = true;  // nothing left to choose
     }
   } else {
-    report.order = order;
+    flight.order = path.order;
   }
 
   RunOptions to_the_end = recording;
   to_the_end.until_game_over = true;
-  PolicyDriver policy(report.order);
+  PolicyDriver policy(flight.order);
   simulator.run(state, policy, to_the_end);
 
-  report.value = outcome_of(game, state);
-  report.captures = captures_of(game, state);
-  report.escapes = escapes_of(state);
-  report.final_state = state;
-  check_finite(FiniteCheck("play_legs()", "report."), report);  // docs/numerics.md
-  return report;
+  flight.value = outcome_of(game, state);
+  flight.captures = captures_of(game, state);
+  flight.escape_events = escape_events_of(game, state);
+  flight.final_state = state;
+  check_finite(FiniteCheck("fly()", "flight."), flight);  // docs/numerics.md
+  return flight;
 }
 
 std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs) {
@@ -152,11 +213,11 @@ void check_finite(const FiniteCheck& check, const std::vector<CaptureEvent>& cap
   }
 }
 
-void check_finite(const FiniteCheck& check, const GameReport& report) {
-  check.outcome("value", report.value);
-  check_finite(check, report.captures);
-  check_finite(check.member("trajectory"), report.trajectory);
-  check_finite(check.member("final_state"), report.final_state);
+void check_finite(const FiniteCheck& check, const Flight& flight) {
+  check.outcome("value", flight.value);
+  check_finite(check, flight.captures);
+  check_finite(check.member("trajectory"), flight.trajectory);
+  check_finite(check.member("final_state"), flight.final_state);
 }
 
 void check_finite(const FiniteCheck& check, const std::vector<PursuerLeg>& legs) {
@@ -168,18 +229,38 @@ void check_finite(const FiniteCheck& check, const std::vector<PursuerLeg>& legs)
   }
 }
 
-GameReport replay(const Scenario& scenario, const Solution& solution) {
-  return play_legs(scenario, solution.legs, solution.report.order);
-}
-
 EscapeReason escape_reason(const Scenario& scenario, const EvaderState& evader) {
-  // The simulator stops an escaping evader on the safe circle (to within its event
-  // tolerance); an evader anywhere else was stopped by the time limit.
+  // As escape_events_of decides it.
   const double tolerance = 1e-6 * scenario.arena.scale();
   return (evader.position - scenario.safe_house.center).norm() <=
                  scenario.safe_house.radius + tolerance
              ? EscapeReason::safe_house
              : EscapeReason::time_limit;
+}
+
+std::vector<std::string> flight_warnings(const Scenario& scenario, const Flight& flight) {
+  std::vector<std::string> warnings = validate(scenario);
+  for (const CaptureEvent& c : flight.captures)
+    if (c.knife_edge)
+      warnings.push_back("evader " + std::to_string(c.evader) +
+                         " is caught on an open-loop leg that comes no closer than the capture "
+                         "radius allows by a hair (a knife-edge): the continuous game may not "
+                         "have this capture (docs/model.md, \"Knife-edge captures\")");
+  return warnings;
+}
+
+Result policy_result(const Scenario& scenario) {
+  return flown_result(scenario, "policy", {});
+}
+
+Result flown_result(const Scenario& scenario, const std::string& method, const PursuerPath& path,
+                    const FlightOptions& options) {
+  Result result;
+  result.method = method;
+  result.legs = path.legs;
+  result.flight = fly(scenario, path, options);
+  result.stats.timed = false;
+  return result;
 }
 
 }  // namespace sentinel

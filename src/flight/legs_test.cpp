@@ -15,8 +15,8 @@ namespace {
 TEST(PlayLegs, OneLegWithoutAChaseIsPlayBitForBit) {
   const Scenario sc = default_scenario();
   const std::vector<Vec2> waypoints{{3.0, 3.0}, {2.0, 2.0}};
-  const GameReport a = play(sc, waypoints, {1, 0});
-  const GameReport b = play_legs(sc, {{waypoints, -1}}, {1, 0});
+  const Flight a = fly(sc, PursuerPath(waypoints, {1, 0}));
+  const Flight b = fly(sc, PursuerPath(std::vector<PursuerLeg>{{waypoints, -1}}, {1, 0}));
   EXPECT_EQ(a.value, b.value);
   EXPECT_EQ(a.trajectory.t, b.trajectory.t);
   ASSERT_EQ(a.captures.size(), b.captures.size());
@@ -35,8 +35,8 @@ TEST(PlayLegs, AChaseIsThePolicysPursuitOfThatEvader) {
       const std::vector<int> order{first, 1 - first};
       // Chase `first` after the waypoint, then the policy: the same game as the policy taking
       // `first` first, to the integrator's tolerance (the runs are split differently).
-      const GameReport legs = play_legs(sc, {{waypoints, first}}, order);
-      const GameReport policy = play(sc, waypoints, order);
+      const Flight legs = fly(sc, PursuerPath(std::vector<PursuerLeg>{{waypoints, first}}, order));
+      const Flight policy = fly(sc, PursuerPath(waypoints, order));
       ASSERT_EQ(legs.captures.size(), 2u);
       EXPECT_EQ(legs.captures[0].evader, first);
       EXPECT_EQ(legs.value.escapes, policy.value.escapes);
@@ -49,7 +49,8 @@ TEST(PlayLegs, AChaseIsThePolicysPursuitOfThatEvader) {
 TEST(PlayLegs, ChasesOnAfterACaptureAndFliesTheNextLeg) {
   // r = 0: capture evader 1 by a chase, fly to a point, then chase evader 0.
   const Scenario sc = default_scenario();
-  const GameReport report = play_legs(sc, {{{{3.0, 2.0}}, 1}, {{{2.5, 3.5}}, 0}}, {1, 0});
+  const Flight report =
+      fly(sc, PursuerPath(std::vector<PursuerLeg>{{{{3.0, 2.0}}, 1}, {{{2.5, 3.5}}, 0}}, {1, 0}));
   ASSERT_EQ(report.captures.size(), 2u);
   EXPECT_EQ(report.captures[0].evader, 1);
   EXPECT_EQ(report.captures[1].evader, 0);
@@ -68,7 +69,7 @@ TEST(PlayLegs, ChasesOnAfterACaptureAndFliesTheNextLeg) {
 TEST(PlayLegs, AChaseOfNoEvaderIsRefusedByName) {
   const Scenario sc = default_scenario();
   try {
-    (void)play_legs(sc, {{{}, 5}}, {});
+    (void)fly(sc, PursuerPath(std::vector<PursuerLeg>{{{}, 5}}, {}));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "legs[0].chase");
@@ -83,8 +84,9 @@ TEST(PlayLegs, ATimedLegAtFullSpeedFliesLikeItsWaypoints) {
   const double vp = sc.pursuer.speed;
   const double t1 = (waypoints[0] - sc.pursuer.position).norm() / vp,
                t2 = t1 + (waypoints[1] - waypoints[0]).norm() / vp;
-  const GameReport untimed = play_legs(sc, {{waypoints, 1}}, {1, 0});
-  const GameReport timed = play_legs(sc, {{waypoints, 1, {t1, t2}}}, {1, 0});
+  const Flight untimed = fly(sc, PursuerPath(std::vector<PursuerLeg>{{waypoints, 1}}, {1, 0}));
+  const Flight timed =
+      fly(sc, PursuerPath(std::vector<PursuerLeg>{{waypoints, 1, {t1, t2}}}, {1, 0}));
   ASSERT_EQ(timed.captures.size(), untimed.captures.size());
   ASSERT_FALSE(timed.captures.empty());
   EXPECT_EQ(timed.value.escapes, untimed.value.escapes);
@@ -100,7 +102,8 @@ TEST(PlayLegs, ATimedLegIsFlownOnItsSchedule) {
   const Scenario sc = default_scenario();
   const Vec2 w{3.0, 3.0};
   const double at = 2.0 * (w - sc.pursuer.position).norm() / sc.pursuer.speed;  // half speed
-  const GameReport report = play_legs(sc, {{{w}, -1, {at}}, {{{2.5, 2.0}}, -1, {at}}}, {1, 0});
+  const Flight report = fly(
+      sc, PursuerPath(std::vector<PursuerLeg>{{{w}, -1, {at}}, {{{2.5, 2.0}}, -1, {at}}}, {1, 0}));
   // At `at` the pursuer is at w, on the way at the fraction t / at of it before (straight and
   // even in between).
   const auto position_at = [&](double t) {
@@ -127,7 +130,7 @@ TEST(PlayLegs, BadTimesAreRefusedByName) {
   const Scenario sc = default_scenario();
   const auto field_of = [&](const std::vector<PursuerLeg>& legs) {
     try {
-      (void)play_legs(sc, legs, {});
+      (void)fly(sc, PursuerPath(legs, {}));
     } catch (const InputError& e) {
       return e.field();
     }

@@ -1,11 +1,12 @@
 #include <algorithm>
+#include <bit>
 #include <cassert>
 
 #include "sentinel/game_state.hpp"
 
 namespace sentinel {
 
-GameState GameState::initial(const Scenario& scenario, const Game& game) {
+GameState GameState::initial(const Scenario& scenario, const GameConstants& game) {
   GameState state;
   state.pursuer = scenario.pursuer.position;
   for (const Vec2& e : scenario.evaders.positions) {
@@ -37,21 +38,41 @@ std::size_t GameState::free_count() const {
                        [](const EvaderState& e) { return e.status == EvaderStatus::free; });
 }
 
-std::uint64_t GameState::captured_mask() const {
-  std::uint64_t mask = 0;
+EvaderSet GameState::captured_set() const {
+  EvaderSet set;
   for (std::size_t i = 0; i < evaders.size(); ++i)
-    if (evaders[i].status == EvaderStatus::captured) mask |= std::uint64_t{1} << i;
-  return mask;
+    if (evaders[i].status == EvaderStatus::captured) set.insert(i);
+  return set;
 }
 
-std::uint64_t GameState::escaped_mask() const {
-  std::uint64_t mask = 0;
+EvaderSet GameState::escaped_set() const {
+  EvaderSet set;
   for (std::size_t i = 0; i < evaders.size(); ++i)
-    if (evaders[i].status == EvaderStatus::escaped) mask |= std::uint64_t{1} << i;
-  return mask;
+    if (evaders[i].status == EvaderStatus::escaped) set.insert(i);
+  return set;
 }
 
-Outcome outcome_of(const Game& game, const GameState& state, int doomed_free) {
+std::size_t EvaderSet::size() const {
+  std::size_t count = 0;
+  for (std::uint64_t w : words_) count += static_cast<std::size_t>(std::popcount(w));
+  return count;
+}
+
+std::vector<int> EvaderSet::indices() const {
+  std::vector<int> out;
+  for (std::size_t w = 0; w < words_.size(); ++w)
+    for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1)
+      out.push_back(static_cast<int>(64 * w + static_cast<std::size_t>(std::countr_zero(bits))));
+  return out;
+}
+
+std::size_t EvaderSet::Hash::operator()(const EvaderSet& set) const {
+  std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+  for (std::uint64_t w : set.words_) h = (h ^ w) * 0xBF58476D1CE4E5B9ULL, h ^= h >> 31;
+  return static_cast<std::size_t>(h);
+}
+
+Outcome outcome_of(const GameConstants& game, const GameState& state, int doomed_free) {
   Outcome outcome;
   outcome.escapes = doomed_free;
   for (const EvaderState& ev : state.evaders) {
@@ -62,7 +83,7 @@ Outcome outcome_of(const Game& game, const GameState& state, int doomed_free) {
   return outcome;
 }
 
-std::vector<CaptureEvent> captures_of(const Game& game, const GameState& state) {
+std::vector<CaptureEvent> captures_of(const GameConstants& game, const GameState& state) {
   std::vector<CaptureEvent> out;
   for (std::size_t i = 0; i < state.evaders.size(); ++i) {
     const EvaderState& ev = state.evaders[i];
@@ -88,6 +109,24 @@ std::vector<int> evaders_out_of_game(const GameState& state) {
 std::vector<int> escapes_of(const GameState& state) {
   std::vector<int> out = evaders_out_of_game(state);
   std::erase_if(out, [&](int i) { return state.evaders[i].status != EvaderStatus::escaped; });
+  return out;
+}
+
+const char* escape_reason_name(EscapeReason reason) {
+  return reason == EscapeReason::safe_house ? "safe_house" : "time_limit";
+}
+
+std::vector<EscapeEvent> escape_events_of(const GameConstants& game, const GameState& state) {
+  std::vector<EscapeEvent> out;
+  // The simulator stops an escaping evader on the safe circle (to within its event tolerance);
+  // an evader anywhere else was stopped by the time limit.
+  const double tolerance = 1e-6 * game.arena.scale();
+  for (int i : escapes_of(state)) {
+    const EvaderState& ev = state.evaders[i];
+    const bool home = (ev.position - game.safe_center).norm() <= game.safe_radius + tolerance;
+    out.push_back({i, ev.event_time, ev.position,
+                   home ? EscapeReason::safe_house : EscapeReason::time_limit});
+  }
   return out;
 }
 

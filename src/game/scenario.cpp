@@ -130,7 +130,7 @@ Scenario default_scenario() {
   return sc;
 }
 
-Game::Game(const Scenario& sc)
+GameConstants::GameConstants(const Scenario& sc)
     : arena(sc.arena),
       safe_center(sc.safe_house.center),
       safe_radius(sc.safe_house.radius),

@@ -1,36 +1,32 @@
 // Results as JSON: everything needed to replay a game with another simulator.
+#include "sentinel/result_json.hpp"
+
 #include <cmath>
 
 #include "sentinel/error.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/result_json.hpp"
 
 namespace sentinel {
-namespace {
-nlohmann::json point(const Vec2& x) {
-  return nlohmann::json::array({x.x(), x.y()});
-}
-}  // namespace
-
-std::vector<std::string> report_warnings(const Scenario& scenario, const GameReport& report) {
-  std::vector<std::string> warnings = validate(scenario);
-  for (const CaptureEvent& c : report.captures)
-    if (c.knife_edge)
-      warnings.push_back("evader " + std::to_string(c.evader) +
-                         " is caught on an open-loop leg that comes no closer than the capture "
-                         "radius allows by a hair (a knife-edge): the continuous game may not "
-                         "have this capture (docs/model.md, \"Knife-edge captures\")");
-  return warnings;
-}
 
 void check_json_format(const nlohmann::json& j, const std::string& source) {
   if (!j.is_object() || !j.contains("format"))
     throw InputError::plain(
         source, std::string("is not a Sentinel JSON: it has no \"format\": \"") + kJsonFormat +
                     "\" member (docs/json.md)");
-  if (j["format"] != kJsonFormat)
+  if (j["format"] != kJsonFormat && j["format"] != kJsonFormatPrevious)
     throw InputError(source + ": format", j["format"].dump(),
-                     std::string("this build reads \"") + kJsonFormat + "\" only");
+                     std::string("this build reads \"") + kJsonFormat + "\" and \"" +
+                         kJsonFormatPrevious + "\" only");
+}
+
+nlohmann::json point_to_json(const Vec2& x) {
+  return nlohmann::json::array({x.x(), x.y()});
+}
+
+nlohmann::json points_to_json(const std::vector<Vec2>& points) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Vec2& w : points) out.push_back(point_to_json(w));
+  return out;
 }
 
 nlohmann::json outcome_to_json(const Outcome& outcome) {
@@ -39,62 +35,10 @@ nlohmann::json outcome_to_json(const Outcome& outcome) {
   return j;
 }
 
-nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report,
-                              const std::string& kind) {
-  nlohmann::json captures = nlohmann::json::array();
-  for (const CaptureEvent& c : report.captures)
-    captures.push_back({{"evader", c.evader},
-                        {"time", c.time},
-                        {"point", point(c.point)},
-                        {"distance", c.distance},
-                        {"knife_edge", c.knife_edge}});
-  nlohmann::json escapes = nlohmann::json::array();
-  for (int i : report.escapes) {
-    const EvaderState& ev = report.final_state.evaders[i];
-    escapes.push_back(
-        {{"evader", i},
-         {"time", ev.event_time},
-         {"point", point(ev.position)},
-         {"reason",
-          escape_reason(scenario, ev) == EscapeReason::safe_house ? "safe_house" : "time_limit"}});
-  }
-  nlohmann::json pursuer = nlohmann::json::array();
-  for (const Vec2& x : report.trajectory.pursuer) pursuer.push_back(point(x));
-  nlohmann::json evaders = nlohmann::json::array();
-  for (const auto& path : report.trajectory.evaders) {
-    nlohmann::json samples = nlohmann::json::array();
-    for (const Vec2& x : path) samples.push_back(point(x));
-    evaders.push_back(std::move(samples));
-  }
-  return {
-      {"format", kJsonFormat},
-      {"kind", kind},
-      {"scenario", scenario_to_json(scenario)},
-      {"warnings", report_warnings(scenario, report)},
-      {"value", outcome_to_json(report.value)},
-      {"exact", report.exact ? nlohmann::json(*report.exact) : nlohmann::json(nullptr)},
-      {"order", report.order},
-      {"captures", captures},
-      {"escape_events", escapes},
-      {"trajectory", {{"t", report.trajectory.t}, {"pursuer", pursuer}, {"evaders", evaders}}},
-  };
-}
-
-}  // namespace sentinel
-
-namespace sentinel {
-namespace {
-nlohmann::json points_json(const std::vector<Vec2>& points) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Vec2& w : points) out.push_back(point(w));
-  return out;
-}
-}  // namespace
-
 nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs) {
   nlohmann::json out = nlohmann::json::array();
   for (const PursuerLeg& leg : legs) {
-    nlohmann::json j = {{"waypoints", points_json(leg.waypoints)},
+    nlohmann::json j = {{"waypoints", points_to_json(leg.waypoints)},
                         {"chase", leg.chase >= 0 ? nlohmann::json(leg.chase) : nullptr}};
     if (!leg.times.empty()) j["t"] = leg.times;
     out.push_back(std::move(j));
@@ -102,27 +46,64 @@ nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs) {
   return out;
 }
 
-nlohmann::json simulation_to_json(const Scenario& scenario, const GameReport& report,
-                                  const std::vector<PursuerLeg>& legs, bool write_legs,
+nlohmann::json trajectory_to_json(const Trajectory& trajectory) {
+  nlohmann::json evaders = nlohmann::json::array();
+  for (const auto& path : trajectory.evaders) evaders.push_back(points_to_json(path));
+  return {
+      {"t", trajectory.t}, {"pursuer", points_to_json(trajectory.pursuer)}, {"evaders", evaders}};
+}
+
+nlohmann::json stats_to_json(const Stats& stats) {
+  nlohmann::json j = {{"termination", termination_name(stats.termination)},
+                      {"message", stats.message},
+                      {"iterations", stats.iterations}};
+  if (stats.timed) j["seconds"] = stats.seconds;
+  return j;
+}
+
+nlohmann::json result_to_json(const Scenario& scenario, const Result& result,
+                              const std::string& kind) {
+  const Flight& flight = result.flight;
+  nlohmann::json captures = nlohmann::json::array();
+  for (const CaptureEvent& c : flight.captures)
+    captures.push_back({{"evader", c.evader},
+                        {"time", c.time},
+                        {"point", point_to_json(c.point)},
+                        {"distance", c.distance},
+                        {"knife_edge", c.knife_edge}});
+  nlohmann::json escapes = nlohmann::json::array();
+  for (const EscapeEvent& e : flight.escape_events)
+    escapes.push_back({{"evader", e.evader},
+                       {"time", e.time},
+                       {"point", point_to_json(e.point)},
+                       {"reason", escape_reason_name(e.reason)}});
+  return {
+      {"format", kJsonFormat},
+      {"kind", kind},
+      {"scenario", scenario_to_json(scenario)},
+      {"warnings", flight_warnings(scenario, flight)},
+      {"method", result.method},
+      {"legs", legs_to_json(result.legs)},
+      {"waypoints", points_to_json(all_waypoints(result.legs))},
+      {"value", outcome_to_json(flight.value)},
+      {"exact", flight.exact ? nlohmann::json(*flight.exact) : nlohmann::json(nullptr)},
+      {"order", flight.order},
+      {"captures", captures},
+      {"escape_events", escapes},
+      {"trajectory", trajectory_to_json(flight.trajectory)},
+      {"stats", stats_to_json(result.stats)},
+  };
+}
+
+nlohmann::json simulation_to_json(const Scenario& scenario, const Result& result,
                                   const std::vector<EvaderPolicyAssignment>& assignments) {
-  nlohmann::json j = report_to_json(scenario, report, "simulation");
-  j["waypoints"] = points_json(all_waypoints(legs));
-  if (write_legs) j["legs"] = legs_to_json(legs);
+  nlohmann::json j = result_to_json(scenario, result, "simulation");
   if (!assignments.empty()) {
     nlohmann::json names = nlohmann::json::array();
     for (const EvaderPolicyAssignment& a : assignments)
       names.push_back(std::to_string(a.evader) + "=" + a.policy.text());
     j["evader_policies"] = names;
   }
-  return j;
-}
-
-nlohmann::json solution_to_json(const Scenario& scenario, const Solution& solution,
-                                const std::string& kind) {
-  nlohmann::json j = report_to_json(scenario, solution.report, kind);
-  j["method"] = solution.method;
-  j["waypoints"] = points_json(all_waypoints(solution.legs));
-  j["legs"] = legs_to_json(solution.legs);
   return j;
 }
 

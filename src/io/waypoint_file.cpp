@@ -17,6 +17,8 @@ WaypointFile parse_waypoint_text(const std::string& text, const std::string& sou
     check_json_format(j, source);
     if (!j.contains("waypoints"))
       throw InputError::plain(source, "has no \"waypoints\" (a plan or simulation result has)");
+    if (j.contains("method") && j["method"].is_string())
+      file.method = j["method"].get<std::string>();
     if (j.contains("scenario"))
       file.scenario = parse_scenario(j["scenario"].dump(), source + ": scenario");
     if (j.contains("order") && j["order"].is_array()) {
@@ -131,13 +133,13 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
   }
 }
 
-Solution waypoint_file_solution(const Scenario& scenario, const WaypointFile& file,
-                                const std::string& prefix) {
-  Solution solution;
+Result waypoint_file_solution(const Scenario& scenario, const WaypointFile& file,
+                              const std::string& prefix) {
+  Result solution;
   solution.method = "file";
   solution.legs = waypoint_file_legs(file, scenario.arena, prefix);
   if (!file.order.empty()) validate_order(file.order, scenario.evader_count(), prefix + "order");
-  solution.report = play_legs(scenario, solution.legs, file.order);
+  solution.flight = fly(scenario, PursuerPath(solution.legs, file.order));
   return solution;
 }
 

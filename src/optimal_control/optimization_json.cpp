@@ -3,19 +3,8 @@
 #include "sentinel/result_json.hpp"
 
 namespace sentinel {
-namespace {
-nlohmann::json point(const Vec2& x) {
-  return nlohmann::json::array({x.x(), x.y()});
-}
-nlohmann::json points_json(const std::vector<Vec2>& points) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Vec2& w : points) out.push_back(point(w));
-  return out;
-}
-}  // namespace
-
 nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResult& result) {
-  nlohmann::json j = solution_to_json(scenario, result.solution(), "optimization");
+  nlohmann::json j = result_to_json(scenario, result.result, "optimization");
   const OptimizeSettings& s = result.settings;
   nlohmann::json solves = nlohmann::json::array();
   for (const CollocationSolve& c : result.solves)
@@ -28,16 +17,10 @@ nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResu
                       {"collocation_error", c.collocation_error},
                       {"mesh", c.mesh},
                       {"replayed", c.replayed ? outcome_to_json(*c.replayed) : nullptr},
-                      {"waypoints", points_json(all_waypoints(c.legs))},
+                      {"waypoints", points_to_json(all_waypoints(c.legs))},
                       {"legs", legs_to_json(c.legs)}});
   nlohmann::json collocation = nullptr;
-  if (!result.collocation.t.empty()) {
-    nlohmann::json evaders = nlohmann::json::array();
-    for (const auto& path : result.collocation.evaders) evaders.push_back(points_json(path));
-    collocation = {{"t", result.collocation.t},
-                   {"pursuer", points_json(result.collocation.pursuer)},
-                   {"evaders", evaders}};
-  }
+  if (!result.collocation.t.empty()) collocation = trajectory_to_json(result.collocation);
   j["optimization"] = {
       {"settings",
        {{"init", initial_guess_name(s.init)},
@@ -53,15 +36,16 @@ nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResu
                                                        : nlohmann::json(nullptr)},
         {"planner_seed",
          s.init == InitialGuess::plan ? nlohmann::json(s.planner.seed) : nlohmann::json(nullptr)}}},
-      {"plan", result.plan_value ? nlohmann::json{{"value", outcome_to_json(*result.plan_value)},
-                                                  {"seconds", result.plan_seconds},
-                                                  {"waypoints", points_json(result.plan_waypoints)}}
-                                 : nlohmann::json(nullptr)},
+      {"plan", result.plan_value
+                   ? nlohmann::json{{"value", outcome_to_json(*result.plan_value)},
+                                    {"seconds", result.plan_seconds},
+                                    {"waypoints", points_to_json(result.plan_waypoints)}}
+                   : nlohmann::json(nullptr)},
       {"kept_plan", result.kept_plan},
       {"best_solve", result.best_solve >= 0 ? nlohmann::json(result.best_solve) : nullptr},
       {"solves", solves},
       {"collocation", collocation},
-      {"seconds", result.seconds}};
+      {"seconds", result.result.stats.seconds}};
   return j;
 }
 

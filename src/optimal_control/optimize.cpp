@@ -219,7 +219,7 @@ Bracket bracket(const Trajectory& traj, double t) {
 
 /// The sampler of a played game's trajectory, cut into phases at the capture times of
 /// `order` (an evader that escaped instead ends its phase at its escape).
-std::function<Sample(int, double)> trajectory_sampler(const GameReport& report,
+std::function<Sample(int, double)> trajectory_sampler(const Flight& report,
                                                       const std::vector<int>& order,
                                                       std::vector<double>& durations) {
   const Trajectory& traj = report.trajectory;
@@ -275,7 +275,7 @@ struct Radii {
   double model, capture;
   bool point_capture, open_loop_captures;
 };
-Radii radii_for(const Game& game) {
+Radii radii_for(const GameConstants& game) {
   const double depth = game.robust_depth, r = game.capture_radius;
   if (r >= 0.02 * game.arena.scale()) return {r - 8.0 * depth, r - 4.0 * depth, false, true};
   return {0.0, 0.0, true, r > 8.0 * depth};
@@ -285,7 +285,7 @@ Radii radii_for(const Game& game) {
 /// point capture with equal speeds, where p = e at a phase's end is degenerate (the pursuer
 /// catches an evader only by mirroring it), each capture is an approach and then the exact
 /// game's own last stage, the straight chase to x*.
-bool chase_form(const Game& game, const Radii& radii) {
+bool chase_form(const GameConstants& game, const Radii& radii) {
   return radii.point_capture && radii.model == 0.0 && game.k == 1.0;
 }
 
@@ -322,7 +322,7 @@ struct Units {
 
 struct Candidate {
   std::vector<PursuerLeg> legs;
-  GameReport report;
+  Flight flight;
 };
 
 /// The exact model's verdict on a solution: its path flown, then the one-by-one policy in its
@@ -416,13 +416,13 @@ std::optional<Candidate> replay(const Scenario& scenario, const Collocation& c,
   for (std::vector<PursuerLeg>& legs : candidates) {
     Candidate candidate{std::move(legs), {}};
     try {
-      candidate.report = play_legs(scenario, candidate.legs, order);
+      candidate.flight = fly(scenario, PursuerPath(candidate.legs, order));
     } catch (const InputError&) {
       // A timed leg after a chase starts where the chase ended, not where the NLP's capture
       // was; when its first waypoint is then out of reach on time, it is no candidate.
       continue;
     }
-    if (!best || candidate.report.value.better_than(best->report.value))
+    if (!best || candidate.flight.value.better_than(best->flight.value))
       best = std::move(candidate);
   }
   return best;
@@ -474,9 +474,9 @@ struct OrderSolve {
 
 /// Solves one order from one guess: a first mesh, then refinement until every interval's
 /// error is within tolerance (or the passes run out), then the replay.
-OrderSolve solve_order(const Scenario& scenario, const Game& game, const OptimizeSettings& settings,
-                       const std::vector<int>& order, const GameReport& guess,
-                       InitialGuess guess_kind) {
+OrderSolve solve_order(const Scenario& scenario, const GameConstants& game,
+                       const OptimizeSettings& settings, const std::vector<int>& order,
+                       const Flight& guess, InitialGuess guess_kind) {
   const auto start = Clock::now();
   const Radii radii = radii_for(game);
   const Units units{game.arena.scale(), game.arena.scale() / game.pursuer_speed};
@@ -589,7 +589,7 @@ OrderSolve solve_order(const Scenario& scenario, const Game& game, const Optimiz
   for (const PhaseMesh& mesh : c->meshes()) out.summary.mesh.push_back(mesh.size() - 1);
   out.replayed = replay(scenario, *c, z, units, radii.open_loop_captures);
   if (out.replayed) {
-    out.summary.replayed = out.replayed->report.value;
+    out.summary.replayed = out.replayed->flight.value;
     out.summary.legs = out.replayed->legs;
   }
   out.collocation = collocated_trajectory(*c, z, units);
@@ -677,8 +677,8 @@ void lift(OrderSolve& solve, const Catchable& catchable, const Scenario& full) {
   lift_legs(solve.summary.legs);
   if (!solve.replayed) return;
   lift_legs(solve.replayed->legs);
-  solve.replayed->report = play_legs(full, solve.replayed->legs, solve.summary.order);
-  solve.summary.replayed = solve.replayed->report.value;
+  solve.replayed->flight = fly(full, PursuerPath(solve.replayed->legs, solve.summary.order));
+  solve.summary.replayed = solve.replayed->flight.value;
   Trajectory& c = solve.collocation;
   std::vector<std::vector<Vec2>> evaders(full.evader_count());
   for (std::size_t k = 0; k < catchable.index.size(); ++k)
@@ -686,7 +686,7 @@ void lift(OrderSolve& solve, const Catchable& catchable, const Scenario& full) {
   for (int e : catchable.escapers)
     for (double t : c.t)
       evaders[static_cast<std::size_t>(e)].push_back(
-          evader_at(solve.replayed->report.trajectory, static_cast<std::size_t>(e), t));
+          evader_at(solve.replayed->flight.trajectory, static_cast<std::size_t>(e), t));
   c.evaders = std::move(evaders);
 }
 
@@ -694,8 +694,8 @@ void lift(OrderSolve& solve, const Catchable& catchable, const Scenario& full) {
 }  // namespace optimal_control
 
 void check_finite(const FiniteCheck& check, const OptimizeResult& result) {
-  check_finite(check.member("report"), result.report);
-  check_finite(check, result.legs);
+  check_finite(check.member("result.flight"), result.result.flight);
+  check_finite(check.member("result"), result.result.legs);
   for (std::size_t j = 0; j < result.solves.size(); ++j) {
     const CollocationSolve& solve = result.solves[j];
     const FiniteCheck one = check.member("solves", j);
@@ -710,7 +710,7 @@ void check_finite(const FiniteCheck& check, const OptimizeResult& result) {
   for (std::size_t j = 0; j < result.plan_waypoints.size(); ++j)
     check.point("plan_waypoints", j, result.plan_waypoints[j]);
   check_finite(check.member("collocation"), result.collocation);
-  check.number("seconds", result.seconds);
+  check.number("result.stats.seconds", result.result.stats.seconds);
 }
 
 OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings) {
@@ -718,7 +718,7 @@ OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settin
   (void)validate(scenario);
   settings.validate();
   const auto start = Clock::now();
-  const Game game(scenario);
+  const GameConstants game(scenario);
   OptimizeResult result;
   result.settings = settings;
 
@@ -728,16 +728,17 @@ OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settin
     const auto plan_start = Clock::now();
     plan_made = plan(scenario, settings.planner);
     result.plan_seconds = since(plan_start);
-    result.plan_value = plan_made->report.value;
-    result.plan_waypoints = plan_made->waypoints;
-    preferred.push_back(plan_made->report.order);
+    result.plan_value = plan_made->result.value();
+    result.plan_waypoints = plan_made->waypoints();
+    preferred.push_back(plan_made->result.order());
   }
-  const GameReport policy = play(scenario, {});  // V's order, the one-by-one chase
+  const Flight policy = fly(scenario);  // V's order, the one-by-one chase
   preferred.push_back(policy.order);
 
-  const Catchable catchable(scenario, plan_made ? plan_made->report.escapes : policy.escapes);
+  const Catchable catchable(scenario,
+                            plan_made ? plan_made->result.flight.escaped() : policy.escaped());
   const Scenario& modelled = catchable.scenario;
-  const Game modelled_game(modelled);
+  const GameConstants modelled_game(modelled);
   for (std::vector<int>& order : preferred) order = catchable.reduced(order);
   std::optional<OrderSolve> best;
   const std::vector<std::vector<int>> orders =
@@ -746,36 +747,41 @@ OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settin
   for (const std::vector<int>& order : orders) {
     const bool from_plan = plan_made && order == preferred.front();
     // The plan's path flown in the modelled game is the plan's (the escapers steer nothing).
-    const GameReport guess = !from_plan ? play(modelled, {}, order)
-                             : catchable.escapers.empty()
-                                 ? plan_made->report
-                                 : play(modelled, plan_made->waypoints, order);
+    const Flight guess = !from_plan ? fly(modelled, PursuerPath(std::vector<Vec2>{}, order))
+                         : catchable.escapers.empty()
+                             ? plan_made->result.flight
+                             : fly(modelled, PursuerPath(plan_made->waypoints(), order));
     OrderSolve solved = solve_order(modelled, modelled_game, settings, order, guess,
                                     from_plan ? InitialGuess::plan : InitialGuess::straight);
     lift(solved, catchable, scenario);
     result.solves.push_back(solved.summary);
     if (solved.replayed &&
-        (!best || solved.replayed->report.value.better_than(best->replayed->report.value))) {
+        (!best || solved.replayed->flight.value.better_than(best->replayed->flight.value))) {
       best = std::move(solved);
       result.best_solve = static_cast<int>(result.solves.size()) - 1;
     }
   }
   const bool plan_better =
-      plan_made && (!best || !best->replayed->report.value.better_than(plan_made->report.value));
+      plan_made && (!best || !best->replayed->flight.value.better_than(plan_made->result.value()));
   if (plan_better) {
     // Polishing never hurts: the plan's own path when no solution beats it.
     result.kept_plan = true;
     result.best_solve = -1;
-    result.report = plan_made->report;
-    result.legs = {{plan_made->waypoints, -1}};
+    result.result.method = "tree";
+    result.result.flight = plan_made->result.flight;
+    result.result.legs = {PursuerLeg(plan_made->waypoints())};
   } else if (best) {
-    result.report = best->replayed->report;
-    result.legs = best->replayed->legs;
+    result.result.method = "collocation";
+    result.result.flight = best->replayed->flight;
+    result.result.legs = best->replayed->legs;
   } else {
-    result.report = policy;  // no solve gave a path: the one-by-one policy
+    result.result.method = "policy";
+    result.result.flight = policy;  // no solve gave a path: the one-by-one policy
   }
   if (best) result.collocation = best->collocation;
-  result.seconds = since(start);
+  result.result.stats.seconds = since(start);
+  result.result.stats.iterations = 0;
+  for (const CollocationSolve& s : result.solves) result.result.stats.iterations += s.iterations;
   check_finite(FiniteCheck("optimize()", "result."), result);  // docs/numerics.md
   return result;
 }

@@ -9,19 +9,19 @@
 #include <random>
 
 #include "collocation.hpp"
-#include "smooth_model.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/optimal_control.hpp"
 #include "simulation/simulation_test_support.hpp"
+#include "smooth_model.hpp"
 
 namespace sentinel {
 namespace {
 
 using namespace optimal_control;
 
-SmoothModel model_of(const Game& game, double model_radius) {
+SmoothModel model_of(const GameConstants& game, double model_radius) {
   SmoothModel m;
   m.k = game.k;
   m.evader_speed = game.evader_speed;
@@ -150,7 +150,7 @@ TEST(SmoothModel, HeadsWhereTheExactModelHeadsAwayFromTheSwitch) {
       Scenario sc = default_scenario();
       sc.pursuer.speed = k;
       sc.pursuer.capture_radius = r;
-      const Game game(sc);
+      const GameConstants game(sc);
       const SmoothModel m = model_of(game, r);
       for (int trial = 0; trial < 400; ++trial) {
         const Vec2 p{x(rng), x(rng)}, e{x(rng) * 0.6, x(rng)};
@@ -193,7 +193,7 @@ TEST(Optimize, OneEvaderReachesTheClosedFormSpseValue) {
     sc.evaders.positions.resize(1);
     sc.pursuer.capture_radius = r;
     sc.pursuer.speed = k * sc.evaders.speed;
-    const Game game(sc);
+    const GameConstants game(sc);
     const double spse = *spse_value(game, sc.pursuer.position, sc.evaders.positions[0]);
     OptimizeSettings s = quick_settings();
     s.init = InitialGuess::straight;
@@ -219,16 +219,16 @@ TEST(Optimize, TheReportIsTheExactReplayOfItsPath) {
   OptimizeSettings s = quick_settings();
   s.init = InitialGuess::straight;
   const OptimizeResult result = optimize(sc, s);
-  const GameReport again = play_legs(sc, result.legs, result.report.order);
-  EXPECT_EQ(again.value, result.report.value);
+  const Flight again = fly(sc, result.result.path());
+  EXPECT_EQ(again.value, result.result.flight.value);
   ASSERT_EQ(result.solves.size(), 2u);  // both orders of two evaders
   for (const CollocationSolve& solve : result.solves) {
     ASSERT_TRUE(solve.replayed);
-    EXPECT_EQ(play_legs(sc, solve.legs, solve.order).value, *solve.replayed);
+    EXPECT_EQ(fly(sc, PursuerPath(solve.legs, solve.order)).value, *solve.replayed);
   }
   ASSERT_GE(result.best_solve, 0);
   EXPECT_EQ(*result.solves[static_cast<std::size_t>(result.best_solve)].replayed,
-            result.report.value);
+            result.result.flight.value);
 }
 
 TEST(Optimize, APolishedPlanIsNeverWorseThanThePlan) {
@@ -240,9 +240,9 @@ TEST(Optimize, APolishedPlanIsNeverWorseThanThePlan) {
   sc.pursuer.capture_radius = 0.4;
   const OptimizeResult result = optimize(sc, quick_settings());
   ASSERT_TRUE(result.plan_value);
-  EXPECT_FALSE(result.plan_value->better_than(result.report.value));
+  EXPECT_FALSE(result.plan_value->better_than(result.result.flight.value));
   EXPECT_EQ(result.kept_plan, result.best_solve < 0);
-  EXPECT_EQ(play_legs(sc, result.legs, result.report.order).value, result.report.value);
+  EXPECT_EQ(fly(sc, result.result.path()).value, result.result.flight.value);
 }
 
 TEST(Optimize, WithRZeroTheCapturesAreLeftToChasesAndThePlanIsNeverBeaten) {
@@ -251,9 +251,10 @@ TEST(Optimize, WithRZeroTheCapturesAreLeftToChasesAndThePlanIsNeverBeaten) {
   const Scenario sc = default_scenario();
   const OptimizeResult result = optimize(sc, quick_settings());
   ASSERT_TRUE(result.plan_value);
-  EXPECT_FALSE(result.plan_value->better_than(result.report.value));
-  EXPECT_EQ(play_legs(sc, result.legs, result.report.order).value, result.report.value);
-  for (const CaptureEvent& capture : result.report.captures) EXPECT_FALSE(capture.knife_edge);
+  EXPECT_FALSE(result.plan_value->better_than(result.result.flight.value));
+  EXPECT_EQ(fly(sc, result.result.path()).value, result.result.flight.value);
+  for (const CaptureEvent& capture : result.result.flight.captures)
+    EXPECT_FALSE(capture.knife_edge);
   for (const CollocationSolve& solve : result.solves) {
     EXPECT_EQ(solve.status, "solved");
     ASSERT_TRUE(solve.replayed);
@@ -288,29 +289,29 @@ evaders:
   int converged_beyond_the_plan = 0;
   for (const CollocationSolve& solve : result.solves) {
     ASSERT_TRUE(solve.replayed);
-    EXPECT_EQ(play_legs(sc, solve.legs, solve.order).value, *solve.replayed);
+    EXPECT_EQ(fly(sc, PursuerPath(solve.legs, solve.order)).value, *solve.replayed);
     if ((solve.status == "solved" || solve.status == "acceptable") &&
         !result.plan_value->better_than(*solve.replayed) && solve.replayed->escapes == 0)
       ++converged_beyond_the_plan;
   }
   EXPECT_GE(converged_beyond_the_plan, 1);
   EXPECT_FALSE(result.kept_plan);
-  EXPECT_EQ(replay(sc, result.solution()).value, result.report.value);
+  EXPECT_EQ(fly(sc, result.result.path()).value, result.result.flight.value);
 }
 
 // One result type for every method: the tree's plan and the solver's polish are both a
-// Solution, and replaying either gives its report.
+// Result, and replaying either gives its report.
 TEST(Optimize, EveryMethodsSolutionReplaysToItsReport) {
   Scenario sc = default_scenario();
   sc.pursuer.capture_radius = 0.4;
   const OptimizeResult polished = optimize(sc, quick_settings());
   const Plan plan_made = plan(sc, quick_settings().planner);
-  for (const Solution& solution : {polished.solution(), plan_made.solution()}) {
-    EXPECT_EQ(replay(sc, solution).value, solution.report.value) << solution.method;
+  for (const Result& solution : {polished.result, plan_made.result}) {
+    EXPECT_EQ(fly(sc, solution.path()).value, solution.flight.value) << solution.method;
     EXPECT_FALSE(solution.legs.empty()) << solution.method;
   }
-  EXPECT_EQ(plan_made.solution().method, "tree");
-  EXPECT_EQ(polished.solution().method, polished.kept_plan ? "tree" : "collocation");
+  EXPECT_EQ(plan_made.result.method, "tree");
+  EXPECT_EQ(polished.result.method, polished.kept_plan ? "tree" : "collocation");
 }
 
 // An evader that escapes in the plan is left out of the NLP, which polishes the others'
@@ -329,11 +330,11 @@ TEST(Optimize, AnEvaderThatEscapesInThePlanIsLeftOutOfTheNlpButNotOfTheReplay) {
     EXPECT_EQ(solve.mesh.size(), 1u);   // one phase: the escaper has none
     EXPECT_EQ(solve.order.size(), 2u);  // both evaders, in the scenario's indices
     ASSERT_TRUE(solve.replayed);
-    EXPECT_EQ(play_legs(sc, solve.legs, solve.order).value, *solve.replayed);
+    EXPECT_EQ(fly(sc, PursuerPath(solve.legs, solve.order)).value, *solve.replayed);
     EXPECT_EQ(solve.replayed->escapes, 1);
   }
-  EXPECT_FALSE(result.plan_value->better_than(result.report.value));
-  EXPECT_EQ(replay(sc, result.solution()).value, result.report.value);
+  EXPECT_FALSE(result.plan_value->better_than(result.result.flight.value));
+  EXPECT_EQ(fly(sc, result.result.path()).value, result.result.flight.value);
 }
 
 // Arena units: the same game drawn 400 times larger (lengths and speeds scaled, times
@@ -365,8 +366,8 @@ TEST(Optimize, TheSolutionScalesWithTheArena) {
     EXPECT_NEAR(b.solves[k].objective / f, a.solves[k].objective, 1e-6);
   }
   EXPECT_GE(solved, 1);
-  EXPECT_EQ(a.report.value.escapes, b.report.value.escapes);
-  EXPECT_NEAR(b.report.value.distance / f, a.report.value.distance, 1e-6);
+  EXPECT_EQ(a.result.flight.value.escapes, b.result.flight.value.escapes);
+  EXPECT_NEAR(b.result.flight.value.distance / f, a.result.flight.value.distance, 1e-6);
 }
 
 TEST(OptimizeSettings, BadSettingsNameTheField) {

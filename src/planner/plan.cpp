@@ -6,27 +6,31 @@
 
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
-
 #include "sentinel/planner.hpp"
 
 namespace sentinel {
 
-std::vector<int> root_policy_order(const TreePlanner& planner) {
-  const TreePlanner::Node& root = planner.nodes().front();
+std::vector<int> TreePlanner::root_policy_order() const {
+  const Node& root = nodes_.front();
   // Why: a root the tree cannot rank (a free evader within the knife-edge tie of the pursuer at
   // the start) has no order of V; the evaders out of the game alone are no permutation, and
-  // play() refused them (edge_cases_test, PlannerWithThePursuerWithinTheKnifeEdgeTie). The empty
-  // order lets play() take V's.
+  // fly() refused them (edge_cases_test, PlannerWithThePursuerWithinTheKnifeEdgeTie). The empty
+  // order lets fly() take V's.
   if (root.value.order.size() != root.state.free_count()) return {};
   std::vector<int> order = evaders_out_of_game(root.state);
   order.insert(order.end(), root.value.order.begin(), root.value.order.end());
   return order;
 }
 
+const Flight& TreePlanner::root_policy_flight() const {
+  if (!root_policy_)
+    root_policy_ = fly(scenario_, PursuerPath(std::vector<Vec2>{}, root_policy_order()));
+  return *root_policy_;
+}
+
 void check_finite(const FiniteCheck& check, const Plan& plan) {
-  check_finite(check.member("report"), plan.report);
-  for (std::size_t j = 0; j < plan.waypoints.size(); ++j)
-    check.point("waypoints", j, plan.waypoints[j]);
+  check_finite(check.member("result.flight"), plan.result.flight);
+  check_finite(check.member("result"), plan.result.legs);
   check.number("summary.seconds", plan.summary.seconds);
   check.outcome("summary.best", plan.summary.best);
   for (std::size_t j = 0; j < plan.progress.size(); ++j) {
@@ -34,117 +38,121 @@ void check_finite(const FiniteCheck& check, const Plan& plan) {
     progress.number("seconds", plan.progress[j].seconds);
     progress.outcome("best", plan.progress[j].best);
   }
-  for (std::size_t j = 0; j < plan.tree.size(); ++j) {
-    const TreePlanner::Node& node = plan.tree[j];
-    // The node's strings are built only for a node that fails (one comparison per number).
-    const auto bad = [](double v) { return !std::isfinite(v); };
-    if (bad(node.target.x()) || bad(node.target.y()) || bad(node.state.time) ||
-        bad(node.state.pursuer.x()) || bad(node.state.pursuer.y()) ||
-        std::isnan(node.value.outcome.distance) || std::isnan(node.bound.distance) ||
-        std::any_of(node.state.evaders.begin(), node.state.evaders.end(),
-                    [&](const EvaderState& e) {
-                      return bad(e.position.x()) || bad(e.position.y()) || bad(e.event_time);
-                    })) {
-      const FiniteCheck tree = check.member("tree", j);
-      tree.point("target", node.target);
-      check_finite(tree.member("state"), node.state);
-      tree.outcome("value", node.value.outcome);
-      tree.outcome("bound", node.bound);
+  if (plan.tree)
+    for (std::size_t j = 0; j < plan.tree->nodes.size(); ++j) {
+      const PlanTree::Node& node = plan.tree->nodes[j];
+      // The node's strings are built only for a node that fails (one comparison per number).
+      if (!node.position.allFinite() || std::isnan(node.value.distance)) {
+        const FiniteCheck tree = check.member("tree.nodes", j);
+        tree.point("position", node.position);
+        tree.outcome("value", node.value);
+      }
     }
-  }
   for (std::size_t j = 0; j < plan.snapshots.size(); ++j)
     check_finite(check.member("snapshots", j), plan.snapshots[j]);
 }
 
-Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
-               const GameReport* root_policy_replay) {
-  Plan plan;
-  plan.settings = planner.settings();
-  const auto& nodes = planner.nodes();
-  const std::vector<int> path = planner.path_to(planner.best_node());
+Result TreePlanner::result() const {
+  Result result;
+  result.method = method();
+  result.stats = stats_.stats();
+  const std::vector<int> path = path_to(best_);
   // The pursuer's path: the waypoint each edge after the root flew to, except repeats of the
   // previous one (an edge that ended where it began). The waypoint, not where the edge
   // ended: an edge cut short by the end of the game (its last evader caught on the way) ends
   // at the capture, and a replay flying only that far would graze r (a knife-edge) where
   // the tree's flight went robustly through.
-  Vec2 previous = nodes[path.front()].state.pursuer;
+  std::vector<Vec2> waypoints;
+  Vec2 previous = nodes_[path.front()].state.pursuer;
   for (std::size_t j = 1; j < path.size(); ++j) {
-    const Vec2& x = nodes[path[j]].target;
-    if ((x - previous).norm() > planner.game().epsilon) plan.waypoints.push_back(x);
+    const Vec2& x = nodes_[path[j]].target;
+    if ((x - previous).norm() > game_.epsilon) waypoints.push_back(x);
     previous = x;
   }
   // Evaders out of the game at the best node lead the order, by event time; then the order
   // of V at that node.
-  const TreePlanner::Node& best = nodes[planner.best_node()];
+  const Node& best = nodes_[best_];
   std::vector<int> order = evaders_out_of_game(best.state);
   order.insert(order.end(), best.value.order.begin(), best.value.order.end());
   // Why: a best node the tree could not rank (only the root, a knife-edge at the start) has no
-  // order of V: the empty order lets play() take V's (a partial one it refuses).
+  // order of V: the empty order lets fly() take V's (a partial one it refuses).
   const bool ranked = best.value.order.size() == best.state.free_count();
   if (!ranked) order.clear();
-  plan.report = play(scenario, plan.waypoints, order);
-  if (ranked) plan.report.exact = best.value.exact;
+  result.flight = fly(scenario_, PursuerPath(waypoints, order));
+  if (ranked) result.flight.exact = best.value.exact;
   // The tree ranks nodes at the planner's own integration tolerance; the replay above is at
   // the reporting one. Where the two disagree in the last digits, a plan that the tree found a
   // hair better than the one-by-one policy from the start could come out a hair worse: in such
-  // a near tie the root policy is replayed too, and the better one reported.
-  const TreePlanner::Node& root = nodes.front();
-  const bool near_tie = best.value.outcome.escapes == root.value.outcome.escapes &&
-                        best.value.outcome.distance - root.value.outcome.distance <
-                            1e-4 * planner.game().arena.scale();
+  // a near tie the root policy is flown too, and the better one reported.
+  const Node& root = nodes_.front();
+  const bool near_tie =
+      best.value.outcome.escapes == root.value.outcome.escapes &&
+      best.value.outcome.distance - root.value.outcome.distance < 1e-4 * game_.arena.scale();
   // Why: a root the tree cannot rank (its value the placeholder of more escapes than evaders: a
   // free evader within the knife-edge tie at the start) says nothing of the policy from it,
   // which catches that evader by feedback; without this a plan could be worse than no
   // planning (edge_cases_test, PlannerWithThePursuerWithinTheKnifeEdgeTie).
   const bool root_unranked =
       root.value.outcome.escapes > static_cast<int>(root.state.evaders.size());
-  if (!plan.waypoints.empty() && (near_tie || root_unranked)) {
-    GameReport root_policy =
-        root_policy_replay ? *root_policy_replay : play(scenario, {}, root_policy_order(planner));
-    if (root_policy.value.better_than(plan.report.value)) {
-      plan.report = std::move(root_policy);
-      if (!root_unranked) plan.report.exact = root.value.exact;
-      plan.waypoints.clear();
+  if (!waypoints.empty() && (near_tie || root_unranked)) {
+    const Flight& root_policy = root_policy_flight();
+    if (root_policy.value.better_than(result.flight.value)) {
+      result.flight = root_policy;
+      if (!root_unranked) result.flight.exact = root.value.exact;
+      waypoints.clear();
     }
   }
-  plan.tree = nodes;
-  plan.best_node = planner.best_node();
-  check_finite(FiniteCheck("make_plan()", "plan."), plan);  // docs/numerics.md
+  result.legs = {PursuerLeg(std::move(waypoints))};
+  check_finite(FiniteCheck("TreePlanner::result()", "result."), result.legs);  // docs/numerics.md
+  return result;
+}
+
+namespace {
+
+/// The plan of the planner as it stands, its summary `summary` (its best: the flight's value).
+Plan plan_of(const TreePlanner& planner, const PlannerSummary& summary, bool keep_tree) {
+  Plan plan;
+  plan.settings = planner.settings();
+  plan.result = planner.result();
+  plan.summary = summary;
+  // What the plan achieves when flown (the tree's own estimate differs in the last digits).
+  plan.summary.best = plan.result.flight.value;
+  plan.result.stats = plan.summary.stats();
+  if (keep_tree) plan.tree = std::make_shared<const PlanTree>(planner.tree());
   return plan;
 }
 
-Plan plan(const Scenario& scenario, const PlannerSettings& settings,
-          const ProgressCallback& progress, const std::vector<std::size_t>& snapshot_nodes,
-          const std::atomic<bool>* cancel) {
+}  // namespace
+
+Plan plan(const Scenario& scenario, const PlannerSettings& settings, const PlanOptions& options) {
   settings.validate();
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
-  const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const auto wall = [&] { return seconds_since(start); };
   TreePlanner planner(scenario, settings);
   std::vector<PlannerProgress> history;
   const auto record = [&](const PlannerProgress& p) {
     const bool better = history.empty() || p.best.better_than(history.back().best);
     if (p.improved && better) history.push_back(p);
-    if (!progress) return;
+    if (!options.progress) return;
     // Each solve() reports its start as an improvement; under a time budget the setup's solve
     // and the main one both do, with the same value. The caller hears of an improvement once.
     PlannerProgress report = p;
     report.improved = p.improved && better;
-    progress(report);
+    options.progress(report);
   };
   // Under a time budget the replays must fit in it too (the budget is wall time for the whole
-  // call): right after the setup, the root policy is replayed (what any plan's replay costs,
+  // call): right after the setup, the root policy is flown (what any plan's replay costs,
   // about), and that much is kept in reserve for the final replay.
-  std::optional<GameReport> root_policy;
   double reserve = 0.0, planner_seconds = 0.0;
   const double budget = settings.time_budget;
   if (budget > 0.0) {
     // (The setup, which spawns a subtree per first capture, may take half of it at most.)
-    StopCondition setup_stop = StopCondition::nodes(1) || StopCondition::seconds(0.5 * budget);
-    if (cancel) setup_stop = setup_stop || StopCondition::cancelled(*cancel);
+    const StopCondition setup_stop =
+        StopCondition::nodes(1) || StopCondition::seconds(0.5 * budget) || options.stop;
     planner_seconds = planner.solve(setup_stop, record).seconds;
     const double before = wall();
-    root_policy = play(scenario, {}, root_policy_order(planner));
+    (void)planner.root_policy_flight();
     reserve = 1.5 * (wall() - before) + 1e-3;
   }
   const auto limits = [&]() {
@@ -152,49 +160,39 @@ Plan plan(const Scenario& scenario, const PlannerSettings& settings,
     if (budget > 0.0)
       stop = stop ||
              StopCondition::seconds(std::max(planner_seconds + (budget - wall() - reserve), 1e-6));
-    if (cancel) stop = stop || StopCondition::cancelled(*cancel);
-    return stop;
+    return stop || options.stop;
   };
+  const bool keep_tree = options.keep_tree || !options.snapshot_nodes.empty();
   std::vector<Plan> snapshots;
-  for (const std::size_t count : snapshot_nodes) {
+  for (const std::size_t count : options.snapshot_nodes) {
     const StopCondition stop = limits();
     const PlannerSummary partial = planner.solve(stop || StopCondition::nodes(count), record);
     planner_seconds = partial.seconds;
     if (partial.nodes < count) break;  // the budget (or the game) ended the run first
-    snapshots.push_back(make_plan(planner, scenario, root_policy ? &*root_policy : nullptr));
-    snapshots.back().summary = partial;
-    snapshots.back().summary.best = snapshots.back().report.value;
+    snapshots.push_back(plan_of(planner, partial, true));
   }
   PlannerSummary summary = planner.solve(limits(), record);
-  Plan result = make_plan(planner, scenario, root_policy ? &*root_policy : nullptr);
-  result.snapshots = std::move(snapshots);
-  // What the plan achieves when replayed (the tree's own estimate differs in the last digits).
-  summary.best = result.report.value;
-  if (budget > 0.0 && summary.termination != PlannerSummary::Termination::cancelled &&
-      (summary.termination == PlannerSummary::Termination::time_budget ||
-       wall() >= budget - reserve)) {
-    summary.termination = PlannerSummary::Termination::time_budget;
+  if (budget > 0.0 && summary.termination != Termination::cancelled &&
+      (summary.termination == Termination::time_budget || wall() >= budget - reserve)) {
+    summary.termination = Termination::time_budget;
     summary.message = "time budget spent (" + format_number(budget) + " s)";
   }
-  result.summary = summary;
-  history.push_back({summary.nodes, summary.seconds, summary.best});
+  Plan result = plan_of(planner, summary, keep_tree);
+  result.snapshots = std::move(snapshots);
+  history.push_back({result.summary.nodes, result.summary.seconds, result.summary.best});
   result.progress = std::move(history);
   check_finite(FiniteCheck("plan()", "plan."), result);  // docs/numerics.md
   return result;
 }
 
 Plan replan(const Scenario& scenario, const PlannerSettings& settings,
-            const std::vector<Vec2>& previous, const std::atomic<bool>* cancel) {
+            const std::vector<Vec2>& previous, const StopCondition& stop) {
   settings.validate();
   TreePlanner planner(scenario, settings);
   planner.warm_start(previous);
-  StopCondition stop = StopCondition::from(settings);
-  if (cancel) stop = stop || StopCondition::cancelled(*cancel);
-  PlannerSummary summary = planner.solve(stop);
-  Plan result = make_plan(planner, scenario);
-  summary.best = result.report.value;
-  result.summary = summary;
-  result.progress = {{summary.nodes, summary.seconds, summary.best}};
+  const PlannerSummary summary = planner.solve(settings.limits() || stop, {});
+  Plan result = plan_of(planner, summary, false);
+  result.progress = {{result.summary.nodes, result.summary.seconds, result.summary.best}};
   check_finite(FiniteCheck("replan()", "plan."), result);  // docs/numerics.md
   return result;
 }

@@ -6,47 +6,26 @@
 
 namespace sentinel {
 namespace {
-nlohmann::json point(const Vec2& x) {
-  return nlohmann::json::array({x.x(), x.y()});
-}
-}  // namespace
-}  // namespace sentinel
 
-
-namespace sentinel {
-namespace {
-
-nlohmann::json indices_of(std::uint64_t mask) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < 64; ++i)
-    if (mask >> i & 1) out.push_back(i);
-  return out;
-}
-
-nlohmann::json tree_to_json(const Plan& plan) {
+nlohmann::json tree_to_json(const PlanTree& tree) {
   nlohmann::json nodes = nlohmann::json::array();
-  for (std::size_t id = 0; id < plan.tree.size(); ++id) {
-    const TreePlanner::Node& n = plan.tree[id];
-    const char* kind = n.kind == TreePlanner::EdgeKind::root   ? "root"
-                       : n.kind == TreePlanner::EdgeKind::move ? "sample"
-                                                               : "spawn";
+  for (std::size_t id = 0; id < tree.nodes.size(); ++id) {
+    const PlanTree::Node& n = tree.nodes[id];
     nodes.push_back({{"id", id},
-                     {"position", point(n.state.pursuer)},
+                     {"position", point_to_json(n.position)},
                      {"parent", n.parent},
                      {"first_parent", n.first_parent},
                      {"added", n.added},
-                     {"kind", kind},
-                     {"captured", indices_of(n.captured)},
-                     {"escaped", indices_of(n.escaped)},
-                     {"value", outcome_to_json(n.value.outcome)}});
+                     {"kind", edge_kind_name(n.kind)},
+                     {"captured", n.captured.indices()},
+                     {"escaped", n.escaped.indices()},
+                     {"value", outcome_to_json(n.value)}});
   }
-  return {{"best", plan.best_node}, {"nodes", nodes}};
+  return {{"best", tree.best}, {"nodes", nodes}};
 }
 
-}  // namespace
-
-nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree) {
-  nlohmann::json j = solution_to_json(scenario, plan.solution(), "plan");
+nlohmann::json plan_json(const Scenario& scenario, const Plan& plan) {
+  nlohmann::json j = result_to_json(scenario, plan.result, "plan");
   const PlannerSettings& s = plan.settings;
   // Everything a user needs to reproduce the plan: with "max_nodes" set to stats.nodes, a
   // time-budget run is reproduced exactly (docs/json.md).
@@ -65,13 +44,12 @@ nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool inc
       {"integration_tolerance", s.integration_tolerance},
       {"threads", s.threads},
   };
-  j["stats"] = {{"nodes", plan.summary.nodes},
-                {"seconds", plan.summary.seconds},
-                {"value_evaluations", plan.summary.value_evaluations},
-                {"bound_skips", plan.summary.bound_skips},
-                {"rewires", plan.summary.rewires},
-                {"cut_short", plan.summary.cut_short},
-                {"termination", plan.summary.message}};
+  nlohmann::json& stats = j["stats"];
+  stats["nodes"] = plan.summary.nodes;
+  stats["value_evaluations"] = plan.summary.value_evaluations;
+  stats["bound_skips"] = plan.summary.bound_skips;
+  stats["rewires"] = plan.summary.rewires;
+  stats["cut_short"] = plan.summary.cut_short;
   nlohmann::json progress = nlohmann::json::array();
   for (const PlannerProgress& p : plan.progress) {
     nlohmann::json entry = outcome_to_json(p.best);
@@ -80,20 +58,22 @@ nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool inc
     progress.push_back(entry);
   }
   j["progress"] = progress;
-  if (include_tree) {
-    j["tree"] = tree_to_json(plan);
+  if (plan.tree) {
+    j["tree"] = tree_to_json(*plan.tree);
     if (!plan.snapshots.empty()) {
       j["snapshots"] = nlohmann::json::array();
       for (const Plan& snapshot : plan.snapshots)
-        j["snapshots"].push_back(plan_to_json(scenario, snapshot, true));
+        j["snapshots"].push_back(plan_json(scenario, snapshot));
     }
   }
   return j;
 }
 
-nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree,
+}  // namespace
+
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan,
                             const std::vector<std::size_t>& snapshot_nodes) {
-  nlohmann::json j = plan_to_json(scenario, plan, include_tree || !snapshot_nodes.empty());
+  nlohmann::json j = plan_json(scenario, plan);
   // A time budget may end the run before a requested snapshot: say so rather than drop it.
   for (std::size_t k = plan.snapshots.size(); k < snapshot_nodes.size(); ++k)
     j["warnings"].push_back("snapshot at " + std::to_string(snapshot_nodes[k]) +

@@ -6,20 +6,44 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <sstream>
 #include <unordered_map>
 
-#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
-#include "sentinel/flight.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/simulation.hpp"
+#include "tree_planner_inspector.hpp"
 
 namespace sentinel {
 namespace {
+
+Effort effort(std::size_t nodes, double seconds) {
+  Effort e;
+  e.iterations = nodes;
+  e.seconds = seconds;
+  return e;
+}
+PlanOptions with_tree() {
+  PlanOptions options;
+  options.keep_tree = true;
+  return options;
+}
+PlanOptions with_progress(ProgressCallback progress) {
+  PlanOptions options;
+  options.progress = std::move(progress);
+  return options;
+}
+PlanOptions snapshots_at(std::vector<std::size_t> nodes) {
+  PlanOptions options;
+  options.snapshot_nodes = std::move(nodes);
+  return options;
+}
 
 /// A random but fair scenario: evaders on the entry boundary, the pursuer in the right half.
 Scenario random_scenario(std::mt19937_64& rng, int evaders, double capture_radius = 0.0) {
@@ -49,7 +73,7 @@ void expect_states_equal(const GameState& a, const GameState& b, double toleranc
 
 /// A state reached through a knife-edge capture: the continuous game may not have that
 /// capture, so the planner ranks it below any game (docs/planner.md).
-bool has_knife_edge(const Game& game, const GameState& state) {
+bool has_knife_edge(const GameConstants& game, const GameState& state) {
   const double tie = game.capture_radius + 2.0 * robust_capture_depth(game);
   for (const EvaderState& e : state.evaders) {
     if (e.status == EvaderStatus::captured && e.knife_edge) return true;
@@ -60,15 +84,15 @@ bool has_knife_edge(const Game& game, const GameState& state) {
 
 /// V as the planner computes it: orders that rest on a knife-edge capture in the policy rank
 /// below any game (ValueOptions::robust_only).
-ValueResult planner_value(const Game& game, const GameState& state) {
+ValueResult planner_value(const GameConstants& game, const GameState& state) {
   ValueOptions options;
   options.robust_only = true;
   return state_value(game, state, options);
 }
 
 /// What the planner ranks a state by: V at the planner's own integration tolerance (pass
-/// `planner.game()`), and worse than any game for a knife-edge state.
-Outcome worth(const Game& game, const GameState& state) {
+/// `TreePlannerInspector(planner).game()`), and worse than any game for a knife-edge state.
+Outcome worth(const GameConstants& game, const GameState& state) {
   if (has_knife_edge(game, state))
     return {static_cast<int>(state.evaders.size()) + 1, -std::numeric_limits<double>::infinity()};
   return planner_value(game, state).outcome;
@@ -93,10 +117,10 @@ TEST_P(TreeInvariants, HoldOnRandomScenarios) {
     settings.rewire_rule = c.rule;
     TreePlanner planner(sc, settings);
     planner.setup();
-    planner.solve(StopCondition::from(settings));
-    planner.refresh_all();  // rewires leave subtrees stale until used
-    const auto& nodes = planner.nodes();
-    const Game& game = planner.game();
+    planner.solve(settings.limits());
+    TreePlannerInspector(planner).refresh_all();  // rewires leave subtrees stale until used
+    const auto& nodes = TreePlannerInspector(planner).nodes();
+    const GameConstants& game = TreePlannerInspector(planner).game();
     ASSERT_GE(nodes.size(), c.nodes);
 
     // One root; every other node's parent exists, lists it as a child, and the parent chain
@@ -125,9 +149,10 @@ TEST_P(TreeInvariants, HoldOnRandomScenarios) {
     // Stored states are those obtained by re-steering from the root, stored values are V of
     // the stored state (at the planner's tolerance), stored capture sets are those of the state.
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      const std::vector<int> path = planner.path_to(static_cast<int>(i));
+      const std::vector<int> path = TreePlannerInspector(planner).path_to(static_cast<int>(i));
       GameState state = nodes[0].state;
-      for (std::size_t j = 1; j < path.size(); ++j) state = planner.steer(state, nodes[path[j]]);
+      for (std::size_t j = 1; j < path.size(); ++j)
+        state = TreePlannerInspector(planner).steer(state, nodes[path[j]]);
       expect_states_equal(nodes[i].state, state, 1e-9);
       if (has_knife_edge(game, nodes[i].state)) {  // (worse than any game instead, and no order)
         EXPECT_EQ(worth(game, nodes[i].state), nodes[i].value.outcome) << "node " << i;
@@ -136,19 +161,20 @@ TEST_P(TreeInvariants, HoldOnRandomScenarios) {
         EXPECT_EQ(v.outcome, nodes[i].value.outcome) << "node " << i;
         EXPECT_EQ(v.order, nodes[i].value.order) << "node " << i;
       }
-      EXPECT_EQ(nodes[i].captured, nodes[i].state.captured_mask());
-      EXPECT_EQ(nodes[i].escaped, nodes[i].state.escaped_mask());
+      EXPECT_EQ(nodes[i].captured, nodes[i].state.captured_set());
+      EXPECT_EQ(nodes[i].escaped, nodes[i].state.escaped_set());
     }
     // Only nodes of one capture set were rewired to each other (and some were: a loop over no
     // rewires would pass whatever the planner did).
-    EXPECT_GE(planner.rewires().size(), 1u) << "trial " << trial;
-    for (const auto& r : planner.rewires()) {
+    EXPECT_GE(TreePlannerInspector(planner).rewires().size(), 1u) << "trial " << trial;
+    for (const auto& r : TreePlannerInspector(planner).rewires()) {
       EXPECT_EQ(r.node_captured, r.parent_captured);
       EXPECT_EQ(r.node_escaped, r.parent_escaped);
     }
     // The best node is the best of the tree.
     for (const auto& n : nodes)
-      EXPECT_FALSE(n.value.outcome.better_than(nodes[planner.best_node()].value.outcome));
+      EXPECT_FALSE(n.value.outcome.better_than(
+          nodes[TreePlannerInspector(planner).best_node()].value.outcome));
   }
 }
 
@@ -170,14 +196,15 @@ TEST(Planner, PlanReplaysToTheSameOutcome) {
     const Scenario sc = random_scenario(rng, evaders, evaders == 3 ? 0.3 : 0.0);
     PlannerSettings settings;
     settings.max_nodes = 120;
-    const Plan p = plan(sc, settings);
+    const Plan p = plan(sc, settings, with_tree());
     // Replay the JSON as an outsider would: its scenario, waypoints and order only.
-    const nlohmann::json j = plan_to_json(sc, p, false);
+    const nlohmann::json j = plan_to_json(sc, p);
     const Scenario replay_scenario = parse_scenario(j["scenario"].dump());
     std::vector<Vec2> waypoints;
     for (const auto& w : j["waypoints"])
       waypoints.push_back({w[0].get<double>(), w[1].get<double>()});
-    const GameReport replay = play(replay_scenario, waypoints, j["order"].get<std::vector<int>>());
+    const Flight replay =
+        fly(replay_scenario, PursuerPath(waypoints, j["order"].get<std::vector<int>>()));
     EXPECT_EQ(replay.value.escapes, j["value"]["escapes"].get<int>());
     if (j["value"]["distance"].is_number()) {
       EXPECT_NEAR(replay.value.distance, j["value"]["distance"].get<double>(), 1e-6);
@@ -190,12 +217,12 @@ TEST(Planner, PlanReplaysToTheSameOutcome) {
     }
     std::vector<int> escaped;
     for (const auto& e : j["escape_events"]) escaped.push_back(e["evader"].get<int>());
-    EXPECT_EQ(replay.escapes, escaped);
+    EXPECT_EQ(replay.escaped(), escaped);
     // And the reported value is the best node's V, up to the planner's integration tolerance
     // (1e-7 of the arena per step, against 1e-9 for the replay).
-    EXPECT_EQ(p.report.value.escapes, p.tree[p.best_node].value.outcome.escapes);
-    if (std::isfinite(p.report.value.distance)) {
-      EXPECT_NEAR(p.report.value.distance, p.tree[p.best_node].value.outcome.distance, 2e-5);
+    EXPECT_EQ(p.result.flight.value.escapes, p.tree->nodes[p.tree->best].value.escapes);
+    if (std::isfinite(p.result.flight.value.distance)) {
+      EXPECT_NEAR(p.result.flight.value.distance, p.tree->nodes[p.tree->best].value.distance, 2e-5);
     }
   }
 }
@@ -207,7 +234,8 @@ TEST(Planner, BestValueNeverDecreases) {
     PlannerSettings settings;
     settings.max_nodes = 300;
     std::vector<PlannerProgress> seen;
-    const Plan p = plan(sc, settings, [&](const PlannerProgress& pr) { seen.push_back(pr); });
+    const Plan p =
+        plan(sc, settings, with_progress([&](const PlannerProgress& pr) { seen.push_back(pr); }));
     ASSERT_GE(seen.size(), 1u);
     for (std::size_t k = 1; k < seen.size(); ++k) {
       EXPECT_FALSE(seen[k - 1].best.better_than(seen[k].best))
@@ -233,11 +261,11 @@ TEST(Planner, SameSeedSameJsonOtherSeedOtherTree) {
   const Scenario sc = random_scenario(rng, 3);
   PlannerSettings settings;
   settings.max_nodes = 150;
-  const auto a = without_timing(plan_to_json(sc, plan(sc, settings), true));
-  const auto b = without_timing(plan_to_json(sc, plan(sc, settings), true));
+  const auto a = without_timing(plan_to_json(sc, plan(sc, settings, with_tree())));
+  const auto b = without_timing(plan_to_json(sc, plan(sc, settings, with_tree())));
   EXPECT_EQ(a.dump(), b.dump());
   settings.seed = 2;
-  const auto c = without_timing(plan_to_json(sc, plan(sc, settings), true));
+  const auto c = without_timing(plan_to_json(sc, plan(sc, settings, with_tree())));
   EXPECT_NE(a["tree"].dump(), c["tree"].dump());
 }
 
@@ -261,11 +289,11 @@ TEST(Planner, ThreadCountChangesNothing) {
     PlannerSettings settings;
     settings.max_nodes = 300;
     settings.threads = 1;
-    const Plan one = plan(sc, settings);
-    const auto reference = without_timing(plan_to_json(sc, one, true));
+    const Plan one = plan(sc, settings, with_tree());
+    const auto reference = without_timing(plan_to_json(sc, one));
     for (const std::size_t threads : {2, 4}) {
       settings.threads = threads;
-      auto other = without_timing(plan_to_json(sc, plan(sc, settings), true));
+      auto other = without_timing(plan_to_json(sc, plan(sc, settings, with_tree())));
       other["settings"]["threads"] = 1;  // the one field that may differ
       EXPECT_EQ(reference.dump(), other.dump())
           << c.evaders << " evaders, r = " << c.capture_radius << ", seed " << c.seed << ": "
@@ -288,15 +316,19 @@ TEST(Planner, KdTreeAndLinearScanGrowTheSameTree) {
   TreePlanner slow(sc, settings, make_linear_neighbors());
   for (TreePlanner* p : {&fast, &slow}) {
     p->setup();
-    p->solve(StopCondition::from(settings));
+    p->solve(settings.limits());
   }
-  ASSERT_GE(fast.nodes().size(), 200u);
-  ASSERT_EQ(fast.nodes().size(), slow.nodes().size());
-  for (std::size_t i = 0; i < fast.nodes().size(); ++i) {
-    EXPECT_EQ(fast.nodes()[i].parent, slow.nodes()[i].parent) << "node " << i;
-    EXPECT_EQ(fast.nodes()[i].state.pursuer, slow.nodes()[i].state.pursuer) << "node " << i;
+  ASSERT_GE(TreePlannerInspector(fast).nodes().size(), 200u);
+  ASSERT_EQ(TreePlannerInspector(fast).nodes().size(), TreePlannerInspector(slow).nodes().size());
+  for (std::size_t i = 0; i < TreePlannerInspector(fast).nodes().size(); ++i) {
+    EXPECT_EQ(TreePlannerInspector(fast).nodes()[i].parent,
+              TreePlannerInspector(slow).nodes()[i].parent)
+        << "node " << i;
+    EXPECT_EQ(TreePlannerInspector(fast).nodes()[i].state.pursuer,
+              TreePlannerInspector(slow).nodes()[i].state.pursuer)
+        << "node " << i;
   }
-  EXPECT_EQ(fast.best_node(), slow.best_node());
+  EXPECT_EQ(TreePlannerInspector(fast).best_node(), TreePlannerInspector(slow).best_node());
 }
 
 TEST(Planner, ThreeEvadersGrowOneSubtreePerFirstCapture) {
@@ -308,32 +340,32 @@ TEST(Planner, ThreeEvadersGrowOneSubtreePerFirstCapture) {
   planner.setup();
   // Thesis algorithm 6: the setup spawns one chase child of the root for each evader that a
   // chase edge can capture robustly from the start, each opening its own first-capture set.
-  const GameState start = planner.nodes()[0].state;
+  const GameState start = TreePlannerInspector(planner).nodes()[0].state;
   std::set<int> chaseable;
   for (int i = 0; i < static_cast<int>(start.evaders.size()); ++i)
-    if (chase_waypoint(planner.game(), start, i)) chaseable.insert(i);
+    if (chase_waypoint(TreePlannerInspector(planner).game(), start, i)) chaseable.insert(i);
   ASSERT_GE(chaseable.size(), 2u);  // (else the scenario tests little)
-  ASSERT_EQ(planner.nodes().size(), 1 + chaseable.size());
+  ASSERT_EQ(TreePlannerInspector(planner).nodes().size(), 1 + chaseable.size());
   std::set<int> spawned;
-  for (std::size_t k = 1; k < planner.nodes().size(); ++k) {
-    const TreePlanner::Node& n = planner.nodes()[k];
-    EXPECT_EQ(n.kind, TreePlanner::EdgeKind::chase);
+  for (std::size_t k = 1; k < TreePlannerInspector(planner).nodes().size(); ++k) {
+    const TreePlannerInspector::Node& n = TreePlannerInspector(planner).nodes()[k];
+    EXPECT_EQ(n.kind, PlanTree::EdgeKind::spawn);
     EXPECT_EQ(n.parent, 0);
     spawned.insert(n.chase_evader);
   }
   EXPECT_EQ(spawned, chaseable);
-  const std::size_t setup_size = planner.nodes().size();
+  const std::size_t setup_size = TreePlannerInspector(planner).nodes().size();
 
-  planner.solve(StopCondition::from(settings));
-  std::set<std::uint64_t> sets;
+  planner.solve(settings.limits());
+  std::set<std::vector<int>> sets;
   std::size_t later_spawns = 0;
-  for (const auto& n : planner.nodes()) {
-    sets.insert(n.captured);
-    if (n.kind == TreePlanner::EdgeKind::chase) {
+  for (const auto& n : TreePlannerInspector(planner).nodes()) {
+    sets.insert(n.captured.indices());
+    if (n.kind == PlanTree::EdgeKind::spawn) {
       later_spawns += n.added >= setup_size;
       // The chased evader is captured (the open-loop flight may catch another on the way).
-      EXPECT_TRUE(n.captured >> n.chase_evader & 1);
-      EXPECT_GT(std::popcount(n.captured), std::popcount(planner.nodes()[n.parent].captured));
+      EXPECT_TRUE(n.captured.contains(static_cast<std::size_t>(n.chase_evader)));
+      EXPECT_GT(n.captured.size(), TreePlannerInspector(planner).nodes()[n.parent].captured.size());
     }
   }
   EXPECT_GE(sets.size(), 1 + chaseable.size());  // none captured, and each first capture
@@ -348,26 +380,26 @@ TEST(Planner, StopsAtNodeCountOrTimeWhicheverFirst) {
   PlannerSettings settings;
   settings.max_nodes = 50;
   EXPECT_EQ(plan(sc, settings).summary.nodes, 50u);
-  EXPECT_EQ(plan(sc, settings).summary.termination, PlannerSummary::Termination::node_limit);
+  EXPECT_EQ(plan(sc, settings).summary.termination, Termination::node_limit);
   settings.max_nodes = 0;
   settings.time_budget = 0.05;
   const Plan timed = plan(sc, settings);
   // The budget covers the whole call: the tree stops early enough for the final replay.
-  EXPECT_EQ(timed.summary.termination, PlannerSummary::Termination::time_budget);
+  EXPECT_EQ(timed.summary.termination, Termination::time_budget);
   EXPECT_GT(timed.summary.nodes, 1u);
   // Each report marked improved is one (under a budget the setup and the main run both
   // report their start: the second, a repeat, was reported as an improvement too).
   std::vector<PlannerProgress> improvements;
-  (void)plan(sc, settings, [&](const PlannerProgress& p) {
-    if (p.improved) improvements.push_back(p);
-  });
+  (void)plan(sc, settings, with_progress([&](const PlannerProgress& p) {
+               if (p.improved) improvements.push_back(p);
+             }));
   ASSERT_FALSE(improvements.empty());
   for (std::size_t k = 1; k < improvements.size(); ++k)
     EXPECT_TRUE(improvements[k].best.better_than(improvements[k - 1].best)) << k;
   const StopCondition either = StopCondition::nodes(10) || StopCondition::seconds(100.0);
-  EXPECT_TRUE(either.reached(10, 0.0));
-  EXPECT_TRUE(either.reached(3, 100.0));
-  EXPECT_FALSE(either.reached(9, 99.0));
+  EXPECT_TRUE(either.reached(effort(10, 0.0)));
+  EXPECT_TRUE(either.reached(effort(3, 100.0)));
+  EXPECT_FALSE(either.reached(effort(9, 99.0)));
 }
 
 TEST(Planner, SpawnedNodesCountTowardTheNodeLimit) {
@@ -379,9 +411,9 @@ TEST(Planner, SpawnedNodesCountTowardTheNodeLimit) {
     for (std::size_t limit : {2u, 3u, 5u, 37u, 200u, 201u}) {
       PlannerSettings settings;
       settings.max_nodes = limit;
-      const Plan p = plan(sc, settings);
+      const Plan p = plan(sc, settings, with_tree());
       EXPECT_EQ(p.summary.nodes, limit) << evaders << " evaders, limit " << limit;
-      EXPECT_EQ(p.tree.size(), limit) << evaders << " evaders, limit " << limit;
+      EXPECT_EQ(p.tree->nodes.size(), limit) << evaders << " evaders, limit " << limit;
     }
   }
 }
@@ -390,12 +422,12 @@ TEST(Planner, SnapshotsAreThePlanAtEachCount) {
   const Scenario sc = default_scenario();
   PlannerSettings settings;
   settings.max_nodes = 120;
-  const Plan full = plan(sc, settings, {}, {40, 80});
+  const Plan full = plan(sc, settings, snapshots_at({40, 80}));
   ASSERT_EQ(full.snapshots.size(), 2u);
   settings.max_nodes = 40;
-  const Plan at40 = plan(sc, settings);
-  EXPECT_EQ(full.snapshots[0].tree.size(), at40.tree.size());
-  EXPECT_EQ(full.snapshots[0].report.value, at40.report.value);
+  const Plan at40 = plan(sc, settings, with_tree());
+  EXPECT_EQ(full.snapshots[0].tree->nodes.size(), at40.tree->nodes.size());
+  EXPECT_EQ(full.snapshots[0].result.flight.value, at40.result.flight.value);
 }
 
 // What each step of the algorithm optimises, checked against brute force: the tree is grown
@@ -405,11 +437,12 @@ TEST(Planner, SnapshotsAreThePlanAtEachCount) {
 /// The worth of `node` recomputed from the root: its path re-steered edge by edge, without the
 /// tree's stored states or values.
 Outcome worth_by_replay(const TreePlanner& planner, int node) {
-  const std::vector<int> path = planner.path_to(node);
-  GameState state = planner.nodes()[0].state;
+  const std::vector<int> path = TreePlannerInspector(planner).path_to(node);
+  GameState state = TreePlannerInspector(planner).nodes()[0].state;
   for (std::size_t j = 1; j < path.size(); ++j)
-    state = planner.steer(state, planner.nodes()[path[j]]);
-  return worth(planner.game(), state);
+    state =
+        TreePlannerInspector(planner).steer(state, TreePlannerInspector(planner).nodes()[path[j]]);
+  return worth(TreePlannerInspector(planner).game(), state);
 }
 
 std::string text(const Outcome& o) {
@@ -430,7 +463,7 @@ bool near(const Outcome& a, const Outcome& b, double tolerance) {
          (a.distance == b.distance || std::abs(a.distance - b.distance) <= tolerance);
 }
 
-using Nodes = std::vector<TreePlanner::Node>;
+using Nodes = std::vector<TreePlannerInspector::Node>;
 
 /// `node` and every node below it.
 std::vector<int> subtree_of(const Nodes& nodes, int node) {
@@ -469,11 +502,11 @@ template <class Check>
 void step_by_step(TreePlanner& planner, std::size_t nodes, Check&& check) {
   planner.setup();
   Step step;
-  while (planner.nodes().size() < nodes) {
-    planner.refresh_all();
-    step.before = planner.nodes();
-    step.near_radius = planner.near_radius();
-    step.first_rewire = planner.rewires().size();
+  while (TreePlannerInspector(planner).nodes().size() < nodes) {
+    TreePlannerInspector(planner).refresh_all();
+    step.before = TreePlannerInspector(planner).nodes();
+    step.near_radius = TreePlannerInspector(planner).near_radius();
+    step.first_rewire = TreePlannerInspector(planner).rewires().size();
     planner.solve(StopCondition::nodes(step.before.size() + 1));
     if (!check(step)) return;
   }
@@ -521,11 +554,11 @@ TEST(Planner, EveryRewireImprovesWhatItsRuleCompares) {
     TreePlanner planner(rc.c.scenario, settings);
     std::size_t accepted = 0, references_checked = 0, results_checked = 0;
     step_by_step(planner, rc.nodes, [&](const Step& step) {
-      planner.refresh_all();
-      const Nodes& after = planner.nodes();
-      const auto& records = planner.rewires();
+      TreePlannerInspector(planner).refresh_all();
+      const Nodes& after = TreePlannerInspector(planner).nodes();
+      const auto& records = TreePlannerInspector(planner).rewires();
       for (std::size_t k = step.first_rewire; k < records.size(); ++k) {
-        const TreePlanner::Rewire& r = records[k];
+        const TreePlannerInspector::Rewire& r = records[k];
         ++accepted;
         std::ostringstream where;
         where << rc.c.name << ", seed " << settings.seed << ", "
@@ -563,7 +596,7 @@ TEST(Planner, EveryRewireImprovesWhatItsRuleCompares) {
         }
         // The improved value, in the tree after the iteration and by a replay of the path:
         // they hold unless a later rewire of the same iteration moved a node on that path.
-        const std::vector<int> path = planner.path_to(r.improved_node);
+        const std::vector<int> path = TreePlannerInspector(planner).path_to(r.improved_node);
         bool path_kept = true;
         for (std::size_t l = k + 1; l < records.size(); ++l)
           if (std::find(path.begin(), path.end(), records[l].node) != path.end()) path_kept = false;
@@ -609,13 +642,14 @@ TEST(Planner, ConnectChoosesTheCandidateParentWithTheBestValue) {
       std::size_t insertions = 0, not_nearest = 0;
       step_by_step(planner, 160, [&](const Step& step) {
         const Nodes& before = step.before;
-        const TreePlanner::Node& added = planner.nodes()[step.added()];
+        const TreePlannerInspector::Node& added =
+            TreePlannerInspector(planner).nodes()[step.added()];
         const Vec2 q = added.target;
         std::ostringstream where;
         where << c.name << ", seed " << settings.seed << ", connect_candidates " << limit
               << ": node " << step.added() << " at [" << q.x() << ", " << q.y() << "]";
         SCOPED_TRACE(where.str());
-        if (added.kind != TreePlanner::EdgeKind::move) {
+        if (added.kind != PlanTree::EdgeKind::sample) {
           ADD_FAILURE() << "the iteration's first node is no move";
           return false;
         }
@@ -639,18 +673,19 @@ TEST(Planner, ConnectChoosesTheCandidateParentWithTheBestValue) {
           return false;
         }
         const auto arrival = [&](int i) {
-          return before[i].state.time +
-                 (before[i].state.pursuer - q).norm() / planner.game().pursuer_speed;
+          return before[i].state.time + (before[i].state.pursuer - q).norm() /
+                                            TreePlannerInspector(planner).game().pursuer_speed;
         };
         std::stable_sort(candidates.begin(), candidates.end(),
                          [&](int a, int b) { return arrival(a) < arrival(b); });
         if (limit > 0 && candidates.size() > limit) candidates.resize(limit);
 
-        TreePlanner::Node edge;
-        edge.kind = TreePlanner::EdgeKind::move;
+        TreePlannerInspector::Node edge;
+        edge.kind = PlanTree::EdgeKind::sample;
         edge.target = q;
         const auto value_from = [&](int parent) {
-          return worth(planner.game(), planner.steer(before[parent].state, edge));
+          return worth(TreePlannerInspector(planner).game(),
+                       TreePlannerInspector(planner).steer(before[parent].state, edge));
         };
         const Outcome chosen_value = value_from(chosen);
         EXPECT_TRUE(near(added.value.outcome, chosen_value, 1e-6))
@@ -700,24 +735,25 @@ TEST(Planner, ChooseTypeSpawnsInProportionToSubtreeSize) {
     std::size_t spawns = 0;
     double chosen = 0.0, expected = 0.0, variance = 0.0, uniform = 0.0;
     step_by_step(planner, 300, [&](const Step& step) {
-      const Nodes& after = planner.nodes();
-      const TreePlanner::Node& added = after[step.added()];
+      const Nodes& after = TreePlannerInspector(planner).nodes();
+      const TreePlannerInspector::Node& added = after[step.added()];
       if (added.state.free_count() < 3) return true;
       std::ostringstream where;
       where << c.name << ", seed " << settings.seed << ", epsilon " << settings.choose_type_epsilon
             << ": spawn from node " << step.added();
       SCOPED_TRACE(where.str());
       // Nodes per capture set when the spawn is chosen: the snapshot and the Connect node.
-      std::unordered_map<std::uint64_t, double> count;
-      for (const auto& n : step.before) ++count[n.captured];
-      ++count[added.captured];
+      std::map<std::vector<int>, double> count;
+      for (const auto& n : step.before) ++count[n.captured.indices()];
+      ++count[added.captured.indices()];
       std::vector<int> choices;
       std::vector<double> p;
       double total = 0.0;
       for (std::size_t i = 0; i < added.state.evaders.size(); ++i) {
-        if (!chase_waypoint(planner.game(), added.state, static_cast<int>(i))) continue;
+        if (!chase_waypoint(TreePlannerInspector(planner).game(), added.state, static_cast<int>(i)))
+          continue;
         choices.push_back(static_cast<int>(i));
-        p.push_back(count[added.captured | std::uint64_t{1} << i] + settings.choose_type_epsilon);
+        p.push_back(count[added.captured.with(i).indices()] + settings.choose_type_epsilon);
         total += p.back();
       }
       const std::size_t spawned = after.size() - step.before.size() - 1;
@@ -725,7 +761,7 @@ TEST(Planner, ChooseTypeSpawnsInProportionToSubtreeSize) {
         EXPECT_EQ(spawned, 0u) << "a spawn with nothing to chase";
         return true;
       }
-      if (spawned != 1 || after[step.added() + 1].kind != TreePlanner::EdgeKind::chase ||
+      if (spawned != 1 || after[step.added() + 1].kind != PlanTree::EdgeKind::spawn ||
           after[step.added() + 1].first_parent != step.added()) {
         ADD_FAILURE() << "no spawn from a node with " << choices.size() << " evaders to chase";
         return false;
@@ -781,13 +817,13 @@ TEST(Planner, MoreNodesNeverGiveAWorsePlan) {
     PlannerSettings settings;
     settings.seed = 13;
     settings.max_nodes = 1000;
-    const Plan p = plan(c.scenario, settings, {}, {100, 300});
+    const Plan p = plan(c.scenario, settings, snapshots_at({100, 300}));
     ASSERT_EQ(p.snapshots.size(), 2u) << c.name;
     const std::vector<std::pair<std::string, Outcome>> chain = {
-        {"the root policy", play(c.scenario, {}, {}).value},
-        {"100 nodes", p.snapshots[0].report.value},
-        {"300 nodes", p.snapshots[1].report.value},
-        {"1000 nodes", p.report.value},
+        {"the root policy", fly(c.scenario, PursuerPath(std::vector<Vec2>{}, {})).value},
+        {"100 nodes", p.snapshots[0].result.flight.value},
+        {"300 nodes", p.snapshots[1].result.flight.value},
+        {"1000 nodes", p.result.flight.value},
     };
     for (std::size_t k = 1; k < chain.size(); ++k)
       EXPECT_TRUE(at_least(chain[k].second, chain[k - 1].second, 1e-6))
@@ -814,7 +850,7 @@ TwoWaypointOptimum two_waypoint_optimum(const Scenario& sc) {
                              {std::clamp(x[2], 0.0, width), std::clamp(x[3], 0.0, height)}};
   };
   const auto outcome = [&](const X& x) {
-    const GameReport report = play(sc, waypoints(x), {});
+    const Flight report = fly(sc, PursuerPath(waypoints(x), {}));
     for (const CaptureEvent& c : report.captures)
       if (c.knife_edge) return Outcome{static_cast<int>(sc.evader_count()) + 1, 0.0};
     return report.value;
@@ -920,16 +956,16 @@ TEST(Planner, TwoEvaderPlansComeNearAnIndependentOptimum) {
     PlannerSettings settings;
     settings.seed = 1;
     settings.max_nodes = 3000;
-    const Plan p = plan(c.scenario, settings, {}, {1000});
+    const Plan p = plan(c.scenario, settings, snapshots_at({1000}));
     ASSERT_EQ(p.snapshots.size(), 1u) << c.name;
-    EXPECT_TRUE(at_least(p.report.value, reference.value, kMargin))
+    EXPECT_TRUE(at_least(p.result.flight.value, reference.value, kMargin))
         << c.name << ", seed " << settings.seed << ", " << settings.max_nodes << " nodes: plan "
-        << text(p.report.value) << ", reference " << text(reference.value) << " via ["
+        << text(p.result.flight.value) << ", reference " << text(reference.value) << " via ["
         << reference.w1.x() << ", " << reference.w1.y() << "], [" << reference.w2.x() << ", "
         << reference.w2.y() << "]";
-    EXPECT_TRUE(at_least(p.report.value, p.snapshots[0].report.value, 1e-6))
-        << c.name << ": 3000 nodes " << text(p.report.value) << ", 1000 nodes "
-        << text(p.snapshots[0].report.value);
+    EXPECT_TRUE(at_least(p.result.flight.value, p.snapshots[0].result.flight.value, 1e-6))
+        << c.name << ": 3000 nodes " << text(p.result.flight.value) << ", 1000 nodes "
+        << text(p.snapshots[0].result.flight.value);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "sentinel/planner.hpp"
 #include "sentinel/simulation.hpp"
+#include "tree_planner_inspector.hpp"
 
 namespace sentinel {
 namespace {
@@ -20,7 +21,7 @@ Scenario three_evaders() {
 
 /// The state after the pursuer has flown straight to `waypoint` (the evaders playing Isaacs).
 GameState after_flying_to(const Scenario& sc, const Vec2& waypoint) {
-  const Game game(sc);
+  const GameConstants game(sc);
   GameState state = GameState::initial(sc, game);
   WaypointDriver driver({waypoint});
   Simulator(game).run(state, driver);
@@ -41,10 +42,10 @@ TEST(Continuation, TheRestOfTheGameIsTheSameGame) {
   EXPECT_DOUBLE_EQ(rest.scenario.simulation.time_limit, sc.simulation.time_limit - mid.time);
   const std::vector<Vec2> path{{1.5, 2.0}, {1.0, 1.0}};
   const std::vector<int> order{0, 1, 2};
-  const GameReport from_here = play(rest.scenario, path, order);
+  const Flight from_here = fly(rest.scenario, PursuerPath(path, order));
   std::vector<Vec2> whole{w};
   whole.insert(whole.end(), path.begin(), path.end());
-  const GameReport from_start = play(sc, whole, order);
+  const Flight from_start = fly(sc, PursuerPath(whole, order));
   ASSERT_EQ(from_here.captures.size(), from_start.captures.size());
   for (std::size_t k = 0; k < from_here.captures.size(); ++k) {
     EXPECT_EQ(from_here.captures[k].evader, from_start.captures[k].evader);
@@ -55,7 +56,7 @@ TEST(Continuation, TheRestOfTheGameIsTheSameGame) {
 
 TEST(Continuation, CapturedAndEscapedEvadersLeaveIt) {
   const Scenario sc = three_evaders();
-  const Game game(sc);
+  const GameConstants game(sc);
   GameState state = GameState::initial(sc, game);
   state.time = 3.0;
   state.evaders[0].status = EvaderStatus::captured;
@@ -80,15 +81,15 @@ TEST(Replan, AWarmStartNeverLosesThePreviousPath) {
   PlannerSettings big;
   big.max_nodes = 400;
   const Plan good = plan(sc, big);
-  ASSERT_GE(good.waypoints.size(), 1u);
+  ASSERT_GE(good.waypoints().size(), 1u);
   PlannerSettings small;
-  small.max_nodes = good.waypoints.size() + 1;  // the root and the path: no sample at all
+  small.max_nodes = good.waypoints().size() + 1;  // the root and the path: no sample at all
   const Plan cold = replan(sc, small, {});
-  const Plan warm = replan(sc, small, good.waypoints);
-  ASSERT_TRUE(good.report.value.better_than(cold.report.value))
+  const Plan warm = replan(sc, small, good.waypoints());
+  ASSERT_TRUE(good.result.flight.value.better_than(cold.result.flight.value))
       << "the test needs a path better than the one-by-one policy";
-  EXPECT_FALSE(good.report.value.better_than(warm.report.value));
-  EXPECT_NEAR(warm.report.value.distance, good.report.value.distance, 1e-6);
+  EXPECT_FALSE(good.result.flight.value.better_than(warm.result.flight.value));
+  EXPECT_NEAR(warm.result.flight.value.distance, good.result.flight.value.distance, 1e-6);
   EXPECT_EQ(warm.summary.nodes, small.max_nodes);
 }
 
@@ -99,7 +100,7 @@ TEST(Replan, WarmStartNodesFollowThePath) {
   TreePlanner planner(sc, s);
   const std::vector<Vec2> path{{3.0, 3.0}, {2.0, 3.5}, {1.5, 3.0}};
   ASSERT_EQ(planner.warm_start(path), 3u);
-  const auto& nodes = planner.nodes();
+  const auto& nodes = TreePlannerInspector(planner).nodes();
   ASSERT_EQ(nodes.size(), 4u);
   for (std::size_t k = 1; k < nodes.size(); ++k) {
     EXPECT_EQ(nodes[k].parent, static_cast<int>(k) - 1);
@@ -121,7 +122,7 @@ TEST(Replan, ACancelledSolveStops) {
                     [&](const PlannerProgress& p) {
                       if (p.nodes >= 40) cancel = true;
                     });
-  EXPECT_EQ(summary.termination, PlannerSummary::Termination::cancelled);
+  EXPECT_EQ(summary.termination, Termination::cancelled);
   EXPECT_GE(summary.nodes, 40u);
   EXPECT_LT(summary.nodes, 200u);
   EXPECT_NE(summary.message.find("cancelled"), std::string::npos);
@@ -135,10 +136,10 @@ TEST(Replan, ACancelledSolveStops) {
   PlannerSettings r = s;
   r.time_budget = 0.0;
   r.max_nodes = 10'000'000;
-  const Plan p = replan(sc, r, {}, &later);
+  const Plan p = replan(sc, r, {}, StopCondition::cancelled(later));
   canceller.join();
   // (No time limit, and a node limit hours away: only the flag can have stopped it.)
-  EXPECT_EQ(p.summary.termination, PlannerSummary::Termination::cancelled);
+  EXPECT_EQ(p.summary.termination, Termination::cancelled);
   EXPECT_LT(p.summary.seconds, 30.0);
 }
 

@@ -1,4 +1,4 @@
-// Planner settings, stop conditions and summaries.
+// Planner settings and summaries.
 #include <cassert>
 #include <cmath>
 #include <string>
@@ -51,55 +51,8 @@ void PlannerSettings::validate() const {
                      "must be > 0 and at most 1e-5 (a fraction of the arena's larger side)");
 }
 
-StopCondition StopCondition::nodes(std::size_t count) {
-  StopCondition c;
-  c.max_nodes_ = count;
-  return c;
-}
-
-StopCondition StopCondition::seconds(double budget) {
-  StopCondition c;
-  c.max_seconds_ = budget;
-  return c;
-}
-
-StopCondition StopCondition::cancelled(const std::atomic<bool>& flag) {
-  StopCondition c;
-  c.cancel_ = &flag;
-  return c;
-}
-
-StopCondition operator||(const StopCondition& a, const StopCondition& b) {
-  StopCondition c;
-  // (Two different flags cannot be composed: one condition watches one flag.)
-  assert(!(a.cancel_ && b.cancel_ && a.cancel_ != b.cancel_));
-  c.cancel_ = a.cancel_ ? a.cancel_ : b.cancel_;
-  c.max_nodes_ = a.max_nodes_ == 0   ? b.max_nodes_
-                 : b.max_nodes_ == 0 ? a.max_nodes_
-                                     : std::min(a.max_nodes_, b.max_nodes_);
-  c.max_seconds_ = a.max_seconds_ == 0.0   ? b.max_seconds_
-                   : b.max_seconds_ == 0.0 ? a.max_seconds_
-                                           : std::min(a.max_seconds_, b.max_seconds_);
-  return c;
-}
-
-StopCondition StopCondition::from(const PlannerSettings& settings) {
-  return StopCondition::nodes(settings.max_nodes) || StopCondition::seconds(settings.time_budget);
-}
-
-bool StopCondition::reached(std::size_t nodes, double seconds) const {
-  return (max_nodes_ > 0 && nodes >= max_nodes_) ||
-         (max_seconds_ > 0.0 && seconds >= max_seconds_) || is_cancelled();
-}
-
-std::string StopCondition::describe(std::size_t nodes, double seconds) const {
-  if (max_nodes_ > 0 && nodes >= max_nodes_)
-    return "node limit reached (" + std::to_string(nodes) + " >= " + std::to_string(max_nodes_) +
-           ")";
-  if (max_seconds_ > 0.0 && seconds >= max_seconds_)
-    return "time budget spent (" + format_number(max_seconds_) + " s)";
-  if (is_cancelled()) return "cancelled";
-  return "running";
+StopCondition PlannerSettings::limits() const {
+  return StopCondition::nodes(max_nodes) || StopCondition::seconds(time_budget);
 }
 
 std::string PlannerSummary::brief_report() const {

@@ -24,10 +24,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 /// Uniform in [0, 1) from the generator's bits, the same on every platform (the standard
 /// distributions are implementation-defined).
 double uniform01(std::mt19937_64& rng) {
@@ -38,7 +34,7 @@ double uniform01(std::mt19937_64& rng) {
 /// may not have that capture, so no plan may rest on it. So is a state whose last leg ended
 /// within a hair of a capture: whether the capture falls just before the leg's end (on the
 /// open-loop leg, a knife-edge) or just after depends on the last digits of the integration.
-bool has_knife_edge(const Game& game, const GameState& state) {
+bool has_knife_edge(const GameConstants& game, const GameState& state) {
   const double tie = game.capture_radius + 2.0 * robust_capture_depth(game);
   return std::any_of(state.evaders.begin(), state.evaders.end(), [&](const EvaderState& e) {
     return (e.status == EvaderStatus::captured && e.knife_edge) ||
@@ -78,6 +74,7 @@ void TreePlanner::clear() {
   stats_ = {};
   solved_seconds_ = 0.0;
   rewires_.clear();
+  root_policy_.reset();
 }
 
 bool TreePlanner::spawning() const {
@@ -145,7 +142,7 @@ std::optional<ValueResult> TreePlanner::value_above(const GameState& state,
 }
 
 Vec2 TreePlanner::edge_target(const GameState& from, const Node& node) const {
-  if (node.kind == EdgeKind::chase)
+  if (node.kind == PlanTree::EdgeKind::spawn)
     if (const auto waypoint = chase_waypoint(game_, from, node.chase_evader)) return *waypoint;
   return node.target;
 }
@@ -154,7 +151,7 @@ GameState TreePlanner::steer(const GameState& parent_state, const Node& node) co
   // Every edge is a straight flight to a waypoint (a chase flies the one-on-one pursuit's
   // line to chase_waypoint): what a replay of the plan's waypoints does.
   GameState state = parent_state;
-  if (node.kind == EdgeKind::root) return state;
+  if (node.kind == PlanTree::EdgeKind::root) return state;
   WaypointDriver driver({edge_target(parent_state, node)});
   RunOptions options;
   options.fast_forward = true;
@@ -168,7 +165,7 @@ bool TreePlanner::make_spawn(int parent, int evader, Node& out) {
   if (!waypoint) return false;
   out = Node{};
   out.parent = out.first_parent = parent;
-  out.kind = EdgeKind::chase;
+  out.kind = PlanTree::EdgeKind::spawn;
   out.chase_evader = evader;
   out.target = *waypoint;
   out.state = steer(from, out);
@@ -182,7 +179,7 @@ void TreePlanner::setup() {
   rng_.seed(settings_.seed);
   Node root;
   root.state = GameState::initial(scenario_, game_);
-  root.kind = EdgeKind::root;
+  root.kind = PlanTree::EdgeKind::root;
   root.value = value_of(root.state);
   root.bound = upper_bound(root.state);
   const int id = add_node(std::move(root));
@@ -209,7 +206,7 @@ std::size_t TreePlanner::warm_start(const std::vector<Vec2>& waypoints) {
     // where the pursuer already is (an edge that goes nowhere adds nothing).
     if ((w - nodes_[parent].state.pursuer).norm() <= game_.epsilon) continue;
     Node node;
-    node.kind = EdgeKind::move;
+    node.kind = PlanTree::EdgeKind::sample;
     node.target = w;
     node.parent = node.first_parent = parent;
     node.state = steer(nodes_[parent].state, node);
@@ -224,8 +221,8 @@ std::size_t TreePlanner::warm_start(const std::vector<Vec2>& waypoints) {
 int TreePlanner::add_node(Node node) {
   const int id = static_cast<int>(nodes_.size());
   node.added = nodes_.size();
-  node.captured = node.state.captured_mask();
-  node.escaped = node.state.escaped_mask();
+  node.captured = node.state.captured_set();
+  node.escaped = node.state.escaped_set();
   neighbors_->set(id, node.state.pursuer);
   ++capture_set_count_[node.captured];
   if (node.parent >= 0) nodes_[node.parent].children.push_back(id);
@@ -236,13 +233,13 @@ int TreePlanner::add_node(Node node) {
 
 void TreePlanner::update_masks(int id) {
   Node& node = nodes_[id];
-  const std::uint64_t captured = node.state.captured_mask();
-  if (captured != node.captured) {
+  EvaderSet captured = node.state.captured_set();
+  if (!(captured == node.captured)) {
     --capture_set_count_[node.captured];
     ++capture_set_count_[captured];
-    node.captured = captured;
+    node.captured = std::move(captured);
   }
-  node.escaped = node.state.escaped_mask();
+  node.escaped = node.state.escaped_set();
 }
 
 void TreePlanner::note_value(int node) {
@@ -348,7 +345,7 @@ void TreePlanner::connect_sample(const Vec2& q) {
   std::stable_sort(candidates.begin(), candidates.end(),
                    [&](int a, int b) { return arrival(a) < arrival(b); });
   Node node;
-  node.kind = EdgeKind::move;
+  node.kind = PlanTree::EdgeKind::sample;
   node.target = q;
   int chosen = -1;
   // In fixed batches of two (fixed, so that the result does not depend on the number of
@@ -435,7 +432,7 @@ void TreePlanner::spawn_from(int parent) {
   double total = 0.0;
   for (std::size_t i = 0; i < from.evaders.size(); ++i) {
     if (!chase_waypoint(game_, from, static_cast<int>(i))) continue;
-    const auto found = capture_set_count_.find(nodes_[parent].captured | (std::uint64_t{1} << i));
+    const auto found = capture_set_count_.find(nodes_[parent].captured.with(i));
     const double weight =
         (found == capture_set_count_.end() ? 0.0 : static_cast<double>(found->second)) +
         settings_.choose_type_epsilon;
@@ -489,7 +486,7 @@ void TreePlanner::rewire_near(int candidate_parent) {
     const Node& n = nodes_[m];
     const Node& p = nodes_[candidate_parent];
     if (m == candidate_parent || n.parent < 0 || n.parent == candidate_parent) continue;
-    if (n.captured != p.captured || n.escaped != p.escaped) continue;
+    if (!(n.captured == p.captured) || !(n.escaped == p.escaped)) continue;
     if (is_ancestor(m, candidate_parent)) continue;
     if (try_rewire(candidate_parent, m)) ++stats_.rewires;
   }
@@ -523,7 +520,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   refresh(m);
   ensure_value(m);
   const Node& n = nodes_[m];
-  if (n.captured != nodes_[new_parent].captured || n.escaped != nodes_[new_parent].escaped)
+  if (!(n.captured == nodes_[new_parent].captured) || !(n.escaped == nodes_[new_parent].escaped))
     return false;
   const Outcome reference =
       settings_.rewire_rule == RewireRule::node ? n.value.outcome : subtree_best(m);
@@ -537,10 +534,10 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   // The rewired node is reached by a straight move to where it is now (thesis: Steer(x_check,
   // x_P,near)), whatever its edge was.
   Node edge;
-  edge.kind = EdgeKind::move;
+  edge.kind = PlanTree::EdgeKind::sample;
   edge.target = n.state.pursuer;
   GameState moved = steer(nodes_[new_parent].state, edge);
-  if (moved.captured_mask() != n.captured || moved.escaped_mask() != n.escaped)
+  if (!(moved.captured_set() == n.captured) || !(moved.escaped_set() == n.escaped))
     return false;  // the new edge would change the capture set: another subtree's business
   const Outcome moved_bound = upper_bound(moved);
   if (!moved_bound.better_than(needed)) {
@@ -580,7 +577,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   set_parent(m, new_parent);
   {
     Node& r = nodes_[m];
-    r.kind = EdgeKind::move;
+    r.kind = PlanTree::EdgeKind::sample;
     r.target = edge.target;
     r.chase_evader = -1;
     r.state = std::move(moved);
@@ -634,18 +631,38 @@ std::vector<int> TreePlanner::path_to(int node) const {
 PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallback& progress) {
   const Clock::time_point clock_start = Clock::now();
   const double offset = solved_seconds_;
-  if (stop.seconds_limit() > 0.0)
-    value_options_.deadline =
-        clock_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                          std::max(stop.seconds_limit() - offset, 0.0)));
+  // V's searches stop at the run's deadline: the earlier of its time budget (seconds of
+  // planning, counted over every solve) and any absolute deadline it shares with a caller.
+  std::optional<Clock::time_point> deadline = stop.deadline_limit();
+  if (const std::optional<double> limit = stop.time_limit()) {
+    const Clock::time_point own =
+        clock_start + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>(std::max(*limit - offset, 0.0)));
+    deadline = deadline ? std::min(*deadline, own) : own;
+  }
+  value_options_.deadline = deadline;
   if (nodes_.empty()) setup();
   auto elapsed = [&] { return offset + seconds_since(clock_start); };
   // No iteration starts within a grace period of the deadline (5% of this call's time, at
   // most 10 ms): the one under way then normally ends before the deadline can cut it short,
   // and a timed run stays reproducible by its node count (PlannerSummary::cut_short).
   const double grace =
-      stop.seconds_limit() > 0.0 ? std::min(0.05 * (stop.seconds_limit() - offset), 0.01) : 0.0;
-  auto stopping_time = [&] { return elapsed() + std::max(grace, 0.0); };
+      deadline
+          ? std::max(std::min(0.05 * std::chrono::duration<double>(*deadline - clock_start).count(),
+                              0.01),
+                     0.0)
+          : 0.0;
+  const auto effort = [&] {
+    Effort e;
+    e.iterations = nodes_.size();
+    e.seconds = elapsed() + grace;
+    e.now = Clock::now() +
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(grace));
+    // (A best that is the placeholder of no game, while every node is a knife-edge, is none.)
+    if (nodes_[best_].value.outcome.escapes <= static_cast<int>(nodes_[best_].state.evaders.size()))
+      e.best = nodes_[best_].value.outcome;
+    return e;
+  };
   double last_report = 0.0;
   auto report = [&](bool improved) {
     if (!progress) return;
@@ -659,29 +676,55 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
   };
   report(true);
   PlannerSummary& summary = stats_;
+  stop_ = &stop;
   if (nodes_[0].state.over()) {
-    summary.termination = PlannerSummary::Termination::game_over_at_start;
+    summary.termination = Termination::game_over_at_start;
     summary.message = "the game is over at the start: nothing to plan";
   } else {
-    while (!stop.reached(nodes_.size(), stopping_time())) {
+    Effort now = effort();
+    while (room_for_node() && !stop.reached(now)) {
       const Outcome before = nodes_[best_].value.outcome;
       connect_sample(sample_position());
       if (nodes_[best_].value.outcome.better_than(before))
         report(true);
       else if (progress && seconds_since(clock_start) - last_report >= 0.1)
         report(false);
+      now = effort();
     }
-    summary.message = stop.describe(nodes_.size(), stopping_time());
-    summary.termination = stop.is_cancelled() ? PlannerSummary::Termination::cancelled
-                          : stop.reached(nodes_.size(), 0.0)
-                              ? PlannerSummary::Termination::node_limit
-                              : PlannerSummary::Termination::time_budget;
+    if (stop.reached(now)) {
+      summary.message = stop.describe(now);
+      summary.termination = stop.termination(now);
+    } else {
+      // The settings' node limit, a hard cap whatever the caller's condition.
+      summary.message = "node limit reached (" + std::to_string(nodes_.size()) +
+                        " >= " + std::to_string(node_cap_) + ")";
+      summary.termination = Termination::node_limit;
+    }
   }
+  stop_ = nullptr;
   summary.nodes = nodes_.size();
   summary.seconds = solved_seconds_ = elapsed();
   summary.best = nodes_[best_].value.outcome;
   value_options_.deadline.reset();
   return summary;
+}
+
+const char* edge_kind_name(PlanTree::EdgeKind kind) {
+  return kind == PlanTree::EdgeKind::root     ? "root"
+         : kind == PlanTree::EdgeKind::sample ? "sample"
+                                              : "spawn";
+}
+
+PlanTree TreePlanner::tree() const {
+  // As the nodes stand: a node left stale by a rewire shows its last known state and value
+  // (it is re-steered only when next used).
+  PlanTree tree;
+  tree.best = best_;
+  tree.nodes.reserve(nodes_.size());
+  for (const Node& n : nodes_)
+    tree.nodes.push_back({n.state.pursuer, n.parent, n.first_parent, n.added, n.kind, n.captured,
+                          n.escaped, n.value.outcome});
+  return tree;
 }
 
 }  // namespace sentinel

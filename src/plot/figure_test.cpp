@@ -69,7 +69,10 @@ const nlohmann::json& other_result_for(std::size_t evaders) {
   auto it = cache.find(evaders);
   if (it == cache.end()) {
     const Scenario scenario = plot_test::scenario_with(evaders);
-    it = cache.emplace(evaders, report_to_json(scenario, play(scenario, {{2.0, 2.0}}))).first;
+    it = cache
+             .emplace(evaders,
+                      plot_test::flight_json(scenario, PursuerPath(std::vector<Vec2>{{2.0, 2.0}})))
+             .first;
   }
   return it->second;
 }
@@ -166,8 +169,7 @@ nlohmann::json result_on_arena(double width, double height) {
       {"safe_house", {{"center", {width, height / 2}}, {"radius", 0.2 * std::min(width, height)}}},
       {"pursuer", {{"position", {0.6 * width, 0.5 * height}}, {"speed", 1.5}}},
       {"evaders", {{"speed", 1.0}, {"positions", {{0.0, 0.8 * height}, {0.0, 0.2 * height}}}}}};
-  nlohmann::json result =
-      report_to_json(parse_scenario(scenario.dump()), play(parse_scenario(scenario.dump()), {}));
+  nlohmann::json result = plot_test::flight_json(parse_scenario(scenario.dump()), {});
   result["tree"] = plot_test::synthetic_tree(result, 40, 5);
   const nlohmann::json played = result;
   result["snapshots"] = nlohmann::json::array();
@@ -526,7 +528,7 @@ const nlohmann::json& six_evader_result() {
         "pursuer": {"position": [5.0, 5.0], "speed": 3.0, "capture_radius": 0.3},
         "evaders": {"speed": 1.0,
                     "positions": [[0, 1], [0, 2.6], [0, 4.2], [0, 5.8], [0, 7.4], [0, 9]]}})");
-    return report_to_json(scenario, play(scenario, {}));
+    return plot_test::flight_json(scenario, {});
   }();
   return result;
 }

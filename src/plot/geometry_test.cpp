@@ -24,7 +24,7 @@ nlohmann::json known_result() {
       "safe_house": {"center": [6, 2], "radius": 1.2},
       "pursuer": {"position": [4.0, 2.0], "speed": 1.5},
       "evaders": {"speed": 1.0, "positions": [[0.0, 3.5], [0.0, 0.5]]}})");
-  return report_to_json(scenario, play(scenario, {}));
+  return plot_test::flight_json(scenario, {});
 }
 
 std::vector<Vec2> points_of(const nlohmann::json& list) {

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "sentinel/result_json.hpp"
-#include "sentinel/io.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/io.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/scenario.hpp"
 
 namespace sentinel::plot_test {
@@ -42,14 +42,21 @@ inline Scenario scenario_with(std::size_t evaders) {
   }
 }
 
+/// `flight` as a result document of `kind`, with the path it flew.
+inline nlohmann::json flight_json(const Scenario& scenario, const PursuerPath& path,
+                                  const std::string& kind = "value") {
+  Result result;
+  result.method = path.legs.empty() ? "policy" : "file";
+  result.legs = path.legs;
+  result.flight = fly(scenario, path);
+  return result_to_json(scenario, result, kind);
+}
+
 /// A plan made by the library, with waypoints, as `sentinel simulate --json` writes it.
 inline nlohmann::json played_result(std::size_t evaders) {
   const Scenario scenario = scenario_with(evaders);
   const std::vector<Vec2> waypoints = {{3.0, 3.0}, {2.5, 2.5}};
-  nlohmann::json result = report_to_json(scenario, play(scenario, waypoints));
-  result["waypoints"] = nlohmann::json::array();
-  for (const Vec2& w : waypoints) result["waypoints"].push_back({w.x(), w.y()});
-  return result;
+  return flight_json(scenario, PursuerPath(waypoints), "simulation");
 }
 
 /// What the run fixture's series says, so that tests can check the drawing against it.

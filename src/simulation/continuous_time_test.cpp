@@ -18,12 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "sentinel/result_json.hpp"
 #include "sentinel/evader_model.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
-#include "sentinel/flight.hpp"
+#include "sentinel/result_json.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
 #include "simulation_test_support.hpp"
@@ -68,13 +68,13 @@ struct Decided {
   Outcome value;
 };
 
-Decided decided(const GameReport& report) {
+Decided decided(const Flight& report) {
   Decided d;
   for (const CaptureEvent& c : report.captures) {
     d.captures[c.evader] = c.distance;
     d.knife_edges += c.knife_edge;
   }
-  d.escapes.insert(report.escapes.begin(), report.escapes.end());
+  for (int i : report.escaped()) d.escapes.insert(i);
   d.value = report.value;
   return d;
 }
@@ -143,7 +143,7 @@ struct Replayable {
 
 /// What `sentinel simulate --waypoints plan.json` reads back (docs/model.md §6).
 Replayable from_json(const Scenario& sc, const Plan& p) {
-  const nlohmann::json j = plan_to_json(sc, p, false);
+  const nlohmann::json j = plan_to_json(sc, p);
   Replayable out{parse_scenario(j.at("scenario").dump(), "plan JSON"), {}, {}};
   for (const auto& w : j.at("waypoints")) out.waypoints.emplace_back(w.at(0), w.at(1));
   out.order = j.at("order").get<std::vector<int>>();
@@ -207,7 +207,7 @@ class ReferenceSimulator {
   ReferenceSimulator(const Scenario& sc, double h) : sc_(sc), game_(sc), h_(h) {}
 
   Result run(const std::vector<Vec2>& waypoints, const std::vector<int>& order) const {
-    const Game& g = game_;
+    const GameConstants& g = game_;
     const std::size_t n = sc_.evader_count();
     const double reach = g.capture_radius + g.epsilon;
     Result result;
@@ -348,7 +348,7 @@ class ReferenceSimulator {
   /// (only in a step that the capture will cut) sees the pursuer moved out to just beyond r
   /// along the same line, the continuous extension of the field.
   EvaderIntent field_intent(const Vec2& p, const Vec2& e_raw) const {
-    const Game& g = game_;
+    const GameConstants& g = game_;
     const Vec2 e(std::clamp(e_raw.x(), 0.0, g.arena.width),
                  std::clamp(e_raw.y(), 0.0, g.arena.height));
     const Vec2 away = e - p;
@@ -400,7 +400,7 @@ class ReferenceSimulator {
   /// the start positions to `end`), as (time, evader); (h, −1) when none.
   std::pair<double, int> first_event(std::vector<Evader>& ev, const std::vector<Vec2>& end,
                                      const Vec2& p0, const Vec2& p1, double h) const {
-    const Game& g = game_;
+    const GameConstants& g = game_;
     double first = 1.0;  // in units of the step
     int who = -1;
     for (std::size_t i = 0; i < ev.size(); ++i) {
@@ -422,7 +422,7 @@ class ReferenceSimulator {
   }
 
   Scenario sc_;
-  Game game_;
+  GameConstants game_;
   double h_;
 };
 
@@ -442,12 +442,12 @@ struct SuiteCounts {
 
   void add(const PlanCase& c, const Plan& p) {
     ++plans;
-    with_waypoints += !p.waypoints.empty();
+    with_waypoints += !p.waypoints().empty();
     k_one += c.scenario.speed_ratio() == 1.0;
     ++by_evaders[c.scenario.evader_count()];
     const double r = c.scenario.pursuer.capture_radius;
     ++by_radius[r == 0.0 ? 0 : r < 0.3 ? 1 : 2];
-    const Decided d = decided(p.report);
+    const Decided d = decided(p.result.flight);
     captures += static_cast<int>(d.captures.size());
     escapes += static_cast<int>(d.escapes.size());
   }
@@ -503,8 +503,8 @@ TEST(ContinuousTimePlans, RandomPlansReplayTheSameAtEveryStep) {
     // A knife-edge capture on the waypoint legs would be one that the tree itself ranked
     // (docs/planner.md makes such states unusable); one after them, during the one-by-one
     // policy, one that its value V counted.
-    const double flight = flight_time(c.scenario, p.waypoints);
-    for (const CaptureEvent& capture : p.report.captures) {
+    const double flight = flight_time(c.scenario, p.waypoints());
+    for (const CaptureEvent& capture : p.result.flight.captures) {
       if (!capture.knife_edge) continue;
       const bool on_legs = capture.time <= flight + 1e-9;
       ++(on_legs ? knife_edges_on_legs : knife_edges_in_policy);
@@ -514,12 +514,12 @@ TEST(ContinuousTimePlans, RandomPlansReplayTheSameAtEveryStep) {
                                 : ", during the policy, after the legs (")
                     << (on_legs ? "" : fmt(flight) + " s)");
     }
-    const Decided claimed = decided(p.report);
+    const Decided claimed = decided(p.result.flight);
     std::optional<Decided> at_default_step;
     for (const int refinement : {1, 4, 16}) {
       const double dt = replay.scenario.simulation.time_step / refinement;
       const Decided d =
-          decided(play(with_step(replay.scenario, dt), replay.waypoints, replay.order));
+          decided(fly(with_step(replay.scenario, dt), PursuerPath(replay.waypoints, replay.order)));
       worst_claim =
           std::max(worst_claim, expect_same(claimed, d, kDistanceTolerance,
                                             "the plan's claim vs replay at dt = " + fmt(dt)));
@@ -555,7 +555,7 @@ TEST(ContinuousTimePlans, RandomPlansReplayTheSameAtEveryStep) {
 /// when it is halved (measured below), and 40 plans replay in a few seconds.
 constexpr double kReferenceStep = 1e-3;
 
-std::string describe_knife_edges(const GameReport& report) {
+std::string describe_knife_edges(const Flight& report) {
   std::string s;
   for (const CaptureEvent& c : report.captures)
     s += " evader " + std::to_string(c.evader) + (c.knife_edge ? " knife-edge" : " robust") +
@@ -582,7 +582,7 @@ TEST(ContinuousTimeReference, IndependentSimulatorAgreesOnPlans) {
     SCOPED_TRACE("case " + std::to_string(index) + ": " + describe(replay.scenario) + ", " +
                  describe(replay.waypoints, replay.order));
     with_waypoints += !replay.waypoints.empty();
-    const Decided library = decided(p.report);
+    const Decided library = decided(p.result.flight);
     captures += static_cast<int>(library.captures.size());
     escapes += static_cast<int>(library.escapes.size());
     const ReferenceSimulator::Result reference =
@@ -595,7 +595,8 @@ TEST(ContinuousTimeReference, IndependentSimulatorAgreesOnPlans) {
       const ReferenceSimulator::Result finer =
           ReferenceSimulator(replay.scenario, kReferenceStep / 8)
               .run(replay.waypoints, replay.order);
-      ADD_FAILURE() << "library " << describe(library) << " (" << describe_knife_edges(p.report)
+      ADD_FAILURE() << "library " << describe(library) << " ("
+                    << describe_knife_edges(p.result.flight)
                     << ") vs reference at h = " << fmt(kReferenceStep) << " "
                     << describe(reference.decided) << ", at h/8 " << describe(finer.decided);
       continue;
@@ -637,12 +638,13 @@ void check_plan_against_fine_replays(const Scenario& sc, const std::vector<doubl
   const Plan p = plan(sc, settings);
   const Replayable replay = from_json(sc, p);
   SCOPED_TRACE(describe(replay.scenario) + ", " + describe(replay.waypoints, replay.order));
-  const Decided claimed = decided(p.report);
+  const Decided claimed = decided(p.result.flight);
   EXPECT_EQ(claimed.knife_edges, 0);
   std::string line = "claimed " + describe(claimed);
   double worst = 0.0;
   for (const double dt : steps) {
-    const Decided d = decided(play(with_step(replay.scenario, dt), replay.waypoints, replay.order));
+    const Decided d =
+        decided(fly(with_step(replay.scenario, dt), PursuerPath(replay.waypoints, replay.order)));
     worst = std::max(worst, expect_same(claimed, d, 1e-5, "replay at dt = " + fmt(dt)));
   }
   const ReferenceSimulator::Result reference =
@@ -703,20 +705,20 @@ std::vector<int> identity_order(std::size_t n) {
 /// The state after the pursuer flies `waypoints` and nothing more: what was captured on those
 /// open-loop legs (play() continues from here with the policy).
 GameState fly(const Scenario& sc, const std::vector<Vec2>& waypoints) {
-  const Game game(sc);
+  const GameConstants game(sc);
   GameState state = GameState::initial(sc, game);
   WaypointDriver driver(waypoints);
   Simulator(game).run(state, driver);
   return state;
 }
 
-const CaptureEvent* capture_of(const GameReport& report, int evader) {
+const CaptureEvent* capture_of(const Flight& report, int evader) {
   for (const CaptureEvent& c : report.captures)
     if (c.evader == evader) return &c;
   return nullptr;
 }
 // (Not of a temporary report: the pointer would outlive it.)
-const CaptureEvent* capture_of(GameReport&& report, int evader) = delete;
+const CaptureEvent* capture_of(Flight&& report, int evader) = delete;
 
 // docs/model.md, "Knife-edge captures": with r = 0 a capture on an open-loop leg needs the
 // pursuer at the evader's position at the same instant. Flying straight to the evader's x*
@@ -731,7 +733,7 @@ TEST(ContinuousTimeKnifeEdge, OpenLoopFlightToXStarWithoutRadiusIsKnifeEdge) {
   int cases = 0, captured_on_leg = 0, caught_later = 0;
   for (int attempt = 0; cases < kCases && attempt < 1000; ++attempt) {
     const Scenario sc = random_state(rng, 0.0);
-    const Game game(sc);
+    const GameConstants game(sc);
     const EvaderIntent intent = evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]);
     if (intent.escaping || (intent.target - sc.pursuer.position).norm() < 0.1) continue;
     ++cases;
@@ -739,7 +741,7 @@ TEST(ContinuousTimeKnifeEdge, OpenLoopFlightToXStarWithoutRadiusIsKnifeEdge) {
     const std::vector<int> order = identity_order(sc.evader_count());
     SCOPED_TRACE(describe(sc) + ", " + describe(waypoints, order));
     const GameState after_leg = fly(sc, waypoints);
-    const GameReport report = play(sc, waypoints, order);
+    const Flight report = fly(sc, PursuerPath(waypoints, order));
     for (std::size_t i = 0; i < sc.evader_count(); ++i) {
       const CaptureEvent* c = capture_of(report, static_cast<int>(i));
       if (after_leg.evaders[i].status != EvaderStatus::captured) {
@@ -776,7 +778,7 @@ TEST(ContinuousTimeKnifeEdge, RobustChaseWaypointVersusTheCapturePoint) {
   int cases = 0, robust_flagged = 0, caught = 0, flagged = 0, missed = 0;
   for (int attempt = 0; cases < kCases && attempt < 400; ++attempt) {
     const Scenario sc = random_state(rng, 0.05 + 0.45 * u(rng));
-    const Game game(sc);
+    const GameConstants game(sc);
     const GameState start = GameState::initial(sc, game);
     const auto waypoint = chase_waypoint(game, start, 0);
     if (!waypoint) continue;
@@ -788,7 +790,8 @@ TEST(ContinuousTimeKnifeEdge, RobustChaseWaypointVersusTheCapturePoint) {
     EXPECT_EQ(robust.evaders[0].status, EvaderStatus::captured) << "not caught on the leg";
     robust_flagged += robust.evaders[0].knife_edge;
     EXPECT_FALSE(robust.evaders[0].knife_edge) << "flagged knife-edge";
-    const GameReport robust_report = play(sc, {*waypoint}, order);  // (outlives c)
+    const Flight robust_report =
+        fly(sc, PursuerPath(std::vector<Vec2>{*waypoint}, order));  // (outlives c)
     const CaptureEvent* c = capture_of(robust_report, 0);
     ASSERT_NE(c, nullptr);
     EXPECT_FALSE(c->knife_edge) << "play() reports it knife-edge";
@@ -808,7 +811,8 @@ TEST(ContinuousTimeKnifeEdge, RobustChaseWaypointVersusTheCapturePoint) {
       flagged += grazing.evaders[0].knife_edge;
       EXPECT_TRUE(grazing.evaders[0].knife_edge)
           << "caught at t = " << fmt(grazing.evaders[0].event_time) << " without the flag";
-      const GameReport grazing_report = play(sc, {at_capture}, order);  // (outlives g)
+      const Flight grazing_report =
+          fly(sc, PursuerPath(std::vector<Vec2>{at_capture}, order));  // (outlives g)
       const CaptureEvent* g = capture_of(grazing_report, 0);
       ASSERT_NE(g, nullptr);
       EXPECT_TRUE(g->knife_edge) << "play() does not report the flag";
@@ -837,16 +841,16 @@ TEST(ContinuousTimeStep, HalvingPlaysStepChangesNothing) {
     k_one += sc.speed_ratio() == 1.0;
     with_radius += sc.pursuer.capture_radius > 0.0;
     SCOPED_TRACE(describe(sc));
-    const GameReport coarse = play(sc, {}, {});
+    const Flight coarse = fly(sc, PursuerPath(std::vector<Vec2>{}, {}));
     const Scenario half = with_step(sc, sc.simulation.time_step / 2);
-    const GameReport fine = play(half, {}, coarse.order);
+    const Flight fine = fly(half, PursuerPath(std::vector<Vec2>{}, coarse.order));
     SCOPED_TRACE(describe({}, coarse.order));
     const Decided d = decided(coarse);
     captures += static_cast<int>(d.captures.size());
     escapes += static_cast<int>(d.escapes.size());
     worst = std::max(worst, expect_same(d, decided(fine), 1e-5, "the same order at dt/2"));
     // The search at dt/2 finds an order as good, to the same accuracy.
-    const GameReport fine_best = play(half, {}, {});
+    const Flight fine_best = fly(half, PursuerPath(std::vector<Vec2>{}, {}));
     EXPECT_EQ(fine_best.value.escapes, coarse.value.escapes);
     if (std::isfinite(coarse.value.distance)) {
       const double gap = std::abs(fine_best.value.distance - coarse.value.distance);
@@ -886,7 +890,7 @@ TEST(ContinuousTimeKnifeEdge, EvadersRunningIntoTheDiskAreCaughtRobustly) {
                                               {0, 3.64},
                                               {0, 3.90}},
                                              1.0, 0.5);
-  const GameReport report = play(sc, {}, {});
+  const Flight report = fly(sc, PursuerPath(std::vector<Vec2>{}, {}));
   const Decided base = decided(report);
   ASSERT_EQ(base.escapes.size(), 0u);
   int in_passing = 0;
@@ -907,7 +911,7 @@ TEST(ContinuousTimeKnifeEdge, EvadersRunningIntoTheDiskAreCaughtRobustly) {
   for (int trial = 0; trial < 8; ++trial) {
     Scenario moved = sc;
     for (Vec2& e : moved.evaders.positions) e.y() += u(rng);
-    const Decided d = decided(play(moved, {}, report.order));
+    const Decided d = decided(fly(moved, PursuerPath(std::vector<Vec2>{}, report.order)));
     EXPECT_EQ(d.captures.size(), base.captures.size()) << "trial " << trial;
     EXPECT_EQ(d.escapes.size(), 0u) << "trial " << trial;
   }

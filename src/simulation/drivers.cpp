@@ -9,7 +9,7 @@
 
 namespace sentinel {
 
-bool WaypointDriver::command(const Game& game, const GameState& state,
+bool WaypointDriver::command(const GameConstants& game, const GameState& state,
                              std::span<const EvaderIntent>, PursuerCommand& out) {
   // Waypoints already reached (zero-length legs) are passed over.
   while (next_ < waypoints_.size() && (waypoints_[next_] - state.pursuer).norm() <= game.epsilon)
@@ -30,7 +30,7 @@ void WaypointDriver::advanced(const GameState&, bool completed) {
   if (completed) ++next_;
 }
 
-TrajectoryDriver::TrajectoryDriver(const Game& game, std::vector<double> times,
+TrajectoryDriver::TrajectoryDriver(const GameConstants& game, std::vector<double> times,
                                    std::vector<Vec2> positions, double start,
                                    const TrajectoryNames& names)
     : times_(std::move(times)), positions_(std::move(positions)), start_(start) {
@@ -62,8 +62,8 @@ TrajectoryDriver::TrajectoryDriver(const Game& game, std::vector<double> times,
   }
 }
 
-bool TrajectoryDriver::command(const Game&, const GameState& state, std::span<const EvaderIntent>,
-                               PursuerCommand& out) {
+bool TrajectoryDriver::command(const GameConstants&, const GameState& state,
+                               std::span<const EvaderIntent>, PursuerCommand& out) {
   const double t = state.time - start_;
   std::size_t j = 0;
   while (j + 1 < times_.size() && times_[j + 1] <= t) ++j;
@@ -76,7 +76,7 @@ bool TrajectoryDriver::command(const Game&, const GameState& state, std::span<co
   return true;
 }
 
-PursuerCommand chase_command(const Game& game, const GameState& state,
+PursuerCommand chase_command(const GameConstants& game, const GameState& state,
                              std::span<const EvaderIntent> intents, int evader) {
   PursuerCommand out;
   const Vec2 to_target = intents[evader].target - state.pursuer;
@@ -91,7 +91,7 @@ PursuerCommand chase_command(const Game& game, const GameState& state,
   return out;
 }
 
-std::optional<Vec2> chase_waypoint(const Game& game, const GameState& state, int evader) {
+std::optional<Vec2> chase_waypoint(const GameConstants& game, const GameState& state, int evader) {
   const EvaderState& target = state.evaders[evader];
   if (target.status != EvaderStatus::free || game.capture_radius <= 0.0) return std::nullopt;
   const EvaderIntent intent = evader_intent(game, state.pursuer, target.position);
@@ -122,7 +122,7 @@ std::optional<Vec2> chase_waypoint(const Game& game, const GameState& state, int
   return Vec2(p_c + beyond * u_p);
 }
 
-bool PolicyDriver::command(const Game& game, const GameState& state,
+bool PolicyDriver::command(const GameConstants& game, const GameState& state,
                            std::span<const EvaderIntent> intents, PursuerCommand& out) {
   while (next_ < order_.size()) {
     const int i = order_[next_];

@@ -13,6 +13,12 @@
 namespace sentinel {
 namespace {
 
+FlightOptions with_policies(std::vector<EvaderPolicy*> policies) {
+  FlightOptions options;
+  options.policies = std::move(policies);
+  return options;
+}
+
 Scenario one_evader(double r) {
   Scenario sc = default_scenario();
   sc.pursuer.capture_radius = r;
@@ -28,7 +34,7 @@ TEST(EvaderPolicies, AStraightEvaderRunsTheLineToTheSafeHouseAtFullSpeed) {
   // The pursuer flies away to the top-left corner and holds there: the evader's path is the
   // segment from e0 to the nearest safe point, |x(t) − e0| = vE·t, home at (|e0 − d| − rs)/vE.
   const Scenario sc = one_evader(0.0);
-  const Game game(sc);
+  const GameConstants game(sc);
   auto straight = policy("straight", sc);
   Simulator simulator(game);
   simulator.set_evader_policies({straight.get()});
@@ -54,7 +60,8 @@ TEST(EvaderPolicies, AStraightEvaderRunsTheLineToTheSafeHouseAtFullSpeed) {
 TEST(EvaderPolicies, AScriptedEvaderPassesThroughItsPointsAndIsChased) {
   const Scenario sc = one_evader(0.2);
   auto scripted = policy("scripted:1,0.5;2,0.5", sc);
-  const GameReport report = play_legs(sc, {}, {0}, {scripted.get()});
+  const Flight report =
+      fly(sc, PursuerPath(std::vector<PursuerLeg>{}, {0}), with_policies({scripted.get()}));
   // The pursuer, re-aiming every step, catches it (vP = 1.5 vE), after it has reached its
   // first point (1.118 s away): that point is a sample of its path (the step ends on arrival),
   // and until then it ran the straight line there.
@@ -74,7 +81,7 @@ TEST(EvaderPolicies, AScriptedEvaderPassesThroughItsPointsAndIsChased) {
   EXPECT_LT(closest, 1e-9);
   EXPECT_EQ(report.value.escapes, 0);
   // And it is not the model's game: the model's evader goes elsewhere.
-  const GameReport model = play_legs(sc, {}, {0});
+  const Flight model = fly(sc, PursuerPath(std::vector<PursuerLeg>{}, {0}));
   EXPECT_GT((report.captures[0].point - model.captures[0].point).norm(), 0.1);
 }
 
@@ -83,12 +90,15 @@ TEST(EvaderPolicies, IsaacsThroughThePolicyInterfaceConvergesToTheModelsGame) {
   // the step shrinks its capture distance converges to the model's exact one.
   Scenario sc = default_scenario();
   sc.pursuer.capture_radius = 0.2;
-  const GameReport exact = play_legs(sc, {{{{3.0, 3.5}}, -1, {}}}, {1, 0});
+  const Flight exact =
+      fly(sc, PursuerPath(std::vector<PursuerLeg>{{{{3.0, 3.5}}, -1, {}}}, {1, 0}));
   double previous = 1e9;
   for (double step : {0.1, 0.025, 0.00625}) {
     sc.simulation.time_step = step;
     auto a = policy("isaacs", sc), b = policy("isaacs", sc);
-    const GameReport sampled = play_legs(sc, {{{{3.0, 3.5}}, -1, {}}}, {1, 0}, {a.get(), b.get()});
+    const Flight sampled =
+        fly(sc, PursuerPath(std::vector<PursuerLeg>{{{{3.0, 3.5}}, -1, {}}}, {1, 0}),
+            with_policies({a.get(), b.get()}));
     ASSERT_EQ(sampled.captures.size(), exact.captures.size());
     const double error = std::abs(sampled.value.distance - exact.value.distance);
     // First order: a quarter of the step, a quarter of the error (measured: 7.0e-3, 1.6e-3,
@@ -103,8 +113,9 @@ TEST(EvaderPolicies, IsaacsThroughThePolicyInterfaceConvergesToTheModelsGame) {
 
 TEST(EvaderPolicies, NoPoliciesIsTheModelBitForBit) {
   const Scenario sc = default_scenario();
-  const GameReport a = play_legs(sc, {{{{3.0, 3.0}}, -1, {}}}, {1, 0});
-  const GameReport b = play_legs(sc, {{{{3.0, 3.0}}, -1, {}}}, {1, 0}, {nullptr, nullptr});
+  const Flight a = fly(sc, PursuerPath(std::vector<PursuerLeg>{{{{3.0, 3.0}}, -1, {}}}, {1, 0}));
+  const Flight b = fly(sc, PursuerPath(std::vector<PursuerLeg>{{{{3.0, 3.0}}, -1, {}}}, {1, 0}),
+                       with_policies({nullptr, nullptr}));
   EXPECT_EQ(a.trajectory.t, b.trajectory.t);
   EXPECT_EQ(a.value, b.value);
 }

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "sentinel/evader_model.hpp"
-#include "sentinel/format.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/format.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
 #include "simulation_test_support.hpp"
@@ -37,11 +37,11 @@ double path_length(const Vec2& start, const std::vector<Vec2>& waypoints, std::s
   return length;
 }
 
-/// Checks that hold for every GameReport of a finished game, independently of how it was
+/// Checks that hold for every Flight of a finished game, independently of how it was
 /// computed.
-void check_report_consistency(const Scenario& sc, const GameReport& report) {
+void check_report_consistency(const Scenario& sc, const Flight& report) {
   const std::size_t n = sc.evader_count();
-  const Game game(sc);
+  const GameConstants game(sc);
   const Trajectory& tr = report.trajectory;
   ASSERT_FALSE(tr.t.empty());
   ASSERT_EQ(tr.pursuer.size(), tr.t.size());
@@ -89,7 +89,7 @@ void check_report_consistency(const Scenario& sc, const GameReport& report) {
     for (std::size_t m = k; m < tr.t.size(); ++m)
       EXPECT_EQ(tr.evaders[c.evader][m], c.point) << "captured evader " << c.evader << " moved";
   }
-  for (int i : report.escapes) {
+  for (int i : report.escaped()) {
     ASSERT_GE(i, 0);
     ASSERT_LT(static_cast<std::size_t>(i), n);
     ++seen[i];
@@ -97,12 +97,12 @@ void check_report_consistency(const Scenario& sc, const GameReport& report) {
   }
   for (std::size_t i = 0; i < n; ++i)
     EXPECT_EQ(seen[i], 1) << "evader " << i << " is not exactly once captured or escaped";
-  for (std::size_t j = 1; j < report.escapes.size(); ++j)
-    EXPECT_LE(report.final_state.evaders[report.escapes[j - 1]].event_time,
-              report.final_state.evaders[report.escapes[j]].event_time);
+  for (std::size_t j = 1; j < report.escaped().size(); ++j)
+    EXPECT_LE(report.final_state.evaders[report.escaped()[j - 1]].event_time,
+              report.final_state.evaders[report.escaped()[j]].event_time);
 
   // The value is the docs/model.md §2 outcome of what happened.
-  EXPECT_EQ(report.value.escapes, static_cast<int>(report.escapes.size()));
+  EXPECT_EQ(report.value.escapes, static_cast<int>(report.escaped().size()));
   double jp = std::numeric_limits<double>::infinity();
   for (const CaptureEvent& c : report.captures) jp = std::min(jp, c.distance);
   EXPECT_EQ(report.value.distance, jp);
@@ -126,7 +126,7 @@ struct OneOnOneStats {
 /// against the evader model's x* of the initial state. Returns false when the evader escapes
 /// at the initial state (nothing checked).
 bool check_one_on_one(const Scenario& sc, OneOnOneStats& stats, bool check_grid = false) {
-  const Game game(sc);
+  const GameConstants game(sc);
   const Vec2 p0 = sc.pursuer.position, e0 = sc.evaders.positions[0];
   const EvaderIntent intent = evader_intent(game, p0, e0);
   if (intent.escaping) return false;
@@ -136,10 +136,10 @@ bool check_one_on_one(const Scenario& sc, OneOnOneStats& stats, bool check_grid 
   const double margin = dominance_margin(game, p0, e0, x);
   (margin > 1e-9 ? stats.inside : stats.on_boundary) += 1;
 
-  const GameReport report = play(sc, {}, {});
+  const Flight report = fly(sc, PursuerPath(std::vector<Vec2>{}, {}));
   SCOPED_TRACE(describe(sc) + ", x* = " + fmt(x));
   check_report_consistency(sc, report);
-  EXPECT_TRUE(report.escapes.empty());
+  EXPECT_TRUE(report.escaped().empty());
   if (report.captures.size() != 1) {
     ADD_FAILURE() << "expected one capture, got " << report.captures.size();
     return true;
@@ -254,7 +254,7 @@ TEST(SimulationCaptureInsideStep, CrossingPathsMeetMidStep) {
   // apart. r = 0: only the exact closest approach inside the step finds the capture.
   Scenario sc = thesis_scenario({2.0, 1.85}, {{1.9, 2.0}}, 1.5, 0.0);
   sc.simulation.time_step = 0.3;
-  const Game game(sc);
+  const GameConstants game(sc);
   const Simulator sim(game);
   GameState state = GameState::initial(sc, game);
   state.time = 7.0;
@@ -278,7 +278,7 @@ TEST(SimulationCaptureInsideStep, GrazingPassDoesNotCapture) {
   // The same crossing with the pursuer 1 mm late: closest approach about 0.55 mm, no capture
   // with r = 0, and the step runs its full length.
   Scenario sc = thesis_scenario({2.0, 1.85 - 1.5e-3}, {{1.9, 2.0}}, 1.5, 0.0);
-  const Game game(sc);
+  const GameConstants game(sc);
   const Simulator sim(game);
   GameState state = GameState::initial(sc, game);
   PursuerCommand command;
@@ -292,7 +292,7 @@ TEST(SimulationCaptureInsideStep, GrazingPassDoesNotCapture) {
   // ... but with r = 1 mm it is a capture, at the first time the distance reaches r.
   Scenario sc2 = sc;
   sc2.pursuer.capture_radius = 1e-3;
-  const Game game2(sc2);
+  const GameConstants game2(sc2);
   GameState state2 = GameState::initial(sc2, game2);
   const double h2 = Simulator(game2).step(state2, command, intents, 0.3, completed);
   EXPECT_EQ(state2.evaders[0].status, EvaderStatus::captured);
@@ -322,11 +322,11 @@ void check_convergence(double r) {
   Scenario sc = thesis_scenario({3.5, 2.5}, {{0.0, 4.5}, {0.0, 2.5}, {0.0, 0.5}}, 1.5, r);
   const double dt = Scenario{}.simulation.time_step;
   sc.simulation.time_step = dt;
-  const GameReport coarse = play(sc, {}, {});
+  const Flight coarse = fly(sc, PursuerPath(std::vector<Vec2>{}, {}));
   check_report_consistency(sc, coarse);
   Scenario fine_sc = sc;
   fine_sc.simulation.time_step = dt / 2;
-  const GameReport fine = play(fine_sc, {}, coarse.order);
+  const Flight fine = fly(fine_sc, PursuerPath(std::vector<Vec2>{}, coarse.order));
   check_report_consistency(fine_sc, fine);
   ASSERT_EQ(coarse.captures.size(), 3u) << "setup: every evader should be caught";
   ASSERT_EQ(fine.captures.size(), coarse.captures.size());
@@ -342,7 +342,7 @@ void check_convergence(double r) {
         std::abs(fine.captures[j].distance - coarse.captures[j].distance));
   }
   // The optimiser's own order at dt/2 gives the same value to the same accuracy.
-  const GameReport fine_best = play(fine_sc, {}, {});
+  const Flight fine_best = fly(fine_sc, PursuerPath(std::vector<Vec2>{}, {}));
   EXPECT_EQ(fine_best.value.escapes, coarse.value.escapes);
   EXPECT_LT(std::abs(fine_best.value.distance - coarse.value.distance), 1e-3);
 }
@@ -363,7 +363,7 @@ TEST(SimulationWaypoints, ArrivalTimesArePathLengthOverSpeed) {
   const Vec2 p0(4.0, 2.5);
   Scenario sc = thesis_scenario(p0, {{0.0, 4.5}, {0.0, 0.5}}, 2.0, 0.0);
   const std::vector<Vec2> waypoints{{4.0, 3.8}, {3.4, 2.5}, {3.4, 2.5}, {4.0, 1.2}, {3.6, 2.6}};
-  const GameReport report = play(sc, waypoints, {0, 1});
+  const Flight report = fly(sc, PursuerPath(waypoints, {0, 1}));
   check_report_consistency(sc, report);
   const double flight = path_length(p0, waypoints, waypoints.size() - 1) / sc.pursuer.speed;
   for (const EvaderState& ev : report.final_state.evaders)
@@ -393,7 +393,7 @@ TEST(SimulationWaypoints, CapturedOnTheWayAreFrozenAndFlightGoesOn) {
   const Vec2 p0(1.2, 2.5);
   Scenario sc = thesis_scenario(p0, {{0.0, 2.5}, {0.0, 4.8}}, 1.5, 0.5);
   const std::vector<Vec2> waypoints{{0.1, 2.5}, {0.1, 0.5}, {2.0, 0.5}, {2.0, 4.0}};
-  const GameReport report = play(sc, waypoints, {0, 1});
+  const Flight report = fly(sc, PursuerPath(waypoints, {0, 1}));
   check_report_consistency(sc, report);
   const double flight = path_length(p0, waypoints, waypoints.size() - 1) / sc.pursuer.speed;
   ASSERT_FALSE(report.captures.empty());
@@ -435,7 +435,7 @@ TEST(SimulationWaypoints, RandomWaypointGamesGiveConsistentReports) {
     if (n % 3 == 1)
       for (int i = evaders - 1; i >= 0; --i) order.push_back(i);
     SCOPED_TRACE(describe(sc));
-    const GameReport report = play(sc, waypoints, order);
+    const Flight report = fly(sc, PursuerPath(waypoints, order));
     check_report_consistency(sc, report);
     if (!order.empty()) {
       EXPECT_EQ(report.order, order);
@@ -449,9 +449,9 @@ TEST(SimulationWaypoints, RandomWaypointGamesGiveConsistentReports) {
 
 TEST(SimulationWaypoints, RejectsAnOrderThatIsNotAPermutation) {
   const Scenario sc = default_scenario();
-  EXPECT_ANY_THROW(play(sc, {}, {0, 0}));
-  EXPECT_ANY_THROW(play(sc, {}, {0}));
-  EXPECT_ANY_THROW(play(sc, {}, {0, 2}));
+  EXPECT_ANY_THROW(fly(sc, PursuerPath(std::vector<Vec2>{}, {0, 0})));
+  EXPECT_ANY_THROW(fly(sc, PursuerPath(std::vector<Vec2>{}, {0})));
+  EXPECT_ANY_THROW(fly(sc, PursuerPath(std::vector<Vec2>{}, {0, 2})));
 }
 
 // ----- Escapes -------------------------------------------------------------------------------
@@ -460,7 +460,7 @@ TEST(SimulationEscape, EvaderWhoseRegionMeetsTheSafeHouseEscapesWhateverThePursu
   // e = (3.6, 2.5) is 0.15 m from the safe house; the pursuer starts far away.
   for (double r : {0.0, 0.3}) {
     const Scenario sc = thesis_scenario({0.5, 0.5}, {{3.6, 2.5}}, 1.5, r);
-    const Game game(sc);
+    const GameConstants game(sc);
     const EvaderIntent intent = evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]);
     ASSERT_TRUE(intent.escaping) << "setup: the evader should be able to escape";
     std::mt19937_64 rng(41);
@@ -476,12 +476,12 @@ TEST(SimulationEscape, EvaderWhoseRegionMeetsTheSafeHouseEscapesWhateverThePursu
       plans.push_back({{u(rng) * 5, u(rng) * 5}, {u(rng) * 5, u(rng) * 5}});
     for (const auto& plan : plans) {
       for (const std::vector<int>& order : std::vector<std::vector<int>>{{}, {0}}) {
-        const GameReport report = play(sc, plan, order);
+        const Flight report = fly(sc, PursuerPath(plan, order));
         SCOPED_TRACE("r = " + fmt(r) + ", " + std::to_string(plan.size()) + " waypoints");
         check_report_consistency(sc, report);
         EXPECT_EQ(report.final_state.evaders[0].status, EvaderStatus::escaped);
         EXPECT_EQ(report.value.escapes, 1);
-        EXPECT_EQ(report.escapes, std::vector<int>{0});
+        EXPECT_EQ(report.escaped(), std::vector<int>{0});
         EXPECT_TRUE(report.captures.empty());
         EXPECT_TRUE(game.in_safe_house(report.final_state.evaders[0].position, 1e-9))
             << fmt(report.final_state.evaders[0].position);
@@ -494,14 +494,14 @@ TEST(SimulationEscape, EvaderWhoseRegionMeetsTheSafeHouseEscapesWhateverThePursu
 TEST(SimulationEscape, EscapeCountsEvenWhenAnotherEvaderIsCaught) {
   // Evader 0 escapes (close to the safe house), evader 1 on the left edge is caught.
   const Scenario sc = thesis_scenario({1.0, 1.0}, {{3.6, 2.6}, {0.0, 4.0}}, 1.5, 0.0);
-  const Game game(sc);
+  const GameConstants game(sc);
   ASSERT_TRUE(evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]).escaping);
   ASSERT_FALSE(evader_intent(game, sc.pursuer.position, sc.evaders.positions[1]).escaping);
   for (const std::vector<int>& order : std::vector<std::vector<int>>{{}, {0, 1}, {1, 0}}) {
-    const GameReport report = play(sc, {{2.0, 2.0}}, order);
+    const Flight report = fly(sc, PursuerPath(std::vector<Vec2>{{2.0, 2.0}}, order));
     check_report_consistency(sc, report);
     EXPECT_EQ(report.value.escapes, 1);
-    EXPECT_EQ(report.escapes, std::vector<int>{0});
+    EXPECT_EQ(report.escaped(), std::vector<int>{0});
     ASSERT_EQ(report.captures.size(), 1u);
     EXPECT_EQ(report.captures[0].evader, 1);
   }
@@ -511,7 +511,7 @@ TEST(SimulationEscape, TimeLimitReportsFreeEvadersAsEscaped) {
   // With a 0.5 s limit nobody is caught: both evaders are reported escaped.
   Scenario sc = thesis_scenario({3.5, 2.5}, {{0.0, 4.0}, {0.0, 1.0}}, 1.5, 0.0);
   sc.simulation.time_limit = 0.5;
-  const GameReport report = play(sc, {}, {});
+  const Flight report = fly(sc, PursuerPath(std::vector<Vec2>{}, {}));
   EXPECT_EQ(report.value.escapes, 2);
   EXPECT_TRUE(report.captures.empty());
   EXPECT_LE(report.final_state.time, 0.5 + 1e-12);

@@ -5,10 +5,10 @@
 // recomputed from the current positions (docs/model.md §3). So the evaders are independent given
 // the pursuer's line, and the simulator integrates them with an error-controlled Dormand–Prince
 // 5(4) pair (Hairer, Nørsett & Wanner, Solving ODEs I, §II.4–5; local error per step below
-// Game::integration_tolerance), locating captures inside a step on its continuous extension.
-// Evaders whose target does not move during the step run straight and their events have closed
-// forms: the evader chased one-on-one (its x* stays put while both head for it, docs/model.md §3)
-// and an escaping evader in its last step before the safe house.
+// GameConstants::integration_tolerance), locating captures inside a step on its continuous
+// extension. Evaders whose target does not move during the step run straight and their events have
+// closed forms: the evader chased one-on-one (its x* stays put while both head for it,
+// docs/model.md §3) and an escaping evader in its last step before the safe house.
 #include <algorithm>
 #include <array>
 #include <cassert>
@@ -46,13 +46,13 @@ Vec2 clamp_to(const Arena& arena, const Vec2& x) {
 }
 
 /// The velocity of a free evader with the given intent (docs/model.md §2: always at full speed).
-[[maybe_unused]] Vec2 velocity_of(const Game& game, const EvaderIntent& intent) {
+[[maybe_unused]] Vec2 velocity_of(const GameConstants& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.heading;
 }
 
 /// The velocity of an evader integrated as catchable: towards x*, which it follows until the
 /// escape onset is located (past the onset this is the smooth continuation of its path).
-Vec2 catchable_velocity(const Game& game, const EvaderIntent& intent) {
+Vec2 catchable_velocity(const GameConstants& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.nearest_heading;
 }
 
@@ -61,7 +61,7 @@ Vec2 catchable_velocity(const Game& game, const EvaderIntent& intent) {
 /// that the field stays continuous through a capture that happens inside a step.
 /// With `escape_point` false, an evader that can escape keeps x* as its target
 /// (catchable_intent): all that integration up to the escape onset needs.
-EvaderIntent guarded_intent(const Game& game, const Vec2& p, const Vec2& e,
+EvaderIntent guarded_intent(const GameConstants& game, const Vec2& p, const Vec2& e,
                             bool escape_point = true, IntentWarmStart* warm = nullptr) {
   const Vec2 away = e - p;
   const double distance = away.norm(), guard = game.capture_radius + game.epsilon;
@@ -95,7 +95,8 @@ struct OdeEvader {
 
 /// Takes one Dormand–Prince step of length h for `ev` (pursuer at p0 + v·t), its first stage
 /// k[0] given; returns the norm of the local error estimate.
-double dopri_step(const Game& game, const Vec2& p0, const Vec2& v, double h, OdeEvader& ev) {
+double dopri_step(const GameConstants& game, const Vec2& p0, const Vec2& v, double h,
+                  OdeEvader& ev) {
   const auto f = [&](double t, const Vec2& e) {
     const EvaderIntent intent = guarded_intent(game, p0 + t * v, e, false, &ev.warm);
     ev.onset_inside |= intent.escaping;
@@ -221,7 +222,7 @@ double first_contact_time(const Vec2& rel, const Vec2& velocity, double radius, 
   return closest <= radius + tolerance ? t_closest : kInf;
 }
 
-double robust_capture_depth(const Game& game) {
+double robust_capture_depth(const GameConstants& game) {
   return game.robust_depth;
 }
 
@@ -240,7 +241,7 @@ void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out, 
 double Simulator::step(GameState& state, const PursuerCommand& command,
                        std::span<const EvaderIntent> intents, double max_duration,
                        bool& command_completed, StepMemory* memory) const {
-  const Game& g = game_;
+  const GameConstants& g = game_;
   const std::size_t n = state.evaders.size();
   const double h_max =
       std::max(std::min({max_duration, command.max_duration, g.time_limit - state.time}), 0.0);

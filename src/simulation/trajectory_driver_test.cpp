@@ -9,7 +9,7 @@ namespace {
 
 TEST(TrajectoryDriver, FullSpeedSamplesFlyLikeWaypoints) {
   const Scenario sc = default_scenario();
-  const Game game(sc);
+  const GameConstants game(sc);
   const Simulator simulator(game);
   const std::vector<Vec2> corners{{3.5, 2.5}, {2.5, 3.0}, {1.5, 2.0}};
   std::vector<double> times{0.0};
@@ -32,7 +32,7 @@ TEST(TrajectoryDriver, FullSpeedSamplesFlyLikeWaypoints) {
 
 TEST(TrajectoryDriver, SlowerSamplesTakeLonger) {
   const Scenario sc = default_scenario();
-  const Game game(sc);
+  const GameConstants game(sc);
   GameState state = GameState::initial(sc, game);
   TrajectoryDriver slow(game, {0.0, 2.0}, {{3.5, 2.5}, {3.5, 3.5}});  // 0.5 m/s < vP
   Simulator(game).run(state, slow);
@@ -41,7 +41,7 @@ TEST(TrajectoryDriver, SlowerSamplesTakeLonger) {
 }
 
 TEST(TrajectoryDriver, RefusesImpossibleSamples) {
-  const Game game(default_scenario());
+  const GameConstants game(default_scenario());
   EXPECT_THROW(TrajectoryDriver(game, {0.0, 0.1}, {{3.5, 2.5}, {3.5, 4.5}}), InputError);  // 20 m/s
   EXPECT_THROW(TrajectoryDriver(game, {0.0, 0.0}, {{3.5, 2.5}, {3.5, 2.6}}), InputError);
   EXPECT_THROW(TrajectoryDriver(game, {0.0, 1.0}, {{3.5, 2.5}, {std::nan(""), 2.6}}), InputError);

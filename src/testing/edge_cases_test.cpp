@@ -21,16 +21,16 @@
 #include <type_traits>
 #include <vector>
 
+#include "failure_messages.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/finite.hpp"
-#include "sentinel/planner.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/planner.hpp"
 #include "sentinel/scenario.hpp"
 #include "sentinel/simulation.hpp"
 #include "sentinel/value.hpp"
 #include "simulation/simulation_test_support.hpp"
-#include "failure_messages.hpp"
 
 namespace sentinel {
 namespace {
@@ -84,7 +84,7 @@ void edge_note_outcome(std::vector<std::string>& bad, const std::string& name, c
   if (o.escapes < 0) bad.push_back(name + ".escapes = " + std::to_string(o.escapes));
 }
 
-std::vector<std::string> edge_bad_numbers(const GameReport& report) {
+std::vector<std::string> edge_bad_numbers(const Flight& report) {
   std::vector<std::string> bad;
   edge_note_outcome(bad, "value", report.value, !report.captures.empty());
   for (const CaptureEvent& c : report.captures) {
@@ -164,7 +164,7 @@ struct EdgeGridResult {
   bool safe_point_inside = false;
   std::size_t points_in_region = 0;
 };
-EdgeGridResult edge_grid_search(const Game& game, const Vec2& p, const Vec2& e, int cells,
+EdgeGridResult edge_grid_search(const GameConstants& game, const Vec2& p, const Vec2& e, int cells,
                                 double inside_margin) {
   EdgeGridResult out;
   for (int a = 0; a <= cells; ++a)
@@ -190,7 +190,7 @@ struct EdgeSweepOptions {
 void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
   SCOPED_TRACE(edge_describe(sc));
   ASSERT_NO_THROW((void)validate(sc));
-  const Game game(sc);
+  const GameConstants game(sc);
   const double scale = sc.arena.scale();
   const GameState state = GameState::initial(sc, game);
   const Vec2 p = sc.pursuer.position;
@@ -275,7 +275,7 @@ void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
 
   // The continuous-time simulation: the one-by-one policy from the start, and a flight to the
   // arena's centre then the policy.
-  const GameReport policy = play(sc, {});
+  const Flight policy = fly(sc);
   {
     const std::vector<std::string> bad = edge_bad_numbers(policy);
     EXPECT_TRUE(bad.empty()) << "play(policy): " << edge_join(bad);
@@ -283,14 +283,14 @@ void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
     if (policy.value.escapes == v.outcome.escapes && std::isfinite(v.outcome.distance)) {
       EXPECT_NEAR(policy.value.distance, v.outcome.distance, 1e-5 * scale);
     }
-    EXPECT_EQ(policy.captures.size() + policy.escapes.size(), sc.evader_count());
+    EXPECT_EQ(policy.captures.size() + policy.escaped().size(), sc.evader_count());
   }
   const Vec2 centre(0.5 * sc.arena.width, 0.5 * sc.arena.height);
-  const GameReport flown = play(sc, {centre});
+  const Flight flown = fly(sc, PursuerPath(std::vector<Vec2>{centre}));
   {
     const std::vector<std::string> bad = edge_bad_numbers(flown);
     EXPECT_TRUE(bad.empty()) << "play(centre): " << edge_join(bad);
-    EXPECT_EQ(flown.captures.size() + flown.escapes.size(), sc.evader_count());
+    EXPECT_EQ(flown.captures.size() + flown.escaped().size(), sc.evader_count());
     for (const CaptureEvent& c : flown.captures) {
       EXPECT_NEAR(c.distance, game.capture_distance(c.point), 1e-12 * scale);
       EXPECT_GE(c.distance, -1e-9 * scale) << "captured inside the safe house";
@@ -303,25 +303,24 @@ void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
     PlannerSettings settings;
     settings.max_nodes = 12;
     settings.threads = 1;
-    const Plan plan_made = plan(sc, settings);
-    const std::vector<std::string> bad = edge_bad_numbers(plan_made.report);
+    PlanOptions keep;
+    keep.keep_tree = true;
+    const Plan plan_made = plan(sc, settings, keep);
+    const std::vector<std::string> bad = edge_bad_numbers(plan_made.result.flight);
     EXPECT_TRUE(bad.empty()) << "plan: " << edge_join(bad);
     // Every node of the tree (each a sampled pursuer position, steered to) lies in the arena:
     // the samples scale with it.
-    for (const TreePlanner::Node& node : plan_made.tree) {
-      EXPECT_TRUE(sc.arena.contains(node.target, 1e-9 * scale))
-          << "node target " << fmt(node.target);
-      EXPECT_TRUE(sc.arena.contains(node.state.pursuer, 1e-9 * scale))
-          << "node pursuer " << fmt(node.state.pursuer);
-    }
-    for (const Vec2& w : plan_made.waypoints) {
+    for (const PlanTree::Node& node : plan_made.tree->nodes)
+      EXPECT_TRUE(sc.arena.contains(node.position, 1e-9 * scale))
+          << "node pursuer " << fmt(node.position);
+    for (const Vec2& w : plan_made.waypoints()) {
       EXPECT_TRUE(w.allFinite()) << fmt(w);
       EXPECT_TRUE(sc.arena.contains(w, 1e-9 * scale)) << fmt(w);
     }
-    EXPECT_LE(plan_made.report.value.escapes, policy.value.escapes);
-    if (plan_made.report.value.escapes == policy.value.escapes &&
+    EXPECT_LE(plan_made.result.flight.value.escapes, policy.value.escapes);
+    if (plan_made.result.flight.value.escapes == policy.value.escapes &&
         std::isfinite(policy.value.distance)) {
-      EXPECT_GE(plan_made.report.value.distance, policy.value.distance - 1e-6 * scale);
+      EXPECT_GE(plan_made.result.flight.value.distance, policy.value.distance - 1e-6 * scale);
     }
   }
 }
@@ -353,7 +352,7 @@ TEST(EdgeCasesCaptureRadius, PursuerOnTheEvaderAndAHairEitherSideOfR) {
           // A second evader far from both keeps the game going after the first capture.
           const Scenario sc = edge_thesis(p, {e, {0.0, 4.5}}, k, r);
           SCOPED_TRACE("distance " + fmt(distance) + " from the evader");
-          const Game game(sc);
+          const GameConstants game(sc);
           const bool captured = distance <= r + game.epsilon;
           EXPECT_EQ(GameState::initial(sc, game).evaders[0].status == EvaderStatus::captured,
                     captured);
@@ -361,7 +360,7 @@ TEST(EdgeCasesCaptureRadius, PursuerOnTheEvaderAndAHairEitherSideOfR) {
           edge_sweep(sc, {.grid = true, .planner = (SENTINEL_TEST_SCALE == 1 && k == 1.5)});
           if (captured) {
             // Caught where it stands, at t = 0, at its own distance from the safe house.
-            const GameReport report = play(sc, {});
+            const Flight report = fly(sc);
             ASSERT_FALSE(report.captures.empty());
             EXPECT_EQ(report.captures.front().evader, 0);
             EXPECT_EQ(report.captures.front().time, 0.0);
@@ -384,8 +383,8 @@ TEST(EdgeCasesCaptureRadius, AFreeEvaderAHairOutsideRIsCaughtAtOnceByThePursuit)
       const Vec2 e(1.0, 2.5);
       const Scenario sc = edge_thesis(e + r * (1.0 + 1e-6) * u, {e}, k, r);
       SCOPED_TRACE(edge_describe(sc));
-      const Game game(sc);
-      const GameReport report = play(sc, {});
+      const GameConstants game(sc);
+      const Flight report = fly(sc);
       ASSERT_EQ(report.captures.size(), 1u);
       EXPECT_NEAR(report.captures[0].distance, game.capture_distance(e), 1e-5);
       EXPECT_LT(report.captures[0].time, 1e-5);
@@ -412,7 +411,7 @@ TEST(EdgeCasesSpeedRatio, KOneAndAHairAboveAgreeWithTheBisectorAndEachOther) {
           const Scenario sc = edge_thesis(p, {e}, k, r);
           SCOPED_TRACE(edge_describe(sc));
           edge_sweep(sc, {.grid = (k == 1.0), .planner = false});
-          const Game game(sc);
+          const GameConstants game(sc);
           const std::optional<double> spse = spse_value(game, p, e);
           if (k == 1.0) {
             at_one = spse;
@@ -455,7 +454,7 @@ TEST(EdgeCasesPlanner, PlannerWithThePursuerWithinTheKnifeEdgeTie) {
   };
   for (const Scenario& sc : cases) {
     SCOPED_TRACE(edge_describe(sc));
-    const GameReport policy = play(sc, {});
+    const Flight policy = fly(sc);
     for (const double budget : {0.0, 0.3})
       for (const std::size_t nodes : {std::size_t{1}, std::size_t{12}}) {
         SCOPED_TRACE("budget " + fmt(budget) + " s, " + std::to_string(nodes) + " nodes");
@@ -465,13 +464,14 @@ TEST(EdgeCasesPlanner, PlannerWithThePursuerWithinTheKnifeEdgeTie) {
         settings.threads = 1;
         std::vector<PlannerProgress> seen;
         Plan made;
-        ASSERT_NO_THROW(
-            made = plan(sc, settings, [&](const PlannerProgress& p) { seen.push_back(p); }));
-        EXPECT_FALSE(made.report.value.better_than(made.report.value));
-        EXPECT_FALSE(policy.value.better_than(made.report.value))
-            << "plan {" << made.report.value.escapes << ", " << fmt(made.report.value.distance)
-            << "} worse than the policy {" << policy.value.escapes << ", "
-            << fmt(policy.value.distance) << "}";
+        PlanOptions options;
+        options.progress = [&](const PlannerProgress& p) { seen.push_back(p); };
+        ASSERT_NO_THROW(made = plan(sc, settings, options));
+        EXPECT_FALSE(made.result.flight.value.better_than(made.result.flight.value));
+        EXPECT_FALSE(policy.value.better_than(made.result.flight.value))
+            << "plan {" << made.result.flight.value.escapes << ", "
+            << fmt(made.result.flight.value.distance) << "} worse than the policy {"
+            << policy.value.escapes << ", " << fmt(policy.value.distance) << "}";
         seen.insert(seen.end(), made.progress.begin(), made.progress.end());
         for (const PlannerProgress& p : seen) {
           EXPECT_LE(p.best.escapes, static_cast<int>(sc.evader_count()));
@@ -513,7 +513,7 @@ TEST(EdgeCasesColinear, EvadersOnTheLineThroughThePursuerAndTheSafeHouse) {
         Scenario sc = edge_thesis(line.p, {line.e}, k, r);
         sc.safe_house = {line.d, line.rs};
         edge_sweep(sc, {.grid = true, .planner = false});
-        const Game game(sc);
+        const GameConstants game(sc);
         const std::optional<double> spse = spse_value(game, line.p, line.e);
         (spse ? caught : escaped) += 1;
         // On the line, x* is on the line too (the region is symmetric about the p–e axis and
@@ -599,10 +599,10 @@ TEST(EdgeCasesSafeHouse, AnEvaderOnTheRimIsRefusedAndAHairOutsideItEscapes) {
         if ((e - d).norm() <= rs) continue;  // rounding put it on the rim
         SCOPED_TRACE(edge_describe(sc));
         edge_sweep(sc, {.grid = false, .planner = false});
-        const Game game(sc);
+        const GameConstants game(sc);
         EXPECT_TRUE(evader_intent(game, sc.pursuer.position, e).escaping);
-        const GameReport report = play(sc, {});
-        ASSERT_EQ(report.escapes.size(), 1u);
+        const Flight report = fly(sc);
+        ASSERT_EQ(report.escaped().size(), 1u);
         EXPECT_LT(report.final_state.evaders[0].event_time, 1e-5);
       }
 }
@@ -617,7 +617,7 @@ TEST(EdgeCasesSafeHouse, APursuerInsideTheSafeHouseIsAValidStart) {
       sc.pursuer.capture_radius = r;
       edge_sweep(sc, {.grid = true, .planner = SENTINEL_TEST_SCALE == 1 && r > 0.0});
       // Nearer the safe house than any evader, and faster: every evader is caught.
-      EXPECT_EQ(play(sc, {}).value.escapes, 0) << edge_describe(sc);
+      EXPECT_EQ(fly(sc).value.escapes, 0) << edge_describe(sc);
     }
 }
 
@@ -645,9 +645,10 @@ TEST(EdgeCasesScale, TheGameIsTheSameInEveryUnitOfLengthAndSpeed) {
                                                                : std::vector<double>{2e-4, 2e5};
   const std::vector<double> speeds = {1e-3, 1.0, 1e3};
   for (const Base& base : bases) {
-    const GameReport reference = play(base.scenario, base.waypoints);
+    const Flight reference = fly(base.scenario, PursuerPath(base.waypoints));
     const ValueResult reference_value =
-        state_value(Game(base.scenario), GameState::initial(base.scenario, Game(base.scenario)));
+        state_value(GameConstants(base.scenario),
+                    GameState::initial(base.scenario, GameConstants(base.scenario)));
     for (const double length : lengths)
       for (const double speed : speeds) {
         if (length == 1.0 && speed == 1.0) continue;
@@ -656,10 +657,10 @@ TEST(EdgeCasesScale, TheGameIsTheSameInEveryUnitOfLengthAndSpeed) {
         std::vector<Vec2> waypoints = base.waypoints;
         for (Vec2& w : waypoints) w *= length;
         edge_sweep(sc, {.grid = false, .planner = false});
-        const GameReport report = play(sc, waypoints);
+        const Flight report = fly(sc, PursuerPath(waypoints));
         EXPECT_TRUE(edge_bad_numbers(report).empty()) << edge_join(edge_bad_numbers(report));
         EXPECT_EQ(report.order, reference.order);
-        EXPECT_EQ(report.escapes, reference.escapes);
+        EXPECT_EQ(report.escaped(), reference.escaped());
         ASSERT_EQ(report.captures.size(), reference.captures.size());
         const double tolerance = 1e-7 * base.scenario.arena.scale();
         const double time_unit = length / speed;
@@ -672,7 +673,7 @@ TEST(EdgeCasesScale, TheGameIsTheSameInEveryUnitOfLengthAndSpeed) {
           EXPECT_NEAR((report.captures[j].point / length - reference.captures[j].point).norm(), 0.0,
                       tolerance);
         }
-        const Game game(sc);
+        const GameConstants game(sc);
         const ValueResult v = state_value(game, GameState::initial(sc, game));
         EXPECT_EQ(v.order, reference_value.order);
         EXPECT_EQ(v.outcome.escapes, reference_value.outcome.escapes);
@@ -772,7 +773,7 @@ TEST(EdgeCasesInput, ASpeedRatioTheModelCannotSquareIsRefused) {
   sc.pursuer.speed = 1e12;
   sc.evaders.speed = 1.0;
   EXPECT_NO_THROW((void)validate(sc));
-  const Game game(sc);
+  const GameConstants game(sc);
   EXPECT_FALSE(evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]).escaping);
 }
 
@@ -808,31 +809,31 @@ TEST(EdgeCasesFiniteBoundary, NumericalErrorIsNotAnInputError) {
 
 TEST(EdgeCasesFiniteBoundary, APlantedNaNOrInfinityIsNamedByComputationAndField) {
   const Scenario sc = default_scenario();
-  const GameReport good = play(sc, {{2.5, 2.5}});
+  const Flight good = fly(sc, PursuerPath(std::vector<Vec2>{{2.5, 2.5}}));
   // Ordinary results pass.
   EXPECT_NO_THROW(check_finite(FiniteCheck("play()", "report."), good));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   {
-    GameReport bad = good;
+    Flight bad = good;
     bad.value.distance = nan;
     edge_expect_numerical_error([&] { check_finite(FiniteCheck("play()", "report."), bad); },
                                 "play\\(\\): report.value.distance = nan");
   }
   {
-    GameReport bad = good;
+    Flight bad = good;
     bad.trajectory.evaders[1][3].y() = kEdgeInf;
     edge_expect_numerical_error([&] { check_finite(FiniteCheck("play()", "report."), bad); },
                                 "report.trajectory.evaders\\[1\\]\\[3\\].y = inf");
   }
   {
-    GameReport bad = good;
+    Flight bad = good;
     ASSERT_FALSE(bad.captures.empty());
     bad.captures[0].time = -kEdgeInf;
     edge_expect_numerical_error([&] { check_finite(FiniteCheck("play()", "report."), bad); },
                                 "report.captures\\[0\\].time = -inf");
   }
   {
-    GameReport bad = good;
+    Flight bad = good;
     bad.final_state.pursuer.x() = nan;
     edge_expect_numerical_error([&] { check_finite(FiniteCheck("play()", "report."), bad); },
                                 "report.final_state.pursuer.x = nan");
@@ -851,7 +852,9 @@ TEST(EdgeCasesFiniteBoundary, PlanResultsAreCheckedAndOrdinaryOnesPass) {
   PlannerSettings settings;
   settings.max_nodes = 20;
   settings.threads = 1;
-  const Plan good = plan(sc, settings, {}, {10});
+  PlanOptions snapshot;
+  snapshot.snapshot_nodes = {10};
+  const Plan good = plan(sc, settings, snapshot);
   EXPECT_NO_THROW(check_finite(FiniteCheck("plan()", "plan."), good));
   ASSERT_FALSE(good.progress.empty());
   ASSERT_FALSE(good.snapshots.empty());
@@ -863,21 +866,23 @@ TEST(EdgeCasesFiniteBoundary, PlanResultsAreCheckedAndOrdinaryOnesPass) {
   }
   {
     Plan bad = good;
-    bad.snapshots[0].report.trajectory.t[1] = std::nan("");
+    bad.snapshots[0].result.flight.trajectory.t[1] = std::nan("");
     edge_expect_numerical_error([&] { check_finite(FiniteCheck("plan()", "plan."), bad); },
-                                "plan.snapshots\\[0\\].report.trajectory.t\\[1\\] = nan");
+                                "plan.snapshots\\[0\\].result.flight.trajectory.t\\[1\\] = nan");
   }
   {
     Plan bad = good;
-    bad.tree.back().state.evaders[2].position.x() = std::nan("");
+    PlanTree tree = *good.tree;
+    tree.nodes.back().position.x() = std::nan("");
+    bad.tree = std::make_shared<const PlanTree>(tree);
     edge_expect_numerical_error([&] { check_finite(FiniteCheck("plan()", "plan."), bad); },
-                                "plan.tree\\[[0-9]+\\].state.evaders\\[2\\].x = nan");
+                                "plan.tree.nodes\\[[0-9]+\\].position.x = nan");
   }
   {
     Plan bad = good;
-    bad.waypoints.push_back({kEdgeInf, 0.0});
+    bad.result.legs.front().waypoints.push_back({kEdgeInf, 0.0});
     edge_expect_numerical_error([&] { check_finite(FiniteCheck("plan()", "plan."), bad); },
-                                "plan.waypoints\\[[0-9]+\\].x = inf");
+                                "plan.result.legs\\[0\\].waypoints\\[[0-9]+\\].x = inf");
   }
 }
 

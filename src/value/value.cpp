@@ -17,8 +17,8 @@ namespace {
 class ChaseDriver final : public PursuerDriver {
  public:
   explicit ChaseDriver(int evader) : evader_(evader) {}
-  bool command(const Game& game, const GameState& state, std::span<const EvaderIntent> intents,
-               PursuerCommand& out) override {
+  bool command(const GameConstants& game, const GameState& state,
+               std::span<const EvaderIntent> intents, PursuerCommand& out) override {
     if (state.evaders[evader_].status != EvaderStatus::free || intents[evader_].escaping)
       return false;
     out = chase_command(game, state, intents, evader_);
@@ -66,7 +66,7 @@ struct Best {
 /// stops it after its first complete order; the result says whether it is proven optimal.
 class OrderSearch {
  public:
-  OrderSearch(const Game& game, const GameState& start, const Outcome* threshold,
+  OrderSearch(const GameConstants& game, const GameState& start, const Outcome* threshold,
               const ValueOptions& options)
       : game_(game),
         simulator_(game),
@@ -310,7 +310,7 @@ class OrderSearch {
     return !abandoned;
   }
 
-  const Game& game_;
+  const GameConstants& game_;
   Simulator simulator_;
   const GameState& start_;
   const Outcome* threshold_;
@@ -333,7 +333,7 @@ class OrderSearch {
 
 }  // namespace
 
-void chase(const Game& game, GameState& state, int evader) {
+void chase(const GameConstants& game, GameState& state, int evader) {
   ChaseDriver driver(evader);
   RunOptions options;
   options.fast_forward = true;
@@ -345,13 +345,14 @@ void check_finite(const FiniteCheck& check, const ValueResult& value) {
   check.outcome("outcome", value.outcome);
 }
 
-ValueResult state_value(const Game& game, const GameState& state, const ValueOptions& options) {
+ValueResult state_value(const GameConstants& game, const GameState& state,
+                        const ValueOptions& options) {
   ValueResult value = *OrderSearch(game, state, nullptr, options).run();
   check_finite(FiniteCheck("state_value()"), value);  // docs/numerics.md
   return value;
 }
 
-std::optional<ValueResult> state_value_above(const Game& game, const GameState& state,
+std::optional<ValueResult> state_value_above(const GameConstants& game, const GameState& state,
                                              const Outcome& threshold,
                                              const ValueOptions& options) {
   std::optional<ValueResult> value = OrderSearch(game, state, &threshold, options).run();
@@ -359,7 +360,7 @@ std::optional<ValueResult> state_value_above(const Game& game, const GameState& 
   return value;
 }
 
-ValueResult state_value_exhaustive(const Game& game, const GameState& state) {
+ValueResult state_value_exhaustive(const GameConstants& game, const GameState& state) {
   std::vector<int> free;
   for (std::size_t i = 0; i < state.evaders.size(); ++i)
     if (state.evaders[i].status == EvaderStatus::free) free.push_back(static_cast<int>(i));

@@ -84,7 +84,7 @@ struct OrderRun {
   Outcome outcome;
   std::vector<int> order;
 };
-OrderRun run_order(const Game& game, const GameState& start, const std::vector<int>& order,
+OrderRun run_order(const GameConstants& game, const GameState& start, const std::vector<int>& order,
                    bool fast_forward = false, bool settle_escapes = false) {
   GameState state = start;
   PolicyDriver driver(order);
@@ -116,7 +116,7 @@ void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, doubl
     Scenario sc = random_scenario(rng, n);
     if (time_step > 0) sc.simulation.time_step = time_step;
     ASSERT_NO_THROW(validate(sc)) << describe_state(sc);
-    const Game game(sc);
+    const GameConstants game(sc);
     const GameState state = GameState::initial(sc, game);
     ASSERT_EQ(state.free_count(), static_cast<std::size_t>(n));
     bool escaping = false;
@@ -192,7 +192,7 @@ TEST(ValuePrunedSearch, MirrorSymmetricStatesTieToTheSmallestOrder) {
         sc.pursuer.speed = k;
         sc.pursuer.capture_radius = r;
         sc.evaders.positions = layout;
-        const Game game(sc);
+        const GameConstants game(sc);
         const GameState state = GameState::initial(sc, game);
         const ValueResult pruned = state_value(game, state);
         const ValueResult exhaustive = state_value_exhaustive(game, state);
@@ -235,7 +235,7 @@ TEST(ValuePrunedSearch, ThresholdedSearchAgrees) {
   std::mt19937_64 rng(0x7e7ULL);
   for (int s = 0; s < 20; ++s) {
     const Scenario sc = random_scenario(rng, 3);
-    const Game game(sc);
+    const GameConstants game(sc);
     const GameState state = GameState::initial(sc, game);
     const ValueResult v = state_value(game, state);
     SCOPED_TRACE(describe_state(sc) + ", V = " + fmt(v.outcome));
@@ -269,7 +269,7 @@ TEST(ValueOneEvader, EqualsSpseValue) {
   int caught = 0, escaped = 0, closed_form = 0;
   for (int s = 0; s < 300; ++s) {
     const Scenario sc = random_scenario(rng, 1);
-    const Game game(sc);
+    const GameConstants game(sc);
     const GameState state = GameState::initial(sc, game);
     const Vec2 p = sc.pursuer.position, e = sc.evaders.positions[0];
     const ValueResult v = state_value(game, state);
@@ -317,7 +317,7 @@ TEST(ValueTwoEvaders, IsTheBetterOfBothOrdersSimulatedSeparately) {
   int decided = 0, escapes_differ = 0;
   for (int s = 0; s < 300; ++s) {
     const Scenario sc = random_scenario(rng, 2);
-    const Game game(sc);
+    const GameConstants game(sc);
     const GameState state = GameState::initial(sc, game);
     const ValueResult v = state_value(game, state);
     const OrderRun a = run_order(game, state, {0, 1});
@@ -376,7 +376,7 @@ TEST(ValueRanking, ValuePrefersTheOrderWithFewerEscapes) {
       ok = ok && (e - sc.safe_house.center).norm() > sc.safe_house.radius &&
            (e - sc.pursuer.position).norm() > sc.pursuer.capture_radius + 1e-3;
     if (!ok) continue;
-    const Game game(sc);
+    const GameConstants game(sc);
     const GameState state = GameState::initial(sc, game);
     const OrderRun a = run_order(game, state, {0, 1});
     const OrderRun b = run_order(game, state, {1, 0});
@@ -416,7 +416,7 @@ TEST(ValueAnytime, ReportedOrderReplaysToTheReportedValue) {
   int inexact = 0, repaired = 0;
   for (int n = 0; n < 12; ++n) {
     const Scenario sc = random_scenario(rng, 8 + n % 5);
-    const Game game(sc);
+    const GameConstants game(sc);
     const GameState state = GameState::initial(sc, game);
     SCOPED_TRACE(describe_state(sc));
     for (const bool robust : {false, true}) {

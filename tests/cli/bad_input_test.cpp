@@ -473,7 +473,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadWaypoints{"OutsideRight", "[[1.0, 1.0], [5.5, 2.0]]", "waypoints[1]", "5.5"},
         BadWaypoints{"OutsideBelow", "[[1.0, -0.25]]", "waypoints[0]", "-0.25"},
         BadWaypoints{"OutsideInPlan",
-                     R"({"format": "sentinel/1", "waypoints": [[1.0, 1.0], [2.0, 7.5]]})",
+                     R"({"format": "sentinel/2", "waypoints": [[1.0, 1.0], [2.0, 7.5]]})",
                      "waypoints[1]", "7.5"},
         BadWaypoints{"ObjectWithoutFormat", R"({"waypoints": [[1.0, 1.0]]})", "--waypoints",
                      "format"},
@@ -613,7 +613,7 @@ void expect_result_json(const std::string& text) {
   ASSERT_TRUE(j.contains("order"));
   EXPECT_TRUE(j["order"].is_array());
   EXPECT_TRUE(j.contains("captures") && j["captures"].is_array());
-  EXPECT_EQ(j["format"], "sentinel/1");
+  EXPECT_EQ(j["format"], "sentinel/2");
   EXPECT_TRUE(j.contains("escape_events") && j["escape_events"].is_array());
   EXPECT_FALSE(j.contains("escapes")) << "a count in \"value\", never a list beside it";
   ASSERT_TRUE(j.contains("trajectory"));

@@ -83,7 +83,8 @@ TEST_F(Flags, ATimeBudgetAloneRunsThatLongWithoutANodeLimit) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["settings"]["max_nodes"], 0) << "no default node limit under a time budget";
   EXPECT_EQ(j["settings"]["time_budget"], 0.3);
-  EXPECT_NE(j["stats"]["termination"].get<std::string>().find("time budget"), std::string::npos);
+  EXPECT_EQ(j["stats"]["termination"], "time_budget");
+  EXPECT_NE(j["stats"]["message"].get<std::string>().find("time budget"), std::string::npos);
   // Both given: both apply.
   const RunResult both = run({"plan", "--time-budget", "30", "--nodes", "50", "--json"});
   ASSERT_EQ(both.status, 0) << both.describe();

@@ -43,7 +43,7 @@ class MapCli : public ScratchTest {
 TEST_F(MapCli, ACellIsWhatSentinelValueSaysOfItsScenario) {
   const std::string sc = file("slow.yaml", kSlowPursuer);
   const nlohmann::json map = run_json({"map", sc, "--grid", "6x5", "--json"});
-  ASSERT_EQ(map["format"], "sentinel/1");
+  ASSERT_EQ(map["format"], "sentinel/2");
   ASSERT_EQ(map["kind"], "map");
   const auto& cells = map["map"]["cells"];
   ASSERT_EQ(cells.size(), 30u);

@@ -48,7 +48,7 @@ TEST_F(OptimizeCli, TheReportedValueIsWhatSimulateReplaysAndNeverBelowThePlan) {
   EXPECT_GE(opt["value"]["distance"].get<double>(), plan_value["distance"].get<double>());
   // Each solve's replayed value is its own path's, flown by the simulator.
   for (const nlohmann::json& solve : opt["optimization"]["solves"]) {
-    nlohmann::json path_only = {{"format", "sentinel/1"},
+    nlohmann::json path_only = {{"format", "sentinel/2"},
                                 {"waypoints", solve["waypoints"]},
                                 {"legs", solve["legs"]},
                                 {"scenario", opt["scenario"]},
@@ -106,7 +106,7 @@ TEST_F(OptimizeCli, BadFlagsNameThemselvesAndWriteNothing) {
 TEST_F(OptimizeCli, SimulateFliesLegsWithTheirChasesAndRefusesBadOnes) {
   // Chase evader 1 after a waypoint, fly on, chase evader 0: a path with two certain r = 0
   // captures, which plain waypoints cannot express.
-  const std::string legs = file("legs.json", R"({"format": "sentinel/1", "order": [1, 0],
+  const std::string legs = file("legs.json", R"({"format": "sentinel/2", "order": [1, 0],
       "waypoints": [[3, 2], [2.5, 3.5]],
       "legs": [{"waypoints": [[3, 2]], "chase": 1}, {"waypoints": [[2.5, 3.5]], "chase": 0}]})");
   const RunResult r = run({"simulate", "--waypoints", legs, "--json"});
@@ -117,16 +117,16 @@ TEST_F(OptimizeCli, SimulateFliesLegsWithTheirChasesAndRefusesBadOnes) {
   EXPECT_EQ(j["captures"][0]["knife_edge"], false);
   EXPECT_EQ(j["legs"].size(), 2u);
   // Without the legs the same waypoints fly past both evaders and the policy captures them.
-  const std::string plain = file("plain.json", R"({"format": "sentinel/1", "order": [1, 0],
+  const std::string plain = file("plain.json", R"({"format": "sentinel/2", "order": [1, 0],
       "waypoints": [[3, 2], [2.5, 3.5]]})");
   const RunResult p = run({"simulate", "--waypoints", plain, "--json"});
   ASSERT_EQ(p.status, 0) << p.describe();
   EXPECT_NE(nlohmann::json::parse(p.out)["value"], j["value"]);
-  for (const char* bad : {R"({"format": "sentinel/1", "waypoints": [], "legs": {}})",
-                          R"({"format": "sentinel/1", "waypoints": [], "legs": [{"chase": 0}]})",
-                          R"({"format": "sentinel/1", "waypoints": [],
+  for (const char* bad : {R"({"format": "sentinel/2", "waypoints": [], "legs": {}})",
+                          R"({"format": "sentinel/2", "waypoints": [], "legs": [{"chase": 0}]})",
+                          R"({"format": "sentinel/2", "waypoints": [],
                               "legs": [{"waypoints": [], "chase": 7}]})",
-                          R"({"format": "sentinel/1", "waypoints": [],
+                          R"({"format": "sentinel/2", "waypoints": [],
                               "legs": [{"waypoints": [[9, 9]], "chase": null}]})"}) {
     const RunResult refused = run({"simulate", "--waypoints", file("bad.json", bad)});
     EXPECT_EQ(refused.status, 2) << bad << "\n" << refused.describe();
@@ -137,7 +137,7 @@ TEST_F(OptimizeCli, SimulateFliesLegsWithTheirChasesAndRefusesBadOnes) {
 TEST_F(OptimizeCli, SimulateFliesTimedLegsOnTheirScheduleAndRefusesImpossibleOnes) {
   // The built-in scenario's pursuer starts at (3.5, 2.5) with vP = 1.5: (3.5, 4) is 1.5 m away,
   // reached at 2 s (half speed), then (2, 4) at 4 s (1.5 m in 2 s).
-  const std::string timed = file("timed.json", R"({"format": "sentinel/1", "order": [1, 0],
+  const std::string timed = file("timed.json", R"({"format": "sentinel/2", "order": [1, 0],
       "waypoints": [[3.5, 4], [2, 4]],
       "legs": [{"waypoints": [[3.5, 4], [2, 4]], "t": [2, 4], "chase": null}]})");
   const RunResult r = run({"simulate", "--waypoints", timed, "--json"});
@@ -157,7 +157,7 @@ TEST_F(OptimizeCli, SimulateFliesTimedLegsOnTheirScheduleAndRefusesImpossibleOne
            {R"("t": [2, 2])", "legs[0].t[1]"},
            {R"("t": [2])", "legs[0].t"},
            {R"("t": [2, "x"])", "legs[0].t[1]"}}) {
-    const std::string doc = R"({"format": "sentinel/1", "waypoints": [],
+    const std::string doc = R"({"format": "sentinel/2", "waypoints": [],
         "legs": [{"waypoints": [[3.5, 4], [2, 4]], )" +
                             bad + R"(, "chase": null}]})";
     const RunResult refused = run({"simulate", "--waypoints", file("bad.json", doc)});

@@ -121,7 +121,8 @@ TEST_F(PlanCli, TimeBudgetStopsTheRun) {
   // (How close to the budget it stops is a wall-clock matter, measured by the benchmark
   // BM_CorePlanTimeBudget, not asserted here: a loaded machine would make it flaky.)
   EXPECT_GT(j["stats"]["nodes"].get<int>(), 1);
-  EXPECT_NE(j["stats"]["termination"].get<std::string>().find("time budget"), std::string::npos);
+  EXPECT_EQ(j["stats"]["termination"], "time_budget");
+  EXPECT_NE(j["stats"]["message"].get<std::string>().find("time budget"), std::string::npos);
 }
 
 TEST_F(PlanCli, OutputIntoADirectoryIsBadInput) {

@@ -150,10 +150,10 @@ TEST_F(Reports, UnreadableAndMalformedFilesSayWhyInPlainWords) {
     EXPECT_NE(r.err.find("is not valid JSON: line 1, column"), std::string::npos) << r.err;
   }
   // A result of another format version is refused by name.
-  const std::string future = file("future.json", R"({"format": "sentinel/2"})");
+  const std::string future = file("future.json", R"({"format": "sentinel/3"})");
   const RunResult v2 = run({"plot", future, "-o", path("f.svg")});
   EXPECT_EQ(v2.status, 2);
-  EXPECT_NE(v2.err.find("format = \"sentinel/2\""), std::string::npos) << v2.err;
+  EXPECT_NE(v2.err.find("format = \"sentinel/3\""), std::string::npos) << v2.err;
 }
 
 TEST_F(Reports, EveryJsonKindMatchesTheSchemaInDocs) {

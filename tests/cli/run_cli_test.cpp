@@ -143,7 +143,7 @@ TEST_F(RunCli, DrawsTheTimeSeriesAndTheViewer) {
 }
 
 TEST_F(RunCli, BadInputNamesTheFieldAndWritesNothing) {
-  const std::string plan = file("plan.json", R"({"format": "sentinel/1", "waypoints": [[3, 3]]})");
+  const std::string plan = file("plan.json", R"({"format": "sentinel/2", "waypoints": [[3, 3]]})");
   const std::string tight = file("tight.yaml", std::string(kRobotCase) + R"(
 closed_loop:
   replan: {rate: 1, budget: 5}

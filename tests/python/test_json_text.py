@@ -150,7 +150,7 @@ def test_from_json_refuses_other_formats_by_name(cli):
     with pytest.raises(sentinel.InputError) as e:
         sentinel.Result.from_json(json.dumps(doc))
     assert "sentinel/0" in str(e.value)
-    assert sentinel.JSON_FORMAT == "sentinel/1"
+    assert sentinel.JSON_FORMAT == "sentinel/2"
 
 
 def test_result_scenario_is_the_documents(cli):

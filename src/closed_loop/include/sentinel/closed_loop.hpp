@@ -13,9 +13,9 @@
 
 #include "sentinel/estimation.hpp"
 #include "sentinel/evader_policy.hpp"
+#include "sentinel/flight.hpp"
 #include "sentinel/motion_capture.hpp"
 #include "sentinel/polar_controller.hpp"
-#include "sentinel/flight.hpp"
 #include "sentinel/robot.hpp"
 
 namespace sentinel {
@@ -104,7 +104,7 @@ struct ReplanRecord {
 
 /// What the loop achieved, beside what the plan promised.
 struct ClosedLoopResult {
-  GameReport planned;  ///< the plan replayed by the simulator (the model's own outcome)
+  Flight planned;  ///< the plan replayed by the simulator (the model's own outcome)
   Outcome achieved;
   std::vector<CaptureEvent> captures;  ///< by time
   std::vector<int> escapes;            ///< reached the safe house, or free at the time limit
@@ -129,7 +129,7 @@ inline constexpr std::size_t kRunPlanNodes = 200;
 
 /// Flies `plan` (its legs' waypoints, then its report's order; timed legs are flown along
 /// their waypoints) on `scenario`. Throws InputError for bad settings.
-ClosedLoopResult run_closed_loop(const Scenario& scenario, const Solution& plan,
+ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
                                  const ClosedLoopSettings& settings);
 
 /// Monte Carlo over the loop's noise (`sentinel run --trials`): the distribution of the achieved
@@ -145,7 +145,7 @@ struct TrialsSummary {
 
 /// Flies `plan` `count` times (>= 1), trial k with seed settings.seed + k, on `threads` threads
 /// (0: every core). The result does not depend on the number of threads.
-TrialsSummary run_trials(const Scenario& scenario, const Solution& plan,
+TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
                          const ClosedLoopSettings& settings, std::size_t count,
                          std::size_t threads = 0);
 
@@ -165,7 +165,7 @@ Outcome outcome_percentile(std::vector<Outcome> outcomes, double p);
 /// "comparison" (each evader's planned and achieved capture); "series" (true and estimated
 /// states at every control instant); "replans"; the settings under "closed_loop"; and with
 /// `trials`, the Monte-Carlo summary under "trials".
-nlohmann::json run_to_json(const Scenario& scenario, const Solution& plan,
+nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
                            const ClosedLoopSettings& settings, const ClosedLoopResult& result,
                            const TrialsSummary* trials = nullptr);
 nlohmann::json trials_to_json(const TrialsSummary& trials);

@@ -95,6 +95,12 @@ Vec2 map_cell_point(const Scenario& scenario, const MapSettings& settings, std::
 /// varied parameters set to `at` (k through the pursuer's speed, vP = k·vE).
 Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings, const Vec2& at);
 
+/// One game judged as a map cell or a sweep's case is: `value`, the one-by-one policy in V's
+/// best order (its trajectory not recorded); `plan`, the tree planner with `planner` on one
+/// thread (the cells are the parallel work), stopped early by `stop` too.
+Result solve_game(const Scenario& scenario, MapMethod method, const PlannerSettings& planner,
+                  const StopCondition& stop = {});
+
 /// Computes cell `index` (row-major, as `FeasibilityMap::cells`) of a map whose settings are
 /// valid: the game of `map_cell_scenario` at `map_cell_point`.
 MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index);

@@ -1,36 +1,27 @@
-// Flying a path (docs/model.md §6): the pursuer flies legs of waypoints, then the one-by-one
-// policy; the replayable account of the game that results.
+// Flying a path (docs/model.md §6), the one way every part of Sentinel does it: the pursuer
+// flies legs of waypoints (at full speed or on a schedule, each maybe ending in a one-on-one
+// chase), then captures the evaders one by one in an order. Plan replay, the optimiser's honest
+// value, `sentinel simulate`, maps and the closed loop's guidance all follow the same program
+// (PursuitProgram); `fly` flies it in the exact model.
+//
+// Also here: what every method produces (Result) and the interface a planning method
+// implements (Planner), so that a new method drops in beside the tree planner and the
+// collocation optimiser.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "sentinel/evader_policy.hpp"
 #include "sentinel/simulation.hpp"
+#include "sentinel/stop_condition.hpp"
 #include "sentinel/value.hpp"
 
 namespace sentinel {
-
-struct GameReport {
-  Outcome value;  ///< of the finished game (docs/model.md §2 ranking)
-  /// Every evader once: those out of the game when the policy starts, by event time, then
-  /// the policy's order.
-  std::vector<int> order;
-  std::vector<CaptureEvent> captures;
-  std::vector<int> escapes;
-  Trajectory trajectory;  ///< every player at every simulation step
-  GameState final_state;
-  /// Whether the policy's order is proven the best one for the state where the policy starts
-  /// (ValueResult::exact of the V that chose it); empty when the caller gave the order.
-  std::optional<bool> exact;
-};
-
-/// Plays the game (docs/model.md §2, §4): the pursuer flies `waypoints` at full speed, then
-/// captures the evaders one by one in `order` (a permutation of all evader indices; evaders no
-/// longer free at their turn are skipped), or in the best order V finds when `order` is empty.
-/// Throws InputError when `order` is not a permutation of 0..n-1.
-GameReport play(const Scenario& scenario, const std::vector<Vec2>& waypoints,
-                const std::vector<int>& order = {});
 
 /// A stretch of a pursuer's open-loop path: fly `waypoints` at full speed — or, when `times`
 /// is given, as a timed trajectory — then, when `chase` names an evader, pursue it one-on-one
@@ -55,61 +46,175 @@ struct PursuerLeg {
 /// path's "waypoints").
 std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs);
 
-/// What every method produces, whichever made it (the tree planner, the collocation solver):
-/// the pursuer's open-loop path as legs, and the exact model's replay of it, `report` ==
-/// play_legs(scenario, legs, report.order). `sentinel simulate`, `plot` and the viewer read
-/// it from the JSON of any of them (docs/json.md).
-struct Solution {
-  /// "tree", "collocation", or "policy" (the one-by-one policy from the start, when no
-  /// method produced a path).
-  std::string method;
+/// What the pursuer is told to do: its legs, then the one-by-one policy in `order` (every
+/// evader index once; evaders no longer free at their turn are skipped), or in V's best order
+/// at the end of the legs when `order` is empty.
+struct PursuerPath {
+  PursuerPath() = default;
+  PursuerPath(std::vector<PursuerLeg> legs_, std::vector<int> order_ = {})
+      : legs(std::move(legs_)), order(std::move(order_)) {}
+  /// One leg of waypoints flown at full speed, without a chase.
+  PursuerPath(std::vector<Vec2> waypoints, std::vector<int> order_ = {})
+      : legs{PursuerLeg(std::move(waypoints))}, order(std::move(order_)) {}
+
   std::vector<PursuerLeg> legs;
-  GameReport report;
+  std::vector<int> order;
 };
 
-/// The solution's path flown again: play_legs(scenario, solution.legs, solution.report.order).
-GameReport replay(const Scenario& scenario, const Solution& solution);
+/// The program a path stands for, step by step: each leg's waypoints (timed or not), its
+/// chase, then one chase per evader of the order. The simulator's driver (fly) and a vehicle's
+/// guidance (the closed loop) follow the same steps by the same rules: a chase step is passed
+/// over once its evader is out of the game or can escape (the one-by-one policy abandons it).
+class PursuitProgram {
+ public:
+  struct Step {
+    enum class Kind { waypoint, chase };
+    Kind kind = Kind::waypoint;
+    Vec2 point{0.0, 0.0};  ///< waypoint: where to fly
+    /// waypoint of a timed leg: when to be there, seconds after the leg starts; else NaN.
+    double time = std::numeric_limits<double>::quiet_NaN();
+    int evader = -1;      ///< chase: whom to pursue
+    std::size_t leg = 0;  ///< the leg it belongs to (legs.size(): the final policy)
+    bool timed() const { return !std::isnan(time); }
+  };
 
-/// play() of a path in legs: each leg flown (and its chase run) in turn, then the one-by-one
-/// policy. One leg without a chase is play(scenario, waypoints, order), bit for bit.
-GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
-                     const std::vector<int>& order);
-/// play_legs against evaders that may deviate from the model: `policies[i]`, when set, steers
-/// evader i (Simulator::set_evader_policies); the pursuer's path and policy are unchanged, and
-/// an order left empty is still V's, the model's.
-GameReport play_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
-                     const std::vector<int>& order, const std::vector<EvaderPolicy*>& policies);
+  PursuitProgram() = default;
+  /// The legs' steps, then a chase per evader of `order` (none when it is empty).
+  PursuitProgram(const std::vector<PursuerLeg>& legs, const std::vector<int>& order);
+  /// Appends the one-by-one policy's chases in `order`.
+  void append_policy(const std::vector<int>& order);
 
-/// What `sentinel simulate` flies: play_legs with the evaders of `assignments` steered by their
-/// policies (validated against `scenario` first; InputError naming the assignment's field),
-/// each one's randomness drawn from `seed` + its evader index. The CLI and the Python module
-/// both call it, so that they replay the same game.
-GameReport simulate_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs,
-                         const std::vector<int>& order,
-                         const std::vector<EvaderPolicyAssignment>& assignments = {},
-                         std::uint64_t seed = 1);
+  const std::vector<Step>& steps() const { return steps_; }
+  std::size_t size() const { return steps_.size(); }
+  const Step& operator[](std::size_t k) const { return steps_[k]; }
+  /// Whether step k is a chase to pass over: its evader is no longer free, or it can escape.
+  static bool passed_over(const Step& step, bool evader_free, bool evader_escaping) {
+    return step.kind == Step::Kind::chase && (!evader_free || evader_escaping);
+  }
+  /// The waypoints from step `from` up to the first chase: what is still to fly of the path,
+  /// for a replan's warm start (TreePlanner::warm_start).
+  std::vector<Vec2> waypoints_ahead(std::size_t from) const;
 
-class FiniteCheck;
-/// Throws NumericalError (asserts without NDEBUG) naming the first number of `report` that is
-/// NaN or infinite (only an outcome's distance may be +∞: no capture), docs/numerics.md. play,
-/// play_legs and replay check their reports with it before returning.
-void check_finite(const FiniteCheck& check, const Trajectory& trajectory);
-/// Each capture's time, point and distance, named "captures[j].…".
-void check_finite(const FiniteCheck& check, const std::vector<CaptureEvent>& captures);
-void check_finite(const FiniteCheck& check, const GameReport& report);
-void check_finite(const FiniteCheck& check, const std::vector<PursuerLeg>& legs);
+ private:
+  std::vector<Step> steps_;
+};
+
+/// What flying a path gives: the game played to its end, in the exact model.
+struct Flight {
+  Outcome value;  ///< of the finished game (docs/model.md §2 ranking)
+  /// Whether the policy's order is proven the best one for the state where the policy starts
+  /// (ValueResult::exact of the V that chose it); empty when the order was given.
+  std::optional<bool> exact;
+  /// Every evader once: those out of the game when the policy starts, by event time, then
+  /// the policy's order.
+  std::vector<int> order;
+  std::vector<CaptureEvent> captures;      ///< by time
+  std::vector<EscapeEvent> escape_events;  ///< by time
+  Trajectory trajectory;                   ///< every player at every simulation step
+  GameState final_state;
+
+  /// The evaders that escaped, by the time they did.
+  std::vector<int> escaped() const {
+    std::vector<int> out;
+    for (const EscapeEvent& e : escape_events) out.push_back(e.evader);
+    return out;
+  }
+};
+
+/// How to fly: evaders that deviate from the model (docs/closed-loop.md "Evaders that
+/// deviate"), their randomness drawn from `seed` (each evader's own stream, evader_seed).
+struct FlightOptions {
+  std::vector<EvaderPolicyAssignment> evader_policies;
+  std::uint64_t seed = 1;
+  /// Policies of your own (an EvaderPolicy of any kind): entry i, when set, steers evader i in
+  /// place of its evader_policies entry. They must outlive the call.
+  std::vector<EvaderPolicy*> policies;
+  /// Record the trajectory (a map cell needs only the outcome).
+  bool record = true;
+};
+
+/// Flies `path` in `scenario` (docs/model.md §2, §6): every leg, then the one-by-one policy.
+/// Throws InputError when the order is not a permutation of 0..n-1, a chase names no evader,
+/// a timed leg is malformed or too fast, or an evader policy is invalid.
+Flight fly(const Scenario& scenario, const PursuerPath& path = {},
+           const FlightOptions& options = {});
+
+/// Why an escaped evader is out of the game: it reached the safe house, or it was still free
+/// when the time limit ended the game (docs/model.md §2 counts both as escapes).
+EscapeReason escape_reason(const Scenario& scenario, const EvaderState& evader);
 
 /// Checks that `order` lists every evader index exactly once; `field` names it in messages.
 void validate_order(const std::vector<int>& order, std::size_t evader_count,
                     const std::string& field);
 
-/// Why an escaped evader is out of the game: it reached the safe house, or it was still free
-/// when the time limit ended the game (docs/model.md §2 counts both as escapes).
-enum class EscapeReason { safe_house, time_limit };
-EscapeReason escape_reason(const Scenario& scenario, const EvaderState& evader);
+/// How a method's run went (Ceres' Solver::Summary idea): why it ended, in a code and in
+/// words, its wall time and its iterations (tree nodes, solver iterations, control periods).
+struct Stats {
+  Termination termination = Termination::completed;
+  std::string message = "completed";
+  double seconds = 0.0;
+  std::size_t iterations = 0;
+  /// Whether `seconds` was measured: false for a flight alone (`sentinel value`, `simulate`),
+  /// whose documents stay deterministic, byte for byte.
+  bool timed = true;
+};
 
-/// What a user should know about a result: the scenario's warnings (validate()) and every
+/// What every method produces, whichever made it (the tree planner, the collocation optimiser,
+/// a path read from a file, the closed loop, a map cell): the pursuer's path as legs, and the
+/// flight of it (for the closed loop, the game as flown), with how the run went. For every
+/// method but the closed loop, `flight` == fly(scenario, {legs, flight.order}).
+struct Result {
+  /// "tree", "collocation", "policy" (the one-by-one policy from the start, when no method
+  /// gave a path), "file" (a path read from a file).
+  std::string method = "policy";
+  std::vector<PursuerLeg> legs;
+  Flight flight;
+  Stats stats;
+
+  const std::vector<int>& order() const { return flight.order; }
+  const Outcome& value() const { return flight.value; }
+  /// The path to fly again: the legs, then the order flown.
+  PursuerPath path() const { return {legs, flight.order}; }
+};
+
+/// A method that plans a pursuit (OMPL's base::Planner idea): set up once, solve until a stop
+/// condition holds (again and again, resuming), read the best result so far, clear to start
+/// over. The tree planner and the collocation optimiser implement it.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  /// Prepares the first solve (the tree's root, the optimiser's starting plan).
+  virtual void setup() = 0;
+  /// Works until `stop` holds or the method has nothing left to do; returns how it went.
+  virtual Stats solve(const StopCondition& stop) = 0;
+  /// The best result so far: its path, flown in the exact model.
+  virtual Result result() const = 0;
+  /// Forgets everything solved (setup() again before solving).
+  virtual void clear() = 0;
+  /// The method's name, as Result::method spells it.
+  virtual std::string method() const = 0;
+};
+
+/// `sentinel value`: the one-by-one policy from the start, in V's best order (method "policy",
+/// no legs), untimed (Stats::timed).
+Result policy_result(const Scenario& scenario);
+/// `sentinel simulate`: `path` flown with `options`, as a result of `method` (the method that
+/// made the path, or "file" for one written by hand), untimed.
+Result flown_result(const Scenario& scenario, const std::string& method, const PursuerPath& path,
+                    const FlightOptions& options = {});
+
+/// What a user should know about a flight: the scenario's warnings (validate()) and every
 /// knife-edge capture. The CLI prints them on stderr; the JSON carries them as "warnings".
-std::vector<std::string> report_warnings(const Scenario& scenario, const GameReport& report);
+std::vector<std::string> flight_warnings(const Scenario& scenario, const Flight& flight);
+
+class FiniteCheck;
+/// Throws NumericalError (asserts without NDEBUG) naming the first number of `flight` that is
+/// NaN or infinite (only an outcome's distance may be +∞: no capture), docs/numerics.md. fly
+/// checks its flights with it before returning.
+void check_finite(const FiniteCheck& check, const Trajectory& trajectory);
+/// Each capture's time, point and distance, named "captures[j].…".
+void check_finite(const FiniteCheck& check, const std::vector<CaptureEvent>& captures);
+void check_finite(const FiniteCheck& check, const Flight& flight);
+void check_finite(const FiniteCheck& check, const std::vector<PursuerLeg>& legs);
 
 }  // namespace sentinel

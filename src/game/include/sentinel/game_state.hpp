@@ -13,6 +13,41 @@ namespace sentinel {
 
 enum class EvaderStatus : std::uint8_t { free, captured, escaped };
 
+/// A set of evader indices (those captured, those escaped), for any number of evaders: the
+/// "capture set" that names a planner subtree (thesis §4.4). Bits in 64-bit words, one word held
+/// inline, so that a game of up to 64 evaders allocates nothing.
+class EvaderSet {
+ public:
+  bool contains(std::size_t evader) const {
+    const std::size_t w = evader / 64;
+    return w < words_.size() && (words_[w] >> (evader % 64) & 1u);
+  }
+  void insert(std::size_t evader) {
+    const std::size_t w = evader / 64;
+    if (w >= words_.size()) words_.resize(w + 1, 0);
+    words_[w] |= std::uint64_t{1} << (evader % 64);
+  }
+  /// This set with `evader` added.
+  EvaderSet with(std::size_t evader) const {
+    EvaderSet out = *this;
+    out.insert(evader);
+    return out;
+  }
+  /// The number of evaders in the set.
+  std::size_t size() const;
+  bool empty() const { return words_.empty(); }
+  /// The members, ascending.
+  std::vector<int> indices() const;
+  /// Equal members (the words hold no trailing zeros: insert only ever sets bits).
+  bool operator==(const EvaderSet& other) const { return words_ == other.words_; }
+  struct Hash {
+    std::size_t operator()(const EvaderSet& set) const;
+  };
+
+ private:
+  boost::container::small_vector<std::uint64_t, 1> words_;
+};
+
 struct EvaderState {
   Vec2 position;  ///< frozen at the capture point once captured
   EvaderStatus status = EvaderStatus::free;
@@ -34,12 +69,12 @@ struct GameState {
   double step_hint = 0.0;
 
   /// The scenario's initial state, with evaders already within the capture radius captured.
-  static GameState initial(const Scenario& scenario, const Game& game);
+  static GameState initial(const Scenario& scenario, const GameConstants& game);
 
   std::size_t free_count() const;
-  /// Bit i set when evader i is captured: the "capture set" that names a planner subtree.
-  std::uint64_t captured_mask() const;
-  std::uint64_t escaped_mask() const;
+  /// The evaders captured: the "capture set" that names a planner subtree.
+  EvaderSet captured_set() const;
+  EvaderSet escaped_set() const;
   bool over() const { return free_count() == 0; }
 };
 
@@ -59,7 +94,7 @@ struct Outcome {
 
 /// The outcome of a finished (or abandoned) game: escaped evaders count as escapes, and so do
 /// the free ones listed in `doomed_free` (those that can no longer be caught).
-Outcome outcome_of(const Game& game, const GameState& state, int doomed_free = 0);
+Outcome outcome_of(const GameConstants& game, const GameState& state, int doomed_free = 0);
 
 /// The game from a mid-game state on, as a scenario of its own: the planner's root when it
 /// replans while the pursuer moves (thesis §7.2). The game is Markov in the positions, so the
@@ -82,8 +117,25 @@ struct CaptureEvent {
   bool knife_edge = false;  ///< see EvaderState::knife_edge
 };
 
+/// Why an escaped evader is out of the game: it reached the safe house, or it was still free
+/// when the time limit ended the game (docs/model.md §2 counts both as escapes).
+enum class EscapeReason { safe_house, time_limit };
+/// "safe_house" or "time_limit", as the JSON spells it.
+const char* escape_reason_name(EscapeReason reason);
+
+/// One escape as reported: evader index, time, where it was then, and why.
+struct EscapeEvent {
+  int evader;
+  double time;
+  Vec2 point;
+  EscapeReason reason;
+};
+
 /// Captures sorted by time, then evader index.
-std::vector<CaptureEvent> captures_of(const Game& game, const GameState& state);
+std::vector<CaptureEvent> captures_of(const GameConstants& game, const GameState& state);
+/// Escapes sorted by time, then evader index. An escaped evader on the safe circle (to within
+/// 1e-6 of the arena) reached the safe house; anywhere else the time limit stopped it.
+std::vector<EscapeEvent> escape_events_of(const GameConstants& game, const GameState& state);
 /// Escaped evaders sorted by escape time, then index.
 std::vector<int> escapes_of(const GameState& state);
 /// Evaders no longer free (captured or escaped), by the time they left the game, then index.

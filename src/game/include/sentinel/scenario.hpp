@@ -63,7 +63,7 @@ double automatic_time_step(const Scenario& scenario);
 bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance);
 
 /// The game constants every inner loop reads, derived once from a validated scenario.
-struct Game {
+struct GameConstants {
   Arena arena;
   Vec2 safe_center;       ///< d
   double safe_radius;     ///< rs
@@ -84,7 +84,7 @@ struct Game {
   /// robust when the plan is replayed at the reporting accuracy.
   double robust_depth;
 
-  explicit Game(const Scenario& scenario);
+  explicit GameConstants(const Scenario& scenario);
 
   /// J = |x − d| − rs: the capture distance of an evader caught at x (docs/model.md §2).
   double capture_distance(const Vec2& x) const { return (x - safe_center).norm() - safe_radius; }

@@ -1,4 +1,5 @@
-// Results as JSON (docs/json.md): the members every result has, one writer for them.
+// Results as JSON (docs/json.md): the members every result has — whichever method made it —
+// written by one writer, result_to_json; each method's codec adds its own members to it.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,33 +11,37 @@
 
 namespace sentinel {
 
-/// The version every Sentinel JSON declares in its "format" member (docs/json.md).
-inline constexpr const char* kJsonFormat = "sentinel/1";
+/// The version every Sentinel JSON this build writes declares in its "format" member
+/// (docs/json.md). Readers take it and the one before, "sentinel/1".
+inline constexpr const char* kJsonFormat = "sentinel/2";
+inline constexpr const char* kJsonFormatPrevious = "sentinel/1";
 /// Checks that `j` is a Sentinel JSON object of a version this build reads; throws
 /// InputError naming `source` otherwise.
 void check_json_format(const nlohmann::json& j, const std::string& source);
 
-/// `sentinel simulate --json`: report_to_json of kind "simulation", plus "waypoints" (every
-/// leg's points), "legs" when `write_legs` (the path was given in legs), and "evader_policies"
-/// ("I=KIND" of each assignment) when there are any.
-nlohmann::json simulation_to_json(const Scenario& scenario, const GameReport& report,
-                                  const std::vector<PursuerLeg>& legs, bool write_legs,
-                                  const std::vector<EvaderPolicyAssignment>& assignments = {});
-
+/// [x, y]
+nlohmann::json point_to_json(const Vec2& x);
+/// [[x, y], ...]
+nlohmann::json points_to_json(const std::vector<Vec2>& points);
 /// {"escapes": n, "distance": JP or null when no evader is captured}
 nlohmann::json outcome_to_json(const Outcome& outcome);
-/// format, kind, scenario, warnings, value, exact, order, captures, escape_events and the
-/// trajectory (docs/json.md). `kind` is "value", "simulation" or "plan".
-nlohmann::json report_to_json(const Scenario& scenario, const GameReport& report,
-                              const std::string& kind = "value");
-
-
 /// [{"waypoints": [...], "chase": i or null, "t": [...] when timed}, ...]
 nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs);
-/// Any method's result (a plan's, a solver's): the fields of report_to_json (its replay) with
-/// `kind`, plus "method", "legs" (what `sentinel simulate --waypoints` flies) and "waypoints"
-/// (all the legs' points in one list).
-nlohmann::json solution_to_json(const Scenario& scenario, const Solution& solution,
-                                const std::string& kind);
+/// {"t": [...], "pursuer": [[x, y], ...], "evaders": [[[x, y], ...], ...]}
+nlohmann::json trajectory_to_json(const Trajectory& trajectory);
+/// {"termination": "node_limit", "message": "...", "iterations": n, "seconds": s (when timed)}
+nlohmann::json stats_to_json(const Stats& stats);
+
+/// Every result's members (docs/json.md "Every result"): format, kind, scenario, warnings,
+/// method, legs, waypoints (every leg's points in one list), value, exact, order, captures,
+/// escape_events, trajectory and stats. `kind` names the command's document: "value",
+/// "simulation", "plan", "optimization" or "run".
+nlohmann::json result_to_json(const Scenario& scenario, const Result& result,
+                              const std::string& kind);
+
+/// `sentinel simulate --json` (kind "simulation"): result_to_json, and "evader_policies" (each
+/// assignment as "I=KIND...") when some evader deviated from the model.
+nlohmann::json simulation_to_json(const Scenario& scenario, const Result& result,
+                                  const std::vector<EvaderPolicyAssignment>& assignments = {});
 
 }  // namespace sentinel

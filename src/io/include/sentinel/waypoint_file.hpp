@@ -33,6 +33,7 @@ struct WaypointFile {
   std::vector<Leg> legs;
   std::optional<Scenario> scenario;
   std::vector<int> order;
+  std::string method;  ///< a result's "method" ("" for a plain list of points)
 };
 
 /// Reads a JSON list of points, or a Sentinel result, from `text`; `source` names it in
@@ -52,7 +53,7 @@ std::vector<PursuerLeg> waypoint_file_legs(const WaypointFile& file, const Arena
 /// A waypoint file as the solution `sentinel run --plan FILE` flies (method "file"): its legs
 /// (checked as waypoint_file_legs does, names starting with `prefix`) and their replay in the
 /// file's order, which is checked first (named `prefix` + "order").
-Solution waypoint_file_solution(const Scenario& scenario, const WaypointFile& file,
-                                const std::string& prefix);
+Result waypoint_file_solution(const Scenario& scenario, const WaypointFile& file,
+                              const std::string& prefix);
 
 }  // namespace sentinel

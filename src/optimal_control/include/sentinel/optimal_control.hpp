@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "sentinel/planner.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/planner.hpp"
 #include "sentinel/scenario.hpp"
 
 namespace sentinel {
@@ -81,11 +81,10 @@ struct CollocationSolve {
 /// What `optimize` reports: the best re-simulated solution (or the plan it started from).
 struct OptimizeResult {
   OptimizeSettings settings;
-  /// The reported game, replayed with the exact model: `legs`, then the one-by-one policy in
-  /// `report.order`.
-  GameReport report;
-  /// The reported path (legs, see PursuerLeg).
-  std::vector<PursuerLeg> legs;
+  /// The reported path and its flight in the exact model: method "collocation" for a solve's
+  /// path, "tree" when the plan was kept, "policy" when no method gave a path; its stats are
+  /// the whole call's.
+  Result result;
   std::vector<CollocationSolve> solves;  ///< every order tried
   /// The solve reported (index into `solves`), or −1 when none beat the plan it started
   /// from (`init == plan`): the plan's own path is reported, and `kept_plan` says so.
@@ -97,13 +96,6 @@ struct OptimizeResult {
   std::vector<Vec2> plan_waypoints;
   /// The best solve's collocated trajectory (smoothed model), for drawing beside the replay.
   Trajectory collocation;
-  double seconds = 0.0;  ///< the whole call
-
-  /// The result as every method's result: method "collocation" for a solve's path, "tree"
-  /// when the plan was kept, "policy" when no method gave a path.
-  Solution solution() const {
-    return {best_solve >= 0 ? "collocation" : kept_plan ? "tree" : "policy", legs, report};
-  }
 };
 
 class FiniteCheck;

@@ -24,8 +24,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "sentinel/nearest_neighbors.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/nearest_neighbors.hpp"
 #include "sentinel/value.hpp"
 
 namespace sentinel {
@@ -89,10 +89,11 @@ struct PlannerSettings {
 
   /// Throws InputError for a setting out of range.
   void validate() const;
-  /// The run's limits as `--nodes`/`--time-budget` (and the Python module's nodes=/
-  /// time_budget=) give them, each maybe left out: a time budget alone means "plan for that
-  /// long", with no node limit; neither keeps the defaults.
+  /// The run's limits, each maybe left out: a time budget alone means "plan for that long",
+  /// with no node limit; neither keeps the defaults.
   void set_limits(std::optional<std::size_t> nodes, std::optional<double> budget);
+  /// The settings' limits as a stop condition: max_nodes || time_budget.
+  StopCondition limits() const;
 };
 
 /// Best value so far, reported as the tree grows.
@@ -105,38 +106,8 @@ struct PlannerProgress {
 };
 using ProgressCallback = std::function<void(const PlannerProgress&)>;
 
-/// When to stop: node count, time, or either (OMPL's PlannerTerminationCondition idea).
-class StopCondition {
- public:
-  static StopCondition nodes(std::size_t count);
-  static StopCondition seconds(double budget);
-  /// Stops once `flag` is set (by another thread, or a progress callback): a loop that plans
-  /// on a thread of its own cancels a replan whose state is out of date (the simulated loop
-  /// plans in step and never needs to). The flag must outlive the solve; the iteration under
-  /// way when it is set is finished first.
-  static StopCondition cancelled(const std::atomic<bool>& flag);
-  /// Stops as soon as either condition holds.
-  friend StopCondition operator||(const StopCondition& a, const StopCondition& b);
-  /// The settings' limits (max_nodes, time_budget), composed with ||.
-  static StopCondition from(const PlannerSettings& settings);
-
-  bool reached(std::size_t nodes, double seconds) const;
-  /// Whether the cancel flag (if any) is set.
-  bool is_cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
-  /// The time limit in seconds (0: none).
-  double seconds_limit() const { return max_seconds_; }
-  /// Which limit was reached first, for the summary.
-  std::string describe(std::size_t nodes, double seconds) const;
-
- private:
-  std::size_t max_nodes_ = 0;                  // 0: none
-  double max_seconds_ = 0.0;                   // 0: none
-  const std::atomic<bool>* cancel_ = nullptr;  // none
-};
-
 /// How a run ended (Ceres' Solver::Summary idea).
 struct PlannerSummary {
-  enum class Termination { node_limit, time_budget, cancelled, game_over_at_start };
   Termination termination = Termination::node_limit;
   std::string message;
   std::size_t nodes = 0;
@@ -152,12 +123,75 @@ struct PlannerSummary {
   bool cut_short = false;
   /// One line: termination, nodes, time, best value.
   std::string brief_report() const;
+  /// The summary as every method's Stats (iterations: the tree's nodes).
+  Stats stats() const { return {termination, message, seconds, nodes}; }
 };
 
-/// The anytime tree planner.
-class TreePlanner {
+/// The tree as drawn and written (docs/json.md "Tree nodes"): every node's pursuer position,
+/// its parents and how it was made, the evaders captured and escaped on the way, and its V.
+/// A snapshot, taken on request (Plan::tree), that shares nothing with the planner.
+struct PlanTree {
+  /// How a node was reached: the root; a sampled position steered to (thesis §4.3.2, Steer);
+  /// a capture spawned by ChooseType (thesis §4.4.1, SpawnNode).
+  enum class EdgeKind : std::uint8_t { root, sample, spawn };
+  struct Node {
+    Vec2 position{0.0, 0.0};
+    int parent = -1;        ///< -1 for the root
+    int first_parent = -1;  ///< the parent when inserted (for drawing the tree's growth)
+    std::size_t added = 0;  ///< the tree's size when inserted
+    EdgeKind kind = EdgeKind::root;
+    EvaderSet captured, escaped;
+    Outcome value;
+  };
+  std::vector<Node> nodes;
+  int best = -1;  ///< the best node's index
+};
+/// "root", "sample" or "spawn", as the JSON spells it.
+const char* edge_kind_name(PlanTree::EdgeKind kind);
+
+/// The anytime tree planner (a Planner: setup, solve(stop), result, clear).
+class TreePlanner final : public Planner {
  public:
-  enum class EdgeKind : std::uint8_t { root, move, chase };
+  TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
+              std::unique_ptr<NearestNeighbors> neighbors = make_kd_tree_neighbors());
+  ~TreePlanner() override;
+  TreePlanner(const TreePlanner&) = delete;
+  TreePlanner& operator=(const TreePlanner&) = delete;
+
+  /// Builds the root (and, with three or more free evaders and r > 0, its spawned children).
+  void setup() override;
+  /// Grows the tree until `stop` holds (setting it up first if needed; a time limit then
+  /// covers the setup too, and every evaluation of V inside it); reports every improvement of
+  /// the best value. May be called again to grow further: node counts and seconds are
+  /// cumulative. The settings' max_nodes is a hard cap whatever `stop` says.
+  PlannerSummary solve(const StopCondition& stop, const ProgressCallback& progress);
+  Stats solve(const StopCondition& stop) override { return solve(stop, {}).stats(); }
+  /// Warm start (thesis §7.2, replanning): after setup(), adds the straight flight through
+  /// `waypoints` from the root as a chain of tree nodes, so that the tree holds the previous
+  /// plan's path from the current state and its best value is at least that path's (re-steered
+  /// from here, then the one-by-one policy). Stops early at the node limit or when the game
+  /// ends on the way; returns the number of nodes added. Sets the tree up first if needed.
+  std::size_t warm_start(const std::vector<Vec2>& waypoints);
+  /// The plan of the best node (docs/planner.md "Result"): the tree path's waypoints as one
+  /// leg, then the best order, flown in the exact model; stats of the last solve.
+  Result result() const override;
+  /// Forgets the tree (setup() again before solving).
+  void clear() override;
+  std::string method() const override { return "tree"; }
+
+  /// A snapshot of the tree as it stands: a node left stale by a rewire shows its last known
+  /// position and value (the planner re-steers it only when it next uses it).
+  PlanTree tree() const;
+  /// The order the one-by-one policy takes from the root: V's order there.
+  std::vector<int> root_policy_order() const;
+  /// The one-by-one policy from the root, flown (computed once, then remembered).
+  const Flight& root_policy_flight() const;
+  std::size_t size() const { return nodes_.size(); }
+  const PlannerSummary& summary() const { return stats_; }
+  const PlannerSettings& settings() const { return settings_; }
+
+ private:
+  friend class TreePlannerInspector;  // white-box tests (src/planner/tree_planner_inspector.hpp)
 
   /// A tree node: a game state reached from the parent by one edge.
   struct Node {
@@ -165,11 +199,11 @@ class TreePlanner {
     int parent = -1;
     int first_parent = -1;  ///< parent when inserted (for drawing the tree's growth)
     std::vector<int> children;
-    EdgeKind kind = EdgeKind::root;
-    /// move: the sampled pursuer position; chase: the waypoint flown (chase_waypoint of the
+    PlanTree::EdgeKind kind = PlanTree::EdgeKind::root;
+    /// sample: the sampled pursuer position; spawn: the waypoint flown (chase_waypoint of the
     /// parent state, recomputed whenever the parent changes).
     Vec2 target{0.0, 0.0};
-    int chase_evader = -1;  ///< chase (SpawnNode): the evader captured on the edge
+    int chase_evader = -1;  ///< spawn (SpawnNode): the evader captured on the edge
     ValueResult value;      ///< V of `state` (its last known one while `value_known` is false)
     /// Upper bound of V at this node and every node below it: each free evader's one-on-one
     /// value, which no pursuer motion can raise (docs/model.md §3).
@@ -180,69 +214,34 @@ class TreePlanner {
     bool fresh = true;
     bool value_known = true;  ///< value computed for the current state
     std::size_t added = 0;    ///< tree size when inserted
-    /// Capture set (captured mask) and escaped mask: nodes rewire only within equal keys.
-    std::uint64_t captured = 0, escaped = 0;
+    /// Capture set (captured evaders) and escaped evaders: nodes rewire only within equal keys.
+    EvaderSet captured, escaped;
   };
 
-  /// One accepted rewire, kept so that tests can check what each one improved.
+  /// One accepted rewire: what it improved (kept for the white-box tests).
   struct Rewire {
     int node, old_parent, new_parent;
-    std::uint64_t node_captured, node_escaped, parent_captured, parent_escaped;
+    EvaderSet node_captured, node_escaped, parent_captured, parent_escaped;
     Outcome before;     ///< the reference the rule compared against (node or subtree best)
     Outcome after;      ///< the improved value that justified it
     int improved_node;  ///< the node whose new value beat the reference
   };
 
-  TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
-              std::unique_ptr<NearestNeighbors> neighbors = make_kd_tree_neighbors());
-  ~TreePlanner();
-  TreePlanner(const TreePlanner&) = delete;
-  TreePlanner& operator=(const TreePlanner&) = delete;
-
-  /// Builds the root (and, with three or more free evaders and r > 0, its spawned children).
-  void setup();
-  /// Grows the tree until `stop` holds (setting it up first if needed; a time limit then
-  /// covers the setup too, and every evaluation of V inside it); reports every improvement of
-  /// the best value. May be called again to grow further: node counts and seconds are
-  /// cumulative.
-  PlannerSummary solve(const StopCondition& stop, const ProgressCallback& progress = {});
-  /// Warm start (thesis §7.2, replanning): after setup(), adds the straight flight through
-  /// `waypoints` from the root as a chain of tree nodes, so that the tree holds the previous
-  /// plan's path from the current state and its best value is at least that path's (re-steered
-  /// from here, then the one-by-one policy). Stops early at the node limit or when the game
-  /// ends on the way; returns the number of nodes added. Sets the tree up first if needed.
-  std::size_t warm_start(const std::vector<Vec2>& waypoints);
-  /// Forgets the tree (setup() again before solving).
-  void clear();
-
-  const std::vector<Node>& nodes() const { return nodes_; }
-  /// Re-steers every node left stale by rewires and computes every unknown value, so that
-  /// nodes() describes the tree exactly (tests, drawings).
-  void refresh_all();
-  int best_node() const { return best_; }
-  const std::vector<Rewire>& rewires() const { return rewires_; }
-  /// Node indices from the root to `node`.
-  std::vector<int> path_to(int node) const;
-  /// Re-steers `node` from `parent_state` along the node's own edge (the planner's Steer and
-  /// SpawnNode; public so that tests can replay a path).
-  GameState steer(const GameState& parent_state, const Node& node) const;
-  const Game& game() const { return game_; }
-  const PlannerSettings& settings() const { return settings_; }
-  /// The Connect and Rewire radius γ·sqrt(log n / n) for the tree's current size n.
-  double near_radius() const;
-  /// The minimum spacing a new sample keeps from every node, at the tree's current size.
-  double spacing() const;
-
- private:
   int add_node(Node node);
   void connect_sample(const Vec2& q);
   void spawn_from(int parent);
   bool make_spawn(int parent, int evader, Node& out);
   Vec2 edge_target(const GameState& from, const Node& node) const;
+  /// Re-steers `node` from `parent_state` along the node's own edge (the planner's Steer and
+  /// SpawnNode).
+  GameState steer(const GameState& parent_state, const Node& node) const;
   void rewire_near(int candidate_parent);
   bool try_rewire(int new_parent, int node);
   void mark_subtree_stale(int node, const std::vector<int>& keep);
   void refresh(int node);
+  /// Re-steers every node left stale by rewires and computes every unknown value, so that
+  /// the nodes describe the tree exactly.
+  void refresh_all();
   void ensure_value(int node);
   void set_parent(int node, int parent);
   void update_masks(int node);
@@ -266,14 +265,21 @@ class TreePlanner {
   bool is_ancestor(int ancestor, int node) const;
   Outcome subtree_best(int node) const;
   bool past_deadline() const;
+  /// The Connect and Rewire radius γ·sqrt(log n / n) for the tree's current size n.
+  double near_radius() const;
+  /// The minimum spacing a new sample keeps from every node, at the tree's current size.
+  double spacing() const;
+  /// Node indices from the root to `node`.
+  std::vector<int> path_to(int node) const;
 
   Scenario scenario_;
-  Game game_;
+  GameConstants game_;
   PlannerSettings settings_;
   std::unique_ptr<NearestNeighbors> neighbors_;
   std::mt19937_64 rng_;
   std::vector<Node> nodes_;
-  std::unordered_map<std::uint64_t, std::size_t> capture_set_count_;  ///< nodes per capture set
+  std::unordered_map<EvaderSet, std::size_t, EvaderSet::Hash>
+      capture_set_count_;  ///< per capture set
   int best_ = -1;
   PlannerSummary stats_;
   double solved_seconds_ = 0.0;  ///< time spent in earlier solve() calls
@@ -282,63 +288,63 @@ class TreePlanner {
   std::vector<int> scratch_;
   /// V's limits: while solve() runs under a time limit, its deadline.
   ValueOptions value_options_;
+  /// The stop condition of the solve() under way (checked inside long iterations).
+  const StopCondition* stop_ = nullptr;
   std::unique_ptr<Workers> workers_;  ///< the threads the planner may use
+  mutable std::optional<Flight> root_policy_;
 };
 
 /// A planned game, ready to report: the tree path's waypoints, then the best order.
 struct Plan {
-  PlannerSettings settings;     ///< what it was planned with (so that it can be reproduced)
-  GameReport report;            ///< the plan replayed from the start (value, captures, ...)
-  std::vector<Vec2> waypoints;  ///< pursuer positions of the path's nodes after the root
+  Result result;             ///< method "tree": one leg of waypoints, flown (value, captures...)
+  PlannerSettings settings;  ///< what it was planned with (so that it can be reproduced)
   PlannerSummary summary;
   std::vector<PlannerProgress> progress;  ///< every improvement, and the end of the run
-  std::vector<TreePlanner::Node> tree;    ///< the tree, for drawing
-  int best_node = -1;
+  /// The tree, when asked for (PlanOptions::keep_tree, or snapshots): for drawing and the JSON.
+  std::shared_ptr<const PlanTree> tree;
   std::vector<Plan> snapshots;  ///< the plan as it was at each requested node count
 
-  /// The plan as every method's result: one leg of its waypoints, method "tree".
-  Solution solution() const { return {"tree", {{waypoints, -1, {}}}, report}; }
+  /// The pursuer positions of the path's nodes after the root (the plan's one leg).
+  const std::vector<Vec2>& waypoints() const { return result.legs.front().waypoints; }
 };
 
 class FiniteCheck;
-/// Throws NumericalError (asserts without NDEBUG) naming the first number of `plan` (its report,
-/// waypoints, summary, progress, tree and snapshots) that is NaN or infinite where it must be
-/// finite (docs/numerics.md). make_plan, plan and replan check their results with it.
+/// Throws NumericalError (asserts without NDEBUG) naming the first number of `plan` (its
+/// flight, waypoints, summary, progress, tree and snapshots) that is NaN or infinite where it
+/// must be finite (docs/numerics.md). plan and replan check their results with it.
 void check_finite(const FiniteCheck& check, const Plan& plan);
 
-/// Builds the plan of the planner's best node (docs/planner.md Result), with a copy of the tree.
-/// When the best node's value is within a hair of the root's, the root policy's replay (given, or
-/// computed here) is reported instead if it is better.
-Plan make_plan(const TreePlanner& planner, const Scenario& scenario,
-               const GameReport* root_policy_replay = nullptr);
+/// What plan() is asked for besides the settings.
+struct PlanOptions {
+  /// Called with every improvement of the best value, and every 0.1 s as a heartbeat.
+  ProgressCallback progress;
+  /// Also take the plan as it stood at each of these node counts (ascending).
+  std::vector<std::size_t> snapshot_nodes;
+  /// Keep a snapshot of the tree (Plan::tree) for drawing or the JSON.
+  bool keep_tree = false;
+  /// Stops the growth early (a cancel flag, a deadline shared with a caller, a value reached):
+  /// the plan of the tree grown so far is returned, with the termination that stopped it. The
+  /// settings' own limits apply as well.
+  StopCondition stop;
+};
 
-/// The order the one-by-one policy takes from the planner's root: V's order at the root.
-std::vector<int> root_policy_order(const TreePlanner& planner);
-
-/// Plans `scenario` with `settings` (validated) from scratch: setup, solve, make_plan. A time
+/// Plans `scenario` with `settings` (validated) from scratch: setup, solve, result. A time
 /// budget bounds the whole call's wall time, replays included.
-/// `snapshot_nodes` (ascending node counts) adds the plan as it stood at each of them.
-/// `cancel`, when given, stops the growth once set (by another thread, or by the progress
-/// callback): the plan of the tree grown so far is returned, summary termination `cancelled`.
 Plan plan(const Scenario& scenario, const PlannerSettings& settings,
-          const ProgressCallback& progress = {},
-          const std::vector<std::size_t>& snapshot_nodes = {},
-          const std::atomic<bool>* cancel = nullptr);
+          const PlanOptions& options = {});
 
 /// Replanning from a mid-game state (thesis §7.2): `scenario` is the game from here on
 /// (continuation()); the tree is warm-started with `previous` (the waypoints of the plan being
 /// flown that are still ahead, TreePlanner::warm_start) and grows until the settings' limits
-/// or until `cancel` (when given) is set. Summary termination `cancelled` then.
+/// or `stop` hold (a cancel flag of a loop whose state went out of date).
 Plan replan(const Scenario& scenario, const PlannerSettings& settings,
-            const std::vector<Vec2>& previous, const std::atomic<bool>* cancel = nullptr);
+            const std::vector<Vec2>& previous, const StopCondition& stop = {});
 
 /// A plan as JSON (docs/json.md "plan"): the members every result has plus "settings", "stats",
-/// "progress", and with `include_tree` every node ("tree") and the snapshots requested.
-nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree);
-/// `sentinel plan --json`: plan_to_json with the tree when asked for or when snapshots were
-/// (`snapshot_nodes`, what plan() was asked for), and a warning for each requested snapshot
-/// the run stopped before (a time budget, a cancel).
-nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan, bool include_tree,
-                            const std::vector<std::size_t>& snapshot_nodes);
+/// "progress", and with the tree (when the plan kept one) every node ("tree") and the
+/// snapshots requested, with a warning for each requested snapshot the run stopped before (a
+/// time budget, a cancel).
+nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan,
+                            const std::vector<std::size_t>& snapshot_nodes = {});
 
 }  // namespace sentinel

@@ -43,7 +43,7 @@ class PursuerDriver {
  public:
   virtual ~PursuerDriver() = default;
   /// The command for the next step, or nothing when the driver has completed its task.
-  virtual bool command(const Game& game, const GameState& state,
+  virtual bool command(const GameConstants& game, const GameState& state,
                        std::span<const EvaderIntent> intents, PursuerCommand& out) = 0;
   /// Told how long the last step lasted and whether it ran the command's full max_duration.
   virtual void advanced(const GameState& /*state*/, bool /*command_completed*/) {}
@@ -53,7 +53,7 @@ class PursuerDriver {
 class WaypointDriver final : public PursuerDriver {
  public:
   explicit WaypointDriver(std::vector<Vec2> waypoints) : waypoints_(std::move(waypoints)) {}
-  bool command(const Game&, const GameState&, std::span<const EvaderIntent>,
+  bool command(const GameConstants&, const GameState&, std::span<const EvaderIntent>,
                PursuerCommand&) override;
   void advanced(const GameState& state, bool completed) override;
   /// Number of waypoints reached so far.
@@ -79,9 +79,10 @@ class TrajectoryDriver final : public PursuerDriver {
   /// `times` are seconds after `start` (game time). Throws InputError, naming the sample by
   /// `names`, when times are not finite and increasing, a point is outside the arena, or a
   /// segment is faster than vP.
-  TrajectoryDriver(const Game& game, std::vector<double> times, std::vector<Vec2> positions,
-                   double start = 0.0, const TrajectoryNames& names = {});
-  bool command(const Game&, const GameState&, std::span<const EvaderIntent>,
+  TrajectoryDriver(const GameConstants& game, std::vector<double> times,
+                   std::vector<Vec2> positions, double start = 0.0,
+                   const TrajectoryNames& names = {});
+  bool command(const GameConstants&, const GameState&, std::span<const EvaderIntent>,
                PursuerCommand&) override;
 
  private:
@@ -96,7 +97,7 @@ class TrajectoryDriver final : public PursuerDriver {
 class PolicyDriver final : public PursuerDriver {
  public:
   explicit PolicyDriver(std::vector<int> order) : order_(std::move(order)) {}
-  bool command(const Game&, const GameState&, std::span<const EvaderIntent>,
+  bool command(const GameConstants&, const GameState&, std::span<const EvaderIntent>,
                PursuerCommand&) override;
   /// Evaders actually chased, in order.
   const std::vector<int>& chased() const { return chased_; }
@@ -108,7 +109,7 @@ class PolicyDriver final : public PursuerDriver {
 };
 
 /// Heading of the one-on-one minimax pursuit of evader i: straight for its target x*.
-PursuerCommand chase_command(const Game& game, const GameState& state,
+PursuerCommand chase_command(const GameConstants& game, const GameState& state,
                              std::span<const EvaderIntent> intents, int evader);
 
 /// The waypoint that captures `evader` robustly with an open-loop straight flight: the
@@ -116,7 +117,7 @@ PursuerCommand chase_command(const Game& game, const GameState& state,
 /// 2·robust_capture_depth inside r of the captured evader, so that a replay from a slightly
 /// different state still captures it. Nothing when the evader is not free, can escape, r = 0
 /// (a capture is then a coincidence, never robust), or the line never comes that close.
-std::optional<Vec2> chase_waypoint(const Game& game, const GameState& state, int evader);
+std::optional<Vec2> chase_waypoint(const GameConstants& game, const GameState& state, int evader);
 
 /// Players' positions sampled at every simulation step.
 struct Trajectory {
@@ -160,7 +161,7 @@ struct RunOptions {
 /// Integrates the game (docs/model.md §2).
 class Simulator {
  public:
-  explicit Simulator(const Game& game) : game_(game) {}
+  explicit Simulator(const GameConstants& game) : game_(game) {}
 
   /// Evaders that deviate from the model (docs/closed-loop.md "Evaders that deviate"): entry i,
   /// when set, steers evader i instead of Isaacs' target. Such an evader runs straight for its
@@ -190,22 +191,22 @@ class Simulator {
   /// Runs `driver` until it completes, the game is over or the time limit is reached.
   void run(GameState& state, PursuerDriver& driver, const RunOptions& options = {}) const;
 
-  const Game& game() const { return game_; }
+  const GameConstants& game() const { return game_; }
 
  private:
   EvaderPolicy* policy_of(std::size_t evader) const {
     return evader < policies_.size() ? policies_[evader] : nullptr;
   }
 
-  const Game& game_;
+  const GameConstants& game_;
   std::vector<EvaderPolicy*> policies_;
 };
 
 /// How deep inside the capture radius an open-loop capture must go to count as robust: a
 /// capture on a waypoint leg whose closest approach stays within this of r is a knife-edge
 /// (EvaderState::knife_edge), which the continuous game may decide either way. It is
-/// Game::robust_depth.
-double robust_capture_depth(const Game& game);
+/// GameConstants::robust_depth.
+double robust_capture_depth(const GameConstants& game);
 
 /// First time t in [0, horizon] at which |rel + t·velocity| ≤ radius (or the closest approach
 /// when it comes within radius + tolerance without crossing); +∞ when none.

@@ -48,22 +48,23 @@ struct ValueOptions {
 /// bound is exact-safe: the evader chased next is caught at its own x* (its one-on-one
 /// value), the others never get farther from the safe house, and one that can escape now
 /// always will (docs/model.md §3). Returns the same outcome and order as `state_value_exhaustive`.
-ValueResult state_value(const Game& game, const GameState& state, const ValueOptions& options = {});
+ValueResult state_value(const GameConstants& game, const GameState& state,
+                        const ValueOptions& options = {});
 
 /// V(x) when it is strictly better than `threshold`, else nothing — found with the threshold
 /// as an extra bound, so much faster when it does not beat it (the planner's common case).
-std::optional<ValueResult> state_value_above(const Game& game, const GameState& state,
+std::optional<ValueResult> state_value_above(const GameConstants& game, const GameState& state,
                                              const Outcome& threshold,
                                              const ValueOptions& options = {});
 
 /// V(x) by simulating every permutation of the free evaders from scratch (the reference the
 /// pruned search is tested against).
-ValueResult state_value_exhaustive(const Game& game, const GameState& state);
+ValueResult state_value_exhaustive(const GameConstants& game, const GameState& state);
 
 /// Runs the one-on-one minimax pursuit of `evader` from `state` until it is captured, leaves
 /// the game, or can escape (docs/model.md §5; thesis SpawnNode). Exact fast-forward when it is the
 /// last free evader.
-void chase(const Game& game, GameState& state, int evader);
+void chase(const GameConstants& game, GameState& state, int evader);
 
 class FiniteCheck;
 /// Throws NumericalError (asserts without NDEBUG) when the value's outcome holds a NaN or −∞
