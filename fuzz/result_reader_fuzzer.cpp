@@ -1,5 +1,5 @@
 // Fuzz target: the readers of Sentinel's own results. `simulate --waypoints` and `run --plan`
-// read a result's scenario, order and legs (cli::parse_waypoint_text); `plot` and the viewer
+// read a result's scenario, order and legs (read_path_document); `plot` and the viewer
 // read its scenario, trajectory, captures and tree (figure_layout, viewer_html). Bad input is
 // an InputError naming the field, never a crash; what they accept is flown as simulate flies
 // it, and the replay's numbers are finite.
@@ -11,18 +11,18 @@
 #include "sentinel/flight.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
+#include "sentinel/result_json.hpp"
+#include "sentinel/result_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sentinel;
   const std::string text = fuzz::text_of(data, size);
   try {
-    const cli::WaypointFile file = cli::parse_waypoint_text(text, "fuzz");
+    const ResultDocument file = read_path_document(parse_json_text(text, "fuzz"), "fuzz");
     if (file.scenario) {
       const Scenario& sc = *file.scenario;
-      const std::vector<PursuerLeg> legs = cli::waypoint_file_legs(file, sc.arena, "");
-      if (!file.order.empty()) validate_order(file.order, sc.evader_count(), "order");
-      const Flight report = fly(sc, PursuerPath(legs, file.order));
-      fuzz::require_finite(report_to_json(sc, report, "simulation"), "the replay");
+      const Result replay = path_result(sc, file, "");
+      fuzz::require_finite(result_to_json(sc, replay, "simulation"), "the replay");
     }
   } catch (const InputError&) {
   }

@@ -8,20 +8,23 @@
 #include "sentinel/error.hpp"
 #include "sentinel/flight.hpp"
 #include "sentinel/io.hpp"
+#include "sentinel/result_json.hpp"
+#include "sentinel/result_reader.hpp"
 #include "sentinel/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace sentinel;
   static const Scenario scenario = default_scenario();
   try {
-    const cli::WaypointFile file = cli::parse_waypoint_text(fuzz::text_of(data, size), "fuzz");
-    const std::vector<Vec2> waypoints =
-        cli::checked_waypoints(file.points, scenario.arena, "waypoints");
-    for (const Vec2& w : waypoints)
-      if (!scenario.arena.contains(w, 0.0))
-        fuzz::fail("checked_waypoints let a point outside the arena through");
-    const Flight report = fly(scenario, PursuerPath(waypoints));
-    fuzz::require_finite(report_to_json(scenario, report, "simulation"), "the replay");
+    const std::string text = fuzz::text_of(data, size);
+    const ResultDocument file = read_path_document(parse_json_text(text, "fuzz"), "fuzz");
+    const std::vector<PursuerLeg> legs = legs_in_arena(file, scenario.arena, "");
+    for (const PursuerLeg& leg : legs)
+      for (const Vec2& w : leg.waypoints)
+        if (!scenario.arena.contains(w, 0.0))
+          fuzz::fail("legs_in_arena let a point outside the arena through");
+    const Result replay = flown_result(scenario, "file", PursuerPath(legs));
+    fuzz::require_finite(result_to_json(scenario, replay, "simulation"), "the replay");
   } catch (const InputError&) {
   }
   return 0;

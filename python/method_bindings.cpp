@@ -12,7 +12,7 @@
 #include "sentinel/optimal_control.hpp"
 #include "sentinel/planner.hpp"
 #include "sentinel/result_json.hpp"
-#include "sentinel/waypoint_file.hpp"
+#include "sentinel/result_reader.hpp"
 
 namespace sentinel::python {
 namespace {
@@ -46,11 +46,11 @@ std::vector<EvaderPolicyAssignment> policy_assignments(const py::object& value) 
 
 /// A waypoints argument as `--waypoints`/`--plan` files are read: a PyResult, a dict of one, or
 /// a list (or (k, 2) array) of points.
-WaypointFile path_argument(const py::object& value, const std::string& name) {
-  if (value.is_none()) return parse_waypoint_text("[]", name);
+ResultDocument path_argument(const py::object& value, const std::string& name) {
+  if (value.is_none()) return read_path_document(nlohmann::json::array(), name);
   if (py::isinstance<PyResult>(value))
-    return parse_waypoint_text(value.cast<const PyResult&>().document().dump(), name);
-  return parse_waypoint_text(to_json(value, name).dump(), name);
+    return read_path_document(value.cast<const PyResult&>().document(), name);
+  return read_path_document(to_json(value, name), name);
 }
 
 std::vector<int> order_argument(const py::object& value, std::size_t evaders) {
@@ -79,7 +79,7 @@ std::shared_ptr<PyResult> simulate_method(const py::object& scenario, const py::
                                           const py::object& order,
                                           const py::object& evader_policies, const py::object& seed,
                                           bool scenario_override) {
-  const WaypointFile file = path_argument(waypoints, "waypoints");
+  const ResultDocument file = path_argument(waypoints, "waypoints");
   if (scenario_override && scenario.is_none())
     throw InputError("scenario_override", "True", "needs a scenario to fly the waypoints on");
   Scenario sc;
@@ -94,13 +94,12 @@ std::shared_ptr<PyResult> simulate_method(const py::object& scenario, const py::
   } else {
     sc = file.scenario ? *file.scenario : default_scenario();
   }
-  (void)checked_waypoints(file.points, sc.arena, "waypoints");
-  std::vector<int> played = file.order;
+  std::vector<int> played = file.result.flight.order;
   if (given(order))
     played = order_argument(order, sc.evader_count());
   else if (!played.empty())
     validate_order(played, sc.evader_count(), "waypoints order");
-  const std::vector<PursuerLeg> legs = waypoint_file_legs(file, sc.arena, "");
+  const std::vector<PursuerLeg> legs = legs_in_arena(file, sc.arena, "");
   const std::uint64_t policy_seed = given(seed) ? whole_argument("seed", seed, 0, kAnySeed) : 1;
   const std::vector<EvaderPolicyAssignment> assignments = policy_assignments(evader_policies);
   nlohmann::json j;
@@ -110,7 +109,9 @@ std::shared_ptr<PyResult> simulate_method(const py::object& scenario, const py::
     options.evader_policies = assignments;
     options.seed = policy_seed;
     j = simulation_to_json(
-        sc, flown_result(sc, file.method.empty() ? "file" : file.method, {legs, played}, options),
+        sc,
+        flown_result(sc, file.result.method.empty() ? "file" : file.result.method, {legs, played},
+                     options),
         assignments);
   }
   return std::make_shared<PyResult>(std::move(j));
@@ -276,7 +277,7 @@ std::shared_ptr<PyResult> run_method(const RunArguments& a) {
   if (given(a.plan) && given(a.nodes))
     throw InputError("nodes", py::repr(a.nodes),
                      "plans the run; with plan=... the plan is flown instead: give one");
-  std::optional<WaypointFile> file;
+  std::optional<ResultDocument> file;
   if (given(a.plan)) file = path_argument(a.plan, "plan");
   PyScenario s;
   if (given(a.scenario))
@@ -335,8 +336,8 @@ std::shared_ptr<PyResult> run_method(const RunArguments& a) {
   nlohmann::json j;
   {
     py::gil_scoped_release unlocked;
-    const sentinel::Result flown = file ? waypoint_file_solution(s.scenario, *file, "plan ")
-                                        : sentinel::plan(s.scenario, planner).result;
+    const sentinel::Result flown =
+        file ? path_result(s.scenario, *file, "plan ") : sentinel::plan(s.scenario, planner).result;
     const ClosedLoopResult result = run_closed_loop(s.scenario, flown, settings);
     std::optional<TrialsSummary> summary;
     if (trials > 0) summary = run_trials(s.scenario, flown, settings, trials, threads);

@@ -5,11 +5,11 @@
 #include <limits>
 
 #include "bindings.hpp"
-#include "sentinel/result_json.hpp"
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
-#include "sentinel/waypoint_file.hpp"
+#include "sentinel/result_json.hpp"
+#include "sentinel/result_reader.hpp"
 
 namespace sentinel::python {
 

@@ -8,7 +8,7 @@
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
 #include "sentinel/result_json.hpp"
-#include "sentinel/waypoint_file.hpp"
+#include "sentinel/result_reader.hpp"
 
 namespace sentinel::python {
 namespace {

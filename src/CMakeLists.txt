@@ -30,7 +30,7 @@ sentinel_module(flight SOURCES flight/flight.cpp DEPENDS value)
 
 # Reading scenarios and results, writing results: the codecs every method shares.
 sentinel_module(io
-  SOURCES io/scenario_io.cpp io/result_json.cpp io/waypoint_file.cpp
+  SOURCES io/scenario_io.cpp io/result_json.cpp io/json_reader.cpp io/result_reader.cpp
   DEPENDS flight
   PUBLIC_LIBS nlohmann_json::nlohmann_json yaml-cpp)
 

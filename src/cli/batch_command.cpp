@@ -31,11 +31,7 @@ namespace fs = std::filesystem;
 /// Cases a process computes at a time (and the results file grows by): see kCellsPerChunk.
 constexpr std::size_t kCasesPerChunk = 16;
 
-struct Shard {
-  std::size_t index = 0, count = 1;
-};
-
-Shard parse_shard(const std::string& text) {
+BatchShard parse_shard(const std::string& text) {
   const std::string rule = "must be I/N with 0 <= I < N, e.g. 0/4 (the I-th of N shards)";
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) throw InputError("--shard", text, rule);
@@ -44,83 +40,13 @@ Shard parse_shard(const std::string& text) {
     if (part.empty() || part.size() > 6 ||
         part.find_first_not_of("0123456789") != std::string::npos)
       throw InputError("--shard", text, rule);
-  Shard s{std::stoul(a), std::stoul(b)};
+  BatchShard s{std::stoul(a), std::stoul(b)};
   if (s.count == 0 || s.index >= s.count) throw InputError("--shard", text, rule);
   return s;
 }
 
-/// The results file's first line: what it holds, so that a resumed run or a merge can check
-/// it continues the very same sweep (the spec, the scenarios' contents, the shard).
-nlohmann::json header_of(const BatchSpec& spec, const std::optional<Shard>& shard) {
-  nlohmann::json scenarios = nlohmann::json::array();
-  for (const BatchSpec::Source& s : spec.scenarios)
-    scenarios.push_back(scenario_to_json(s.scenario));
-  return {{"format", kJsonFormat},
-          {"kind", "batch"},
-          {"spec", spec.source},
-          {"scenarios", scenarios},
-          {"cases", spec.case_count()},
-          {"shard", shard ? nlohmann::json::array({shard->index, shard->count}) : nullptr}};
-}
-
-/// The cases this run owns, in order: every case, or those with index ≡ I (mod N).
-std::vector<std::size_t> owned_cases(std::size_t count, const std::optional<Shard>& shard) {
-  std::vector<std::size_t> cases;
-  for (std::size_t i = shard ? shard->index : 0; i < count; i += shard ? shard->count : 1)
-    cases.push_back(i);
-  return cases;
-}
-
-/// Reads a results file: its header and complete result lines. `valid_bytes` is where the
-/// last complete line ends (a killed run may have left half a line after it).
-struct ResultsFile {
-  nlohmann::json header;
-  std::vector<std::string> lines;
-  std::size_t valid_bytes = 0;
-};
-/// A whole line that is not the result line Sentinel writes (the fields that resume, merge and
-/// the summary read) is bad input naming its line, not an internal error.
-void check_result_line(const nlohmann::json& j, const std::string& field) {
-  const auto bad = [&](const std::string& rule) {
-    throw InputError(field, j.dump().substr(0, 60), rule);
-  };
-  if (!j.is_object()) bad("must be a result object, as sentinel batch writes one per line");
-  if (!j.contains("case") || !j["case"].is_number_unsigned()) bad("must have a \"case\" index");
-  if (!j.contains("method") || !j["method"].is_string()) bad("must name its \"method\"");
-  if (j["method"] == "plan" && !(j.contains("nodes") && j["nodes"].is_number_unsigned() &&
-                                 j.contains("seed") && j["seed"].is_number_unsigned()))
-    bad("a plan's line must have its \"nodes\" and \"seed\"");
-  if (!j.contains("value")) bad("must have a \"value\" (null when the case failed)");
-  const nlohmann::json& v = j["value"];
-  if (!v.is_null() &&
-      !(v.is_object() && v.contains("escapes") && v["escapes"].is_number_unsigned() &&
-        v.contains("distance") && (v["distance"].is_null() || v["distance"].is_number())))
-    bad("\"value\" must be null or {\"escapes\": n, \"distance\": metres or null}");
-}
-
-ResultsFile read_results(const std::string& path, const std::string& flag) {
-  const std::string text = read_file_text(path, flag);
-  ResultsFile file;
-  std::size_t start = 0;
-  bool first = true;
-  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
-    const std::string line = text.substr(start, end - start);
-    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded()) break;  // a torn write: everything from here is redone
-    if (first) {
-      check_json_format(j, flag + " " + path);
-      if (j.value("kind", "") != "batch")
-        throw InputError::plain(flag + " " + path, "is not a batch results file");
-      file.header = j;
-      first = false;
-    } else {
-      check_result_line(j, flag + " " + path + " line " + std::to_string(file.lines.size() + 2));
-      file.lines.push_back(line);
-    }
-    file.valid_bytes = end + 1;
-  }
-  if (first) throw InputError::plain(flag + " " + path, "has no header line");
-  return file;
+BatchResults read_results(const std::string& path, const std::string& flag) {
+  return read_batch_results(read_file_text(path, flag), flag + " " + path);
 }
 
 /// A one-line progress bar with the estimated time left, on a terminal's stderr.
@@ -157,19 +83,18 @@ class BatchProgress {
 };
 
 /// Per method: cases, share with everyone captured, median closest capture distance.
-std::string summary_table(const BatchSpec& spec, const std::vector<std::string>& lines) {
+std::string summary_table(const std::vector<BatchLine>& lines) {
   std::map<std::string, std::vector<double>> distances;
   std::map<std::string, std::size_t> cases, captured;
-  for (const std::string& text : lines) {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    std::string method = j["method"].get<std::string>();
+  for (const BatchLine& line : lines) {
+    std::string method = line.method;
     if (method == "plan")
-      method += " (" + std::to_string(j["nodes"].get<std::size_t>()) + " nodes, seed " +
-                std::to_string(j["seed"].get<std::uint64_t>()) + ")";
+      method +=
+          " (" + std::to_string(line.nodes) + " nodes, seed " + std::to_string(line.seed) + ")";
     ++cases[method];
-    if (!j["value"].is_null() && j["value"]["escapes"] == 0) {
+    if (line.value && line.value->escapes == 0) {
       ++captured[method];
-      distances[method].push_back(j["value"]["distance"].get<double>());
+      distances[method].push_back(line.value->distance);
     }
   }
   Table table({"method", "cases", "everyone captured", "median distance (m)"});
@@ -185,7 +110,6 @@ std::string summary_table(const BatchSpec& spec, const std::vector<std::string>&
   }
   std::ostringstream out;
   table.print(out);
-  (void)spec;
   return out.str();
 }
 
@@ -194,41 +118,40 @@ struct BatchArguments {
 };
 
 int run_batch(const BatchArguments& o) {
-  const std::optional<Shard> shard =
-      o.shard.empty() ? std::nullopt : std::optional<Shard>(parse_shard(o.shard));
+  const std::optional<BatchShard> shard =
+      o.shard.empty() ? std::nullopt : std::optional<BatchShard>(parse_shard(o.shard));
   const std::size_t threads = o.threads.empty() ? 0 : parse_whole("--threads", o.threads, 0, 1024);
   if (o.out.empty() || o.out == "-")
     throw InputError("--out", o.out.empty() ? "missing" : o.out,
                      "give the results file (JSON lines); a run resumes from it");
   const BatchSpec spec = parse_batch_spec(read_file_text(o.spec, "spec"), o.spec,
                                           fs::path(o.spec).parent_path().string());
-  const nlohmann::json header = header_of(spec, shard);
+  const nlohmann::json header = batch_header(spec, shard);
   const std::vector<std::size_t> cases = owned_cases(spec.case_count(), shard);
 
   // Resume: a results file of this very sweep continues after its last complete line. Under
   // mpirun the root alone reads and writes it, and tells the others where to start.
   Cluster& cluster = Cluster::current();
   std::size_t done = 0;
-  std::vector<std::string> lines;
+  std::vector<BatchLine> lines;
   std::error_code error;
   if (!cluster.root()) {
     // Nothing to read: the root's file decides.
   } else if (fs::exists(o.out, error)) {
     if (fs::is_directory(o.out, error)) throw InputError("--out", o.out, "is a directory");
-    ResultsFile existing = read_results(o.out, "--out");
+    BatchResults existing = read_results(o.out, "--out");
     if (existing.header != header)
       throw InputError("--out", o.out,
                        "holds the results of another sweep (spec, scenarios or shard differ); "
                        "remove it or give another file");
-    for (const std::string& line : existing.lines) {
-      const nlohmann::json j = nlohmann::json::parse(line);
-      if (done >= cases.size() || j.value("case", std::size_t{0}) != cases[done]) break;
-      lines.push_back(line);
+    for (BatchLine& line : existing.lines) {
+      if (done >= cases.size() || line.case_index != cases[done]) break;
+      lines.push_back(std::move(line));
       ++done;
     }
     // Drop a torn last line (and anything after the last line that fits the sequence).
     std::string kept = header.dump() + "\n";
-    for (const std::string& line : lines) kept += line + "\n";
+    for (const BatchLine& line : lines) kept += line.text + "\n";
     std::ofstream rewrite(o.out, std::ios::binary | std::ios::trunc);
     rewrite << kept;
     if (!rewrite) throw InputError("--out", o.out, "cannot be written");
@@ -258,7 +181,7 @@ int run_batch(const BatchArguments& o) {
       [&](std::size_t begin, std::vector<std::string>& results) {
         for (const std::string& r : results) {
           out << r << "\n";
-          lines.push_back(r);
+          lines.push_back(read_batch_line(nlohmann::json::parse(r), "case", r));
         }
         out.flush();
         if (!out) throw InputError("--out", o.out, "cannot be written (is the disk full?)");
@@ -269,7 +192,7 @@ int run_batch(const BatchArguments& o) {
   std::cout << "batch: " << cases.size() << " cases" << (shard ? " in shard " + o.shard : "")
             << " in " << o.out << "\n"
             << processes_line(share) << "\n"
-            << summary_table(spec, lines);
+            << summary_table(lines);
   return 0;
 }
 
@@ -285,11 +208,10 @@ int run_merge(const MergeArguments& o) {
   std::map<std::size_t, std::string> cases;
   std::vector<bool> seen;
   for (const std::string& path : o.shards) {
-    const ResultsFile file = read_results(path, "shard");
+    const BatchResults file = read_results(path, "shard");
+    if (!file.shard) throw InputError("shard", path, "is not a shard (it was run without --shard)");
+    const std::size_t index = file.shard->index, shards = file.shard->count;
     nlohmann::json header = file.header;
-    if (!header["shard"].is_array())
-      throw InputError("shard", path, "is not a shard (it was run without --shard)");
-    const std::size_t index = header["shard"][0], shards = header["shard"][1];
     header["shard"] = nullptr;
     if (!whole) {
       whole = header;
@@ -300,13 +222,12 @@ int run_merge(const MergeArguments& o) {
     }
     if (seen[index]) throw InputError("shard", path, "repeats shard " + std::to_string(index));
     seen[index] = true;
-    const std::size_t expected = owned_cases(header["cases"], Shard{index, shards}).size();
+    const std::size_t expected = owned_cases(file.cases, BatchShard{index, shards}).size();
     if (file.lines.size() != expected)
       throw InputError("shard", path,
                        "is incomplete: " + std::to_string(file.lines.size()) + " of " +
                            std::to_string(expected) + " cases (resume it with sentinel batch)");
-    for (const std::string& line : file.lines)
-      cases[nlohmann::json::parse(line)["case"].get<std::size_t>()] = line;
+    for (const BatchLine& line : file.lines) cases[line.case_index] = line.text;
   }
   for (std::size_t i = 0; i < count; ++i)
     if (!seen[i])

@@ -42,8 +42,9 @@ Scenario scenario_or_default(const std::string& path) {
 
 }  // namespace
 
-WaypointFile read_waypoint_file(const std::string& path, const std::string& flag) {
-  return parse_waypoint_text(read_file_text(path, flag), flag + " " + path);
+ResultDocument read_path_file(const std::string& path, const std::string& flag) {
+  const std::string source = flag + " " + path;
+  return read_path_document(parse_json_text(read_file_text(path, flag), source), source);
 }
 
 namespace {
@@ -151,7 +152,7 @@ void add_simulate(CLI::App& app) {
          if (override_scenario && path.empty())
            throw InputError("--scenario-override", "given",
                             "needs a SCENARIO argument to fly the waypoints on");
-         const WaypointFile file = read_waypoint_file(waypoints_path, "--waypoints");
+         const ResultDocument file = read_path_file(waypoints_path, "--waypoints");
          Scenario sc;
          std::string used;
          if (!path.empty()) {
@@ -172,9 +173,7 @@ void add_simulate(CLI::App& app) {
            sc = default_scenario();
            used = "built-in";
          }
-         // The list is checked even when the result's legs are what is flown.
-         (void)checked_waypoints(file.points, sc.arena, "waypoints");
-         std::vector<int> order = file.order;
+         std::vector<int> order = file.result.flight.order;
          if (order_given) {
            order = parse_order(order_text);
            validate_order(order, sc.evader_count(), "--order");
@@ -182,7 +181,7 @@ void add_simulate(CLI::App& app) {
            validate_order(order, sc.evader_count(), "--waypoints order");
          }
          // A result in legs is flown leg by leg, each chase included.
-         const std::vector<PursuerLeg> legs = waypoint_file_legs(file, sc.arena, "");
+         const std::vector<PursuerLeg> legs = legs_in_arena(file, sc.arena, "");
          // Evaders that deviate from the model: each steered by its policy.
          std::uint64_t seed = 1;
          if (!seed_text.empty())
@@ -195,8 +194,9 @@ void add_simulate(CLI::App& app) {
          FlightOptions options;
          options.evader_policies = assignments;
          options.seed = seed;
-         const Result result = flown_result(sc, file.method.empty() ? "file" : file.method,
-                                            PursuerPath(legs, order), options);
+         const Result result =
+             flown_result(sc, file.result.method.empty() ? "file" : file.result.method,
+                          PursuerPath(legs, order), options);
          const Flight& report = result.flight;
          std::ostringstream out;
          if (json) {

@@ -12,7 +12,7 @@
 
 #include "sentinel/cluster.hpp"
 #include "sentinel/flight.hpp"
-#include "sentinel/waypoint_file.hpp"
+#include "sentinel/result_reader.hpp"
 
 namespace sentinel::cli {
 
@@ -40,15 +40,11 @@ std::string processes_line(const Cluster::Share& share);
 
 /// read_text_file with the result files' limit (kMaxResultBytes).
 std::string read_file_text(const std::string& path, const std::string& flag);
-/// Reading results back as paths (sentinel/waypoint_file.hpp), as every command does.
-using sentinel::checked_waypoints;
+/// Reading results back as paths (sentinel/result_reader.hpp), as every command does.
 using sentinel::parse_json_text;
-using sentinel::parse_waypoint_text;
-using sentinel::waypoint_file_legs;
-using sentinel::WaypointFile;
 
 /// Reads the file that `flag` names: a JSON list of points, or a Sentinel result.
-WaypointFile read_waypoint_file(const std::string& path, const std::string& flag);
+ResultDocument read_path_file(const std::string& path, const std::string& flag);
 
 }  // namespace sentinel::cli
 

@@ -29,15 +29,8 @@ std::string value_text(const Outcome& o) {
   return std::isfinite(o.distance) ? fixed(o.distance, 5) : "-";
 }
 
-/// b − a in metres when both capture everyone, else "-".
-nlohmann::json gap(const Outcome& a, const Outcome& b) {
-  if (a.escapes != b.escapes || !std::isfinite(a.distance) || !std::isfinite(b.distance))
-    return nullptr;
-  return b.distance - a.distance;
-}
-
-std::string gap_text(const nlohmann::json& g) {
-  return g.is_null() ? "-" : fixed(g.get<double>(), 5);
+std::string gap_text(const std::optional<double>& g) {
+  return g ? fixed(*g, 5) : "-";
 }
 
 int run_compare(const CompareArguments& o) {
@@ -54,47 +47,27 @@ int run_compare(const CompareArguments& o) {
   std::vector<Scenario> scenarios;
   for (const std::string& path : o.scenarios) scenarios.push_back(load_scenario(path));
 
-  nlohmann::json rows = nlohmann::json::array();
+  std::vector<Comparison> rows;
   Table table({"scenario", "plan (m)", "plan s", "from plan (m)", "from straight (m)", "solver s",
                "polish gain (m)", "plan - straight (m)"});
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     OptimizeSettings polish = settings;
     polish.init = InitialGuess::plan;
-    const OptimizeResult from_plan = optimize(scenarios[k], polish);
     OptimizeSettings naive = settings;
     naive.init = InitialGuess::straight;
-    const OptimizeResult from_straight = optimize(scenarios[k], naive);
-    const Outcome& plan_value = *from_plan.plan_value;
-    const double solver_seconds = from_plan.result.stats.seconds - from_plan.plan_seconds +
-                                  from_straight.result.stats.seconds;
-    const nlohmann::json polish_gain = gap(plan_value, from_plan.result.value());
-    const nlohmann::json versus_straight = gap(from_straight.result.value(), plan_value);
-    rows.push_back(
-        {{"scenario", o.scenarios[k]},
-         {"plan", {{"value", outcome_to_json(plan_value)}, {"seconds", from_plan.plan_seconds}}},
-         {"from_plan",
-          {{"value", outcome_to_json(from_plan.result.value())},
-           {"kept_plan", from_plan.kept_plan},
-           {"seconds", from_plan.result.stats.seconds - from_plan.plan_seconds}}},
-         {"from_straight",
-          {{"value", outcome_to_json(from_straight.result.value())},
-           {"seconds", from_straight.result.stats.seconds}}},
-         {"polish_gain", polish_gain},
-         {"plan_minus_straight", versus_straight}});
-    table.add({o.scenarios[k], value_text(plan_value), fixed(from_plan.plan_seconds, 2),
-               value_text(from_plan.result.value()) + (from_plan.kept_plan ? " (plan)" : ""),
-               value_text(from_straight.result.value()), fixed(solver_seconds, 2),
-               gap_text(polish_gain), gap_text(versus_straight)});
+    Comparison c{o.scenarios[k], optimize(scenarios[k], polish), optimize(scenarios[k], naive)};
+    const Outcome& plan_value = *c.from_plan.plan_value;
+    const double solver_seconds = c.from_plan.result.stats.seconds - c.from_plan.plan_seconds +
+                                  c.from_straight.result.stats.seconds;
+    table.add({o.scenarios[k], value_text(plan_value), fixed(c.from_plan.plan_seconds, 2),
+               value_text(c.from_plan.result.value()) + (c.from_plan.kept_plan ? " (plan)" : ""),
+               value_text(c.from_straight.result.value()), fixed(solver_seconds, 2),
+               gap_text(capture_gap(plan_value, c.from_plan.result.value())),
+               gap_text(capture_gap(c.from_straight.result.value(), plan_value))});
+    rows.push_back(std::move(c));
   }
   if (o.json) {
-    outputs.set_text("--out", nlohmann::json{{"format", kJsonFormat},
-                                             {"kind", "comparison"},
-                                             {"planner_nodes", settings.planner.max_nodes},
-                                             {"planner_seed", settings.planner.seed},
-                                             {"max_iterations", settings.max_iterations},
-                                             {"scenarios", rows}}
-                                      .dump() +
-                                  "\n");
+    outputs.set_text("--out", comparison_to_json(rows, settings).dump() + "\n");
   } else {
     std::ostringstream text;
     table.print(text);

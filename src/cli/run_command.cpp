@@ -178,8 +178,8 @@ int run_run(const RunArguments& o) {
 
   // The plan file (when given) is read first: a result carries its own scenario, flown when
   // no SCENARIO is given.
-  std::optional<WaypointFile> file;
-  if (!o.plan.empty()) file = read_waypoint_file(o.plan, "--plan");
+  std::optional<ResultDocument> file;
+  if (!o.plan.empty()) file = read_path_file(o.plan, "--plan");
   Scenario sc;
   std::string name;
   if (!o.scenario.empty()) {
@@ -206,7 +206,7 @@ int run_run(const RunArguments& o) {
       throw InputError(
           "--plan", o.plan,
           "was made for another scenario than " + name + " (give the scenario it was made for)");
-    plan = waypoint_file_solution(sc, *file, "--plan ");
+    plan = path_result(sc, *file, "--plan ");
     plan_line = o.plan + ": " + outcome_text(plan.value());
   } else {
     PlannerSettings planner;

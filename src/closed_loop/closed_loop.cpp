@@ -119,16 +119,6 @@ std::vector<PursuerStep> pursuer_steps(const Result& plan) {
   return steps;
 }
 
-/// The closest approach of two points moving evenly from a0, b0 to a1, b1 over a step: the
-/// fraction of the step at which it happens, and the distance then.
-std::pair<double, double> closest_approach(const Vec2& a0, const Vec2& a1, const Vec2& b0,
-                                           const Vec2& b1) {
-  const Vec2 d0 = b0 - a0, dd = (b1 - a1) - d0;
-  const double s =
-      dd.squaredNorm() > 0.0 ? std::clamp(-d0.dot(dd) / dd.squaredNorm(), 0.0, 1.0) : 0.0;
-  return {s, (d0 + s * dd).norm()};
-}
-
 enum class Status { free, captured, escaped };
 
 /// The waypoints of `steps` still ahead from `step`: the plan being flown, for a replan's warm
@@ -233,10 +223,7 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
   double next_replan = replanning ? 1.0 / settings.replan.rate : 0.0;
   std::optional<std::vector<PursuerStep>> pending;
   double pending_at = 0.0;
-  const auto inside = [&](const Vec2& x) {
-    return Vec2(std::clamp(x.x(), 0.0, game.arena.width),
-                std::clamp(x.y(), 0.0, game.arena.height));
-  };
+  const auto inside = [&](const Vec2& x) { return clamp_to_arena(game.arena, x); };
   const auto replan_from =
       [&](double t) -> std::optional<std::pair<ReplanRecord, std::vector<PursuerStep>>> {
     for (std::size_t r = 0; r <= n; ++r)

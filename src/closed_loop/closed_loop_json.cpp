@@ -188,4 +188,75 @@ nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
   return j;
 }
 
+namespace {
+
+/// A list as long as `samples` (a run's series.t): every series entry is sampled with it.
+JsonField series_list(const JsonField& holder, const std::string& key, std::size_t samples) {
+  const JsonField list = holder.at(key);
+  if (list.size() != samples)
+    list.fail("must have as many samples as series.t (" + std::to_string(samples) + ")");
+  return list;
+}
+
+}  // namespace
+
+RunRecord read_run_record(const JsonField& root, const ResultNeeds& needs) {
+  RunRecord run;
+  ResultNeeds all = needs;
+  if (root.has("series")) all.flight = true;  // the true positions are the trajectory
+  run.document = read_result(root, all);
+  if (root.has("planned")) {
+    if (!run.document.scenario) root.at("scenario");  // throws: the plan's game needs its evaders
+    run.planned = read_flight(root.at("planned"), run.document.scenario->evader_count());
+  }
+  if (!root.has("series")) return run;
+  const JsonField series = root.at("series");
+  const std::vector<double> t = series.at("t").numbers();
+  const std::size_t samples = t.size();
+  const Trajectory& truth = run.document.result.flight.trajectory;
+  if (truth.t.size() != samples)
+    series.at("t").fail("must have as many samples as trajectory.t (" +
+                        std::to_string(truth.t.size()) + ")");
+  const std::size_t n = truth.evaders.size();
+  const JsonField pursuer = series.at("pursuer");
+  const std::vector<Vec2> estimate = series_list(pursuer, "estimate", samples).points();
+  const std::vector<double> speed_estimate =
+      series_list(pursuer, "speed_estimate", samples).numbers();
+  const JsonField turns = series_list(pursuer, "stationary_turn", samples);
+  const std::vector<double> heading = pursuer.has("heading")
+                                          ? series_list(pursuer, "heading", samples).numbers()
+                                          : std::vector<double>(samples, 0.0);
+  const std::vector<double> speed = pursuer.has("speed")
+                                        ? series_list(pursuer, "speed", samples).numbers()
+                                        : std::vector<double>(samples, 0.0);
+  const JsonField evaders = series.at("evaders");
+  if (evaders.size() != n)
+    evaders.fail("must hold one entry per evader (" + std::to_string(n) + ")");
+  std::vector<std::vector<Vec2>> e_estimate(n);
+  std::vector<std::vector<double>> e_speed(n), e_heading(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonField e = evaders.at(i);
+    e_estimate[i] = series_list(e, "estimate", samples).points();
+    e_speed[i] = series_list(e, "speed_estimate", samples).numbers();
+    e_heading[i] = e.has("heading") ? series_list(e, "heading", samples).numbers()
+                                    : std::vector<double>(samples, 0.0);
+  }
+  run.series.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    ClosedLoopSample& s = run.series[k];
+    s.time = t[k];
+    s.pursuer = {truth.pursuer[k], heading[k]};
+    s.pursuer_speed = speed[k];
+    s.pursuer_estimate = estimate[k];
+    s.pursuer_speed_estimate = speed_estimate[k];
+    s.stationary_turn = turns.at(k).boolean();
+    for (std::size_t i = 0; i < n; ++i) {
+      s.evaders.push_back({truth.evaders[i][k], e_heading[i][k]});
+      s.evader_estimates.push_back(e_estimate[i][k]);
+      s.evader_speed_estimates.push_back(e_speed[i][k]);
+    }
+  }
+  return run;
+}
+
 }  // namespace sentinel

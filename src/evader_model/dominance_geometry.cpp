@@ -13,10 +13,6 @@ Vec2 perp(const Vec2& v) {
   return {-v.y(), v.x()};
 }
 
-Vec2 clamp_to_arena(const Arena& arena, const Vec2& x) {
-  return {std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)};
-}
-
 Interval intersect(Interval a, Interval b) {
   return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
 }

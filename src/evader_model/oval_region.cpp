@@ -195,7 +195,7 @@ Vec2 OvalRegion::nearest_point_in_arena(const Vec2& z, Vec2* offset, double* war
   const Vec2 x = e_ + relative;
   if (arena.contains(x, tol)) {
     if (offset) *offset = relative;
-    return {std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)};
+    return clamp_to_arena(arena, x);
   }
   // D ∩ X is convex; its point nearest z lies on an arena edge that x lies beyond (were it on
   // another edge, or inside X, it would also be the nearest point of a convex superset that

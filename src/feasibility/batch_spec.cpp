@@ -8,6 +8,7 @@
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
 #include "sentinel/result_json.hpp"
+#include "sentinel/result_reader.hpp"
 #include "sentinel/yaml_fields.hpp"
 
 namespace sentinel {
@@ -225,6 +226,93 @@ nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index) {
   line["value"] = outcome_to_json(result.value());
   line["order"] = result.order();
   return line;
+}
+
+std::vector<std::size_t> owned_cases(std::size_t count, const std::optional<BatchShard>& shard) {
+  std::vector<std::size_t> cases;
+  for (std::size_t i = shard ? shard->index : 0; i < count; i += shard ? shard->count : 1)
+    cases.push_back(i);
+  return cases;
+}
+
+nlohmann::json batch_header(const BatchSpec& spec, const std::optional<BatchShard>& shard) {
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const BatchSpec::Source& s : spec.scenarios)
+    scenarios.push_back(scenario_to_json(s.scenario));
+  return {{"format", kJsonFormat},
+          {"kind", "batch"},
+          {"spec", spec.source},
+          {"scenarios", scenarios},
+          {"cases", spec.case_count()},
+          {"shard", shard ? nlohmann::json::array({shard->index, shard->count}) : nullptr}};
+}
+
+/// A whole line that is not the result line Sentinel writes (the fields that resume, merge and
+/// the summary read) is bad input naming its line, not an internal error.
+BatchLine read_batch_line(const nlohmann::json& j, const std::string& field, std::string text) {
+  const auto bad = [&](const std::string& rule) {
+    throw InputError(field, j.dump().substr(0, 60), rule);
+  };
+  if (!j.is_object()) bad("must be a result object, as sentinel batch writes one per line");
+  if (!j.contains("case") || !j["case"].is_number_unsigned()) bad("must have a \"case\" index");
+  if (!j.contains("method") || !j["method"].is_string()) bad("must name its \"method\"");
+  BatchLine line;
+  line.case_index = j["case"].get<std::size_t>();
+  line.method = j["method"].get<std::string>();
+  if (line.method == "plan") {
+    if (!(j.contains("nodes") && j["nodes"].is_number_unsigned() && j.contains("seed") &&
+          j["seed"].is_number_unsigned()))
+      bad("a plan's line must have its \"nodes\" and \"seed\"");
+    line.nodes = j["nodes"].get<std::size_t>();
+    line.seed = j["seed"].get<std::uint64_t>();
+  }
+  if (!j.contains("value")) bad("must have a \"value\" (null when the case failed)");
+  const nlohmann::json& v = j["value"];
+  if (!v.is_null() &&
+      !(v.is_object() && v.contains("escapes") && v["escapes"].is_number_unsigned() &&
+        v.contains("distance") && (v["distance"].is_null() || v["distance"].is_number())))
+    bad("\"value\" must be null or {\"escapes\": n, \"distance\": metres or null}");
+  if (!v.is_null()) {
+    Outcome o;
+    o.escapes = v["escapes"].get<int>();
+    if (!v["distance"].is_null()) o.distance = v["distance"].get<double>();
+    line.value = o;
+  }
+  line.text = std::move(text);
+  return line;
+}
+
+BatchResults read_batch_results(const std::string& text, const std::string& source) {
+  BatchResults file;
+  std::size_t start = 0;
+  bool first = true;
+  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+    std::string line = text.substr(start, end - start);
+    const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) break;  // a torn write: everything from here is redone
+    if (first) {
+      check_json_format(j, source);
+      if (j.value("kind", "") != "batch")
+        throw InputError::plain(source, "is not a batch results file");
+      if (!j.contains("cases") || !j["cases"].is_number_unsigned() || !j.contains("shard") ||
+          !(j["shard"].is_null() ||
+            (j["shard"].is_array() && j["shard"].size() == 2 &&
+             j["shard"][0].is_number_unsigned() && j["shard"][1].is_number_unsigned() &&
+             j["shard"][0] < j["shard"][1])))
+        throw InputError::plain(source, "has a header that is not a batch header");
+      file.header = j;
+      file.cases = j["cases"].get<std::size_t>();
+      if (j["shard"].is_array())
+        file.shard = BatchShard{j["shard"][0].get<std::size_t>(), j["shard"][1].get<std::size_t>()};
+      first = false;
+    } else {
+      file.lines.push_back(read_batch_line(
+          j, source + " line " + std::to_string(file.lines.size() + 2), std::move(line)));
+    }
+    file.valid_bytes = end + 1;
+  }
+  if (first) throw InputError::plain(source, "has no header line");
+  return file;
 }
 
 }  // namespace sentinel

@@ -2,6 +2,7 @@
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/number_text.hpp"
 #include "sentinel/result_json.hpp"
+#include "sentinel/result_reader.hpp"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -268,6 +269,87 @@ nlohmann::json map_to_json(const FeasibilityMap& map) {
                            {"time_budget", s.planner.time_budget},
                            {"seed", s.planner.seed}};
   return j;
+}
+
+FeasibilityMap read_map(const nlohmann::json& document, const std::string& source,
+                        const std::string& purpose) {
+  const JsonField root = JsonField::root(document, source, purpose);
+  check_json_format(document, source.empty() ? "result" : source);
+  if (root.at("kind").string() != "map") root.at("kind").fail("must be \"map\"");
+  FeasibilityMap map;
+  map.scenario = parse_scenario(root.at("scenario").json().dump(), root.at("scenario").path());
+  const JsonField m = root.at("map");
+  MapSettings& s = map.settings;
+  const std::string vary = m.at("vary").string();
+  if (vary == "pursuer")
+    s.vary = MapParameter::pursuer;
+  else if (vary == "evader")
+    s.vary = MapParameter::evader;
+  else if (vary == "parameters")
+    s.vary = MapParameter::parameters;
+  else
+    m.at("vary").fail("must be \"pursuer\", \"evader\" or \"parameters\"");
+  const long long last = static_cast<long long>(map.scenario.evader_count()) - 1;
+  if (s.vary == MapParameter::evader)
+    s.evader = static_cast<std::size_t>(m.at("evader").integer(0, last));
+  const JsonField parameters = m.at("parameters");
+  for (std::size_t j = 0; j < parameters.size(); ++j) {
+    const JsonField p = parameters.at(j);
+    ParameterRange range;
+    const std::string name = p.at("name").string();
+    if (name == "k")
+      range.name = ParameterRange::Name::speed_ratio;
+    else if (name == "r")
+      range.name = ParameterRange::Name::capture_radius;
+    else
+      p.at("name").fail("must be k or r");
+    range.from = p.at("from").number();
+    range.to = p.at("to").number();
+    s.parameters.push_back(range);
+  }
+  if (s.vary == MapParameter::parameters && (parameters.size() < 1 || parameters.size() > 2))
+    parameters.fail("must name one or two parameters");
+  const std::string method = m.at("method").string();
+  if (method == "value")
+    s.method = MapMethod::value;
+  else if (method == "plan")
+    s.method = MapMethod::plan;
+  else
+    m.at("method").fail("must be \"value\" or \"plan\"");
+  if (m.has("planner")) {
+    const JsonField planner = m.at("planner");
+    s.planner.max_nodes = static_cast<std::size_t>(planner.at("max_nodes").integer(0, 10'000'000));
+    s.planner.time_budget = planner.at("time_budget").number();
+    s.planner.seed = planner.at("seed").json().is_number_unsigned()
+                         ? planner.at("seed").json().get<std::uint64_t>()
+                         : static_cast<std::uint64_t>(planner.at("seed").integer(0, 1LL << 62));
+  }
+  const bool one_row = s.vary == MapParameter::parameters && s.parameters.size() == 1;
+  s.columns = static_cast<std::size_t>(m.at("columns").integer(2, 1000));
+  s.rows = static_cast<std::size_t>(m.at("rows").integer(one_row ? 1 : 2, one_row ? 1 : 1000));
+  if (m.has("seconds")) map.seconds = m.at("seconds").number();
+  const JsonField cells = m.at("cells");
+  if (cells.size() != s.columns * s.rows)
+    cells.fail("must hold map.columns x map.rows = " + std::to_string(s.columns * s.rows) +
+               " cells");
+  const std::size_t most = map.scenario.evader_count();
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const JsonField c = cells.at(k);
+    if (c.at("column").integer(0, static_cast<long long>(s.columns) - 1) !=
+            static_cast<long long>(k % s.columns) ||
+        c.at("row").integer(0, static_cast<long long>(s.rows) - 1) !=
+            static_cast<long long>(k / s.columns))
+      c.fail("must be cell (" + std::to_string(k % s.columns) + ", " +
+             std::to_string(k / s.columns) + "): the cells are row-major from the bottom-left");
+    MapCell cell;
+    cell.at = c.at("at").point();
+    if (c.at("value").is_null())
+      cell.invalid_reason = c.has("invalid") ? c.at("invalid").string() : "outside the model";
+    else
+      cell.outcome = c.at("value").outcome(most);
+    map.cells.push_back(std::move(cell));
+  }
+  return map;
 }
 
 std::string map_to_csv(const FeasibilityMap& map) {

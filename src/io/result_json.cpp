@@ -8,17 +8,6 @@
 
 namespace sentinel {
 
-void check_json_format(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object() || !j.contains("format"))
-    throw InputError::plain(
-        source, std::string("is not a Sentinel JSON: it has no \"format\": \"") + kJsonFormat +
-                    "\" member (docs/json.md)");
-  if (j["format"] != kJsonFormat && j["format"] != kJsonFormatPrevious)
-    throw InputError(source + ": format", j["format"].dump(),
-                     std::string("this build reads \"") + kJsonFormat + "\" and \"" +
-                         kJsonFormatPrevious + "\" only");
-}
-
 nlohmann::json point_to_json(const Vec2& x) {
   return nlohmann::json::array({x.x(), x.y()});
 }

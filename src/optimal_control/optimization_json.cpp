@@ -1,3 +1,4 @@
+#include <cmath>
 // Optimisation results as JSON (docs/json.md "optimization").
 #include "sentinel/optimal_control.hpp"
 #include "sentinel/result_json.hpp"
@@ -47,6 +48,41 @@ nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResu
       {"collocation", collocation},
       {"seconds", result.result.stats.seconds}};
   return j;
+}
+
+std::optional<double> capture_gap(const Outcome& a, const Outcome& b) {
+  if (a.escapes != b.escapes || !std::isfinite(a.distance) || !std::isfinite(b.distance))
+    return std::nullopt;
+  return b.distance - a.distance;
+}
+
+nlohmann::json comparison_to_json(const std::vector<Comparison>& rows,
+                                  const OptimizeSettings& settings) {
+  const auto gap = [](const std::optional<double>& g) {
+    return g ? nlohmann::json(*g) : nlohmann::json(nullptr);
+  };
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const Comparison& c : rows) {
+    const Outcome& plan_value = *c.from_plan.plan_value;
+    scenarios.push_back(
+        {{"scenario", c.scenario},
+         {"plan", {{"value", outcome_to_json(plan_value)}, {"seconds", c.from_plan.plan_seconds}}},
+         {"from_plan",
+          {{"value", outcome_to_json(c.from_plan.result.value())},
+           {"kept_plan", c.from_plan.kept_plan},
+           {"seconds", c.from_plan.result.stats.seconds - c.from_plan.plan_seconds}}},
+         {"from_straight",
+          {{"value", outcome_to_json(c.from_straight.result.value())},
+           {"seconds", c.from_straight.result.stats.seconds}}},
+         {"polish_gain", gap(capture_gap(plan_value, c.from_plan.result.value()))},
+         {"plan_minus_straight", gap(capture_gap(c.from_straight.result.value(), plan_value))}});
+  }
+  return {{"format", kJsonFormat},
+          {"kind", "comparison"},
+          {"planner_nodes", settings.planner.max_nodes},
+          {"planner_seed", settings.planner.seed},
+          {"max_iterations", settings.max_iterations},
+          {"scenarios", scenarios}};
 }
 
 }  // namespace sentinel

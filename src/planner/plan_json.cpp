@@ -82,4 +82,91 @@ nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan,
   return j;
 }
 
+namespace {
+
+PlanTree read_tree(const JsonField& field, long long max_evader) {
+  PlanTree tree;
+  const JsonField nodes = field.at("nodes");
+  if (nodes.size() == 0) nodes.fail("must hold at least the root");
+  const long long count = static_cast<long long>(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const JsonField node = nodes.at(i);
+    PlanTree::Node n;
+    // A node's id is its index: the writer numbers them so, and parents name them by it.
+    if (node.has("id") && node.at("id").integer(0, count - 1) != static_cast<long long>(i))
+      node.at("id").fail("must be the node's index in the list (" + std::to_string(i) + ")");
+    n.position = node.at("position").point();
+    n.parent = static_cast<int>(node.at("parent").integer(-1, count - 1));
+    // Older trees (and hand-made ones) may lack the insertion history; the current parent and
+    // the list order stand in for it.
+    n.first_parent = node.has("first_parent")
+                         ? static_cast<int>(node.at("first_parent").integer(-1, count - 1))
+                         : n.parent;
+    n.added =
+        node.has("added") ? static_cast<std::size_t>(node.at("added").integer(0, 1LL << 62)) : i;
+    const std::string kind =
+        node.has("kind") ? node.at("kind").string() : (n.parent < 0 ? "root" : "sample");
+    if (kind == "root")
+      n.kind = PlanTree::EdgeKind::root;
+    else if (kind == "sample")
+      n.kind = PlanTree::EdgeKind::sample;
+    else if (kind == "spawn")
+      n.kind = PlanTree::EdgeKind::spawn;
+    else
+      node.at("kind").fail("must be \"root\", \"sample\" or \"spawn\"");
+    for (const char* key : {"captured", "escaped"})
+      if (node.has(key)) {
+        const JsonField set = node.at(key);
+        EvaderSet& into = std::string(key) == "captured" ? n.captured : n.escaped;
+        for (std::size_t c = 0; c < set.size(); ++c)
+          into.insert(static_cast<std::size_t>(set.at(c).integer(0, max_evader)));
+      }
+    if (node.has("value"))
+      n.value = node.at("value").outcome(static_cast<std::size_t>(max_evader) + 1);
+    tree.nodes.push_back(std::move(n));
+  }
+  if (field.has("best")) tree.best = static_cast<int>(field.at("best").integer(-1, count - 1));
+  return tree;
+}
+
+}  // namespace
+
+PlanRecord read_plan_record(const JsonField& root, const PlanNeeds& needs) {
+  PlanRecord plan;
+  plan.document = read_result(root, needs.result);
+  const long long max_evader =
+      plan.document.scenario ? static_cast<long long>(plan.document.scenario->evader_count()) - 1
+                             : 1'000'000;
+  if (needs.progress || root.has("progress")) {
+    const JsonField progress = root.at("progress");
+    if (progress.size() == 0) progress.fail("must hold at least one point");
+    for (std::size_t i = 0; i < progress.size(); ++i) {
+      const JsonField entry = progress.at(i);
+      PlannerProgress point;
+      point.nodes = static_cast<std::size_t>(entry.at("nodes").integer(0, 1LL << 62));
+      if (entry.has("seconds")) {
+        point.seconds = entry.at("seconds").number();
+        if (point.seconds < 0) entry.at("seconds").fail("must not be negative");
+      }
+      point.best = entry.outcome(static_cast<std::size_t>(max_evader) + 1);
+      plan.progress.push_back(point);
+    }
+  }
+  if (needs.tree || root.has("tree")) plan.tree = read_tree(root.at("tree"), max_evader);
+  if (root.has("stats") && root.at("stats").has("nodes"))
+    plan.nodes = static_cast<std::size_t>(root.at("stats").at("nodes").integer(0, 1LL << 62));
+  if (needs.snapshots || root.has("snapshots")) {
+    const JsonField snapshots = root.at("snapshots");
+    if (snapshots.size() == 0) snapshots.fail("must hold at least one snapshot");
+    PlanNeeds each;
+    each.result.flight = true;
+    each.tree = true;
+    for (std::size_t i = 0; i < snapshots.size(); ++i) {
+      plan.snapshots.push_back(read_plan_record(snapshots.at(i), each));
+      if (!plan.snapshots.back().nodes) snapshots.at(i).at("stats").at("nodes");  // throws
+    }
+  }
+  return plan;
+}
+
 }  // namespace sentinel

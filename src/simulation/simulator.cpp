@@ -41,10 +41,6 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
                  d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
                  d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
 
-Vec2 clamp_to(const Arena& arena, const Vec2& x) {
-  return {std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)};
-}
-
 /// The velocity of a free evader with the given intent (docs/model.md §2: always at full speed).
 [[maybe_unused]] Vec2 velocity_of(const GameConstants& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.heading;
@@ -431,12 +427,13 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   if (command_completed && command.has_arrival)
     state.pursuer = command.arrival;
   else
-    state.pursuer = clamp_to(g.arena, p0 + tau * v);
+    state.pursuer = clamp_to_arena(g.arena, p0 + tau * v);
   for (std::size_t i = 0; i < n; ++i)
     if (is_straight[i] && state.evaders[i].status == EvaderStatus::free)
-      state.evaders[i].position = clamp_to(g.arena, state.evaders[i].position + tau * straight[i]);
+      state.evaders[i].position =
+          clamp_to_arena(g.arena, state.evaders[i].position + tau * straight[i]);
   for (const OdeEvader& e : ode)
-    state.evaders[e.index].position = clamp_to(g.arena, tau == h ? e.end : e.at(tau / h));
+    state.evaders[e.index].position = clamp_to_arena(g.arena, tau == h ? e.end : e.at(tau / h));
   state.time += tau;
   if (memory) {
     memory->hint = h * growth;
@@ -472,18 +469,14 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
         // both velocities held (an evader that runs into the disk is caught as surely as one
         // the pursuer runs over). Only a crossing that neither makes deep is a knife-edge,
         // one that a small perturbation can undo (docs/model.md, "Knife-edge captures").
-        const auto closest_approach = [&](const Vec2& w) {
-          const double t = w.squaredNorm() > 0.0
-                               ? std::clamp((ev.position - state.pursuer).dot(w) / w.squaredNorm(),
-                                            0.0, remaining)
-                               : 0.0;
-          return (state.pursuer + t * w - ev.position).norm();
+        const auto closest = [&](const Vec2& w) {
+          return closest_approach(state.pursuer, w, remaining, ev.position).second;
         };
         const Vec2 evader_velocity =
             is_straight[i] ? straight[i]
                            : catchable_velocity(g, guarded_intent(g, state.pursuer, ev.position));
-        const double closest = std::min(closest_approach(v), closest_approach(v - evader_velocity));
-        ev.knife_edge = g.capture_radius - closest < robust_capture_depth(g);
+        const double nearest = std::min(closest(v), closest(v - evader_velocity));
+        ev.knife_edge = g.capture_radius - nearest < robust_capture_depth(g);
       }
     } else if ((ev.position - g.safe_center).norm() <= g.safe_radius + g.epsilon || out_of_time) {
       ev.status = EvaderStatus::escaped;

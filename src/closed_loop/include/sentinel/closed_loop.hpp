@@ -16,6 +16,7 @@
 #include "sentinel/flight.hpp"
 #include "sentinel/motion_capture.hpp"
 #include "sentinel/polar_controller.hpp"
+#include "sentinel/result_reader.hpp"
 #include "sentinel/robot.hpp"
 
 namespace sentinel {
@@ -169,6 +170,20 @@ nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
                            const ClosedLoopSettings& settings, const ClosedLoopResult& result,
                            const TrialsSummary* trials = nullptr);
 nlohmann::json trials_to_json(const TrialsSummary& trials);
+
+/// A run's document read back (docs/json.md "run"): the members every result has (the flown
+/// game, read_result) and those of a run that figures and the viewer draw — the plan's own
+/// replay, and the series of true and estimated states at every control instant (its true
+/// positions from the document's trajectory, sampled at the same instants). The one reader of
+/// runs, beside their writer.
+struct RunRecord {
+  ResultDocument document;
+  std::optional<Flight> planned;
+  std::vector<ClosedLoopSample> series;  ///< empty when the document has none
+};
+/// Reads a run (or any result: its run members are then absent) at `root`; `needs` says what
+/// of the common members must be there.
+RunRecord read_run_record(const JsonField& root, const ResultNeeds& needs);
 /// Every field of `settings` by the names of the scenario file's closed_loop section, and its
 /// seed (what a run's JSON holds under "closed_loop").
 nlohmann::json closed_loop_settings_to_json(const ClosedLoopSettings& settings);

@@ -58,4 +58,45 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
 /// machine, thread or process.
 nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index);
 
+/// The part of a sweep one run owns: shard `index` of `count`, the cases with index ≡ index
+/// (mod count), for job arrays.
+struct BatchShard {
+  std::size_t index = 0, count = 1;
+};
+/// The cases a run owns, in order: every case, or its shard's.
+std::vector<std::size_t> owned_cases(std::size_t count, const std::optional<BatchShard>& shard);
+
+/// A results file's first line (kind "batch"): what it holds — the spec, the scenarios'
+/// contents, the case count and the shard — so that a resumed run or a merge can check that
+/// it continues the very same sweep.
+nlohmann::json batch_header(const BatchSpec& spec, const std::optional<BatchShard>& shard);
+
+/// One result line read back: its case, method (with a plan's nodes and seed) and value.
+struct BatchLine {
+  std::size_t case_index = 0;
+  std::string method;
+  std::size_t nodes = 0;
+  std::uint64_t seed = 0;
+  std::optional<Outcome> value;  ///< none when the case was outside the model
+  std::string text;              ///< the line as written
+};
+
+/// One result line (its JSON, its text) read back; InputError naming `field` when it is not the
+/// line Sentinel writes (the fields that resume, merge and the summary read).
+BatchLine read_batch_line(const nlohmann::json& line, const std::string& field, std::string text);
+
+/// A results file read back: its header, its complete lines in file order, and where the last
+/// complete line ends (a killed run may leave half a line after it: everything from the first
+/// line that is not whole JSON is left out, to be computed again).
+struct BatchResults {
+  nlohmann::json header;
+  std::optional<BatchShard> shard;
+  std::size_t cases = 0;  ///< the whole sweep's case count, from the header
+  std::vector<BatchLine> lines;
+  std::size_t valid_bytes = 0;
+};
+/// The one reader of results files; InputError naming `source` (and the line) for a file that
+/// is not one, or a whole line that is not a result line.
+BatchResults read_batch_results(const std::string& text, const std::string& source);
+
 }  // namespace sentinel

@@ -119,8 +119,13 @@ void check_finite(const FiniteCheck& check, const FeasibilityMap& map);
 std::string encode_map_cell(const MapCell& cell);
 MapCell decode_map_cell(const std::string& bytes);
 
-/// A map as JSON (format sentinel/1, kind "map"; docs/json.md).
+/// A map as JSON (kind "map"; docs/json.md).
 nlohmann::json map_to_json(const FeasibilityMap& map);
+/// A map's document read back, every member checked (the grid complete, each cell where its
+/// column and row put it): the one reader of maps, beside their writer. `source` names the
+/// document in messages.
+FeasibilityMap read_map(const nlohmann::json& document, const std::string& source,
+                        const std::string& purpose);
 /// A map as CSV: one row per cell, "column,row,x,y,escapes,distance" ("" for an undefined
 /// value), then the invalid cells' reason in a last column.
 std::string map_to_csv(const FeasibilityMap& map);

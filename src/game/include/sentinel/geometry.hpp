@@ -2,7 +2,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace sentinel {
 
@@ -27,6 +29,32 @@ struct Arena {
   /// The largest side, used to scale tolerances (docs/model.md §2: ε = 1e-9·max(W, H)).
   double scale() const { return width > height ? width : height; }
 };
+
+/// `x` moved onto X where it lies outside (rounding only ever puts a point there: targets and
+/// waypoints are in X).
+inline Vec2 clamp_to_arena(const Arena& arena, const Vec2& x) {
+  return {std::clamp(x.x(), 0.0, arena.width), std::clamp(x.y(), 0.0, arena.height)};
+}
+
+/// A point leaving `a` at constant `velocity` for up to `horizon` seconds, and a point fixed at
+/// `b`: the time of their closest approach (in [0, horizon]) and their distance then. The one
+/// closest-approach rule of the simulator's knife-edge test and the closed loop's referee.
+inline std::pair<double, double> closest_approach(const Vec2& a, const Vec2& velocity,
+                                                  double horizon, const Vec2& b) {
+  const double t = velocity.squaredNorm() > 0.0
+                       ? std::clamp((b - a).dot(velocity) / velocity.squaredNorm(), 0.0, horizon)
+                       : 0.0;
+  return {t, (a + t * velocity - b).norm()};
+}
+
+/// Two points moving evenly from a0 to a1 and from b0 to b1 over an interval: the fraction of
+/// it at which they come closest, and their distance then (their relative motion is a point
+/// leaving b0 − a0 at (b1 − a1) − (b0 − a0) per interval, against the origin).
+inline std::pair<double, double> closest_approach(const Vec2& a0, const Vec2& a1, const Vec2& b0,
+                                                  const Vec2& b1) {
+  const Vec2 d0 = b0 - a0, dd = (b1 - a1) - d0;
+  return closest_approach(d0, dd, 1.0, Vec2::Zero());
+}
 
 /// The safe house disk(d, rs); the evaders' refuge is this disk intersected with the arena.
 struct SafeHouse {

@@ -15,9 +15,6 @@ namespace sentinel {
 /// (docs/json.md). Readers take it and the one before, "sentinel/1".
 inline constexpr const char* kJsonFormat = "sentinel/2";
 inline constexpr const char* kJsonFormatPrevious = "sentinel/1";
-/// Checks that `j` is a Sentinel JSON object of a version this build reads; throws
-/// InputError naming `source` otherwise.
-void check_json_format(const nlohmann::json& j, const std::string& source);
 
 /// [x, y]
 nlohmann::json point_to_json(const Vec2& x);

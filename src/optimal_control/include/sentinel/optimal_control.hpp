@@ -107,6 +107,19 @@ void check_finite(const FiniteCheck& check, const OptimizeResult& result);
 /// settings; NumericalError if its result would hold a NaN (docs/numerics.md).
 OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings);
 
+/// One scenario of `sentinel compare`: the tree planner against the collocation from its plan
+/// (polishing) and from the straight chase (the thesis' GPOPS check, chapter 5).
+struct Comparison {
+  std::string scenario;  ///< as the user named it
+  OptimizeResult from_plan, from_straight;
+};
+/// b − a in metres when both outcomes capture everyone (else nothing): a comparison's gaps.
+std::optional<double> capture_gap(const Outcome& a, const Outcome& b);
+/// `sentinel compare --json` (kind "comparison", docs/json.md): per scenario the plan's value
+/// and time, both solves' values and times, the polish gain and plan − straight.
+nlohmann::json comparison_to_json(const std::vector<Comparison>& rows,
+                                  const OptimizeSettings& settings);
+
 /// "plan" or "straight".
 inline const char* initial_guess_name(InitialGuess guess) {
   return guess == InitialGuess::plan ? "plan" : "straight";

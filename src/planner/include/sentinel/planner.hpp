@@ -26,6 +26,7 @@
 
 #include "sentinel/flight.hpp"
 #include "sentinel/nearest_neighbors.hpp"
+#include "sentinel/result_reader.hpp"
 #include "sentinel/value.hpp"
 
 namespace sentinel {
@@ -346,5 +347,26 @@ Plan replan(const Scenario& scenario, const PlannerSettings& settings,
 /// time budget, a cancel).
 nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan,
                             const std::vector<std::size_t>& snapshot_nodes = {});
+
+/// A plan's document read back (docs/json.md "plan"): the members every result has
+/// (read_result), and those of a plan — the improvements as the tree grew, the tree, its size,
+/// and the snapshots, each a plan of its own. The one reader of plans, beside their writer.
+struct PlanRecord {
+  ResultDocument document;
+  std::vector<PlannerProgress> progress;  ///< empty when the document has none
+  std::optional<PlanTree> tree;
+  std::optional<std::size_t> nodes;  ///< stats.nodes
+  std::vector<PlanRecord> snapshots;
+};
+/// What a reader of a plan needs (a member needed and missing is an InputError naming it).
+struct PlanNeeds {
+  ResultNeeds result;
+  bool progress = false;
+  bool tree = false;
+  bool snapshots = false;  ///< at least one, each with its tree and stats.nodes
+};
+/// Reads a plan (or any result, whose plan members are then absent) at `root`; `evaders`
+/// bounds the indices a tree may name (the document's scenario's count when it has one).
+PlanRecord read_plan_record(const JsonField& root, const PlanNeeds& needs);
 
 }  // namespace sentinel
