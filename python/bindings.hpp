@@ -16,7 +16,9 @@
 
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/feasibility_map.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/result_reader.hpp"
 #include "sentinel/scenario.hpp"
 
 namespace sentinel::python {
@@ -30,19 +32,26 @@ struct PyScenario {
   std::optional<ClosedLoopSettings> closed_loop;
 };
 
-/// A result of any method: the JSON document the CLI's `--json` writes for it, held without
-/// its trajectory, whose samples live in flat arrays that NumPy views without copying
-/// (`PyResult.trajectory`); `document()` puts them back, number for number.
+/// A result of any method: the JSON document the CLI's `--json` writes for it, and what the
+/// library's readers make of it (read_result for every result's members, read_map for a map's
+/// grid), which the attributes expose; the module itself reads no member of it. The trajectory
+/// is held once, in flat arrays that NumPy views without copying (`Result.trajectory`);
+/// `document()` puts it back, number for number.
 class PyResult {
  public:
   /// From a method's document as the CLI builds it (its trajectory is moved into the arrays).
+  /// InputError (naming the member) when the library's reader refuses it.
   explicit PyResult(nlohmann::json document);
 
   /// The document as the CLI writes it.
   nlohmann::json document() const;
-  /// The document without its trajectory (for the small fields).
+  /// The document without its trajectory (the members as JSON, for result["member"]).
   const nlohmann::json& fields() const { return fields_; }
   const std::string& kind() const { return kind_; }
+  /// What read_result read (every kind but a map).
+  const std::optional<ResultDocument>& read() const { return read_; }
+  /// What read_map read (a map).
+  const std::optional<FeasibilityMap>& map() const { return map_; }
 
   bool has_trajectory() const { return has_trajectory_; }
   std::size_t samples() const { return t_.size(); }
@@ -56,6 +65,8 @@ class PyResult {
  private:
   nlohmann::json fields_;
   std::string kind_;
+  std::optional<ResultDocument> read_;
+  std::optional<FeasibilityMap> map_;
   bool has_trajectory_ = false;
   std::size_t evader_count_ = 0;
   std::vector<double> t_, pursuer_, evaders_;

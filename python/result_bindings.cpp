@@ -13,19 +13,6 @@
 namespace sentinel::python {
 namespace {
 
-/// Reads `points` ("<field>[k]" in errors) as [x, y] pairs appended to `out`.
-void read_points(const nlohmann::json& points, const std::string& field, std::vector<double>& out) {
-  if (!points.is_array()) throw InputError(field, points.dump().substr(0, 60), "must be a list");
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const nlohmann::json& p = points[k];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-      throw InputError(field + "[" + std::to_string(k) + "]", p.dump().substr(0, 60),
-                       "must be a point [x, y]");
-    out.push_back(p[0].get<double>());
-    out.push_back(p[1].get<double>());
-  }
-}
-
 nlohmann::json points_json(const double* xy, std::size_t count) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t k = 0; k < count; ++k) out.push_back({xy[2 * k], xy[2 * k + 1]});
@@ -35,39 +22,26 @@ nlohmann::json points_json(const double* xy, std::size_t count) {
 }  // namespace
 
 PyResult::PyResult(nlohmann::json document) : fields_(std::move(document)) {
-  if (!fields_.is_object() || !fields_.contains("kind") || !fields_["kind"].is_string())
-    throw InputError("kind", fields_.dump().substr(0, 60), "a Sentinel result names its kind");
-  kind_ = fields_["kind"].get<std::string>();
-  const auto it = fields_.find("trajectory");
-  if (it == fields_.end() || it->is_null()) return;
-  const nlohmann::json& tr = *it;
-  if (!tr.is_object() || !tr.contains("t") || !tr["t"].is_array() || !tr.contains("pursuer") ||
-      !tr.contains("evaders") || !tr["evaders"].is_array())
-    throw InputError("trajectory", tr.dump().substr(0, 60),
-                     "must be {\"t\": [...], \"pursuer\": [[x, y], ...], \"evaders\": [...]}");
-  for (std::size_t k = 0; k < tr["t"].size(); ++k) {
-    if (!tr["t"][k].is_number())
-      throw InputError("trajectory.t[" + std::to_string(k) + "]", tr["t"][k].dump(),
-                       "must be a number of seconds");
-    t_.push_back(tr["t"][k].get<double>());
+  const JsonField root = JsonField::root(fields_, "", "this result");
+  kind_ = root.at("kind").string();
+  if (kind_ == "map") {
+    map_ = read_map(fields_, "", "this result");
+    return;
   }
-  read_points(tr["pursuer"], "trajectory.pursuer", pursuer_);
-  const std::string samples_rule = "must have one sample per time in trajectory.t";
-  if (pursuer_.size() != 2 * t_.size())
-    throw InputError("trajectory.pursuer", std::to_string(pursuer_.size() / 2) + " samples",
-                     samples_rule);
-  evader_count_ = tr["evaders"].size();
+  read_ = read_result(root, {});
+  if (!read_->has_flight) return;
+  // The samples, flat (the typed trajectory is dropped: the arrays are its only copy).
+  Trajectory& tr = read_->result.flight.trajectory;
+  t_ = std::move(tr.t);
+  pursuer_.reserve(2 * t_.size());
+  for (const Vec2& x : tr.pursuer) pursuer_.insert(pursuer_.end(), {x.x(), x.y()});
+  evader_count_ = tr.evaders.size();
   evaders_.reserve(2 * t_.size() * evader_count_);
-  for (std::size_t i = 0; i < evader_count_; ++i) {
-    const std::string field = "trajectory.evaders[" + std::to_string(i) + "]";
-    const std::size_t before = evaders_.size();
-    read_points(tr["evaders"][i], field, evaders_);
-    if (evaders_.size() - before != 2 * t_.size())
-      throw InputError(field, std::to_string((evaders_.size() - before) / 2) + " samples",
-                       samples_rule);
-  }
+  for (const auto& path : tr.evaders)
+    for (const Vec2& x : path) evaders_.insert(evaders_.end(), {x.x(), x.y()});
+  tr = Trajectory{};
   has_trajectory_ = true;
-  fields_.erase("trajectory");  // the arrays are its only copy
+  fields_.erase("trajectory");
 }
 
 nlohmann::json PyResult::document() const {
@@ -109,34 +83,14 @@ std::shared_ptr<PyResult> result_from_json(const py::object& source) {
                    "must be a Sentinel result's JSON text or its dict");
 }
 
-/// Runs `read` on a member of a result, turning nlohmann's complaints about a document that
-/// is not as Sentinel writes it (a hand-edited file given to from_json) into InputError.
-template <typename Read>
-auto reading(const std::string& member, Read&& read) {
-  try {
-    return read();
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(member, "in this result",
-                     "is not as Sentinel writes it (docs/json.md), so it cannot be read");
-  }
-}
-
-/// A member's point [x, y] as the tuple (x, y).
-py::tuple point_of(const nlohmann::json& event) {
-  const nlohmann::json& p = event.at("point");
-  return py::make_tuple(p.at(0).get<double>(), p.at(1).get<double>());
+/// A point as the tuple (x, y).
+py::tuple tuple_of(const Vec2& p) {
+  return py::make_tuple(p.x(), p.y());
 }
 
 py::object field_or_none(const PyResult& r, const char* key) {
   const auto it = r.fields().find(key);
   return it == r.fields().end() ? py::none() : to_python(*it);
-}
-
-Outcome outcome_of(const nlohmann::json& value) {
-  Outcome o;
-  o.escapes = value.at("escapes").get<int>();
-  if (!value.at("distance").is_null()) o.distance = value.at("distance").get<double>();
-  return o;
 }
 
 std::string outcome_repr(const Outcome& o) {
@@ -213,45 +167,54 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def_property_readonly("kind", &PyResult::kind,
                              "value, simulation, plan, optimization, run or map")
       .def_property_readonly(
-          "method", [](const PyResult& r) { return field_or_none(r, "method"); },
+          "method",
+          [](const PyResult& r) -> py::object {
+            if (!r.read() || r.read()->result.method.empty()) return py::none();
+            return py::str(r.read()->result.method);
+          },
           "tree, collocation, policy or file: the method whose path it is (None: no path)")
       .def_property_readonly(
           "value",
           [](const PyResult& r) -> py::object {
-            const auto it = r.fields().find("value");
-            if (it == r.fields().end()) return py::none();
-            return py::cast(reading("value", [&] { return outcome_of(*it); }));
+            if (!r.read() || !r.read()->has_flight) return py::none();
+            return py::cast(r.read()->result.flight.value);
           },
           "The game's Outcome (a map: None; see grid)")
       .def_property_readonly(
-          "order", [](const PyResult& r) { return field_or_none(r, "order"); },
+          "order",
+          [](const PyResult& r) -> py::object {
+            if (!r.read()) return py::none();
+            return py::cast(r.read()->result.flight.order);
+          },
           "Every evader once: the capture order played")
       .def_property_readonly(
-          "exact", [](const PyResult& r) { return field_or_none(r, "exact"); },
+          "exact",
+          [](const PyResult& r) -> py::object {
+            if (!r.read() || !r.read()->result.flight.exact) return py::none();
+            return py::bool_(*r.read()->result.flight.exact);
+          },
           "Whether V proved the policy's order best (None: the order was given)")
       .def_property_readonly("warnings",
-                             [](const PyResult& r) { return field_or_none(r, "warnings"); })
+                             [](const PyResult& r) -> py::object {
+                               if (!r.read()) return field_or_none(r, "warnings");
+                               return py::cast(r.read()->warnings);
+                             })
       .def_property_readonly(
           "scenario",
           [](const PyResult& r) -> py::object {
-            const auto it = r.fields().find("scenario");
-            if (it == r.fields().end()) return py::none();
-            return py::cast(PyScenario{parse_scenario(it->dump(), "scenario"), std::nullopt});
+            if (r.map()) return py::cast(PyScenario{r.map()->scenario, std::nullopt});
+            if (!r.read() || !r.read()->scenario) return py::none();
+            return py::cast(PyScenario{*r.read()->scenario, std::nullopt});
           },
           "The Scenario the result was computed for")
       .def_property_readonly(
           "captures",
           [m](const PyResult& r) {
             py::list out;
-            const auto it = r.fields().find("captures");
-            if (it == r.fields().end()) return out;
-            reading("captures", [&] {
-              for (const nlohmann::json& c : *it)
-                out.append(m.attr("Capture")(c.at("evader").get<int>(), c.at("time").get<double>(),
-                                             point_of(c), c.at("distance").get<double>(),
-                                             c.value("knife_edge", false)));
-              return 0;
-            });
+            if (!r.read()) return out;
+            for (const CaptureEvent& c : r.read()->result.flight.captures)
+              out.append(
+                  m.attr("Capture")(c.evader, c.time, tuple_of(c.point), c.distance, c.knife_edge));
             return out;
           },
           "Capture(evader, time, point, distance, knife_edge) for each capture, by time")
@@ -259,14 +222,10 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           "escapes",
           [m](const PyResult& r) {
             py::list out;
-            const auto it = r.fields().find("escape_events");
-            if (it == r.fields().end()) return out;
-            reading("escape_events", [&] {
-              for (const nlohmann::json& e : *it)
-                out.append(m.attr("Escape")(e.at("evader").get<int>(), e.at("time").get<double>(),
-                                            point_of(e), e.at("reason").get<std::string>()));
-              return 0;
-            });
+            if (!r.read()) return out;
+            for (const EscapeEvent& e : r.read()->result.flight.escape_events)
+              out.append(m.attr("Escape")(e.evader, e.time, tuple_of(e.point),
+                                          escape_reason_name(e.reason)));
             return out;
           },
           "Escape(evader, time, point, reason) for each escape (reason: safe_house or "
@@ -274,12 +233,13 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def_property_readonly(
           "waypoints",
           [](const PyResult& r) -> py::object {
-            const auto it = r.fields().find("waypoints");
-            if (it == r.fields().end()) return py::none();
-            std::vector<double> xy;
-            read_points(*it, "waypoints", xy);
-            py::array_t<double> out({static_cast<py::ssize_t>(xy.size() / 2), py::ssize_t{2}});
-            std::copy(xy.begin(), xy.end(), out.mutable_data());
+            if (!r.read() || !r.read()->has_path) return py::none();
+            const std::vector<Vec2> points = all_waypoints(r.read()->result.legs);
+            py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{2}});
+            for (std::size_t k = 0; k < points.size(); ++k) {
+              out.mutable_at(static_cast<py::ssize_t>(k), 0) = points[k].x();
+              out.mutable_at(static_cast<py::ssize_t>(k), 1) = points[k].y();
+            }
             return out;
           },
           "The pursuer's path: every leg's waypoints, a (k, 2) float64 array (None: no path)")
@@ -301,34 +261,24 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def_property_readonly(
           "grid",
           [m](const PyResult& r) -> py::object {
-            if (r.kind() != "map") return py::none();
-            return reading("map", [&]() -> py::object {
-              const nlohmann::json& map = r.fields().at("map");
-              const auto columns = map.at("columns").get<py::ssize_t>(),
-                         rows = map.at("rows").get<py::ssize_t>();
-              if (columns < 1 || rows < 1 || columns > 1000 || rows > 1000 ||
-                  map.at("cells").size() != static_cast<std::size_t>(columns * rows))
-                throw InputError("map.cells", std::to_string(map.at("cells").size()) + " cells",
-                                 "must be map.columns x map.rows (at most 1000 x 1000)");
-              py::array_t<double> x(columns), y(rows), distance({rows, columns});
-              py::array_t<std::int64_t> escapes({rows, columns});
-              const nlohmann::json& cells = map.at("cells");
-              for (py::ssize_t row = 0; row < rows; ++row)
-                for (py::ssize_t column = 0; column < columns; ++column) {
-                  const nlohmann::json& cell =
-                      cells.at(static_cast<std::size_t>(row * columns + column));
-                  if (row == 0) x.mutable_at(column) = cell.at("at").at(0).get<double>();
-                  if (column == 0) y.mutable_at(row) = cell.at("at").at(1).get<double>();
-                  const nlohmann::json& value = cell.at("value");
-                  escapes.mutable_at(row, column) =
-                      value.is_null() ? -1 : value.at("escapes").get<std::int64_t>();
-                  distance.mutable_at(row, column) =
-                      value.is_null() || value.at("distance").is_null()
-                          ? std::nan("")
-                          : value.at("distance").get<double>();
-                }
-              return m.attr("MapGrid")(x, y, escapes, distance);
-            });
+            if (!r.map()) return py::none();
+            const FeasibilityMap& map = *r.map();
+            const auto columns = static_cast<py::ssize_t>(map.settings.columns),
+                       rows = static_cast<py::ssize_t>(map.settings.rows);
+            py::array_t<double> x(columns), y(rows), distance({rows, columns});
+            py::array_t<std::int64_t> escapes({rows, columns});
+            for (py::ssize_t row = 0; row < rows; ++row)
+              for (py::ssize_t column = 0; column < columns; ++column) {
+                const MapCell& cell =
+                    map.at(static_cast<std::size_t>(column), static_cast<std::size_t>(row));
+                if (row == 0) x.mutable_at(column) = cell.at.x();
+                if (column == 0) y.mutable_at(row) = cell.at.y();
+                escapes.mutable_at(row, column) = cell.outcome ? cell.outcome->escapes : -1;
+                distance.mutable_at(row, column) =
+                    cell.outcome && std::isfinite(cell.outcome->distance) ? cell.outcome->distance
+                                                                          : std::nan("");
+              }
+            return m.attr("MapGrid")(x, y, escapes, distance);
           },
           "A map's cells as arrays: x (columns,), y (rows,) — the starts or the parameter "
           "values — and escapes (rows, columns; -1 outside the model) and distance (rows, "
@@ -399,8 +349,8 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
                       }))
       .def("__repr__", [](const PyResult& r) {
         std::string text = "<sentinel.Result " + r.kind();
-        const auto it = r.fields().find("value");
-        if (it != r.fields().end()) text += ": " + outcome_repr(outcome_of(*it));
+        if (r.read() && r.read()->has_flight)
+          text += ": " + outcome_repr(r.read()->result.flight.value);
         return text + ">";
       });
 }

@@ -128,7 +128,8 @@ GameState final_state_of(const Flight& flight, std::size_t evaders) {
   }
   for (std::size_t i = 0; i < evaders; ++i) {
     EvaderState e;
-    if (!flight.trajectory.t.empty()) e.position = flight.trajectory.evaders[i].back();
+    e.position =
+        flight.trajectory.t.empty() ? Vec2(Vec2::Zero()) : flight.trajectory.evaders[i].back();
     state.evaders.push_back(e);
   }
   for (const CaptureEvent& c : flight.captures) {
@@ -199,7 +200,8 @@ ResultDocument read_result(const JsonField& root, const ResultNeeds& needs) {
     for (std::size_t i = 0; i < root.at("warnings").size(); ++i)
       doc.warnings.push_back(root.at("warnings").at(i).string());
   const long long limit = evader_limit(doc);
-  if (root.has("method")) doc.result.method = root.at("method").string();
+  // (Left empty when the document names none: a sentinel/1 value or simulation.)
+  doc.result.method = root.has("method") ? root.at("method").string() : "";
   if (root.has("legs")) {
     doc.result.legs = read_legs(root.at("legs"), limit);
     doc.path_member = "legs";

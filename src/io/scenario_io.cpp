@@ -11,10 +11,10 @@
 #include <set>
 #include <sstream>
 
-#include "sentinel/yaml_fields.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
+#include "sentinel/yaml_fields.hpp"
 
 namespace sentinel {
 using namespace yaml_fields;

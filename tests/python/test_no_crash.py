@@ -85,12 +85,12 @@ CASES = {
                sentinel.InputError)
     """,
     "captures and escapes with empty points": """
-        r = sentinel.Result.from_json({
+        # The library's reader refuses such a result whole, naming the member.
+        expect(lambda: sentinel.Result.from_json({
             "format": "sentinel/1", "kind": "value",
             "captures": [{"evader": 0, "time": 1, "point": [], "distance": 1}],
-            "escape_events": [{"evader": 0, "time": 1, "point": [], "reason": "x"}]})
-        expect(lambda: r.captures, sentinel.InputError)
-        expect(lambda: r.escapes, sentinel.InputError)
+            "escape_events": [{"evader": 0, "time": 1, "point": [], "reason": "x"}]}),
+            sentinel.InputError)
     """,
     "garbage results to simulate, run, figure, html": """
         for d in ({"format": "sentinel/1", "kind": "plan", "waypoints": [[1]]},
@@ -100,7 +100,14 @@ CASES = {
                    "order": [5, 5]},
                   {"format": "sentinel/1", "kind": "plan", "trajectory": {"t": [], "pursuer": [],
                    "evaders": []}}):
-            r = sentinel.Result.from_json(d)
+            # Refused as it is read (the library's one reader of results), or, when a
+            # malformed part is only what a method needs, by that method.
+            try:
+                r = sentinel.Result.from_json(d)
+            except sentinel.InputError:
+                expect(lambda: sentinel.simulate(None, d), sentinel.InputError)
+                expect(lambda: sentinel.run(plan=d), sentinel.InputError)
+                continue
             expect(lambda: sentinel.simulate(None, r), sentinel.InputError)
             expect(lambda: sentinel.run(plan=r), sentinel.InputError)
             expect(lambda: r.figure("/dev/null/x.png"), sentinel.InputError)

@@ -23,6 +23,7 @@ struct ResultDocument {
       kind;  ///< "value", "simulation", "plan", "optimization", "run"; "" for a list of points
   std::optional<Scenario> scenario;
   std::vector<std::string> warnings;
+  /// What it records: its method ("" when the document names none), legs, flight and stats.
   Result result;
   bool has_flight = false;  ///< value, captures, escape_events and trajectory were all read
   bool has_path = false;    ///< legs or waypoints were read
