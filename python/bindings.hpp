@@ -6,11 +6,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -20,6 +26,7 @@
 #include "sentinel/flight.hpp"
 #include "sentinel/result_reader.hpp"
 #include "sentinel/scenario.hpp"
+#include "sentinel/stop_condition.hpp"
 
 namespace sentinel::python {
 namespace py = pybind11;
@@ -111,6 +118,47 @@ InputError in_argument_terms(const InputError& error,
 /// The scenario argument of a method: a Scenario, a path (str or os.PathLike) or a dict; None
 /// gives `fallback`.
 PyScenario scenario_argument(const py::handle& value, const Scenario& fallback);
+
+/// Runs `work(stop)` on a thread of its own, the GIL released, while the calling thread (where
+/// Python handles signals) checks them every 0.1 s: Ctrl-C sets the stop's cancel flag, the
+/// work ends within a moment (the library honours it), and KeyboardInterrupt is raised here
+/// once it has, with no result. An exception of the work is raised here as it is.
+template <class Work>
+auto interruptible(Work&& work) -> decltype(work(StopCondition{})) {
+  using Value = decltype(work(StopCondition{}));
+  std::atomic<bool> cancel{false};
+  std::optional<Value> value;
+  std::exception_ptr failure;
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  std::thread worker([&] {
+    try {
+      value.emplace(work(StopCondition::cancelled(cancel)));
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    done = true;
+    finished.notify_one();
+  });
+  bool interrupted = false;
+  for (;;) {
+    {
+      py::gil_scoped_release unlocked;
+      std::unique_lock<std::mutex> lock(mutex);
+      if (finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; })) break;
+    }
+    if (!interrupted && PyErr_CheckSignals() != 0) {
+      interrupted = true;  // the KeyboardInterrupt stays set; raised once the work is back
+      cancel = true;
+    }
+  }
+  worker.join();
+  if (interrupted) throw py::error_already_set();
+  if (failure) std::rethrow_exception(failure);
+  return std::move(*value);
+}
 
 void bind_scenario(py::module_& m);
 void bind_results(py::module_& m);

@@ -227,7 +227,8 @@ std::shared_ptr<PyResult> optimize_method(const py::object& scenario, const py::
                                           const py::object& sharpness, const py::object& intervals,
                                           const py::object& mesh_tolerance,
                                           const py::object& max_refinements,
-                                          const py::object& max_iterations) {
+                                          const py::object& max_iterations,
+                                          const py::object& time_budget) {
   OptimizeSettings s;
   const std::string guess = given(init) ? text_argument("init", init) : "plan";
   if (guess != "plan" && guess != "straight")
@@ -248,6 +249,7 @@ std::shared_ptr<PyResult> optimize_method(const py::object& scenario, const py::
     s.max_refinements = whole_argument("max_refinements", max_refinements, 0, 20);
   if (given(max_iterations))
     s.max_iterations = whole_argument("max_iterations", max_iterations, 1, 1'000'000);
+  if (given(time_budget)) s.time_budget = real_argument("time_budget", time_budget, 0.0, true);
   try {
     s.validate();
   } catch (const InputError& e) {
@@ -256,15 +258,14 @@ std::shared_ptr<PyResult> optimize_method(const py::object& scenario, const py::
                                 {"optimize.mesh_tolerance", "mesh_tolerance"},
                                 {"optimize.max_refinements", "max_refinements"},
                                 {"optimize.max_iterations", "max_iterations"},
+                                {"optimize.time_budget", "time_budget"},
                                 {"planner.max_nodes", "nodes"},
                                 {"planner.seed", "seed"}});
   }
   const PyScenario sc = scenario_argument(scenario, default_scenario());
-  nlohmann::json j;
-  {
-    py::gil_scoped_release unlocked;
-    j = optimization_to_json(sc.scenario, optimize(sc.scenario, s));
-  }
+  nlohmann::json j = interruptible([&](const StopCondition& stop) {
+    return optimization_to_json(sc.scenario, optimize(sc.scenario, s, stop));
+  });
   return std::make_shared<PyResult>(std::move(j));
 }
 
@@ -333,16 +334,16 @@ std::shared_ptr<PyResult> run_method(const RunArguments& a) {
         given(a.nodes) ? whole_argument("nodes", a.nodes, 1, 10'000'000) : kRunPlanNodes;
     planner.seed = settings.seed;
   }
-  nlohmann::json j;
-  {
-    py::gil_scoped_release unlocked;
-    const sentinel::Result flown =
-        file ? path_result(s.scenario, *file, "plan ") : sentinel::plan(s.scenario, planner).result;
-    const ClosedLoopResult result = run_closed_loop(s.scenario, flown, settings);
+  nlohmann::json j = interruptible([&](const StopCondition& stop) {
+    PlanOptions options;
+    options.stop = stop;
+    const sentinel::Result flown = file ? path_result(s.scenario, *file, "plan ")
+                                        : sentinel::plan(s.scenario, planner, options).result;
+    const ClosedLoopResult result = run_closed_loop(s.scenario, flown, settings, stop);
     std::optional<TrialsSummary> summary;
-    if (trials > 0) summary = run_trials(s.scenario, flown, settings, trials, threads);
-    j = run_to_json(s.scenario, flown, settings, result, summary ? &*summary : nullptr);
-  }
+    if (trials > 0) summary = run_trials(s.scenario, flown, settings, trials, threads, stop);
+    return run_to_json(s.scenario, settings, result, summary ? &*summary : nullptr);
+  });
   return std::make_shared<PyResult>(std::move(j));
 }
 
@@ -416,11 +417,8 @@ std::shared_ptr<PyResult> map_method(const py::object& scenario, const py::objec
     throw InputError(field, e.value(), e.rule());
   }
   (void)validate(sc.scenario);
-  nlohmann::json j;
-  {
-    py::gil_scoped_release unlocked;
-    j = map_to_json(compute_map(sc.scenario, s));
-  }
+  nlohmann::json j = interruptible(
+      [&](const StopCondition& stop) { return map_to_json(compute_map(sc.scenario, s, stop)); });
   return std::make_shared<PyResult>(std::move(j));
 }
 
@@ -461,6 +459,7 @@ void bind_methods(py::module_& m) {
         py::arg("init") = "plan", py::arg("nodes") = none, py::arg("seed") = none,
         py::arg("sharpness") = none, py::arg("intervals") = none, py::arg("mesh_tolerance") = none,
         py::arg("max_refinements") = none, py::arg("max_iterations") = none,
+        py::arg("time_budget") = none,
         "Solves the game by collocation with Ipopt, from a plan or the straight chase, every "
         "solution re-simulated (`sentinel optimize`).");
   m.def(

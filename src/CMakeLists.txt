@@ -51,7 +51,8 @@ sentinel_module(optimal_control
 # The closed loop (docs/closed-loop.md): robots, motion capture, estimation, control, replanning.
 sentinel_module(closed_loop
   SOURCES closed_loop/robot.cpp closed_loop/motion_capture.cpp closed_loop/estimation.cpp
-    closed_loop/polar_controller.cpp closed_loop/closed_loop.cpp closed_loop/closed_loop_json.cpp
+    closed_loop/polar_controller.cpp closed_loop/guidance.cpp closed_loop/referee.cpp
+    closed_loop/closed_loop.cpp closed_loop/closed_loop_json.cpp
     closed_loop/closed_loop_settings_io.cpp
   DEPENDS planner io
   PRIVATE_LIBS TBB::tbb)
@@ -79,6 +80,7 @@ sentinel_module(plot
 # The command-line tool: its commands as a library (the CLI's fuzz target parses argv with
 # them), and main(). The tool's own headers are "cli/...".
 add_library(sentinel_cli STATIC cli/commands.cpp cli/plan_command.cpp cli/figures.cpp
+  cli/interrupt.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/map_command.cpp
   cli/batch_command.cpp cli/optimize_command.cpp
   cli/compare_command.cpp cli/run_command.cpp)

@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "interrupt.hpp"
 #include "outputs.hpp"
 #include "sentinel/batch.hpp"
 #include "sentinel/cluster.hpp"
@@ -175,20 +176,36 @@ int run_batch(const BatchArguments& o) {
   std::ofstream out;
   if (cluster.root()) out.open(o.out, std::ios::binary | std::ios::app);
   BatchProgress progress(cases.size(), done, cluster.root());
+  bool stopped = false;
   const Cluster::Share share = cluster.run_cases(
       done, cases.size(), kCasesPerChunk, threads,
-      [&](std::size_t k) { return run_batch_case(spec, cases[k]).dump(); },
+      [&](std::size_t k) {
+        std::string line = run_batch_case(spec, cases[k], interrupted()).dump();
+        // A case the signal may have cut short is left to the resumed run.
+        return was_interrupted() ? std::string() : line;
+      },
       [&](std::size_t begin, std::vector<std::string>& results) {
+        if (stopped) return;
         for (const std::string& r : results) {
+          if (r.empty()) {  // the rest of the sweep is computed again when it is resumed
+            stopped = true;
+            break;
+          }
           out << r << "\n";
           lines.push_back(read_batch_line(nlohmann::json::parse(r), "case", r));
         }
         out.flush();
         if (!out) throw InputError("--out", o.out, "cannot be written (is the disk full?)");
         progress.update(begin + results.size());
-      });
+      },
+      interrupted());
   if (!cluster.root()) return 0;
   progress.clear();
+  if (was_interrupted()) {
+    std::cerr << "sentinel: " << o.out << " holds " << lines.size() << " of " << cases.size()
+              << " cases; run the same command again to resume\n";
+    return interrupted_status();
+  }
   std::cout << "batch: " << cases.size() << " cases" << (shard ? " in shard " + o.shard : "")
             << " in " << o.out << "\n"
             << processes_line(share) << "\n"

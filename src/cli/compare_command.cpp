@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "interrupt.hpp"
 #include "outputs.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
@@ -55,7 +56,9 @@ int run_compare(const CompareArguments& o) {
     polish.init = InitialGuess::plan;
     OptimizeSettings naive = settings;
     naive.init = InitialGuess::straight;
-    Comparison c{o.scenarios[k], optimize(scenarios[k], polish), optimize(scenarios[k], naive)};
+    Comparison c{o.scenarios[k], optimize(scenarios[k], polish, interrupted()),
+                 optimize(scenarios[k], naive, interrupted())};
+    if (was_interrupted()) return interrupted_status();  // (a part of a table: nothing written)
     const Outcome& plan_value = *c.from_plan.plan_value;
     const double solver_seconds = c.from_plan.result.stats.seconds - c.from_plan.plan_seconds +
                                   c.from_straight.result.stats.seconds;

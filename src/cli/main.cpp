@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/finite.hpp"
@@ -44,6 +45,11 @@ int run(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
     refuse_single_process_commands(app);
     const int status = sentinel::cli::run_selected(app);
+    if (sentinel::cli::was_interrupted()) {
+      // The command stopped early and wrote what it had (or nothing); say so once.
+      const int code = sentinel::cli::interrupted_status();
+      return fail(code, "sentinel: " + sentinel::cli::interrupt_name() + "\n");
+    }
     if (status != 0) return fail(status, "");
     if (sentinel::Cluster::current().agreement_pending()) sentinel::Cluster::current().agree(0);
     return 0;
@@ -85,6 +91,7 @@ int run(CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sentinel::cli::install_interrupt_handlers();
   std::optional<sentinel::Cluster> cluster;
   try {
     cluster.emplace(argc, argv);

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "interrupt.hpp"
 #include "outputs.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
@@ -145,12 +146,16 @@ int run_map(const MapArguments& o) {
   map.cells.resize(settings.columns * settings.rows);
   const Cluster::Share share = cluster.run_cases(
       0, map.cells.size(), kCellsPerChunk, settings.threads,
-      [&](std::size_t k) { return encode_map_cell(compute_map_cell(sc, settings, k)); },
+      [&](std::size_t k) {
+        return encode_map_cell(compute_map_cell(sc, settings, k, interrupted()));
+      },
       [&](std::size_t begin, std::vector<std::string>& cells) {
         for (std::size_t k = 0; k < cells.size(); ++k)
           map.cells[begin + k] = decode_map_cell(cells[k]);
-      });
+      },
+      interrupted());
   if (!cluster.root()) return 0;
+  if (was_interrupted()) return interrupted_status();  // a part of a map is no map: nothing written
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json j = map_to_json(map);
   if (format == "json")

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "interrupt.hpp"
 #include "outputs.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
@@ -21,7 +22,8 @@ namespace {
 
 struct OptimizeArguments {
   std::string scenario, init = "plan", out, figure;
-  std::string nodes, seed, sharpness, intervals, mesh_tolerance, refinements, iterations;
+  std::string nodes, seed, sharpness, intervals, mesh_tolerance, refinements, iterations,
+      time_budget;
   bool json = false;
 };
 
@@ -46,6 +48,8 @@ OptimizeSettings settings_from(const OptimizeArguments& o) {
     s.max_refinements = parse_whole("--max-refinements", o.refinements, 0, 20);
   if (!o.iterations.empty())
     s.max_iterations = parse_whole("--max-iterations", o.iterations, 1, 1'000'000);
+  if (!o.time_budget.empty())
+    s.time_budget = parse_real("--time-budget", o.time_budget, {0.0, true});
   s.validate();
   return s;
 }
@@ -110,6 +114,7 @@ int run_optimize(const OptimizeArguments& o) {
           {"optimize.mesh_tolerance", "--mesh-tolerance"},
           {"optimize.max_refinements", "--max-refinements"},
           {"optimize.max_iterations", "--max-iterations"},
+          {"optimize.time_budget", "--time-budget"},
           {"planner.max_nodes", "--nodes"},
           {"planner.seed", "--seed"}};
       for (const auto& [name, flag] : names)
@@ -123,7 +128,8 @@ int run_optimize(const OptimizeArguments& o) {
   if (!o.figure.empty()) outputs.claim("--figure", o.figure);
   const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
 
-  const OptimizeResult result = optimize(sc, settings);
+  // Ctrl-C stops it with the best result so far, which is written (termination cancelled).
+  const OptimizeResult result = optimize(sc, settings, interrupted());
   const nlohmann::json j = optimization_to_json(sc, result);
   if (o.json) {
     outputs.set_text("--out", j.dump() + "\n");
@@ -166,6 +172,9 @@ void register_optimize_command(CLI::App& app) {
                   "Largest interval error, in arena scales, before refining (default 2e-7)");
   cmd->add_option("--max-refinements", o.refinements, "Mesh refinement passes (default 4)");
   cmd->add_option("--max-iterations", o.iterations, "Ipopt iterations per solve (default 3000)");
+  cmd->add_option("--time-budget", o.time_budget,
+                  "Seconds the whole optimisation may take, plan and solves included (default 0: "
+                  "none); then the best result so far is reported");
   cmd->add_flag("--json", o.json, "Print the result as JSON (kind optimization, docs/json.md)");
   cmd->add_option("--out", o.out, "Write to this file instead of stdout");
   cmd->add_option("--figure", o.figure, "Draw the replayed game to this file (.svg, .png, .pdf)");

@@ -1,5 +1,7 @@
 #include "outputs.hpp"
 
+#include "interrupt.hpp"
+
 #include <unistd.h>
 
 #include <cassert>
@@ -28,7 +30,10 @@ Outputs::~Outputs() {
   if (committed_) return;
   std::error_code error;
   for (const Target& t : targets_)
-    if (!t.temporary.empty()) fs::remove(t.temporary, error);
+    if (!t.temporary.empty()) {
+      fs::remove(t.temporary, error);
+      unregister_temporary(t.temporary.string());
+    }
 }
 
 void Outputs::claim(const std::string& flag, const std::string& path) {
@@ -65,6 +70,7 @@ void Outputs::claim(const std::string& flag, const std::string& path) {
     std::ofstream probe(t.temporary, std::ios::binary);
     if (!probe)
       throw InputError(flag, path, std::string("cannot be written: ") + std::strerror(errno));
+    register_temporary(t.temporary.string());  // a second Ctrl-C removes it too
   }
   targets_.push_back(std::move(t));
 }
@@ -105,6 +111,7 @@ void Outputs::commit() {
     std::error_code error;
     fs::rename(t.temporary, t.path, error);
     if (error) throw InputError(t.flag, t.path, "cannot be written: " + error.message());
+    unregister_temporary(t.temporary.string());
     t.temporary.clear();
   }
   committed_ = true;

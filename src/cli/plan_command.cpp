@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "interrupt.hpp"
 #include "outputs.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
@@ -203,6 +204,7 @@ int run_plan(const PlanArguments& o) {
   };
   options.snapshot_nodes = snapshots;
   options.keep_tree = o.tree;
+  options.stop = interrupted();  // Ctrl-C: the plan of the tree grown so far is written
   const Plan result = plan(sc, settings, options);
   bar.clear();  // before anything else is printed
 

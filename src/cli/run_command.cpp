@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "interrupt.hpp"
 #include "outputs.hpp"
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
@@ -121,12 +122,13 @@ void print_text(std::ostream& out, const std::string& scenario_name, const Scena
   for (std::size_t i = 0; i < sc.evader_count(); ++i) {
     const int e = static_cast<int>(i);
     table.add({std::to_string(i), policy_name(s, e), capture_cell(r.planned.captures, e, false),
-               capture_cell(r.planned.captures, e, true), capture_cell(r.captures, e, false),
-               capture_cell(r.captures, e, true)});
+               capture_cell(r.planned.captures, e, true),
+               capture_cell(r.result.flight.captures, e, false),
+               capture_cell(r.result.flight.captures, e, true)});
   }
   table.print(out);
   out << "\nplanned:  " << outcome_text(r.planned.value) << "\n";
-  out << "achieved: " << outcome_text(r.achieved) << "\n";
+  out << "achieved: " << outcome_text(r.result.flight.value) << "\n";
   out << "stationary turns: " << r.stationary_turns << ", game time flown " << fixed(r.seconds, 2)
       << " s\n";
   if (trials) {
@@ -219,10 +221,13 @@ int run_run(const RunArguments& o) {
                 std::to_string(planner.seed) + "): " + outcome_text(plan.value());
   }
 
-  const ClosedLoopResult result = run_closed_loop(sc, plan, settings);
+  // Ctrl-C: a run cut short is no game to report, and nothing is written.
+  const ClosedLoopResult result = run_closed_loop(sc, plan, settings, interrupted());
   std::optional<TrialsSummary> summary;
-  if (trials > 0) summary = run_trials(sc, plan, settings, trials, threads);
-  const nlohmann::json j = run_to_json(sc, plan, settings, result, summary ? &*summary : nullptr);
+  if (trials > 0 && !was_interrupted())
+    summary = run_trials(sc, plan, settings, trials, threads, interrupted());
+  if (was_interrupted()) return interrupted_status();
+  const nlohmann::json j = run_to_json(sc, settings, result, summary ? &*summary : nullptr);
   if (o.json) {
     outputs.set_text("--out", j.dump() + "\n");
   } else {

@@ -16,6 +16,7 @@
 #include "sentinel/format.hpp"
 #include "sentinel/planner.hpp"
 #include "sentinel/random.hpp"
+#include "sentinel/referee.hpp"
 
 namespace sentinel {
 
@@ -80,58 +81,6 @@ void ClosedLoopSettings::validate(const Scenario& scenario) const {
             "or home)");
 }
 
-void ReplanSettings::validate(const std::string& prefix, double control_rate) const {
-  if (!(std::isfinite(rate) && rate >= 0.0 && rate <= control_rate))
-    throw InputError(prefix + ".rate", format_number(rate),
-                     "must be a number of replans per second >= 0 (0: open loop) and <= the "
-                     "control rate " +
-                         format_number(control_rate));
-  if (rate == 0.0) return;
-  if (!(std::isfinite(budget) && budget > 0.0 && budget <= 1.0 / rate))
-    throw InputError(prefix + ".budget", format_number(budget),
-                     "must be a number of seconds > 0 and <= the replan period 1/rate = " +
-                         format_number(1.0 / rate) + " s");
-  if (nodes < 2 || nodes > 10000000)
-    throw InputError(prefix + ".nodes", std::to_string(nodes),
-                     "must be a node count >= 2 and <= 10000000");
-}
-
-namespace {
-
-/// One step of the pursuer's waypoint planner: fly to a point, or chase an evader one-on-one.
-struct PursuerStep {
-  bool chase = false;
-  Vec2 point{0.0, 0.0};
-  int evader = -1;
-  bool started = false;
-};
-
-std::vector<PursuerStep> pursuer_steps(const Result& plan) {
-  std::vector<PursuerStep> steps;
-  for (const PursuerLeg& leg : plan.legs) {
-    for (const Vec2& w : leg.waypoints) steps.push_back({false, w, -1, false});
-    if (leg.chase >= 0) steps.push_back({true, Vec2::Zero(), leg.chase, false});
-  }
-  // Then the one-by-one policy in the plan's order (thesis Fig. 6.2: "when the pursuer has
-  // completed all waypoints ... the waypoint planner hands control over to the Isaacs
-  // algorithm"); evaders already out of the game are skipped when their turn comes.
-  for (int i : plan.order()) steps.push_back({true, Vec2::Zero(), i, false});
-  return steps;
-}
-
-enum class Status { free, captured, escaped };
-
-/// The waypoints of `steps` still ahead from `step`: the plan being flown, for a replan's warm
-/// start (up to its first chase, which the tree's own chase edges stand for).
-std::vector<Vec2> waypoints_ahead(const std::vector<PursuerStep>& steps, std::size_t step) {
-  std::vector<Vec2> ahead;
-  for (std::size_t j = step; j < steps.size() && !steps[j].chase; ++j)
-    ahead.push_back(steps[j].point);
-  return ahead;
-}
-
-}  // namespace
-
 Scenario default_robot_scenario() {
   Scenario sc = default_scenario();
   sc.pursuer.position = {4.0, 2.5};
@@ -144,7 +93,7 @@ Scenario default_robot_scenario() {
 }
 
 ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
-                                 const ClosedLoopSettings& settings) {
+                                 const ClosedLoopSettings& settings, const StopCondition& stop) {
   (void)validate(scenario);
   settings.validate(scenario);
   const GameConstants game(scenario);
@@ -152,64 +101,55 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
   ClosedLoopResult result;
   result.planned = fly(scenario, plan.path());
 
+  // The parts (docs/closed-loop.md "The loop"). Robot 0 is the pursuer, robot 1 + i evader i.
   const double dt = 1.0 / settings.control_rate;
-  MotionCapture capture(settings.motion_capture, settings.seed);
-  const SteadyStateKalman model = steady_state_kalman(capture.period(), settings.kalman);
-  std::vector<VelocityEstimator> filters(n + 1, VelocityEstimator(model));
+  MotionCapture sensor(settings.motion_capture, settings.seed);
+  Estimator estimator(steady_state_kalman(sensor.period(), settings.kalman), n + 1);
+  Referee referee(game, n);
+  std::vector<EvaderGuidance> evaders;
+  evaders.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::unique_ptr<EvaderPolicy> policy = EvaderPolicySpec{}.make(0, 0.0);
+    for (const EvaderPolicyAssignment& a : settings.evader_policies)
+      if (static_cast<std::size_t>(a.evader) == i)
+        policy = a.policy.make(evader_seed(settings.seed, i), settings.arrival_radius);
+    evaders.emplace_back(scenario, i, std::move(policy), settings.gains(scenario.evaders.speed));
+  }
+  PursuerGuidance pursuer(scenario, plan, settings.gains(scenario.pursuer.speed), settings.replan,
+                          settings.seed);
 
-  // Robot 0 is the pursuer, robot 1 + i evader i. Each starts at rest, facing its first goal
-  // (the thesis' robots were placed by hand), which the guidance below computes from the
-  // true poses this once.
+  // Each robot starts at rest, facing its first goal (the thesis' robots were placed by hand):
+  // the one time the truth reaches the guidance.
   std::vector<RobotState> robots(n + 1);
   robots[0].pose.position = scenario.pursuer.position;
   for (std::size_t i = 0; i < n; ++i) robots[1 + i].pose.position = scenario.evaders.positions[i];
-  std::vector<PursuerStep> steps = pursuer_steps(plan);
   const auto face = [](RobotState& robot, const Vec2& goal) {
     const Vec2 to = goal - robot.pose.position;
     if (to.norm() > 0.0) robot.pose.heading = std::atan2(to.y(), to.x());
   };
-  std::vector<std::unique_ptr<EvaderPolicy>> policies(n);
-  for (std::size_t i = 0; i < n; ++i) policies[i] = EvaderPolicySpec{}.make(0, 0.0);
-  for (const EvaderPolicyAssignment& a : settings.evader_policies)
-    policies[a.evader] = a.policy.make(
-        evader_seed(settings.seed, static_cast<std::size_t>(a.evader)), settings.arrival_radius);
   for (std::size_t i = 0; i < n; ++i)
     face(robots[1 + i],
-         policies[i]->goal(game, 0.0, scenario.pursuer.position, scenario.evaders.positions[i]));
-  if (!steps.empty())
-    face(robots[0], steps.front().chase
-                        ? measured_intent(game, scenario.pursuer.position,
-                                          scenario.evaders.positions[steps.front().evader])
-                              .pursuer_goal
-                        : steps.front().point);
-
-  PolarController pursuer_control(settings.gains(scenario.pursuer.speed));
-  std::vector<PolarController> evader_control(
-      n, PolarController(settings.gains(scenario.evaders.speed)));
-  std::vector<Pose> measured(n + 1);
-  std::vector<bool> seen(n + 1, false);
-  std::vector<Status> status(n, Status::free);
-  std::size_t step = 0;
-  bool was_turning = false;
+         evaders[i].first_goal(scenario.pursuer.position, scenario.evaders.positions[i]));
+  if (plan.legs.size() > 0 || !plan.order().empty())
+    face(robots[0], pursuer.first_goal(scenario.pursuer.position, scenario.evaders.positions));
 
   const auto truth = [&] {
     std::vector<Pose> poses;
     for (const RobotState& r : robots) poses.push_back(r.pose);
     return poses;
   };
-  const auto free_count = [&] {
-    return static_cast<std::size_t>(std::count(status.begin(), status.end(), Status::free));
-  };
   const auto record = [&](double t, bool turning) {
+    const std::vector<Track>& tracks = estimator.tracks();
     ClosedLoopSample s;
     s.time = t;
     s.pursuer = robots[0].pose;
     s.pursuer_speed = robots[0].speed;
-    s.pursuer_estimate = filters[0].started() ? filters[0].position(t) : robots[0].pose.position;
-    s.pursuer_speed_estimate = filters[0].started() ? filters[0].speed() : 0.0;
+    const VelocityEstimator& f0 = tracks[0].filter;
+    s.pursuer_estimate = f0.started() ? f0.position(t) : robots[0].pose.position;
+    s.pursuer_speed_estimate = f0.started() ? f0.speed() : 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       s.evaders.push_back(robots[1 + i].pose);
-      const VelocityEstimator& f = filters[1 + i];
+      const VelocityEstimator& f = tracks[1 + i].filter;
       s.evader_estimates.push_back(f.started() ? f.position(t) : robots[1 + i].pose.position);
       s.evader_speed_estimates.push_back(f.started() ? f.speed() : 0.0);
     }
@@ -217,230 +157,90 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
     result.series.push_back(std::move(s));
   };
 
-  // The state as the estimators see it, and a replan from it (nothing when some player has
-  // not been seen yet, or no evader is left).
-  const bool replanning = settings.replan.rate > 0.0;
-  double next_replan = replanning ? 1.0 / settings.replan.rate : 0.0;
-  std::optional<std::vector<PursuerStep>> pending;
-  double pending_at = 0.0;
-  const auto inside = [&](const Vec2& x) { return clamp_to_arena(game.arena, x); };
-  const auto replan_from =
-      [&](double t) -> std::optional<std::pair<ReplanRecord, std::vector<PursuerStep>>> {
-    for (std::size_t r = 0; r <= n; ++r)
-      if (!filters[r].started() && (r == 0 || status[r - 1] == Status::free)) return std::nullopt;
-    // The plan takes over `budget` from now: it is made for the state predicted for then.
-    // Each evader goes on at its estimated velocity; the pursuer flies on along its current
-    // goals at full speed (the last of them a chase's x*, as the guidance would).
-    const double then = t + settings.replan.budget;
-    GameState now;
-    now.time = then;
-    Vec2 pursuer = filters[0].position(t);
-    double travel = scenario.pursuer.speed * settings.replan.budget;
-    std::size_t ahead = step;  // the first of the plan's steps not reached by then
-    for (; ahead < steps.size() && travel > 0.0; ++ahead) {
-      Vec2 goal = steps[ahead].point;
-      if (steps[ahead].chase) {
-        const auto e = static_cast<std::size_t>(steps[ahead].evader);
-        if (status[e] != Status::free) continue;
-        goal = measured_intent(game, pursuer, filters[1 + e].position(t)).pursuer_goal;
-      }
-      const Vec2 to = goal - pursuer;
-      const double leg = to.norm();
-      if (steps[ahead].chase || travel < leg) {
-        if (leg > 0.0) pursuer += std::min(travel, leg) / leg * to;
-        break;
-      }
-      pursuer = goal;  // a waypoint passed by then: the warm start begins after it
-      travel -= leg;
-    }
-    now.pursuer = inside(pursuer);
-    for (std::size_t i = 0; i < n; ++i) {
-      EvaderState ev;
-      ev.status = status[i] == Status::captured  ? EvaderStatus::captured
-                  : status[i] == Status::escaped ? EvaderStatus::escaped
-                                                 : EvaderStatus::free;
-      ev.position = robots[1 + i].pose.position;
-      if (ev.status == EvaderStatus::free) {
-        ev.position = inside(filters[1 + i].position(then));
-        // An estimate inside the safe house: that evader is as good as home.
-        if (game.in_safe_house(ev.position, game.epsilon)) ev.status = EvaderStatus::escaped;
-      }
-      now.evaders.push_back(ev);
-    }
-    if (now.free_count() == 0 || then >= game.time_limit) return std::nullopt;
-    const Continuation rest = continuation(scenario, now);
-    PlannerSettings planner;
-    planner.max_nodes = settings.replan.nodes;
-    planner.time_budget = settings.replan.budget;
-    planner.seed = stream_seed(settings.seed, 1000 + result.replans.size());
-    planner.threads = 1;  // trials run side by side (run_trials), one per core
-    const auto started = std::chrono::steady_clock::now();
-    try {
-      (void)validate(rest.scenario);
-    } catch (const InputError&) {
-      ++result.replans_skipped;  // an estimate no scenario allows: fly on with the plan in hand
-      return std::nullopt;
-    }
-    const Plan fresh = replan(rest.scenario, planner, waypoints_ahead(steps, ahead));
-    ReplanRecord entry;
-    entry.time = t;
-    entry.applied = t + settings.replan.budget;
-    entry.nodes = fresh.summary.nodes;
-    entry.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    entry.cut_short = fresh.summary.termination == Termination::time_budget;
-    entry.value = fresh.result.value();
-    entry.evaders = rest.evaders;
-    entry.waypoints = fresh.waypoints();
-    std::vector<PursuerStep> next;
-    for (const Vec2& w : fresh.waypoints()) next.push_back({false, w, -1, false});
-    for (int j : fresh.result.order()) {
-      entry.order.push_back(rest.evaders[j]);
-      next.push_back({true, Vec2::Zero(), rest.evaders[j], false});
-    }
-    return std::pair{std::move(entry), std::move(next)};
-  };
-
-  std::size_t frame = 0;
+  Stats& stats = result.result.stats;
+  stats.timed = false;  // game time is what a run measures (result.seconds)
+  bool was_turning = false;
   record(0.0, false);
   for (std::size_t tick = 0;; ++tick) {
     const double t = static_cast<double>(tick) * dt;
-    if (free_count() == 0 || t >= game.time_limit) {
+    if (referee.free_count() == 0 || t >= game.time_limit) {
       result.seconds = std::min(t, game.time_limit);  // (the last period ends at the limit)
       break;
     }
-    // Sensing: every frame exposed by now, and what has been delivered.
-    while (static_cast<double>(frame) * capture.period() <= t + 1e-12 * (1.0 + t)) {
-      capture.expose(static_cast<double>(frame) * capture.period(), truth());
-      ++frame;
+    Effort effort;
+    effort.iterations = tick;
+    if (stop.reached(effort)) {
+      stats.termination = stop.termination(effort);
+      stats.message = stop.describe(effort);
+      result.seconds = t;
+      break;
     }
-    for (const MotionCaptureFrame& f : capture.deliver(t)) {
-      for (std::size_t r = 0; r <= n; ++r) {
-        if (!f.poses[r]) continue;
-        measured[r] = *f.poses[r];
-        seen[r] = true;
-        if (!filters[r].started())
-          filters[r].start(f.time, measured[r].position);
-        else
-          filters[r].update(f.time, measured[r].position);
-      }
-    }
-
-    // Replanning (thesis §7.2), from the estimated state: its plan takes over `budget` later
-    // (a plan due now takes over before the next replan starts, which warm-starts from it).
-    if (pending && t + 1e-12 >= pending_at) {
-      steps = std::move(*pending);
-      pending.reset();
-      step = 0;
-      result.replans.back().taken_over = true;
-    }
-    if (replanning && t + 1e-12 >= next_replan) {
-      // The next one a whole period after this one started (not on a fixed schedule, which
-      // the control periods may lag by up to one): the budget is at most the period, so this
-      // plan always takes over before the next replan starts.
-      next_replan = t + 1.0 / settings.replan.rate;
-      if (auto made = replan_from(t)) {
-        result.replans.push_back(std::move(made->first));
-        pending = std::move(made->second);
-        pending_at = result.replans.back().applied;
-      }
-    }
-
-    // Guidance and control, on the measured poses only.
-    std::vector<PolarCommand> commands(n + 1);
-    if (seen[0]) {
-      while (step < steps.size()) {
-        PursuerStep& s = steps[step];
-        if (!s.chase) {
-          if (!s.started) pursuer_control.set_goal(s.point, measured[0]), s.started = true;
-          if (pursuer_control.arrived(measured[0])) {
-            ++step;
-            continue;
-          }
-          commands[0] = pursuer_control.command(measured[0]);
-          break;
-        }
-        const auto e = static_cast<std::size_t>(s.evader);
-        if (status[e] != Status::free) {
-          ++step;
-          continue;
-        }
-        if (!seen[1 + e]) break;  // not seen yet: wait
-        const MeasuredIntent intent =
-            measured_intent(game, measured[0].position, measured[1 + e].position);
-        if (intent.escaping) {  // abandoned, as the one-by-one policy abandons it
-          ++step;
-          continue;
-        }
-        pursuer_control.set_goal(intent.pursuer_goal, measured[0]);
-        commands[0] = pursuer_control.command(measured[0]);
-        break;
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (status[i] != Status::free || !seen[0] || !seen[1 + i]) continue;
-      evader_control[i].set_goal(
-          policies[i]->goal(game, t, measured[0].position, measured[1 + i].position),
-          measured[1 + i]);
-      commands[1 + i] = evader_control[i].command(measured[1 + i]);
-    }
+    // Sensing and estimation: every frame exposed by now, and what has been delivered.
+    sensor.observe(t, truth());
+    estimator.update(sensor.deliver(t));
+    // Guidance, on the observations only.
+    const Observations observed{t, estimator.tracks(), referee.announced()};
+    std::vector<GuidanceCommand> commands(n + 1);
+    commands[0] = pursuer.update(observed);
+    for (std::size_t i = 0; i < n; ++i) commands[1 + i] = evaders[i].update(observed);
     const bool turning = commands[0].stationary_turn;
     if (turning && !was_turning) ++result.stationary_turns;
     was_turning = turning;
-
     // The robots move (a captured or escaped evader stops where it is); the last period ends
-    // at the time limit.
+    // at the time limit. Then the referee judges the period on the true motion.
     const double h = std::min(dt, game.time_limit - t);
     const std::vector<RobotState> before = robots;
     robots[0] =
         advance(robots[0], commands[0].speed, commands[0].turn_rate, h, settings.pursuer_robot);
     for (std::size_t i = 0; i < n; ++i)
-      if (status[i] == Status::free)
+      if (referee.announced()[i].status == EvaderStatus::free)
         robots[1 + i] = advance(robots[1 + i], commands[1 + i].speed, commands[1 + i].turn_rate, h,
                                 settings.evader_robot);
-
-    // Events, on the true state: a capture at the step's closest approach within r, an escape
-    // on reaching the safe house.
-    for (std::size_t i = 0; i < n; ++i) {
-      if (status[i] != Status::free) continue;
-      const auto [s, gap] =
-          closest_approach(before[0].pose.position, robots[0].pose.position,
-                           before[1 + i].pose.position, robots[1 + i].pose.position);
-      if (gap <= game.capture_radius + game.epsilon) {
-        const Vec2 at = before[1 + i].pose.position +
-                        s * (robots[1 + i].pose.position - before[1 + i].pose.position);
-        status[i] = Status::captured;
-        result.captures.push_back(
-            {static_cast<int>(i), t + s * h, at, game.capture_distance(at), false});
-      } else if (game.in_safe_house(robots[1 + i].pose.position, game.epsilon)) {
-        status[i] = Status::escaped;
-        result.escapes.push_back(static_cast<int>(i));
-        result.escape_times.push_back(t + h);  // (found at the period's end)
-      }
-    }
+    referee.judge(t, h, before, robots);
     record(t + h, turning);
+    stats.iterations = tick + 1;
   }
-  // Evaders still free at the time limit count as escapes (docs/model.md §2).
-  for (std::size_t i = 0; i < n; ++i)
-    if (status[i] == Status::free) {
-      result.escapes.push_back(static_cast<int>(i));
-      result.escape_times.push_back(result.seconds);
-    }
-  std::sort(result.captures.begin(), result.captures.end(),
+  if (stats.termination == Termination::completed) referee.end(result.seconds, robots);
+  result.replans = pursuer.replans();
+  result.replans_skipped = pursuer.replans_skipped();
+
+  // The flown game, in the shape every result has.
+  Result& flown = result.result;
+  flown.method = plan.method;
+  flown.legs = plan.legs;
+  Flight& f = flown.flight;
+  f.order = result.planned.order;
+  f.captures = referee.captures();
+  std::sort(f.captures.begin(), f.captures.end(),
             [](const CaptureEvent& a, const CaptureEvent& b) { return a.time < b.time; });
-  result.achieved.escapes = static_cast<int>(result.escapes.size());
-  for (const CaptureEvent& c : result.captures)
-    result.achieved.distance = std::min(result.achieved.distance, c.distance);
+  f.escape_events = referee.escapes();
+  f.value.escapes = static_cast<int>(f.escape_events.size());
+  for (const CaptureEvent& c : f.captures)
+    f.value.distance = std::min(f.value.distance, c.distance);
+  for (const ClosedLoopSample& s : result.series) {
+    f.trajectory.t.push_back(s.time);
+    f.trajectory.pursuer.push_back(s.pursuer.position);
+  }
+  f.trajectory.evaders.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const ClosedLoopSample& s : result.series)
+      f.trajectory.evaders[i].push_back(s.evaders[i].position);
+  f.final_state.time = result.seconds;
+  f.final_state.pursuer = robots[0].pose.position;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Announcement& a = referee.announced()[i];
+    f.final_state.evaders.push_back({robots[1 + i].pose.position, a.status, a.time, false});
+  }
   check_finite(FiniteCheck("run_closed_loop()", "result."), result);  // docs/numerics.md
   return result;
 }
 
 void check_finite(const FiniteCheck& check, const ClosedLoopResult& result) {
   check_finite(check.member("planned"), result.planned);
-  check.outcome("achieved", result.achieved);
-  check_finite(check, result.captures);
-  for (std::size_t j = 0; j < result.escape_times.size(); ++j)
-    check.number("escape_times", j, result.escape_times[j]);
+  check_finite(check.member("result.flight"), result.result.flight);
+  for (std::size_t j = 0; j < result.result.flight.escape_events.size(); ++j)
+    check.number("result.flight.escape_events[" + std::to_string(j) + "].time",
+                 result.result.flight.escape_events[j].time);
   for (std::size_t j = 0; j < result.series.size(); ++j) {
     const ClosedLoopSample& s = result.series[j];
     bool finite = std::isfinite(s.time) && std::isfinite(s.pursuer_speed) &&
@@ -491,32 +291,46 @@ Outcome outcome_percentile(std::vector<Outcome> outcomes, double p) {
 }
 
 TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
-                         const ClosedLoopSettings& settings, std::size_t count,
-                         std::size_t threads) {
+                         const ClosedLoopSettings& settings, std::size_t count, std::size_t threads,
+                         const StopCondition& stop) {
   if (count < 1 || count > 1000000)
-    throw InputError("--trials", std::to_string(count),
+    throw InputError("trials", std::to_string(count),
                      "must be a number of runs >= 1 and <= 1000000");
   (void)validate(scenario);
   settings.validate(scenario);
-  std::vector<ClosedLoopResult> runs(count);
+  const StopCondition inner = stop.external(std::chrono::steady_clock::now());
+  std::vector<std::optional<ClosedLoopResult>> runs(count);
   tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
+      if (inner.reached({})) return;
       ClosedLoopSettings trial = settings;
       trial.seed = settings.seed + k;
-      runs[k] = run_closed_loop(scenario, plan, trial);
-      runs[k].series.clear();  // (only the outcome is kept: a long run's series is large)
-      runs[k].series.shrink_to_fit();
+      ClosedLoopResult run = run_closed_loop(scenario, plan, trial, inner);
+      if (run.result.stats.termination != Termination::completed) return;  // cut short: no trial
+      // (Only the outcome is kept: a long run's series and trajectory are large.)
+      run.series = {};
+      run.result.flight.trajectory = {};
+      runs[k] = std::move(run);
     });
   });
   TrialsSummary summary;
   std::size_t escaped = 0, replans = 0;
-  for (const ClosedLoopResult& r : runs) {
-    summary.outcomes.push_back(r.achieved);
-    if (r.achieved.escapes > 0) ++escaped;
-    replans += r.replans.size();
-    for (const ReplanRecord& record : r.replans) summary.replans_cut_short += record.cut_short;
+  for (const std::optional<ClosedLoopResult>& r : runs) {
+    if (!r) {
+      summary.termination = inner.termination({});
+      continue;
+    }
+    summary.outcomes.push_back(r->result.value());
+    if (r->result.value().escapes > 0) ++escaped;
+    replans += r->replans.size();
+    for (const ReplanRecord& record : r->replans) summary.replans_cut_short += record.cut_short;
   }
+  if (summary.outcomes.empty()) {
+    if (summary.termination == Termination::completed) summary.termination = Termination::stopped;
+    return summary;  // stopped before any trial was flown: nothing to sum up
+  }
+  count = summary.outcomes.size();
   summary.median = outcome_percentile(summary.outcomes, 50.0);
   summary.p5 = outcome_percentile(summary.outcomes, 5.0);
   summary.p95 = outcome_percentile(summary.outcomes, 95.0);

@@ -7,19 +7,6 @@
 #include "sentinel/result_json.hpp"
 
 namespace sentinel {
-namespace {
-
-nlohmann::json point(const Vec2& x) {
-  return nlohmann::json::array({x.x(), x.y()});
-}
-
-nlohmann::json points(const std::vector<Vec2>& xs) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Vec2& x : xs) out.push_back(point(x));
-  return out;
-}
-
-}  // namespace
 
 nlohmann::json closed_loop_settings_to_json(const ClosedLoopSettings& s) {
   const auto robot = [](const RobotLimits& r) {
@@ -66,52 +53,16 @@ nlohmann::json trials_to_json(const TrialsSummary& trials) {
           {"outcomes", outcomes}};
 }
 
-nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
-                           const ClosedLoopSettings& settings, const ClosedLoopResult& result,
-                           const TrialsSummary* trials) {
-  // The plan's fields (method, legs, waypoints) and its model replay under "planned"; the
-  // flown game at the top level, in the fields every result has, so that each figure kind
-  // and the viewer draw what was flown.
-  Result planned;
-  planned.method = plan.method;
-  planned.legs = plan.legs;
-  planned.flight = result.planned;
-  planned.stats.timed = false;
-  planned.stats.iterations = result.series.size();
-  nlohmann::json j = result_to_json(scenario, planned, "run");
-  nlohmann::json planned_json;
-  // ("order" stays at the top level too: `sentinel simulate --waypoints` replays the plan
-  // from this file with it.)
-  planned_json["order"] = j["order"];
-  for (const char* key : {"value", "exact", "captures", "escape_events", "trajectory"}) {
-    planned_json[key] = std::move(j[key]);
-    j.erase(key);
-  }
-  j["planned"] = std::move(planned_json);
-  j["exact"] = nullptr;  // (the flown game's order was the plan's, not chosen by V)
-  j["value"] = outcome_to_json(result.achieved);
-  nlohmann::json captures = nlohmann::json::array();
-  for (const CaptureEvent& c : result.captures)
-    captures.push_back({{"evader", c.evader},
-                        {"time", c.time},
-                        {"point", point(c.point)},
-                        {"distance", c.distance},
-                        {"knife_edge", false}});
-  j["captures"] = captures;
+nlohmann::json run_to_json(const Scenario& scenario, const ClosedLoopSettings& settings,
+                           const ClosedLoopResult& result, const TrialsSummary* trials) {
+  // The flown game at the top level, in the members every result has (so that each figure
+  // kind and the viewer draw what was flown), with the plan's method and legs; the plan's
+  // model replay under "planned", and its warnings (a knife-edge the plan rests on).
+  nlohmann::json j = result_to_json(scenario, result.result, "run");
+  j["warnings"] = flight_warnings(scenario, result.planned);
+  nlohmann::json planned = flight_to_json(result.planned);
+  j["planned"] = std::move(planned);
   const std::size_t n = scenario.evader_count();
-  nlohmann::json escapes = nlohmann::json::array();
-  const ClosedLoopSample* last = result.series.empty() ? nullptr : &result.series.back();
-  for (std::size_t k = 0; k < result.escapes.size(); ++k) {
-    const int i = result.escapes[k];
-    const Vec2 at = last ? last->evaders[i].position : scenario.evaders.positions[i];
-    const bool home = (at - scenario.safe_house.center).norm() <=
-                      scenario.safe_house.radius + 1e-6 * scenario.arena.scale();
-    escapes.push_back({{"evader", i},
-                       {"time", result.escape_times[k]},
-                       {"point", point(at)},
-                       {"reason", home ? "safe_house" : "time_limit"}});
-  }
-  j["escape_events"] = escapes;
   // Side by side, per evader: what the plan promised and what the loop achieved.
   nlohmann::json comparison = nlohmann::json::array();
   for (std::size_t i = 0; i < n; ++i) {
@@ -123,14 +74,13 @@ nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
     };
     comparison.push_back({{"evader", i},
                           {"planned", capture_json(result.planned.captures)},
-                          {"achieved", capture_json(result.captures)}});
+                          {"achieved", capture_json(result.result.flight.captures)}});
   }
   j["comparison"] = comparison;
 
   // The series: true and estimated states at every control instant. "trajectory" holds the
   // true positions in the shape every result has.
-  nlohmann::json t = nlohmann::json::array(), pursuer = nlohmann::json::array();
-  std::vector<nlohmann::json> evader_paths(n, nlohmann::json::array());
+  nlohmann::json t = nlohmann::json::array();
   nlohmann::json p_heading = nlohmann::json::array(), p_speed = nlohmann::json::array(),
                  p_estimate = nlohmann::json::array(), p_speed_estimate = nlohmann::json::array(),
                  turning = nlohmann::json::array();
@@ -138,27 +88,23 @@ nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
       e_estimate(n, nlohmann::json::array()), e_speed_estimate(n, nlohmann::json::array());
   for (const ClosedLoopSample& s : result.series) {
     t.push_back(s.time);
-    pursuer.push_back(point(s.pursuer.position));
     p_heading.push_back(s.pursuer.heading);
     p_speed.push_back(s.pursuer_speed);
-    p_estimate.push_back(point(s.pursuer_estimate));
+    p_estimate.push_back(point_to_json(s.pursuer_estimate));
     p_speed_estimate.push_back(s.pursuer_speed_estimate);
     turning.push_back(s.stationary_turn);
     for (std::size_t i = 0; i < n; ++i) {
-      evader_paths[i].push_back(point(s.evaders[i].position));
       e_heading[i].push_back(s.evaders[i].heading);
-      e_estimate[i].push_back(point(s.evader_estimates[i]));
+      e_estimate[i].push_back(point_to_json(s.evader_estimates[i]));
       e_speed_estimate[i].push_back(s.evader_speed_estimates[i]);
     }
   }
-  nlohmann::json evaders = nlohmann::json::array(), evader_series = nlohmann::json::array();
+  nlohmann::json evader_series = nlohmann::json::array();
   for (std::size_t i = 0; i < n; ++i) {
-    evaders.push_back(evader_paths[i]);
     evader_series.push_back({{"heading", e_heading[i]},
                              {"estimate", e_estimate[i]},
                              {"speed_estimate", e_speed_estimate[i]}});
   }
-  j["trajectory"] = {{"t", t}, {"pursuer", pursuer}, {"evaders", evaders}};
   j["series"] = {{"t", t},
                  {"pursuer",
                   {{"heading", p_heading},
@@ -175,9 +121,10 @@ nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
                        {"seconds", r.seconds},
                        {"cut_short", r.cut_short},
                        {"taken_over", r.taken_over},
+                       {"cancelled", r.cancelled},
                        {"value", outcome_to_json(r.value)},
                        {"evaders", r.evaders},
-                       {"waypoints", points(r.waypoints)},
+                       {"waypoints", points_to_json(r.waypoints)},
                        {"order", r.order}});
   j["replans"] = replans;
   j["replans_skipped"] = result.replans_skipped;

@@ -44,19 +44,22 @@ TEST(ClosedLoop, AnIdealLoopAchievesThePlanToWithinItsControlRate) {
   double previous = std::numeric_limits<double>::infinity();
   for (double rate : {100.0, 400.0, 1600.0}) {
     const ClosedLoopResult r = run_closed_loop(sc, p, ideal(rate));
-    ASSERT_EQ(r.achieved.escapes, 0) << rate;
-    ASSERT_EQ(r.captures.size(), p.flight.captures.size());
+    ASSERT_EQ(r.result.flight.value.escapes, 0) << rate;
+    ASSERT_EQ(r.result.flight.captures.size(), p.flight.captures.size());
     // Each goal the pursuer is given (a waypoint, or the first x* of a chase) costs at most a
     // period's flight, vP/rate, in reaching it and one more in the heading's one-period lag;
     // the capture is found within a period's relative motion, (vP + vE)/rate.
     const std::size_t goals = p.legs.front().waypoints.size() + sc.evader_count();
     const double tolerance = (2.0 * goals * 0.15 + 0.25) / rate;
-    for (std::size_t k = 0; k < r.captures.size(); ++k) {
-      EXPECT_EQ(r.captures[k].evader, p.flight.captures[k].evader) << rate;
-      EXPECT_NEAR(r.captures[k].distance, p.flight.captures[k].distance, tolerance) << rate;
-      EXPECT_NEAR(r.captures[k].time, p.flight.captures[k].time, 2.0 * tolerance / 0.1) << rate;
+    for (std::size_t k = 0; k < r.result.flight.captures.size(); ++k) {
+      EXPECT_EQ(r.result.flight.captures[k].evader, p.flight.captures[k].evader) << rate;
+      EXPECT_NEAR(r.result.flight.captures[k].distance, p.flight.captures[k].distance, tolerance)
+          << rate;
+      EXPECT_NEAR(r.result.flight.captures[k].time, p.flight.captures[k].time,
+                  2.0 * tolerance / 0.1)
+          << rate;
     }
-    const double error = std::abs(r.achieved.distance - p.flight.value.distance);
+    const double error = std::abs(r.result.flight.value.distance - p.flight.value.distance);
     EXPECT_LE(error, tolerance) << rate;
     EXPECT_LT(error, previous + 1e-9) << rate;  // and it shrinks with the period
     previous = error;
@@ -68,16 +71,16 @@ TEST(ClosedLoop, ACreateTurnsOnTheSpotAfterACaptureAndGetsNoFartherThanPlanned) 
   const Result p = robot_plan(sc);
   ClosedLoopSettings s;  // a Create's limits, Vicon-class noise, the default gains
   const ClosedLoopResult r = run_closed_loop(sc, p, s);
-  ASSERT_EQ(r.achieved.escapes, 0);
-  ASSERT_EQ(r.captures.size(), 2u);
-  EXPECT_LE(r.achieved.distance, p.flight.value.distance);
+  ASSERT_EQ(r.result.flight.value.escapes, 0);
+  ASSERT_EQ(r.result.flight.captures.size(), 2u);
+  EXPECT_LE(r.result.flight.value.distance, p.flight.value.distance);
   // The thesis (§6.4): the turns on the spot come right after the first capture, when the
   // next evader is behind.
   EXPECT_GE(r.stationary_turns, 1);
   bool turned_after_capture = false;
   for (const ClosedLoopSample& sample : r.series)
-    if (sample.stationary_turn && sample.time > r.captures[0].time &&
-        sample.time < r.captures[0].time + 2.0)
+    if (sample.stationary_turn && sample.time > r.result.flight.captures[0].time &&
+        sample.time < r.result.flight.captures[0].time + 2.0)
       turned_after_capture = true;
   EXPECT_TRUE(turned_after_capture);
 }
@@ -113,16 +116,16 @@ TEST(ClosedLoop, AnEscapeIsTimedWhenTheEvaderGetsHome) {
   sc.evaders.positions = {{3.6, 2.5}, {0.0, 0.5}};
   const ClosedLoopSettings s;
   const ClosedLoopResult r = run_closed_loop(sc, robot_plan(sc), s);
-  ASSERT_EQ(r.escapes, std::vector<int>{0});
-  ASSERT_EQ(r.escape_times.size(), 1u);
-  ASSERT_EQ(r.captures.size(), 1u);
-  EXPECT_LT(r.escape_times[0], 2.0);
+  ASSERT_EQ(r.result.flight.escaped(), std::vector<int>{0});
+  ASSERT_EQ(r.result.flight.escape_events.size(), 1u);
+  ASSERT_EQ(r.result.flight.captures.size(), 1u);
+  EXPECT_LT(r.result.flight.escape_events[0].time, 2.0);
   EXPECT_GT(r.seconds, 10.0);
   // Home at the end of that period, and not at the end of the one before.
   const GameConstants game(sc);
   int checked = 0;
   for (const ClosedLoopSample& x : r.series) {
-    const double gap = r.escape_times[0] - x.time;
+    const double gap = r.result.flight.escape_events[0].time - x.time;
     if (std::abs(gap) < 1e-9) {
       EXPECT_TRUE(game.in_safe_house(x.evaders[0].position, game.epsilon));
       ++checked;
@@ -141,13 +144,13 @@ TEST(ClosedLoop, TheLastPeriodEndsAtTheTimeLimit) {
   sc.simulation.time_limit = 5.01;
   const ClosedLoopResult r =
       run_closed_loop(sc, robot_plan(robot_scenario()), ClosedLoopSettings{});
-  EXPECT_TRUE(r.captures.empty());
-  EXPECT_EQ(r.escapes.size(), 2u);
+  EXPECT_TRUE(r.result.flight.captures.empty());
+  EXPECT_EQ(r.result.flight.escaped().size(), 2u);
   EXPECT_DOUBLE_EQ(r.seconds, 5.01);
-  for (double t : r.escape_times) EXPECT_DOUBLE_EQ(t, 5.01);
+  for (const EscapeEvent& e : r.result.flight.escape_events) EXPECT_DOUBLE_EQ(e.time, 5.01);
   ASSERT_FALSE(r.series.empty());
   EXPECT_DOUBLE_EQ(r.series.back().time, 5.01);
-  EXPECT_EQ(r.achieved.escapes, 2);
+  EXPECT_EQ(r.result.flight.value.escapes, 2);
 }
 
 TEST(ClosedLoop, BadSettingsNameTheField) {

@@ -1,4 +1,5 @@
 #include "sentinel/estimation.hpp"
+#include "sentinel/motion_capture.hpp"
 
 #include <Eigen/Dense>
 #include <cassert>
@@ -80,6 +81,20 @@ void VelocityEstimator::update(double time, const Vec2& measured) {
 
 Vec2 VelocityEstimator::position(double time) const {
   return state_.head<2>() + (time - time_) * state_.tail<2>();
+}
+
+void Estimator::update(const std::vector<MotionCaptureFrame>& frames) {
+  for (const MotionCaptureFrame& f : frames)
+    for (std::size_t r = 0; r < tracks_.size(); ++r) {
+      if (!f.poses[r]) continue;  // dropped out of this frame: a prediction, no update
+      Track& track = tracks_[r];
+      track.measured = *f.poses[r];
+      track.seen = true;
+      if (!track.filter.started())
+        track.filter.start(f.time, track.measured.position);
+      else
+        track.filter.update(f.time, track.measured.position);
+    }
 }
 
 }  // namespace sentinel

@@ -49,6 +49,15 @@ void MotionCapture::expose(double time, std::span<const Pose> truth) {
   pending_.push_back(std::move(frame));
 }
 
+void MotionCapture::observe(double now, std::span<const Pose> truth) {
+  // Every frame exposed by now (the true poses are those of the control instant: the loop
+  // runs faster than the frames, or as fast).
+  while (static_cast<double>(next_frame_) * period() <= now + 1e-12 * (1.0 + now)) {
+    expose(static_cast<double>(next_frame_) * period(), truth);
+    ++next_frame_;
+  }
+}
+
 std::vector<MotionCaptureFrame> MotionCapture::deliver(double now) {
   std::vector<MotionCaptureFrame> out;
   // A hair of tolerance: a frame exposed at t and due at t + latency is delivered at that

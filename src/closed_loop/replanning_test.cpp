@@ -90,7 +90,7 @@ TEST(Replanning, ItsPlansStartFromTheEstimatedStateAndTakeOverABudgetLater) {
     // It plans for the evaders still free when it starts, and chases them in its order.
     for (int i : record.evaders) {
       bool captured_before = false;
-      for (const CaptureEvent& c : r.captures)
+      for (const CaptureEvent& c : r.result.flight.captures)
         captured_before |= c.evader == i && c.time <= record.time;
       EXPECT_FALSE(captured_before) << record.time;
     }
@@ -114,9 +114,9 @@ TEST(Replanning, ItsPlansStartFromTheEstimatedStateAndTakeOverABudgetLater) {
 
   // Same seed, same run.
   const ClosedLoopResult again = run_closed_loop(sc, p, s);
-  ASSERT_EQ(again.captures.size(), r.captures.size());
-  for (std::size_t k = 0; k < r.captures.size(); ++k)
-    EXPECT_EQ(again.captures[k].distance, r.captures[k].distance);
+  ASSERT_EQ(again.result.flight.captures.size(), r.result.flight.captures.size());
+  for (std::size_t k = 0; k < r.result.flight.captures.size(); ++k)
+    EXPECT_EQ(again.result.flight.captures[k].distance, r.result.flight.captures[k].distance);
 }
 
 TEST(Trials, PercentilesAreNearestRankWorstFirst) {
@@ -143,7 +143,7 @@ TEST(Trials, TheSummaryDoesNotDependOnTheThreads) {
     EXPECT_EQ(one.outcomes[k], two.outcomes[k]);
     ClosedLoopSettings single = s;
     single.seed = s.seed + k;
-    EXPECT_EQ(one.outcomes[k], run_closed_loop(sc, p, single).achieved) << k;
+    EXPECT_EQ(one.outcomes[k], run_closed_loop(sc, p, single).result.value()) << k;
   }
   EXPECT_NE(one.outcomes[0], one.outcomes[1]);  // the noise differs from seed to seed
 }

@@ -173,7 +173,8 @@ void Cluster::abort(int status) {
 Cluster::Share Cluster::run_cases(
     std::size_t first, std::size_t count, std::size_t chunk, std::size_t threads,
     const std::function<std::string(std::size_t)>& compute,
-    const std::function<void(std::size_t, std::vector<std::string>&)>& deliver) {
+    const std::function<void(std::size_t, std::vector<std::string>&)>& deliver,
+    const StopCondition& stop) {
   assert(agreed_ && chunk > 0);
   Share share;
   share.cases_by_rank.assign(static_cast<std::size_t>(size_), 0);
@@ -183,6 +184,7 @@ Cluster::Share Cluster::run_cases(
 
   if (size_ == 1) {
     for (std::size_t j = 0; j < chunks; ++j) {
+      if (stop.reached({})) break;
       std::vector<std::string> results = compute_chunk(begin_of(j), end_of(j), threads, compute);
       share.cases_by_rank[0] += results.size();
       deliver(begin_of(j), results);
@@ -211,11 +213,14 @@ Cluster::Share Cluster::run_cases(
 
   // The root: a thread computing chunks, and this one answering the others and delivering.
   std::mutex mutex;
-  std::size_t next = 0;  // the next chunk not yet handed out
+  std::size_t next = 0;             // the next chunk not yet handed out
+  std::size_t chunks_out = chunks;  // the chunks handed out, all of them unless stopped
   std::map<std::size_t, std::vector<std::string>> finished;
   std::exception_ptr local_failure;
+  // Once `stop` holds no chunk is handed out any more; those out are finished and delivered.
   const auto take = [&]() -> std::uint64_t {
     std::lock_guard<std::mutex> lock(mutex);
+    if (next < chunks && stop.reached({})) chunks_out = next, next = chunks;
     return next < chunks ? next++ : kNoMoreWork;
   };
   std::thread local([&] {
@@ -235,7 +240,11 @@ Cluster::Share Cluster::run_cases(
   try {
     std::size_t delivered = 0;
     int working = size_ - 1;  // other processes not yet told that the work is done
-    while (delivered < chunks || working > 0) {
+    const auto owed = [&] {
+      std::lock_guard<std::mutex> lock(mutex);
+      return chunks_out;
+    };
+    while (delivered < owed() || working > 0) {
       bool progressed = false;
       int arrived = 0;
       MPI_Status status;

@@ -186,7 +186,7 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
   return spec;
 }
 
-nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index) {
+nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index, const StopCondition& stop) {
   const std::size_t m = spec.methods.size(), p = spec.points.size();
   const std::size_t method_index = index % m, point_index = (index / m) % p,
                     scenario_index = index / (m * p);
@@ -222,7 +222,7 @@ nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index) {
   PlannerSettings settings;
   settings.max_nodes = method.nodes;
   settings.seed = method.seed;
-  const Result result = solve_game(sc, method.method, settings);
+  const Result result = solve_game(sc, method.method, settings, stop);
   line["value"] = outcome_to_json(result.value());
   line["order"] = result.order();
   return line;

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -128,7 +129,8 @@ Result solve_game(const Scenario& scenario, MapMethod method, const PlannerSetti
   return plan(scenario, settings, options).result;
 }
 
-MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index) {
+MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index,
+                         const StopCondition& stop) {
   MapCell cell;
   cell.at = map_cell_point(scenario, settings, index % settings.columns, index / settings.columns);
   const Vec2& at = cell.at;
@@ -139,7 +141,7 @@ MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, 
     cell.invalid_reason = e.what();  // e.g. an evader started inside the safe house
     return cell;
   }
-  cell.outcome = solve_game(sc, settings.method, settings.planner).value();
+  cell.outcome = solve_game(sc, settings.method, settings.planner, stop).value();
   check_finite(FiniteCheck("compute_map_cell()", "cell."), cell);  // docs/numerics.md
   return cell;
 }
@@ -158,10 +160,15 @@ void check_finite(const FiniteCheck& check, const FeasibilityMap& map) {
   check.number("seconds", map.seconds);
 }
 
-FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings) {
+FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings,
+                           const StopCondition& stop) {
   (void)validate(scenario);
   settings.validate(scenario);
   const auto start = std::chrono::steady_clock::now();
+  // Each cell's plan honours the map's deadline and cancel flags; a cell not started by then
+  // stays empty, and the map says it stopped (a part of a map is no map to report).
+  const StopCondition inner = stop.external(start);
+  std::atomic<bool> stopped{false};
   FeasibilityMap map;
   map.scenario = scenario;
   map.settings = settings;
@@ -171,10 +178,16 @@ FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings
                                              : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
-      map.cells[k] = compute_map_cell(scenario, settings, k);
+      if (stopped.load(std::memory_order_relaxed) || inner.reached({})) {
+        stopped = true;
+        return;
+      }
+      map.cells[k] = compute_map_cell(scenario, settings, k, inner);
+      if (inner.reached({})) stopped = true;  // its plan may have been cut short
     });
   });
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (stopped) map.termination = inner.termination({});
   check_finite(FiniteCheck("compute_map()", "map."), map);  // docs/numerics.md
   return map;
 }

@@ -11,6 +11,7 @@ namespace sentinel {
 
 struct StopCondition::Node {
   enum class Kind { nodes, seconds, deadline, value, cancel, predicate, any, all };
+  explicit Node(Kind k) : kind(k) {}
   Kind kind;
   std::size_t count = 0;
   double amount = 0.0;  ///< seconds or metres
@@ -95,6 +96,7 @@ std::shared_ptr<const Node> external_of(const std::shared_ptr<const Node>& n,
       Node d{Kind::deadline};
       d.instant = start + std::chrono::duration_cast<StopCondition::Clock::duration>(
                               std::chrono::duration<double>(n->amount));
+      d.amount = n->amount;  // (the budget it came from, for messages)
       return leaf(std::move(d));
     }
     case Kind::deadline:
@@ -247,7 +249,8 @@ std::string StopCondition::describe(const Effort& effort) const {
     case Kind::seconds:
       return "time budget spent (" + format_number(n->amount) + " s)";
     case Kind::deadline:
-      return "deadline reached";
+      return n->amount > 0.0 ? "time budget spent (" + format_number(n->amount) + " s)"
+                             : "deadline reached";
     case Kind::value:
       return "value reached (" + format_number(effort.best->distance) +
              " m >= " + format_number(n->amount) + " m, no escape)";

@@ -50,9 +50,7 @@ nlohmann::json stats_to_json(const Stats& stats) {
   return j;
 }
 
-nlohmann::json result_to_json(const Scenario& scenario, const Result& result,
-                              const std::string& kind) {
-  const Flight& flight = result.flight;
+nlohmann::json flight_to_json(const Flight& flight) {
   nlohmann::json captures = nlohmann::json::array();
   for (const CaptureEvent& c : flight.captures)
     captures.push_back({{"evader", c.evader},
@@ -67,21 +65,27 @@ nlohmann::json result_to_json(const Scenario& scenario, const Result& result,
                        {"point", point_to_json(e.point)},
                        {"reason", escape_reason_name(e.reason)}});
   return {
-      {"format", kJsonFormat},
-      {"kind", kind},
-      {"scenario", scenario_to_json(scenario)},
-      {"warnings", flight_warnings(scenario, flight)},
-      {"method", result.method},
-      {"legs", legs_to_json(result.legs)},
-      {"waypoints", points_to_json(all_waypoints(result.legs))},
       {"value", outcome_to_json(flight.value)},
       {"exact", flight.exact ? nlohmann::json(*flight.exact) : nlohmann::json(nullptr)},
       {"order", flight.order},
       {"captures", captures},
       {"escape_events", escapes},
       {"trajectory", trajectory_to_json(flight.trajectory)},
-      {"stats", stats_to_json(result.stats)},
   };
+}
+
+nlohmann::json result_to_json(const Scenario& scenario, const Result& result,
+                              const std::string& kind) {
+  nlohmann::json j = flight_to_json(result.flight);
+  j["format"] = kJsonFormat;
+  j["kind"] = kind;
+  j["scenario"] = scenario_to_json(scenario);
+  j["warnings"] = flight_warnings(scenario, result.flight);
+  j["method"] = result.method;
+  j["legs"] = legs_to_json(result.legs);
+  j["waypoints"] = points_to_json(all_waypoints(result.legs));
+  j["stats"] = stats_to_json(result.stats);
+  return j;
 }
 
 nlohmann::json simulation_to_json(const Scenario& scenario, const Result& result,

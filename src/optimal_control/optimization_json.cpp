@@ -33,6 +33,7 @@ nlohmann::json optimization_to_json(const Scenario& scenario, const OptimizeResu
         {"tolerance", s.tolerance},
         {"all_orders_up_to", s.all_orders_up_to},
         {"regularization", s.regularization},
+        {"time_budget", s.time_budget},
         {"planner_nodes", s.init == InitialGuess::plan ? nlohmann::json(s.planner.max_nodes)
                                                        : nlohmann::json(nullptr)},
         {"planner_seed",

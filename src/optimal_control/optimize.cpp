@@ -41,6 +41,8 @@ void OptimizeSettings::validate() const {
         std::to_string(all_orders_up_to), "must be from 1 to 5");
   check(std::isfinite(regularization) && regularization >= 0.0, "regularization",
         format_number(regularization), "must be a finite number >= 0");
+  check(std::isfinite(time_budget) && time_budget >= 0.0, "time_budget", format_number(time_budget),
+        "must be a number of seconds >= 0 (0: no limit)");
   if (init == InitialGuess::plan) planner.validate();
 }
 
@@ -104,22 +106,34 @@ class CollocationNlp final : public Ipopt::TNLP {
   /// Keeps the best feasible iterate: a solve that ends unconverged (the iteration limit, a
   /// failed restoration) has often passed a good point on its way, and the replay judges any
   /// path honestly. Ipopt 3.11 has no get_curr_iterate; its adapter maps the iterate back.
-  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index, Ipopt::Number objective,
-                             Ipopt::Number infeasibility, Ipopt::Number, Ipopt::Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iteration,
+                             Ipopt::Number objective, Ipopt::Number infeasibility, Ipopt::Number,
                              Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Index, const Ipopt::IpoptData* data,
+                             Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData* data,
                              Ipopt::IpoptCalculatedQuantities* quantities) override {
+    keep_if_best(mode, objective, infeasibility, data, quantities);
+    // The optimisation's deadline and cancel flags, checked once per iteration: returning
+    // false ends the solve (USER_REQUESTED_STOP) with its best feasible iterate kept.
+    Effort effort;
+    effort.iterations = static_cast<std::size_t>(iteration);
+    if (stop_ && stop_->reached(effort)) {
+      stopped_ = true;
+      return false;
+    }
+    return true;
+  }
+  void keep_if_best(Ipopt::AlgorithmMode mode, Ipopt::Number objective, Ipopt::Number infeasibility,
+                    const Ipopt::IpoptData* data, Ipopt::IpoptCalculatedQuantities* quantities) {
     if (mode != Ipopt::RegularMode || !data || !quantities || !(infeasibility <= kFeasible) ||
         !(objective < best_objective_))
-      return true;
+      return;
     auto* original = dynamic_cast<Ipopt::OrigIpoptNLP*>(GetRawPtr(quantities->GetIpoptNLP()));
     auto* adapter =
         original ? dynamic_cast<Ipopt::TNLPAdapter*>(GetRawPtr(original->nlp())) : nullptr;
-    if (!adapter || !IsValid(data->curr())) return true;
+    if (!adapter || !IsValid(data->curr())) return;
     best_.resize(start_.size());
     adapter->ResortX(*data->curr()->x(), best_.data());
     best_objective_ = objective;
-    return true;
   }
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
@@ -137,9 +151,14 @@ class CollocationNlp final : public Ipopt::TNLP {
   const std::vector<double>& best_feasible() const { return best_; }
   Ipopt::SolverReturn status() const { return status_; }
   std::size_t iterations() const { return iterations_; }
+  /// Stop checked at every iteration (a deadline, cancel flags); null: none.
+  void set_stop(const StopCondition* stop) { stop_ = stop; }
+  bool stopped() const { return stopped_; }
 
  private:
   const Collocation& c_;
+  const StopCondition* stop_ = nullptr;
+  bool stopped_ = false;
   std::vector<double> start_, solution_, best_;
   double best_objective_ = std::numeric_limits<double>::infinity();
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
@@ -160,6 +179,8 @@ std::string status_name(Ipopt::SolverReturn status) {
       return "restoration failed";
     case Ipopt::ERROR_IN_STEP_COMPUTATION:
       return "step failed";
+    case Ipopt::USER_REQUESTED_STOP:
+      return "stopped (time budget or cancelled)";
     default:
       return "failed (Ipopt status " + std::to_string(static_cast<int>(status)) + ")";
   }
@@ -174,9 +195,11 @@ struct SolveOutcome {
   Ipopt::SolverReturn status;
   std::size_t iterations;
   bool from_best_iterate = false;  ///< z is the best feasible iterate of an unconverged solve
+  bool stopped = false;            ///< the stop condition ended it
 };
 
-SolveOutcome solve(const Collocation& c, std::vector<double> start, const OptimizeSettings& s) {
+SolveOutcome solve(const Collocation& c, std::vector<double> start, const OptimizeSettings& s,
+                   const StopCondition& stop) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
@@ -191,15 +214,17 @@ SolveOutcome solve(const Collocation& c, std::vector<double> start, const Optimi
     // a point that beats the plan.
     app->Options()->SetStringValue("limited_memory_update_type", "sr1");
   }
-  SolveOutcome out{start, Ipopt::INTERNAL_ERROR, 0, false};
+  SolveOutcome out{start, Ipopt::INTERNAL_ERROR, 0, false, false};
   if (app->Initialize() != Ipopt::Solve_Succeeded) return out;
   Ipopt::SmartPtr<CollocationNlp> nlp = new CollocationNlp(c, std::move(start));
+  nlp->set_stop(&stop);
   app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   out.z = nlp->solution();
   out.status = nlp->status();
   out.from_best_iterate = !converged(out.status) && !nlp->best_feasible().empty();
   if (out.from_best_iterate) out.z = nlp->best_feasible();
   out.iterations = nlp->iterations();
+  out.stopped = nlp->stopped();
   return out;
 }
 
@@ -320,10 +345,13 @@ struct Units {
   double time = 1.0;    ///< seconds per unit
 };
 
+}  // namespace
+// (Outside the anonymous namespace: CollocationOptimizer::State holds it.)
 struct Candidate {
   std::vector<PursuerLeg> legs;
   Flight flight;
 };
+namespace {
 
 /// The exact model's verdict on a solution: its path flown, then the one-by-one policy in its
 /// order. Of the ways to hand over to the policy the best counts: after the whole path, or
@@ -466,17 +494,21 @@ Trajectory collocated_trajectory(const Collocation& c, const std::vector<double>
   return t;
 }
 
+}  // namespace
+// (Outside the anonymous namespace: CollocationOptimizer::State holds it.)
 struct OrderSolve {
   CollocationSolve summary;
+  bool stopped = false;  ///< the stop condition ended its last Ipopt solve
   std::optional<Candidate> replayed;
   Trajectory collocation;
 };
+namespace {
 
 /// Solves one order from one guess: a first mesh, then refinement until every interval's
 /// error is within tolerance (or the passes run out), then the replay.
 OrderSolve solve_order(const Scenario& scenario, const GameConstants& game,
                        const OptimizeSettings& settings, const std::vector<int>& order,
-                       const Flight& guess, InitialGuess guess_kind) {
+                       const Flight& guess, InitialGuess guess_kind, const StopCondition& stop) {
   const auto start = Clock::now();
   const Radii radii = radii_for(game);
   const Units units{game.arena.scale(), game.arena.scale() / game.pursuer_speed};
@@ -550,7 +582,7 @@ OrderSolve solve_order(const Scenario& scenario, const GameConstants& game,
   const double tolerance = settings.mesh_tolerance;  // per arena scale, as the setting is defined
   SolveOutcome solved{};
   for (std::size_t pass = 0;; ++pass) {
-    solved = solve(*c, z, settings);
+    solved = solve(*c, z, settings, stop);
     out.summary.iterations += solved.iterations;
     z = solved.z;
     const auto errors = c->interval_errors(z.data());
@@ -560,7 +592,9 @@ OrderSolve solve_order(const Scenario& scenario, const GameConstants& game,
     out.summary.collocation_error = worst * units.length;
     // A mesh is refined only around a converged solution: refining an unconverged one only
     // makes the next solve larger.
-    if (worst <= tolerance || pass >= settings.max_refinements || !converged(solved.status)) break;
+    if (worst <= tolerance || pass >= settings.max_refinements || !converged(solved.status) ||
+        stop.reached({}))
+      break;
     // Bisect every interval over the tolerance, and move the solution onto the new mesh.
     std::vector<PhaseMesh> meshes;
     bool capped = false;
@@ -583,6 +617,7 @@ OrderSolve solve_order(const Scenario& scenario, const GameConstants& game,
         old.durations(current.data()), current[0]);
     c = std::move(refined);
   }
+  out.stopped = solved.stopped;
   out.summary.status = status_name(solved.status);
   if (solved.from_best_iterate) out.summary.status += " (best feasible iterate kept)";
   out.summary.objective = z[0] * units.length;
@@ -617,6 +652,8 @@ std::vector<std::vector<int>> orders_to_try(std::size_t n, const OptimizeSetting
   return orders;
 }
 
+}  // namespace
+// (Outside the anonymous namespace: CollocationOptimizer::State holds it.)
 /// The evaders the NLP models. Those that escape in the game the solver starts from (the
 /// plan's, or the one-by-one policy's with `init = straight`) are left out: the NLP asks for
 /// every modelled evader's capture, and one that escaped there is most often one that escapes
@@ -657,6 +694,7 @@ struct Catchable {
     return out;
   }
 };
+namespace {
 
 /// Where evader i of a played trajectory is at time t (linear between samples).
 Vec2 evader_at(const Trajectory& trajectory, std::size_t i, double t) {
@@ -713,75 +751,154 @@ void check_finite(const FiniteCheck& check, const OptimizeResult& result) {
   check.number("result.stats.seconds", result.result.stats.seconds);
 }
 
-OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings) {
-  using namespace optimal_control;
-  (void)validate(scenario);
-  settings.validate();
-  const auto start = Clock::now();
-  const GameConstants game(scenario);
-  OptimizeResult result;
-  result.settings = settings;
-
+/// Everything a run of the optimiser keeps between solve() calls.
+struct CollocationOptimizer::State {
+  Scenario scenario;
+  OptimizeSettings settings;
+  bool prepared = false;
   std::optional<Plan> plan_made;
-  std::vector<std::vector<int>> preferred;
-  if (settings.init == InitialGuess::plan) {
-    const auto plan_start = Clock::now();
-    plan_made = plan(scenario, settings.planner);
-    result.plan_seconds = since(plan_start);
-    result.plan_value = plan_made->result.value();
-    result.plan_waypoints = plan_made->waypoints();
-    preferred.push_back(plan_made->result.order());
-  }
-  const Flight policy = fly(scenario);  // V's order, the one-by-one chase
-  preferred.push_back(policy.order);
+  std::optional<Flight> policy;  ///< V's order, the one-by-one chase
+  std::optional<optimal_control::Catchable> catchable;
+  std::vector<std::vector<int>> preferred, orders;
+  std::size_t next_order = 0;
+  std::optional<optimal_control::OrderSolve> best;
+  OptimizeResult record;
+  Stats stats;
+};
 
-  const Catchable catchable(scenario,
-                            plan_made ? plan_made->result.flight.escaped() : policy.escaped());
-  const Scenario& modelled = catchable.scenario;
+CollocationOptimizer::CollocationOptimizer(const Scenario& scenario,
+                                           const OptimizeSettings& settings)
+    : state_(std::make_unique<State>()) {
+  state_->scenario = scenario;
+  state_->settings = settings;
+}
+
+CollocationOptimizer::~CollocationOptimizer() = default;
+
+void CollocationOptimizer::setup() {
+  (void)validate(state_->scenario);
+  state_->settings.validate();
+  clear();
+}
+
+void CollocationOptimizer::clear() {
+  State fresh;
+  fresh.scenario = std::move(state_->scenario);
+  fresh.settings = std::move(state_->settings);
+  *state_ = std::move(fresh);
+  state_->record.settings = state_->settings;
+}
+
+Stats CollocationOptimizer::solve(const StopCondition& stop) {
+  using namespace optimal_control;
+  State& s = *state_;
+  const auto start = Clock::now();
+  // What the inner work honours: the deadline of any time budget (from this call's start) and
+  // every cancel flag; the plan, each Ipopt iteration and each order check it.
+  const StopCondition inner = stop.external(start);
+  bool stopped = false;
+  if (!s.prepared) {
+    if (s.settings.init == InitialGuess::plan) {
+      const auto plan_start = Clock::now();
+      PlanOptions options;
+      options.stop = inner;
+      s.plan_made = plan(s.scenario, s.settings.planner, options);
+      s.record.plan_seconds = since(plan_start);
+      s.record.plan_value = s.plan_made->result.value();
+      s.record.plan_waypoints = s.plan_made->waypoints();
+      s.preferred.push_back(s.plan_made->result.order());
+    }
+    s.policy = fly(s.scenario);
+    s.preferred.push_back(s.policy->order);
+    s.catchable.emplace(s.scenario,
+                        s.plan_made ? s.plan_made->result.flight.escaped() : s.policy->escaped());
+    for (std::vector<int>& order : s.preferred) order = s.catchable->reduced(order);
+    if (!s.catchable->index.empty())
+      s.orders = orders_to_try(s.catchable->index.size(), s.settings, s.preferred);
+    s.prepared = true;
+  }
+  const Scenario& modelled = s.catchable->scenario;
   const GameConstants modelled_game(modelled);
-  for (std::vector<int>& order : preferred) order = catchable.reduced(order);
-  std::optional<OrderSolve> best;
-  const std::vector<std::vector<int>> orders =
-      catchable.index.empty() ? std::vector<std::vector<int>>{}
-                              : orders_to_try(catchable.index.size(), settings, preferred);
-  for (const std::vector<int>& order : orders) {
-    const bool from_plan = plan_made && order == preferred.front();
+  for (; s.next_order < s.orders.size(); ++s.next_order) {
+    if (inner.reached({})) {
+      stopped = true;
+      break;
+    }
+    const std::vector<int>& order = s.orders[s.next_order];
+    const bool from_plan = s.plan_made && order == s.preferred.front();
     // The plan's path flown in the modelled game is the plan's (the escapers steer nothing).
     const Flight guess = !from_plan ? fly(modelled, PursuerPath(std::vector<Vec2>{}, order))
-                         : catchable.escapers.empty()
-                             ? plan_made->result.flight
-                             : fly(modelled, PursuerPath(plan_made->waypoints(), order));
-    OrderSolve solved = solve_order(modelled, modelled_game, settings, order, guess,
-                                    from_plan ? InitialGuess::plan : InitialGuess::straight);
-    lift(solved, catchable, scenario);
-    result.solves.push_back(solved.summary);
+                         : s.catchable->escapers.empty()
+                             ? s.plan_made->result.flight
+                             : fly(modelled, PursuerPath(s.plan_made->waypoints(), order));
+    OrderSolve solved = solve_order(modelled, modelled_game, s.settings, order, guess,
+                                    from_plan ? InitialGuess::plan : InitialGuess::straight, inner);
+    lift(solved, *s.catchable, s.scenario);
+    s.record.solves.push_back(solved.summary);
+    const bool ended_early = solved.stopped;
     if (solved.replayed &&
-        (!best || solved.replayed->flight.value.better_than(best->replayed->flight.value))) {
-      best = std::move(solved);
-      result.best_solve = static_cast<int>(result.solves.size()) - 1;
+        (!s.best || solved.replayed->flight.value.better_than(s.best->replayed->flight.value))) {
+      s.best = std::move(solved);
+      s.record.best_solve = static_cast<int>(s.record.solves.size()) - 1;
+    }
+    if (ended_early) {  // the stop came during this order's solve
+      ++s.next_order;
+      stopped = true;
+      break;
     }
   }
+  s.stats.seconds += since(start);
+  s.stats.iterations = 0;
+  for (const CollocationSolve& solve : s.record.solves) s.stats.iterations += solve.iterations;
+  if (stopped) {
+    s.stats.termination = inner.termination({});
+    s.stats.message = inner.describe({});
+  } else {
+    s.stats.termination = Termination::completed;
+    s.stats.message = "every order solved";
+  }
+  return s.stats;
+}
+
+Result CollocationOptimizer::result() const {
+  const State& s = *state_;
+  Result result;
+  result.stats = s.stats;
   const bool plan_better =
-      plan_made && (!best || !best->replayed->flight.value.better_than(plan_made->result.value()));
+      s.plan_made &&
+      (!s.best || !s.best->replayed->flight.value.better_than(s.plan_made->result.value()));
   if (plan_better) {
     // Polishing never hurts: the plan's own path when no solution beats it.
-    result.kept_plan = true;
-    result.best_solve = -1;
-    result.result.method = "tree";
-    result.result.flight = plan_made->result.flight;
-    result.result.legs = {PursuerLeg(plan_made->waypoints())};
-  } else if (best) {
-    result.result.method = "collocation";
-    result.result.flight = best->replayed->flight;
-    result.result.legs = best->replayed->legs;
-  } else {
-    result.result.method = "policy";
-    result.result.flight = policy;  // no solve gave a path: the one-by-one policy
+    result.method = "tree";
+    result.flight = s.plan_made->result.flight;
+    result.legs = {PursuerLeg(s.plan_made->waypoints())};
+  } else if (s.best) {
+    result.method = "collocation";
+    result.flight = s.best->replayed->flight;
+    result.legs = s.best->replayed->legs;
+  } else if (s.policy) {
+    result.method = "policy";
+    result.flight = *s.policy;  // no solve gave a path: the one-by-one policy
   }
-  if (best) result.collocation = best->collocation;
-  result.result.stats.seconds = since(start);
-  result.result.stats.iterations = 0;
-  for (const CollocationSolve& s : result.solves) result.result.stats.iterations += s.iterations;
+  return result;
+}
+
+OptimizeResult CollocationOptimizer::report() const {
+  const State& s = *state_;
+  OptimizeResult out = s.record;
+  out.result = result();
+  out.kept_plan = out.result.method == "tree";
+  if (out.kept_plan) out.best_solve = -1;
+  if (s.best) out.collocation = s.best->collocation;
+  return out;
+}
+
+OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings,
+                        const StopCondition& stop) {
+  CollocationOptimizer optimizer(scenario, settings);
+  optimizer.setup();
+  (void)optimizer.solve(StopCondition::seconds(settings.time_budget) || stop);
+  OptimizeResult result = optimizer.report();
   check_finite(FiniteCheck("optimize()", "result."), result);  // docs/numerics.md
   return result;
 }

@@ -1,8 +1,8 @@
 // The closed loop (docs/closed-loop.md): a plan flown by simulated robots that see each other
-// only through motion capture. Each evader's guidance runs the Isaacs model on the measured
-// poses; the pursuer's waypoint planner follows the plan's waypoints, then hands over to the
-// one-on-one Isaacs guidance for each capture (thesis Fig. 6.2); the polar law drives every
-// robot to its current goal; a Kalman filter estimates every robot's velocity.
+// only through motion capture, its parts apart — the sensor (motion_capture.hpp), the
+// estimator (estimation.hpp), the guidance (guidance.hpp: the pursuer's plan and replanning,
+// each evader's policy), the robots (robot.hpp) and the referee (referee.hpp) — and
+// run_closed_loop the short driver that steps them in turn (thesis Fig. 6.2).
 #pragma once
 
 #include <cstdint>
@@ -14,31 +14,13 @@
 #include "sentinel/estimation.hpp"
 #include "sentinel/evader_policy.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/guidance.hpp"
 #include "sentinel/motion_capture.hpp"
 #include "sentinel/polar_controller.hpp"
 #include "sentinel/result_reader.hpp"
 #include "sentinel/robot.hpp"
 
 namespace sentinel {
-
-/// Replanning while the pursuer moves (thesis §7.2, docs/closed-loop.md "Replanning"): every
-/// 1/rate seconds of game time the tree planner starts afresh from the state estimated for
-/// `budget` seconds ahead (the game's continuation from then), warm-started with the waypoints
-/// of the plan being flown that are still ahead, and its plan replaces that one then.
-struct ReplanSettings {
-  /// Replans per second of game time; 0 flies the plan open loop, as the thesis did. <= the
-  /// control rate.
-  double rate = 0.0;
-  /// Seconds each replan may take: its planner's wall-clock limit, and the latency with which
-  /// its plan takes over (the plan made from what was seen at t is flown from t + budget, as
-  /// on a vehicle whose planner runs for its budget). > 0 and <= 1/rate.
-  double budget = 0.5;
-  /// Node limit of each replan's tree (the tree planner's max_nodes); >= 2. With a budget that
-  /// the planner does not use up, the loop is reproducible from its seed.
-  std::size_t nodes = 150;
-
-  void validate(const std::string& prefix, double control_rate) const;
-};
 
 /// How the loop is flown. The robots' forward speeds are the scenario's vP and vE (the polar
 /// law's constant kcρ); everything else is here. validate() names `closed_loop.<field>`.
@@ -89,27 +71,15 @@ struct ClosedLoopSample {
   bool stationary_turn = false;  ///< the pursuer is turning on the spot (eq. 6.9)
 };
 
-/// One replan of the loop.
-struct ReplanRecord {
-  double time = 0.0;     ///< game time it started (from the estimates then)
-  double applied = 0.0;  ///< game time its plan took over (time + budget), and planned from
-  std::size_t nodes = 0;
-  double seconds = 0.0;     ///< wall-clock time it took
-  bool cut_short = false;   ///< the budget stopped it before its node limit
-  bool taken_over = false;  ///< its plan replaced the one being flown (false: the game ended first)
-  Outcome value;            ///< its plan's value from that state, under the model (these evaders)
-  std::vector<int> evaders;     ///< the evaders it planned for (free then)
-  std::vector<Vec2> waypoints;  ///< its plan's path
-  std::vector<int> order;       ///< then the one-by-one policy, in this order
-};
-
 /// What the loop achieved, beside what the plan promised.
 struct ClosedLoopResult {
+  /// The game as flown, in the shape every method's result has: the plan's method and legs,
+  /// and a flight whose value, captures (by time), escape events (as found: reached the safe
+  /// house, then those free at the time limit) and trajectory (the true positions at every
+  /// control instant) are the loop's; its order is the plan's, its exact empty. Stats: the
+  /// control periods flown, termination completed or what stopped the run.
+  Result result;
   Flight planned;  ///< the plan replayed by the simulator (the model's own outcome)
-  Outcome achieved;
-  std::vector<CaptureEvent> captures;  ///< by time
-  std::vector<int> escapes;            ///< reached the safe house, or free at the time limit
-  std::vector<double> escape_times;    ///< of each escape: the period it got home in, or the end
   std::vector<ClosedLoopSample> series;
   int stationary_turns = 0;  ///< how often the pursuer started a turn on the spot
   std::vector<ReplanRecord> replans;
@@ -128,16 +98,23 @@ Scenario default_robot_scenario();
 /// given none to fly: 200, as the thesis' robot runs.
 inline constexpr std::size_t kRunPlanNodes = 200;
 
-/// Flies `plan` (its legs' waypoints, then its report's order; timed legs are flown along
-/// their waypoints) on `scenario`. Throws InputError for bad settings.
+/// Flies `plan` (its program: the legs' waypoints and chases, then its order; timed legs are
+/// flown along their waypoints) on `scenario`, the loop's parts in turn every control period:
+/// the sensor measures the true poses, the estimator tracks every robot, the guidance (which
+/// sees those and the referee's announcements only) commands, the robots move, the referee
+/// judges. `stop` (a cancel flag, a deadline) ends it early: the result then says so, and is
+/// no game to report. Throws InputError for bad settings.
 ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
-                                 const ClosedLoopSettings& settings);
+                                 const ClosedLoopSettings& settings,
+                                 const StopCondition& stop = {});
 
 /// Monte Carlo over the loop's noise (`sentinel run --trials`): the distribution of the achieved
 /// value. Outcomes are ranked as games are (docs/model.md §2: fewer escapes first, then the
 /// larger distance); a percentile is the nearest-rank one of that ranking, worst first.
 struct TrialsSummary {
   std::vector<Outcome> outcomes;  ///< trial k flown with seed settings.seed + k
+  /// completed, or what stopped the trials before every one was flown (then a partial summary).
+  Termination termination = Termination::completed;
   Outcome median, p5, p95;
   double escape_rate = 0.0;           ///< fraction of trials in which some evader escaped
   double mean_replans = 0.0;          ///< replans per trial
@@ -145,10 +122,11 @@ struct TrialsSummary {
 };
 
 /// Flies `plan` `count` times (>= 1), trial k with seed settings.seed + k, on `threads` threads
-/// (0: every core). The result does not depend on the number of threads.
+/// (0: every core), until `stop` holds. The result does not depend on the number of threads.
+/// InputError naming `trials` for a count out of range.
 TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
                          const ClosedLoopSettings& settings, std::size_t count,
-                         std::size_t threads = 0);
+                         std::size_t threads = 0, const StopCondition& stop = {});
 
 class FiniteCheck;
 /// Throw NumericalError (assert without NDEBUG) naming the first number of a loop's result that
@@ -166,9 +144,8 @@ Outcome outcome_percentile(std::vector<Outcome> outcomes, double p);
 /// "comparison" (each evader's planned and achieved capture); "series" (true and estimated
 /// states at every control instant); "replans"; the settings under "closed_loop"; and with
 /// `trials`, the Monte-Carlo summary under "trials".
-nlohmann::json run_to_json(const Scenario& scenario, const Result& plan,
-                           const ClosedLoopSettings& settings, const ClosedLoopResult& result,
-                           const TrialsSummary* trials = nullptr);
+nlohmann::json run_to_json(const Scenario& scenario, const ClosedLoopSettings& settings,
+                           const ClosedLoopResult& result, const TrialsSummary* trials = nullptr);
 nlohmann::json trials_to_json(const TrialsSummary& trials);
 
 /// A run's document read back (docs/json.md "run"): the members every result has (the flown

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "sentinel/geometry.hpp"
+#include "sentinel/motion_capture.hpp"
+#include "sentinel/robot.hpp"
 
 namespace sentinel {
 
@@ -65,6 +67,28 @@ class VelocityEstimator {
   Eigen::Vector4d state_ = Eigen::Vector4d::Zero();
   double time_ = 0.0;
   bool started_ = false;
+};
+
+/// What the loop knows of one robot: whether it has been seen, its last measured pose, and its
+/// Kalman estimate (started at its first measurement).
+struct Track {
+  explicit Track(const SteadyStateKalman& model) : filter(model) {}
+  bool seen = false;
+  Pose measured;
+  VelocityEstimator filter;
+};
+
+/// Every robot's track, from the sensor's frames (robot 0 the pursuer, 1 + i evader i): the
+/// loop's estimation (docs/closed-loop.md "Estimation"). It never sees the truth.
+class Estimator {
+ public:
+  Estimator(const SteadyStateKalman& model, std::size_t robots) : tracks_(robots, Track(model)) {}
+  /// Takes in the frames delivered (oldest first): each measured pose, and its filter update.
+  void update(const std::vector<MotionCaptureFrame>& frames);
+  const std::vector<Track>& tracks() const { return tracks_; }
+
+ private:
+  std::vector<Track> tracks_;
 };
 
 }  // namespace sentinel

@@ -36,7 +36,20 @@ struct MotionCaptureFrame {
   std::vector<std::optional<Pose>> poses;
 };
 
-class MotionCapture {
+/// What measures the robots (docs/closed-loop.md "Sensing"): the true poses go in, frames of
+/// measurements come out, and nothing downstream of it sees the truth. Robot 0 is the pursuer,
+/// robot 1 + i evader i. A vehicle integration replaces it with its own sensors' frames.
+class Sensor {
+ public:
+  virtual ~Sensor() = default;
+  /// Takes every measurement due by `now` of the true poses `truth`.
+  virtual void observe(double now, std::span<const Pose> truth) = 0;
+  /// The frames delivered by `now`, oldest first; each frame is delivered once.
+  virtual std::vector<MotionCaptureFrame> deliver(double now) = 0;
+};
+
+/// A motion-capture system: frames at a fixed rate, with noise, latency and dropout.
+class MotionCapture final : public Sensor {
  public:
   /// Every random choice flows from `seed`.
   MotionCapture(const MotionCaptureSettings& settings, std::uint64_t seed);
@@ -45,17 +58,20 @@ class MotionCapture {
   /// Seconds between frames.
   double period() const { return 1.0 / settings_.rate; }
 
+  /// Exposes every frame due by `now` (one every period from t = 0) of the poses `truth`.
+  void observe(double now, std::span<const Pose> truth) override;
   /// Exposes a frame of the true poses at `time` (frames in time order): adds the noise,
   /// drops robots at the dropout rate, and queues it for delivery `latency` later.
   void expose(double time, std::span<const Pose> truth);
   /// The frames delivered by `now` (exposed at or before now − latency), oldest first; each
   /// frame is delivered once.
-  std::vector<MotionCaptureFrame> deliver(double now);
+  std::vector<MotionCaptureFrame> deliver(double now) override;
 
  private:
   MotionCaptureSettings settings_;
   std::mt19937_64 rng_;
   std::deque<MotionCaptureFrame> pending_;
+  std::size_t next_frame_ = 0;  ///< the next frame observe() exposes
 };
 
 }  // namespace sentinel

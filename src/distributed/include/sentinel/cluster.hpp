@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sentinel/stop_condition.hpp"
+
 namespace sentinel {
 
 /// Thrown on every process of a job when another one failed before the work began (its own
@@ -67,12 +69,16 @@ class Cluster {
   /// the root alone, or handed out by the root one chunk at a time to whichever process asks
   /// next (the root computes as well), so that slow cases do not idle the others. On the
   /// root, `deliver(begin, results)` receives each chunk's results in case order (chunk after
-  /// chunk, whatever order they finished in); other processes deliver nothing. Collective:
-  /// every process calls it with the same arguments after `start`. A failure while the cases
-  /// run ends the whole job (MPI_Abort).
+  /// chunk, whatever order they finished in); other processes deliver nothing. Once `stop`
+  /// holds (on the root: a cancel flag, a deadline) no further chunk is started; the chunks
+  /// under way are finished and delivered, and `compute` may return "" for a case it stopped
+  /// short of (the caller's deliver then keeps only what precedes it). Collective: every
+  /// process calls it with the same arguments after `start`. A failure while the cases run
+  /// ends the whole job (MPI_Abort).
   Share run_cases(std::size_t first, std::size_t count, std::size_t chunk, std::size_t threads,
                   const std::function<std::string(std::size_t)>& compute,
-                  const std::function<void(std::size_t, std::vector<std::string>&)>& deliver);
+                  const std::function<void(std::size_t, std::vector<std::string>&)>& deliver,
+                  const StopCondition& stop = {});
 
   /// Ends the job at once from any process (after a failure while the cases run).
   [[noreturn]] void abort(int status);

@@ -56,7 +56,8 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
 /// Runs case `index` and returns its result line: case, scenario, parameters, method (and its
 /// nodes and seed), value and order. Deterministic: the same case gives the same line on any
 /// machine, thread or process.
-nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index);
+nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index,
+                              const StopCondition& stop = {});
 
 /// The part of a sweep one run owns: shard `index` of `count`, the cases with index ≡ index
 /// (mod count), for job arrays.

@@ -72,6 +72,9 @@ struct FeasibilityMap {
   /// Row-major from the bottom-left: cells[row * columns + column].
   std::vector<MapCell> cells;
   double seconds = 0.0;
+  /// completed, or what stopped it before every cell was computed (its cells then partly
+  /// empty: no map to report).
+  Termination termination = Termination::completed;
 
   const MapCell& at(std::size_t column, std::size_t row) const {
     return cells[row * settings.columns + column];
@@ -102,10 +105,13 @@ Result solve_game(const Scenario& scenario, MapMethod method, const PlannerSetti
                   const StopCondition& stop = {});
 
 /// Computes cell `index` (row-major, as `FeasibilityMap::cells`) of a map whose settings are
-/// valid: the game of `map_cell_scenario` at `map_cell_point`.
-MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index);
-/// Computes every cell (validating the settings first), in parallel on `settings.threads`.
-FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings);
+/// valid: the game of `map_cell_scenario` at `map_cell_point` (a plan stopped early by `stop`).
+MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, std::size_t index,
+                         const StopCondition& stop = {});
+/// Computes every cell (validating the settings first), in parallel on `settings.threads`,
+/// until `stop` holds (its deadlines and cancel flags: termination says it stopped).
+FeasibilityMap compute_map(const Scenario& scenario, const MapSettings& settings,
+                           const StopCondition& stop = {});
 
 class FiniteCheck;
 /// Throw NumericalError (assert without NDEBUG) naming the first number of a cell or a map that

@@ -29,6 +29,11 @@ nlohmann::json trajectory_to_json(const Trajectory& trajectory);
 /// {"termination": "node_limit", "message": "...", "iterations": n, "seconds": s (when timed)}
 nlohmann::json stats_to_json(const Stats& stats);
 
+/// The game's members of a result (docs/json.md "Every result"): value, exact, order, captures,
+/// escape_events and trajectory — what result_to_json writes of its flight, and a run's
+/// "planned".
+nlohmann::json flight_to_json(const Flight& flight);
+
 /// Every result's members (docs/json.md "Every result"): format, kind, scenario, warnings,
 /// method, legs, waypoints (every leg's points in one list), value, exact, order, captures,
 /// escape_events, trajectory and stats. `kind` names the command's document: "value",

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -52,6 +53,10 @@ struct OptimizeSettings {
   /// rad²) subtracted from the objective: it makes the optimum unique where the payoff does
   /// not care (a phase that does not decide min J). ≥ 0.
   double regularization = 1e-6;
+  /// Seconds the whole optimisation may take, the starting plan and every solve included (0:
+  /// no limit): when it is spent, the solve under way stops at its best feasible iterate and
+  /// the best result so far is reported, termination time_budget. ≥ 0.
+  double time_budget = 0.0;
 
   void validate() const;
 };
@@ -103,9 +108,36 @@ class FiniteCheck;
 /// NaN or infinite where it must be finite (docs/numerics.md); optimize checks its result.
 void check_finite(const FiniteCheck& check, const OptimizeResult& result);
 
-/// Solves the game (docs/optimal_control.md). Throws InputError for an invalid scenario or
+/// The collocation optimiser as a Planner (docs/optimal_control.md): setup() checks the
+/// scenario and the settings; solve(stop) makes the starting plan (init == plan) and solves the
+/// capture orders one after the other until `stop` holds (a deadline and cancel flags end the
+/// Ipopt solve under way at its best feasible iterate) — called again, it goes on with the
+/// orders left; result() is the best replayed path so far, never worse than the starting plan.
+class CollocationOptimizer final : public Planner {
+ public:
+  CollocationOptimizer(const Scenario& scenario, const OptimizeSettings& settings);
+  ~CollocationOptimizer() override;
+  CollocationOptimizer(const CollocationOptimizer&) = delete;
+  CollocationOptimizer& operator=(const CollocationOptimizer&) = delete;
+
+  void setup() override;
+  Stats solve(const StopCondition& stop) override;
+  Result result() const override;
+  void clear() override;
+  std::string method() const override { return "collocation"; }
+  /// What optimize() reports: the result, the starting plan, every solve, the collocation.
+  OptimizeResult report() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+/// Solves the game (docs/optimal_control.md): setup, then solve until every order is solved,
+/// settings.time_budget is spent or `stop` holds. Throws InputError for an invalid scenario or
 /// settings; NumericalError if its result would hold a NaN (docs/numerics.md).
-OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings);
+OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings,
+                        const StopCondition& stop = {});
 
 /// One scenario of `sentinel compare`: the tree planner against the collocation from its plan
 /// (polishing) and from the straight chase (the thesis' GPOPS check, chapter 5).
