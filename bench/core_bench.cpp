@@ -53,7 +53,8 @@ void BM_CoreEvaderIntentPerCall(benchmark::State& state) {
           double best = 1e9;
           for (int rep = 0; rep < 8; ++rep) {
             const Clock::time_point start = Clock::now();
-            for (int j = 0; j < 8; ++j) benchmark::DoNotOptimize(evader_intent(game, p, e));
+            for (int j = 0; j < 8; ++j)
+              benchmark::DoNotOptimize(evader_intent(game.one_on_one(0), p, e));
             best = std::min(best, seconds_since(start) / 8.0);
           }
           per_call.push_back(best * 1e9);

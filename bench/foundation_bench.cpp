@@ -40,7 +40,7 @@ void BM_EvaderIntent(benchmark::State& state) {
   std::size_t j = 0;
   for (auto _ : state) {
     const auto& [p, e] = pairs[j++ & 1023];
-    benchmark::DoNotOptimize(evader_intent(game, p, e));
+    benchmark::DoNotOptimize(evader_intent(game.one_on_one(0), p, e));
   }
   state.SetLabel(state.range(0) == 0 ? "r = 0" : "r = 0.3");
 }

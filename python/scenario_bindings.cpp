@@ -15,7 +15,7 @@ namespace {
 
 /// The keyword arguments of Scenario(...) and replace(...), and the schema field each sets
 /// (docs/model.md §1 and the scenario files' schema).
-const std::array<std::pair<const char*, const char*>, 11> kFields = {{
+const std::array<std::pair<const char*, const char*>, 12> kFields = {{
     {"width", "arena.width"},
     {"height", "arena.height"},
     {"safe_center", "safe_house.center"},
@@ -25,6 +25,7 @@ const std::array<std::pair<const char*, const char*>, 11> kFields = {{
     {"capture_radius", "pursuer.capture_radius"},
     {"evaders", "evaders.positions"},
     {"evader_speed", "evaders.speed"},
+    {"evader_speeds", "evaders.speeds"},
     {"time_step", "simulation.time_step"},
     {"time_limit", "simulation.time_limit"},
 }};
@@ -95,6 +96,9 @@ PyScenario with_fields(nlohmann::json base, const py::kwargs& fields) {
     const std::string path = match->second;
     const std::size_t dot = path.find('.');
     base[path.substr(0, dot)][path.substr(dot + 1)] = to_json(value, name);
+    // A common speed and a speed per evader replace each other (the schema takes one).
+    if (name == "evader_speed") base["evaders"].erase("speeds");
+    if (name == "evader_speeds") base["evaders"].erase("speed");
   }
   if (k) {
     if (fields.contains("pursuer_speed"))
@@ -202,8 +206,18 @@ file schema's defaults. Bad values raise InputError naming the field.)doc")
       .def_property_readonly(
           "evaders", [](const PyScenario& s) { return points_array(s.scenario.evaders.positions); },
           "The evaders' starts, an (n, 2) float64 array.")
-      .def_property_readonly("evader_speed",
-                             [](const PyScenario& s) { return s.scenario.evaders.speed; })
+      .def_property_readonly(
+          "evader_speed", [](const PyScenario& s) { return s.scenario.evaders.speed; },
+          "The evaders' common speed (with a speed per evader: the fastest).")
+      .def_property_readonly(
+          "evader_speeds",
+          [](const PyScenario& s) {
+            std::vector<double> speeds;
+            for (std::size_t i = 0; i < s.scenario.evader_count(); ++i)
+              speeds.push_back(s.scenario.evaders.speed_of(i));
+            return speeds;
+          },
+          "Every evader's speed, in order.")
       .def_property_readonly("k", [](const PyScenario& s) { return s.scenario.speed_ratio(); })
       .def_property_readonly("evader_count",
                              [](const PyScenario& s) { return s.scenario.evader_count(); })

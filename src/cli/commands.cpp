@@ -81,10 +81,19 @@ void add_check(CLI::App& app) {
              << "pursuer    at " << format_point(sc.pursuer.position) << ", speed "
              << format_number(sc.pursuer.speed) << " m/s, capture radius "
              << format_number(sc.pursuer.capture_radius) << " m\n"
-             << "evaders    " << sc.evader_count() << ", speed " << format_number(sc.evaders.speed)
-             << " m/s, k = " << format_number(sc.speed_ratio()) << "\n";
-         for (std::size_t i = 0; i < sc.evader_count(); ++i)
-           out << "  evader " << i << " at " << format_point(sc.evaders.positions[i]) << "\n";
+             << "evaders    " << sc.evader_count();
+         if (sc.evaders.speeds.empty())
+           out << ", speed " << format_number(sc.evaders.speed)
+               << " m/s, k = " << format_number(sc.speed_ratio()) << "\n";
+         else
+           out << ", a speed each (k = vP / vE_i from " << format_number(sc.speed_ratio()) << ")\n";
+         for (std::size_t i = 0; i < sc.evader_count(); ++i) {
+           out << "  evader " << i << " at " << format_point(sc.evaders.positions[i]);
+           if (!sc.evaders.speeds.empty())
+             out << ", speed " << format_number(sc.evaders.speeds[i])
+                 << " m/s, k = " << format_number(sc.speed_ratio(i));
+           out << "\n";
+         }
          out << "simulation step " << format_number(sc.simulation.time_step) << " s, time limit "
              << format_number(sc.simulation.time_limit) << " s\n";
          std::cout << out.str();

@@ -55,9 +55,10 @@ void ClosedLoopSettings::validate(const Scenario& scenario) const {
                            " m/s, the speed the game is played at");
   };
   fast_enough(pursuer_robot, "closed_loop.pursuer_robot", scenario.pursuer.speed, "pursuer.speed");
-  fast_enough(evader_robot, "closed_loop.evader_robot", scenario.evaders.speed, "evaders.speed");
-  // Both robots' laws must be in the stability range (the faster one binds arrival_radius).
-  gains(std::max(scenario.pursuer.speed, scenario.evaders.speed)).validate("closed_loop");
+  fast_enough(evader_robot, "closed_loop.evader_robot", scenario.evaders.max_speed(),
+              scenario.evaders.speeds.empty() ? "evaders.speed" : "the fastest of evaders.speeds");
+  // Every robot's law must be in the stability range (the fastest one binds arrival_radius).
+  gains(std::max(scenario.pursuer.speed, scenario.evaders.max_speed())).validate("closed_loop");
   // The robots touch before a smaller capture radius is reached (thesis §6.3: with 0.35 m
   // Creates, 0.5 m was the smallest it could fly).
   const double contact = 0.5 * (pursuer_robot.diameter + evader_robot.diameter);
@@ -113,7 +114,8 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
     for (const EvaderPolicyAssignment& a : settings.evader_policies)
       if (static_cast<std::size_t>(a.evader) == i)
         policy = a.policy.make(evader_seed(settings.seed, i), settings.arrival_radius);
-    evaders.emplace_back(scenario, i, std::move(policy), settings.gains(scenario.evaders.speed));
+    evaders.emplace_back(scenario, i, std::move(policy),
+                         settings.gains(scenario.evaders.speed_of(i)));
   }
   PursuerGuidance pursuer(scenario, plan, settings.gains(scenario.pursuer.speed), settings.replan,
                           settings.seed);

@@ -82,8 +82,8 @@ Vec2 PursuerGuidance::first_goal(const Vec2& pursuer, std::span<const Vec2> evad
   if (program_.size() == 0) return pursuer;
   const PursuitProgram::Step& first = program_[0];
   if (first.kind == PursuitProgram::Step::Kind::waypoint) return first.point;
-  return measured_intent(game_, pursuer, evaders[static_cast<std::size_t>(first.evader)])
-      .pursuer_goal;
+  const auto e = static_cast<std::size_t>(first.evader);
+  return measured_intent(game_.one_on_one(e), pursuer, evaders[e]).pursuer_goal;
 }
 
 std::optional<std::pair<ReplanRecord, PursuitProgram>> PursuerGuidance::replan_from(
@@ -108,7 +108,8 @@ std::optional<std::pair<ReplanRecord, PursuitProgram>> PursuerGuidance::replan_f
     if (chase) {
       const auto e = static_cast<std::size_t>(s.evader);
       if (!o.free(e)) continue;
-      goal = measured_intent(game_, pursuer, o.evader(e).filter.position(t)).pursuer_goal;
+      goal = measured_intent(game_.one_on_one(e), pursuer, o.evader(e).filter.position(t))
+                 .pursuer_goal;
     }
     const Vec2 to = goal - pursuer;
     const double leg = to.norm();
@@ -244,7 +245,7 @@ GuidanceCommand PursuerGuidance::update(const Observations& o) {
     }
     if (!o.evader(e).seen) return command;  // not seen yet: wait
     const MeasuredIntent intent =
-        measured_intent(game_, me.position, o.evader(e).measured.position);
+        measured_intent(game_.one_on_one(e), me.position, o.evader(e).measured.position);
     if (PursuitProgram::passed_over(s, true, intent.escaping)) {
       // Abandoned, as the one-by-one policy abandons an evader that can escape.
       ++step_;
@@ -262,13 +263,15 @@ EvaderGuidance::EvaderGuidance(const Scenario& scenario, std::size_t evader,
     : game_(scenario), evader_(evader), policy_(std::move(policy)), control_(gains) {}
 
 Vec2 EvaderGuidance::first_goal(const Vec2& pursuer, const Vec2& evader) {
-  return policy_->goal(game_, 0.0, pursuer, evader);
+  return policy_->goal(game_.one_on_one(evader_), 0.0, pursuer, evader);
 }
 
 GuidanceCommand EvaderGuidance::update(const Observations& o) {
   if (!o.free(evader_) || !o.pursuer().seen || !o.evader(evader_).seen) return {};
   const Pose& me = o.evader(evader_).measured;
-  control_.set_goal(policy_->goal(game_, o.time, o.pursuer().measured.position, me.position), me);
+  control_.set_goal(
+      policy_->goal(game_.one_on_one(evader_), o.time, o.pursuer().measured.position, me.position),
+      me);
   return control_.command(me);
 }
 

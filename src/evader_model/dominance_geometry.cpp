@@ -61,7 +61,7 @@ void arena_edges(const Arena& arena, Edge (&edges)[4]) {
 // ---------------------------------------------------------------------------------------
 // r = 0: the Apollonius circle / bisector (thesis eq. 3.24–3.28)
 
-ApolloniusFrame::ApolloniusFrame(const GameConstants& g, const Vec2& p, const Vec2& e_)
+ApolloniusFrame::ApolloniusFrame(const OneOnOne& g, const Vec2& p, const Vec2& e_)
     : game(g), e(e_), w(e_ - p), z(g.safe_center - e_), s(g.k * g.k - 1.0), k(g.k) {
   w2 = w.squaredNorm();
   wn = std::sqrt(w2);
@@ -82,7 +82,7 @@ Interval ApolloniusFrame::chord(const Vec2& a, const Vec2& u, double length) con
 }
 
 Vec2 target_point_apollonius(const ApolloniusFrame& frame, const Vec2& nearest) {
-  const GameConstants& game = frame.game;
+  const OneOnOne& game = frame.game;
   const Vec2 x = frame.e + nearest;
   if (game.arena.contains(x, game.epsilon)) return clamp_to_arena(game.arena, x);
   // D ∩ X is convex and its nearest point to d is not that of D: it lies on an arena edge,
@@ -104,7 +104,7 @@ std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame) {
   // D ∩ Xsafe stays in the convex D and enters Xsafe through its boundary). On each smooth
   // piece of ∂Xsafe the distance to e is unimodal, so the minimiser is the piece's own
   // nearest point, a corner of Xsafe, or a crossing with ∂D: all are offered below.
-  const GameConstants& game = frame.game;
+  const OneOnOne& game = frame.game;
   const Vec2& d = game.safe_center;
   const double rs = game.safe_radius, tol = game.epsilon;
   const Vec2 p = frame.e - frame.w;
@@ -161,7 +161,7 @@ std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame) {
 // ---------------------------------------------------------------------------------------
 // Any r ≥ 0: the boundary distance along a ray (docs/model.md §3)
 
-double boundary_distance(const GameConstants& game, const Vec2& p, const Vec2& e, const Vec2& u) {
+double boundary_distance(const OneOnOne& game, const Vec2& p, const Vec2& e, const Vec2& u) {
   const Vec2 w = e - p;
   const double k = game.k, r = game.capture_radius, s = (k - 1.0) * (k + 1.0);
   const double b = k * r - w.dot(u), c = w.squaredNorm() - r * r;

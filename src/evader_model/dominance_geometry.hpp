@@ -36,7 +36,7 @@ void arena_edges(const Arena& arena, Edge (&edges)[4]);
 
 /// r = 0 region in evader-relative coordinates.
 struct ApolloniusFrame {
-  ApolloniusFrame(const GameConstants& game, const Vec2& p, const Vec2& e);
+  ApolloniusFrame(const OneOnOne& game, const Vec2& p, const Vec2& e);
 
   double q(const Vec2& y) const { return s * y.squaredNorm() - 2.0 * y.dot(w) - w2; }
   bool contains_relative(const Vec2& y) const { return q(y) <= 0.0; }
@@ -46,7 +46,7 @@ struct ApolloniusFrame {
   /// The chord of D on the segment a + t u, t ∈ [0, length] (absolute coordinates).
   Interval chord(const Vec2& a, const Vec2& u, double length) const;
 
-  const GameConstants& game;
+  const OneOnOne& game;
   Vec2 e, w, z;  ///< evader, e − p, d − e
   double s, k, w2, wn;
 };
@@ -59,6 +59,6 @@ std::optional<Vec2> escape_point_apollonius(const ApolloniusFrame& frame);
 
 /// ρ(u) of docs/model.md §3 for any r ≥ 0: the distance from e to ∂D along the unit vector u,
 /// before clipping to the arena; +∞ where D is unbounded along u (k = 1). Requires |e − p| > r.
-double boundary_distance(const GameConstants& game, const Vec2& p, const Vec2& e, const Vec2& u);
+double boundary_distance(const OneOnOne& game, const Vec2& p, const Vec2& e, const Vec2& u);
 
 }  // namespace sentinel::dominance

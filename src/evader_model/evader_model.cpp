@@ -13,16 +13,16 @@ namespace sentinel {
 
 using namespace dominance;
 
-double dominance_margin(const GameConstants& game, const Vec2& p, const Vec2& e, const Vec2& x) {
+double dominance_margin(const OneOnOne& game, const Vec2& p, const Vec2& e, const Vec2& x) {
   return (x - p).norm() - game.capture_radius - game.k * (x - e).norm();
 }
 
-bool in_dominance_region(const GameConstants& game, const Vec2& p, const Vec2& e, const Vec2& x,
+bool in_dominance_region(const OneOnOne& game, const Vec2& p, const Vec2& e, const Vec2& x,
                          double tolerance) {
   return game.arena.contains(x, tolerance) && dominance_margin(game, p, e, x) >= -tolerance;
 }
 
-double dominance_boundary_distance(const GameConstants& game, const Vec2& p, const Vec2& e,
+double dominance_boundary_distance(const OneOnOne& game, const Vec2& p, const Vec2& e,
                                    const Vec2& u) {
   return boundary_distance(game, p, e, u);
 }
@@ -52,7 +52,7 @@ namespace {
 
 /// The evader's decision; the escape point (the nearest point of D ∩ Xsafe to e) is worked
 /// out only when `escape_point` is set, else an evader that can escape keeps x* as target.
-EvaderIntent decide(const GameConstants& game, const Vec2& p, const Vec2& e, bool escape_point,
+EvaderIntent decide(const OneOnOne& game, const Vec2& p, const Vec2& e, bool escape_point,
                     IntentWarmStart* warm = nullptr) {
   assert((e - p).norm() > game.capture_radius);
   // x* minimises |x − d| over D ∩ X; the safe disk reaches into D ∩ X exactly when x* lies
@@ -86,16 +86,16 @@ EvaderIntent decide(const GameConstants& game, const Vec2& p, const Vec2& e, boo
 
 }  // namespace
 
-EvaderIntent evader_intent(const GameConstants& game, const Vec2& p, const Vec2& e) {
+EvaderIntent evader_intent(const OneOnOne& game, const Vec2& p, const Vec2& e) {
   return decide(game, p, e, true);
 }
 
-EvaderIntent catchable_intent(const GameConstants& game, const Vec2& p, const Vec2& e,
+EvaderIntent catchable_intent(const OneOnOne& game, const Vec2& p, const Vec2& e,
                               IntentWarmStart* warm) {
   return decide(game, p, e, false, warm);
 }
 
-std::optional<double> spse_value(const GameConstants& game, const Vec2& p, const Vec2& e) {
+std::optional<double> spse_value(const OneOnOne& game, const Vec2& p, const Vec2& e) {
   const EvaderIntent intent = evader_intent(game, p, e);
   if (intent.escaping) return std::nullopt;
   return game.capture_distance(intent.target);

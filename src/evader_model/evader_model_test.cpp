@@ -99,7 +99,7 @@ class BruteT {
  public:
   using V = Eigen::Matrix<Real, 2, 1>;
 
-  BruteT(const GameConstants& game, const Vec2& p, const Vec2& e)
+  BruteT(const OneOnOne& game, const Vec2& p, const Vec2& e)
       : game_(&game),
         p0_(p),
         e0_(e),
@@ -710,7 +710,7 @@ class BruteT {
     *out = pick->x;
     return true;
   }
-  const GameConstants* game_;
+  const OneOnOne* game_;
   Vec2 p0_, e0_;
   Real W_, H_;
   V d_;
@@ -851,15 +851,15 @@ void check_against_brute_force(std::uint64_t seed, int cases, CaseGenerator::Rad
     on_edge +=
         c.e.x() == 0.0 || c.e.y() == 0.0 || c.e.x() == c.setup.width || c.e.y() == c.setup.height;
 
-    const Brute brute(game, c.p, c.e);
+    const Brute brute(game.one_on_one(0), c.p, c.e);
     double psi_max = 0.0;
     const double safe_margin = brute.safe_margin(&psi_max);
     if (std::abs(safe_margin) <= kTangentBand) {
       ++skipped;
       continue;
     }
-    const EvaderIntent intent = evader_intent(game, c.p, c.e);
-    const std::optional<double> spse = spse_value(game, c.p, c.e);
+    const EvaderIntent intent = evader_intent(game.one_on_one(0), c.p, c.e);
+    const std::optional<double> spse = spse_value(game.one_on_one(0), c.p, c.e);
     const bool expect_escape = safe_margin > 0.0;
     if (intent.escaping != expect_escape) {
       ++(expect_escape ? missed_escape : false_escape);
@@ -976,10 +976,10 @@ TEST(EvaderModelOracle, BoundaryDistanceMatchesRootOfMargin) {
     Case c = gen.next();
     if (c.k != 1.0 && c.k < 1.01) c.k = 1.01 + (c.k - 1.0) * 100.0;
     const GameConstants game(scenario_of(c));
-    const Brute brute(game, c.p, c.e);
+    const Brute brute(game.one_on_one(0), c.p, c.e);
     const double a = angle(rng);
     const Vec2 u(std::cos(a), std::sin(a));
-    const double got = dominance_boundary_distance(game, c.p, c.e, u);
+    const double got = dominance_boundary_distance(game.one_on_one(0), c.p, c.e, u);
     const Vec2 w = c.e - c.p;
     if (c.k == 1.0) {
       // Unbounded exactly when the margin tends to w·u − r ≥ 0 (skip near-parallel rays).
@@ -1004,8 +1004,9 @@ TEST(EvaderModelOracle, BoundaryDistanceMatchesRootOfMargin) {
     // The point at ρ(u) is on the boundary of the (unclipped) region.
     if (std::isfinite(got)) {
       const Vec2 x = c.e + got * u;
-      if (std::abs(dominance_margin(game, c.p, c.e, x)) > 1e-9 * (1.0 + got))
-        log.add("margin at rho = " + fmt(dominance_margin(game, c.p, c.e, x)) + "; " + describe(c));
+      if (std::abs(dominance_margin(game.one_on_one(0), c.p, c.e, x)) > 1e-9 * (1.0 + got))
+        log.add("margin at rho = " + fmt(dominance_margin(game.one_on_one(0), c.p, c.e, x)) + "; " +
+                describe(c));
     }
     ++checked;
   }
@@ -1024,11 +1025,11 @@ TEST(EvaderModelOracle, MarginAndMembershipFollowTheDefinition) {
         uy(-0.5, c.setup.height + 0.5);
     const Vec2 x(ux(rng), uy(rng));
     const double def = (x - c.p).norm() - c.r - c.k * (x - c.e).norm();
-    const double got = dominance_margin(game, c.p, c.e, x);
+    const double got = dominance_margin(game.one_on_one(0), c.p, c.e, x);
     if (std::abs(got - def) > 1e-12) log.add("margin " + fmt(got) + " vs " + fmt(def));
     const bool inside =
         x.x() >= 0 && x.y() >= 0 && x.x() <= c.setup.width && x.y() <= c.setup.height && def >= 0;
-    if (std::abs(def) > 1e-12 && in_dominance_region(game, c.p, c.e, x) != inside)
+    if (std::abs(def) > 1e-12 && in_dominance_region(game.one_on_one(0), c.p, c.e, x) != inside)
       log.add("membership of " + fmt(x) + " wrong; " + describe(c));
   }
   EXPECT_EQ(log.count, 0);
@@ -1048,11 +1049,11 @@ TEST(EvaderModelOracle, CatchableIntentAndWarmStartsAgreeWithTheFullModel) {
   for (int n = 0; n < 3000; ++n) {
     const Case c = gen.next();
     const GameConstants game(scenario_of(c));
-    const EvaderIntent full = evader_intent(game, c.p, c.e);
+    const EvaderIntent full = evader_intent(game.one_on_one(0), c.p, c.e);
     escaping += full.escaping;
     for (const double start : {-1.0, 0.0, 1.0, u(rng), 3.0 * u(rng), carried.parameter}) {
       IntentWarmStart warm{start};
-      const EvaderIntent got = catchable_intent(game, c.p, c.e, &warm);
+      const EvaderIntent got = catchable_intent(game.one_on_one(0), c.p, c.e, &warm);
       const double gap = (got.nearest - full.nearest).norm();
       worst = std::max(worst, gap);
       if (got.escaping != full.escaping || gap > 1e-12 ||
@@ -1061,7 +1062,7 @@ TEST(EvaderModelOracle, CatchableIntentAndWarmStartsAgreeWithTheFullModel) {
         log.add("start " + fmt(start) + ": x* " + fmt(got.nearest) + " vs " + fmt(full.nearest) +
                 ", escaping " + std::to_string(got.escaping) + "; " + describe(c));
     }
-    catchable_intent(game, c.p, c.e, &carried);
+    catchable_intent(game.one_on_one(0), c.p, c.e, &carried);
   }
   EXPECT_EQ(log.count, 0);
   EXPECT_GT(escaping, 100);
@@ -1105,15 +1106,15 @@ TEST(EvaderModelInvariance, RotationsAndMirrorsTransformTheTarget) {
   for (int n = 0; n < 1500; ++n) {
     const Case c = gen.next();
     const GameConstants game(scenario_of(c));
-    const EvaderIntent base = evader_intent(game, c.p, c.e);
+    const EvaderIntent base = evader_intent(game.one_on_one(0), c.p, c.e);
     for (const Transform& t : isometries(c.setup.width, c.setup.height)) {
       const Case tc = apply(t, c);
       const Scenario tsc = scenario_of(tc);
       ASSERT_NO_THROW(validate(tsc)) << t.name << "; " << describe(tc);
       const GameConstants tgame(tsc);
-      const EvaderIntent got = evader_intent(tgame, tc.p, tc.e);
+      const EvaderIntent got = evader_intent(tgame.one_on_one(0), tc.p, tc.e);
       if (got.escaping != base.escaping) {
-        const double m = Brute(game, c.p, c.e).safe_margin(nullptr);
+        const double m = Brute(game.one_on_one(0), c.p, c.e).safe_margin(nullptr);
         if (std::abs(m) < 1e-9) {
           ++tangent;
           continue;
@@ -1143,12 +1144,12 @@ TEST(EvaderModelInvariance, RotationsOfTheSquareDefaultArena) {
   for (int n = 0; n < 1000; ++n) {
     const Case c = gen.next();
     const GameConstants game(scenario_of(c));
-    const EvaderIntent base = evader_intent(game, c.p, c.e);
+    const EvaderIntent base = evader_intent(game.one_on_one(0), c.p, c.e);
     for (const Transform& t : isometries(5.0, 5.0)) {
       ASSERT_EQ(t.width, 5.0);
       const Case tc = apply(t, c);
       const GameConstants tgame(scenario_of(tc));
-      const EvaderIntent got = evader_intent(tgame, tc.p, tc.e);
+      const EvaderIntent got = evader_intent(tgame.one_on_one(0), tc.p, tc.e);
       const Vec2 expected = t.map(base.target);
       if (got.escaping != base.escaping || (got.target - expected).norm() > 1e-9)
         log.add(t.name + ": (" + std::to_string(got.escaping) + ", " + fmt(got.target) +
@@ -1172,7 +1173,7 @@ TEST(EvaderModelInvariance, TranslationWhereTheMovedEdgesDoNotBind) {
     Case c = gen.next();
     if (c.k < 1.05) continue;
     const GameConstants game(scenario_of(c));
-    const Brute brute(game, c.p, c.e);
+    const Brute brute(game.one_on_one(0), c.p, c.e);
     bool clear = true;  // D (unclipped) keeps off the left and bottom edges
     for (int j = 0; j < 720 && clear; ++j) {
       const Vec2 u(std::cos(j * std::numbers::pi / 360), std::sin(j * std::numbers::pi / 360));
@@ -1180,7 +1181,7 @@ TEST(EvaderModelInvariance, TranslationWhereTheMovedEdgesDoNotBind) {
       clear = x.x() > 1e-3 && x.y() > 1e-3;
     }
     if (!clear) continue;
-    const EvaderIntent base = evader_intent(game, c.p, c.e);
+    const EvaderIntent base = evader_intent(game.one_on_one(0), c.p, c.e);
     const Vec2 s(shift(rng), shift(rng));
     Case tc = c;
     tc.setup.width += s.x();
@@ -1189,7 +1190,7 @@ TEST(EvaderModelInvariance, TranslationWhereTheMovedEdgesDoNotBind) {
     tc.p += s;
     tc.e += s;
     const GameConstants tgame(scenario_of(tc));
-    const EvaderIntent got = evader_intent(tgame, tc.p, tc.e);
+    const EvaderIntent got = evader_intent(tgame.one_on_one(0), tc.p, tc.e);
     const Vec2 expected = base.target + s;
     if (got.escaping != base.escaping || (got.target - expected).norm() > 1e-9)
       log.add("shift " + fmt(s) + ": (" + std::to_string(got.escaping) + ", " + fmt(got.target) +
@@ -1208,12 +1209,12 @@ TEST(EvaderModelClosedForm, ApolloniusCircleInsideTheArena) {
   // R = k|e − p|/(k² − 1) = 4/3; d = (5, 2.5) lies on the axis, x* = c + R = (5/3, 2.5).
   Case c{kDefaultSetup, {3.0, 2.5}, {1.0, 2.5}, 2.0, 0.0};
   const GameConstants game(scenario_of(c));
-  const EvaderIntent in = evader_intent(game, c.p, c.e);
+  const EvaderIntent in = evader_intent(game.one_on_one(0), c.p, c.e);
   EXPECT_FALSE(in.escaping);
   EXPECT_NEAR(in.target.x(), 5.0 / 3.0, 1e-12);
   EXPECT_NEAR(in.target.y(), 2.5, 1e-12);
-  ASSERT_TRUE(spse_value(game, c.p, c.e).has_value());
-  EXPECT_NEAR(*spse_value(game, c.p, c.e), 5.0 - 5.0 / 3.0 - 1.25, 1e-12);
+  ASSERT_TRUE(spse_value(game.one_on_one(0), c.p, c.e).has_value());
+  EXPECT_NEAR(*spse_value(game.one_on_one(0), c.p, c.e), 5.0 - 5.0 / 3.0 - 1.25, 1e-12);
 }
 
 TEST(EvaderModelClosedForm, EqualSpeedsGiveTheBisector) {
@@ -1221,20 +1222,20 @@ TEST(EvaderModelClosedForm, EqualSpeedsGiveTheBisector) {
   // escapes, towards the nearest safe point, on the segment e → d at rs from d.
   Case c{kDefaultSetup, {2.0, 1.0}, {2.0, 3.0}, 1.0, 0.0};
   const GameConstants game(scenario_of(c));
-  const EvaderIntent in = evader_intent(game, c.p, c.e);
+  const EvaderIntent in = evader_intent(game.one_on_one(0), c.p, c.e);
   EXPECT_TRUE(in.escaping);
   const Vec2 d(5.0, 2.5), e(2.0, 3.0);
   const Vec2 expected = d + 1.25 * (e - d).normalized();
   EXPECT_NEAR((in.target - expected).norm(), 0.0, 1e-12);
-  EXPECT_FALSE(spse_value(game, c.p, c.e).has_value());
+  EXPECT_FALSE(spse_value(game.one_on_one(0), c.p, c.e).has_value());
   // Pursuer between evader and safe house, p = (3, 2.5), e = (1, 2.5): D is x ≤ 2 (the
   // bisector), so x* = (2, 2.5) and J = 3 − 1.25.
   Case c2{kDefaultSetup, {3.0, 2.5}, {1.0, 2.5}, 1.0, 0.0};
   const GameConstants game2(scenario_of(c2));
-  const EvaderIntent in2 = evader_intent(game2, c2.p, c2.e);
+  const EvaderIntent in2 = evader_intent(game2.one_on_one(0), c2.p, c2.e);
   EXPECT_FALSE(in2.escaping);
   EXPECT_NEAR((in2.target - Vec2(2.0, 2.5)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(*spse_value(game2, c2.p, c2.e), 3.0 - 1.25, 1e-12);
+  EXPECT_NEAR(*spse_value(game2.one_on_one(0), c2.p, c2.e), 3.0 - 1.25, 1e-12);
 }
 
 }  // namespace

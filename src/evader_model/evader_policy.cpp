@@ -13,7 +13,7 @@
 
 namespace sentinel {
 
-MeasuredIntent measured_intent(const GameConstants& game, const Vec2& p, const Vec2& e) {
+MeasuredIntent measured_intent(const OneOnOne& game, const Vec2& p, const Vec2& e) {
   const Vec2 away = e - p;
   if (away.norm() > game.capture_radius + game.epsilon) {
     const EvaderIntent intent = evader_intent(game, p, e);
@@ -23,7 +23,7 @@ MeasuredIntent measured_intent(const GameConstants& game, const Vec2& p, const V
   return {e + game.arena.scale() * direction, e, false};
 }
 
-Vec2 nearest_safe_point(const GameConstants& game, const Vec2& x) {
+Vec2 nearest_safe_point(const OneOnOne& game, const Vec2& x) {
   const Vec2 out = x - game.safe_center;
   if (out.norm() == 0.0) return game.safe_center;
   return game.safe_center + game.safe_radius * out.normalized();
@@ -33,14 +33,14 @@ namespace {
 
 class IsaacsPolicy final : public EvaderPolicy {
  public:
-  Vec2 goal(const GameConstants& game, double, const Vec2& p, const Vec2& e) override {
+  Vec2 goal(const OneOnOne& game, double, const Vec2& p, const Vec2& e) override {
     return measured_intent(game, p, e).evader_goal;
   }
 };
 
 class StraightPolicy final : public EvaderPolicy {
  public:
-  Vec2 goal(const GameConstants& game, double, const Vec2&, const Vec2& e) override {
+  Vec2 goal(const OneOnOne& game, double, const Vec2&, const Vec2& e) override {
     return nearest_safe_point(game, e);
   }
 };
@@ -52,7 +52,7 @@ class NoisyIsaacsPolicy final : public EvaderPolicy {
  public:
   NoisyIsaacsPolicy(double sigma, double hold, std::uint64_t seed)
       : sigma_(sigma), hold_(hold), rng_(seed) {}
-  Vec2 goal(const GameConstants& game, double time, const Vec2& p, const Vec2& e) override {
+  Vec2 goal(const OneOnOne& game, double time, const Vec2& p, const Vec2& e) override {
     while (time >= next_draw_) {
       angle_ = sigma_ * standard_normal(rng_);
       next_draw_ += hold_;
@@ -73,7 +73,7 @@ class ScriptedPolicy final : public EvaderPolicy {
  public:
   ScriptedPolicy(std::vector<Vec2> path, double arrival)
       : path_(std::move(path)), arrival_(arrival) {}
-  Vec2 goal(const GameConstants& game, double, const Vec2&, const Vec2& e) override {
+  Vec2 goal(const OneOnOne& game, double, const Vec2&, const Vec2& e) override {
     while (next_ < path_.size() && (path_[next_] - e).norm() <= arrival_) ++next_;
     return next_ < path_.size() ? path_[next_] : nearest_safe_point(game, e);
   }

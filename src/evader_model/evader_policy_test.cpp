@@ -27,12 +27,14 @@ TEST(EvaderPolicy, IsaacsMakesForTheModelsTarget) {
   const GameConstants game(sc);
   const Vec2 p{4.0, 2.5}, e{0.0, 1.5};
   auto policy = spec("isaacs").make(1, 0.05);
-  EXPECT_NEAR((policy->goal(game, 0.0, p, e) - evader_intent(game, p, e).target).norm(), 0.0,
-              1e-12);
+  EXPECT_NEAR(
+      (policy->goal(game.one_on_one(0), 0.0, p, e) - evader_intent(game.one_on_one(0), p, e).target)
+          .norm(),
+      0.0, 1e-12);
   // Within the capture radius of where it sees the pursuer there is no dominance region: it
   // flees straight away.
   const Vec2 close{3.7, 2.5};
-  const Vec2 goal = policy->goal(game, 0.0, p, close);
+  const Vec2 goal = policy->goal(game.one_on_one(0), 0.0, p, close);
   EXPECT_LT(goal.x(), close.x());
   EXPECT_NEAR(goal.y(), 2.5, 1e-12);
 }
@@ -42,13 +44,13 @@ TEST(EvaderPolicy, StraightMakesForTheNearestSafePoint) {
   const GameConstants game(sc);
   auto policy = spec("straight").make(1, 0.05);
   const Vec2 e{1.0, 1.0};
-  const Vec2 goal = policy->goal(game, 0.0, {4.0, 2.5}, e);
+  const Vec2 goal = policy->goal(game.one_on_one(0), 0.0, {4.0, 2.5}, e);
   // On the safe circle, on the line from its centre through e.
   EXPECT_NEAR((goal - game.safe_center).norm(), game.safe_radius, 1e-12);
   const Vec2 a = (goal - game.safe_center).normalized(), b = (e - game.safe_center).normalized();
   EXPECT_NEAR((a - b).norm(), 0.0, 1e-12);
   // Whatever the pursuer does.
-  EXPECT_EQ(policy->goal(game, 1.0, {1.1, 1.0}, e), goal);
+  EXPECT_EQ(policy->goal(game.one_on_one(0), 1.0, {1.1, 1.0}, e), goal);
 }
 
 TEST(EvaderPolicy, ScriptedFollowsItsPathThenGoesHome) {
@@ -56,10 +58,11 @@ TEST(EvaderPolicy, ScriptedFollowsItsPathThenGoesHome) {
   const GameConstants game(sc);
   auto policy = spec("scripted:1,1;2,0.5").make(1, 0.05);
   const Vec2 p{4.0, 2.5};
-  EXPECT_EQ(policy->goal(game, 0.0, p, {0.0, 1.5}), Vec2(1.0, 1.0));
-  EXPECT_EQ(policy->goal(game, 1.0, p, {0.97, 1.0}), Vec2(2.0, 0.5));  // within 0.05: next
-  EXPECT_EQ(policy->goal(game, 2.0, p, {1.5, 0.8}), Vec2(2.0, 0.5));   // no going back
-  const Vec2 home = policy->goal(game, 3.0, p, {2.0, 0.49});
+  EXPECT_EQ(policy->goal(game.one_on_one(0), 0.0, p, {0.0, 1.5}), Vec2(1.0, 1.0));
+  EXPECT_EQ(policy->goal(game.one_on_one(0), 1.0, p, {0.97, 1.0}),
+            Vec2(2.0, 0.5));  // within 0.05: next
+  EXPECT_EQ(policy->goal(game.one_on_one(0), 2.0, p, {1.5, 0.8}), Vec2(2.0, 0.5));  // no going back
+  const Vec2 home = policy->goal(game.one_on_one(0), 3.0, p, {2.0, 0.49});
   EXPECT_NEAR((home - game.safe_center).norm(), game.safe_radius, 1e-12);
 }
 
@@ -67,7 +70,7 @@ TEST(EvaderPolicy, NoisyTurnsIsaacsByAHeldGaussianAngle) {
   const Scenario sc = robot_scenario();
   const GameConstants game(sc);
   const Vec2 p{4.0, 2.5}, e{0.0, 1.5};
-  const Vec2 to = evader_intent(game, p, e).target - e;
+  const Vec2 to = evader_intent(game.one_on_one(0), p, e).target - e;
   const auto angle_of = [&](const Vec2& goal) {
     const Vec2 d = goal - e;
     return std::atan2(to.x() * d.y() - to.y() * d.x(), to.dot(d));
@@ -76,15 +79,15 @@ TEST(EvaderPolicy, NoisyTurnsIsaacsByAHeldGaussianAngle) {
   auto b = spec("noisy:0.4:0.5").make(7, 0.05);
   auto c = spec("noisy:0.4:0.5").make(8, 0.05);
   // Held for 0.5 s, the same for the same seed, another for another.
-  const double first = angle_of(a->goal(game, 0.0, p, e));
-  EXPECT_DOUBLE_EQ(angle_of(a->goal(game, 0.49, p, e)), first);
-  EXPECT_DOUBLE_EQ(angle_of(b->goal(game, 0.0, p, e)), first);
-  EXPECT_NE(angle_of(c->goal(game, 0.0, p, e)), first);
+  const double first = angle_of(a->goal(game.one_on_one(0), 0.0, p, e));
+  EXPECT_DOUBLE_EQ(angle_of(a->goal(game.one_on_one(0), 0.49, p, e)), first);
+  EXPECT_DOUBLE_EQ(angle_of(b->goal(game.one_on_one(0), 0.0, p, e)), first);
+  EXPECT_NE(angle_of(c->goal(game.one_on_one(0), 0.0, p, e)), first);
   // Its spread is σ: over many holds, the sample deviation is within 5% of 0.4 rad.
   double sum = 0.0, squares = 0.0;
   const int holds = 4000;
   for (int k = 0; k < holds; ++k) {
-    const double angle = angle_of(a->goal(game, 0.5 * k, p, e));
+    const double angle = angle_of(a->goal(game.one_on_one(0), 0.5 * k, p, e));
     sum += angle;
     squares += angle * angle;
   }
@@ -93,7 +96,7 @@ TEST(EvaderPolicy, NoisyTurnsIsaacsByAHeldGaussianAngle) {
   EXPECT_NEAR(std::sqrt(squares / holds - mean * mean), 0.4, 0.02);
   // σ = 0 is Isaacs itself.
   auto exact = spec("noisy:0").make(3, 0.05);
-  EXPECT_NEAR(angle_of(exact->goal(game, 0.0, p, e)), 0.0, 1e-12);
+  EXPECT_NEAR(angle_of(exact->goal(game.one_on_one(0), 0.0, p, e)), 0.0, 1e-12);
 }
 
 TEST(EvaderPolicy, TheSpellingRoundTrips) {

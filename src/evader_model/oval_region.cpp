@@ -49,7 +49,7 @@ Vec2 segment_enters_circle(const Vec2& a, const Vec2& b, const Vec2& c, double r
 
 }  // namespace
 
-OvalRegion::OvalRegion(const GameConstants& game, const Vec2& p, const Vec2& e)
+OvalRegion::OvalRegion(const OneOnOne& game, const Vec2& p, const Vec2& e)
     : game_(game), p_(p), e_(e), k_(game.k), r_(game.capture_radius) {
   const Vec2 w = e - p;
   L_ = w.norm();

@@ -23,7 +23,7 @@ namespace sentinel::dominance {
 /// origin e, unit `axis` from p through e, `normal` turned +90° from it.
 class OvalRegion {
  public:
-  OvalRegion(const GameConstants& game, const Vec2& p, const Vec2& e);
+  OvalRegion(const OneOnOne& game, const Vec2& p, const Vec2& e);
 
   /// |x − p| − r − k|x − e|: ≥ 0 exactly on D.
   double margin(const Vec2& x) const { return (x - p_).norm() - r_ - k_ * (x - e_).norm(); }
@@ -63,7 +63,7 @@ class OvalRegion {
   /// Root of the margin along x(t) = origin + t·u between t_in (inside D) and t_out (outside).
   double crossing_on_line(const Vec2& origin, const Vec2& u, double t_in, double t_out) const;
 
-  const GameConstants& game_;
+  const OneOnOne& game_;
   Vec2 p_, e_, axis_, normal_;
   double k_, r_, s_;       ///< k, r, k² − 1
   double L_;               ///< |e − p| > r

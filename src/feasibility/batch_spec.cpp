@@ -253,7 +253,7 @@ BatchLine read_batch_line(const nlohmann::json& j, const std::string& field, std
   const auto bad = [&](const std::string& rule) {
     throw InputError(field, j.dump().substr(0, 60), rule);
   };
-  if (!j.is_object()) bad("must be a result object, as sentinel batch writes one per line");
+  if (!j.is_object()) bad("must be a result object, as a sweep writes one per line");
   if (!j.contains("case") || !j["case"].is_number_unsigned()) bad("must have a \"case\" index");
   if (!j.contains("method") || !j["method"].is_string()) bad("must name its \"method\"");
   BatchLine line;

@@ -58,23 +58,34 @@ std::vector<std::string> validate(const Scenario& sc) {
     throw InputError("pursuer.capture_radius", format_number(sc.pursuer.capture_radius),
                      "must be >= 0");
 
-  require_positive("evaders.speed", sc.evaders.speed);
-  const double k = sc.speed_ratio();
-  if (!(k >= 1.0))
-    throw InputError("pursuer.speed / evaders.speed", format_number(k),
-                     "the speed ratio k must be >= 1 (the pursuer may not be slower than the "
-                     "evaders)");
-  // The evader model squares k (the Apollonius circle); beyond 1e12 that loses every digit of
-  // the evader's own speed, and past 1.3e154 it overflows and lets every evader escape (found
-  // by the edge sweeps: src/testing/edge_cases_test.cpp).
-  if (!(k <= 1e12))
-    throw InputError("pursuer.speed / evaders.speed", format_number(k),
-                     "the speed ratio k must be <= 1e12 (a finite ratio the model can square)");
   if (sc.evaders.positions.empty())
     throw InputError("evaders.positions", "[]", "must list at least one evader");
-  if (sc.evaders.positions.size() > 64)
+  if (sc.evaders.positions.size() > kMaxEvaders)
     throw InputError("evaders.positions", std::to_string(sc.evaders.positions.size()) + " evaders",
-                     "at most 64 evaders are supported");
+                     "at most " + std::to_string(kMaxEvaders) + " evaders are supported");
+  const bool per_evader = !sc.evaders.speeds.empty();
+  if (per_evader && sc.evaders.speeds.size() != sc.evaders.positions.size())
+    throw InputError("evaders.speeds", std::to_string(sc.evaders.speeds.size()) + " speeds",
+                     "must give one speed per evader (" +
+                         std::to_string(sc.evaders.positions.size()) + " positions)");
+  for (std::size_t i = 0; i < sc.evader_count(); ++i) {
+    const std::string speed_field =
+        per_evader ? "evaders.speeds[" + std::to_string(i) + "]" : std::string("evaders.speed");
+    require_positive(speed_field, sc.evaders.speed_of(i));
+    const double k = sc.speed_ratio(i);
+    const std::string ratio_field = "pursuer.speed / " + speed_field;
+    if (!(k >= 1.0))
+      throw InputError(ratio_field, format_number(k),
+                       "the speed ratio k must be >= 1 (the pursuer may not be slower than the "
+                       "evaders)");
+    // The evader model squares k (the Apollonius circle); beyond 1e12 that loses every digit
+    // of the evader's own speed, and past 1.3e154 it overflows and lets every evader escape
+    // (found by the edge sweeps: src/testing/edge_cases_test.cpp).
+    if (!(k <= 1e12))
+      throw InputError(ratio_field, format_number(k),
+                       "the speed ratio k must be <= 1e12 (a finite ratio the model can square)");
+    if (!per_evader) break;  // (one common speed: checked once)
+  }
 
   const double tolerance = 1e-9 * sc.arena.scale();
   for (std::size_t i = 0; i < sc.evaders.positions.size(); ++i) {
@@ -130,13 +141,21 @@ Scenario default_scenario() {
   return sc;
 }
 
+double EvaderSpec::max_speed() const {
+  double fastest = speed;
+  if (!speeds.empty()) {
+    fastest = speeds.front();
+    for (double s : speeds) fastest = std::max(fastest, s);
+  }
+  return fastest;
+}
+
 GameConstants::GameConstants(const Scenario& sc)
     : arena(sc.arena),
       safe_center(sc.safe_house.center),
       safe_radius(sc.safe_house.radius),
       pursuer_speed(sc.pursuer.speed),
-      evader_speed(sc.evaders.speed),
-      k(sc.pursuer.speed / sc.evaders.speed),
+      max_evader_speed(sc.evaders.max_speed()),
       capture_radius(sc.pursuer.capture_radius),
       epsilon(1e-9 * sc.arena.scale()),
       time_step(sc.simulation.time_step),
@@ -144,6 +163,13 @@ GameConstants::GameConstants(const Scenario& sc)
       // 1e-9 of the arena, but no more than 1e-7 m: reported distances hold to 1e-5 m even
       // in a 2 km arena (docs/model.md).
       integration_tolerance(1e-9 * std::min(sc.arena.scale(), 100.0)),
-      robust_depth(1e-5 * sc.arena.scale()) {}
+      robust_depth(1e-5 * sc.arena.scale()) {
+  one_on_one_.reserve(sc.evader_count());
+  for (std::size_t i = 0; i < sc.evader_count(); ++i) {
+    const double vE = sc.evaders.speed_of(i);
+    one_on_one_.push_back({arena, safe_center, safe_radius, pursuer_speed, vE,
+                           sc.pursuer.speed / vE, capture_radius, epsilon});
+  }
+}
 
 }  // namespace sentinel

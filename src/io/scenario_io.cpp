@@ -52,8 +52,26 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
       read_number_or(pursuer, "capture_radius", "pursuer.capture_radius", 0.0);
 
   const YAML::Node evaders = require_map(root, "evaders", "evaders");
-  check_keys(evaders, "evaders", {"speed", "positions"});
-  sc.evaders.speed = read_number(evaders["speed"], "evaders.speed");
+  check_keys(evaders, "evaders", {"speed", "speeds", "positions"});
+  // One common speed, or one per evader (docs/model.md §1): exactly one of the two.
+  if (evaders["speed"].IsDefined() == evaders["speeds"].IsDefined())
+    throw InputError("evaders.speed",
+                     evaders["speed"].IsDefined() ? describe(evaders["speed"]) : "missing",
+                     "give either evaders.speed (every evader's) or evaders.speeds (one per "
+                     "evader), not both");
+  if (evaders["speed"].IsDefined()) {
+    sc.evaders.speed = read_number(evaders["speed"], "evaders.speed");
+  } else {
+    const YAML::Node speeds = evaders["speeds"];
+    if (!speeds.IsSequence() || speeds.size() == 0)
+      throw InputError("evaders.speeds", describe(speeds),
+                       "must be a list of speeds (m/s), one per evader");
+    for (std::size_t i = 0; i < speeds.size(); ++i)
+      sc.evaders.speeds.push_back(
+          read_number(speeds[i], "evaders.speeds[" + std::to_string(i) + "]"));
+    // `speed` reads as the fastest evader's where one speed stands for all (k of a map).
+    sc.evaders.speed = sc.evaders.max_speed();
+  }
   const YAML::Node positions = evaders["positions"];
   if (!positions.IsDefined()) throw InputError("evaders.positions", "missing", "is required");
   if (!positions.IsSequence())
@@ -138,7 +156,9 @@ nlohmann::json scenario_to_json(const Scenario& sc) {
        {{"position", point(sc.pursuer.position)},
         {"speed", sc.pursuer.speed},
         {"capture_radius", sc.pursuer.capture_radius}}},
-      {"evaders", {{"speed", sc.evaders.speed}, {"positions", positions}}},
+      {"evaders", sc.evaders.speeds.empty()
+                      ? nlohmann::json{{"speed", sc.evaders.speed}, {"positions", positions}}
+                      : nlohmann::json{{"speeds", sc.evaders.speeds}, {"positions", positions}}},
       {"simulation",
        {{"time_step", sc.simulation.time_step}, {"time_limit", sc.simulation.time_limit}}},
   };

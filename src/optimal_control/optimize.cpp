@@ -311,7 +311,7 @@ Radii radii_for(const GameConstants& game) {
 /// catches an evader only by mirroring it), each capture is an approach and then the exact
 /// game's own last stage, the straight chase to x*.
 bool chase_form(const GameConstants& game, const Radii& radii) {
-  return radii.point_capture && radii.model == 0.0 && game.k == 1.0;
+  return radii.point_capture && radii.model == 0.0 && game.one_on_one(0).k == 1.0;
 }
 
 /// Where, as a fraction of capture q's phase of a guess, its final chase starts: the earliest
@@ -514,8 +514,9 @@ OrderSolve solve_order(const Scenario& scenario, const GameConstants& game,
   const Units units{game.arena.scale(), game.arena.scale() / game.pursuer_speed};
   const double per_length = 1.0 / units.length, per_time = 1.0 / units.time;
   Problem problem;
-  problem.model.k = game.k;
-  problem.model.evader_speed = game.evader_speed * units.time * per_length;
+  // (One common evader speed: CollocationOptimizer::setup refuses a speed per evader.)
+  problem.model.k = game.one_on_one(0).k;
+  problem.model.evader_speed = game.one_on_one(0).evader_speed * units.time * per_length;
   problem.model.pursuer_speed = 1.0;
   problem.model.safe_radius = game.safe_radius * per_length;
   problem.model.safe_center = game.safe_center * per_length;
@@ -778,6 +779,13 @@ CollocationOptimizer::~CollocationOptimizer() = default;
 void CollocationOptimizer::setup() {
   (void)validate(state_->scenario);
   state_->settings.validate();
+  // The smoothed model (smooth_model.hpp) plays every evader at one speed.
+  const EvaderSpec& evaders = state_->scenario.evaders;
+  for (double s : evaders.speeds)
+    if (s != evaders.speeds.front())
+      throw InputError("evaders.speeds", format_number(s),
+                       "the optimal-control benchmark models one common evader speed; a "
+                       "speed per evader is planned by the tree planner (plan), not polished");
   clear();
 }
 

@@ -23,8 +23,8 @@ using namespace optimal_control;
 
 SmoothModel model_of(const GameConstants& game, double model_radius) {
   SmoothModel m;
-  m.k = game.k;
-  m.evader_speed = game.evader_speed;
+  m.k = game.one_on_one(0).k;
+  m.evader_speed = game.one_on_one(0).evader_speed;
   m.pursuer_speed = game.pursuer_speed;
   m.safe_radius = game.safe_radius;
   m.safe_center = game.safe_center;
@@ -155,11 +155,11 @@ TEST(SmoothModel, HeadsWhereTheExactModelHeadsAwayFromTheSwitch) {
       for (int trial = 0; trial < 400; ++trial) {
         const Vec2 p{x(rng), x(rng)}, e{x(rng) * 0.6, x(rng)};
         if ((e - p).norm() < r + 0.2 || game.in_safe_house(e)) continue;
-        const EvaderIntent exact = evader_intent(game, p, e);
-        const std::optional<double> spse = spse_value(game, p, e);
+        const EvaderIntent exact = evader_intent(game.one_on_one(0), p, e);
+        const std::optional<double> spse = spse_value(game.one_on_one(0), p, e);
         if (exact.escaping || !spse || *spse < 0.2) continue;
         if (!game.arena.contains(exact.nearest, -1e-6)) continue;
-        const Vec2 v = evader_velocity<double>(m, p, e) / game.evader_speed;
+        const Vec2 v = evader_velocity<double>(m, p, e) / game.one_on_one(0).evader_speed;
         EXPECT_NEAR((v - exact.heading).norm(), 0.0, 1e-7)
             << "r " << r << " k " << k << " p " << p.transpose() << " e " << e.transpose();
         ++compared;
@@ -194,7 +194,8 @@ TEST(Optimize, OneEvaderReachesTheClosedFormSpseValue) {
     sc.pursuer.capture_radius = r;
     sc.pursuer.speed = k * sc.evaders.speed;
     const GameConstants game(sc);
-    const double spse = *spse_value(game, sc.pursuer.position, sc.evaders.positions[0]);
+    const double spse =
+        *spse_value(game.one_on_one(0), sc.pursuer.position, sc.evaders.positions[0]);
     OptimizeSettings s = quick_settings();
     s.init = InitialGuess::straight;
     const OptimizeResult result = optimize(sc, s);

@@ -95,9 +95,10 @@ Outcome TreePlanner::upper_bound(const GameState& state) const {
   // always will (docs/model.md §3). Captured evaders keep their distance. Neither can improve as
   // the game goes on, so the bound of a node holds for its whole subtree.
   Outcome bound = outcome_of(game_, state);
-  for (const EvaderState& ev : state.evaders) {
+  for (std::size_t i = 0; i < state.evaders.size(); ++i) {
+    const EvaderState& ev = state.evaders[i];
     if (ev.status != EvaderStatus::free) continue;
-    const EvaderIntent intent = evader_intent(game_, state.pursuer, ev.position);
+    const EvaderIntent intent = evader_intent(game_.one_on_one(i), state.pursuer, ev.position);
     if (intent.escaping)
       ++bound.escapes;
     else

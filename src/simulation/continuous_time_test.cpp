@@ -241,7 +241,7 @@ class ReferenceSimulator {
         for (; chased < 0 && next_in_order < order.size(); ++next_in_order) {
           const int i = order[next_in_order];
           if (!ev[i].free || ev[i].escaping) continue;
-          const EvaderIntent intent = evader_intent(g, p, ev[i].e);
+          const EvaderIntent intent = evader_intent(g.one_on_one(0), p, ev[i].e);
           if (intent.escaping) {
             latch_escape(ev[i], intent);
             continue;
@@ -270,7 +270,7 @@ class ReferenceSimulator {
         } else if (!e.escaping) {
           const EvaderIntent intent = field_intent(p, e.e);
           if (intent.escaping) latch_escape(e, intent);
-          e.k1 = g.evader_speed * intent.nearest_heading;
+          e.k1 = g.one_on_one(0).evader_speed * intent.nearest_heading;
         }
         if (e.escaping) {
           e.straight = true;
@@ -280,8 +280,8 @@ class ReferenceSimulator {
         if (e.straight) {
           const double to_goal = (e.goal - e.e).norm();
           if (to_goal > g.epsilon) {
-            e.v = g.evader_speed / to_goal * (e.goal - e.e);
-            h = std::min(h, to_goal / g.evader_speed);
+            e.v = g.one_on_one(0).evader_speed / to_goal * (e.goal - e.e);
+            h = std::min(h, to_goal / g.one_on_one(0).evader_speed);
           }
         }
       }
@@ -353,10 +353,10 @@ class ReferenceSimulator {
                  std::clamp(e_raw.y(), 0.0, g.arena.height));
     const Vec2 away = e - p;
     const double distance = away.norm(), guard = g.capture_radius + 2.0 * g.epsilon;
-    if (distance > guard) return evader_intent(g, p, e);
+    if (distance > guard) return evader_intent(g.one_on_one(0), p, e);
     const Vec2 moved =
         distance > 0.0 ? Vec2(e - guard / distance * away) : Vec2(e - Vec2(guard, 0));
-    return evader_intent(g, moved, e);
+    return evader_intent(g.one_on_one(0), moved, e);
   }
 
   /// Every free evader's position after h: straight movers exactly, the others by one
@@ -365,7 +365,7 @@ class ReferenceSimulator {
                             double h) const {
     std::vector<Vec2> end(ev.size());
     const auto f = [&](double s, const Vec2& e) {
-      return Vec2(game_.evader_speed * field_intent(p + s * vp, e).nearest_heading);
+      return Vec2(game_.one_on_one(0).evader_speed * field_intent(p + s * vp, e).nearest_heading);
     };
     for (std::size_t i = 0; i < ev.size(); ++i) {
       const Evader& e = ev[i];
@@ -734,7 +734,8 @@ TEST(ContinuousTimeKnifeEdge, OpenLoopFlightToXStarWithoutRadiusIsKnifeEdge) {
   for (int attempt = 0; cases < kCases && attempt < 1000; ++attempt) {
     const Scenario sc = random_state(rng, 0.0);
     const GameConstants game(sc);
-    const EvaderIntent intent = evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]);
+    const EvaderIntent intent =
+        evader_intent(game.one_on_one(0), sc.pursuer.position, sc.evaders.positions[0]);
     if (intent.escaping || (intent.target - sc.pursuer.position).norm() < 0.1) continue;
     ++cases;
     const std::vector<Vec2> waypoints{intent.target};

@@ -94,7 +94,8 @@ PursuerCommand chase_command(const GameConstants& game, const GameState& state,
 std::optional<Vec2> chase_waypoint(const GameConstants& game, const GameState& state, int evader) {
   const EvaderState& target = state.evaders[evader];
   if (target.status != EvaderStatus::free || game.capture_radius <= 0.0) return std::nullopt;
-  const EvaderIntent intent = evader_intent(game, state.pursuer, target.position);
+  const OneOnOne& duel = game.one_on_one(static_cast<std::size_t>(evader));
+  const EvaderIntent intent = evader_intent(duel, state.pursuer, target.position);
   if (intent.escaping) return std::nullopt;
   // Both head for x*, which stays put (docs/model.md §3): the evader arrives there after T_e (and
   // waits if x* is inside D, on an arena edge), the pursuer comes within r of it at the capture.
@@ -102,7 +103,7 @@ std::optional<Vec2> chase_waypoint(const GameConstants& game, const GameState& s
   const double to_x = (x - p).norm();
   if (!(to_x > 0.0)) return std::nullopt;
   const Vec2 u_p = (x - p) / to_x;
-  const double t_e = (x - e).norm() / game.evader_speed;
+  const double t_e = (x - e).norm() / duel.evader_speed;
   const Vec2 v_e = t_e > 0.0 ? Vec2((x - e) / t_e) : Vec2::Zero();
   double t_c = first_contact_time(e - p, v_e - game.pursuer_speed * u_p, game.capture_radius,
                                   game.epsilon, t_e);

@@ -47,12 +47,13 @@ TEST(EvaderPolicies, AStraightEvaderRunsTheLineToTheSafeHouseAtFullSpeed) {
   simulator.run(state, driver, options);
   const Vec2 e0 = sc.evaders.positions[0];
   const Vec2 u = (game.safe_center - e0).normalized();
-  const double home = ((game.safe_center - e0).norm() - game.safe_radius) / game.evader_speed;
+  const double home =
+      ((game.safe_center - e0).norm() - game.safe_radius) / game.one_on_one(0).evader_speed;
   ASSERT_EQ(state.evaders[0].status, EvaderStatus::escaped);
   EXPECT_NEAR(state.evaders[0].event_time, home, 1e-9);
   ASSERT_GT(trajectory.t.size(), 10u);
   for (std::size_t k = 0; k < trajectory.t.size(); ++k) {
-    const Vec2 expected = e0 + game.evader_speed * trajectory.t[k] * u;
+    const Vec2 expected = e0 + game.one_on_one(0).evader_speed * trajectory.t[k] * u;
     EXPECT_NEAR((trajectory.evaders[0][k] - expected).norm(), 0.0, 1e-9) << trajectory.t[k];
   }
 }

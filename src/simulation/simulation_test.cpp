@@ -128,12 +128,12 @@ struct OneOnOneStats {
 bool check_one_on_one(const Scenario& sc, OneOnOneStats& stats, bool check_grid = false) {
   const GameConstants game(sc);
   const Vec2 p0 = sc.pursuer.position, e0 = sc.evaders.positions[0];
-  const EvaderIntent intent = evader_intent(game, p0, e0);
+  const EvaderIntent intent = evader_intent(game.one_on_one(0), p0, e0);
   if (intent.escaping) return false;
   const Vec2 x = intent.target;
-  const double spse = *spse_value(game, p0, e0);
+  const double spse = *spse_value(game.one_on_one(0), p0, e0);
   ++stats.cases;
-  const double margin = dominance_margin(game, p0, e0, x);
+  const double margin = dominance_margin(game.one_on_one(0), p0, e0, x);
   (margin > 1e-9 ? stats.inside : stats.on_boundary) += 1;
 
   const Flight report = fly(sc, PursuerPath(std::vector<Vec2>{}, {}));
@@ -461,7 +461,8 @@ TEST(SimulationEscape, EvaderWhoseRegionMeetsTheSafeHouseEscapesWhateverThePursu
   for (double r : {0.0, 0.3}) {
     const Scenario sc = thesis_scenario({0.5, 0.5}, {{3.6, 2.5}}, 1.5, r);
     const GameConstants game(sc);
-    const EvaderIntent intent = evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]);
+    const EvaderIntent intent =
+        evader_intent(game.one_on_one(0), sc.pursuer.position, sc.evaders.positions[0]);
     ASSERT_TRUE(intent.escaping) << "setup: the evader should be able to escape";
     std::mt19937_64 rng(41);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -495,8 +496,10 @@ TEST(SimulationEscape, EscapeCountsEvenWhenAnotherEvaderIsCaught) {
   // Evader 0 escapes (close to the safe house), evader 1 on the left edge is caught.
   const Scenario sc = thesis_scenario({1.0, 1.0}, {{3.6, 2.6}, {0.0, 4.0}}, 1.5, 0.0);
   const GameConstants game(sc);
-  ASSERT_TRUE(evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]).escaping);
-  ASSERT_FALSE(evader_intent(game, sc.pursuer.position, sc.evaders.positions[1]).escaping);
+  ASSERT_TRUE(
+      evader_intent(game.one_on_one(0), sc.pursuer.position, sc.evaders.positions[0]).escaping);
+  ASSERT_FALSE(
+      evader_intent(game.one_on_one(0), sc.pursuer.position, sc.evaders.positions[1]).escaping);
   for (const std::vector<int>& order : std::vector<std::vector<int>>{{}, {0, 1}, {1, 0}}) {
     const Flight report = fly(sc, PursuerPath(std::vector<Vec2>{{2.0, 2.0}}, order));
     check_report_consistency(sc, report);

@@ -42,13 +42,13 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
                  d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
 
 /// The velocity of a free evader with the given intent (docs/model.md §2: always at full speed).
-[[maybe_unused]] Vec2 velocity_of(const GameConstants& game, const EvaderIntent& intent) {
+[[maybe_unused]] Vec2 velocity_of(const OneOnOne& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.heading;
 }
 
 /// The velocity of an evader integrated as catchable: towards x*, which it follows until the
 /// escape onset is located (past the onset this is the smooth continuation of its path).
-Vec2 catchable_velocity(const GameConstants& game, const EvaderIntent& intent) {
+Vec2 catchable_velocity(const OneOnOne& game, const EvaderIntent& intent) {
   return game.evader_speed * intent.nearest_heading;
 }
 
@@ -57,7 +57,7 @@ Vec2 catchable_velocity(const GameConstants& game, const EvaderIntent& intent) {
 /// that the field stays continuous through a capture that happens inside a step.
 /// With `escape_point` false, an evader that can escape keeps x* as its target
 /// (catchable_intent): all that integration up to the escape onset needs.
-EvaderIntent guarded_intent(const GameConstants& game, const Vec2& p, const Vec2& e,
+EvaderIntent guarded_intent(const OneOnOne& game, const Vec2& p, const Vec2& e,
                             bool escape_point = true, IntentWarmStart* warm = nullptr) {
   const Vec2 away = e - p;
   const double distance = away.norm(), guard = game.capture_radius + game.epsilon;
@@ -91,8 +91,7 @@ struct OdeEvader {
 
 /// Takes one Dormand–Prince step of length h for `ev` (pursuer at p0 + v·t), its first stage
 /// k[0] given; returns the norm of the local error estimate.
-double dopri_step(const GameConstants& game, const Vec2& p0, const Vec2& v, double h,
-                  OdeEvader& ev) {
+double dopri_step(const OneOnOne& game, const Vec2& p0, const Vec2& v, double h, OdeEvader& ev) {
   const auto f = [&](double t, const Vec2& e) {
     const EvaderIntent intent = guarded_intent(game, p0 + t * v, e, false, &ev.warm);
     ev.onset_inside |= intent.escaping;
@@ -228,7 +227,7 @@ void Simulator::intents(const GameState& state, std::vector<EvaderIntent>& out, 
     const EvaderState& ev = state.evaders[i];
     if (static_cast<int>(i) == keep && ev.status == EvaderStatus::free) continue;
     if (ev.status == EvaderStatus::free)
-      out[i] = evader_intent(game_, state.pursuer, ev.position);
+      out[i] = evader_intent(game_.one_on_one(i), state.pursuer, ev.position);
     else
       out[i] = {ev.position, false};
   }
@@ -254,21 +253,22 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   // D ∩ Xsafe keeps that point in D and the whole segment out of the pursuer's reach, so its
   // own path changes no outcome, and it is re-aimed at its current escape point each step. A
   // straight mover's arrival at its target ends the step.
-  const double reach = (g.pursuer_speed + g.evader_speed) * h + g.capture_radius + g.epsilon;
+  const double reach = (g.pursuer_speed + g.max_evader_speed) * h + g.capture_radius + g.epsilon;
   boost::container::small_vector<Vec2, 6> straight(n, Vec2::Zero());
   boost::container::small_vector<bool, 6> is_straight(n, false);
   boost::container::small_vector<OdeEvader, 6> ode;
   for (std::size_t i = 0; i < n; ++i) {
     EvaderState& ev = state.evaders[i];
     if (ev.status != EvaderStatus::free) continue;
+    const OneOnOne& duel = g.one_on_one(i);
     if (EvaderPolicy* policy = policy_of(i)) {
       // A deviating evader runs straight for its policy's goal over the step (asked once per
       // step: a stateful policy sees each step once); reaching the goal ends the step.
-      const Vec2 to_goal = policy->goal(g, state.time, p0, ev.position) - ev.position;
+      const Vec2 to_goal = policy->goal(duel, state.time, p0, ev.position) - ev.position;
       is_straight[i] = true;
       if (to_goal.norm() > g.epsilon) {
-        straight[i] = (g.evader_speed / to_goal.norm()) * to_goal;
-        h = std::min(h, to_goal.norm() / g.evader_speed);
+        straight[i] = (duel.evader_speed / to_goal.norm()) * to_goal;
+        h = std::min(h, to_goal.norm() / duel.evader_speed);
       }
       continue;
     }
@@ -277,7 +277,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     // the last stage of the previous step, which ended at this very state).
     const EvaderIntent intent = chased                       ? intents[i]
                                 : memory && memory->fresh[i] ? memory->intents[i]
-                                                             : evader_intent(g, p0, ev.position);
+                                                             : evader_intent(duel, p0, ev.position);
     if (intent.escaping && memory && memory->settle_escapes && !chased) {
       // It escapes whatever happens next (docs/model.md §3): settled now, when only the outcome
       // matters.
@@ -290,13 +290,13 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     if (chased || intent.escaping) {
       is_straight[i] = true;
       if (distance > g.epsilon) {
-        straight[i] = (g.evader_speed / distance) * to_target;
-        h = std::min(h, distance / g.evader_speed);
+        straight[i] = (duel.evader_speed / distance) * to_target;
+        h = std::min(h, distance / duel.evader_speed);
       }
     } else {
       ode.emplace_back(static_cast<int>(i), ev.position);
       if (memory) ode.back().warm = memory->warm[i];
-      ode.back().k[0] = catchable_velocity(g, intent);
+      ode.back().k[0] = catchable_velocity(duel, intent);
     }
   }
 
@@ -309,7 +309,9 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   if (!ode.empty()) {
     for (int attempt = 0;; ++attempt) {
       double error = 0.0;
-      for (OdeEvader& e : ode) error = std::max(error, dopri_step(g, p0, v, h, e));
+      for (OdeEvader& e : ode)
+        error = std::max(error,
+                         dopri_step(g.one_on_one(static_cast<std::size_t>(e.index)), p0, v, h, e));
       const double ratio = std::max(error / tolerance, 1e-10);
       if (ratio <= 1.0 || h <= 1e-12 * (1.0 + state.time) || attempt == 60) {
         const double previous = memory && memory->last_ratio > 0.0 ? memory->last_ratio : 1e-4;
@@ -358,7 +360,8 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   for (int round = 0; round < 4 && ode_tau < std::min(h, straight_tau); ++round) {
     const int estimated = captured_on_extension;
     h = ode_tau;
-    for (OdeEvader& e : ode) dopri_step(g, p0, v, h, e);
+    for (OdeEvader& e : ode)
+      dopri_step(g.one_on_one(static_cast<std::size_t>(e.index)), p0, v, h, e);
     ode_tau = ode_capture(h);
     if (captured_on_extension < 0) {
       // The re-step ends short of the crossing: a sliver further on (possibly only rounding
@@ -386,8 +389,9 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     // escape (the model's own decision). Its root by the Illinois variant of regula falsi on a
     // bracket [not escaping, escaping], bisecting whenever a step would barely move it.
     const auto J = [&](double theta) {
-      return g.capture_distance(
-          guarded_intent(g, p0 + (theta * h) * v, e.at(theta), false, &e.warm).nearest);
+      return g.capture_distance(guarded_intent(g.one_on_one(static_cast<std::size_t>(e.index)),
+                                               p0 + (theta * h) * v, e.at(theta), false, &e.warm)
+                                    .nearest);
     };
     double hi = std::min(tau / h, 1.0), j_hi = J(hi);
     if (!(j_hi < 0.0)) continue;  // not before the step's other events
@@ -473,8 +477,10 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
           return closest_approach(state.pursuer, w, remaining, ev.position).second;
         };
         const Vec2 evader_velocity =
-            is_straight[i] ? straight[i]
-                           : catchable_velocity(g, guarded_intent(g, state.pursuer, ev.position));
+            is_straight[i]
+                ? straight[i]
+                : catchable_velocity(g.one_on_one(i),
+                                     guarded_intent(g.one_on_one(i), state.pursuer, ev.position));
         const double nearest = std::min(closest(v), closest(v - evader_velocity));
         ev.knife_edge = g.capture_radius - nearest < robust_capture_depth(g);
       }

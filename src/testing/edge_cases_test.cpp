@@ -170,7 +170,7 @@ EdgeGridResult edge_grid_search(const GameConstants& game, const Vec2& p, const 
   for (int a = 0; a <= cells; ++a)
     for (int b = 0; b <= cells; ++b) {
       const Vec2 x(game.arena.width * a / cells, game.arena.height * b / cells);
-      const double margin = dominance_margin(game, p, e, x);
+      const double margin = dominance_margin(game.one_on_one(0), p, e, x);
       if (margin < 0.0) continue;
       ++out.points_in_region;
       out.best = std::min(out.best, game.capture_distance(x));
@@ -202,7 +202,7 @@ void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
     const bool captured_at_start = (e - p).norm() <= game.capture_radius + game.epsilon;
     EXPECT_EQ(state.evaders[i].status == EvaderStatus::captured, captured_at_start);
     if (captured_at_start) continue;
-    const EvaderIntent intent = evader_intent(game, p, e);
+    const EvaderIntent intent = evader_intent(game.one_on_one(0), p, e);
     std::vector<std::string> bad;
     edge_note(bad, "target", intent.target);
     edge_note(bad, "heading", intent.heading);
@@ -214,10 +214,10 @@ void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
     const double heading_norm = intent.heading.norm();
     EXPECT_TRUE(heading_norm == 0.0 || std::abs(heading_norm - 1.0) < 1e-12) << heading_norm;
     // The target is in D (up to rounding, relative to the distances involved).
-    EXPECT_GE(dominance_margin(game, p, e, intent.nearest),
+    EXPECT_GE(dominance_margin(game.one_on_one(0), p, e, intent.nearest),
               -1e-9 * (scale + (e - p).norm() + game.capture_radius))
         << "x* = " << fmt(intent.nearest) << " is not in D";
-    const std::optional<double> spse = spse_value(game, p, e);
+    const std::optional<double> spse = spse_value(game.one_on_one(0), p, e);
     EXPECT_EQ(spse.has_value(), !intent.escaping);
     if (spse) {
       EXPECT_TRUE(std::isfinite(*spse)) << *spse;
@@ -239,7 +239,8 @@ void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
     if (options.grid) {
       const int cells = 120;
       const double h = scale / cells;
-      const EdgeGridResult grid = edge_grid_search(game, p, e, cells, 4.0 * game.k * h);
+      const EdgeGridResult grid =
+          edge_grid_search(game, p, e, cells, 4.0 * game.one_on_one(0).k * h);
       if (grid.safe_point_inside) {
         EXPECT_TRUE(intent.escaping) << "grid finds D ∩ Xsafe";
       }
@@ -266,7 +267,7 @@ void edge_sweep(const Scenario& sc, const EdgeSweepOptions& options = {}) {
   }
   // One evader: V is its one-on-one value (docs/model.md §3, §5).
   if (sc.evader_count() == 1 && state.free_count() == 1) {
-    const std::optional<double> spse = spse_value(game, p, sc.evaders.positions[0]);
+    const std::optional<double> spse = spse_value(game.one_on_one(0), p, sc.evaders.positions[0]);
     EXPECT_EQ(v.outcome.escapes, spse ? 0 : 1);
     if (spse) {
       EXPECT_NEAR(v.outcome.distance, *spse, 1e-6 * scale);
@@ -412,7 +413,7 @@ TEST(EdgeCasesSpeedRatio, KOneAndAHairAboveAgreeWithTheBisectorAndEachOther) {
           SCOPED_TRACE(edge_describe(sc));
           edge_sweep(sc, {.grid = (k == 1.0), .planner = false});
           const GameConstants game(sc);
-          const std::optional<double> spse = spse_value(game, p, e);
+          const std::optional<double> spse = spse_value(game.one_on_one(0), p, e);
           if (k == 1.0) {
             at_one = spse;
             escapes_at_one = !spse.has_value();
@@ -514,7 +515,7 @@ TEST(EdgeCasesColinear, EvadersOnTheLineThroughThePursuerAndTheSafeHouse) {
         sc.safe_house = {line.d, line.rs};
         edge_sweep(sc, {.grid = true, .planner = false});
         const GameConstants game(sc);
-        const std::optional<double> spse = spse_value(game, line.p, line.e);
+        const std::optional<double> spse = spse_value(game.one_on_one(0), line.p, line.e);
         (spse ? caught : escaped) += 1;
         // On the line, x* is on the line too (the region is symmetric about the p–e axis and
         // d is on it): the closed form along the axis for r = 0, k > 1.
@@ -600,7 +601,7 @@ TEST(EdgeCasesSafeHouse, AnEvaderOnTheRimIsRefusedAndAHairOutsideItEscapes) {
         SCOPED_TRACE(edge_describe(sc));
         edge_sweep(sc, {.grid = false, .planner = false});
         const GameConstants game(sc);
-        EXPECT_TRUE(evader_intent(game, sc.pursuer.position, e).escaping);
+        EXPECT_TRUE(evader_intent(game.one_on_one(0), sc.pursuer.position, e).escaping);
         const Flight report = fly(sc);
         ASSERT_EQ(report.escaped().size(), 1u);
         EXPECT_LT(report.final_state.evaders[0].event_time, 1e-5);
@@ -774,7 +775,8 @@ TEST(EdgeCasesInput, ASpeedRatioTheModelCannotSquareIsRefused) {
   sc.evaders.speed = 1.0;
   EXPECT_NO_THROW((void)validate(sc));
   const GameConstants game(sc);
-  EXPECT_FALSE(evader_intent(game, sc.pursuer.position, sc.evaders.positions[0]).escaping);
+  EXPECT_FALSE(
+      evader_intent(game.one_on_one(0), sc.pursuer.position, sc.evaders.positions[0]).escaping);
 }
 
 // ----- Part B: the checked boundary (docs/numerics.md) -----------------------------------------

@@ -121,7 +121,7 @@ void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, doubl
     ASSERT_EQ(state.free_count(), static_cast<std::size_t>(n));
     bool escaping = false;
     for (const Vec2& e : sc.evaders.positions)
-      escaping = escaping || evader_intent(game, sc.pursuer.position, e).escaping;
+      escaping = escaping || evader_intent(game.one_on_one(0), sc.pursuer.position, e).escaping;
     with_escape += escaping;
     with_radius += sc.pursuer.capture_radius > 0;
 
@@ -275,7 +275,7 @@ TEST(ValueOneEvader, EqualsSpseValue) {
     const ValueResult v = state_value(game, state);
     SCOPED_TRACE(describe_state(sc));
     EXPECT_EQ(v.order, std::vector<int>{0});
-    const std::optional<double> spse = spse_value(game, p, e);
+    const std::optional<double> spse = spse_value(game.one_on_one(0), p, e);
     if (spse) {
       ++caught;
       EXPECT_EQ(v.outcome.escapes, 0);
@@ -286,7 +286,7 @@ TEST(ValueOneEvader, EqualsSpseValue) {
       EXPECT_EQ(v.outcome.distance, kInf);
     }
     // Independent closed form for r = 0, k > 1 (docs/model.md §3): Apollonius circle c, R.
-    const double k = game.k;
+    const double k = game.one_on_one(0).k;
     if (sc.pursuer.capture_radius == 0.0 && k > 1.01) {
       const Vec2 c = (k * k * e - p) / (k * k - 1.0);
       const double R = k * (e - p).norm() / (k * k - 1.0);

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   const sentinel::GameConstants game(scenario);                          // game
   const sentinel::GameState start = sentinel::GameState::initial(scenario, game);
   const auto one_on_one =  // evader_model
-      sentinel::spse_value(game, scenario.pursuer.position, scenario.evaders.positions[0]);
+      sentinel::spse_value(game.one_on_one(0), scenario.pursuer.position,
+                           scenario.evaders.positions[0]);
   sentinel::GameState chased = start;  // simulation
   sentinel::PolicyDriver driver({0});
   sentinel::Simulator(game).run(chased, driver);

@@ -36,20 +36,20 @@ struct EvaderIntent {
 
 /// |x − p| − r − k|x − e|: non-negative exactly on the dominance region D(p, e) (thesis
 /// appendix A, terminal condition ψ = |e − p| − r = 0 reached first by the evader).
-double dominance_margin(const GameConstants& game, const Vec2& p, const Vec2& e, const Vec2& x);
+double dominance_margin(const OneOnOne& game, const Vec2& p, const Vec2& e, const Vec2& x);
 
 /// True when x ∈ D(p, e) = { x ∈ X : |x − p| − r ≥ k|x − e| }, with `tolerance` metres.
-bool in_dominance_region(const GameConstants& game, const Vec2& p, const Vec2& e, const Vec2& x,
+bool in_dominance_region(const OneOnOne& game, const Vec2& p, const Vec2& e, const Vec2& x,
                          double tolerance = 0.0);
 
 /// ρ(u): distance from e to the boundary of D along the unit direction u, before clipping to
 /// the arena (docs/model.md §3); +∞ where the region is unbounded (k = 1). Requires |e − p| > r.
-double dominance_boundary_distance(const GameConstants& game, const Vec2& p, const Vec2& e,
+double dominance_boundary_distance(const OneOnOne& game, const Vec2& p, const Vec2& e,
                                    const Vec2& u);
 
 /// The evader's decision (docs/model.md §3 strategy, thesis eq. 3.35–3.36). Requires |e − p| > r
 /// (otherwise the evader is already captured) and e ∈ X \ Xsafe.
-EvaderIntent evader_intent(const GameConstants& game, const Vec2& p, const Vec2& e);
+EvaderIntent evader_intent(const OneOnOne& game, const Vec2& p, const Vec2& e);
 
 /// evader_intent without the escape point: x* (`nearest`, `nearest_heading`) and the escape
 /// decision are the same, but an evader that can escape gets x* as its `target` too. For
@@ -62,11 +62,11 @@ EvaderIntent evader_intent(const GameConstants& game, const Vec2& p, const Vec2&
 struct IntentWarmStart {
   double parameter = -1.0;  ///< the last answer's search parameter; < 0: none yet
 };
-EvaderIntent catchable_intent(const GameConstants& game, const Vec2& p, const Vec2& e,
+EvaderIntent catchable_intent(const OneOnOne& game, const Vec2& p, const Vec2& e,
                               IntentWarmStart* warm = nullptr);
 
 /// The closed-form one-on-one (SPSE) value: |x* − d| − rs when the evader can be caught,
 /// nothing when it escapes.
-std::optional<double> spse_value(const GameConstants& game, const Vec2& p, const Vec2& e);
+std::optional<double> spse_value(const OneOnOne& game, const Vec2& p, const Vec2& e);
 
 }  // namespace sentinel

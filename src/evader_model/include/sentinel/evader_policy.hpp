@@ -25,10 +25,10 @@ struct MeasuredIntent {
   Vec2 evader_goal{0.0, 0.0}, pursuer_goal{0.0, 0.0};
   bool escaping = false;
 };
-MeasuredIntent measured_intent(const GameConstants& game, const Vec2& pursuer, const Vec2& evader);
+MeasuredIntent measured_intent(const OneOnOne& game, const Vec2& pursuer, const Vec2& evader);
 
 /// The nearest point of the safe house's circle to `x` (its centre when x is the centre).
-Vec2 nearest_safe_point(const GameConstants& game, const Vec2& x);
+Vec2 nearest_safe_point(const OneOnOne& game, const Vec2& x);
 
 /// One evader's behaviour: the point it makes for at each control instant.
 class EvaderPolicy {
@@ -36,8 +36,7 @@ class EvaderPolicy {
   virtual ~EvaderPolicy() = default;
   /// Where the evader heads now (game time `time`), seeing the pursuer at `pursuer` and itself
   /// at `evader`.
-  virtual Vec2 goal(const GameConstants& game, double time, const Vec2& pursuer,
-                    const Vec2& evader) = 0;
+  virtual Vec2 goal(const OneOnOne& game, double time, const Vec2& pursuer, const Vec2& evader) = 0;
 };
 
 /// The kinds of evader policy, and the parameters of each (validate() names the field).

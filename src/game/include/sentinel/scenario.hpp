@@ -9,6 +9,10 @@
 
 namespace sentinel {
 
+/// The most evaders a scenario may have: capture sets have no limit (EvaderSet), and the order
+/// search is anytime beyond 7 free evaders; this bounds a file's work before it is read.
+inline constexpr std::size_t kMaxEvaders = 10'000;
+
 struct PursuerSpec {
   Vec2 position{3.5, 2.5};      ///< p0, anywhere in X
   double speed = 1.5;           ///< vP > 0, m/s
@@ -16,8 +20,16 @@ struct PursuerSpec {
 };
 
 struct EvaderSpec {
-  double speed = 1.0;           ///< vE > 0, m/s, common to all evaders
+  double speed = 1.0;  ///< vE > 0, m/s: every evader's, unless `speeds` is given
+  /// vE_i > 0, m/s, one per evader (empty: every evader at `speed`). The model is already per
+  /// evader: evader i plays its one-on-one game with k_i = vP / vE_i (docs/model.md §1).
+  std::vector<double> speeds;
   std::vector<Vec2> positions;  ///< e_i0, at least one, each in X and outside Xsafe
+
+  /// vE_i: evader i's speed.
+  double speed_of(std::size_t evader) const { return speeds.empty() ? speed : speeds[evader]; }
+  /// The fastest evader's speed.
+  double max_speed() const;
 };
 
 /// Numerical settings of the simulator, part of the scenario so that a replay of a result
@@ -44,8 +56,11 @@ struct Scenario {
   SimulationSpec simulation;
 
   std::size_t evader_count() const { return evaders.positions.size(); }
-  /// k = vP / vE (docs/model.md §1), at least 1.
-  double speed_ratio() const { return pursuer.speed / evaders.speed; }
+  /// k = vP / vE (docs/model.md §1), at least 1: the common ratio, or with a speed per evader
+  /// the smallest (the fastest evader's).
+  double speed_ratio() const { return pursuer.speed / evaders.max_speed(); }
+  /// k_i = vP / vE_i of evader i.
+  double speed_ratio(std::size_t evader) const { return pursuer.speed / evaders.speed_of(evader); }
 };
 
 /// Checks every rule of docs/model.md §1 (and the simulation settings); throws InputError naming
@@ -62,16 +77,36 @@ double automatic_time_step(const Scenario& scenario);
 /// True when x is on the entry boundary Xenter: boundary points with x ≤ W/2 (docs/model.md §1).
 bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance);
 
-/// The game constants every inner loop reads, derived once from a validated scenario.
-struct GameConstants {
+/// The one-on-one game of the pursuer against one evader (thesis §3, SPSE): the constants
+/// Isaacs' model of that evader reads (docs/model.md §3) — its speed and k = vP / vE_i — with
+/// the arena, the safe house, the capture radius and the tolerance every pair shares.
+struct OneOnOne {
   Arena arena;
   Vec2 safe_center;       ///< d
   double safe_radius;     ///< rs
   double pursuer_speed;   ///< vP
-  double evader_speed;    ///< vE
-  double k;               ///< vP / vE ≥ 1
+  double evader_speed;    ///< vE_i
+  double k;               ///< vP / vE_i ≥ 1
   double capture_radius;  ///< r
   double epsilon;         ///< 1e-9·max(W, H): capture tolerance of docs/model.md §2
+
+  /// J = |x − d| − rs: the capture distance of an evader caught at x (docs/model.md §2).
+  double capture_distance(const Vec2& x) const { return (x - safe_center).norm() - safe_radius; }
+  /// True when x is in Xsafe = disk(d, rs) ∩ X, with `tolerance` metres of slack.
+  bool in_safe_house(const Vec2& x, double tolerance = 0.0) const {
+    return (x - safe_center).norm() <= safe_radius + tolerance && arena.contains(x, tolerance);
+  }
+};
+
+/// The game constants every inner loop reads, derived once from a validated scenario.
+struct GameConstants {
+  Arena arena;
+  Vec2 safe_center;         ///< d
+  double safe_radius;       ///< rs
+  double pursuer_speed;     ///< vP
+  double max_evader_speed;  ///< the fastest vE_i (bounds how far anyone moves in a step)
+  double capture_radius;    ///< r
+  double epsilon;           ///< 1e-9·max(W, H): capture tolerance of docs/model.md §2
   double time_step;
   double time_limit;
   /// Local error allowed per integration step, metres (docs/model.md, "Simulation in
@@ -86,12 +121,18 @@ struct GameConstants {
 
   explicit GameConstants(const Scenario& scenario);
 
+  /// Evader i's one-on-one game.
+  const OneOnOne& one_on_one(std::size_t evader) const { return one_on_one_[evader]; }
+
   /// J = |x − d| − rs: the capture distance of an evader caught at x (docs/model.md §2).
   double capture_distance(const Vec2& x) const { return (x - safe_center).norm() - safe_radius; }
   /// True when x is in Xsafe = disk(d, rs) ∩ X, with `tolerance` metres of slack.
   bool in_safe_house(const Vec2& x, double tolerance = 0.0) const {
     return (x - safe_center).norm() <= safe_radius + tolerance && arena.contains(x, tolerance);
   }
+
+ private:
+  std::vector<OneOnOne> one_on_one_;
 };
 
 }  // namespace sentinel
