@@ -51,7 +51,12 @@ def test_file_equals_the_clis_reading(cli, name):
     assert tuple(s.pursuer) == tuple(d["pursuer"]["position"])
     assert s.pursuer_speed == d["pursuer"]["speed"]
     assert s.capture_radius == d["pursuer"]["capture_radius"]
-    assert s.evader_speed == d["evaders"]["speed"]
+    if "speeds" in d["evaders"]:  # a speed per evader: evader_speed is the fastest
+        assert list(s.evader_speeds) == d["evaders"]["speeds"]
+        assert s.evader_speed == max(d["evaders"]["speeds"])
+    else:
+        assert s.evader_speed == d["evaders"]["speed"]
+        assert list(s.evader_speeds) == [d["evaders"]["speed"]] * len(d["evaders"]["positions"])
     assert s.evaders.tolist() == d["evaders"]["positions"]
     assert s.evader_count == len(d["evaders"]["positions"])
     assert s.time_step == d["simulation"]["time_step"]
