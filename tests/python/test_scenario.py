@@ -61,7 +61,8 @@ def test_file_equals_the_clis_reading(cli, name):
     assert s.evader_count == len(d["evaders"]["positions"])
     assert s.time_step == d["simulation"]["time_step"]
     assert s.time_limit == d["simulation"]["time_limit"]
-    assert s.k == pytest.approx(d["pursuer"]["speed"] / d["evaders"]["speed"], rel=1e-15)
+    fastest = max(d["evaders"]["speeds"]) if "speeds" in d["evaders"] else d["evaders"]["speed"]
+    assert s.k == pytest.approx(d["pursuer"]["speed"] / fastest, rel=1e-15)
     assert s.closed_loop is None
 
 
