@@ -28,7 +28,7 @@ struct RunArguments {
   std::string nodes, seed, replan_hz, replan_budget, replan_nodes, noise, heading_noise, latency,
       dropout, control_rate, trials, threads;
   std::vector<std::string> evader_policies;
-  bool json = false;
+  bool json = false, replan_background = false;
 };
 
 /// The library's field names and the flags that set them, for errors about a flag's value.
@@ -67,6 +67,12 @@ ClosedLoopSettings loop_settings(const RunArguments& o, const std::string& scena
   if (!o.replan_nodes.empty()) {
     s.replan.nodes = parse_whole("--replan-nodes", o.replan_nodes, 2, 10'000'000);
     flags_given.emplace_back("--replan-nodes");
+  }
+  if (o.replan_background) {
+    // As on a vehicle: the loop paced to the wall clock, the replans racing it.
+    s.replan.background = true;
+    s.real_time = true;
+    flags_given.emplace_back("--replan-background");
   }
   if (!o.seed.empty())
     s.seed = parse_whole("--seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max());
@@ -156,6 +162,9 @@ int run_run(const RunArguments& o) {
   const std::string scenario_text =
       o.scenario.empty() ? "" : read_file_text(o.scenario, "scenario");
   ClosedLoopSettings settings = loop_settings(o, scenario_text, given);
+  if (o.replan_background && settings.replan.rate == 0.0)
+    throw InputError("--replan-background", "given",
+                     "applies to replanning only: give --replan-hz (or closed_loop.replan.rate)");
   std::size_t trials = 0;
   if (!o.trials.empty()) trials = parse_whole("--trials", o.trials, 1, 1'000'000);
   std::size_t threads = 0;
@@ -265,6 +274,10 @@ void register_run_command(CLI::App& app) {
                   "Seconds each replan may take; its plan takes over that much later (default "
                   "0.5, at most the replan period)");
   cmd->add_option("--replan-nodes", o.replan_nodes, "Node limit of each replan (default 150)");
+  cmd->add_flag("--replan-background", o.replan_background,
+                "Replan on a thread of its own, as a vehicle does, the loop paced to the wall "
+                "clock: a plan takes over once it is ready, a newer replan cancels one still "
+                "running (the run then depends on the machine)");
   cmd->add_option("--noise", o.noise, "Motion capture position noise sigma, m (default 0.0005)");
   cmd->add_option("--heading-noise", o.heading_noise,
                   "Motion capture heading noise sigma, rad (default 0.002)");

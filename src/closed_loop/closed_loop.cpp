@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <thread>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -163,8 +164,13 @@ ClosedLoopResult run_closed_loop(const Scenario& scenario, const Result& plan,
   stats.timed = false;  // game time is what a run measures (result.seconds)
   bool was_turning = false;
   record(0.0, false);
+  const auto wall_start = std::chrono::steady_clock::now();
   for (std::size_t tick = 0;; ++tick) {
     const double t = static_cast<double>(tick) * dt;
+    if (settings.real_time)
+      std::this_thread::sleep_until(wall_start +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(t)));
     if (referee.free_count() == 0 || t >= game.time_limit) {
       result.seconds = std::min(t, game.time_limit);  // (the last period ends at the limit)
       break;

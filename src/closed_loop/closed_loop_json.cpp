@@ -19,25 +19,29 @@ nlohmann::json closed_loop_settings_to_json(const ClosedLoopSettings& s) {
   nlohmann::json policies = nlohmann::json::array();
   for (const EvaderPolicyAssignment& a : s.evader_policies)
     policies.push_back(std::to_string(a.evader) + "=" + a.policy.text());
-  return {
-      {"control_rate", s.control_rate},
-      {"motion_capture",
-       {{"rate", s.motion_capture.rate},
-        {"position_noise", s.motion_capture.position_noise},
-        {"heading_noise", s.motion_capture.heading_noise},
-        {"latency", s.motion_capture.latency},
-        {"dropout", s.motion_capture.dropout}}},
-      {"kalman",
-       {{"process_noise", s.kalman.process_noise},
-        {"measurement_noise", s.kalman.measurement_noise}}},
-      {"pursuer_robot", robot(s.pursuer_robot)},
-      {"evader_robot", robot(s.evader_robot)},
-      {"k_alpha", s.k_alpha},
-      {"k_beta", s.k_beta},
-      {"arrival_radius", s.arrival_radius},
-      {"replan", {{"rate", s.replan.rate}, {"budget", s.replan.budget}, {"nodes", s.replan.nodes}}},
-      {"evader_policies", policies},
-      {"seed", s.seed}};
+  return {{"control_rate", s.control_rate},
+          {"motion_capture",
+           {{"rate", s.motion_capture.rate},
+            {"position_noise", s.motion_capture.position_noise},
+            {"heading_noise", s.motion_capture.heading_noise},
+            {"latency", s.motion_capture.latency},
+            {"dropout", s.motion_capture.dropout}}},
+          {"kalman",
+           {{"process_noise", s.kalman.process_noise},
+            {"measurement_noise", s.kalman.measurement_noise}}},
+          {"pursuer_robot", robot(s.pursuer_robot)},
+          {"evader_robot", robot(s.evader_robot)},
+          {"k_alpha", s.k_alpha},
+          {"k_beta", s.k_beta},
+          {"arrival_radius", s.arrival_radius},
+          {"replan",
+           {{"rate", s.replan.rate},
+            {"budget", s.replan.budget},
+            {"nodes", s.replan.nodes},
+            {"background", s.replan.background}}},
+          {"evader_policies", policies},
+          {"real_time", s.real_time},
+          {"seed", s.seed}};
 }
 
 nlohmann::json trials_to_json(const TrialsSummary& trials) {

@@ -2,10 +2,21 @@
 // field by field like the rest of the scenario: unknown keys and bad values are named.
 #include <limits>
 
-#include "sentinel/yaml_fields.hpp"
 #include "sentinel/closed_loop.hpp"
+#include "sentinel/yaml_fields.hpp"
 
 namespace sentinel {
+namespace {
+
+/// A YAML true or false; InputError naming `path` otherwise.
+bool read_flag(const YAML::Node& node, const std::string& path, const std::string& allowed) {
+  const std::string text = node.IsScalar() ? node.Scalar() : "";
+  if (text != "true" && text != "false")
+    throw InputError(path, yaml_fields::describe(node), "must be " + allowed);
+  return text == "true";
+}
+
+}  // namespace
 
 namespace {
 
@@ -46,7 +57,7 @@ ClosedLoopSettings read_closed_loop_settings(const std::string& text, const std:
   const YAML::Node node = require_map(root, "closed_loop", base);
   check_keys(node, base,
              {"control_rate", "motion_capture", "kalman", "pursuer_robot", "evader_robot",
-              "k_alpha", "k_beta", "arrival_radius", "replan", "evader_policies"});
+              "k_alpha", "k_beta", "arrival_radius", "replan", "evader_policies", "real_time"});
   s.control_rate = read_number_or(node, "control_rate", base + ".control_rate", s.control_rate);
   if (node["motion_capture"].IsDefined()) {
     const std::string path = base + ".motion_capture";
@@ -78,11 +89,17 @@ ClosedLoopSettings read_closed_loop_settings(const std::string& text, const std:
   if (node["replan"].IsDefined()) {
     const std::string path = base + ".replan";
     const YAML::Node r = require_map(node, "replan", path);
-    check_keys(r, path, {"rate", "budget", "nodes"});
+    check_keys(r, path, {"rate", "budget", "nodes", "background"});
     s.replan.rate = read_number_or(r, "rate", path + ".rate", s.replan.rate);
     s.replan.budget = read_number_or(r, "budget", path + ".budget", s.replan.budget);
     if (r["nodes"].IsDefined()) s.replan.nodes = read_count(r["nodes"], path + ".nodes");
+    if (r["background"].IsDefined())
+      s.replan.background = read_flag(r["background"], path + ".background",
+                                      "true (plan on a thread of its own) or false");
   }
+  if (node["real_time"].IsDefined())
+    s.real_time = read_flag(node["real_time"], base + ".real_time",
+                            "true (pace the loop to the wall clock) or false");
   if (node["evader_policies"].IsDefined()) {
     const std::string path = base + ".evader_policies";
     const YAML::Node list = node["evader_policies"];

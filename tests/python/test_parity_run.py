@@ -75,7 +75,7 @@ def test_run_replanning_reproducible(cli, same_document):
     _not_cut_short(doc)
     _not_cut_short(json.loads(r.to_json()))
     assert len(r["replans"]) == len(doc["replans"]) > 3
-    assert r["closed_loop"]["replan"] == {"rate": 1.0, "budget": 1.0, "nodes": 30}
+    assert r["closed_loop"]["replan"] == {"rate": 1.0, "budget": 1.0, "nodes": 30, "background": False}
 
 
 def test_run_evader_policies(cli, same_document):

@@ -40,6 +40,10 @@ struct ClosedLoopSettings {
   ReplanSettings replan;
   /// Evaders not listed follow the Isaacs model; each evader at most once.
   std::vector<EvaderPolicyAssignment> evader_policies;
+  /// Pace the loop to the wall clock, a control period per period of real time, as a vehicle
+  /// lives it (with replan.background, the replans then race the loop as they would on board).
+  /// Off: the loop runs as fast as it computes.
+  bool real_time = false;
   /// Every random choice (the motion capture's noise, noisy evaders, replans' trees) flows
   /// from it.
   std::uint64_t seed = 1;
