@@ -211,7 +211,12 @@ RunRecord read_run_record(const JsonField& root, const ResultNeeds& needs) {
   }
   if (!root.has("series")) return run;
   const JsonField series = root.at("series");
-  const std::vector<double> t = series.at("t").numbers();
+  const JsonField times = series.at("t");
+  const std::vector<double> t = times.numbers();
+  // The control instants in order, as the trajectory's own samples are: the pursuer's
+  // stationary turns are spans between them (docs/closed-loop.md).
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (t[k] < t[k - 1]) times.at(k).fail("must not be earlier than the sample before");
   const std::size_t samples = t.size();
   const Trajectory& truth = run.document.result.flight.trajectory;
   if (truth.t.size() != samples)

@@ -276,8 +276,11 @@ FeasibilityMap read_map(const nlohmann::json& document, const std::string& sourc
   const JsonField root = JsonField::root(document, source, purpose);
   check_json_format(document, source.empty() ? "result" : source);
   if (root.at("kind").string() != "map") root.at("kind").fail("must be \"map\"");
+  // The members every document has (the scenario, warnings) by their one reader, so that a bad
+  // one is named as in any result ("scenario.arena.width").
+  ResultDocument common = read_result(root, {.scenario = true});
   FeasibilityMap map;
-  map.scenario = parse_scenario(root.at("scenario").json().dump(), root.at("scenario").path());
+  map.scenario = std::move(*common.scenario);
   const JsonField m = root.at("map");
   MapSettings& s = map.settings;
   const std::string vary = m.at("vary").string();
@@ -305,6 +308,8 @@ FeasibilityMap read_map(const nlohmann::json& document, const std::string& sourc
       p.at("name").fail("must be k or r");
     range.from = p.at("from").number();
     range.to = p.at("to").number();
+    // As MapSettings::validate has it: the axis of a map runs from `from` up to `to`.
+    if (!(range.from < range.to)) p.fail("must have from < to");
     s.parameters.push_back(range);
   }
   if (s.vary == MapParameter::parameters && (parameters.size() < 1 || parameters.size() > 2))

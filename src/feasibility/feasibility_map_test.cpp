@@ -247,5 +247,30 @@ TEST(FeasibilityMap, BadSettingsNameTheField) {
   EXPECT_NE(message(s).find("planner.max_nodes"), std::string::npos);
 }
 
+TEST(FeasibilityMap, AMapReadBackHasItsRangesInOrder) {
+  const Scenario sc = default_scenario();
+  MapSettings settings;
+  settings.vary = MapParameter::parameters;
+  settings.parameters = {{ParameterRange::Name::speed_ratio, 1.2, 1.6}};
+  settings.columns = 3;
+  settings.rows = 1;
+  nlohmann::json map = map_to_json(compute_map(sc, settings));
+  const FeasibilityMap read = read_map(map, "", "the test");
+  ASSERT_EQ(read.settings.parameters.size(), 1u);
+  EXPECT_EQ(read.settings.parameters[0].from, 1.2);
+  EXPECT_EQ(read.settings.parameters[0].to, 1.6);
+  // A range validate() refuses (an axis running backwards, or of no length) is refused as read.
+  for (double to : {1.2, 1.0}) {
+    map["map"]["parameters"][0]["to"] = to;
+    try {
+      read_map(map, "", "the test");
+      ADD_FAILURE() << "accepted to = " << to;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "map.parameters[0]") << e.what();
+      EXPECT_EQ(e.rule(), "must have from < to");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sentinel

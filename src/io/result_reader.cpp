@@ -118,6 +118,23 @@ std::vector<PursuerLeg> read_legs(const JsonField& field, long long limit) {
   return legs;
 }
 
+/// The document's "scenario" member. parse_scenario names a bad field as a scenario file has it
+/// ("arena.width"); inside a result it is the member "scenario.arena.width" (after the
+/// document's source, if any), so that the message names a path the document has.
+Scenario scenario_member(const JsonField& field) {
+  try {
+    return parse_scenario(field.json().dump(), field.path());
+  } catch (const InputError& e) {
+    if (e.field() == field.path()) throw;  // the member itself ("must be a mapping")
+    // (An unknown key at the scenario's top level is named "scenario (top level)" in a file.)
+    const std::string name =
+        e.field() == "scenario (top level)" ? field.path() : field.path() + "." + e.field();
+    if (e.value().empty() && std::string(e.what()) == e.field() + ": " + e.rule())
+      throw InputError::plain(name, e.rule());
+    throw InputError(name, e.value(), e.rule());
+  }
+}
+
 /// The state the game ended in, as far as the document says: every evader where its last
 /// sample is, captured or escaped at its event.
 GameState final_state_of(const Flight& flight, std::size_t evaders) {
@@ -187,13 +204,17 @@ void check_json_format(const nlohmann::json& j, const std::string& source) {
 }
 
 ResultDocument read_result(const JsonField& root, const ResultNeeds& needs) {
-  check_json_format(root.json(),
-                    root.path().empty() ? "result" : root.path().substr(0, root.path().size() - 1));
+  // A document's root is named by its source ("SOURCE:") or not at all; a result nested in
+  // another (a plan's snapshots[2]) by its own path, which has no ':' to drop.
+  const std::string& path = root.path();
+  check_json_format(root.json(), path.empty()         ? "result"
+                                 : path.back() == ':' ? path.substr(0, path.size() - 1)
+                                                      : path);
   ResultDocument doc;
   if (root.has("kind")) doc.kind = root.at("kind").string();
   if (needs.scenario || root.has("scenario")) {
     const JsonField scenario = root.at("scenario");
-    doc.scenario = parse_scenario(scenario.json().dump(), scenario.path());
+    doc.scenario = scenario_member(scenario);
   }
   if (root.has("warnings"))
     for (std::size_t i = 0; i < root.at("warnings").size(); ++i)

@@ -139,7 +139,9 @@ PlanRecord read_plan_record(const JsonField& root, const PlanNeeds& needs) {
                              : 1'000'000;
   if (needs.progress || root.has("progress")) {
     const JsonField progress = root.at("progress");
-    if (progress.size() == 0) progress.fail("must hold at least one point");
+    // plan_to_json writes a snapshot's "progress" empty (a snapshot records no run of its own):
+    // only a reader that draws the improvements needs one.
+    if (needs.progress && progress.size() == 0) progress.fail("must hold at least one point");
     for (std::size_t i = 0; i < progress.size(); ++i) {
       const JsonField entry = progress.at(i);
       PlannerProgress point;

@@ -430,6 +430,26 @@ TEST(Planner, SnapshotsAreThePlanAtEachCount) {
   EXPECT_EQ(full.snapshots[0].result.flight.value, at40.result.flight.value);
 }
 
+TEST(Planner, SnapshotsReadBackAreNamedByTheirPath) {
+  const Scenario sc = default_scenario();
+  PlannerSettings settings;
+  settings.max_nodes = 60;
+  nlohmann::json j = plan_to_json(sc, plan(sc, settings, snapshots_at({20, 40})));
+  const PlanRecord read = read_plan_record(JsonField::root(j, "", "the test"), {});
+  ASSERT_EQ(read.snapshots.size(), 2u);
+  EXPECT_EQ(read.snapshots[1].nodes, std::optional<std::size_t>(40));
+  ASSERT_TRUE(read.snapshots[1].tree);
+  EXPECT_EQ(read.snapshots[1].tree->nodes.size(), 40u);
+  // Each snapshot is a plan of its own format (docs/json.md); one without it is named whole.
+  j["snapshots"][1].erase("format");
+  try {
+    read_plan_record(JsonField::root(j, "", "the test"), {});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "snapshots[1]") << e.what();
+  }
+}
+
 // What each step of the algorithm optimises, checked against brute force: the tree is grown
 // one iteration at a time and every decision compared with what a snapshot taken just before
 // it says the decision should have been.
