@@ -305,13 +305,13 @@ TEST(FigureSize, OutOfRangeIsAnInputError) {
 
 TEST(FigureKinds, NamesRoundTripAndBadOnesAreErrors) {
   for (const std::string& name : figure_kind_names())
-    EXPECT_EQ(figure_kind_name(parse_figure_kind(name)), name);
+    EXPECT_EQ(figure_kind_name(parse_figure_kind(name, "kind")), name);
   EXPECT_EQ(figure_kind_names().size(), 7u);
   try {
-    parse_figure_kind("histogram", "--kind");
+    parse_figure_kind("histogram", "kind");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "--kind");
+    EXPECT_EQ(e.field(), "kind");
     EXPECT_NE(std::string(e.what()).find("progression"), std::string::npos);
   }
 }
@@ -907,7 +907,7 @@ TEST(FigureSamples, DISABLED_WriteSamples) {
   fs::create_directories(target);
   for (std::size_t evaders : {1, 2, 3})
     for (const std::string& name : figure_kind_names()) {
-      const FigureKind kind = parse_figure_kind(name);
+      const FigureKind kind = parse_figure_kind(name, "kind");
       for (const char* extension : {"png", "svg"})
         render_figure(result_for(evaders),
                       target + "/" + name + "_" + std::to_string(evaders) + "." + extension,

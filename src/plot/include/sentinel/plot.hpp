@@ -1,11 +1,10 @@
 // Figures of Sentinel results (Cairo: SVG, PNG or PDF, chosen by the file's extension) and the
 // self-contained HTML viewer that replays a chase in a browser.
 //
-// Every function here reads the JSON that Sentinel writes (`sentinel value|simulate|plan
-// --json`). A field that a figure needs but the JSON lacks, or holds in the wrong shape, is an
-// InputError naming the field (e.g. "tree", "snapshots[1].trajectory.t"); nothing is written
-// then. Figures are written atomically: drawn into a temporary file beside the target, then
-// renamed into place.
+// Every function here reads the JSON documents Sentinel writes (docs/json.md). A field that a
+// figure needs but the JSON lacks, or holds in the wrong shape, is an InputError naming the
+// field (e.g. "tree", "snapshots[1].trajectory.t"); nothing is written then. Figures are written
+// atomically: drawn into a temporary file beside the target, then renamed into place.
 #pragma once
 
 #include <cstddef>
@@ -29,12 +28,13 @@ enum class FigureKind {
   feasibility,  ///< a map's heat map of capture distance over the starts tried (thesis §7.2)
 };
 
-/// "plan", "tree", ... as the CLI spells them.
+/// "plan", "tree", ... as callers spell them.
 std::string_view figure_kind_name(FigureKind kind);
 /// Every kind's name, in declaration order (for help texts and option checks).
 std::vector<std::string> figure_kind_names();
-/// The kind named `name`; InputError(field, name, "must be one of ...") otherwise.
-FigureKind parse_figure_kind(const std::string& name, const std::string& field = "--kind");
+/// The kind named `name`; InputError(field, name, "must be one of ...") otherwise. `field` is
+/// the caller's name for the choice (a command's option, a function's argument).
+FigureKind parse_figure_kind(const std::string& name, const std::string& field);
 /// The figure a result is best shown as: feasibility for a map, tree when it carries "tree",
 /// else plan.
 FigureKind default_figure_kind(const nlohmann::json& result);
@@ -50,7 +50,7 @@ struct FigureOptions {
   const nlohmann::json* compare = nullptr;
   /// Legend names of the two results of a comparison; empty: "planner" and "collocation".
   std::string label, compare_label;
-  /// Names the output path in error messages ("-o" for `sentinel plot`, "--figure" for plan).
+  /// Names the output path in error messages: the caller's name for it (its option, its argument).
   std::string output_field = "output";
 };
 
