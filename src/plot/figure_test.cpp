@@ -169,15 +169,16 @@ nlohmann::json result_on_arena(double width, double height) {
       {"safe_house", {{"center", {width, height / 2}}, {"radius", 0.2 * std::min(width, height)}}},
       {"pursuer", {{"position", {0.6 * width, 0.5 * height}}, {"speed", 1.5}}},
       {"evaders", {{"speed", 1.0}, {"positions", {{0.0, 0.8 * height}, {0.0, 0.2 * height}}}}}};
-  nlohmann::json result = plot_test::flight_json(parse_scenario(scenario.dump()), {});
+  nlohmann::json result = plot_test::flight_json(parse_scenario(scenario.dump()), {}, "plan");
   result["tree"] = plot_test::synthetic_tree(result, 40, 5);
   const nlohmann::json played = result;
   result["snapshots"] = nlohmann::json::array();
   for (int nodes : {10, 40}) {
+    // Each a plan of its own (docs/json.md "plan"), as plan_to_json writes it.
     nlohmann::json snapshot = played;
-    snapshot.erase("scenario");
-    snapshot["stats"] = {{"nodes", nodes}};
+    snapshot["stats"]["nodes"] = nodes;
     snapshot["tree"] = plot_test::synthetic_tree(played, nodes, 5);
+    snapshot["progress"] = nlohmann::json::array();
     result["snapshots"].push_back(snapshot);
   }
   return result;
@@ -583,13 +584,18 @@ TEST(FigureTimeseries, LegendShowsEachCurveWithItsOwnWidthAndDash) {
   }
 }
 
-/// A result with `evaders` evaders: six_evader_result's paths repeated.
+/// A result with `evaders` evaders: six_evader_result's paths repeated, and its scenario's
+/// evaders with them (a result holds one path per evader of its scenario).
 nlohmann::json with_evaders(std::size_t evaders) {
   nlohmann::json result = six_evader_result();
   const nlohmann::json paths = result["trajectory"]["evaders"];
+  const nlohmann::json starts = result["scenario"]["evaders"]["positions"];
   result["trajectory"]["evaders"] = nlohmann::json::array();
-  for (std::size_t e = 0; e < evaders; ++e)
+  result["scenario"]["evaders"]["positions"] = nlohmann::json::array();
+  for (std::size_t e = 0; e < evaders; ++e) {
     result["trajectory"]["evaders"].push_back(paths[e % paths.size()]);
+    result["scenario"]["evaders"]["positions"].push_back(starts[e % starts.size()]);
+  }
   return result;
 }
 

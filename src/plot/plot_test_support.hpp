@@ -1,7 +1,7 @@
 // Inputs and checks shared by the plot module's tests: real results played by the library
 // (the same JSON `sentinel value|simulate --json` writes), trees, progress and snapshots
-// made by hand in the format `sentinel plan --json --tree --snapshots` writes, and
-// well-formedness checks of the written files.
+// made by hand in the format plan_to_json writes (docs/json.md "plan"), and well-formedness
+// checks of the written files.
 #pragma once
 
 #include <cairo.h>
@@ -83,7 +83,8 @@ inline nlohmann::json run_result(std::size_t evaders = 2) {
   };
   nlohmann::json planned_evaders = nlohmann::json::array();
   for (const auto& path : flown["evaders"]) planned_evaders.push_back(ends(path));
-  result["planned"] = {{"value", result["value"]},
+  result["planned"] = {{"order", result["order"]},
+                       {"value", result["value"]},
                        {"exact", nullptr},
                        {"captures", result["captures"]},
                        {"escape_events", result["escape_events"]},
@@ -164,6 +165,8 @@ inline nlohmann::json synthetic_tree(const nlohmann::json& result, int node_coun
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const Node& n = nodes[i];
     const char* kind = i == 0 ? "root" : n.spawn ? "spawn" : "sample";
+    std::vector<int> captured = n.captured;
+    std::sort(captured.begin(), captured.end());  // a set, written ascending
     out.push_back(
         {{"id", i},
          {"position", {n.x, n.y}},
@@ -171,7 +174,7 @@ inline nlohmann::json synthetic_tree(const nlohmann::json& result, int node_coun
          {"first_parent", n.first_parent},
          {"added", i},
          {"kind", kind},
-         {"captured", n.captured},
+         {"captured", captured},
          {"escaped", nlohmann::json::array()},
          {"value", {{"escapes", 0}, {"distance", 0.5 + 0.001 * static_cast<double>(i)}}}});
   }
@@ -180,9 +183,12 @@ inline nlohmann::json synthetic_tree(const nlohmann::json& result, int node_coun
 
 /// A planner-style result: the played plan, its tree, progress and snapshots.
 inline nlohmann::json planner_result(std::size_t evaders, int node_count = 120) {
-  nlohmann::json result = played_result(evaders);
+  nlohmann::json played = played_result(evaders);
+  played["kind"] = "plan";
+  nlohmann::json result = played;
   result["tree"] = synthetic_tree(result, node_count, 7);
-  result["stats"] = {{"nodes", node_count}, {"seconds", 1.25}};
+  result["stats"]["nodes"] = node_count;
+  result["stats"]["seconds"] = 1.25;
   nlohmann::json progress = nlohmann::json::array();
   progress.push_back({{"nodes", 1}, {"seconds", 0.0}, {"escapes", 1}, {"distance", nullptr}});
   progress.push_back({{"nodes", 9}, {"seconds", 0.05}, {"escapes", 1}, {"distance", 0.21}});
@@ -196,11 +202,11 @@ inline nlohmann::json planner_result(std::size_t evaders, int node_count = 120) 
   result["progress"] = progress;
   nlohmann::json snapshots = nlohmann::json::array();
   for (int nodes : {node_count / 4, node_count / 2, node_count}) {
-    nlohmann::json snapshot = {
-        {"stats", {{"nodes", nodes}}},      {"tree", synthetic_tree(result, nodes, 7)},
-        {"waypoints", result["waypoints"]}, {"trajectory", result["trajectory"]},
-        {"captures", result["captures"]},   {"escape_events", result["escape_events"]},
-        {"value", result["value"]}};
+    // Each a plan of its own, with its tree; a snapshot records no progress of its own.
+    nlohmann::json snapshot = played;
+    snapshot["stats"]["nodes"] = nodes;
+    snapshot["tree"] = synthetic_tree(result, nodes, 7);
+    snapshot["progress"] = nlohmann::json::array();
     snapshots.push_back(snapshot);
   }
   result["snapshots"] = snapshots;
