@@ -73,7 +73,7 @@ endif()
 sentinel_module(plot
   SOURCES plot/result_view.cpp plot/painter.cpp plot/maps.cpp plot/charts.cpp plot/contour.cpp
     plot/feasibility_figure.cpp plot/render.cpp plot/viewer.cpp
-  DEPENDS io
+  DEPENDS io planner closed_loop feasibility
   PUBLIC_LIBS PkgConfig::CAIRO)
 
 # The command-line tool: its commands as a library (the CLI's fuzz target parses argv with

@@ -8,8 +8,9 @@
 
 #include "figures.hpp"
 #include "painter.hpp"
-#include "result_view.hpp"
+#include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/planner.hpp"
 
 namespace sentinel::plot {
 namespace {
@@ -96,24 +97,50 @@ ChartPage begin_chart_page(cairo_t* cr, double width, double height,
   return page;
 }
 
-std::string scenario_summary(const nlohmann::json& result) {
-  try {
-    const ScenarioView scenario = read_scenario(Field(result, "", "the title"));
-    return std::to_string(scenario.evader_count()) + " evader" +
-           (scenario.evader_count() == 1 ? "" : "s") +
-           ", k = " + short_number(scenario.speed_ratio()) +
-           ", r = " + short_number(scenario.capture_radius) + " m";
-  } catch (const InputError&) {
-    return "";  // the scenario only feeds the title of these charts
+/// The scenario in a chart's title; "" without one (it only feeds the title).
+std::string scenario_summary(const std::optional<Scenario>& scenario) {
+  if (!scenario) return "";
+  return std::to_string(scenario->evader_count()) + " evader" +
+         (scenario->evader_count() == 1 ? "" : "s") +
+         ", k = " + short_number(scenario->speed_ratio()) +
+         ", r = " + short_number(scenario->pursuer.capture_radius) + " m";
+}
+
+/// The time at which evader `evader` stopped moving for good (its escape time when it
+/// escaped): the first sample after which its position never changes again.
+double time_stopped(const Trajectory& trajectory, std::size_t evader) {
+  const std::vector<Vec2>& path = trajectory.evaders[evader];
+  std::size_t last_move = 0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (path[i] != path[i - 1]) last_move = i;
+  return trajectory.t[last_move];
+}
+
+/// The time intervals [from, to] during which the pursuer turned on the spot: each run of
+/// flagged samples, up to the next sample (the turn lasts until the control instant after).
+std::vector<std::pair<double, double>> stationary_turns(
+    const std::vector<ClosedLoopSample>& series) {
+  std::vector<std::pair<double, double>> spans;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (!series[i].stationary_turn) continue;
+    std::size_t end = i;
+    while (end + 1 < series.size() && series[end + 1].stationary_turn) ++end;
+    spans.emplace_back(series[i].time, series[std::min(end + 1, series.size() - 1)].time);
+    i = end;
   }
+  return spans;
 }
 
 /// Best value (closest capture distance) against tree size and against planning time.
 class ConvergenceFigure : public Figure {
  public:
   ConvergenceFigure(const nlohmann::json& result, const FigureOptions& options) {
-    points_ = read_progress(Field(result, "", "the convergence figure"));
-    summary_ = scenario_summary(result);
+    PlanRecord record = read_checked([&] {
+      return read_plan_record(JsonField::root(result, "", "the convergence figure"),
+                              {.result = {}, .progress = true});
+    });
+    points_ = std::move(record.progress);
+    summary_ = scenario_summary(record.document.scenario);
     // A side given alone keeps the natural 1000 × 460 shape.
     std::tie(width_, height_) = settle_size(options, true, 1000, fixed_aspect(1000.0 / 460.0));
     style_ = style_for(width_ * 0.9, height_ * 1.7);
@@ -141,7 +168,7 @@ class ConvergenceFigure : public Figure {
       frame.height = std::max(panel_height - m.top - m.bottom, 10.0);
       frame.x_low = 0;
       frame.x_high = 0;
-      for (const ProgressPoint& p : points_)
+      for (const PlannerProgress& p : points_)
         frame.x_high = std::max(frame.x_high, x_of(p, by_time));
       if (!(frame.x_high > 0)) frame.x_high = 1;
       double unused = 0;
@@ -170,16 +197,21 @@ class ConvergenceFigure : public Figure {
   }
 
  private:
-  static double x_of(const ProgressPoint& p, bool by_time) {
+  static double x_of(const PlannerProgress& p, bool by_time) {
     return by_time ? p.seconds : static_cast<double>(p.nodes);
+  }
+  /// The best plan's closest capture distance; none when nobody is captured (+∞).
+  static std::optional<double> distance_of(const PlannerProgress& p) {
+    if (!std::isfinite(p.best.distance)) return std::nullopt;
+    return p.best.distance;
   }
 
   void value_range(double& low, double& high) const {
     std::optional<double> lo, hi;
-    for (const ProgressPoint& p : points_)
-      if (p.distance) {
-        lo = lo ? std::min(*lo, *p.distance) : *p.distance;
-        hi = hi ? std::max(*hi, *p.distance) : *p.distance;
+    for (const PlannerProgress& p : points_)
+      if (const std::optional<double> d = distance_of(p)) {
+        lo = lo ? std::min(*lo, *d) : *d;
+        hi = hi ? std::max(*hi, *d) : *d;
       }
     low = lo.value_or(0.0);
     high = hi.value_or(1.0);
@@ -192,23 +224,25 @@ class ConvergenceFigure : public Figure {
   void draw_points(cairo_t* cr, const ChartFrame& frame, bool by_time) const {
     // The best value only changes when a better plan turns up, so it is drawn as steps.
     Series steps{{}, pursuer_colour(), {}};
-    for (const ProgressPoint& p : points_) {
-      if (p.escapes > 0 || !p.distance) continue;
-      const Vec2 point{x_of(p, by_time), *p.distance};
+    for (const PlannerProgress& p : points_) {
+      const std::optional<double> distance = distance_of(p);
+      if (p.best.escapes > 0 || !distance) continue;
+      const Vec2 point{x_of(p, by_time), *distance};
       if (!steps.points.empty()) steps.points.push_back({point.x(), steps.points.back().y()});
       steps.points.push_back(point);
     }
     draw_series(cr, frame, steps, style_);
     const Rgb escape_colour = capture_set_colour(0);
-    for (const ProgressPoint& p : points_) {
+    for (const PlannerProgress& p : points_) {
       const double x = x_of(p, by_time);
-      if (p.escapes == 0 && p.distance) {
-        draw_circle_marker(cr, frame.to_image(x, *p.distance), style_.marker() * 0.65,
-                           style_.thin(), pursuer_colour(), pursuer_colour());
+      const std::optional<double> distance = distance_of(p);
+      if (p.best.escapes == 0 && distance) {
+        draw_circle_marker(cr, frame.to_image(x, *distance), style_.marker() * 0.65, style_.thin(),
+                           pursuer_colour(), pursuer_colour());
       } else {
         // With escapes the distance (over the captured evaders only) ranks below any
         // escape-free plan; with nobody captured there is none, so the mark sits on the axis.
-        const double y = p.distance ? *p.distance : frame.y_low;
+        const double y = distance ? *distance : frame.y_low;
         draw_triangle_marker(cr, frame.to_image(x, y), style_.marker() * 0.95, style_.line() * 0.7,
                              escape_colour, kWhite);
       }
@@ -221,7 +255,7 @@ class ConvergenceFigure : public Figure {
              "best plan lets evaders escape (on the axis: nobody captured)"}};
   }
 
-  std::vector<ProgressPoint> points_;
+  std::vector<PlannerProgress> points_;
   std::string summary_;
   Style style_;
 };
@@ -242,31 +276,30 @@ const Rgb kTurnBand{0.86, 0.9, 0.97};
 class TimeseriesFigure : public Figure {
  public:
   TimeseriesFigure(const nlohmann::json& result, const FigureOptions& options) {
-    const Field root(result, "", "the timeseries figure");
-    // The evader count comes from the trajectory itself, so that no scenario is needed.
-    const Field trajectory = root.at("trajectory");
-    const std::size_t evaders = trajectory.at("evaders").size();
-    ScenarioView counts;
-    counts.evader_starts.assign(evaders, Vec2::Zero());
-    const PlanView plan = read_plan(root, counts, false);
-    t_ = plan.trajectory.t;
+    RunRecord run = read_checked([&] {
+      return read_run_record(JsonField::root(result, "", "the timeseries figure"),
+                             {.scenario = true, .flight = true});
+    });
+    const Flight& flight = run.document.result.flight;
+    t_ = flight.trajectory.t;
     // Each time line says whose capture or escape it marks: several evaders may end close
     // together, and the lines alone would not tell which is which.
-    for (const CaptureView& c : plan.captures)
+    for (const CaptureEvent& c : flight.captures)
       marks_.push_back(
           {c.time, kCaptureLine, "capture " + evader_name(static_cast<std::size_t>(c.evader))});
-    for (int e : plan.escapes)
-      marks_.push_back({time_stopped(plan.trajectory, static_cast<std::size_t>(e)), kEscapeLine,
-                        "escape " + evader_name(static_cast<std::size_t>(e))});
+    for (const EscapeEvent& e : flight.escape_events) {
+      const auto evader = static_cast<std::size_t>(e.evader);
+      marks_.push_back(
+          {time_stopped(flight.trajectory, evader), kEscapeLine, "escape " + evader_name(evader)});
+    }
     std::stable_sort(marks_.begin(), marks_.end(),
                      [](const Mark& a, const Mark& b) { return a.time < b.time; });
-    players_.push_back(plan.trajectory.pursuer);
-    for (const auto& path : plan.trajectory.evaders) players_.push_back(path);
-    series_ = read_series(root, evaders);
-    if (std::optional<PlanView> planned = read_planned(root, counts))
-      planned_ = std::move(planned->trajectory);
-    if (series_) turns_ = series_->stationary_turns();
-    summary_ = scenario_summary(result);
+    players_.push_back(flight.trajectory.pursuer);
+    for (const auto& path : flight.trajectory.evaders) players_.push_back(path);
+    series_ = std::move(run.series);
+    if (run.planned) planned_ = std::move(run.planned->trajectory);
+    turns_ = stationary_turns(series_);
+    summary_ = scenario_summary(run.document.scenario);
     // A side given alone keeps the natural 900 × 720 shape.
     std::tie(width_, height_) = settle_size(options, true, 900, fixed_aspect(900.0 / 720.0));
     style_ = style_for(width_, height_ * 1.15);
@@ -371,12 +404,12 @@ class TimeseriesFigure : public Figure {
       speeds.push_back(speed_curve(t_, players_[i], curve(i)));
       distances.push_back(distance_curve(t_, players_[i], curve(i)));
     }
-    if (series_)
+    if (!series_.empty())
       for (std::size_t i = 0; i < players_.size(); ++i) {
-        const PlayerSeriesView& player = i == 0 ? series_->pursuer : series_->evaders[i - 1];
         Curve estimate = extra_curve(i, "Kalman estimate", kEstimateLine);
-        for (std::size_t k = 0; k < series_->t.size(); ++k)
-          estimate.points.push_back({series_->t[k], player.speed_estimate[k]});
+        for (const ClosedLoopSample& s : series_)
+          estimate.points.push_back(
+              {s.time, i == 0 ? s.pursuer_speed_estimate : s.evader_speed_estimates[i - 1]});
         speeds.push_back(std::move(estimate));
       }
     if (planned_)
@@ -392,12 +425,14 @@ class TimeseriesFigure : public Figure {
     const double panel_height = (height_ - panels_top - page.legend_space - page.margin) / 2;
     // A run's series and plan share the flight's clock but need not end with it.
     double t_first = t_.front(), t_last = t_.back();
-    for (const std::vector<double>* t :
-         {series_ ? &series_->t : nullptr, planned_ ? &planned_->t : nullptr})
-      if (t) {
-        t_first = std::min(t_first, t->front());
-        t_last = std::max(t_last, t->back());
-      }
+    if (!series_.empty()) {
+      t_first = std::min(t_first, series_.front().time);
+      t_last = std::max(t_last, series_.back().time);
+    }
+    if (planned_) {
+      t_first = std::min(t_first, planned_->t.front());
+      t_last = std::max(t_last, planned_->t.back());
+    }
     double t_low = t_first, t_high = t_last;
     if (!(t_high > t_low)) t_high = t_low + 1;
     nice_range(t_low, t_high);
@@ -476,16 +511,17 @@ class TimeseriesFigure : public Figure {
   std::vector<LegendEntry> legend() const {
     std::vector<LegendEntry> entries;
     // With a run's extras beside them, the plain curves need saying what they are.
-    const std::string whose = series_ && planned_ ? " (true, flown)"
-                              : series_           ? " (true)"
-                              : planned_          ? " (flown)"
-                                                  : "";
+    const bool series = !series_.empty();
+    const std::string whose = series && planned_ ? " (true, flown)"
+                              : series           ? " (true)"
+                              : planned_         ? " (flown)"
+                                                 : "";
     for (std::size_t i = 0; i < players_.size(); ++i) {
       const Curve stroke = curve(i);
       entries.emplace_back(LegendEntry::Symbol::line, stroke.colour,
                            (i == 0 ? "pursuer P" : "evader " + stroke.name) + whose, stroke.line);
     }
-    if (series_)
+    if (series)
       for (std::size_t i = 0; i < players_.size(); ++i) {
         const Curve stroke = extra_curve(i, "Kalman estimate", kEstimateLine);
         entries.emplace_back(LegendEntry::Symbol::line, stroke.colour, stroke.name + " (speed)",
@@ -514,8 +550,8 @@ class TimeseriesFigure : public Figure {
   std::vector<double> t_;
   std::vector<std::vector<Vec2>> players_;        // the pursuer, then the evaders
   std::vector<Mark> marks_;                       // by time
-  std::optional<RunSeriesView> series_;           // a closed-loop run's controller view
-  std::optional<TrajectoryView> planned_;         // a closed-loop run's plan, replayed by its model
+  std::vector<ClosedLoopSample> series_;          // a closed-loop run's controller view, or none
+  std::optional<Trajectory> planned_;             // a closed-loop run's plan, replayed by its model
   std::vector<std::pair<double, double>> turns_;  // the pursuer's stationary turns
   std::string summary_;
   Style style_;

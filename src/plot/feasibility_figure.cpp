@@ -1,4 +1,4 @@
-// The feasibility figure of a map (`sentinel map`): a heat map of the closest capture distance
+// The feasibility figure of a map (docs/maps.md): a heat map of the closest capture distance
 // over the starts tried, escapes shaded apart, the boundary of "everyone captured" drawn as a
 // contour, the fixed players and the safe house on top, and a colour bar in metres.
 #include <cairo.h>
@@ -11,8 +11,8 @@
 #include "contour.hpp"
 #include "figures.hpp"
 #include "painter.hpp"
-#include "result_view.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/feasibility_map.hpp"
 
 namespace sentinel::plot {
 namespace {
@@ -42,11 +42,6 @@ Rgb escape_shade() {
   return {0.62, 0.62, 0.62};
 }
 
-struct CellView {
-  std::optional<int> escapes;  ///< empty: the start is outside the model
-  double distance = NAN;       ///< NaN when nobody is captured
-};
-
 /// A vertical colour bar of capture distance from 0 (bottom) to `top` metres.
 void draw_distance_bar(cairo_t* cr, double x, double top, double h, double top_value,
                        const Style& s) {
@@ -73,36 +68,39 @@ void draw_distance_bar(cairo_t* cr, double x, double top, double h, double top_v
                      s.small_font(), {0.2, 0.2, 0.2});
 }
 
-/// Reads a map's cells: their outcome, and the largest capture distance among the cells where
-/// everyone is captured (the colour bar's top).
-std::vector<CellView> read_cells(const Field& map, std::size_t count, double& top) {
-  const Field cells = map.at("cells");
-  if (cells.size() != count) cells.fail("must hold columns × rows cells");
-  std::vector<CellView> out;
-  top = 0.0;
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    const Field value = cells.at(k).at("value");
-    CellView cell;
-    if (!value.json().is_null()) {
-      cell.escapes = static_cast<int>(value.at("escapes").integer(0, 64));
-      cell.distance = value.at("distance").number_or_null().value_or(NAN);
-      if (*cell.escapes == 0) top = std::max(top, cell.distance);
-    }
-    out.push_back(cell);
-  }
-  if (!(top > 0.0)) top = 1.0;  // nobody captured anywhere: a bar from 0 to 1 m
-  return out;
+/// Everyone captured in the cell's game (a cell outside the model is not).
+bool everyone_captured(const MapCell& cell) {
+  return cell.outcome && cell.outcome->escapes == 0;
+}
+
+/// The largest capture distance among the cells where everyone is captured: the colour bar's
+/// top.
+double top_distance(const FeasibilityMap& map) {
+  double top = 0.0;
+  for (const MapCell& cell : map.cells)
+    if (everyone_captured(cell) && std::isfinite(cell.outcome->distance))
+      top = std::max(top, cell.outcome->distance);
+  return top > 0.0 ? top : 1.0;  // nobody captured anywhere: a bar from 0 to 1 m
+}
+
+/// A cell's colour: escapes shaded apart, else the capture distance on viridis.
+Rgb cell_colour(const MapCell& cell, double top) {
+  return cell.outcome->escapes > 0 ? escape_shade() : viridis(cell.outcome->distance / top);
+}
+
+std::string method_text(const MapSettings& settings) {
+  return settings.method == MapMethod::plan ? "tree planner" : "one-by-one policy (V)";
 }
 
 /// The boundary of "everyone captured": the 0.5 contour of its indicator sampled at the cells'
 /// points (`origin` + index · `step` in world units), mapped to the image by `to_image`.
 template <class ToImage>
-void draw_captured_boundary(cairo_t* cr, const std::vector<CellView>& cells, std::size_t columns,
+void draw_captured_boundary(cairo_t* cr, const std::vector<MapCell>& cells, std::size_t columns,
                             std::size_t rows, Vec2 origin, Vec2 step, const ToImage& to_image,
                             const Style& s) {
   std::vector<double> captured(cells.size());
   for (std::size_t k = 0; k < cells.size(); ++k)
-    captured[k] = cells[k].escapes && *cells[k].escapes == 0 ? 1.0 : 0.0;
+    captured[k] = everyone_captured(cells[k]) ? 1.0 : 0.0;
   set_colour(cr, {0, 0, 0});
   cairo_set_line_width(cr, s.line());
   for (const auto& [a, b] : contour_segments(captured, columns, rows, 0.5, origin, step)) {
@@ -115,19 +113,15 @@ void draw_captured_boundary(cairo_t* cr, const std::vector<CellView>& cells, std
 
 class FeasibilityFigure final : public Figure {
  public:
-  FeasibilityFigure(const nlohmann::json& result, const FigureOptions& options) {
-    const Field root(result, "result", kPurpose);
-    scenario_ = read_scenario(root);
-    const Field map = root.at("map");
-    vary_evader_ = map.at("vary").string() == "evader";
-    if (vary_evader_)
-      varied_ = static_cast<std::size_t>(
-          map.at("evader").integer(0, static_cast<long>(scenario_.evader_count()) - 1));
-    method_ = map.at("method").string();
-    columns_ = static_cast<std::size_t>(map.at("columns").integer(2, 1000));
-    rows_ = static_cast<std::size_t>(map.at("rows").integer(2, 1000));
-    cells_ = read_cells(map, columns_ * rows_, top_);
-    const double aspect = scenario_.height / scenario_.width;
+  FeasibilityFigure(FeasibilityMap map, const FigureOptions& options)
+      : map_(std::move(map)),
+        arena_(map_.scenario.arena),
+        vary_evader_(map_.settings.vary == MapParameter::evader),
+        varied_(map_.settings.evader),
+        columns_(map_.settings.columns),
+        rows_(map_.settings.rows),
+        top_(top_distance(map_)) {
+    const double aspect = arena_.height / arena_.width;
     const auto size = settle_size(options, true, 800,
                                   SizeRule{[this, aspect](double w, double) {
                                              const Style s = style_for(w, w);
@@ -150,13 +144,13 @@ class FeasibilityFigure final : public Figure {
     FigureLayout l;
     l.image_width = width_;
     l.image_height = height_;
-    l.arena_width = scenario_.width;
-    l.arena_height = scenario_.height;
+    l.arena_width = arena_.width;
+    l.arena_height = arena_.height;
     const double room_w = width_ - margin_left(style_) - margin_right(style_);
     const double room_h = height_ - margin_top(style_) - margin_bottom(style_);
-    l.pixels_per_metre = std::min(room_w / scenario_.width, room_h / scenario_.height);
-    l.arena_left = margin_left(style_) + (room_w - l.pixels_per_metre * scenario_.width) / 2;
-    l.arena_top = margin_top(style_) + (room_h - l.pixels_per_metre * scenario_.height) / 2;
+    l.pixels_per_metre = std::min(room_w / arena_.width, room_h / arena_.height);
+    l.arena_left = margin_left(style_) + (room_w - l.pixels_per_metre * arena_.width) / 2;
+    l.arena_top = margin_top(style_) + (room_h - l.pixels_per_metre * arena_.height) / 2;
     return l;
   }
 
@@ -171,17 +165,17 @@ class FeasibilityFigure final : public Figure {
     paint_background(cr, width_, height_);
     const FigureLayout l = layout(0);
     const Style& s = style_;
-    const double cell_w = l.pixels_per_metre * scenario_.width / columns_;
-    const double cell_h = l.pixels_per_metre * scenario_.height / rows_;
+    const double cell_w = l.pixels_per_metre * arena_.width / columns_;
+    const double cell_h = l.pixels_per_metre * arena_.height / rows_;
     // Cells, bottom row first (world y up, image y down), without antialiasing: smoothed
     // edges would show the background as seams between neighbouring cells.
     cairo_save(cr);
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
     for (std::size_t r = 0; r < rows_; ++r) {
       for (std::size_t col = 0; col < columns_; ++col) {
-        const CellView& cell = cells_[r * columns_ + col];
-        if (!cell.escapes) continue;  // outside the model: left white
-        set_colour(cr, *cell.escapes > 0 ? escape_shade() : viridis(cell.distance / top_));
+        const MapCell& cell = map_.at(col, r);
+        if (!cell.outcome) continue;  // outside the model: left white
+        set_colour(cr, cell_colour(cell, top_));
         const double x = l.arena_left + col * cell_w;
         const double y = l.arena_top + (rows_ - 1 - r) * cell_h;
         // A hair of overlap so that no seam shows between cells in vector formats.
@@ -191,35 +185,38 @@ class FeasibilityFigure final : public Figure {
     }
     cairo_restore(cr);
     // The boundary of "everyone captured": the 0.5 contour of its indicator at cell centres.
-    const Vec2 origin(0.5 * scenario_.width / columns_, 0.5 * scenario_.height / rows_);
-    const Vec2 step(scenario_.width / columns_, scenario_.height / rows_);
+    const Vec2 origin(0.5 * arena_.width / columns_, 0.5 * arena_.height / rows_);
+    const Vec2 step(arena_.width / columns_, arena_.height / rows_);
     draw_captured_boundary(
-        cr, cells_, columns_, rows_, origin, step, [&](const Vec2& x) { return l.to_image(x); }, s);
+        cr, map_.cells, columns_, rows_, origin, step, [&](const Vec2& x) { return l.to_image(x); },
+        s);
     // The arena, the safe house and the players that stay put.
     set_colour(cr, {0.2, 0.2, 0.2});
     cairo_set_line_width(cr, s.thin());
-    cairo_rectangle(cr, l.arena_left, l.arena_top, l.pixels_per_metre * scenario_.width,
-                    l.pixels_per_metre * scenario_.height);
+    cairo_rectangle(cr, l.arena_left, l.arena_top, l.pixels_per_metre * arena_.width,
+                    l.pixels_per_metre * arena_.height);
     cairo_stroke(cr);
     cairo_save(cr);
-    cairo_rectangle(cr, l.arena_left, l.arena_top, l.pixels_per_metre * scenario_.width,
-                    l.pixels_per_metre * scenario_.height);
+    cairo_rectangle(cr, l.arena_left, l.arena_top, l.pixels_per_metre * arena_.width,
+                    l.pixels_per_metre * arena_.height);
     cairo_clip(cr);
-    const Vec2 centre = l.to_image(scenario_.safe_center);
-    cairo_arc(cr, centre.x(), centre.y(), scenario_.safe_radius * l.pixels_per_metre, 0, 2 * M_PI);
+    const SafeHouse& safe = map_.scenario.safe_house;
+    const Vec2 centre = l.to_image(safe.center);
+    cairo_arc(cr, centre.x(), centre.y(), safe.radius * l.pixels_per_metre, 0, 2 * M_PI);
     set_colour(cr, safe_house_edge());
     cairo_set_line_width(cr, s.line());
     cairo_stroke(cr);
     cairo_restore(cr);
-    for (std::size_t i = 0; i < scenario_.evader_count(); ++i) {
+    const Scenario& scenario = map_.scenario;
+    for (std::size_t i = 0; i < scenario.evader_count(); ++i) {
       if (vary_evader_ && i == varied_) continue;
-      const Vec2 at = l.to_image(scenario_.evader_starts[i]);
+      const Vec2 at = l.to_image(scenario.evaders.positions[i]);
       draw_circle_marker(cr, at, s.marker(), s.line(), evader_colour(i), {1, 1, 1});
       draw_text(cr, at.x() + 1.6 * s.marker(), at.y() - 0.8 * s.marker(), evader_name(i), s.font(),
                 Anchor::left, evader_colour(i), true, true);
     }
     if (vary_evader_) {
-      const Vec2 at = l.to_image(scenario_.pursuer_start);
+      const Vec2 at = l.to_image(scenario.pursuer.position);
       draw_circle_marker(cr, at, s.marker(), s.line(), pursuer_colour(), {1, 1, 1});
       draw_text(cr, at.x() + 1.6 * s.marker(), at.y() - 0.8 * s.marker(), "P", s.font(),
                 Anchor::left, pursuer_colour(), true, true);
@@ -242,7 +239,7 @@ class FeasibilityFigure final : public Figure {
     legend.emplace_back(LegendEntry::Symbol::line, Rgb{0, 0, 0}, "boundary of everyone captured");
     // The colour of the first evader drawn (the varied one is not).
     const std::size_t shown = vary_evader_ && varied_ == 0 ? 1 : 0;
-    if (shown < scenario_.evader_count())
+    if (shown < map_.scenario.evader_count())
       legend.emplace_back(LegendEntry::Symbol::start, evader_colour(shown), "evader start");
     if (vary_evader_)
       legend.emplace_back(LegendEntry::Symbol::start, pursuer_colour(), "pursuer start");
@@ -258,22 +255,21 @@ class FeasibilityFigure final : public Figure {
               Anchor::centre, {0.1, 0.1, 0.1}, true);
     draw_text(cr, width_ / 2, 50 * s.unit,
               std::to_string(columns_) + " × " + std::to_string(rows_) + " cells, " +
-                  (method_ == "plan" ? "tree planner" : "one-by-one policy (V)") +
-                  " · k = " + short_number(scenario_.speed_ratio()) +
-                  ", r = " + short_number(scenario_.capture_radius) + " m",
+                  method_text(map_.settings) +
+                  " · k = " + short_number(map_.scenario.speed_ratio()) +
+                  ", r = " + short_number(map_.scenario.pursuer.capture_radius) + " m",
               s.small_font(), Anchor::centre, {0.35, 0.35, 0.35});
   }
 
   void draw_colour_bar(cairo_t* cr, const FigureLayout& l) const {
-    draw_distance_bar(cr, l.arena_left + l.pixels_per_metre * scenario_.width + 22 * style_.unit,
-                      l.arena_top, l.pixels_per_metre * scenario_.height, top_, style_);
+    draw_distance_bar(cr, l.arena_left + l.pixels_per_metre * arena_.width + 22 * style_.unit,
+                      l.arena_top, l.pixels_per_metre * arena_.height, top_, style_);
   }
 
-  ScenarioView scenario_;
+  FeasibilityMap map_;
+  Arena arena_;
   bool vary_evader_ = false;
   std::size_t varied_ = 0, columns_ = 0, rows_ = 0;
-  std::string method_;
-  std::vector<CellView> cells_;
   double top_ = 0.0;
   Style style_;
   std::vector<LegendEntry> legend_;
@@ -284,24 +280,12 @@ class FeasibilityFigure final : public Figure {
 /// values where an evader escapes shaded.
 class ParameterMapFigure final : public Figure {
  public:
-  ParameterMapFigure(const nlohmann::json& result, const FigureOptions& options) {
-    const Field root(result, "result", kPurpose);
-    scenario_ = read_scenario(root);
-    const Field map = root.at("map");
-    const Field parameters = map.at("parameters");
-    if (parameters.size() < 1 || parameters.size() > 2) parameters.fail("must hold one or two");
-    for (std::size_t j = 0; j < parameters.size(); ++j) {
-      const Field p = parameters.at(j);
-      const std::string name = p.at("name").string();
-      if (name != "k" && name != "r") p.at("name").fail("must be k or r");
-      axes_.push_back({name, p.at("from").number(), p.at("to").number()});
-      if (!(axes_.back().from < axes_.back().to)) p.fail("must have from < to");
-    }
-    method_ = map.at("method").string();
-    columns_ = static_cast<std::size_t>(map.at("columns").integer(2, 1000));
-    rows_ = static_cast<std::size_t>(map.at("rows").integer(1, 1000));
-    if ((axes_.size() == 1) != (rows_ == 1)) map.at("rows").fail("must be 1 for one parameter");
-    cells_ = read_cells(map, columns_ * rows_, top_);
+  ParameterMapFigure(FeasibilityMap map, const FigureOptions& options)
+      : map_(std::move(map)),
+        axes_(map_.settings.parameters),
+        columns_(map_.settings.columns),
+        rows_(map_.settings.rows),
+        top_(top_distance(map_)) {
     const auto size = settle_size(options, true, 800, fixed_aspect(4.0 / 3.0));
     width_ = size.first;
     height_ = size.second;
@@ -355,19 +339,16 @@ class ParameterMapFigure final : public Figure {
               true);
     draw_text(cr, width_ / 2, 50 * s.unit,
               std::to_string(columns_) + (rows_ > 1 ? " × " + std::to_string(rows_) : "") +
-                  " settings, " + (method_ == "plan" ? "tree planner" : "one-by-one policy (V)") +
-                  " · " + std::to_string(scenario_.evader_count()) + " evaders",
+                  " settings, " + method_text(map_.settings) + " · " +
+                  std::to_string(map_.scenario.evader_count()) + " evaders",
               s.small_font(), Anchor::centre, {0.35, 0.35, 0.35});
     draw_legend(cr, legend_, f.left, height_ - 45 * s.unit, f.width, s);
   }
 
  private:
-  struct Axis {
-    std::string name;
-    double from, to;
-  };
-  static std::string axis_label(const Axis& a) {
-    return a.name == "k" ? "speed ratio k = vP/vE" : "capture radius r (m)";
+  static std::string axis_label(const ParameterRange& a) {
+    return a.name == ParameterRange::Name::speed_ratio ? "speed ratio k = vP/vE"
+                                                       : "capture radius r (m)";
   }
 
   void draw_heat_map(cairo_t* cr, const ChartFrame& f, double dx, double dy) const {
@@ -375,9 +356,9 @@ class ParameterMapFigure final : public Figure {
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
     for (std::size_t r = 0; r < rows_; ++r)
       for (std::size_t c = 0; c < columns_; ++c) {
-        const CellView& cell = cells_[r * columns_ + c];
-        if (!cell.escapes) continue;
-        set_colour(cr, *cell.escapes > 0 ? escape_shade() : viridis(cell.distance / top_));
+        const MapCell& cell = map_.at(c, r);
+        if (!cell.outcome) continue;
+        set_colour(cr, cell_colour(cell, top_));
         const Vec2 a = f.to_image(axes_[0].from + (c - 0.5) * dx, axes_[1].from + (r + 0.5) * dy);
         const Vec2 b = f.to_image(axes_[0].from + (c + 0.5) * dx, axes_[1].from + (r - 0.5) * dy);
         cairo_rectangle(cr, a.x(), a.y(), b.x() - a.x() + 0.3, b.y() - a.y() + 0.3);
@@ -385,7 +366,7 @@ class ParameterMapFigure final : public Figure {
       }
     cairo_restore(cr);
     draw_captured_boundary(
-        cr, cells_, columns_, rows_, {axes_[0].from, axes_[1].from}, {dx, dy},
+        cr, map_.cells, columns_, rows_, {axes_[0].from, axes_[1].from}, {dx, dy},
         [&](const Vec2& x) { return f.to_image(x.x(), x.y()); }, style_);
     set_colour(cr, {0.15, 0.15, 0.15});
     cairo_set_line_width(cr, style_.thin() * 1.2);
@@ -399,8 +380,8 @@ class ParameterMapFigure final : public Figure {
     cairo_save(cr);
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
     for (std::size_t c = 0; c < columns_; ++c) {
-      const CellView& cell = cells_[c];
-      if (!cell.escapes || *cell.escapes == 0) continue;
+      const MapCell& cell = map_.cells[c];
+      if (!cell.outcome || cell.outcome->escapes == 0) continue;
       const Vec2 a = f.to_image(axes_[0].from + (c - 0.5) * dx, f.y_high);
       const Vec2 b = f.to_image(axes_[0].from + (c + 0.5) * dx, f.y_low);
       set_colour(cr, {0.82, 0.82, 0.82});
@@ -420,20 +401,18 @@ class ParameterMapFigure final : public Figure {
       run.clear();
     };
     for (std::size_t c = 0; c < columns_; ++c) {
-      const CellView& cell = cells_[c];
-      if (cell.escapes && *cell.escapes == 0 && std::isfinite(cell.distance))
-        run.push_back(f.to_image(axes_[0].from + c * dx, cell.distance));
+      const MapCell& cell = map_.cells[c];
+      if (everyone_captured(cell) && std::isfinite(cell.outcome->distance))
+        run.push_back(f.to_image(axes_[0].from + c * dx, cell.outcome->distance));
       else
         flush();
     }
     flush();
   }
 
-  ScenarioView scenario_;
-  std::vector<Axis> axes_;
-  std::string method_;
+  FeasibilityMap map_;
+  std::vector<ParameterRange> axes_;  ///< across the columns, then (if any) the rows
   std::size_t columns_ = 0, rows_ = 0;
-  std::vector<CellView> cells_;
   double top_ = 0.0;
   Style style_;
   std::vector<LegendEntry> legend_;
@@ -443,10 +422,10 @@ class ParameterMapFigure final : public Figure {
 
 std::unique_ptr<Figure> make_feasibility_figure(const nlohmann::json& result,
                                                 const FigureOptions& options) {
-  if (result.is_object() && result.contains("map") && result["map"].is_object() &&
-      result["map"].value("vary", "") == "parameters")
-    return std::make_unique<ParameterMapFigure>(result, options);
-  return std::make_unique<FeasibilityFigure>(result, options);
+  FeasibilityMap map = read_checked([&] { return read_map(result, "", kPurpose); });
+  if (map.settings.vary == MapParameter::parameters)
+    return std::make_unique<ParameterMapFigure>(std::move(map), options);
+  return std::make_unique<FeasibilityFigure>(std::move(map), options);
 }
 
 }  // namespace sentinel::plot

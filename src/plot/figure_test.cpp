@@ -446,12 +446,12 @@ TEST(FigureErrors, ComparisonNeedsTheSameArena) {
   other["scenario"]["arena"]["width"] = 8.0;
   FigureOptions options = kind_options(FigureKind::comparison);
   options.compare = &other;
-  expect_input_error(dir, "compare.scenario",
+  expect_input_error(dir, "compare: scenario",
                      [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
   nlohmann::json broken = other_result_for(2);
   broken.erase("captures");
   options.compare = &broken;
-  expect_input_error(dir, "compare.captures",
+  expect_input_error(dir, "compare: captures",
                      [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
 }
 

@@ -1,6 +1,8 @@
 // The figures behind render_figure: each kind reads (and so validates) everything it needs
 // from the result when it is made, and only then draws, so that bad input never leaves a
-// half-drawn file behind.
+// half-drawn file behind. The result is read by the library's readers, one per kind of
+// document (docs/json.md): read_result, read_plan_record, read_run_record and read_map; the
+// plot module reads no member of a result itself.
 #pragma once
 
 #include <cairo.h>
@@ -13,9 +15,24 @@
 #include <vector>
 
 #include "painter.hpp"
+#include "sentinel/error.hpp"
 #include "sentinel/plot.hpp"
 
 namespace sentinel::plot {
+
+/// `error` with a word on where its member comes from when it is a member some documents only
+/// have when asked for (a plan's tree and snapshots) or only some kinds have; else `error`.
+InputError with_origin(const InputError& error);
+
+/// Calls `read` (a library reader), rethrowing its InputError through with_origin.
+template <class Read>
+auto read_checked(Read&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    throw with_origin(e);
+  }
+}
 
 /// A text label placed on a figure: drawn left-anchored at (x, baseline), covering `box`
 /// (halo included), and naming the thing at `anchor` (a capture cross, a marker line's top).

@@ -3,19 +3,57 @@
 // comparison (Fig. 5.3's solid and dashed lines) and progression (Fig. 5.2/5.5's panels).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <optional>
 #include <set>
 
 #include "figures.hpp"
 #include "painter.hpp"
-#include "result_view.hpp"
+#include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/planner.hpp"
 
 namespace sentinel::plot {
 namespace {
 
 const Rgb kBlack{0, 0, 0};
+
+/// One plan as a map draws it, made of what the library read: the game flown (the result's
+/// own, a snapshot's, or a closed-loop run's plan as its model replays it), the pursuer's
+/// waypoints, and the tree with its size when the plan kept one.
+struct MapPlan {
+  Flight flight;
+  std::vector<Vec2> waypoints;
+  std::optional<PlanTree> tree;
+  std::optional<std::size_t> nodes;  ///< stats.nodes
+};
+
+MapPlan map_plan(ResultDocument& document) {
+  return {std::move(document.result.flight), all_waypoints(document.result.legs), {}, {}};
+}
+
+MapPlan map_plan(PlanRecord& record) {
+  MapPlan plan = map_plan(record.document);
+  plan.tree = std::move(record.tree);
+  plan.nodes = record.nodes;
+  return plan;
+}
+
+/// The node `id` of `tree` (its ids are its indices), or nullptr (-1: no node).
+const PlanTree::Node* tree_node(const PlanTree& tree, int id) {
+  return id >= 0 && static_cast<std::size_t>(id) < tree.nodes.size()
+             ? &tree.nodes[static_cast<std::size_t>(id)]
+             : nullptr;
+}
+
+/// A capture set as a bitmask: the order the colours are given in (a scenario has at most 64
+/// evaders, docs/model.md §1).
+std::uint64_t capture_mask(const EvaderSet& captured) {
+  std::uint64_t mask = 0;
+  for (int evader : captured.indices()) mask |= std::uint64_t{1} << evader;
+  return mask;
+}
 
 /// The strokes of the map's lines, shared by draw_paths, draw_arena and the legend.
 const LineStyle kPursuerPath{1.2, {}};
@@ -42,11 +80,11 @@ double best_ring_radius(const Style& style) {
 /// One map for a whole figure, so that a progression's panels agree.
 class CaptureSetColours {
  public:
-  void add(const TreeView& tree) {
-    for (const TreeNodeView& node : tree.nodes)
-      if (node.captured_mask != 0) masks_.insert(node.captured_mask);
-    for (const TreeNodeView& node : tree.nodes)
-      if (node.captured_mask == 0) has_empty_ = true;
+  void add(const PlanTree& tree) {
+    for (const PlanTree::Node& node : tree.nodes)
+      if (const std::uint64_t mask = capture_mask(node.captured); mask != 0) masks_.insert(mask);
+    for (const PlanTree::Node& node : tree.nodes)
+      if (node.captured.empty()) has_empty_ = true;
   }
   Rgb colour(std::uint64_t mask) const {
     if (mask == 0) return empty_capture_set_colour();
@@ -76,28 +114,20 @@ std::string plural(std::size_t n, const std::string& word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
-std::string scenario_text(const ScenarioView& scenario) {
+std::string scenario_text(const Scenario& scenario) {
   return plural(scenario.evader_count(), "evader") +
          ", k = " + short_number(scenario.speed_ratio()) +
-         ", r = " + short_number(scenario.capture_radius) + " m";
+         ", r = " + short_number(scenario.pursuer.capture_radius) + " m";
 }
 
 /// The plan's value as the planner ranks it: escapes first, then the closest capture.
-std::string value_text(const PlanView& plan) {
-  std::size_t escapes = plan.escapes.size();
-  std::optional<double> distance;
-  if (plan.value) {
-    escapes = static_cast<std::size_t>(plan.value->escapes);
-    distance = plan.value->distance;
-  } else {
-    for (const CaptureView& c : plan.captures)
-      distance = distance ? std::min(*distance, c.distance) : c.distance;
-  }
+std::string value_text(const MapPlan& plan) {
+  const Outcome& value = plan.flight.value;
   std::string text;
-  if (escapes > 0) text = plural(escapes, "escape");
-  if (distance)
+  if (value.escapes > 0) text = plural(static_cast<std::size_t>(value.escapes), "escape");
+  if (std::isfinite(value.distance))  // +∞: nobody captured
     text += (text.empty() ? "" : ", ") + std::string("closest capture ") +
-            fixed_text(*distance, 3) + " m";
+            fixed_text(value.distance, 3) + " m";
   if (text.empty()) text = "no capture";
   return text;
 }
@@ -127,7 +157,7 @@ struct Box {
 };
 
 MapFrame frame_map(cairo_t* measure, const Box& box, double image_width, double image_height,
-                   const ScenarioView& scenario, const Style& style, int title_lines,
+                   const Scenario& scenario, const Style& style, int title_lines,
                    const std::vector<LegendEntry>* legend) {
   MapFrame frame;
   const double margin = 1.4 * style.font();
@@ -141,17 +171,18 @@ MapFrame frame_map(cairo_t* measure, const Box& box, double image_width, double 
   const double free_width = std::max(box.width - 2 * margin, 10.0);
   const double free_height =
       std::max(box.height - 2 * margin - title_height - scale_height - legend_space, 10.0);
-  const double ppm = std::min(free_width / scenario.width, free_height / scenario.height);
-  const double arena_height = ppm * scenario.height;
+  const Arena& arena = scenario.arena;
+  const double ppm = std::min(free_width / arena.width, free_height / arena.height);
+  const double arena_height = ppm * arena.height;
   const double top = box.top + margin + std::max(0.0, (free_height - arena_height) / 2);
 
   FigureLayout& layout = frame.layout;
   layout.image_width = image_width;
   layout.image_height = image_height;
-  layout.arena_width = scenario.width;
-  layout.arena_height = scenario.height;
+  layout.arena_width = arena.width;
+  layout.arena_height = arena.height;
   layout.pixels_per_metre = ppm;
-  layout.arena_left = box.left + (box.width - ppm * scenario.width) / 2;
+  layout.arena_left = box.left + (box.width - ppm * arena.width) / 2;
   layout.arena_top = top + title_height;
   frame.title_baseline = top + 1.35 * style.title_font();
   frame.subtitle_baseline = frame.title_baseline + 1.55 * style.font();
@@ -186,17 +217,18 @@ std::vector<Vec2> to_image(const FigureLayout& layout, const std::vector<Vec2>& 
 }
 
 /// Safe house (the disk clipped to the arena), arena outline and the dashed entry boundary.
-void draw_arena(cairo_t* cr, const FigureLayout& layout, const ScenarioView& scenario,
+void draw_arena(cairo_t* cr, const FigureLayout& layout, const Scenario& scenario,
                 const Style& style) {
-  const Vec2 top_left = layout.to_image({0, scenario.height});
-  const double w = layout.pixels_per_metre * scenario.width;
-  const double h = layout.pixels_per_metre * scenario.height;
+  const Arena& arena = scenario.arena;
+  const Vec2 top_left = layout.to_image({0, arena.height});
+  const double w = layout.pixels_per_metre * arena.width;
+  const double h = layout.pixels_per_metre * arena.height;
   cairo_save(cr);
   cairo_rectangle(cr, top_left.x(), top_left.y(), w, h);
   cairo_clip(cr);
-  const Vec2 centre = layout.to_image(scenario.safe_center);
+  const Vec2 centre = layout.to_image(scenario.safe_house.center);
   cairo_new_path(cr);
-  cairo_arc(cr, centre.x(), centre.y(), scenario.safe_radius * layout.pixels_per_metre, 0,
+  cairo_arc(cr, centre.x(), centre.y(), scenario.safe_house.radius * layout.pixels_per_metre, 0,
             2 * std::numbers::pi);
   set_colour(cr, safe_house_fill());
   cairo_fill_preserve(cr);
@@ -211,32 +243,32 @@ void draw_arena(cairo_t* cr, const FigureLayout& layout, const ScenarioView& sce
   cairo_rectangle(cr, top_left.x(), top_left.y(), w, h);
   cairo_stroke(cr);
   // Xenter: the boundary points with x ≤ W/2 (docs/model.md §1).
-  const double half = scenario.width / 2;
+  const double half = arena.width / 2;
   set_colour(cr, entry_boundary_colour());
   set_line_style(cr, kEntryBoundary, style);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  stroke_polyline(
-      cr, to_image(layout, {{half, scenario.height}, {0, scenario.height}, {0, 0}, {half, 0}}));
+  stroke_polyline(cr,
+                  to_image(layout, {{half, arena.height}, {0, arena.height}, {0, 0}, {half, 0}}));
   cairo_restore(cr);
 }
 
-void draw_tree(cairo_t* cr, const FigureLayout& layout, const TreeView& tree,
+void draw_tree(cairo_t* cr, const FigureLayout& layout, const PlanTree& tree,
                const CaptureSetColours& colours, const Style& style) {
   cairo_save(cr);
   cairo_set_line_width(cr, style.thin() * 0.9);
   set_dash(cr, 3 * style.thin(), 2.2 * style.thin());
-  for (const TreeNodeView& node : tree.nodes) {
-    const TreeNodeView* parent = tree.node(node.parent);
+  for (const PlanTree::Node& node : tree.nodes) {
+    const PlanTree::Node* parent = tree_node(tree, node.parent);
     if (!parent) continue;
-    set_colour(cr, colours.colour(node.captured_mask), 0.75);
+    set_colour(cr, colours.colour(capture_mask(node.captured)), 0.75);
     stroke_polyline(cr, {layout.to_image(parent->position), layout.to_image(node.position)});
   }
   clear_dash(cr);
   const double dot = std::max(style.marker() * 0.42, 1.5);
-  for (const TreeNodeView& node : tree.nodes) {
+  for (const PlanTree::Node& node : tree.nodes) {
     const Vec2 at = layout.to_image(node.position);
-    const Rgb colour = colours.colour(node.captured_mask);
-    if (node.kind == "spawn") {
+    const Rgb colour = colours.colour(capture_mask(node.captured));
+    if (node.kind == PlanTree::EdgeKind::spawn) {
       draw_square_marker(cr, at, dot * 1.15, colour);
     } else {
       cairo_new_path(cr);
@@ -248,9 +280,9 @@ void draw_tree(cairo_t* cr, const FigureLayout& layout, const TreeView& tree,
   cairo_restore(cr);
 }
 
-void draw_best_node(cairo_t* cr, const FigureLayout& layout, const TreeView& tree,
+void draw_best_node(cairo_t* cr, const FigureLayout& layout, const PlanTree& tree,
                     const Style& style) {
-  const TreeNodeView* best = tree.node(tree.best);
+  const PlanTree::Node* best = tree_node(tree, tree.best);
   if (!best) return;
   const Vec2 at = layout.to_image(best->position);
   cairo_save(cr);
@@ -265,18 +297,19 @@ void draw_best_node(cairo_t* cr, const FigureLayout& layout, const TreeView& tre
 /// One plan's paths in drawing order, each player's in its colour and stroked with `evader`'s
 /// dash: the evaders, then the pursuer last and `pursuer_width` wide (its path is the plan).
 /// `what` follows the players' names ("P", "E0", or "P planned" with what = " planned").
-std::vector<Curve> path_curves(const PlanView& plan, const LineStyle& evader, double pursuer_width,
+std::vector<Curve> path_curves(const MapPlan& plan, const LineStyle& evader, double pursuer_width,
                                const std::string& what) {
+  const Trajectory& trajectory = plan.flight.trajectory;
   std::vector<Curve> curves;
-  for (std::size_t e = 0; e < plan.trajectory.evaders.size(); ++e)
-    curves.push_back({evader_name(e) + what, evader_colour(e), evader, plan.trajectory.evaders[e]});
+  for (std::size_t e = 0; e < trajectory.evaders.size(); ++e)
+    curves.push_back({evader_name(e) + what, evader_colour(e), evader, trajectory.evaders[e]});
   curves.push_back(
-      {"P" + what, pursuer_colour(), {pursuer_width, evader.dash}, plan.trajectory.pursuer});
+      {"P" + what, pursuer_colour(), {pursuer_width, evader.dash}, trajectory.pursuer});
   return curves;
 }
 
 /// The main result's paths; a comparison's second result dashed.
-std::vector<Curve> path_curves(const PlanView& plan, bool dashed) {
+std::vector<Curve> path_curves(const MapPlan& plan, bool dashed) {
   return path_curves(plan, dashed ? kComparedPath : kEvaderPath, kPursuerPath.width, "");
 }
 
@@ -302,15 +335,16 @@ struct StartMark {
 };
 
 std::vector<StartMark> start_marks(cairo_t* cr, const FigureLayout& layout,
-                                   const ScenarioView& scenario, const Style& style) {
+                                   const Scenario& scenario, const Style& style) {
   std::vector<StartMark> marks;
+  const Arena& arena = scenario.arena;
   auto mark = [&](const Vec2& world, Rgb colour, const std::string& name) {
     const Vec2 at = layout.to_image(world);
     const double gap = style.marker() + 0.35 * style.font();
-    const bool right = world.x() < scenario.width / 2;
+    const bool right = world.x() < arena.width / 2;
     double y = at.y() + 0.36 * style.font();
-    if (world.y() > scenario.height * 0.94) y = at.y() + gap + 0.8 * style.font();
-    if (world.y() < scenario.height * 0.06) y = at.y() - gap;
+    if (world.y() > arena.height * 0.94) y = at.y() + gap + 0.8 * style.font();
+    if (world.y() < arena.height * 0.06) y = at.y() - gap;
     const double width = text_width(cr, name, style.font(), true);
     const double x = right ? at.x() + gap : at.x() - gap - width;
     marks.push_back({at,
@@ -319,12 +353,12 @@ std::vector<StartMark> start_marks(cairo_t* cr, const FigureLayout& layout,
                       text_box(cr, x, y, name, style.font(), true), at}});
   };
   for (std::size_t e = 0; e < scenario.evader_count(); ++e)
-    mark(scenario.evader_starts[e], evader_colour(e), evader_name(e));
-  mark(scenario.pursuer_start, pursuer_colour(), "P");
+    mark(scenario.evaders.positions[e], evader_colour(e), evader_name(e));
+  mark(scenario.pursuer.position, pursuer_colour(), "P");
   return marks;
 }
 
-void draw_starts(cairo_t* cr, const FigureLayout& layout, const ScenarioView& scenario,
+void draw_starts(cairo_t* cr, const FigureLayout& layout, const Scenario& scenario,
                  const Style& style) {
   for (const StartMark& mark : start_marks(cr, layout, scenario, style)) {
     draw_circle_marker(cr, mark.at, style.marker(), style.line(), mark.colour, kWhite);
@@ -334,7 +368,7 @@ void draw_starts(cairo_t* cr, const FigureLayout& layout, const ScenarioView& sc
 }
 
 /// Where `path` (sampled at trajectory.t) is at time t, linear between samples.
-Vec2 position_at(const TrajectoryView& trajectory, const std::vector<Vec2>& path, double t) {
+Vec2 position_at(const Trajectory& trajectory, const std::vector<Vec2>& path, double t) {
   const auto after = std::upper_bound(trajectory.t.begin(), trajectory.t.end(), t);
   if (after == trajectory.t.begin()) return path.front();
   if (after == trajectory.t.end()) return path.back();
@@ -345,11 +379,11 @@ Vec2 position_at(const TrajectoryView& trajectory, const std::vector<Vec2>& path
 }
 
 /// The index of the capture that sets the plan's value (the closest one), or -1.
-int binding_capture(const PlanView& plan) {
+int binding_capture(const MapPlan& plan) {
+  const std::vector<CaptureEvent>& captures = plan.flight.captures;
   int best = -1;
-  for (std::size_t i = 0; i < plan.captures.size(); ++i)
-    if (best < 0 ||
-        plan.captures[i].distance < plan.captures[static_cast<std::size_t>(best)].distance)
+  for (std::size_t i = 0; i < captures.size(); ++i)
+    if (best < 0 || captures[i].distance < captures[static_cast<std::size_t>(best)].distance)
       best = static_cast<int>(i);
   return best;
 }
@@ -358,7 +392,7 @@ int binding_capture(const PlanView& plan) {
 /// `cross_colour`, and the crosses' labels (distance to the safe house) in `label_colour`,
 /// preferably below the crosses when `labels_below` (the second result of a comparison).
 struct EventLayer {
-  const PlanView* plan;
+  const MapPlan* plan;
   double capture_radius;
   Rgb cross_colour, label_colour;
   bool labels_below;
@@ -373,10 +407,9 @@ ImageBox square_box(const Vec2& centre, double half) {
 void draw_capture_circles(cairo_t* cr, const FigureLayout& layout, const EventLayer& layer,
                           const Style& style) {
   if (!(layer.capture_radius > 0)) return;
-  const PlanView& plan = *layer.plan;
-  for (const CaptureView& capture : plan.captures) {
-    const Vec2 at =
-        layout.to_image(position_at(plan.trajectory, plan.trajectory.pursuer, capture.time));
+  const Trajectory& trajectory = layer.plan->flight.trajectory;
+  for (const CaptureEvent& capture : layer.plan->flight.captures) {
+    const Vec2 at = layout.to_image(position_at(trajectory, trajectory.pursuer, capture.time));
     cairo_save(cr);
     cairo_new_path(cr);
     cairo_arc(cr, at.x(), at.y(), layer.capture_radius * layout.pixels_per_metre, 0,
@@ -392,16 +425,18 @@ void draw_capture_circles(cairo_t* cr, const FigureLayout& layout, const EventLa
 /// Waypoints, escapes and capture crosses (their labels come last, from place_capture_labels).
 void draw_event_markers(cairo_t* cr, const FigureLayout& layout, const EventLayer& layer,
                         const Style& style) {
-  const PlanView& plan = *layer.plan;
+  const MapPlan& plan = *layer.plan;
   for (const Vec2& w : plan.waypoints)
     draw_diamond_marker(cr, layout.to_image(w), style.marker() * 0.7, style.thin() * 1.4,
                         pursuer_colour());
-  for (int evader : plan.escapes) {
-    const std::vector<Vec2>& path = plan.trajectory.evaders[static_cast<std::size_t>(evader)];
+  // An escape is marked where the evader's path ends.
+  for (const EscapeEvent& escape : plan.flight.escape_events) {
+    const auto evader = static_cast<std::size_t>(escape.evader);
+    const std::vector<Vec2>& path = plan.flight.trajectory.evaders[evader];
     draw_triangle_marker(cr, layout.to_image(path.back()), style.marker() * 1.5, style.thin() * 1.3,
-                         kBlack, evader_colour(static_cast<std::size_t>(evader)));
+                         kBlack, evader_colour(evader));
   }
-  for (const CaptureView& capture : plan.captures)
+  for (const CaptureEvent& capture : plan.flight.captures)
     draw_cross(cr, layout.to_image(capture.point), cross_arm(style), cross_width(style),
                layer.cross_colour);
 }
@@ -409,7 +444,7 @@ void draw_event_markers(cairo_t* cr, const FigureLayout& layout, const EventLaye
 /// The boxes of the map's markers that labels keep clear of, so that no marker hides a label:
 /// start circles and names, waypoints, escapes, capture crosses and the best node's ring.
 std::vector<ImageBox> marker_boxes(cairo_t* cr, const FigureLayout& layout,
-                                   const ScenarioView& scenario, const TreeView* tree,
+                                   const Scenario& scenario, const PlanTree* tree,
                                    const std::vector<EventLayer>& layers, const Style& style) {
   std::vector<ImageBox> boxes;
   for (const StartMark& mark : start_marks(cr, layout, scenario, style)) {
@@ -417,20 +452,21 @@ std::vector<ImageBox> marker_boxes(cairo_t* cr, const FigureLayout& layout,
     boxes.push_back(mark.name.box);
   }
   for (const EventLayer& layer : layers) {
-    const PlanView& plan = *layer.plan;
+    const MapPlan& plan = *layer.plan;
     for (const Vec2& w : plan.waypoints)
       boxes.push_back(square_box(layout.to_image(w), style.marker() * 0.7 + style.thin()));
-    for (int evader : plan.escapes)
+    for (const EscapeEvent& escape : plan.flight.escape_events)
       boxes.push_back(square_box(
-          layout.to_image(plan.trajectory.evaders[static_cast<std::size_t>(evader)].back()),
+          layout.to_image(
+              plan.flight.trajectory.evaders[static_cast<std::size_t>(escape.evader)].back()),
           style.marker() * 1.5 + style.thin()));
     // The cross's white outline is 2.2 stroke widths wide.
-    for (const CaptureView& capture : plan.captures)
+    for (const CaptureEvent& capture : plan.flight.captures)
       boxes.push_back(
           square_box(layout.to_image(capture.point), cross_arm(style) + 1.1 * cross_width(style)));
   }
   if (tree)
-    if (const TreeNodeView* best = tree->node(tree->best))
+    if (const PlanTree::Node* best = tree_node(*tree, tree->best))
       boxes.push_back(
           square_box(layout.to_image(best->position), best_ring_radius(style) + style.line() / 2));
   return boxes;
@@ -460,11 +496,11 @@ std::vector<PlacedLabel> place_capture_labels(cairo_t* cr, const FigureLayout& l
                         [&](const PlacedLabel& label) { return label.box.overlaps(box); });
   };
   for (const EventLayer& layer : layers) {
-    const PlanView& plan = *layer.plan;
-    const int binding = binding_capture(plan);
-    for (std::size_t i = 0; i < plan.captures.size(); ++i) {
-      const Vec2 at = layout.to_image(plan.captures[i].point);
-      const std::string text = fixed_text(plan.captures[i].distance, 3) + " m";
+    const std::vector<CaptureEvent>& captures = layer.plan->flight.captures;
+    const int binding = binding_capture(*layer.plan);
+    for (std::size_t i = 0; i < captures.size(); ++i) {
+      const Vec2 at = layout.to_image(captures[i].point);
+      const std::string text = fixed_text(captures[i].distance, 3) + " m";
       const bool bold = static_cast<int>(i) == binding;
       const double width = text_width(cr, text, size, bold);
       const double right = at.x() + gap, left = at.x() - gap - width, centre = at.x() - width / 2;
@@ -576,7 +612,7 @@ void add_capture_radius_legend(std::vector<LegendEntry>& legend, double radius,
                       "capture radius r = " + short_number(radius) + " m around P" + whose);
 }
 
-void add_common_legend(std::vector<LegendEntry>& legend, const ScenarioView& scenario, bool escapes,
+void add_common_legend(std::vector<LegendEntry>& legend, const Scenario& scenario, bool escapes,
                        bool waypoints) {
   using Symbol = LegendEntry::Symbol;
   legend.emplace_back(Symbol::line, pursuer_colour(), "pursuer P", kPursuerPath);
@@ -591,12 +627,13 @@ void add_common_legend(std::vector<LegendEntry>& legend, const ScenarioView& sce
 }
 
 void add_tree_legend(std::vector<LegendEntry>& legend, const CaptureSetColours& colours,
-                     const std::vector<const TreeView*>& trees) {
+                     const std::vector<const PlanTree*>& trees) {
   colours.add_legend(legend);
   bool spawn = false, best = false;
-  for (const TreeView* tree : trees) {
-    for (const TreeNodeView& node : tree->nodes) spawn = spawn || node.kind == "spawn";
-    best = best || tree->node(tree->best) != nullptr;
+  for (const PlanTree* tree : trees) {
+    for (const PlanTree::Node& node : tree->nodes)
+      spawn = spawn || node.kind == PlanTree::EdgeKind::spawn;
+    best = best || tree_node(*tree, tree->best) != nullptr;
   }
   if (spawn) legend.push_back({LegendEntry::Symbol::square, {0.35, 0.35, 0.35}, "spawned node"});
   if (best) legend.push_back({LegendEntry::Symbol::ring, kBlack, "best node"});
@@ -607,26 +644,43 @@ class MapFigure : public Figure {
  public:
   MapFigure(const nlohmann::json& result, const FigureOptions& options) : kind_(options.kind) {
     const std::string purpose = "the " + std::string(figure_kind_name(kind_)) + " figure";
-    const Field root(result, "", purpose);
-    scenario_ = read_scenario(root);
-    plan_ = read_plan(root, scenario_, kind_ == FigureKind::tree);
-    // A comparison already draws a second result dashed; a run's plan there would be a third.
-    if (kind_ != FigureKind::comparison) planned_ = read_planned(root, scenario_);
-    if (plan_.tree) colours_.add(*plan_.tree);
+    const JsonField root = JsonField::root(result, "", purpose);
+    const ResultNeeds game{.scenario = true, .flight = true};
+    if (kind_ == FigureKind::tree) {
+      PlanRecord record =
+          read_checked([&] { return read_plan_record(root, {.result = game, .tree = true}); });
+      scenario_ = std::move(*record.document.scenario);
+      plan_ = map_plan(record);
+      colours_.add(*plan_.tree);
+    } else if (kind_ == FigureKind::comparison) {
+      ResultDocument document = read_checked([&] { return read_result(root, game); });
+      scenario_ = std::move(*document.scenario);
+      plan_ = map_plan(document);
+    } else {
+      // Any result; a closed-loop run's plan as its model replays it is drawn under the run.
+      // (A comparison already draws a second result dashed; a run's plan there would be a
+      // third.)
+      RunRecord run = read_checked([&] { return read_run_record(root, game); });
+      scenario_ = std::move(*run.document.scenario);
+      plan_ = map_plan(run.document);
+      if (run.planned) planned_ = MapPlan{std::move(*run.planned), {}, {}, {}};
+    }
     if (kind_ == FigureKind::comparison) {
       if (!options.compare)
         throw InputError("compare", "missing",
-                         "the comparison figure needs a second result (--compare OTHER.json)");
-      const Field other(*options.compare, "compare", purpose);
-      other_scenario_ = read_scenario(other);
-      const ScenarioView& a = scenario_;
-      const ScenarioView& b = *other_scenario_;
-      if (a.width != b.width || a.height != b.height || a.safe_center != b.safe_center ||
-          a.safe_radius != b.safe_radius)
-        throw InputError("compare.scenario",
-                         "arena " + short_number(b.width) + " x " + short_number(b.height),
-                         "must have the first result's arena and safe house to share its map");
-      other_ = read_plan(other, b, false);
+                         "the comparison figure needs a second result to compare with");
+      ResultDocument other = read_checked(
+          [&] { return read_result(JsonField::root(*options.compare, "compare", purpose), game); });
+      other_scenario_ = std::move(*other.scenario);
+      const Scenario& a = scenario_;
+      const Scenario& b = *other_scenario_;
+      if (a.arena.width != b.arena.width || a.arena.height != b.arena.height ||
+          a.safe_house.center != b.safe_house.center || a.safe_house.radius != b.safe_house.radius)
+        throw InputError(
+            "compare: scenario",
+            "arena " + short_number(b.arena.width) + " x " + short_number(b.arena.height),
+            "must have the first result's arena and safe house to share its map");
+      other_ = map_plan(other);
       label_ = options.label.empty() ? "planner" : options.label;
       other_label_ = options.compare_label.empty() ? "collocation" : options.compare_label;
     }
@@ -643,7 +697,7 @@ class MapFigure : public Figure {
                                           0.5 * height);
                         }};
     std::tie(width_, height_) =
-        settle_size(options, scenario_.width >= scenario_.height, 800, rule);
+        settle_size(options, scenario_.arena.width >= scenario_.arena.height, 800, rule);
     style_ = style_for(width_, height_);
   }
 
@@ -717,15 +771,18 @@ class MapFigure : public Figure {
     return map_frame(measure.get(), legend(), width, height, style_for(width, height));
   }
 
-  const TreeView* tree() const { return plan_.tree ? &*plan_.tree : nullptr; }
+  const PlanTree* tree() const { return plan_.tree ? &*plan_.tree : nullptr; }
 
   /// The main result's events first (its labels get the first pick of spots and its markers
   /// are drawn on top), then the compared result's, in grey with labels preferably below.
   std::vector<EventLayer> event_layers() const {
-    std::vector<EventLayer> layers{{&plan_, scenario_.capture_radius, kBlack, kInk, false}};
+    std::vector<EventLayer> layers{{&plan_, scenario_.pursuer.capture_radius, kBlack, kInk, false}};
     if (other_)
-      layers.push_back(
-          {&*other_, other_scenario_->capture_radius, {0.4, 0.4, 0.4}, {0.33, 0.33, 0.33}, true});
+      layers.push_back({&*other_,
+                        other_scenario_->pursuer.capture_radius,
+                        {0.4, 0.4, 0.4},
+                        {0.33, 0.33, 0.33},
+                        true});
     return layers;
   }
 
@@ -739,14 +796,15 @@ class MapFigure : public Figure {
       entries.emplace_back(LegendEntry::Symbol::line, kInk, "flown", kEvaderPath);
       entries.emplace_back(LegendEntry::Symbol::line, kInk, "planned (model)", kPlannedPath);
     }
-    const bool escapes = !plan_.escapes.empty() || (other_ && !other_->escapes.empty());
+    const bool escapes =
+        !plan_.flight.escape_events.empty() || (other_ && !other_->flight.escape_events.empty());
     const bool waypoints = !plan_.waypoints.empty() || (other_ && !other_->waypoints.empty());
     add_common_legend(entries, scenario_, escapes, waypoints);
     // The circles are drawn around the pursuer at captures, so only a plan with captures
     // has them; a compared result with another radius gets its own line.
-    const double radius = plan_.captures.empty() ? 0 : scenario_.capture_radius;
+    const double radius = plan_.flight.captures.empty() ? 0 : scenario_.pursuer.capture_radius;
     const double other_radius =
-        other_ && !other_->captures.empty() ? other_scenario_->capture_radius : 0;
+        other_ && !other_->flight.captures.empty() ? other_scenario_->pursuer.capture_radius : 0;
     if (other_radius > 0 && other_radius != radius) {
       add_capture_radius_legend(entries, radius, " (" + label_ + ")");
       add_capture_radius_legend(entries, other_radius, " (" + other_label_ + ")");
@@ -760,8 +818,7 @@ class MapFigure : public Figure {
   std::string title() const {
     switch (kind_) {
       case FigureKind::tree: {
-        const long nodes =
-            plan_.node_count ? *plan_.node_count : static_cast<long>(plan_.tree->nodes.size());
+        const std::size_t nodes = plan_.nodes ? *plan_.nodes : plan_.tree->nodes.size();
         return "Random tree, N = " + std::to_string(nodes) + " · " + scenario_text(scenario_);
       }
       case FigureKind::comparison:
@@ -779,11 +836,11 @@ class MapFigure : public Figure {
   }
 
   FigureKind kind_;
-  ScenarioView scenario_;
-  PlanView plan_;
-  std::optional<ScenarioView> other_scenario_;
-  std::optional<PlanView> other_;
-  std::optional<PlanView> planned_;  ///< a closed-loop run's plan, replayed by its model
+  Scenario scenario_;
+  MapPlan plan_;
+  std::optional<Scenario> other_scenario_;
+  std::optional<MapPlan> other_;
+  std::optional<MapPlan> planned_;  ///< a closed-loop run's plan, replayed by its model
   std::string label_, other_label_;
   CaptureSetColours colours_;
   Style style_;
@@ -793,15 +850,18 @@ class MapFigure : public Figure {
 class ProgressionFigure : public Figure {
  public:
   ProgressionFigure(const nlohmann::json& result, const FigureOptions& options) {
-    const Field root(result, "", "the progression figure");
-    scenario_ = read_scenario(root);
-    snapshots_ = read_snapshots(root, scenario_);
-    for (const PlanView& snapshot : snapshots_) colours_.add(*snapshot.tree);
+    const JsonField root = JsonField::root(result, "", "the progression figure");
+    // Every snapshot is read with its tree and its size (the panels' titles).
+    PlanRecord record = read_checked(
+        [&] { return read_plan_record(root, {.result = {.scenario = true}, .snapshots = true}); });
+    scenario_ = std::move(*record.document.scenario);
+    for (PlanRecord& snapshot : record.snapshots) snapshots_.push_back(map_plan(snapshot));
+    for (const MapPlan& snapshot : snapshots_) colours_.add(*snapshot.tree);
     const double count = static_cast<double>(snapshots_.size());
     // Panels about 400 wide (narrower for a tall arena, down to half that, so that the row
     // stays in proportion), and a height that fits the arena's shape in them: no blank band
     // under or beside it. A side given alone is kept, and the other one follows.
-    const double aspect = std::clamp(scenario_.width / scenario_.height, 0.5, 1.0);
+    const double aspect = std::clamp(scenario_.arena.width / scenario_.arena.height, 0.5, 1.0);
     const SizeRule rule{
         [this](double width, double height) {
           return height_fitting_width(trial_panel(width, height), height);
@@ -824,10 +884,10 @@ class ProgressionFigure : public Figure {
               fitted_font(cr, heading, style_.title_font(), width_ * 0.95, true), Anchor::centre,
               kInk, true);
     for (std::size_t i = 0; i < snapshots_.size(); ++i) {
-      const PlanView& snapshot = snapshots_[i];
+      const MapPlan& snapshot = snapshots_[i];
       const MapFrame& frame = frames.panels[i];
       const std::string panel_title =
-          "N = " + std::to_string(*snapshot.node_count) + " · " + value_text(snapshot);
+          "N = " + std::to_string(*snapshot.nodes) + " · " + value_text(snapshot);
       draw_text(cr, frame.centre_x, frame.title_baseline, panel_title,
                 fitted_font(cr, panel_title, style_.font(), frame.title_width, true),
                 Anchor::centre, kInk, true);
@@ -857,7 +917,7 @@ class ProgressionFigure : public Figure {
 
   FigureContent content(std::size_t panel) const override {
     const FigureLayout map = layout(panel);
-    const PlanView& snapshot = snapshots_[panel];
+    const MapPlan& snapshot = snapshots_[panel];
     MeasureContext measure;
     FigureContent content;
     content.legend = legend();
@@ -881,8 +941,8 @@ class ProgressionFigure : public Figure {
         .panels.front();
   }
 
-  std::vector<EventLayer> event_layers(const PlanView& snapshot) const {
-    return {{&snapshot, scenario_.capture_radius, kBlack, kInk, false}};
+  std::vector<EventLayer> event_layers(const MapPlan& snapshot) const {
+    return {{&snapshot, scenario_.pursuer.capture_radius, kBlack, kInk, false}};
   }
 
   struct Frames {
@@ -914,23 +974,23 @@ class ProgressionFigure : public Figure {
   std::vector<LegendEntry> legend() const {
     std::vector<LegendEntry> entries;
     bool escapes = false, waypoints = false;
-    std::vector<const TreeView*> trees;
-    for (const PlanView& snapshot : snapshots_) {
-      escapes = escapes || !snapshot.escapes.empty();
+    std::vector<const PlanTree*> trees;
+    for (const MapPlan& snapshot : snapshots_) {
+      escapes = escapes || !snapshot.flight.escape_events.empty();
       waypoints = waypoints || !snapshot.waypoints.empty();
       trees.push_back(&*snapshot.tree);
     }
     add_common_legend(entries, scenario_, escapes, waypoints);
     // The circles are drawn around the pursuer at captures: only when some panel has one.
     const bool captures = std::any_of(snapshots_.begin(), snapshots_.end(),
-                                      [](const PlanView& s) { return !s.captures.empty(); });
-    add_capture_radius_legend(entries, captures ? scenario_.capture_radius : 0, "");
+                                      [](const MapPlan& s) { return !s.flight.captures.empty(); });
+    add_capture_radius_legend(entries, captures ? scenario_.pursuer.capture_radius : 0, "");
     add_tree_legend(entries, colours_, trees);
     return entries;
   }
 
-  ScenarioView scenario_;
-  std::vector<PlanView> snapshots_;
+  Scenario scenario_;
+  std::vector<MapPlan> snapshots_;
   CaptureSetColours colours_;
   Style style_;
 };

@@ -16,6 +16,7 @@
 #include "figures.hpp"
 #include "painter.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/planner.hpp"
 
 namespace sentinel {
 namespace {
@@ -138,8 +139,12 @@ FigureKind parse_figure_kind(const std::string& name, const std::string& field) 
 }
 
 FigureKind default_figure_kind(const nlohmann::json& result) {
-  if (result.is_object() && result.value("kind", "") == "map") return FigureKind::feasibility;
-  return result.is_object() && result.contains("tree") ? FigureKind::tree : FigureKind::plan;
+  // The plan reader reads any result (a map's common members too) and says its kind and
+  // whether it holds a tree.
+  const PlanRecord record = plot::read_checked(
+      [&] { return read_plan_record(JsonField::root(result, "", "the figure"), {}); });
+  if (record.document.kind == "map") return FigureKind::feasibility;
+  return record.tree ? FigureKind::tree : FigureKind::plan;
 }
 
 void render_figure(const nlohmann::json& result, const std::string& path,
@@ -186,9 +191,23 @@ double whole_side(double side) {
 }
 }  // namespace
 
+InputError with_origin(const InputError& error) {
+  if (error.value() != "missing") return error;
+  // The member's own name: the path's last part ("snapshots[1].tree", "compare: trajectory").
+  const std::string& field = error.field();
+  const std::size_t cut = field.find_last_of(". ");
+  const std::string key = cut == std::string::npos ? field : field.substr(cut + 1);
+  const char* origin = key == "tree"        ? " (written when the plan keeps its tree)"
+                       : key == "snapshots" ? " (written when the plan is asked for snapshots)"
+                       : key == "progress"  ? " (every plan has it)"
+                       : key == "trajectory" || key == "scenario"
+                           ? " (every result of a played game has it)"
+                           : "";
+  if (*origin == '\0') return error;
+  return InputError(error.field(), error.value(), error.rule() + origin);
+}
+
 std::unique_ptr<Figure> make_figure(const nlohmann::json& result, const FigureOptions& options) {
-  if (!result.is_object())
-    throw InputError("result", result.type_name(), "must be a JSON object written by Sentinel");
   switch (options.kind) {
     case FigureKind::plan:
     case FigureKind::tree:
