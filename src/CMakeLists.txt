@@ -71,7 +71,7 @@ endif()
 
 # Figures (Cairo: SVG, PNG, PDF) and the self-contained HTML viewer of results.
 sentinel_module(plot
-  SOURCES plot/result_view.cpp plot/painter.cpp plot/maps.cpp plot/charts.cpp plot/contour.cpp
+  SOURCES plot/painter.cpp plot/maps.cpp plot/charts.cpp plot/contour.cpp
     plot/feasibility_figure.cpp plot/render.cpp plot/viewer.cpp
   DEPENDS io planner closed_loop feasibility
   PUBLIC_LIBS PkgConfig::CAIRO)

@@ -1,6 +1,7 @@
-// The viewer page is self-contained and carries the result intact. (That it runs is checked in
-// a real browser by tests/viewer; a closed-loop run's extras are run in one here, when there is
-// a Chromium.)
+// The viewer page is self-contained and carries the result as the library read it: every member
+// a reader reads, written again by the library's writers. (That it runs is checked in a real
+// browser by tests/viewer; a closed-loop run's extras are run in one here, when there is a
+// Chromium.)
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -27,10 +28,22 @@ std::string embedded_json(const std::string& page) {
 }
 
 TEST(ViewerHtml, EmbedsTheResultIntact) {
+  // A plan holding only members the readers read comes back whole: tree, progress, snapshots.
   const nlohmann::json result = plot_test::planner_result(3, 40);
   const std::string page = viewer_html(result);
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), result);
+}
+
+TEST(ViewerHtml, EmbedsWhatWasReadNotTheDocument) {
+  // A member no reader reads is not on the page; a value the page shows is the one read.
+  nlohmann::json result = plot_test::planner_result(2, 30);
+  nlohmann::json extra = result;
+  extra["note"] = "not part of any result";
+  extra["settings"] = {{"seed", 7}};
+  const nlohmann::json embedded = nlohmann::json::parse(embedded_json(viewer_html(extra)));
+  EXPECT_EQ(embedded, result);
+  EXPECT_FALSE(embedded.contains("note"));
 }
 
 TEST(ViewerHtml, NeedsNothingFromTheNetwork) {
@@ -45,11 +58,15 @@ TEST(ViewerHtml, NeedsNothingFromTheNetwork) {
 
 TEST(ViewerHtml, TextInTheResultCannotEndTheDataBlock) {
   nlohmann::json result = plot_test::played_result(1);
-  result["note"] = "</script><script>alert('x')</script><!--";
+  const std::string text = "</script><script>alert('x')</script><!--";
+  result["warnings"].push_back(text);
+  result["method"] = text;
   const std::string page = viewer_html(result);
   const std::string json = embedded_json(page);
   EXPECT_EQ(json.find('<'), std::string::npos);
-  EXPECT_EQ(nlohmann::json::parse(json)["note"], result["note"]);
+  const nlohmann::json embedded = nlohmann::json::parse(json);
+  EXPECT_EQ(embedded["warnings"], result["warnings"]);
+  EXPECT_EQ(embedded["method"], text);
 }
 
 TEST(ViewerHtml, MalformedResultsAreInputErrors) {
@@ -70,7 +87,10 @@ TEST(ViewerHtml, MalformedResultsAreInputErrors) {
 TEST(ViewerHtml, EmbedsARunWithItsPlanAndSeriesAndHasTheirControls) {
   const nlohmann::json run = plot_test::run_result(2);
   const std::string page = viewer_html(run);
-  EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), run);
+  // All but the count of stationary turns, which no reader reads (the series flags them).
+  nlohmann::json read = run;
+  read.erase("stationary_turns");
+  EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), read);
   EXPECT_NE(page.find("id=\"show-planned\""), std::string::npos);
   EXPECT_NE(page.find("id=\"show-estimate\""), std::string::npos);
 }

@@ -1,4 +1,5 @@
-// The viewer page's HTML, CSS and script (viewer.cpp fills in the result and the title).
+// The viewer page's HTML, CSS and script (viewer.cpp fills in the title, and the data: the
+// result as the library read it, written again by the library's writers).
 // Kept apart from the C++ so that the page reads as one file; the colours repeat painter.cpp's
 // palettes so that the page and the figures agree.
 #pragma once
