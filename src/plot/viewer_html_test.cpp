@@ -11,7 +11,9 @@
 #include <fstream>
 
 #include "plot_test_support.hpp"
+#include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/planner.hpp"
 #include "sentinel/plot.hpp"
 
 namespace sentinel {
@@ -43,7 +45,48 @@ TEST(ViewerHtml, EmbedsWhatWasReadNotTheDocument) {
   extra["settings"] = {{"seed", 7}};
   const nlohmann::json embedded = nlohmann::json::parse(embedded_json(viewer_html(extra)));
   EXPECT_EQ(embedded, result);
-  EXPECT_FALSE(embedded.contains("note"));
+}
+
+/// `document` without the members `keys` (where it has them).
+nlohmann::json without(nlohmann::json document, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) document.erase(key);
+  return document;
+}
+
+TEST(ViewerHtml, APlanTheLibraryWroteComesBackButForWhatNoReaderReads) {
+  const Scenario scenario = default_scenario();
+  PlannerSettings settings;
+  settings.max_nodes = 60;
+  PlanOptions options;
+  options.snapshot_nodes = {20, 40};
+  nlohmann::json written =
+      plan_to_json(scenario, plan(scenario, settings, options), options.snapshot_nodes);
+  const nlohmann::json embedded = nlohmann::json::parse(embedded_json(viewer_html(written)));
+  // read_plan_record reads neither the settings nor the planner's counters in the stats.
+  const auto read = [](nlohmann::json plan) {
+    plan = without(plan, {"settings"});
+    plan["stats"] =
+        without(plan["stats"], {"value_evaluations", "bound_skips", "rewires", "cut_short"});
+    return plan;
+  };
+  written = read(written);
+  for (nlohmann::json& snapshot : written["snapshots"]) snapshot = read(snapshot);
+  ASSERT_EQ(written["snapshots"].size(), 2u);
+  EXPECT_EQ(embedded, written);
+}
+
+TEST(ViewerHtml, ARunTheLibraryWroteComesBackButForWhatNoReaderReads) {
+  const Scenario scenario = default_robot_scenario();
+  PlannerSettings settings;
+  settings.max_nodes = 40;
+  const Result planned = plan(scenario, settings).result;
+  const ClosedLoopSettings loop;
+  const nlohmann::json written =
+      run_to_json(scenario, planned, loop, run_closed_loop(scenario, planned, loop));
+  const nlohmann::json embedded = nlohmann::json::parse(embedded_json(viewer_html(written)));
+  // read_run_record reads the flown game, the plan's replay and the series only.
+  EXPECT_EQ(embedded, without(written, {"comparison", "replans", "replans_skipped",
+                                        "stationary_turns", "seconds", "closed_loop"}));
 }
 
 TEST(ViewerHtml, NeedsNothingFromTheNetwork) {
