@@ -145,7 +145,8 @@ GameState final_state_of(const Flight& flight, std::size_t evaders) {
   }
   for (std::size_t i = 0; i < evaders; ++i) {
     EvaderState e;
-    if (!flight.trajectory.t.empty()) e.position = flight.trajectory.evaders[i].back();
+    // (A trajectory read holds a sample at least; the origin only keeps the state defined.)
+    e.position = flight.trajectory.t.empty() ? Vec2::Zero() : flight.trajectory.evaders[i].back();
     state.evaders.push_back(e);
   }
   for (const CaptureEvent& c : flight.captures) {
