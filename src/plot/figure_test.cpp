@@ -169,15 +169,16 @@ nlohmann::json result_on_arena(double width, double height) {
       {"safe_house", {{"center", {width, height / 2}}, {"radius", 0.2 * std::min(width, height)}}},
       {"pursuer", {{"position", {0.6 * width, 0.5 * height}}, {"speed", 1.5}}},
       {"evaders", {{"speed", 1.0}, {"positions", {{0.0, 0.8 * height}, {0.0, 0.2 * height}}}}}};
-  nlohmann::json result = plot_test::flight_json(parse_scenario(scenario.dump()), {});
+  nlohmann::json result = plot_test::flight_json(parse_scenario(scenario.dump()), {}, "plan");
   result["tree"] = plot_test::synthetic_tree(result, 40, 5);
   const nlohmann::json played = result;
   result["snapshots"] = nlohmann::json::array();
   for (int nodes : {10, 40}) {
+    // Each a plan of its own (docs/json.md "plan"), as plan_to_json writes it.
     nlohmann::json snapshot = played;
-    snapshot.erase("scenario");
-    snapshot["stats"] = {{"nodes", nodes}};
+    snapshot["stats"]["nodes"] = nodes;
     snapshot["tree"] = plot_test::synthetic_tree(played, nodes, 5);
+    snapshot["progress"] = nlohmann::json::array();
     result["snapshots"].push_back(snapshot);
   }
   return result;
@@ -305,13 +306,13 @@ TEST(FigureSize, OutOfRangeIsAnInputError) {
 
 TEST(FigureKinds, NamesRoundTripAndBadOnesAreErrors) {
   for (const std::string& name : figure_kind_names())
-    EXPECT_EQ(figure_kind_name(parse_figure_kind(name)), name);
+    EXPECT_EQ(figure_kind_name(parse_figure_kind(name, "kind")), name);
   EXPECT_EQ(figure_kind_names().size(), 7u);
   try {
-    parse_figure_kind("histogram", "--kind");
+    parse_figure_kind("histogram", "kind");
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "--kind");
+    EXPECT_EQ(e.field(), "kind");
     EXPECT_NE(std::string(e.what()).find("progression"), std::string::npos);
   }
 }
@@ -445,12 +446,12 @@ TEST(FigureErrors, ComparisonNeedsTheSameArena) {
   other["scenario"]["arena"]["width"] = 8.0;
   FigureOptions options = kind_options(FigureKind::comparison);
   options.compare = &other;
-  expect_input_error(dir, "compare.scenario",
+  expect_input_error(dir, "compare: scenario",
                      [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
   nlohmann::json broken = other_result_for(2);
   broken.erase("captures");
   options.compare = &broken;
-  expect_input_error(dir, "compare.captures",
+  expect_input_error(dir, "compare: captures",
                      [&] { render_figure(result_for(2), dir.file("c.pdf"), options); });
 }
 
@@ -583,13 +584,18 @@ TEST(FigureTimeseries, LegendShowsEachCurveWithItsOwnWidthAndDash) {
   }
 }
 
-/// A result with `evaders` evaders: six_evader_result's paths repeated.
+/// A result with `evaders` evaders: six_evader_result's paths repeated, and its scenario's
+/// evaders with them (a result holds one path per evader of its scenario).
 nlohmann::json with_evaders(std::size_t evaders) {
   nlohmann::json result = six_evader_result();
   const nlohmann::json paths = result["trajectory"]["evaders"];
+  const nlohmann::json starts = result["scenario"]["evaders"]["positions"];
   result["trajectory"]["evaders"] = nlohmann::json::array();
-  for (std::size_t e = 0; e < evaders; ++e)
+  result["scenario"]["evaders"]["positions"] = nlohmann::json::array();
+  for (std::size_t e = 0; e < evaders; ++e) {
     result["trajectory"]["evaders"].push_back(paths[e % paths.size()]);
+    result["scenario"]["evaders"]["positions"].push_back(starts[e % starts.size()]);
+  }
   return result;
 }
 
@@ -907,7 +913,7 @@ TEST(FigureSamples, DISABLED_WriteSamples) {
   fs::create_directories(target);
   for (std::size_t evaders : {1, 2, 3})
     for (const std::string& name : figure_kind_names()) {
-      const FigureKind kind = parse_figure_kind(name);
+      const FigureKind kind = parse_figure_kind(name, "kind");
       for (const char* extension : {"png", "svg"})
         render_figure(result_for(evaders),
                       target + "/" + name + "_" + std::to_string(evaders) + "." + extension,

@@ -1,6 +1,7 @@
-// The viewer page is self-contained and carries the result intact. (That it runs is checked in
-// a real browser by tests/viewer; a closed-loop run's extras are run in one here, when there is
-// a Chromium.)
+// The viewer page is self-contained and carries the result as the library read it: every member
+// a reader reads, written again by the library's writers. (That it runs is checked in a real
+// browser by tests/viewer; a closed-loop run's extras are run in one here, when there is a
+// Chromium.)
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +11,9 @@
 #include <fstream>
 
 #include "plot_test_support.hpp"
+#include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/planner.hpp"
 #include "sentinel/plot.hpp"
 
 namespace sentinel {
@@ -27,10 +30,63 @@ std::string embedded_json(const std::string& page) {
 }
 
 TEST(ViewerHtml, EmbedsTheResultIntact) {
+  // A plan holding only members the readers read comes back whole: tree, progress, snapshots.
   const nlohmann::json result = plot_test::planner_result(3, 40);
   const std::string page = viewer_html(result);
   EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), result);
+}
+
+TEST(ViewerHtml, EmbedsWhatWasReadNotTheDocument) {
+  // A member no reader reads is not on the page; a value the page shows is the one read.
+  nlohmann::json result = plot_test::planner_result(2, 30);
+  nlohmann::json extra = result;
+  extra["note"] = "not part of any result";
+  extra["settings"] = {{"seed", 7}};
+  const nlohmann::json embedded = nlohmann::json::parse(embedded_json(viewer_html(extra)));
+  EXPECT_EQ(embedded, result);
+}
+
+/// `document` without the members `keys` (where it has them).
+nlohmann::json without(nlohmann::json document, std::initializer_list<const char*> keys) {
+  for (const char* key : keys) document.erase(key);
+  return document;
+}
+
+TEST(ViewerHtml, APlanTheLibraryWroteComesBackButForWhatNoReaderReads) {
+  const Scenario scenario = default_scenario();
+  PlannerSettings settings;
+  settings.max_nodes = 60;
+  PlanOptions options;
+  options.snapshot_nodes = {20, 40};
+  nlohmann::json written =
+      plan_to_json(scenario, plan(scenario, settings, options), options.snapshot_nodes);
+  const nlohmann::json embedded = nlohmann::json::parse(embedded_json(viewer_html(written)));
+  // read_plan_record reads neither the settings nor the planner's counters in the stats.
+  const auto read = [](nlohmann::json plan) {
+    plan = without(plan, {"settings"});
+    plan["stats"] =
+        without(plan["stats"], {"value_evaluations", "bound_skips", "rewires", "cut_short"});
+    return plan;
+  };
+  written = read(written);
+  for (nlohmann::json& snapshot : written["snapshots"]) snapshot = read(snapshot);
+  ASSERT_EQ(written["snapshots"].size(), 2u);
+  EXPECT_EQ(embedded, written);
+}
+
+TEST(ViewerHtml, ARunTheLibraryWroteComesBackButForWhatNoReaderReads) {
+  const Scenario scenario = default_robot_scenario();
+  PlannerSettings settings;
+  settings.max_nodes = 40;
+  const Result planned = plan(scenario, settings).result;
+  const ClosedLoopSettings loop;
+  const nlohmann::json written =
+      run_to_json(scenario, loop, run_closed_loop(scenario, planned, loop));
+  const nlohmann::json embedded = nlohmann::json::parse(embedded_json(viewer_html(written)));
+  // read_run_record reads the flown game, the plan's replay and the series only.
+  EXPECT_EQ(embedded, without(written, {"comparison", "replans", "replans_skipped",
+                                        "stationary_turns", "seconds", "closed_loop"}));
 }
 
 TEST(ViewerHtml, NeedsNothingFromTheNetwork) {
@@ -45,11 +101,15 @@ TEST(ViewerHtml, NeedsNothingFromTheNetwork) {
 
 TEST(ViewerHtml, TextInTheResultCannotEndTheDataBlock) {
   nlohmann::json result = plot_test::played_result(1);
-  result["note"] = "</script><script>alert('x')</script><!--";
+  const std::string text = "</script><script>alert('x')</script><!--";
+  result["warnings"].push_back(text);
+  result["method"] = text;
   const std::string page = viewer_html(result);
   const std::string json = embedded_json(page);
   EXPECT_EQ(json.find('<'), std::string::npos);
-  EXPECT_EQ(nlohmann::json::parse(json)["note"], result["note"]);
+  const nlohmann::json embedded = nlohmann::json::parse(json);
+  EXPECT_EQ(embedded["warnings"], result["warnings"]);
+  EXPECT_EQ(embedded["method"], text);
 }
 
 TEST(ViewerHtml, MalformedResultsAreInputErrors) {
@@ -70,7 +130,10 @@ TEST(ViewerHtml, MalformedResultsAreInputErrors) {
 TEST(ViewerHtml, EmbedsARunWithItsPlanAndSeriesAndHasTheirControls) {
   const nlohmann::json run = plot_test::run_result(2);
   const std::string page = viewer_html(run);
-  EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), run);
+  // All but the count of stationary turns, which no reader reads (the series flags them).
+  nlohmann::json read = run;
+  read.erase("stationary_turns");
+  EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), read);
   EXPECT_NE(page.find("id=\"show-planned\""), std::string::npos);
   EXPECT_NE(page.find("id=\"show-estimate\""), std::string::npos);
 }
