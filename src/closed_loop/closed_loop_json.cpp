@@ -125,6 +125,8 @@ nlohmann::json run_to_json(const Scenario& scenario, const ClosedLoopSettings& s
                        {"seconds", r.seconds},
                        {"cut_short", r.cut_short},
                        {"taken_over", r.taken_over},
+                       {"taken_over_at", r.taken_over_at ? nlohmann::json(*r.taken_over_at)
+                                                         : nlohmann::json(nullptr)},
                        {"cancelled", r.cancelled},
                        {"value", outcome_to_json(r.value)},
                        {"evaders", r.evaders},

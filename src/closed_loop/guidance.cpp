@@ -186,6 +186,7 @@ void PursuerGuidance::take_over_if_due(double t) {
   step_ = 0;
   step_started_ = false;
   replans_[pending_->record].taken_over = true;
+  replans_[pending_->record].taken_over_at = t;
   pending_.reset();
 }
 

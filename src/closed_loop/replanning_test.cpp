@@ -96,7 +96,13 @@ TEST(Replanning, ItsPlansStartFromTheEstimatedStateAndTakeOverABudgetLater) {
     }
     EXPECT_EQ(record.order.size(), record.evaders.size());
   }
-  for (std::size_t k = 0; k + 1 < r.replans.size(); ++k) EXPECT_TRUE(r.replans[k].taken_over) << k;
+  for (std::size_t k = 0; k + 1 < r.replans.size(); ++k) {
+    EXPECT_TRUE(r.replans[k].taken_over) << k;
+    // Planned in step, it takes over at the first control instant at or after its budget.
+    ASSERT_TRUE(r.replans[k].taken_over_at) << k;
+    EXPECT_GE(*r.replans[k].taken_over_at, r.replans[k].applied - 1e-9) << k;
+    EXPECT_LT(*r.replans[k].taken_over_at, r.replans[k].applied + 1.0 / s.control_rate) << k;
+  }
 
   // A period that is no whole number of control periods, and a budget of the whole period:
   // each plan still takes over before the next replan starts (none is lost).

@@ -79,9 +79,12 @@ struct ReplanRecord {
   double seconds = 0.0;     ///< wall-clock time it took
   bool cut_short = false;   ///< the budget stopped it before its node limit
   bool taken_over = false;  ///< its plan replaced the one being flown (false: the game ended first)
-  bool cancelled = false;   ///< a background replan overtaken by the next one
-  Outcome value;            ///< its plan's value from that state, under the model (these evaders)
-  std::vector<int> evaders;     ///< the evaders it planned for (free then)
+  /// The control instant its plan took over: `applied` when planned in step; in the background
+  /// the first instant at or after `applied` at which it was ready. None unless taken over.
+  std::optional<double> taken_over_at;
+  bool cancelled = false;    ///< a background replan overtaken by the next one
+  Outcome value;             ///< its plan's value from that state, under the model (these evaders)
+  std::vector<int> evaders;  ///< the evaders it planned for (free then)
   std::vector<Vec2> waypoints;  ///< its plan's path
   std::vector<int> order;       ///< then the one-by-one policy, in this order
 };
