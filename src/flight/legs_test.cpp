@@ -1,10 +1,11 @@
 // A path in legs (waypoints, then a one-on-one chase): the chase is the one-by-one policy's
 // own pursuit, so a leg that chases evader i equals the policy taking i first; one leg without a
-// chase is play() itself.
+// chase is a path of waypoints. The program a path stands for, step by step.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sentinel/error.hpp"
 #include "sentinel/flight.hpp"
@@ -12,7 +13,7 @@
 namespace sentinel {
 namespace {
 
-TEST(PlayLegs, OneLegWithoutAChaseIsPlayBitForBit) {
+TEST(FlyLegs, OneLegWithoutAChaseIsAPathOfWaypointsBitForBit) {
   const Scenario sc = default_scenario();
   const std::vector<Vec2> waypoints{{3.0, 3.0}, {2.0, 2.0}};
   const Flight a = fly(sc, PursuerPath(waypoints, {1, 0}));
@@ -26,7 +27,7 @@ TEST(PlayLegs, OneLegWithoutAChaseIsPlayBitForBit) {
   }
 }
 
-TEST(PlayLegs, AChaseIsThePolicysPursuitOfThatEvader) {
+TEST(FlyLegs, AChaseIsThePolicysPursuitOfThatEvader) {
   for (double r : {0.0, 0.2}) {
     Scenario sc = default_scenario();
     sc.pursuer.capture_radius = r;
@@ -46,7 +47,7 @@ TEST(PlayLegs, AChaseIsThePolicysPursuitOfThatEvader) {
   }
 }
 
-TEST(PlayLegs, ChasesOnAfterACaptureAndFliesTheNextLeg) {
+TEST(FlyLegs, ChasesOnAfterACaptureAndFliesTheNextLeg) {
   // r = 0: capture evader 1 by a chase, fly to a point, then chase evader 0.
   const Scenario sc = default_scenario();
   const Flight report =
@@ -66,7 +67,7 @@ TEST(PlayLegs, ChasesOnAfterACaptureAndFliesTheNextLeg) {
   EXPECT_TRUE(passed);
 }
 
-TEST(PlayLegs, AChaseOfNoEvaderIsRefusedByName) {
+TEST(FlyLegs, AChaseOfNoEvaderIsRefusedByName) {
   const Scenario sc = default_scenario();
   try {
     (void)fly(sc, PursuerPath(std::vector<PursuerLeg>{{{}, 5}}, {}));
@@ -78,7 +79,7 @@ TEST(PlayLegs, AChaseOfNoEvaderIsRefusedByName) {
 
 // A timed leg (PursuerLeg::times): the pursuer is at each waypoint at its time. At full speed
 // that is the untimed leg's flight; slower, the same path later; faster than vP, refused.
-TEST(PlayLegs, ATimedLegAtFullSpeedFliesLikeItsWaypoints) {
+TEST(FlyLegs, ATimedLegAtFullSpeedFliesLikeItsWaypoints) {
   const Scenario sc = default_scenario();
   const std::vector<Vec2> waypoints{{3.0, 3.0}, {2.0, 2.0}};
   const double vp = sc.pursuer.speed;
@@ -98,7 +99,7 @@ TEST(PlayLegs, ATimedLegAtFullSpeedFliesLikeItsWaypoints) {
     EXPECT_NEAR(timed.captures[k].time, untimed.captures[k].time, 1e-9);
 }
 
-TEST(PlayLegs, ATimedLegIsFlownOnItsSchedule) {
+TEST(FlyLegs, ATimedLegIsFlownOnItsSchedule) {
   const Scenario sc = default_scenario();
   const Vec2 w{3.0, 3.0};
   const double at = 2.0 * (w - sc.pursuer.position).norm() / sc.pursuer.speed;  // half speed
@@ -126,7 +127,7 @@ TEST(PlayLegs, ATimedLegIsFlownOnItsSchedule) {
   EXPECT_GT(between, 3);
 }
 
-TEST(PlayLegs, BadTimesAreRefusedByName) {
+TEST(FlyLegs, BadTimesAreRefusedByName) {
   const Scenario sc = default_scenario();
   const auto field_of = [&](const std::vector<PursuerLeg>& legs) {
     try {
@@ -146,6 +147,64 @@ TEST(PlayLegs, BadTimesAreRefusedByName) {
   EXPECT_EQ(field_of({{two, -1, {first * 0.999, 100.0}}}), "legs[0].waypoints[0]");
   EXPECT_EQ(field_of({{{}, -1, {}}, {two, -1, {first, first + 0.1}}}), "legs[1].waypoints[1]");
   EXPECT_EQ(field_of({{two, -1, {first, 100.0}}}), "no error");
+}
+
+TEST(PursuitProgram, IsEachLegsWaypointsAndChaseThenThePolicysChasesInOrder) {
+  const std::vector<PursuerLeg> legs{PursuerLeg({{1.0, 1.0}, {2.0, 1.0}}, 1, {0.5, 1.5}),
+                                     PursuerLeg({{3.0, 3.0}})};
+  const PursuitProgram program(legs, {0, 2, 1});
+  using Kind = PursuitProgram::Step::Kind;
+  struct Expected {
+    Kind kind;
+    double x, y, time;
+    int evader;
+    std::size_t leg;
+  };
+  const double untimed = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Expected> expected{
+      {Kind::waypoint, 1.0, 1.0, 0.5, -1, 0}, {Kind::waypoint, 2.0, 1.0, 1.5, -1, 0},
+      {Kind::chase, 0, 0, untimed, 1, 0},     {Kind::waypoint, 3.0, 3.0, untimed, -1, 1},
+      {Kind::chase, 0, 0, untimed, 0, 2},     {Kind::chase, 0, 0, untimed, 2, 2},
+      {Kind::chase, 0, 0, untimed, 1, 2}};
+  ASSERT_EQ(program.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const PursuitProgram::Step& s = program[k];
+    EXPECT_EQ(s.kind, expected[k].kind) << k;
+    EXPECT_EQ(s.leg, expected[k].leg) << k;
+    EXPECT_EQ(s.timed(), !std::isnan(expected[k].time)) << k;
+    if (s.timed()) {
+      EXPECT_EQ(s.time, expected[k].time) << k;
+    }
+    if (s.kind == Kind::waypoint) {
+      EXPECT_EQ(s.point, Vec2(expected[k].x, expected[k].y)) << k;
+    }
+    if (s.kind == Kind::chase) {
+      EXPECT_EQ(s.evader, expected[k].evader) << k;
+    }
+  }
+  // What is still to fly of the path: up to the first chase from there.
+  EXPECT_EQ(program.waypoints_ahead(0), (std::vector<Vec2>{{1.0, 1.0}, {2.0, 1.0}}));
+  EXPECT_EQ(program.waypoints_ahead(1), (std::vector<Vec2>{{2.0, 1.0}}));
+  EXPECT_TRUE(program.waypoints_ahead(2).empty());
+  EXPECT_EQ(program.waypoints_ahead(3), (std::vector<Vec2>{{3.0, 3.0}}));
+  EXPECT_TRUE(program.waypoints_ahead(7).empty());
+  // A chase is passed over once its evader is out, or can escape; a waypoint never is.
+  EXPECT_FALSE(PursuitProgram::passed_over(program[2], true, false));
+  EXPECT_TRUE(PursuitProgram::passed_over(program[2], false, false));
+  EXPECT_TRUE(PursuitProgram::passed_over(program[2], true, true));
+  EXPECT_FALSE(PursuitProgram::passed_over(program[0], false, true));
+}
+
+TEST(PursuitProgram, WithoutAnOrderFlyEndsWithVsBestOrderAndSaysSo) {
+  // docs/model.md: an empty order flies V's best order at the end of the legs; the flight
+  // records the order it flew, and flying that order explicitly is the same game.
+  const Scenario sc = default_scenario();
+  const std::vector<PursuerLeg> legs{PursuerLeg({{3.0, 3.0}})};
+  const Flight implicit = fly(sc, PursuerPath(legs));
+  ASSERT_EQ(implicit.order.size(), sc.evader_count());
+  const Flight explicit_order = fly(sc, PursuerPath(legs, implicit.order));
+  EXPECT_EQ(implicit.value, explicit_order.value);
+  EXPECT_EQ(implicit.trajectory.t, explicit_order.trajectory.t);
 }
 
 }  // namespace
