@@ -109,6 +109,8 @@ double real_argument(const std::string& name, const py::handle& value, double mi
                      bool min_inclusive, bool infinity = false, bool unbounded = false);
 /// The keyword argument `name` as a string.
 std::string text_argument(const std::string& name, const py::handle& value);
+/// True or False; InputError naming `name` otherwise.
+bool bool_argument(const std::string& name, const py::handle& value);
 
 /// `error` with the library's field names (e.g. "planner.max_nodes") replaced by the keyword
 /// arguments that set them ("nodes"), in its field and its rule.

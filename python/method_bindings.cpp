@@ -270,8 +270,8 @@ std::shared_ptr<PyResult> optimize_method(const py::object& scenario, const py::
 }
 
 struct RunArguments {
-  py::object scenario, plan, nodes, seed, replan_hz, replan_budget, replan_nodes, noise,
-      heading_noise, latency, dropout, control_rate, evader_policies, trials, threads;
+  py::object scenario, plan, nodes, seed, replan_hz, replan_budget, replan_nodes, replan_background,
+      noise, heading_noise, latency, dropout, control_rate, evader_policies, trials, threads;
 };
 
 std::shared_ptr<PyResult> run_method(const RunArguments& a) {
@@ -310,6 +310,15 @@ std::shared_ptr<PyResult> run_method(const RunArguments& a) {
   if (given(a.replan_nodes)) {
     settings.replan.nodes = whole_argument("replan_nodes", a.replan_nodes, 2, 10'000'000);
     names.emplace_back("closed_loop.replan.nodes", "replan_nodes");
+  }
+  if (given(a.replan_background) && bool_argument("replan_background", a.replan_background)) {
+    // As `sentinel run --replan-background`: the loop paced to the wall clock, the replans
+    // racing it on a thread of their own, as on a vehicle.
+    if (settings.replan.rate == 0.0)
+      throw InputError("replan_background", "True",
+                       "applies to replanning only: give replan_hz (or closed_loop.replan.rate)");
+    settings.replan.background = true;
+    settings.real_time = true;
   }
   if (given(a.seed)) settings.seed = whole_argument("seed", a.seed, 0, kAnySeed);
   if (given(a.evader_policies)) settings.evader_policies = policy_assignments(a.evader_policies);
@@ -466,18 +475,20 @@ void bind_methods(py::module_& m) {
       "run",
       [](const py::object& scenario, const py::object& plan, const py::object& nodes,
          const py::object& seed, const py::object& replan_hz, const py::object& replan_budget,
-         const py::object& replan_nodes, const py::object& noise, const py::object& heading_noise,
-         const py::object& latency, const py::object& dropout, const py::object& control_rate,
+         const py::object& replan_nodes, const py::object& replan_background,
+         const py::object& noise, const py::object& heading_noise, const py::object& latency,
+         const py::object& dropout, const py::object& control_rate,
          const py::object& evader_policies, const py::object& trials, const py::object& threads) {
         return run_method({scenario, plan, nodes, seed, replan_hz, replan_budget, replan_nodes,
-                           noise, heading_noise, latency, dropout, control_rate, evader_policies,
-                           trials, threads});
+                           replan_background, noise, heading_noise, latency, dropout, control_rate,
+                           evader_policies, trials, threads});
       },
       py::arg("scenario") = none, py::kw_only(), py::arg("plan") = none, py::arg("nodes") = none,
       py::arg("seed") = none, py::arg("replan_hz") = none, py::arg("replan_budget") = none,
-      py::arg("replan_nodes") = none, py::arg("noise") = none, py::arg("heading_noise") = none,
-      py::arg("latency") = none, py::arg("dropout") = none, py::arg("control_rate") = none,
-      py::arg("evader_policies") = none, py::arg("trials") = none, py::arg("threads") = none,
+      py::arg("replan_nodes") = none, py::arg("replan_background") = none, py::arg("noise") = none,
+      py::arg("heading_noise") = none, py::arg("latency") = none, py::arg("dropout") = none,
+      py::arg("control_rate") = none, py::arg("evader_policies") = none, py::arg("trials") = none,
+      py::arg("threads") = none,
       "Flies a plan with simulated robots under noisy motion capture, open loop or replanning, "
       "maybe as a Monte Carlo over noise seeds (`sentinel run`; the built-in robot case when "
       "no scenario is given).");

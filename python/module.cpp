@@ -96,6 +96,12 @@ double real_argument(const std::string& name, const py::handle& value, double mi
   return x;
 }
 
+bool bool_argument(const std::string& name, const py::handle& value) {
+  // True or False only: 1 or "yes" would be a guess at what was meant.
+  if (!PyBool_Check(value.ptr())) throw InputError(name, repr_of(value), "must be True or False");
+  return value.ptr() == Py_True;
+}
+
 std::string text_argument(const std::string& name, const py::handle& value) {
   if (!PyUnicode_Check(value.ptr())) throw InputError(name, repr_of(value), "must be a str");
   return value.cast<std::string>();

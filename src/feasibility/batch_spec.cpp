@@ -197,7 +197,7 @@ nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index, const St
   for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
     const double value = spec.points[point_index][j];
     if (spec.parameters[j].name == ParameterRange::Name::speed_ratio)
-      sc.pursuer.speed = value * sc.evaders.speed;
+      sc.pursuer.speed = value * sc.evaders.max_speed();
     else
       sc.pursuer.capture_radius = value;
     parameters[parameter_symbol(spec.parameters[j].name)] = value;

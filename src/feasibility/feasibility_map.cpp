@@ -104,7 +104,7 @@ Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings
       for (std::size_t j = 0; j < settings.parameters.size(); ++j) {
         const double value = j == 0 ? at.x() : at.y();
         if (settings.parameters[j].name == ParameterRange::Name::speed_ratio)
-          cell.pursuer.speed = value * cell.evaders.speed;
+          cell.pursuer.speed = value * cell.evaders.max_speed();
         else
           cell.pursuer.capture_radius = value;
       }

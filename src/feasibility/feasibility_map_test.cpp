@@ -154,6 +154,28 @@ TEST(FeasibilityMap, ParameterCellsAreTheGameWithThoseParameters) {
   EXPECT_EQ(row.cells[2].outcome->distance, map.at(2, 0).outcome->distance);
 }
 
+TEST(FeasibilityMap, WithASpeedPerEvaderKIsTheFastestEvadersRatio) {
+  // docs/maps.md: k varies the pursuer's speed, vP = k·max vE_i, so that k = 1 is the
+  // fastest evader's equal-speed game and every cell is a valid scenario. (The common
+  // `speed` field is left at its default: a scenario built in code need not restate it.)
+  Scenario sc = default_scenario();
+  sc.evaders.speeds = {0.5, 0.8};
+  MapSettings settings;
+  settings.vary = MapParameter::parameters;
+  settings.parameters = {{ParameterRange::Name::speed_ratio, 1.0, 2.0}};
+  settings.columns = 3;
+  settings.rows = 1;
+  const FeasibilityMap map = compute_map(sc, settings);
+  for (const MapCell& cell : map.cells) {
+    Scenario own = sc;
+    own.pursuer.speed = cell.at.x() * 0.8;
+    ASSERT_TRUE(cell.outcome) << format_point(cell.at) << ": " << cell.invalid_reason;
+    const Outcome expected = fly(own).value;
+    EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.at);
+    EXPECT_EQ(cell.outcome->distance, expected.distance) << format_point(cell.at);
+  }
+}
+
 TEST(FeasibilityMap, ParameterRangesNearTheLimitsGiveFiniteCellPoints) {
   // column·(to − from) overflowed for to near the largest double (found by the Python
   // module's tests); k beyond 1e12 is refused as the scenario refuses it.

@@ -512,7 +512,9 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       text += ', closest capture ' + fixed(value.distance, 3) + ' m';
     return text;
   }
-  const k = scenario.pursuer.speed / scenario.evaders.speed;
+  // With a speed per evader, the smallest ratio (the fastest evader's), as the figures print it.
+  const fastest = scenario.evaders.speeds ? Math.max(...scenario.evaders.speeds) : scenario.evaders.speed;
+  const k = scenario.pursuer.speed / fastest;
   $('summary').textContent = (players.length - 1) + ' evader' + (players.length === 2 ? '' : 's') +
       ' · k = ' + Number(k.toPrecision(4)) + ' · r = ' + captureRadius + ' m · ' + valueText(result.value) +
       (result.stats && result.stats.nodes !== undefined ? ' · ' + result.stats.nodes + ' nodes' : '');
