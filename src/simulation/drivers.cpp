@@ -65,8 +65,14 @@ TrajectoryDriver::TrajectoryDriver(const GameConstants& game, std::vector<double
 bool TrajectoryDriver::command(const GameConstants&, const GameState& state,
                                std::span<const EvaderIntent>, PursuerCommand& out) {
   const double t = state.time - start_;
+  // A sample is reached too when the time left to it no longer moves the game's clock:
+  // state.time − start rounds, and a remainder below the clock's resolution would be a step of
+  // no length, taken again and again (found by the optimiser's replay of a stopped solve).
+  const auto reached = [&](double sample) {
+    return sample <= t || state.time + (sample - t) <= state.time;
+  };
   std::size_t j = 0;
-  while (j + 1 < times_.size() && times_[j + 1] <= t) ++j;
+  while (j + 1 < times_.size() && reached(times_[j + 1])) ++j;
   if (j + 1 >= times_.size()) return false;
   const double span = times_[j + 1] - times_[j];
   out.velocity = (positions_[j + 1] - positions_[j]) / span;

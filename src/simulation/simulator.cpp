@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sentinel/finite.hpp"
 #include "sentinel/simulation.hpp"
 
 namespace sentinel {
@@ -514,9 +515,20 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
   StepMemory memory;
   std::uint64_t previous_leg = 0;
   // Every step either reaches an event, a waypoint, a target, or is accepted by the error
-  // control, so the loop ends; the guard only turns a broken invariant into an assertion.
+  // control, so the loop ends. Steps that do not move the clock are events at one instant
+  // (captures, a repeated waypoint); a million in a row is a broken invariant — a command of
+  // no length, taken again and again — reported as a numerical failure rather than left to
+  // fill the memory with samples of one instant.
+  double last_time = state.time;
+  std::size_t stalled = 0;
   for (std::size_t guard = 0; !state.over() && state.time < game_.time_limit; ++guard) {
-    assert(guard < 100'000'000 && "simulation does not progress");
+    if (state.time > last_time) {
+      last_time = state.time;
+      stalled = 0;
+    } else if (++stalled > 1'000'000) {
+      assert(false && "simulation does not progress");
+      throw NumericalError("the simulation (no step moves the clock)", "time", state.time);
+    }
     if (refresh) intents(state, current, held);
     PursuerCommand command;
     if (driving) driving = driver.command(game_, state, current, command);

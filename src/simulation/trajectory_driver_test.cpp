@@ -1,6 +1,8 @@
 // The time-sampled pursuer trajectory (used to re-simulate optimal-control solutions).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sentinel/error.hpp"
 #include "sentinel/simulation.hpp"
 
@@ -47,6 +49,33 @@ TEST(TrajectoryDriver, RefusesImpossibleSamples) {
   EXPECT_THROW(TrajectoryDriver(game, {0.0, 1.0}, {{3.5, 2.5}, {std::nan(""), 2.6}}), InputError);
   EXPECT_THROW(TrajectoryDriver(game, {0.0, 9.0}, {{3.5, 2.5}, {6.0, 2.5}}), InputError);
   EXPECT_THROW(TrajectoryDriver(game, {0.0}, {{3.5, 2.5}}), InputError);
+}
+
+TEST(TrajectoryDriver, ASampleWithinTheClocksResolutionIsReached) {
+  // A leg that starts at s (a chase's end) reaches its sample T at the game time A = s + T,
+  // rounded; then T − (A − s) may be a remainder d > 0 with A + d == A: a step of no length.
+  // Found, deterministically, among the doubles next to 0.0142 s after s = 1.6021... s.
+  const GameConstants game(default_scenario());
+  const double s = 1.602117290599522;
+  double sample = 0.0142, remainder = 0.0;
+  bool found = false;
+  for (int k = 0; k < 100000 && !found; ++k) {
+    sample = std::nextafter(sample, 1.0);
+    const double at = s + sample;
+    remainder = sample - (at - s);
+    found = remainder > 0.0 && at + remainder == at;
+  }
+  ASSERT_TRUE(found);
+  const Vec2 p{3.0, 2.5}, q{2.9, 2.5};
+  TrajectoryDriver driver(game, {0.0, sample, sample + 1.0}, {p, p, q}, s);
+  GameState state = GameState::initial(default_scenario(), game);
+  state.time = s + sample;
+  state.pursuer = p;
+  PursuerCommand command;
+  ASSERT_TRUE(driver.command(game, state, {}, command));
+  // The next segment, and a step that moves the clock.
+  EXPECT_EQ(command.leg, 2u);
+  EXPECT_GT(state.time + command.max_duration, state.time);
 }
 
 }  // namespace
