@@ -76,11 +76,13 @@ class StopCondition {
 
   /// Whether the computation should stop now.
   bool reached(const Effort& effort) const;
-  /// Which part stops it at `effort` (the first that holds, left to right); `completed`
-  /// when none does.
+  /// Which part stops it at `effort` (the first that holds, left to right; of `a && b`, which
+  /// holds only when both do, the part of `b` that holds: the guard goes left, as in
+  /// `nodes(100) && cancelled(newer_plan)`); `completed` when none does.
   Termination termination(const Effort& effort) const;
-  /// The same in words: "node limit reached (300 >= 300)", "time budget spent (2 s)",
-  /// "cancelled", "value reached (0.6 m >= 0.5 m)", or "running".
+  /// The same in words: "node limit reached (300 >= 300)", "time budget spent (2 s)" (also for
+  /// a deadline external() made of a budget), "deadline reached", "cancelled", "value reached
+  /// (0.6 m >= 0.5 m, no escape)", "stopped (NAME)" for a predicate, or "running".
   std::string describe(const Effort& effort) const;
 
   /// The running time after which the condition holds whatever else happens (the shortest
@@ -97,7 +99,9 @@ class StopCondition {
   /// What a nested computation must honour of this condition: its deadlines, cancel flags and
   /// predicates, without the limits that count this computation's own work (nodes, seconds,
   /// value), which mean nothing to the inner one. Relative `seconds` budgets are turned into
-  /// deadlines from `start` first, so that the inner computation ends when this one must.
+  /// deadlines from `start` first, so that the inner computation ends when this one must. An
+  /// `a && b` half of which counts only this computation's work is dropped whole: the inner
+  /// computation cannot judge that half, and this one still checks it between its parts.
   StopCondition external(Clock::time_point start) const;
 
   /// Whether the condition can ever hold (false for the default, never-stopping one).
