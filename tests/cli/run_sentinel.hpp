@@ -150,6 +150,106 @@ inline pid_t start_sentinel(const std::vector<std::string>& args) {
   return pid;
 }
 
+/// The sentinel binary running in the background, stdin from /dev/null, stdout and stderr
+/// captured in files under `scratch` (named as run_program's, so that ScratchTest::files()
+/// passes over them): start it, watch its stderr, send it a signal, wait for its end. The
+/// destructor kills a process still running, so that a failed test leaves none behind.
+class BackgroundSentinel {
+ public:
+  BackgroundSentinel(const std::vector<std::string>& args, const fs::path& scratch)
+      : out_file_(scratch / ".run.stdout"), err_file_(scratch / ".run.stderr") {
+    std::vector<std::string> argv_text{SENTINEL_BINARY};
+    argv_text.insert(argv_text.end(), args.begin(), args.end());
+    for (const std::string& a : argv_text) {
+      if (!command_.empty()) command_ += ' ';
+      command_ += '\'';
+      command_ += a;
+      command_ += '\'';
+    }
+    std::vector<char*> argv;
+    for (std::string& a : argv_text) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_file_.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file_.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  BackgroundSentinel(const BackgroundSentinel&) = delete;
+  BackgroundSentinel& operator=(const BackgroundSentinel&) = delete;
+  ~BackgroundSentinel() {
+    if (pid_ > 0 && !reaped_) {
+      kill(pid_, SIGKILL);
+      int ignored = 0;
+      waitpid(pid_, &ignored, 0);
+    }
+  }
+
+  bool started() const { return pid_ > 0; }
+  /// Whether the process is still running (it has not exited yet).
+  bool running() {
+    if (pid_ <= 0 || reaped_) return false;
+    const pid_t done = waitpid(pid_, &wstatus_, WNOHANG);
+    if (done == pid_) reaped_ = true;
+    return !reaped_;
+  }
+  /// What it has written to stderr so far.
+  std::string err_so_far() const { return read_text(err_file_); }
+  /// Polls every 10 ms until `ready()` holds or the process has ended or `limit` has passed;
+  /// returns whether `ready()` held.
+  template <class Ready>
+  bool wait_until(Ready&& ready, std::chrono::seconds limit = std::chrono::seconds(30)) {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (ready()) return true;
+      if (!running()) return ready();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  }
+  /// Sends `signal` (SIGINT, SIGTERM); false when the process is already gone.
+  bool send(int signal) { return running() && kill(pid_, signal) == 0; }
+  /// Waits for the process to end (SIGKILL after `limit`) and returns how it ended, with its
+  /// stdout and stderr.
+  RunResult wait(std::chrono::seconds limit = std::chrono::seconds(60)) {
+    RunResult result;
+    result.command = command_;
+    if (pid_ <= 0) {
+      result.err = "posix_spawn failed";
+      return result;
+    }
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    while (running()) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, &wstatus_, 0);
+        reaped_ = true;
+        result.timed_out = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (WIFEXITED(wstatus_)) result.status = WEXITSTATUS(wstatus_);
+    if (WIFSIGNALED(wstatus_)) result.signal = WTERMSIG(wstatus_);
+    result.out = read_text(out_file_);
+    result.err = read_text(err_file_);
+    fs::remove(out_file_);
+    fs::remove(err_file_);
+    return result;
+  }
+
+ private:
+  fs::path out_file_, err_file_;
+  std::string command_;
+  pid_t pid_ = -1;
+  int wstatus_ = 0;
+  bool reaped_ = false;
+};
+
 /// Runs the sentinel binary with stdout and stderr on one pseudo-terminal, as a user at a
 /// terminal sees it; `out` is everything the terminal received, escape sequences and all.
 inline RunResult run_sentinel_on_terminal(const std::vector<std::string>& args) {
