@@ -204,7 +204,14 @@ class ReferenceSimulator {
     long steps = 0;
   };
 
-  ReferenceSimulator(const Scenario& sc, double h) : sc_(sc), game_(sc), h_(h) {}
+  ReferenceSimulator(const Scenario& sc, double h) : sc_(sc), game_(sc), h_(h) {
+    // Each evader's one-on-one game from the scenario as written (docs/model.md §1:
+    // k_i = vP / vE_i), not from the library's game constants.
+    for (std::size_t i = 0; i < sc.evader_count(); ++i)
+      games_.push_back({sc.arena, sc.safe_house.center, sc.safe_house.radius, sc.pursuer.speed,
+                        speed(i), sc.pursuer.speed / speed(i), sc.pursuer.capture_radius,
+                        game_.epsilon});
+  }
 
   Result run(const std::vector<Vec2>& waypoints, const std::vector<int>& order) const {
     const GameConstants& g = game_;
@@ -241,7 +248,7 @@ class ReferenceSimulator {
         for (; chased < 0 && next_in_order < order.size(); ++next_in_order) {
           const int i = order[next_in_order];
           if (!ev[i].free || ev[i].escaping) continue;
-          const EvaderIntent intent = evader_intent(g.one_on_one(0), p, ev[i].e);
+          const EvaderIntent intent = evader_intent(games_[i], p, ev[i].e);
           if (intent.escaping) {
             latch_escape(ev[i], intent);
             continue;
@@ -268,9 +275,9 @@ class ReferenceSimulator {
           e.straight = true;
           e.goal = x_star;
         } else if (!e.escaping) {
-          const EvaderIntent intent = field_intent(p, e.e);
+          const EvaderIntent intent = field_intent(i, p, e.e);
           if (intent.escaping) latch_escape(e, intent);
-          e.k1 = g.one_on_one(0).evader_speed * intent.nearest_heading;
+          e.k1 = speed(i) * intent.nearest_heading;
         }
         if (e.escaping) {
           e.straight = true;
@@ -280,8 +287,8 @@ class ReferenceSimulator {
         if (e.straight) {
           const double to_goal = (e.goal - e.e).norm();
           if (to_goal > g.epsilon) {
-            e.v = g.one_on_one(0).evader_speed / to_goal * (e.goal - e.e);
-            h = std::min(h, to_goal / g.one_on_one(0).evader_speed);
+            e.v = speed(i) / to_goal * (e.goal - e.e);
+            h = std::min(h, to_goal / speed(i));
           }
         }
       }
@@ -347,16 +354,22 @@ class ReferenceSimulator {
   /// The evader model at a stage. The model needs |e − p| > r; a stage that lands inside r
   /// (only in a step that the capture will cut) sees the pursuer moved out to just beyond r
   /// along the same line, the continuous extension of the field.
-  EvaderIntent field_intent(const Vec2& p, const Vec2& e_raw) const {
+  EvaderIntent field_intent(std::size_t i, const Vec2& p, const Vec2& e_raw) const {
     const GameConstants& g = game_;
     const Vec2 e(std::clamp(e_raw.x(), 0.0, g.arena.width),
                  std::clamp(e_raw.y(), 0.0, g.arena.height));
     const Vec2 away = e - p;
     const double distance = away.norm(), guard = g.capture_radius + 2.0 * g.epsilon;
-    if (distance > guard) return evader_intent(g.one_on_one(0), p, e);
+    if (distance > guard) return evader_intent(games_[i], p, e);
     const Vec2 moved =
         distance > 0.0 ? Vec2(e - guard / distance * away) : Vec2(e - Vec2(guard, 0));
-    return evader_intent(g.one_on_one(0), moved, e);
+    return evader_intent(games_[i], moved, e);
+  }
+
+  /// Evader i's speed, read from the scenario as written (docs/model.md §1: a speed each, or
+  /// one for all), not from the library's game constants.
+  double speed(std::size_t i) const {
+    return sc_.evaders.speeds.empty() ? sc_.evaders.speed : sc_.evaders.speeds[i];
   }
 
   /// Every free evader's position after h: straight movers exactly, the others by one
@@ -364,8 +377,8 @@ class ReferenceSimulator {
   std::vector<Vec2> advance(const std::vector<Evader>& ev, const Vec2& p, const Vec2& vp,
                             double h) const {
     std::vector<Vec2> end(ev.size());
-    const auto f = [&](double s, const Vec2& e) {
-      return Vec2(game_.one_on_one(0).evader_speed * field_intent(p + s * vp, e).nearest_heading);
+    const auto f = [&](std::size_t i, double s, const Vec2& e) {
+      return Vec2(speed(i) * field_intent(i, p + s * vp, e).nearest_heading);
     };
     for (std::size_t i = 0; i < ev.size(); ++i) {
       const Evader& e = ev[i];
@@ -374,9 +387,9 @@ class ReferenceSimulator {
       } else if (e.straight) {
         end[i] = e.e + h * e.v;
       } else {
-        const Vec2 k2 = f(0.5 * h, e.e + 0.5 * h * e.k1);
-        const Vec2 k3 = f(0.5 * h, e.e + 0.5 * h * k2);
-        const Vec2 k4 = f(h, e.e + h * k3);
+        const Vec2 k2 = f(i, 0.5 * h, e.e + 0.5 * h * e.k1);
+        const Vec2 k3 = f(i, 0.5 * h, e.e + 0.5 * h * k2);
+        const Vec2 k4 = f(i, h, e.e + h * k3);
         end[i] = e.e + h / 6.0 * (e.k1 + 2.0 * k2 + 2.0 * k3 + k4);
       }
     }
@@ -424,6 +437,7 @@ class ReferenceSimulator {
   Scenario sc_;
   GameConstants game_;
   double h_;
+  std::vector<OneOnOne> games_;  ///< evader i's one-on-one game
 };
 
 // ----- 1. Step refinement of reported plans ----------------------------------------------
@@ -624,6 +638,45 @@ TEST(ContinuousTimeReference, IndependentSimulatorAgreesOnPlans) {
       "the reference moves by %.3g m at h/2 (%d cases); %.1f s\n",
       kCases, with_waypoints, captures, knife_edges, escapes, kReferenceStep, steps, worst,
       worst_index, worst_convergence, convergence_cases, seconds);
+}
+
+// A speed per evader (docs/model.md §1, k_i = vP / vE_i): the reference reads each evader's
+// speed from the scenario and plays its own one-on-one game, so an evader run at another's
+// speed anywhere in the library shows as a different capture or escape here.
+TEST(ContinuousTimeReference, IndependentSimulatorAgreesOnPlansWithASpeedPerEvader) {
+  constexpr int kCases = 16;
+  double worst = 0.0;
+  int distinct = 0, escapes = 0, captures = 0;
+  for (int j = 0; j < kCases; ++j) {
+    PlanCase c = plan_case(11 * j + 3);
+    Scenario& sc = c.scenario;
+    std::mt19937_64 rng(0x5eedULL + static_cast<std::uint64_t>(j));
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    sc.evaders.speeds.clear();
+    for (std::size_t i = 0; i < sc.evader_count(); ++i)  // k_i ∈ [1, 3], exactly 1 in a fifth
+      sc.evaders.speeds.push_back(sc.pursuer.speed / (u(rng) < 0.2 ? 1.0 : 1.0 + 2.0 * u(rng)));
+    sc.evaders.speed = sc.evaders.max_speed();
+    distinct += sc.evaders.speeds[0] != sc.evaders.speeds[1];
+    const Plan p = plan(sc, c.settings);
+    const Replayable replay = from_json(sc, p);
+    ASSERT_EQ(replay.scenario.evaders.speeds, sc.evaders.speeds);
+    SCOPED_TRACE("case " + std::to_string(c.index) + ": " + describe(replay.scenario) +
+                 ", speeds " + testing::PrintToString(sc.evaders.speeds) + ", " +
+                 describe(replay.waypoints, replay.order));
+    const Decided library = decided(p.result.flight);
+    captures += static_cast<int>(library.captures.size());
+    escapes += static_cast<int>(library.escapes.size());
+    const ReferenceSimulator::Result reference =
+        ReferenceSimulator(replay.scenario, kReferenceStep).run(replay.waypoints, replay.order);
+    worst = std::max(worst, expect_same(library, reference.decided, kDistanceTolerance,
+                                        "reference at h = " + fmt(kReferenceStep)));
+  }
+  EXPECT_GT(distinct, kCases / 2);
+  EXPECT_GT(escapes, 0) << "no plan with an escape: the speeds never decided one";
+  std::printf(
+      "[ reference ] %d plans with a speed per evader (%d captures, %d escapes): worst "
+      "distance difference %.3g m\n",
+      kCases, captures, escapes, worst);
 }
 
 // ----- 3. The regression scenarios ------------------------------------------------

@@ -37,6 +37,7 @@ inline Scenario in_other_units(Scenario sc, double length, double speed) {
   for (Vec2& e : sc.evaders.positions) e *= length;
   sc.pursuer.speed *= speed;
   sc.evaders.speed *= speed;
+  for (double& v : sc.evaders.speeds) v *= speed;
   sc.simulation.time_step *= length / speed;
   sc.simulation.time_limit *= length / speed;
   return sc;
