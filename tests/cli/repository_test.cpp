@@ -67,4 +67,28 @@ TEST(Repository, EveryCitedDocumentExists) {
   EXPECT_GT(citations, 50u);
 }
 
+TEST(Repository, EveryCitedFileOfTheTreeExists) {
+  // "bench/scenarios/e03_k1.5_r0.0_thesis.yaml", "scripts/benchmark-suite",
+  // "src/planner/tree_planner.cpp": a path into the project's own folders names a file or
+  // folder that is there (the folders were renamed once; a stale name misleads a reader and
+  // breaks a script's default).
+  const std::regex cited(
+      R"((?:^|[\s(`'"\[])((?:bench|scripts|src|tests|fuzz|python|examples)/[A-Za-z0-9_.+-]+(?:/[A-Za-z0-9_.+-]+)*))");
+  std::size_t citations = 0;
+  for (const fs::path& f : project_files()) {
+    const std::string text = read_text(f);
+    for (std::sregex_iterator m(text.begin(), text.end(), cited), end; m != end; ++m) {
+      std::string path = (*m)[1].str();
+      while (!path.empty() && (path.back() == '.' || path.back() == '/')) path.pop_back();
+      // Placeholders of the docs ("examples/NAME.py", "fuzz/corpus/TARGET", "src/my_method").
+      if (std::regex_search(path, std::regex("[A-Z]{4,}|/my_"))) continue;
+      ++citations;
+      // A scenario may be named without its extension ("bench/scenarios/e02_k1.0_r0.2_thesis").
+      EXPECT_TRUE(fs::exists(kSource / path) || fs::exists(kSource / (path + ".yaml")))
+          << f << " cites " << path;
+    }
+  }
+  EXPECT_GT(citations, 50u);
+}
+
 }  // namespace
