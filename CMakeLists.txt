@@ -101,7 +101,7 @@ endif()
 # "Installing"; tests/package builds such a project).
 include(CMakePackageConfigHelpers)
 # Every library module (each installs its own headers, cmake/SentinelModules.cmake).
-set(SENTINEL_LIBRARIES sentinel_game sentinel_evader_model sentinel_simulation sentinel_value
+set(SENTINEL_LIBRARIES sentinel_game sentinel_vehicle sentinel_evader_model sentinel_simulation sentinel_value
   sentinel_flight sentinel_io sentinel_planner sentinel_optimal_control sentinel_closed_loop
   sentinel_feasibility sentinel_distributed sentinel_plot)
 install(TARGETS ${SENTINEL_LIBRARIES}

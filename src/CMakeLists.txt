@@ -11,6 +11,9 @@ sentinel_module(game
     game/stop_condition.cpp
   PUBLIC_LIBS Eigen3::Eigen Boost::headers)
 
+# The pursuer as a vehicle: Dubins paths of bounded curvature (docs/dubins.md).
+sentinel_module(vehicle SOURCES vehicle/dubins.cpp DEPENDS game)
+
 # Isaacs' evader (docs/model.md §3): dominance regions, x*, and the evaders that deviate.
 sentinel_module(evader_model
   SOURCES evader_model/dominance_geometry.cpp evader_model/oval_region.cpp

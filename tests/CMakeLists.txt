@@ -10,8 +10,16 @@ else()
   set(SENTINEL_TEST_SCALE 1)
 endif()
 add_executable(sentinel_tests ${SENTINEL_UNIT_TESTS})
+# OMPL's DubinsStateSpace is a test reference for src/vehicle (Debian's libompl-dev). Found by
+# hand: Debian's omplConfig.cmake links the development files of Boost's serialization,
+# filesystem and system libraries and of ODE, none of which the state space needs, and the
+# shared libompl brings its own run-time dependencies.
+find_path(SENTINEL_OMPL_INCLUDE_DIR ompl/base/spaces/DubinsStateSpace.h PATH_SUFFIXES ompl-1.5
+  REQUIRED)
+find_library(SENTINEL_OMPL_LIBRARY NAMES ompl REQUIRED)
 target_link_libraries(sentinel_tests PRIVATE sentinel_feasibility sentinel_plot sentinel_optimal_control
-  sentinel_closed_loop GTest::gtest GTest::gtest_main)
+  sentinel_closed_loop sentinel_vehicle ${SENTINEL_OMPL_LIBRARY} GTest::gtest GTest::gtest_main)
+target_include_directories(sentinel_tests SYSTEM PRIVATE ${SENTINEL_OMPL_INCLUDE_DIR})
 target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(sentinel_tests PRIVATE SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SENTINEL_TEST_SCALE=${SENTINEL_TEST_SCALE})

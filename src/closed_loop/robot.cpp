@@ -34,13 +34,6 @@ RobotLimits RobotLimits::unlimited() {
   return limits;
 }
 
-double wrap_angle(double angle) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double wrapped = std::remainder(angle, kTwoPi);  // [−π, π]
-  if (wrapped <= -std::numbers::pi) wrapped += kTwoPi;
-  return wrapped;
-}
-
 namespace {
 /// `from` moved towards `to` by at most `step` (infinite step: `to`).
 double towards(double from, double to, double step) {

@@ -10,7 +10,7 @@ find_package(Sentinel 0.1 REQUIRED)
 add_executable(sentinel_consumer main.cpp)
 # Every installed library, each by its own target: a target the package does not export, or one
 # whose dependencies it does not find, fails this build.
-target_link_libraries(sentinel_consumer PRIVATE Sentinel::sentinel_game
+target_link_libraries(sentinel_consumer PRIVATE Sentinel::sentinel_game Sentinel::sentinel_vehicle
   Sentinel::sentinel_evader_model Sentinel::sentinel_simulation Sentinel::sentinel_value
   Sentinel::sentinel_flight Sentinel::sentinel_io Sentinel::sentinel_planner
   Sentinel::sentinel_optimal_control Sentinel::sentinel_closed_loop Sentinel::sentinel_feasibility

@@ -4,6 +4,7 @@
 #include <sentinel/batch.hpp>
 #include <sentinel/closed_loop.hpp>
 #include <sentinel/cluster.hpp>
+#include <sentinel/dubins.hpp>
 #include <sentinel/evader_model.hpp>
 #include <sentinel/feasibility_map.hpp>
 #include <sentinel/flight.hpp>
@@ -41,12 +42,15 @@ int main(int argc, char** argv) {
   sentinel::MapSettings map;                                            // feasibility
   map.columns = map.rows = 3;
   const sentinel::Vec2 cell = sentinel::map_cell_point(scenario, map, 1, 1);
-  const bool mpi = sentinel::Cluster::mpi_built_in();  // distributed
+  const bool mpi = sentinel::Cluster::mpi_built_in();                  // distributed
+  const sentinel::DubinsPath turn = sentinel::shortest_path_to_point(  // vehicle
+      {scenario.pursuer.position, 0.0}, scenario.evaders.positions[0], 0.5);
   std::cout << "V " << v.outcome.distance << " (flown " << policy.value.distance << "), plan "
             << plan.result.value().distance << ", one-on-one " << (one_on_one ? *one_on_one : -1.0)
             << ", chase ended at t = " << chased.time << ", robot case with "
             << robot.evader_count() << " evaders, map cell [" << cell.x() << ", " << cell.y()
-            << "], MPI " << (mpi ? "yes" : "no") << ", figure kind "
+            << "], MPI " << (mpi ? "yes" : "no") << ", Dubins " << sentinel::word_name(turn.word)
+            << " " << turn.length() << " m, figure kind "
             << sentinel::figure_kind_name(sentinel::FigureKind::plan) << ", JSON "  // plot
             << sentinel::result_to_json(scenario, plan.result, "plan")["format"] << "\n";
   // The planner's plan is never worse than the one-by-one policy from the start.

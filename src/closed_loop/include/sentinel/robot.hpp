@@ -9,11 +9,7 @@
 
 namespace sentinel {
 
-/// Where a robot is and which way it faces (heading in radians from the x-axis, (−π, π]).
-struct Pose {
-  Vec2 position{0.0, 0.0};
-  double heading = 0.0;
-};
+// A robot's pose is a Pose (geometry.hpp), its heading kept in (−π, π] by wrap_angle.
 
 /// What a robot can do. Validated by validate(), whose errors name `<prefix>.<field>`.
 struct RobotLimits {
@@ -41,9 +37,6 @@ struct RobotState {
   double speed = 0.0;      ///< v, m/s
   double turn_rate = 0.0;  ///< ω, rad/s
 };
-
-/// The heading wrapped to (−π, π].
-double wrap_angle(double angle);
 
 /// One control period of `dt` seconds (thesis eq. 6.3, ẋ = v cos θ, ẏ = v sin θ, θ̇ = ω): the
 /// commanded (v, ω) is clamped to the limits, reached from the current speeds no faster than

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 namespace sentinel {
@@ -54,6 +55,29 @@ inline std::pair<double, double> closest_approach(const Vec2& a0, const Vec2& a1
                                                   const Vec2& b1) {
   const Vec2 d0 = b0 - a0, dd = (b1 - a1) - d0;
   return closest_approach(d0, dd, 1.0, Vec2::Zero());
+}
+
+/// Where a vehicle is and which way it faces: the closed loop's robots and the Dubins pursuer
+/// (docs/dubins.md).
+struct Pose {
+  Vec2 position{0.0, 0.0};
+  double heading = 0.0;  ///< rad, counter-clockwise from +x
+};
+
+/// An angle wrapped to (−π, π].
+inline double wrap_angle(double angle) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  double wrapped = std::remainder(angle, kTwoPi);  // [−π, π]
+  if (wrapped <= -std::numbers::pi) wrapped += kTwoPi;
+  return wrapped;
+}
+
+/// An angle wrapped to [0, 2π).
+inline double wrap_angle_positive(double angle) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  const double a = std::fmod(angle, kTwoPi);
+  const double wrapped = a < 0.0 ? a + kTwoPi : a;
+  return wrapped >= kTwoPi ? 0.0 : wrapped;  // (a + 2π of a tiny negative a rounds to 2π)
 }
 
 /// The safe house disk(d, rs); the evaders' refuge is this disk intersected with the arena.
