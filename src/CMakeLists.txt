@@ -12,7 +12,7 @@ sentinel_module(game
   PUBLIC_LIBS Eigen3::Eigen Boost::headers)
 
 # The pursuer as a vehicle: Dubins paths of bounded curvature (docs/dubins.md).
-sentinel_module(vehicle SOURCES vehicle/dubins.cpp DEPENDS game)
+sentinel_module(vehicle SOURCES vehicle/dubins.cpp vehicle/segment_contact.cpp DEPENDS game)
 
 # Isaacs' evader (docs/model.md §3): dominance regions, x*, and the evaders that deviate.
 sentinel_module(evader_model
