@@ -102,16 +102,27 @@ TEST(OptimizeStop, ACancelFlagSetBeforeItStartsCancelsItWithAValidResult) {
 }
 
 // A flag set by another thread while the solver runs: "a deadline and cancel flags end the
-// Ipopt solve under way at its best feasible iterate". The thread waits a little so that the
-// flag falls inside the solves (the starting plan takes a few hundredths of a second).
+// Ipopt solve under way at its best feasible iterate". The thread sets it once the optimiser's
+// checks have gone past the plan's (one per node of its 200, then Ipopt's iterations): inside
+// the solves on any machine, however slow (a fixed sleep fell before them under the sanitizers).
 TEST(OptimizeStop, ACancelFlagSetWhileItSolvesCancelsIt) {
   const Scenario sc = long_case();
-  std::atomic<bool> cancel{false};
-  std::thread canceller([&cancel] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  OptimizeSettings s = small_plan();
+  s.planner.threads = 1;
+  std::atomic<bool> cancel{false}, solving{false};
+  std::atomic<std::size_t> checks{0};
+  std::thread canceller([&cancel, &solving] {
+    while (!solving) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     cancel = true;
   });
-  const OptimizeResult r = optimize(sc, small_plan(), StopCondition::cancelled(cancel));
+  const StopCondition watch = StopCondition::when(
+      [&checks, &solving](const Effort&) {
+        if (++checks == 260) solving = true;
+        return false;
+      },
+      "watch");
+  const OptimizeResult r = optimize(sc, s, watch || StopCondition::cancelled(cancel));
+  solving = true;  // (should the optimiser end first, the thread still ends)
   canceller.join();
   EXPECT_EQ(r.result.stats.termination, Termination::cancelled) << r.result.stats.message;
   EXPECT_FALSE(r.solves.empty()) << "the flag fell before any solve began";
