@@ -23,7 +23,7 @@ sentinel_module(evader_model
 # The game integrated in continuous time, and the pursuer's drivers (docs/model.md §2).
 sentinel_module(simulation
   SOURCES simulation/simulator.cpp simulation/drivers.cpp
-  DEPENDS evader_model)
+  DEPENDS evader_model vehicle)
 
 # V: the one-by-one policy's best capture order (docs/model.md §5).
 sentinel_module(value SOURCES value/value.cpp DEPENDS simulation)

@@ -14,8 +14,10 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "sentinel/finite.hpp"
+#include "sentinel/segment_contact.hpp"
 #include "sentinel/simulation.hpp"
 
 namespace sentinel {
@@ -90,11 +92,53 @@ struct OdeEvader {
   }
 };
 
-/// Takes one Dormand–Prince step of length h for `ev` (pursuer at p0 + v·t), its first stage
+/// The pursuer's motion over a step: a line, p0 + t·v, or an arc of turn rate ω leaving p0
+/// along v (docs/dubins.md "Motion": (|v|/ω)(sin θ(t) − sin θ0, cos θ0 − cos θ(t))).
+struct PursuerMotion {
+  Vec2 p0{0.0, 0.0};
+  Vec2 v{0.0, 0.0};
+  double turn_rate = 0.0;
+  double speed = 0.0, heading0 = 0.0;  ///< of an arc
+
+  PursuerMotion(const Vec2& start, const Vec2& velocity, double omega)
+      : p0(start), v(velocity), turn_rate(omega) {
+    if (turn_rate != 0.0) {
+      speed = v.norm();
+      heading0 = std::atan2(v.y(), v.x());
+    }
+  }
+  Vec2 at(double t) const {
+    if (turn_rate == 0.0) return p0 + t * v;
+    const double theta = heading0 + turn_rate * t, radius = speed / turn_rate;
+    return p0 + radius * Vec2(std::sin(theta) - std::sin(heading0),
+                              std::cos(heading0) - std::cos(theta));
+  }
+  /// The velocity at t (the arc's tangent).
+  Vec2 velocity_at(double t) const {
+    if (turn_rate == 0.0) return v;
+    const double theta = heading0 + turn_rate * t;
+    return speed * Vec2(std::cos(theta), std::sin(theta));
+  }
+};
+
+/// The first t ∈ [0, horizon] at which a pursuer on the arc `m` is within r + ε of an evader
+/// leaving `e` at constant `velocity`, or +∞: no closed form on an arc, so the branch and bound
+/// of segment_contact.hpp, to 1e-3 ε of the path.
+double first_contact_on_arc(const PursuerMotion& m, const Vec2& e, const Vec2& velocity,
+                            const GameConstants& g, double horizon) {
+  const Turn turn = m.turn_rate > 0.0 ? Turn::left : Turn::right;
+  const double rho = m.speed / std::abs(m.turn_rate);
+  const std::optional<double> s =
+      first_contact({m.p0, m.heading0}, turn, m.speed * horizon, rho, {e, velocity / m.speed},
+                    g.capture_radius + g.epsilon, 1e-3 * g.epsilon);
+  return s ? *s / m.speed : kInf;
+}
+
+/// Takes one Dormand–Prince step of length h for `ev` (pursuer moving by `m`), its first stage
 /// k[0] given; returns the norm of the local error estimate.
-double dopri_step(const OneOnOne& game, const Vec2& p0, const Vec2& v, double h, OdeEvader& ev) {
+double dopri_step(const OneOnOne& game, const PursuerMotion& m, double h, OdeEvader& ev) {
   const auto f = [&](double t, const Vec2& e) {
-    const EvaderIntent intent = guarded_intent(game, p0 + t * v, e, false, &ev.warm);
+    const EvaderIntent intent = guarded_intent(game, m.at(t), e, false, &ev.warm);
     ev.onset_inside |= intent.escaping;
     return catchable_velocity(game, intent);
   };
@@ -107,10 +151,10 @@ double dopri_step(const OneOnOne& game, const Vec2& p0, const Vec2& v, double h,
   k[4] = f(c5 * h, y + h * (a51 * k[0] + a52 * k[1] + a53 * k[2] + a54 * k[3]));
   k[5] = f(h, y + h * (a61 * k[0] + a62 * k[1] + a63 * k[2] + a64 * k[3] + a65 * k[4]));
   ev.end = y + h * (a71 * k[0] + a73 * k[2] + a74 * k[3] + a75 * k[4] + a76 * k[5]);
-  ev.end_intent = guarded_intent(game, p0 + h * v, ev.end, false, &ev.warm);
+  ev.end_intent = guarded_intent(game, m.at(h), ev.end, false, &ev.warm);
   ev.onset_inside |= ev.end_intent.escaping;
   // (The next step starts from this intent: one that can escape runs for its escape point.)
-  if (ev.end_intent.escaping) ev.end_intent = guarded_intent(game, p0 + h * v, ev.end);
+  if (ev.end_intent.escaping) ev.end_intent = guarded_intent(game, m.at(h), ev.end);
   k[6] = catchable_velocity(game, ev.end_intent);
   const Vec2 error = h * (e1 * k[0] + e3 * k[2] + e4 * k[3] + e5 * k[4] + e6 * k[5] + e7 * k[6]);
   return error.norm();
@@ -127,9 +171,9 @@ void prepare_dense_output(double h, OdeEvader& ev) {
 /// The first θ ∈ (0, 1] at which the evader comes within `radius` of the pursuer on the step's
 /// continuous extension, or +∞. The relative motion over one step is close to straight, so the
 /// closest approach between samples is found on the chord and then polished.
-double first_capture_on_extension(const OdeEvader& ev, const Vec2& p0, const Vec2& v, double h,
+double first_capture_on_extension(const OdeEvader& ev, const PursuerMotion& m, double h,
                                   double radius) {
-  const auto gap = [&](double theta) { return Vec2(p0 + (theta * h) * v - ev.at(theta)); };
+  const auto gap = [&](double theta) { return Vec2(m.at(theta * h) - ev.at(theta)); };
   const auto inside = [&](double theta) { return gap(theta).squaredNorm() <= radius * radius; };
   const auto first_crossing = [&](double lo, double hi) {  // !inside(lo), inside(hi)
     for (int i = 0; i < 60 && hi - lo > 1e-16; ++i) {
@@ -172,10 +216,10 @@ double first_capture_on_extension(const OdeEvader& ev, const Vec2& p0, const Vec
 /// For a re-step that ended short of a capture estimated on a longer step: the crossing a
 /// sliver past the end, on the continuous extension (θ ∈ (1, 1 + 1e-3]), or +∞ when it is not
 /// that close (the next step then finds it).
-double crossing_just_past_end(const OdeEvader& ev, const Vec2& p0, const Vec2& v, double h,
+double crossing_just_past_end(const OdeEvader& ev, const PursuerMotion& m, double h,
                               double radius) {
   const auto inside = [&](double theta) {
-    return Vec2(p0 + (theta * h) * v - ev.at(theta)).squaredNorm() <= radius * radius;
+    return Vec2(m.at(theta * h) - ev.at(theta)).squaredNorm() <= radius * radius;
   };
   double lo = 1.0, hi = 1.0 + 1e-3;
   if (!inside(hi)) return kInf;
@@ -248,6 +292,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     memory->warm.assign(n, IntentWarmStart{});
   }
   const Vec2 p0 = state.pursuer, v = command.velocity;
+  const PursuerMotion motion(p0, v, command.turn_rate);
 
   // Straight movers: the chased evader (held x*) and every evader that can escape. The
   // latter can be neither caught nor stopped (docs/model.md §3): running straight for a point of
@@ -312,7 +357,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
       double error = 0.0;
       for (OdeEvader& e : ode)
         error = std::max(error,
-                         dopri_step(g.one_on_one(static_cast<std::size_t>(e.index)), p0, v, h, e));
+                         dopri_step(g.one_on_one(static_cast<std::size_t>(e.index)), motion, h, e));
       const double ratio = std::max(error / tolerance, 1e-10);
       if (ratio <= 1.0 || h <= 1e-12 * (1.0 + state.time) || attempt == 60) {
         const double previous = memory && memory->last_ratio > 0.0 ? memory->last_ratio : 1e-4;
@@ -331,8 +376,10 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_straight[i] || state.evaders[i].status != EvaderStatus::free) continue;
     const Vec2& e = state.evaders[i].position;
-    tau = std::min(tau,
-                   first_contact_time(e - p0, straight[i] - v, g.capture_radius, g.epsilon, tau));
+    tau = std::min(
+        tau, motion.turn_rate == 0.0
+                 ? first_contact_time(e - p0, straight[i] - v, g.capture_radius, g.epsilon, tau)
+                 : first_contact_on_arc(motion, e, straight[i], g, tau));
     tau = std::min(
         tau, first_contact_time(e - g.safe_center, straight[i], g.safe_radius, g.epsilon, tau));
   }
@@ -349,7 +396,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
       if ((e.start - p0).squaredNorm() > reach * reach) continue;
       prepare_dense_output(length, e);
       const double at =
-          length * first_capture_on_extension(e, p0, v, length, g.capture_radius + g.epsilon);
+          length * first_capture_on_extension(e, motion, length, g.capture_radius + g.epsilon);
       if (at < first || (at <= first && captured_on_extension < 0 && std::isfinite(at))) {
         first = at;
         captured_on_extension = e.index;
@@ -362,14 +409,14 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     const int estimated = captured_on_extension;
     h = ode_tau;
     for (OdeEvader& e : ode)
-      dopri_step(g.one_on_one(static_cast<std::size_t>(e.index)), p0, v, h, e);
+      dopri_step(g.one_on_one(static_cast<std::size_t>(e.index)), motion, h, e);
     ode_tau = ode_capture(h);
     if (captured_on_extension < 0) {
       // The re-step ends short of the crossing: a sliver further on (possibly only rounding
       // away), or else left to the next step.
       for (const OdeEvader& e : ode)
         if (e.index == estimated) {
-          const double theta = crossing_just_past_end(e, p0, v, h, g.capture_radius + g.epsilon);
+          const double theta = crossing_just_past_end(e, motion, h, g.capture_radius + g.epsilon);
           if (std::isfinite(theta)) {
             ode_tau = h * theta;
             captured_on_extension = estimated;
@@ -391,7 +438,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     // bracket [not escaping, escaping], bisecting whenever a step would barely move it.
     const auto J = [&](double theta) {
       return g.capture_distance(guarded_intent(g.one_on_one(static_cast<std::size_t>(e.index)),
-                                               p0 + (theta * h) * v, e.at(theta), false, &e.warm)
+                                               motion.at(theta * h), e.at(theta), false, &e.warm)
                                     .nearest);
     };
     double hi = std::min(tau / h, 1.0), j_hi = J(hi);
@@ -432,7 +479,11 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
   if (command_completed && command.has_arrival)
     state.pursuer = command.arrival;
   else
-    state.pursuer = clamp_to_arena(g.arena, p0 + tau * v);
+    state.pursuer = clamp_to_arena(g.arena, motion.at(tau));
+  if (command.turn_rate != 0.0)
+    state.pursuer_heading = wrap_angle(motion.heading0 + command.turn_rate * tau);
+  else if (v.squaredNorm() > 0.0)
+    state.pursuer_heading = std::atan2(v.y(), v.x());
   for (std::size_t i = 0; i < n; ++i)
     if (is_straight[i] && state.evaders[i].status == EvaderStatus::free)
       state.evaders[i].position =
@@ -482,7 +533,11 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
                 ? straight[i]
                 : catchable_velocity(g.one_on_one(i),
                                      guarded_intent(g.one_on_one(i), state.pursuer, ev.position));
-        const double nearest = std::min(closest(v), closest(v - evader_velocity));
+        // (On an arc, the leg's rest is judged along the tangent at the capture: the test is of
+        // depth, within a hair of the capture point, where the arc and its tangent agree.)
+        const Vec2 pursuer_velocity = motion.velocity_at(tau);
+        const double nearest =
+            std::min(closest(pursuer_velocity), closest(pursuer_velocity - evader_velocity));
         ev.knife_edge = g.capture_radius - nearest < robust_capture_depth(g);
       }
     } else if ((ev.position - g.safe_center).norm() <= g.safe_radius + g.epsilon || out_of_time) {

@@ -63,6 +63,10 @@ struct EvaderState {
 struct GameState {
   double time = 0.0;
   Vec2 pursuer{0.0, 0.0};
+  /// The pursuer's heading (rad, (−π, π]): where it last moved, or where an arc left it. A
+  /// point pursuer turns on the spot and never reads it; a vehicle that turns on arcs does
+  /// (docs/dubins.md).
+  double pursuer_heading = 0.0;
   boost::container::small_vector<EvaderState, 6> evaders;
   /// Not part of the game: the integration step the run that reached this state would have
   /// tried next, a good first step for a run that starts here (0: none yet).

@@ -19,6 +19,9 @@ namespace sentinel {
 /// What the pursuer does over the next step: a velocity held until `max_duration` has passed.
 struct PursuerCommand {
   Vec2 velocity{0.0, 0.0};  ///< m/s; |v| = vP except for hold and time-sampled trajectories
+  /// rad/s, counter-clockwise positive: the pursuer moves on an arc of radius |v| / |turn_rate|
+  /// that leaves the state's position along `velocity` (docs/dubins.md "Motion"); 0, a line.
+  double turn_rate = 0.0;
   double max_duration = std::numeric_limits<double>::infinity();
   /// True when every free evader moves in a straight line for as long as the command holds
   /// (one-on-one pursuit of the last free evader): the step may then run to the event.
