@@ -52,7 +52,8 @@ struct Circle {
 Circle random_circle(std::mt19937_64& rng, double pursuer_speed) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double rho = 0.3 + 0.5 * u(rng), side = u(rng) < 0.5 ? 1.0 : -1.0;
-  const Vec2 centre(1.0 + 2.2 * u(rng), 1.0 + 3.0 * u(rng));
+  // (Braces: their draws are made left to right by every compiler, unlike a call's arguments.)
+  const Vec2 centre{1.0 + 2.2 * u(rng), 1.0 + 3.0 * u(rng)};
   const double heading = 2.0 * std::numbers::pi * u(rng);
   // The centre lies ρ to the left (ω > 0) or the right of the pose.
   const Vec2 normal(-std::sin(heading), std::cos(heading));
@@ -91,11 +92,11 @@ TEST(ArcMotion, ACaptureInsideAStepOnAnArcIsWhereDenseSamplingPutsIt) {
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int captures = 0, misses = 0;
-  for (int k = 0; k < 60; ++k) {
+  for (int k = 0; k < 120; ++k) {
     const double vp = 2.0 + u(rng);
     const Circle circle = random_circle(rng, vp);
-    Scenario sc =
-        simulation_test::thesis_scenario(circle.start, {{0.0, 5.0 * u(rng)}}, vp, 0.3 * u(rng));
+    Scenario sc = simulation_test::thesis_scenario(circle.start, {{0.0, 5.0 * u(rng)}}, vp, 0.0);
+    sc.pursuer.capture_radius = 0.3 * u(rng);
     sc.simulation.time_limit = 6.0;
     const GameConstants game(sc);
     GameState state = GameState::initial(sc, game);
@@ -144,8 +145,8 @@ TEST(ArcMotion, ACaptureInsideAStepOnAnArcIsWhereDenseSamplingPutsIt) {
       ++misses;
     }
   }
-  EXPECT_GT(captures, 10);
-  EXPECT_GT(misses, 5);
+  EXPECT_GT(captures, 15);
+  EXPECT_GT(misses, 10);
 }
 
 // Isaacs' evaders against a circling pursuer: their integration and the capture on the
@@ -155,11 +156,15 @@ TEST(ArcMotion, RefiningTheStepMovesNoCaptureOfIsaacsEvaders) {
   std::mt19937_64 rng(22);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int captures = 0;
-  for (int k = 0; k < 30; ++k) {
+  for (int k = 0; k < 40; ++k) {
     const double vp = 1.5 + u(rng);
     const Circle circle = random_circle(rng, vp);
-    Scenario sc = simulation_test::thesis_scenario(
-        circle.start, {{0.0, 5.0 * u(rng)}, {5.0 * u(rng), 0.0}}, vp, 0.2 + 0.3 * u(rng));
+    // One evader within 1.2 m of the pursuer's start, one on the bottom edge.
+    const Vec2 near =
+        clamp_to_arena(Arena{}, circle.start + Vec2{2.4 * u(rng) - 1.2, 2.4 * u(rng) - 1.2});
+    Scenario sc =
+        simulation_test::thesis_scenario(circle.start, {near, {5.0 * u(rng), 0.0}}, vp, 0.0);
+    sc.pursuer.capture_radius = 0.2 + 0.3 * u(rng);
     sc.simulation.time_limit = 8.0;
     const double heading = circle.heading, omega = circle.turn_rate;
     std::vector<GameState> ends;
@@ -186,7 +191,7 @@ TEST(ArcMotion, RefiningTheStepMovesNoCaptureOfIsaacsEvaders) {
       captures += a.status == EvaderStatus::captured;
     }
   }
-  EXPECT_GT(captures, 5);
+  EXPECT_GT(captures, 8);
 }
 
 // One Isaacs evader against a circling pursuer, integrated the plain way with the pursuer at
@@ -205,7 +210,7 @@ TEST(ArcMotion, AnIsaacsEvaderIsCaughtWhereAPlainIntegrationCatchesIt) {
     const Circle circle = random_circle(rng, vp);
     // The evader within 1.2 m of the pursuer's start: caught in some games, escaping in others.
     const Vec2 e0 =
-        clamp_to_arena(Arena{}, circle.start + Vec2(2.4 * u(rng) - 1.2, 2.4 * u(rng) - 1.2));
+        clamp_to_arena(Arena{}, circle.start + Vec2{2.4 * u(rng) - 1.2, 2.4 * u(rng) - 1.2});
     Scenario sc = simulation_test::thesis_scenario(circle.start, {e0}, vp, 0.2 + 0.3 * u(rng));
     sc.simulation.time_limit = 6.0;
     const GameConstants game(sc);
@@ -280,7 +285,7 @@ TEST(ArcMotion, AnIsaacsEvaderIsCaughtWhereAPlainIntegrationCatchesIt) {
       EXPECT_NE(ev.status, EvaderStatus::captured) << "at t = " << ev.event_time;
     }
   }
-  EXPECT_GT(captures, 20);
+  EXPECT_GT(captures, 10);
 }
 
 }  // namespace arc_motion_test

@@ -194,7 +194,7 @@ TEST(DubinsPoseToPose, MirrorRotationAndScaleChangeNoLength) {
     EXPECT_NEAR(mirrored.length(), path.length(), 1e-9);
     // A rotation by φ about the origin and a translation.
     const double phi = 2.0 * kPi * u(rng);
-    const Vec2 shift(10.0 * u(rng), -7.0 * u(rng));
+    const Vec2 shift{10.0 * u(rng), -7.0 * u(rng)};  // (braces: drawn left to right)
     const auto turn = [&](const Pose& p) {
       const Vec2 q(std::cos(phi) * p.position.x() - std::sin(phi) * p.position.y(),
                    std::sin(phi) * p.position.x() + std::cos(phi) * p.position.y());

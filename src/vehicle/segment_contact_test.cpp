@@ -39,7 +39,8 @@ Case random_case(std::mt19937_64& rng) {
   const Vec2 on_path = advance(c.from, c.turn, c.length * u(rng), c.rho).position;
   const double angle = 2.0 * std::numbers::pi * u(rng), speed = 0.9 * u(rng);
   c.point.drift = speed * Vec2(std::cos(angle), std::sin(angle));
-  c.point.start = on_path + 0.5 * (u(rng) - 0.5) * Vec2(1.0, 1.0) - 2.0 * u(rng) * c.point.drift;
+  const double off = 0.5 * (u(rng) - 0.5), back = 2.0 * u(rng);  // (drawn in this order)
+  c.point.start = on_path + off * Vec2(1.0, 1.0) - back * c.point.drift;
   return c;
 }
 
