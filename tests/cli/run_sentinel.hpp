@@ -66,101 +66,19 @@ inline void write_text(const fs::path& path, const std::string& text) {
   ASSERT_TRUE(out.good()) << "cannot write " << path;
 }
 
-/// Runs `program` with `args`, stdin from /dev/null, stdout and stderr captured in files
-/// under `scratch` (which must exist). Kills the child after 60 s.
-inline RunResult run_program(const std::string& program, const std::vector<std::string>& args,
-                             const fs::path& scratch) {
-  RunResult result;
-  const fs::path out_file = scratch / ".run.stdout";
-  const fs::path err_file = scratch / ".run.stderr";
-  std::vector<std::string> argv_text{program};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  for (const std::string& a : argv_text) {
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
-    if (!result.command.empty()) result.command += ' ';
-    result.command += '\'';
-    result.command += a;
-    result.command += '\'';
-  }
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    result.err = "posix_spawn failed: " + std::string(std::strerror(rc));
-    return result;
-  }
-  int wstatus = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  for (;;) {
-    const pid_t done = waitpid(pid, &wstatus, WNOHANG);
-    if (done == pid) break;
-    if (done < 0) {
-      result.err = "waitpid failed";
-      return result;
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &wstatus, 0);
-      result.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  if (WIFEXITED(wstatus)) result.status = WEXITSTATUS(wstatus);
-  if (WIFSIGNALED(wstatus)) result.signal = WTERMSIG(wstatus);
-  result.out = read_text(out_file);
-  result.err = read_text(err_file);
-  fs::remove(out_file);
-  fs::remove(err_file);
-  return result;
-}
-
-/// Runs the sentinel binary (see run_program).
-inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::path& scratch) {
-  return run_program(SENTINEL_BINARY, args, scratch);
-}
-
-/// Starts the sentinel binary without waiting for it (stdin, stdout and stderr on /dev/null);
-/// returns its process id, or -1.
-inline pid_t start_sentinel(const std::vector<std::string>& args) {
-  std::vector<std::string> argv_text{SENTINEL_BINARY};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-/// The sentinel binary running in the background, stdin from /dev/null, stdout and stderr
-/// captured in files under `scratch` (named as run_program's, so that ScratchTest::files()
-/// passes over them): start it, watch its stderr, send it a signal, wait for its end. The
-/// destructor kills a process still running, so that a failed test leaves none behind.
-class BackgroundSentinel {
+/// A program running in the background, stdin from /dev/null, stdout and stderr captured in
+/// files under `scratch` (".run.stdout", ".run.stderr": ScratchTest::files() passes over them):
+/// start it, watch its stderr, send it a signal, wait for its end. The destructor kills a
+/// process still running, so that a failed test leaves none behind.
+class BackgroundProgram {
  public:
-  BackgroundSentinel(const std::vector<std::string>& args, const fs::path& scratch)
+  BackgroundProgram(const std::string& program, const std::vector<std::string>& args,
+                    const fs::path& scratch)
       : out_file_(scratch / ".run.stdout"), err_file_(scratch / ".run.stderr") {
-    std::vector<std::string> argv_text{SENTINEL_BINARY};
+    std::vector<std::string> argv_text{program};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     for (const std::string& a : argv_text) {
+      // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
       if (!command_.empty()) command_ += ' ';
       command_ += '\'';
       command_ += a;
@@ -176,12 +94,13 @@ class BackgroundSentinel {
                                      O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_file_.c_str(),
                                      O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    spawn_error_ = posix_spawnp(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+    if (spawn_error_ != 0) pid_ = -1;
     posix_spawn_file_actions_destroy(&actions);
   }
-  BackgroundSentinel(const BackgroundSentinel&) = delete;
-  BackgroundSentinel& operator=(const BackgroundSentinel&) = delete;
-  ~BackgroundSentinel() {
+  BackgroundProgram(const BackgroundProgram&) = delete;
+  BackgroundProgram& operator=(const BackgroundProgram&) = delete;
+  ~BackgroundProgram() {
     if (pid_ > 0 && !reaped_) {
       kill(pid_, SIGKILL);
       int ignored = 0;
@@ -219,7 +138,7 @@ class BackgroundSentinel {
     RunResult result;
     result.command = command_;
     if (pid_ <= 0) {
-      result.err = "posix_spawn failed";
+      result.err = "posix_spawn failed: " + std::string(std::strerror(spawn_error_));
       return result;
     }
     const auto deadline = std::chrono::steady_clock::now() + limit;
@@ -246,9 +165,48 @@ class BackgroundSentinel {
   fs::path out_file_, err_file_;
   std::string command_;
   pid_t pid_ = -1;
+  int spawn_error_ = 0;
   int wstatus_ = 0;
   bool reaped_ = false;
 };
+
+/// The sentinel binary in the background (see BackgroundProgram).
+class BackgroundSentinel : public BackgroundProgram {
+ public:
+  BackgroundSentinel(const std::vector<std::string>& args, const fs::path& scratch)
+      : BackgroundProgram(SENTINEL_BINARY, args, scratch) {}
+};
+
+/// Runs `program` with `args`, stdin from /dev/null, stdout and stderr captured in files
+/// under `scratch` (which must exist). Kills the child after 60 s.
+inline RunResult run_program(const std::string& program, const std::vector<std::string>& args,
+                             const fs::path& scratch) {
+  return BackgroundProgram(program, args, scratch).wait();
+}
+
+/// Runs the sentinel binary (see run_program).
+inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::path& scratch) {
+  return run_program(SENTINEL_BINARY, args, scratch);
+}
+
+/// Starts the sentinel binary without waiting for it (stdin, stdout and stderr on /dev/null);
+/// returns its process id, or -1.
+inline pid_t start_sentinel(const std::vector<std::string>& args) {
+  std::vector<std::string> argv_text{SENTINEL_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
 
 /// Runs the sentinel binary with stdout and stderr on one pseudo-terminal, as a user at a
 /// terminal sees it; `out` is everything the terminal received, escape sequences and all.
