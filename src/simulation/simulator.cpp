@@ -480,10 +480,10 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     state.pursuer = command.arrival;
   else
     state.pursuer = clamp_to_arena(g.arena, motion.at(tau));
+  // (Only an arc turns a vehicle: on a line it flies along its heading, and a point pursuer's
+  // heading is never read — no atan2 in every step of the point pursuer's games.)
   if (command.turn_rate != 0.0)
     state.pursuer_heading = wrap_angle(motion.heading0 + command.turn_rate * tau);
-  else if (v.squaredNorm() > 0.0)
-    state.pursuer_heading = std::atan2(v.y(), v.x());
   for (std::size_t i = 0; i < n; ++i)
     if (is_straight[i] && state.evaders[i].status == EvaderStatus::free)
       state.evaders[i].position =

@@ -66,6 +66,14 @@ inline void write_text(const fs::path& path, const std::string& text) {
   ASSERT_TRUE(out.good()) << "cannot write " << path;
 }
 
+/// The null-terminated argv of `text` (which must outlive it), as posix_spawn takes it.
+inline std::vector<char*> argv_pointers(std::vector<std::string>& text) {
+  std::vector<char*> argv;
+  for (std::string& a : text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  return argv;
+}
+
 /// A program running in the background, stdin from /dev/null, stdout and stderr captured in
 /// files under `scratch` (".run.stdout", ".run.stderr": ScratchTest::files() passes over them):
 /// start it, watch its stderr, send it a signal, wait for its end. The destructor kills a
@@ -84,9 +92,7 @@ class BackgroundProgram {
       command_ += a;
       command_ += '\'';
     }
-    std::vector<char*> argv;
-    for (std::string& a : argv_text) argv.push_back(a.data());
-    argv.push_back(nullptr);
+    std::vector<char*> argv = argv_pointers(argv_text);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -194,9 +200,7 @@ inline RunResult run_sentinel(const std::vector<std::string>& args, const fs::pa
 inline pid_t start_sentinel(const std::vector<std::string>& args) {
   std::vector<std::string> argv_text{SENTINEL_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<char*> argv = argv_pointers(argv_text);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -220,9 +224,7 @@ inline RunResult run_sentinel_on_terminal(const std::vector<std::string>& args) 
   const std::string slave = ptsname(master);
   std::vector<std::string> argv_text{SENTINEL_BINARY};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<char*> argv = argv_pointers(argv_text);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);

@@ -63,9 +63,8 @@ struct EvaderState {
 struct GameState {
   double time = 0.0;
   Vec2 pursuer{0.0, 0.0};
-  /// The pursuer's heading (rad, (−π, π]): where it last moved, or where an arc left it. A
-  /// point pursuer turns on the spot and never reads it; a vehicle that turns on arcs does
-  /// (docs/dubins.md).
+  /// The pursuer's heading (rad, (−π, π]) as its last arc left it: a vehicle flies its lines
+  /// along it (docs/dubins.md). A point pursuer turns on the spot; its heading is not kept.
   double pursuer_heading = 0.0;
   boost::container::small_vector<EvaderState, 6> evaders;
   /// Not part of the game: the integration step the run that reached this state would have
