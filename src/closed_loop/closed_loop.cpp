@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numbers>
 #include <thread>
 
@@ -91,6 +92,7 @@ Scenario default_robot_scenario() {
   sc.evaders.speed = 0.1;
   sc.evaders.positions = {{0.0, 1.5}, {0.0, 4.0}};
   sc.simulation.time_step = automatic_time_step(sc);
+  sc.simulation.time_limit = automatic_time_limit(sc);
   return sc;
 }
 
@@ -300,7 +302,8 @@ Outcome outcome_percentile(std::vector<Outcome> outcomes, double p) {
 
 TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
                          const ClosedLoopSettings& settings, std::size_t count, std::size_t threads,
-                         const StopCondition& stop) {
+                         const StopCondition& stop,
+                         const std::function<void(std::size_t done)>& progress) {
   if (count < 1 || count > 1000000)
     throw InputError("trials", std::to_string(count),
                      "must be a number of runs >= 1 and <= 1000000");
@@ -308,6 +311,8 @@ TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
   settings.validate(scenario);
   const StopCondition inner = stop.external(std::chrono::steady_clock::now());
   std::vector<std::optional<ClosedLoopResult>> runs(count);
+  std::mutex progress_mutex;
+  std::size_t flown = 0;
   tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, count, [&](std::size_t k) {
@@ -320,6 +325,10 @@ TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
       run.series = {};
       run.result.flight.trajectory = {};
       runs[k] = std::move(run);
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_mutex);
+        progress(++flown);
+      }
     });
   });
   TrialsSummary summary;

@@ -61,9 +61,12 @@ nlohmann::json run_to_json(const Scenario& scenario, const ClosedLoopSettings& s
                            const ClosedLoopResult& result, const TrialsSummary* trials) {
   // The flown game at the top level, in the members every result has (so that each figure
   // kind and the viewer draw what was flown), with the plan's method and legs; the plan's
-  // model replay under "planned", and its warnings (a knife-edge the plan rests on).
+  // model replay under "planned", and its warnings (a knife-edge the plan rests on), with the
+  // flown game's evaders the time limit stopped.
   nlohmann::json j = result_to_json(scenario, result.result, "run");
   j["warnings"] = flight_warnings(scenario, result.planned);
+  for (const std::string& w : time_limit_warnings(scenario, result.result.flight))
+    j["warnings"].push_back("flown: " + w);
   nlohmann::json planned = flight_to_json(result.planned);
   j["planned"] = std::move(planned);
   const std::size_t n = scenario.evader_count();

@@ -133,13 +133,22 @@ Flight fly(const Scenario& scenario, const PursuerPath& path, const FlightOption
   // then its chase. Each stretch is one run of the simulator, whose step control restarts with
   // it, so that a path flown in legs and the same path flown leg by leg agree bit for bit.
   const PursuitProgram legs(path.legs, {});
+  // Who was chased from when: each capture is told whether it was the chase's (or on the
+  // waypoints) or incidental, on the way to another evader.
+  struct Chase {
+    double from, to;
+    std::vector<int> order;
+  };
+  std::vector<Chase> chases;
   for (const Stretch& s : stretches(legs)) {
     const PursuitProgram::Step& first = legs[s.begin];
     if (first.kind == PursuitProgram::Step::Kind::chase) {
       // The one-by-one policy for one evader: the minimax pursuit until it is caught (or
       // abandoned, when it can escape).
       PolicyDriver chase({first.evader});
+      const double from = state.time;
       simulator.run(state, chase, recording);
+      chases.push_back({from, state.time, {first.evader}});
       continue;
     }
     std::vector<Vec2> points;
@@ -178,14 +187,49 @@ Flight fly(const Scenario& scenario, const PursuerPath& path, const FlightOption
   RunOptions to_the_end = recording;
   to_the_end.until_game_over = true;
   PolicyDriver policy(flight.order);
+  const double policy_from = state.time;
   simulator.run(state, policy, to_the_end);
+  chases.push_back({policy_from, state.time, flight.order});
 
   flight.value = outcome_of(game, state);
   flight.captures = captures_of(game, state);
   flight.escape_events = escape_events_of(game, state);
+  // The policy chases the first evader of its order still in the game; one caught at the same
+  // instant as the chased one is out of the game only from then on.
+  for (CaptureEvent& c : flight.captures)
+    for (const Chase& chase : chases) {
+      if (c.time < chase.from || c.time > chase.to) continue;
+      for (int target : chase.order) {
+        const EvaderState& e = state.evaders[static_cast<std::size_t>(target)];
+        const bool gone_before = e.status != EvaderStatus::free && e.event_time < c.time;
+        if (!gone_before) {
+          c.chasing = target;
+          break;
+        }
+      }
+      break;
+    }
   flight.final_state = state;
   check_finite(FiniteCheck("fly()", "flight."), flight);  // docs/numerics.md
   return flight;
+}
+
+std::vector<int> capture_order(const Flight& flight) {
+  struct Event {
+    double time;
+    int evader;
+  };
+  std::vector<Event> events;
+  for (const CaptureEvent& c : flight.captures) events.push_back({c.time, c.evader});
+  for (const EscapeEvent& e : flight.escape_events) events.push_back({e.time, e.evader});
+  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
+    return a.time != b.time ? a.time < b.time : a.evader < b.evader;
+  });
+  std::vector<int> order;
+  for (const Event& e : events) order.push_back(e.evader);
+  for (int i : flight.order)
+    if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+  return order;
 }
 
 std::vector<Vec2> all_waypoints(const std::vector<PursuerLeg>& legs) {
@@ -246,6 +290,19 @@ std::vector<std::string> flight_warnings(const Scenario& scenario, const Flight&
                          " is caught on an open-loop leg that comes no closer than the capture "
                          "radius allows by a hair (a knife-edge): the continuous game may not "
                          "have this capture (docs/model.md, \"Knife-edge captures\")");
+  for (std::string& w : time_limit_warnings(scenario, flight)) warnings.push_back(std::move(w));
+  return warnings;
+}
+
+std::vector<std::string> time_limit_warnings(const Scenario& scenario, const Flight& flight) {
+  std::vector<std::string> warnings;
+  for (const EscapeEvent& e : flight.escape_events)
+    if (e.reason == EscapeReason::time_limit)
+      warnings.push_back("evader " + std::to_string(e.evader) +
+                         " is still free at the time limit (simulation.time_limit = " +
+                         format_number(scenario.simulation.time_limit) +
+                         " s) and counts as escaped: the game did not end; give a longer "
+                         "simulation.time_limit (docs/model.md §2)");
   return warnings;
 }
 

@@ -130,6 +130,25 @@ double automatic_time_step(const Scenario& sc) {
   return 3.0 * sc.arena.scale() / (100.0 * sc.pursuer.speed);
 }
 
+double automatic_time_limit(const Scenario& sc) {
+  // docs/model.md §2, "The time limit". The slowest game of the one-by-one policy: each chase
+  // runs straight to a point of X, so it lasts at most diagonal / vP, the n chases n times that;
+  // an evader the pursuer cannot stop reaches the safe house within diagonal / vE_i of the
+  // slowest evader. Twice their sum leaves room for a plan's detours (the tree's sample edges,
+  // a vehicle's turns) and is rounded up to two significant digits so that it prints as set.
+  // Never below the 200 s every scenario had before: a limit only caps a game, and the
+  // optimiser bounds its phase durations by it (a tighter bound changes its solves).
+  constexpr double kAtLeast = 200.0;
+  const double diagonal = std::hypot(sc.arena.width, sc.arena.height);
+  double slowest_evader = sc.evaders.speed;
+  for (double s : sc.evaders.speeds) slowest_evader = std::min(slowest_evader, s);
+  const double n = static_cast<double>(std::max<std::size_t>(1, sc.evader_count()));
+  const double bound = 2.0 * (n * diagonal / sc.pursuer.speed + diagonal / slowest_evader);
+  if (!(bound > kAtLeast) || !std::isfinite(bound)) return kAtLeast;
+  const double unit = std::pow(10.0, std::floor(std::log10(bound)) - 1.0);  // 2 digits
+  return std::ceil(bound / unit) * unit;
+}
+
 Scenario default_scenario() {
   Scenario sc;
   sc.arena = {5.0, 5.0};
@@ -138,6 +157,7 @@ Scenario default_scenario() {
   sc.evaders.speed = 1.0;
   sc.evaders.positions = {{0.0, 4.0}, {0.0, 1.0}};
   sc.simulation.time_step = automatic_time_step(sc);
+  sc.simulation.time_limit = automatic_time_limit(sc);
   return sc;
 }
 

@@ -57,7 +57,9 @@ nlohmann::json flight_to_json(const Flight& flight) {
                         {"time", c.time},
                         {"point", point_to_json(c.point)},
                         {"distance", c.distance},
-                        {"knife_edge", c.knife_edge}});
+                        {"knife_edge", c.knife_edge},
+                        {"chasing", c.chasing >= 0 ? nlohmann::json(c.chasing) : nullptr},
+                        {"incidental", c.incidental()}});
   nlohmann::json escapes = nlohmann::json::array();
   for (const EscapeEvent& e : flight.escape_events)
     escapes.push_back({{"evader", e.evader},
@@ -68,6 +70,7 @@ nlohmann::json flight_to_json(const Flight& flight) {
       {"value", outcome_to_json(flight.value)},
       {"exact", flight.exact ? nlohmann::json(*flight.exact) : nlohmann::json(nullptr)},
       {"order", flight.order},
+      {"capture_order", capture_order(flight)},
       {"captures", captures},
       {"escape_events", escapes},
       {"trajectory", trajectory_to_json(flight.trajectory)},

@@ -175,6 +175,8 @@ Flight read_flight(const JsonField& root, std::size_t n) {
                                c.at("time").number(), c.at("point").point(),
                                c.at("distance").number(),
                                c.has("knife_edge") && c.at("knife_edge").boolean()});
+    if (c.has("chasing") && !c.at("chasing").is_null())
+      flight.captures.back().chasing = static_cast<int>(c.at("chasing").integer(0, limit));
   }
   const JsonField escapes = root.at("escape_events");
   for (std::size_t i = 0; i < escapes.size(); ++i) {

@@ -14,15 +14,29 @@
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
+#include "sentinel/json_reader.hpp"
 #include "sentinel/yaml_fields.hpp"
 
 namespace sentinel {
 using namespace yaml_fields;
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {
+  std::string extension = std::filesystem::path(source).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".json") (void)parse_json_text(text, source);  // strict: what YAML forgives
   const YAML::Node root = parse_yaml(text, source);
   if (!root.IsMap())
     throw InputError::plain(source, "must be a mapping with arena, pursuer and evaders");
+  // A result is a document Sentinel wrote (format and kind): refuse it as that, not by its
+  // first unknown key (which would print the whole of it).
+  if (root["format"].IsDefined() || (root["kind"].IsDefined() && root["scenario"].IsDefined())) {
+    const YAML::Node kind = root["kind"];
+    throw InputError::plain(
+        source, std::string(kResultNotScenario) +
+                    (kind.IsScalar() ? " (kind " + kind.Scalar() + ")" : std::string()) +
+                    ", not a scenario; its scenario is the one under \"scenario\" in it");
+  }
   // "closed_loop" is read by `sentinel run` (read_closed_loop_settings, docs/closed-loop.md).
   check_keys(root, "", {"arena", "safe_house", "pursuer", "evaders", "simulation", "closed_loop"});
 
@@ -80,24 +94,30 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
     sc.evaders.positions.push_back(
         read_point(positions[i], "evaders.positions[" + std::to_string(i) + "]"));
 
-  // Left out, the step follows the scenario's own scale (automatic_time_step), once the
-  // quantities it is made of have passed their own rules.
-  bool step_given = false;
+  // Left out, the step and the time limit follow the scenario's own scale
+  // (automatic_time_step, automatic_time_limit), once the quantities they are made of have
+  // passed their own rules.
+  bool step_given = false, limit_given = false;
   if (root["simulation"].IsDefined()) {
     const YAML::Node sim = require_map(root, "simulation", "simulation");
     check_keys(sim, "simulation", {"time_step", "time_limit"});
     step_given = sim["time_step"].IsDefined();
+    limit_given = sim["time_limit"].IsDefined();
     sc.simulation.time_step =
         read_number_or(sim, "time_step", "simulation.time_step", sc.simulation.time_step);
     sc.simulation.time_limit =
         read_number_or(sim, "time_limit", "simulation.time_limit", sc.simulation.time_limit);
   }
-  if (!step_given) {
-    Scenario probe = sc;  // validate everything else first: the step is derived from it
-    probe.simulation.time_step = std::min(1e-3, probe.simulation.time_limit);
-    if (!(probe.simulation.time_limit > 0.0)) probe.simulation.time_step = 1e-3;
+  if (!step_given || !limit_given) {
+    Scenario probe = sc;  // validate everything else first: what is derived is made of it
+    if (!limit_given) probe.simulation.time_limit = step_given ? sc.simulation.time_step : 1.0;
+    if (!step_given) {
+      probe.simulation.time_step = std::min(1e-3, probe.simulation.time_limit);
+      if (!(probe.simulation.time_limit > 0.0)) probe.simulation.time_step = 1e-3;
+    }
     validate(probe);
-    sc.simulation.time_step = automatic_time_step(sc);
+    if (!limit_given) sc.simulation.time_limit = automatic_time_limit(sc);
+    if (!step_given) sc.simulation.time_step = automatic_time_step(sc);
   }
   validate(sc);
   return sc;

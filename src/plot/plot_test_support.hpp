@@ -84,6 +84,7 @@ inline nlohmann::json run_result(std::size_t evaders = 2) {
   nlohmann::json planned_evaders = nlohmann::json::array();
   for (const auto& path : flown["evaders"]) planned_evaders.push_back(ends(path));
   result["planned"] = {{"order", result["order"]},
+                       {"capture_order", result["capture_order"]},
                        {"value", result["value"]},
                        {"exact", nullptr},
                        {"captures", result["captures"]},

@@ -133,7 +133,8 @@ TEST(ViewerHtml, EmbedsARunWithItsPlanAndSeriesAndHasTheirControls) {
   // All but the count of stationary turns, which no reader reads (the series flags them).
   nlohmann::json read = run;
   read.erase("stationary_turns");
-  EXPECT_EQ(nlohmann::json::parse(embedded_json(page)), read);
+  const nlohmann::json embedded = nlohmann::json::parse(embedded_json(page));
+  EXPECT_TRUE(embedded == read) << nlohmann::json::diff(read, embedded).dump(1);
   EXPECT_NE(page.find("id=\"show-planned\""), std::string::npos);
   EXPECT_NE(page.find("id=\"show-estimate\""), std::string::npos);
 }

@@ -73,8 +73,12 @@ void edge_cli_expect_numbers(const nlohmann::json& j) {
     if (v.is_number_float()) {
       EXPECT_TRUE(std::isfinite(v.get<double>()));
     }
-    if (v.is_structured())
+    if (v.is_object()) {
+      for (const auto& [key, item] : v.items())
+        if (key != "chasing") walk(item);  // null by design: no chase on the waypoints
+    } else if (v.is_array()) {
       for (const auto& item : v) walk(item);
+    }
   };
   for (const char* key : {"trajectory", "captures", "waypoints", "escape_events"})
     if (j.contains(key)) walk(j[key]);

@@ -105,8 +105,9 @@ struct Flight {
   /// Whether the policy's order is proven the best one for the state where the policy starts
   /// (ValueResult::exact of the V that chose it); empty when the order was given.
   std::optional<bool> exact;
-  /// Every evader once: those out of the game when the policy starts, by event time, then
-  /// the policy's order.
+  /// The chase order: every evader once, those out of the game when the policy starts by event
+  /// time, then the policy's order (what a replay follows; capture_order() is who was caught
+  /// when).
   std::vector<int> order;
   std::vector<CaptureEvent> captures;      ///< by time
   std::vector<EscapeEvent> escape_events;  ///< by time
@@ -120,6 +121,10 @@ struct Flight {
     return out;
   }
 };
+
+/// The evaders in the order they left the game (captures and escapes by time, then index);
+/// those still free at the end last. `order` is the chase order instead (what a replay follows).
+std::vector<int> capture_order(const Flight& flight);
 
 /// How to fly: evaders that deviate from the model (docs/closed-loop.md "Evaders that
 /// deviate"), their randomness drawn from `seed` (each evader's own stream, evader_seed).
@@ -206,6 +211,9 @@ Result flown_result(const Scenario& scenario, const std::string& method, const P
 /// What a user should know about a flight: the scenario's warnings (validate()) and every
 /// knife-edge capture. The CLI prints them on stderr; the JSON carries them as "warnings".
 std::vector<std::string> flight_warnings(const Scenario& scenario, const Flight& flight);
+/// One warning per evader still free when the time limit ended the flight (it counts as
+/// escaped, but the game did not end): part of flight_warnings.
+std::vector<std::string> time_limit_warnings(const Scenario& scenario, const Flight& flight);
 
 class FiniteCheck;
 /// Throws NumericalError (asserts without NDEBUG) naming the first number of `flight` that is

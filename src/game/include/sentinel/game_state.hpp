@@ -118,6 +118,11 @@ struct CaptureEvent {
   Vec2 point;
   double distance;
   bool knife_edge = false;  ///< see EvaderState::knife_edge
+  /// The evader the pursuer was chasing when this one was caught (the one-by-one policy's, or a
+  /// leg's chase); -1 while it flew waypoints, or when nobody recorded it (the closed loop).
+  int chasing = -1;
+  /// Caught while the pursuer chased another evader: a capture on the way, not of the chase.
+  bool incidental() const { return chasing >= 0 && chasing != evader; }
 };
 
 /// Why an escaped evader is out of the game: it reached the safe house, or it was still free

@@ -42,7 +42,7 @@ struct SimulationSpec {
   /// halve it). 0.1 s is that value for the built-in scenario.
   double time_step = 0.1;
   /// A game still running at this time reports its free evaders as escaped (docs/model.md §2),
-  /// seconds.
+  /// seconds, with a warning. A scenario file that leaves it out gets `automatic_time_limit`.
   double time_limit = 200.0;
 };
 
@@ -73,6 +73,11 @@ Scenario default_scenario();
 
 /// 0.03·max(W, H)/vP: the step a scenario file gets when it names none.
 double automatic_time_step(const Scenario& scenario);
+
+/// max(200 s, 2·(n·diagonal/vP + diagonal/vE_min) rounded up to two significant digits): the
+/// limit a scenario file gets when it names none, long enough for the slowest capture or escape
+/// of the one-by-one policy in the arena (docs/model.md §2).
+double automatic_time_limit(const Scenario& scenario);
 
 /// True when x is on the entry boundary Xenter: boundary points with x ≤ W/2 (docs/model.md §1).
 bool on_entry_boundary(const Arena& arena, const Vec2& x, double tolerance);

@@ -23,12 +23,17 @@ std::string read_text_file(const std::string& path, const std::string& field,
                            std::size_t max_bytes);
 
 /// Parses a scenario from YAML or JSON text (JSON is YAML, so one parser serves both) and
-/// validates it. `source` names the input in messages. Unknown keys are errors.
+/// validates it. `source` names the input in messages; a source named *.json is read as strict
+/// JSON (no trailing comma, no comment), as other JSON tools read it. Unknown keys are errors.
 /// Throws InputError naming the field, its value and the rule.
 Scenario parse_scenario(const std::string& text, const std::string& source = "scenario");
 
 /// Reads and parses a scenario file; a missing or unreadable file is an InputError too.
 Scenario load_scenario(const std::string& path);
+
+/// How the message of the InputError for a Sentinel result given where a scenario belongs
+/// begins (after "SOURCE: "), so that a caller may say where a result goes instead.
+inline constexpr const char* kResultNotScenario = "is a Sentinel result";
 
 /// The scenario in the input schema (so that a result can be replayed from its own JSON).
 nlohmann::json scenario_to_json(const Scenario& scenario);
