@@ -86,7 +86,7 @@ add_library(sentinel_cli STATIC cli/commands.cpp cli/plan_command.cpp cli/figure
   cli/interrupt.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/map_command.cpp
   cli/batch_command.cpp cli/optimize_command.cpp
-  cli/compare_command.cpp cli/run_command.cpp)
+  cli/compare_command.cpp cli/run_command.cpp cli/progress.cpp)
 target_link_libraries(sentinel_cli PUBLIC sentinel_plot sentinel_distributed sentinel_feasibility
   sentinel_optimal_control sentinel_closed_loop CLI11::CLI11 PRIVATE TBB::tbb)
 target_precompile_headers(sentinel_cli PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)

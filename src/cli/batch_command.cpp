@@ -16,6 +16,7 @@
 #include "flags.hpp"
 #include "interrupt.hpp"
 #include "outputs.hpp"
+#include "progress.hpp"
 #include "sentinel/batch.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
@@ -49,39 +50,6 @@ BatchShard parse_shard(const std::string& text) {
 BatchResults read_results(const std::string& path, const std::string& flag) {
   return read_batch_results(read_file_text(path, flag), flag + " " + path);
 }
-
-/// A one-line progress bar with the estimated time left, on a terminal's stderr.
-class BatchProgress {
- public:
-  BatchProgress(std::size_t total, std::size_t done, bool shown_here)
-      : total_(total),
-        start_done_(done),
-        enabled_(shown_here && isatty(STDERR_FILENO)),
-        start_(std::chrono::steady_clock::now()) {}
-  ~BatchProgress() { clear(); }
-  void update(std::size_t done) {
-    if (!enabled_) return;
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (seconds < 1.0) return;
-    shown_ = true;
-    const double rate = (done - start_done_) / std::max(seconds, 1e-9);
-    const double left = rate > 0 ? (total_ - done) / rate : 0.0;
-    const int width = 30, filled = static_cast<int>(30.0 * done / std::max<std::size_t>(total_, 1));
-    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] "
-              << done << "/" << total_ << " cases, " << fixed(rate, 1) << "/s, ETA "
-              << fixed(left, 0) << " s\033[K" << std::flush;
-  }
-  void clear() {
-    if (shown_) std::cerr << "\r\033[K" << std::flush;
-    shown_ = false;
-  }
-
- private:
-  std::size_t total_, start_done_;
-  bool enabled_, shown_ = false;
-  std::chrono::steady_clock::time_point start_;
-};
 
 /// Per method: cases, share with everyone captured, median closest capture distance.
 std::string summary_table(const std::vector<BatchLine>& lines) {
@@ -121,12 +89,22 @@ struct BatchArguments {
 int run_batch(const BatchArguments& o) {
   const std::optional<BatchShard> shard =
       o.shard.empty() ? std::nullopt : std::optional<BatchShard>(parse_shard(o.shard));
-  const std::size_t threads = o.threads.empty() ? 0 : parse_whole("--threads", o.threads, 0, 1024);
+  const std::size_t threads = o.threads.empty() ? 0 : parse_threads(o.threads);
   if (o.out.empty() || o.out == "-")
     throw InputError("--out", o.out.empty() ? "missing" : o.out,
                      "give the results file (JSON lines); a run resumes from it");
   const BatchSpec spec = parse_batch_spec(read_file_text(o.spec, "spec"), o.spec,
                                           fs::path(o.spec).parent_path().string());
+  // The results file is appended to and rewritten: it must be none of the files read.
+  std::vector<NamedPath> inputs{{"spec", o.spec}};
+  for (std::size_t i = 0; i < spec.scenarios.size(); ++i)
+    if (spec.scenarios[i].name != "built-in") {
+      const fs::path name(spec.scenarios[i].name);
+      inputs.push_back(
+          {"scenarios[" + std::to_string(i) + "]",
+           (name.is_absolute() ? name : fs::path(o.spec).parent_path() / name).string()});
+    }
+  refuse_outputs_over_inputs({{"--out", o.out}}, inputs);
   const nlohmann::json header = batch_header(spec, shard);
   const std::vector<std::size_t> cases = owned_cases(spec.case_count(), shard);
 
@@ -175,7 +153,7 @@ int run_batch(const BatchArguments& o) {
   // leaves a prefix of complete lines (at worst one torn line, which the resume drops).
   std::ofstream out;
   if (cluster.root()) out.open(o.out, std::ios::binary | std::ios::app);
-  BatchProgress progress(cases.size(), done, cluster.root());
+  ProgressLine progress(cases.size(), "cases", done, cluster.root());
   bool stopped = false;
   const Cluster::Share share = cluster.run_cases(
       done, cases.size(), kCasesPerChunk, threads,
@@ -219,6 +197,9 @@ struct MergeArguments {
 };
 
 int run_merge(const MergeArguments& o) {
+  std::vector<NamedPath> inputs;
+  for (const std::string& path : o.shards) inputs.push_back({"shard", path});
+  refuse_outputs_over_inputs({{"--out", o.out}}, inputs);
   if (o.out.empty()) throw InputError("--out", "missing", "give the merged results file");
   std::optional<nlohmann::json> whole;  // the header of the unsharded run
   std::size_t count = 0;

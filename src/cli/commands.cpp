@@ -13,9 +13,11 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "outputs.hpp"
+#include "progress.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/evader_policy.hpp"
 #include "sentinel/flight.hpp"
@@ -36,8 +38,44 @@ std::vector<Command>& commands() {
   return list;
 }
 
+template <class Read>
+Scenario scenario_or_result_hint(const std::string& path, Read read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    if (e.rule().rfind(kResultNotScenario, 0) != 0) throw;
+    throw InputError::plain(e.field(), e.rule() +
+                                           ": replay it with sentinel simulate --waypoints " +
+                                           path + ", fly it with sentinel run --plan " + path +
+                                           ", draw it with sentinel plot " + path);
+  }
+}
+
+}  // namespace
+
+std::size_t parse_threads(const std::string& text) {
+  const std::size_t threads = parse_whole("--threads", text, 0, 1024);
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  if (threads <= cores) return threads;
+  std::cerr << "sentinel: warning: --threads " << threads << " is more than this machine's "
+            << cores << (cores == 1 ? " core" : " cores") << "; using " << cores
+            << " (the results are the same)\n";
+  return cores;
+}
+
+Scenario read_scenario(const std::string& path) {
+  if (path.empty()) return default_scenario();
+  return scenario_or_result_hint(path, [&] { return load_scenario(path); });
+}
+
+Scenario read_scenario_text(const std::string& text, const std::string& path) {
+  return scenario_or_result_hint(path, [&] { return parse_scenario(text, path); });
+}
+
+namespace {
+
 Scenario scenario_or_default(const std::string& path) {
-  return path.empty() ? default_scenario() : load_scenario(path);
+  return read_scenario(path);
 }
 
 }  // namespace
@@ -59,47 +97,61 @@ void print_report(std::ostream& out, const Scenario& scenario, const Flight& rep
   out << "value: " << report.value.escapes << " escape" << (report.value.escapes == 1 ? "" : "s");
   if (std::isfinite(report.value.distance))
     out << ", closest capture distance " << fixed(report.value.distance, 5) << " m";
-  out << "\norder: ";
-  for (std::size_t j = 0; j < report.order.size(); ++j) out << (j ? ", " : "") << report.order[j];
-  out << order_note(report) << "\n\n";
+  out << "\n" << order_lines(report) << "\n";
   print_events(out, scenario, report);
 }
 
 void add_check(CLI::App& app) {
   auto* cmd = app.add_subcommand("check", "Validate a scenario and print a summary");
   static std::string path;
+  static bool json = false;
   cmd->add_option("scenario", path, "Scenario file (YAML or JSON)")->required();
-  commands().push_back(
-      {cmd, [] {
-         const Scenario sc = load_scenario(path);
-         std::ostringstream out;
-         out << "scenario " << path << ": valid\n"
-             << "arena      " << format_number(sc.arena.width) << " x "
-             << format_number(sc.arena.height) << " m\n"
-             << "safe house center " << format_point(sc.safe_house.center) << ", radius "
-             << format_number(sc.safe_house.radius) << " m\n"
-             << "pursuer    at " << format_point(sc.pursuer.position) << ", speed "
-             << format_number(sc.pursuer.speed) << " m/s, capture radius "
-             << format_number(sc.pursuer.capture_radius) << " m\n"
-             << "evaders    " << sc.evader_count();
-         if (sc.evaders.speeds.empty())
-           out << ", speed " << format_number(sc.evaders.speed)
-               << " m/s, k = " << format_number(sc.speed_ratio()) << "\n";
-         else
-           out << ", a speed each (k = vP / vE_i from " << format_number(sc.speed_ratio()) << ")\n";
-         for (std::size_t i = 0; i < sc.evader_count(); ++i) {
-           out << "  evader " << i << " at " << format_point(sc.evaders.positions[i]);
-           if (!sc.evaders.speeds.empty())
-             out << ", speed " << format_number(sc.evaders.speeds[i])
-                 << " m/s, k = " << format_number(sc.speed_ratio(i));
-           out << "\n";
-         }
-         out << "simulation step " << format_number(sc.simulation.time_step) << " s, time limit "
-             << format_number(sc.simulation.time_limit) << " s\n";
-         std::cout << out.str();
-         print_warnings(validate(sc));
-         return 0;
-       }});
+  cmd->add_flag("--json", json,
+                "Print the scenario as read, every default filled in, as JSON (kind check)");
+  commands().push_back({cmd, [] {
+                          const Scenario sc = read_scenario(path);
+                          if (json) {
+                            // What a script needs: the scenario with its derived step and time
+                            // limit, and the warnings, in the members every document has
+                            // (docs/json.md).
+                            const nlohmann::json j = {{"format", kJsonFormat},
+                                                      {"kind", "check"},
+                                                      {"scenario", scenario_to_json(sc)},
+                                                      {"warnings", validate(sc)}};
+                            std::cout << j.dump() << "\n";
+                            print_warnings(validate(sc));
+                            return 0;
+                          }
+                          std::ostringstream out;
+                          out << "scenario " << path << ": valid\n"
+                              << "arena      " << rounded(sc.arena.width) << " x "
+                              << rounded(sc.arena.height) << " m\n"
+                              << "safe house center " << rounded_point(sc.safe_house.center)
+                              << ", radius " << rounded(sc.safe_house.radius) << " m\n"
+                              << "pursuer    at " << rounded_point(sc.pursuer.position)
+                              << ", speed " << rounded(sc.pursuer.speed) << " m/s, capture radius "
+                              << rounded(sc.pursuer.capture_radius) << " m\n"
+                              << "evaders    " << sc.evader_count();
+                          if (sc.evaders.speeds.empty())
+                            out << ", speed " << rounded(sc.evaders.speed)
+                                << " m/s, k = " << rounded(sc.speed_ratio()) << "\n";
+                          else
+                            out << ", a speed each (k = vP / vE_i from "
+                                << rounded(sc.speed_ratio()) << ")\n";
+                          for (std::size_t i = 0; i < sc.evader_count(); ++i) {
+                            out << "  evader " << i << " at "
+                                << rounded_point(sc.evaders.positions[i]);
+                            if (!sc.evaders.speeds.empty())
+                              out << ", speed " << rounded(sc.evaders.speeds[i])
+                                  << " m/s, k = " << rounded(sc.speed_ratio(i));
+                            out << "\n";
+                          }
+                          out << "simulation step " << rounded(sc.simulation.time_step)
+                              << " s, time limit " << rounded(sc.simulation.time_limit) << " s\n";
+                          std::cout << out.str();
+                          print_warnings(validate(sc));
+                          return 0;
+                        }});
 }
 
 void add_value(CLI::App& app) {
@@ -110,6 +162,8 @@ void add_value(CLI::App& app) {
   cmd->add_flag("--json", json, "Print JSON (docs/json.md)");
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back({cmd, [] {
+                          refuse_outputs_over_inputs({{"--out", out_path}}, {{"scenario", path}});
+                          check_report_path("--out", out_path, json);
                           Outputs outputs;
                           outputs.claim("--out", out_path);
                           const Scenario sc = scenario_or_default(path);
@@ -156,6 +210,9 @@ void add_simulate(CLI::App& app) {
   cmd->add_option("--out", out_path, "Write to this file instead of standard output");
   commands().push_back(
       {cmd, [] {
+         refuse_outputs_over_inputs({{"--out", out_path}},
+                                    {{"scenario", path}, {"--waypoints", waypoints_path}});
+         check_report_path("--out", out_path, json);
          Outputs outputs;
          outputs.claim("--out", out_path);
          if (override_scenario && path.empty())
@@ -165,7 +222,7 @@ void add_simulate(CLI::App& app) {
          Scenario sc;
          std::string used;
          if (!path.empty()) {
-           sc = load_scenario(path);
+           sc = read_scenario(path);
            used = path;
            if (file.scenario && !override_scenario &&
                scenario_to_json(sc) != scenario_to_json(*file.scenario))
@@ -196,10 +253,17 @@ void add_simulate(CLI::App& app) {
          if (!seed_text.empty())
            seed = parse_whole("--seed", seed_text, 0, std::numeric_limits<std::uint64_t>::max());
          std::vector<EvaderPolicyAssignment> assignments;
+         bool noisy = false;
          for (const std::string& text : policy_texts) {
            const auto [evader, spec] = parse_evader_policy(text, "--evader-policy");
            assignments.push_back({evader, spec, "--evader-policy"});
+           noisy = noisy || spec.kind == EvaderPolicySpec::Kind::noisy;
          }
+         // Only a noisy evader draws random numbers: a seed without one would change nothing.
+         if (!seed_text.empty() && !noisy)
+           throw InputError("--seed", seed_text,
+                            "has no effect without a noisy evader: add --evader-policy "
+                            "I=noisy[:SIGMA[:HOLD]], or leave --seed out");
          FlightOptions options;
          options.evader_policies = assignments;
          options.seed = seed;
@@ -247,11 +311,35 @@ std::string order_note(const Flight& report) {
                        : " (best order found by the anytime search; not proven optimal)";
 }
 
+std::string order_lines(const Flight& report) {
+  const std::vector<int> order = capture_order(report);
+  std::ostringstream out;
+  out << "order: ";
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    const int i = order[j];
+    out << (j ? ", " : "") << i;
+    for (const CaptureEvent& c : report.captures)
+      if (c.evader == i && c.incidental())
+        out << " (incidental: caught chasing " << c.chasing << ")";
+    for (const EscapeEvent& e : report.escape_events)
+      if (e.evader == i)
+        out << (e.reason == EscapeReason::time_limit ? " (free at the time limit)" : " (escapes)");
+  }
+  if (order == report.order) {
+    out << order_note(report) << "\n";
+  } else {
+    out << "\nchase order: ";
+    for (std::size_t j = 0; j < report.order.size(); ++j) out << (j ? ", " : "") << report.order[j];
+    out << order_note(report) << "\n";
+  }
+  return out.str();
+}
+
 void print_events(std::ostream& out, const Scenario& /*scenario*/, const Flight& report) {
   Table table({"evader", "event", "time (s)", "point (m)", "distance (m)"});
   for (const CaptureEvent& c : report.captures)
-    table.add({std::to_string(c.evader), "capture", fixed(c.time, 4),
-               "(" + fixed(c.point.x(), 4) + ", " + fixed(c.point.y(), 4) + ")",
+    table.add({std::to_string(c.evader), c.incidental() ? "capture (incidental)" : "capture",
+               fixed(c.time, 4), "(" + fixed(c.point.x(), 4) + ", " + fixed(c.point.y(), 4) + ")",
                fixed(c.distance, 5)});
   for (const EscapeEvent& e : report.escape_events) {
     // Still free when the time limit ended the game: counted as an escape (docs/model.md §2),
@@ -286,6 +374,13 @@ void register_commands(CLI::App& app) {
   register_optimize_command(app);
   register_compare_command(app);
   register_run_command(app);
+  // The commands that may run long draw a progress line on a terminal; --quiet turns it off.
+  for (CLI::App* sub : app.get_subcommands({}))
+    for (const char* name : {"plan", "optimize", "compare", "map", "run", "batch"})
+      if (sub->get_name() == name)
+        sub->add_flag_callback(
+            "--quiet", [] { set_quiet(true); },
+            "No progress line on the terminal (there is none when stderr is not one)");
 }
 
 std::string outcome_text(const Outcome& o) {

@@ -34,9 +34,22 @@ std::string outcome_text(const Outcome& o);
 void print_warnings(const std::vector<std::string>& warnings);
 /// " (proven best of all orders)" or the anytime search's caveat, when V chose the order.
 std::string order_note(const Flight& report);
+/// "order: 2 (incidental: caught chasing 3), 3, 0, 1\n": who left the game when, each
+/// incidental capture and each escape marked; then, when it differs, the chase order a replay
+/// follows ("chase order: 3, 0, 1, 2\n"), which the order note is about.
+std::string order_lines(const Flight& report);
 
 /// "cases per process: 120 (root), 100\n" after a run on several processes; "" on one.
 std::string processes_line(const Cluster::Share& share);
+
+/// load_scenario (or parse_scenario of a file's text) for a command's SCENARIO argument ("": the
+/// built-in one); a Sentinel result given there is refused with the flags that take one.
+Scenario read_scenario(const std::string& path);
+Scenario read_scenario_text(const std::string& text, const std::string& path);
+
+/// --threads N: 0 (every core) to 1024. More than the machine's cores is clamped to them with
+/// one warning of ours (results are the same for any thread count; TBB would print its own).
+std::size_t parse_threads(const std::string& text);
 
 /// read_text_file with the result files' limit (kMaxResultBytes).
 std::string read_file_text(const std::string& path, const std::string& flag);

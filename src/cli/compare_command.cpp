@@ -9,6 +9,7 @@
 #include "flags.hpp"
 #include "interrupt.hpp"
 #include "outputs.hpp"
+#include "progress.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
@@ -35,6 +36,9 @@ std::string gap_text(const std::optional<double>& g) {
 }
 
 int run_compare(const CompareArguments& o) {
+  std::vector<NamedPath> inputs;
+  for (const std::string& path : o.scenarios) inputs.push_back({"scenario", path});
+  refuse_outputs_over_inputs({{"--out", o.out}}, inputs);
   OptimizeSettings settings;
   if (!o.nodes.empty()) settings.planner.max_nodes = parse_whole("--nodes", o.nodes, 1, 10'000'000);
   if (!o.seed.empty())
@@ -43,21 +47,35 @@ int run_compare(const CompareArguments& o) {
   if (!o.iterations.empty())
     settings.max_iterations = parse_whole("--max-iterations", o.iterations, 1, 1'000'000);
   settings.validate();
+  check_report_path("--out", o.out, o.json);
   Outputs outputs;
   outputs.claim("--out", o.out);
   std::vector<Scenario> scenarios;
-  for (const std::string& path : o.scenarios) scenarios.push_back(load_scenario(path));
+  for (const std::string& path : o.scenarios) scenarios.push_back(read_scenario(path));
 
   std::vector<Comparison> rows;
   Table table({"scenario", "plan (m)", "plan s", "from plan (m)", "from straight (m)", "solver s",
                "polish gain (m)", "plan - straight (m)"});
+  // Two optimisations per scenario (from the plan, from the straight chase).
+  ProgressLine progress(2 * scenarios.size(), "optimisations");
+  std::size_t optimised = 0;
+  const auto tell = [&](const OptimizeProgress& p) {
+    progress.update(
+        optimised,
+        std::string(p.phase == OptimizeProgress::Phase::plan ? "planning " : "solving orders of ") +
+            o.scenarios[optimised / 2]);
+  };
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     OptimizeSettings polish = settings;
     polish.init = InitialGuess::plan;
     OptimizeSettings naive = settings;
     naive.init = InitialGuess::straight;
-    Comparison c{o.scenarios[k], optimize(scenarios[k], polish, interrupted()),
-                 optimize(scenarios[k], naive, interrupted())};
+    OptimizeResult from_plan = optimize(scenarios[k], polish, interrupted(), tell);
+    ++optimised;
+    OptimizeResult from_straight = optimize(scenarios[k], naive, interrupted(), tell);
+    ++optimised;
+    progress.update(optimised);
+    Comparison c{o.scenarios[k], std::move(from_plan), std::move(from_straight)};
     if (was_interrupted()) return interrupted_status();  // (a part of a table: nothing written)
     const Outcome& plan_value = *c.from_plan.plan_value;
     const double solver_seconds = c.from_plan.result.stats.seconds - c.from_plan.plan_seconds +
@@ -69,6 +87,7 @@ int run_compare(const CompareArguments& o) {
                gap_text(capture_gap(c.from_straight.result.value(), plan_value))});
     rows.push_back(std::move(c));
   }
+  progress.clear();
   if (o.json) {
     outputs.set_text("--out", comparison_to_json(rows, settings).dump() + "\n");
   } else {

@@ -11,6 +11,7 @@
 #include "flags.hpp"
 #include "interrupt.hpp"
 #include "outputs.hpp"
+#include "progress.hpp"
 #include "sentinel/cluster.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/feasibility_map.hpp"
@@ -53,7 +54,7 @@ MapSettings settings_from(const MapArguments& o, const Scenario& sc) {
           : std::optional<double>(parse_real("--time-budget", o.time_budget, {0.0, false})));
   if (!o.seed.empty())
     s.planner.seed = parse_whole("--seed", o.seed, 0, std::numeric_limits<std::uint64_t>::max());
-  if (!o.threads.empty()) s.threads = parse_whole("--threads", o.threads, 0, 1024);
+  if (!o.threads.empty()) s.threads = parse_threads(o.threads);
   try {
     s.validate(sc);
   } catch (const InputError& e) {
@@ -99,7 +100,7 @@ std::string summary_text(const FeasibilityMap& map) {
     out << map.cells.size() - valid << " " << what << " are outside the model (left blank)\n";
   if (best) {
     out << "best " << (s.vary == MapParameter::parameters ? "setting " : "start ")
-        << format_point(best->at) << ": " << best->outcome->escapes << " escape"
+        << rounded_point(best->at) << ": " << best->outcome->escapes << " escape"
         << (best->outcome->escapes == 1 ? "" : "s");
     if (std::isfinite(best->outcome->distance))
       out << ", closest capture " << fixed(best->outcome->distance, 5) << " m";
@@ -109,7 +110,9 @@ std::string summary_text(const FeasibilityMap& map) {
 }
 
 int run_map(const MapArguments& o) {
-  const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
+  refuse_outputs_over_inputs({{"--out", o.out}, {"--figure", o.figure}},
+                             {{"scenario", o.scenario}});
+  const Scenario sc = read_scenario(o.scenario);
   const MapSettings settings = settings_from(o, sc);
   std::string format = "text";
   if (!o.out.empty() && o.out != "-") {
@@ -144,6 +147,7 @@ int run_map(const MapArguments& o) {
   map.scenario = sc;
   map.settings = settings;
   map.cells.resize(settings.columns * settings.rows);
+  ProgressLine progress(map.cells.size(), "cells", 0, cluster.root());
   const Cluster::Share share = cluster.run_cases(
       0, map.cells.size(), kCellsPerChunk, settings.threads,
       [&](std::size_t k) {
@@ -152,8 +156,10 @@ int run_map(const MapArguments& o) {
       [&](std::size_t begin, std::vector<std::string>& cells) {
         for (std::size_t k = 0; k < cells.size(); ++k)
           map.cells[begin + k] = decode_map_cell(cells[k]);
+        progress.update(begin + cells.size());
       },
       interrupted());
+  progress.clear();
   if (!cluster.root()) return 0;
   if (was_interrupted()) return interrupted_status();  // a part of a map is no map: nothing written
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

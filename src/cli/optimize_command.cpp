@@ -10,6 +10,7 @@
 #include "flags.hpp"
 #include "interrupt.hpp"
 #include "outputs.hpp"
+#include "progress.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
@@ -102,6 +103,8 @@ void print_text(std::ostream& out, const std::string& scenario_name, const Scena
 }
 
 int run_optimize(const OptimizeArguments& o) {
+  refuse_outputs_over_inputs({{"--out", o.out}, {"--figure", o.figure}},
+                             {{"scenario", o.scenario}});
   const OptimizeSettings settings = [&] {
     try {
       return settings_from(o);
@@ -123,13 +126,21 @@ int run_optimize(const OptimizeArguments& o) {
     }
   }();
   if (!o.figure.empty()) check_figure_path("--figure", o.figure);
+  check_report_path("--out", o.out, o.json);
   Outputs outputs;
   outputs.claim("--out", o.out);
   if (!o.figure.empty()) outputs.claim("--figure", o.figure);
-  const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
+  const Scenario sc = read_scenario(o.scenario);
 
   // Ctrl-C stops it with the best result so far, which is written (termination cancelled).
-  const OptimizeResult result = optimize(sc, settings, interrupted());
+  ProgressLine progress(settings.planner.max_nodes, "plan nodes");
+  const OptimizeResult result =
+      optimize(sc, settings, interrupted(), [&](const OptimizeProgress& p) {
+        if (p.phase == OptimizeProgress::Phase::orders && p.done == 1)
+          progress.set_total(p.total, "capture orders solved");
+        progress.update(p.done, p.best ? "best " + outcome_text(*p.best) : "");
+      });
+  progress.clear();
   const nlohmann::json j = optimization_to_json(sc, result);
   if (o.json) {
     outputs.set_text("--out", j.dump() + "\n");

@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cassert>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -24,7 +26,51 @@ fs::path normalised(const std::string& path) {
   return error ? fs::path(path).lexically_normal() : p;
 }
 
+InputError replaces_input(const std::string& flag, const std::string& path,
+                          const std::string& input) {
+  return InputError(flag, path,
+                    "is the command's input " + input +
+                        ": an output must not replace what is read; name another file");
+}
+
 }  // namespace
+
+bool same_file(const std::string& a, const std::string& b) {
+  if (normalised(a) == normalised(b)) return true;
+  std::error_code error;
+  return fs::equivalent(a, b, error) && !error;
+}
+
+void check_report_path(const std::string& flag, const std::string& path, bool json) {
+  if (is_standard_output(path)) return;
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto refuse = [&](const std::string& rule) { throw InputError(flag, path, rule); };
+  if (extension == ".svg" || extension == ".png" || extension == ".pdf")
+    refuse("ends in " + extension + ", a figure's extension: " + flag +
+           " writes the report; draw the figure with --figure FILE or sentinel plot");
+  if (extension == ".html" || extension == ".htm")
+    refuse("ends in " + extension + ": " + flag +
+           " writes the report; the animated viewer is written by --html FILE");
+  if (extension == ".csv" || extension == ".tsv")
+    refuse("ends in " + extension + ", but " + flag +
+           " writes a text report or JSON (--json), not a table: name it .txt or .json");
+  if (extension == ".yaml" || extension == ".yml")
+    refuse("ends in " + extension + ", a scenario's extension, but " + flag +
+           " writes a report: name it .txt, or .json with --json");
+  if (!json && extension == ".json")
+    refuse("ends in .json but holds the text report: add --json, or name it .txt");
+}
+
+void refuse_outputs_over_inputs(const std::vector<NamedPath>& outputs,
+                                const std::vector<NamedPath>& inputs) {
+  for (const auto& [flag, out] : outputs) {
+    if (is_standard_output(out)) continue;
+    for (const auto& [name, in] : inputs)
+      if (!in.empty() && in != "-" && same_file(out, in)) throw replaces_input(flag, out, name);
+  }
+}
 
 Outputs::~Outputs() {
   if (committed_) return;

@@ -47,6 +47,25 @@ class Outputs {
   bool committed_ = false;
 };
 
+/// Refuses, by `flag` and `path`, a report file whose extension names a format the command does
+/// not write there: the report is text, or JSON with --json (`json`), so .json goes with --json
+/// and a figure's, a viewer's, a table's or a scenario's extension with neither. Other names
+/// (none, .txt, .log, ...) take either.
+void check_report_path(const std::string& flag, const std::string& path, bool json);
+
+/// A (flag or argument name, path) pair as the user typed it.
+using NamedPath = std::pair<std::string, std::string>;
+
+/// Throws InputError naming the output when any of `outputs` is one of `inputs` however spelled
+/// (./a.yaml, a/../a.yaml, a symbolic or a hard link): an output must not replace what the
+/// command reads. Called first, so that this is what the user hears of it. Standard input and
+/// output ("-"), and "" (not given, or the built-in scenario), are no file.
+void refuse_outputs_over_inputs(const std::vector<NamedPath>& outputs,
+                                const std::vector<NamedPath>& inputs);
+
+/// True when the two paths name one file: one spelling, or one file under two names.
+bool same_file(const std::string& a, const std::string& b);
+
 /// True when `path` means standard output ("" or "-").
 inline bool is_standard_output(const std::string& path) {
   return path.empty() || path == "-";

@@ -10,6 +10,7 @@
 #include "flags.hpp"
 #include "interrupt.hpp"
 #include "outputs.hpp"
+#include "progress.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
@@ -89,7 +90,7 @@ PlannerSettings settings_from(const PlanArguments& o) {
     s.connect_candidates = parse_whole("--connect-candidates", o.connect_candidates, 0, 1'000'000);
   if (!o.rewire_lateness.empty())
     s.rewire_lateness = parse_real("--rewire-lateness", o.rewire_lateness, {0.0, true, true});
-  if (!o.threads.empty()) s.threads = parse_whole("--threads", o.threads, 0, 1024);
+  if (!o.threads.empty()) s.threads = parse_threads(o.threads);
   try {
     s.validate();
   } catch (const InputError& e) {
@@ -148,7 +149,7 @@ void check_flag_uses(const PlanArguments& o, const std::vector<std::size_t>& sna
 class ProgressBar {
  public:
   ProgressBar(std::size_t nodes, double budget)
-      : nodes_(nodes), budget_(budget), enabled_(isatty(STDERR_FILENO)) {}
+      : nodes_(nodes), budget_(budget), enabled_(progress_wanted()) {}
   ~ProgressBar() { clear(); }
   /// Erases the bar, so that what follows starts on a clean line.
   void clear() {
@@ -175,10 +176,16 @@ class ProgressBar {
 };
 
 int run_plan(const PlanArguments& o) {
+  refuse_outputs_over_inputs({{"--out", o.out}, {"--figure", o.figure}, {"--html", o.html}},
+                             {{"scenario", o.scenario}});
   // Every flag and every output path is checked before the run, which may take long.
-  const PlannerSettings settings = settings_from(o);
+  PlannerSettings settings = settings_from(o);
   const std::vector<std::size_t> snapshots =
       o.snapshots.empty() ? std::vector<std::size_t>{} : parse_counts(o.snapshots);
+  // Neither limit given: the library's defaults for this game's size (many evaders: fewer
+  // nodes and a time budget), known once the scenario is read.
+  const Scenario sc = read_scenario(o.scenario);
+  if (o.nodes.empty() && o.time_budget.empty()) settings.set_default_limits(sc);
   check_flag_uses(o, snapshots, settings);
   FigureOptions figure_options;
   if (!o.figure.empty()) {
@@ -186,11 +193,11 @@ int run_plan(const PlanArguments& o) {
     figure_options.kind = figure_kind_of(o);
     figure_options.output_field = "--figure";
   }
+  check_report_path("--out", o.out, o.json);
   Outputs outputs;
   outputs.claim("--out", o.out);
   if (!o.figure.empty()) outputs.claim("--figure", o.figure);
   if (!o.html.empty()) outputs.claim("--html", o.html);
-  const Scenario sc = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
 
   Table progress_table({"nodes", "seconds", "escapes", "distance (m)"});
   ProgressBar bar(settings.max_nodes, settings.time_budget);
@@ -221,9 +228,7 @@ int run_plan(const PlanArguments& o) {
     if (o.progress) out << progress_text.str() << "\n";
     const Flight& r = result.result.flight;
     out << "plan: " << outcome_text(r.value) << "\n";
-    out << "order: ";
-    for (std::size_t k = 0; k < r.order.size(); ++k) out << (k ? ", " : "") << r.order[k];
-    out << order_note(r) << "\nwaypoints: " << result.waypoints().size() << "\n\n";
+    out << order_lines(r) << "waypoints: " << result.waypoints().size() << "\n\n";
     print_events(out, sc, r);
     out << "\n" << result.summary.brief_report() << "\n";
   }
@@ -251,7 +256,11 @@ void register_plan_command(CLI::App& app) {
   cmd->add_option("scenario", o.scenario, "Scenario file (the built-in one when left out)");
   cmd->add_option("--nodes", o.nodes,
                   "Stop at this many tree nodes (0: no node limit)" +
-                      fallback(std::to_string(d.max_nodes) + ", or none with --time-budget alone"))
+                      fallback(std::to_string(d.max_nodes) + "; beyond " +
+                               std::to_string(PlannerSettings::kExactOrderEvaders) + " evaders " +
+                               std::to_string(PlannerSettings::kManyEvadersNodes) + " or " +
+                               format_number(PlannerSettings::kManyEvadersSeconds) +
+                               " s, whichever first; none with --time-budget alone"))
       ->type_name("N");
   cmd->add_option("--time-budget", o.time_budget,
                   "Stop after this many seconds (0: none). Alone, the run takes that long; a "

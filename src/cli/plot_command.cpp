@@ -7,10 +7,10 @@
 #include "commands.hpp"
 #include "flags.hpp"
 #include "outputs.hpp"
-#include "sentinel/result_json.hpp"
 #include "sentinel/error.hpp"
-#include "sentinel/plot.hpp"
 #include "sentinel/flight.hpp"
+#include "sentinel/plot.hpp"
+#include "sentinel/result_json.hpp"
 
 namespace sentinel::cli {
 namespace {
@@ -30,6 +30,8 @@ struct PlotArguments {
 };
 
 int run_plot(const PlotArguments& args) {
+  refuse_outputs_over_inputs({{"-o", args.figure_path}, {"--html", args.html_path}},
+                             {{"result", args.result_path}, {"--compare", args.compare_path}});
   if (args.figure_path.empty() && args.html_path.empty())
     throw InputError("-o", "missing",
                      "give a figure file (-o FIG.svg|png|pdf), --html FILE, or both");
@@ -55,6 +57,15 @@ int run_plot(const PlotArguments& args) {
     check_figure_path("-o", args.figure_path);
     if (!args.kind.empty()) options.kind = parse_figure_kind(args.kind, "--kind");
   }
+  // The legend names come with a comparison only.
+  if (args.compare_path.empty())
+    for (const auto& [flag, value] :
+         {std::pair<const char*, const std::string&>{"--label", args.label},
+          {"--compare-label", args.compare_label}})
+      if (!value.empty())
+        throw InputError(flag, value,
+                         "names a result in a comparison only: add --compare OTHER.json, or "
+                         "leave it out");
   Outputs outputs;
   if (!args.figure_path.empty()) outputs.claim("-o", args.figure_path);
   if (!args.html_path.empty()) outputs.claim("--html", args.html_path);

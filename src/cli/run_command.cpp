@@ -10,6 +10,7 @@
 #include "flags.hpp"
 #include "interrupt.hpp"
 #include "outputs.hpp"
+#include "progress.hpp"
 #include "sentinel/closed_loop.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
@@ -155,6 +156,8 @@ void print_text(std::ostream& out, const std::string& scenario_name, const Scena
 }
 
 int run_run(const RunArguments& o) {
+  refuse_outputs_over_inputs({{"--out", o.out}, {"--figure", o.figure}, {"--html", o.html}},
+                             {{"scenario", o.scenario}, {"--plan", o.plan}});
   if (!o.plan.empty() && !o.nodes.empty())
     throw InputError("--nodes", o.nodes,
                      "plans the run; with --plan FILE the plan is read instead: give one");
@@ -165,10 +168,18 @@ int run_run(const RunArguments& o) {
   if (o.replan_background && settings.replan.rate == 0.0)
     throw InputError("--replan-background", "given",
                      "applies to replanning only: give --replan-hz (or closed_loop.replan.rate)");
+  // The other replanning flags would do nothing without replanning either.
+  if (settings.replan.rate == 0.0)
+    for (const auto& [flag, text] : {std::pair{"--replan-budget", &o.replan_budget},
+                                     std::pair{"--replan-nodes", &o.replan_nodes}})
+      if (!text->empty())
+        throw InputError(flag, *text,
+                         "applies to replanning only: give --replan-hz (or "
+                         "closed_loop.replan.rate)");
   std::size_t trials = 0;
   if (!o.trials.empty()) trials = parse_whole("--trials", o.trials, 1, 1'000'000);
   std::size_t threads = 0;
-  if (!o.threads.empty()) threads = parse_whole("--threads", o.threads, 0, 1024);
+  if (!o.threads.empty()) threads = parse_threads(o.threads);
   FigureOptions figure;
   figure.kind = FigureKind::timeseries;
   figure.output_field = "--figure";
@@ -182,6 +193,7 @@ int run_run(const RunArguments& o) {
   if (!o.threads.empty() && o.trials.empty())
     throw InputError("--threads", o.threads, "only applies to --trials N; give --trials");
   if (!o.figure.empty()) check_figure_path("--figure", o.figure);
+  check_report_path("--out", o.out, o.json);
   Outputs outputs;
   outputs.claim("--out", o.out);
   if (!o.figure.empty()) outputs.claim("--figure", o.figure);
@@ -194,7 +206,7 @@ int run_run(const RunArguments& o) {
   Scenario sc;
   std::string name;
   if (!o.scenario.empty()) {
-    sc = parse_scenario(scenario_text, o.scenario);
+    sc = read_scenario_text(scenario_text, o.scenario);
     name = o.scenario;
   } else if (file && file->scenario) {
     sc = *file->scenario;
@@ -233,8 +245,11 @@ int run_run(const RunArguments& o) {
   // Ctrl-C: a run cut short is no game to report, and nothing is written.
   const ClosedLoopResult result = run_closed_loop(sc, plan, settings, interrupted());
   std::optional<TrialsSummary> summary;
-  if (trials > 0 && !was_interrupted())
-    summary = run_trials(sc, plan, settings, trials, threads, interrupted());
+  if (trials > 0 && !was_interrupted()) {
+    ProgressLine progress(trials, "trials");
+    summary = run_trials(sc, plan, settings, trials, threads, interrupted(),
+                         [&](std::size_t done) { progress.update(done); });
+  }
   if (was_interrupted()) return interrupted_status();
   const nlohmann::json j = run_to_json(sc, settings, result, summary ? &*summary : nullptr);
   if (o.json) {

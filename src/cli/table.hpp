@@ -14,6 +14,20 @@ inline std::string fixed(double value, int decimals) {
   return buffer;
 }
 
+/// At most six significant digits, as a reader wants a derived number (a step of
+/// 0.13636363636363635 s reads 0.136364 s); JSON keeps every digit.
+inline std::string rounded(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+/// [x, y] of a point, each rounded().
+template <class Point>
+std::string rounded_point(const Point& p) {
+  return "[" + rounded(p.x()) + ", " + rounded(p.y()) + "]";
+}
+
 /// Two significant digits in exponent form (errors, tolerances): 1.1e-02.
 inline std::string scientific(double value) {
   char buffer[64];

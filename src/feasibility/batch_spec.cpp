@@ -72,7 +72,13 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
       const std::filesystem::path path = std::filesystem::path(name).is_absolute()
                                              ? std::filesystem::path(name)
                                              : std::filesystem::path(base_directory) / name;
-      spec.scenarios.push_back({name, load_scenario(path.string())});
+      try {
+        spec.scenarios.push_back({name, load_scenario(path.string())});
+      } catch (const InputError& e) {
+        // The spec may name many files: say which one is bad.
+        throw InputError(e.field(), e.value(),
+                         e.rule() + " (in " + field + " = " + name + " of " + source + ")");
+      }
     }
   } else {
     spec.scenarios.push_back({"built-in", default_scenario()});
@@ -111,6 +117,14 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
     if (spec.parameters.empty())
       throw InputError("random", describe(random), "samples the ranges of vary: give vary too");
     spec.samples = read_count(random["samples"], "random.samples", 1, kMaxCases);
+    // The points are drawn from the ranges: a grid's step count would be ignored.
+    for (std::size_t j = 0; j < spec.parameters.size(); ++j)
+      if (spec.steps[j] != 0)
+        throw InputError(
+            std::string("vary.") + parameter_symbol(spec.parameters[j].name) + ".steps",
+            std::to_string(spec.steps[j]),
+            "has no effect with random: (its points are drawn from the range); "
+            "drop steps, or random: for a grid");
     spec.sample_seed =
         random["seed"].IsDefined() ? read_count(random["seed"], "random.seed", 0, 1ull << 53) : 1;
   }

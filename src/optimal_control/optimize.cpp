@@ -765,6 +765,7 @@ struct CollocationOptimizer::State {
   std::optional<optimal_control::OrderSolve> best;
   OptimizeResult record;
   Stats stats;
+  OptimizeProgressCallback progress;
 };
 
 CollocationOptimizer::CollocationOptimizer(const Scenario& scenario,
@@ -810,6 +811,11 @@ Stats CollocationOptimizer::solve(const StopCondition& stop) {
       const auto plan_start = Clock::now();
       PlanOptions options;
       options.stop = inner;
+      if (s.progress)
+        options.progress = [&](const PlannerProgress& p) {
+          s.progress(
+              {OptimizeProgress::Phase::plan, p.nodes, s.settings.planner.max_nodes, p.best});
+        };
       s.plan_made = plan(s.scenario, s.settings.planner, options);
       s.record.plan_seconds = since(plan_start);
       s.record.plan_value = s.plan_made->result.value();
@@ -849,6 +855,14 @@ Stats CollocationOptimizer::solve(const StopCondition& stop) {
       s.best = std::move(solved);
       s.record.best_solve = static_cast<int>(s.record.solves.size()) - 1;
     }
+    if (s.progress) {
+      OptimizeProgress p{OptimizeProgress::Phase::orders, s.next_order + 1, s.orders.size(), {}};
+      // As result() reports it: never worse than the starting plan.
+      if (s.best) p.best = s.best->replayed->flight.value;
+      if (s.plan_made && (!p.best || s.plan_made->result.value().better_than(*p.best)))
+        p.best = s.plan_made->result.value();
+      s.progress(p);
+    }
     if (ended_early) {  // the stop came during this order's solve
       ++s.next_order;
       stopped = true;
@@ -866,6 +880,10 @@ Stats CollocationOptimizer::solve(const StopCondition& stop) {
     s.stats.message = "every order solved";
   }
   return s.stats;
+}
+
+void CollocationOptimizer::set_progress(OptimizeProgressCallback progress) {
+  state_->progress = std::move(progress);
 }
 
 Result CollocationOptimizer::result() const {
@@ -902,9 +920,10 @@ OptimizeResult CollocationOptimizer::report() const {
 }
 
 OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings,
-                        const StopCondition& stop) {
+                        const StopCondition& stop, const OptimizeProgressCallback& progress) {
   CollocationOptimizer optimizer(scenario, settings);
   optimizer.setup();
+  optimizer.set_progress(progress);
   (void)optimizer.solve(StopCondition::seconds(settings.time_budget) || stop);
   OptimizeResult result = optimizer.report();
   check_finite(FiniteCheck("optimize()", "result."), result);  // docs/numerics.md

@@ -25,6 +25,16 @@ void PlannerSettings::set_limits(std::optional<std::size_t> nodes, std::optional
   if (budget) time_budget = *budget;
 }
 
+void PlannerSettings::set_default_limits(const Scenario& scenario) {
+  const PlannerSettings defaults;
+  max_nodes = defaults.max_nodes;
+  time_budget = defaults.time_budget;
+  if (scenario.evader_count() > kExactOrderEvaders) {
+    max_nodes = kManyEvadersNodes;
+    time_budget = kManyEvadersSeconds;
+  }
+}
+
 void PlannerSettings::validate() const {
   constexpr std::size_t kMaxNodes = 10'000'000;
   if (max_nodes > kMaxNodes)

@@ -89,7 +89,9 @@ TEST_F(Outputs, EveryOutputIsWrittenOnSuccessAndNoTemporaryRemains) {
 TEST_F(Outputs, OutputPathsAreCheckedBeforeTheRun) {
   for (const char* flag : {"--out", "--figure", "--html"}) {
     const std::string target =
-        std::string("/nonexistent/dir/x.") + (std::string(flag) == "--html" ? "html" : "svg");
+        std::string("/nonexistent/dir/x.") + (std::string(flag) == "--html"     ? "html"
+                                              : std::string(flag) == "--figure" ? "svg"
+                                                                                : "txt");
     expect_refused(run({"plan", "--nodes", kHuge, flag, target}), flag, "does not exist");
   }
   expect_refused(run({"plan", "--nodes", kHuge, "--out", dir_.string()}), "--out", "directory");

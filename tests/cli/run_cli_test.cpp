@@ -221,14 +221,14 @@ TEST_F(RunCli, SimulateReplaysAPlanAgainstAnEvaderThatDeviates) {
         {"--evader-policy", "0=straight", "--evader-policy", "0=isaacs"},
         {"--evader-policy", "0=scripted:9,9"},
         {"--evader-policy", "0=noisy", "--seed", "x"}}) {
-    std::vector<std::string> args{"simulate", "--waypoints", plan, "--out", path("out.json")};
+    std::vector<std::string> args{"simulate", "--waypoints", plan, "--out", path("out.txt")};
     args.insert(args.end(), bad.begin(), bad.end());
     const RunResult r = run(args);
     EXPECT_EQ(r.status, 2) << r.describe();
     EXPECT_TRUE(r.err.find("--evader-policy = ") != std::string::npos ||
                 r.err.find("--seed = ") != std::string::npos)
         << r.describe();
-    EXPECT_FALSE(std::filesystem::exists(path("out.json")));
+    EXPECT_FALSE(std::filesystem::exists(path("out.txt")));
   }
 }
 

@@ -5,6 +5,7 @@
 // run_closed_loop the short driver that steps them in turn (thesis Fig. 6.2).
 #pragma once
 
+#include <functional>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -127,10 +128,12 @@ struct TrialsSummary {
 
 /// Flies `plan` `count` times (>= 1), trial k with seed settings.seed + k, on `threads` threads
 /// (0: every core), until `stop` holds. The result does not depend on the number of threads.
-/// InputError naming `trials` for a count out of range.
+/// `progress(done)`, when set, is told after each trial how many are flown (from the worker
+/// threads, one call at a time). InputError naming `trials` for a count out of range.
 TrialsSummary run_trials(const Scenario& scenario, const Result& plan,
                          const ClosedLoopSettings& settings, std::size_t count,
-                         std::size_t threads = 0, const StopCondition& stop = {});
+                         std::size_t threads = 0, const StopCondition& stop = {},
+                         const std::function<void(std::size_t done)>& progress = {});
 
 class FiniteCheck;
 /// Throw NumericalError (assert without NDEBUG) naming the first number of a loop's result that

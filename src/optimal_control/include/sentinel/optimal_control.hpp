@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,6 +109,16 @@ class FiniteCheck;
 /// NaN or infinite where it must be finite (docs/numerics.md); optimize checks its result.
 void check_finite(const FiniteCheck& check, const OptimizeResult& result);
 
+/// Where a run of the optimiser is, for a progress line: growing its starting plan (`nodes` of
+/// the plan's node limit), then solving the capture orders (`done` of `total`), with the best
+/// replayed outcome so far.
+struct OptimizeProgress {
+  enum class Phase { plan, orders } phase = Phase::plan;
+  std::size_t done = 0, total = 0;
+  std::optional<Outcome> best;
+};
+using OptimizeProgressCallback = std::function<void(const OptimizeProgress&)>;
+
 /// The collocation optimiser as a Planner (docs/optimal_control.md): setup() checks the
 /// scenario and the settings; solve(stop) makes the starting plan (init == plan) and solves the
 /// capture orders one after the other until `stop` holds (a deadline and cancel flags end the
@@ -122,6 +133,8 @@ class CollocationOptimizer final : public Planner {
 
   void setup() override;
   Stats solve(const StopCondition& stop) override;
+  /// Told where solve() is: during the plan, and after each capture order.
+  void set_progress(OptimizeProgressCallback progress);
   Result result() const override;
   void clear() override;
   std::string method() const override { return "collocation"; }
@@ -137,7 +150,8 @@ class CollocationOptimizer final : public Planner {
 /// settings.time_budget is spent or `stop` holds. Throws InputError for an invalid scenario or
 /// settings; NumericalError if its result would hold a NaN (docs/numerics.md).
 OptimizeResult optimize(const Scenario& scenario, const OptimizeSettings& settings,
-                        const StopCondition& stop = {});
+                        const StopCondition& stop = {},
+                        const OptimizeProgressCallback& progress = {});
 
 /// One scenario of `sentinel compare`: the tree planner against the collocation from its plan
 /// (polishing) and from the straight chase (the thesis' GPOPS check, chapter 5).

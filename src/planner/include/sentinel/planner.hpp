@@ -95,6 +95,14 @@ struct PlannerSettings {
   void set_limits(std::optional<std::size_t> nodes, std::optional<double> budget);
   /// The settings' limits as a stop condition: max_nodes || time_budget.
   StopCondition limits() const;
+  /// The limits a plan of `scenario` takes when its caller sets none (docs/planner.md, "The
+  /// default limits"): 1000 nodes; beyond kExactOrderEvaders evaders, where every node pays an
+  /// anytime order search, kManyEvadersNodes nodes or kManyEvadersSeconds, whichever comes
+  /// first, so that a plan of a dozen evaders ends in seconds, not minutes.
+  void set_default_limits(const Scenario& scenario);
+  static constexpr std::size_t kExactOrderEvaders = 7;
+  static constexpr std::size_t kManyEvadersNodes = 300;
+  static constexpr double kManyEvadersSeconds = 20.0;
 };
 
 /// Best value so far, reported as the tree grows.
