@@ -36,6 +36,36 @@ TEST(SteadyStateKalman, SolvesTheDiscreteRiccatiEquation) {
   }
 }
 
+TEST(SteadyStateKalman, ItsProcessNoiseIsTheSampledWhiteAcceleration) {
+  // Qd = ∫₀ᵀ e^{As} G q Gᵀ e^{Aᵀs} ds for ẋ = A x + G w, A = [[0, I], [0, 0]], G = [0; I],
+  // E[w wᵀ] = q I δ: integrated here by the midpoint rule from the transition matrix
+  // e^{As} = [[I, s I], [0, I]] itself, independently of the closed form in estimation.cpp.
+  for (double period : {0.01, 0.1, 1.0, 2.5}) {
+    KalmanSettings settings;
+    settings.process_noise = 0.37;
+    const SteadyStateKalman m = steady_state_kalman(period, settings);
+    Matrix4d integral = Matrix4d::Zero();
+    const int pieces = 20000;
+    for (int k = 0; k < pieces; ++k) {
+      const double s = (k + 0.5) * period / pieces;
+      Matrix4d transition = Matrix4d::Identity();
+      transition.topRightCorner<2, 2>() = s * Eigen::Matrix2d::Identity();
+      Eigen::Matrix<double, 4, 2> g = Eigen::Matrix<double, 4, 2>::Zero();
+      g.bottomRows<2>() = Eigen::Matrix2d::Identity();
+      const Eigen::Matrix<double, 4, 2> tg = transition * g;
+      integral += settings.process_noise * tg * tg.transpose() * (period / pieces);
+    }
+    EXPECT_LT((m.Qd - integral).cwiseAbs().maxCoeff(), 1e-8 * integral.cwiseAbs().maxCoeff())
+        << period << "\nQd:\n"
+        << m.Qd << "\nintegral:\n"
+        << integral;
+    // And the transition matrix is that of the same model.
+    Matrix4d f = Matrix4d::Identity();
+    f.topRightCorner<2, 2>() = period * Eigen::Matrix2d::Identity();
+    EXPECT_EQ(m.F, f);
+  }
+}
+
 TEST(VelocityEstimator, TheSpeedEstimateConvergesOnAConstantSpeedRun) {
   // A robot at the thesis' pursuer speed, 0.15 m/s, on a diagonal, measured at 100 Hz.
   const SteadyStateKalman model = steady_state_kalman(0.01, {});

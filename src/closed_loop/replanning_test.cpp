@@ -156,3 +156,56 @@ TEST(Trials, TheSummaryDoesNotDependOnTheThreads) {
 
 }  // namespace
 }  // namespace sentinel
+
+namespace sentinel {
+namespace {
+
+TEST(Replanning, ItPlansFromThePredictionAtTakeOverNotFromTheEstimateWhenItStarts) {
+  // Evaders that run straight at constant speed, seen without noise: the prediction for the
+  // take-over is where they truly are then, and a budget later than where they were when the
+  // replan started (0.1 m/s × 0.8 s = 8 cm away).
+  const Scenario sc = default_robot_scenario();
+  const Result p = robot_plan(sc);
+  ClosedLoopSettings s;
+  s.motion_capture.position_noise = 0.0;
+  s.motion_capture.heading_noise = 0.0;
+  s.replan.rate = 0.5;
+  s.replan.budget = 0.8;
+  s.replan.nodes = 20;
+  EvaderPolicySpec straight;
+  straight.kind = EvaderPolicySpec::Kind::straight;
+  s.evader_policies = {{0, straight, "test"}, {1, straight, "test"}};
+  const ClosedLoopResult r = run_closed_loop(sc, p, s);
+  const auto truth_at = [&](double t, int evader) {
+    const ClosedLoopSample* nearest = &r.series.front();
+    for (const ClosedLoopSample& sample : r.series)
+      if (std::abs(sample.time - t) < std::abs(nearest->time - t)) nearest = &sample;
+    EXPECT_LT(std::abs(nearest->time - t), 1e-6) << "no control instant at " << t;
+    return nearest->evaders[static_cast<std::size_t>(evader)].position;
+  };
+  const auto free_at = [&](double t, int evader) {
+    for (const CaptureEvent& c : r.result.flight.captures)
+      if (c.evader == evader && c.time <= t + 0.1) return false;
+    for (const EscapeEvent& e : r.result.flight.escape_events)
+      if (e.evader == evader && e.time <= t + 0.1) return false;
+    return true;
+  };
+  std::size_t checked = 0;
+  for (const ReplanRecord& record : r.replans) {
+    ASSERT_EQ(record.evader_starts.size(), record.evaders.size());
+    if (record.time < 4.0) continue;  // the evader robots have turned onto their lines by then
+    for (std::size_t k = 0; k < record.evaders.size(); ++k) {
+      const int i = record.evaders[k];
+      if (!free_at(record.applied, i)) continue;
+      const Vec2 then = truth_at(record.applied, i), when_started = truth_at(record.time, i);
+      ASSERT_GT((then - when_started).norm(), 0.05);
+      EXPECT_LT((record.evader_starts[k] - then).norm(), 5e-3)
+          << "replan at " << record.time << ", evader " << i;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 4u);
+}
+
+}  // namespace
+}  // namespace sentinel

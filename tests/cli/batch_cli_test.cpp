@@ -81,6 +81,20 @@ TEST_F(BatchCli, ThreadsAndShardsChangeNothing) {
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.err.find("2/3"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir_ / "m2.jsonl"));
+  // A shard cut short (a whole line lost, or its last line torn) is refused by name: merging
+  // it would leave cases out of the sweep without a word.
+  const std::string shard = read_text(dir_ / "s1.jsonl");
+  ASSERT_GE(std::count(shard.begin(), shard.end(), '\n'), 2);
+  const std::size_t last_line = shard.rfind('\n', shard.size() - 2) + 1;
+  for (const std::string& cut :
+       {shard.substr(0, last_line), shard.substr(0, last_line + (shard.size() - last_line) / 2)}) {
+    write_text(dir_ / "cut.jsonl", cut);
+    const RunResult truncated = run({"merge", path("s0.jsonl"), path("cut.jsonl"),
+                                     path("s2.jsonl"), "--out", path("m3.jsonl")});
+    EXPECT_EQ(truncated.status, 2) << truncated.describe();
+    EXPECT_NE(truncated.err.find(path("cut.jsonl")), std::string::npos) << truncated.describe();
+    EXPECT_FALSE(fs::exists(dir_ / "m3.jsonl"));
+  }
 }
 
 TEST_F(BatchCli, AKilledRunResumesToTheSameFileNothingLostNothingTwice) {

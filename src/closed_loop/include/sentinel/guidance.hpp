@@ -85,6 +85,10 @@ struct ReplanRecord {
   bool cancelled = false;    ///< a background replan overtaken by the next one
   Outcome value;             ///< its plan's value from that state, under the model (these evaders)
   std::vector<int> evaders;  ///< the evaders it planned for (free then)
+  /// The state it planned from: the pursuer and each of `evaders` as predicted for `applied`
+  /// (not as estimated at `time`: the plan is flown from then).
+  Vec2 pursuer_start{0, 0};
+  std::vector<Vec2> evader_starts;
   std::vector<Vec2> waypoints;  ///< its plan's path
   std::vector<int> order;       ///< then the one-by-one policy, in this order
 };
