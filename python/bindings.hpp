@@ -82,9 +82,10 @@ class PyResult {
 /// What a value that JSON cannot hold breaks.
 inline constexpr const char* kJsonRule =
     "must be made of dicts, lists, finite numbers within a double's range, and strings";
-/// A Python value as JSON text (json.dumps; NumPy arrays as lists): NaN written as NaN when
-/// `allow_nan`; InputError naming `field` when the value holds something JSON cannot.
-std::string json_text(const py::handle& value, const std::string& field, bool allow_nan);
+/// A Python value as the text of a scenario file (json.dumps; NumPy arrays as lists), a NaN or
+/// an infinity written as YAML's .nan or .inf, which the scenario reader takes to its
+/// finiteness rule; InputError naming `field` when the value holds something JSON cannot.
+std::string yaml_text(const py::handle& value, const std::string& field);
 /// `text` as a Python str, bytes that are not UTF-8 escaped.
 py::str decoded(const std::string& text);
 
@@ -96,8 +97,67 @@ inline std::string path_text(const py::handle& path) {
 /// The JSON value as Python objects (dict, list, float, int, str, bool, None).
 py::object to_python(const nlohmann::json& value);
 /// A Python value (dicts, lists, tuples, numbers, strings, NumPy arrays) as JSON; InputError
-/// naming `field` when it holds something JSON cannot (a set, an object).
+/// naming `field` when it holds something JSON cannot (a set, an object), and naming the
+/// element (`waypoints[3][1] = nan: must be a finite number`) for a NaN or an infinity, which
+/// no member of Sentinel's documents may be, as the scenario reader words it.
 nlohmann::json to_json(const py::handle& value, const std::string& field);
+
+/// An unknown keyword argument: an InputError (field "keyword", the keyword as value, the rule
+/// naming the function and listing its keywords, as the CLI words an unknown command), which
+/// the module raises as sentinel.KeywordError, both an InputError and the TypeError Python
+/// raises for one.
+class KeywordError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// A function's parameters as Python would declare them, `plan(scenario=None, *, nodes=None)`:
+/// the first `positional` may be given by position, every one by name. The bindings take
+/// (*args, **kwargs) and bind them with this, because pybind11's own matching answers an
+/// unknown keyword with a dump of the signature that does not say which keyword is wrong.
+class Parameters {
+ public:
+  struct Parameter {
+    const char* name;
+    /// Shown in the signature ("None", "False", "'plan'"); nullptr: required.
+    const char* default_text;
+  };
+  /// What bind() returns: each parameter's value, None where not given.
+  class Arguments {
+   public:
+    /// The value of parameter `name` (which must be one of the function's).
+    const py::object& operator[](const char* name) const;
+
+   private:
+    friend class Parameters;
+    std::vector<std::pair<const char*, py::object>> values_;
+  };
+
+  Parameters(std::string function, std::size_t positional, std::vector<Parameter> parameters);
+  /// `args` and `kwargs` bound to the parameters: KeywordError for an unknown keyword,
+  /// TypeError (Python's words) for too many positional arguments or a parameter given twice.
+  Arguments bind(const py::args& args, const py::kwargs& kwargs) const;
+  /// `text` after the signature line and CPython's "--" marker, so that help() shows the
+  /// signature and inspect.signature() reads it (bind with py::options'
+  /// disable_function_signatures, or pybind11 puts its (*args, **kwargs) first).
+  std::string doc(const std::string& text) const;
+  /// The names, comma-separated ("scenario, nodes, time_budget, ...").
+  std::string names() const;
+
+ private:
+  std::string names_after(std::size_t first) const;
+
+  std::string function_;
+  std::size_t positional_;
+  std::vector<Parameter> parameters_;
+};
+
+/// Checks, before anything is written, that `path` can be written as the CLI checks the files
+/// it is to write (src/cli/outputs.cpp), with its words: InputError naming `field` and the
+/// path when it is a directory or its directory does not exist.
+void check_output_path(const std::string& field, const std::string& path);
+/// Writes `text` to `path` (check_output_path first); InputError naming `field` on failure.
+void write_output(const std::string& field, const std::string& path, const std::string& text);
 
 /// The keyword argument `name` as a whole number from `min` to `max`; InputError naming it
 /// with its value and the rule otherwise (a bool, a float, a string are refused, not cast).

@@ -431,71 +431,140 @@ std::shared_ptr<PyResult> map_method(const py::object& scenario, const py::objec
   return std::make_shared<PyResult>(std::move(j));
 }
 
+/// A method's parameters, every one None by default but those given.
+Parameters parameters(const char* function, std::size_t positional,
+                      std::initializer_list<const char*> names,
+                      std::initializer_list<Parameters::Parameter> others = {}) {
+  std::vector<Parameters::Parameter> all;
+  for (const char* name : names) all.push_back({name, "None"});
+  all.insert(all.end(), others.begin(), others.end());
+  return Parameters(function, positional, std::move(all));
+}
+
+/// A flag-like argument: None (the default) is False.
+bool flag_argument(const char* name, const py::object& value) {
+  return given(value) && bool_argument(name, value);
+}
+
 }  // namespace
 
 void bind_methods(py::module_& m) {
-  const py::none none;
-  m.def("value", &value_method, py::arg("scenario") = none,
-        "V of the initial state: the one-by-one policy in the best order (`sentinel value`).");
-  m.def("simulate", &simulate_method, py::arg("scenario") = none, py::arg("waypoints") = none,
-        py::kw_only(), py::arg("order") = none, py::arg("evader_policies") = none,
-        py::arg("seed") = none, py::arg("scenario_override") = false,
-        "Flies waypoints (points, or a Result: its legs, order and scenario), then the one-by-one "
-        "policy in `order` or the best one (`sentinel simulate`).");
+  // Each method takes (*args, **kwargs), bound by its Parameters: an unknown keyword is named
+  // with the method's keywords (pybind11 would dump its signature), and help() and
+  // inspect.signature() show the signature the Parameters write into the docstring.
+  py::options options;
+  options.disable_function_signatures();
+  static const Parameters value_parameters = parameters("value", 1, {"scenario"});
+  m.def(
+      "value",
+      [](const py::args& args, const py::kwargs& kwargs) {
+        return value_method(value_parameters.bind(args, kwargs)["scenario"]);
+      },
+      value_parameters
+          .doc(
+              "V of the initial state: the one-by-one policy in the best order (`sentinel value`).")
+          .c_str());
+
+  static const Parameters simulate_parameters =
+      parameters("simulate", 2, {"scenario", "waypoints", "order", "evader_policies", "seed"},
+                 {{"scenario_override", "False"}});
+  m.def(
+      "simulate",
+      [](const py::args& args, const py::kwargs& kwargs) {
+        const auto a = simulate_parameters.bind(args, kwargs);
+        return simulate_method(a["scenario"], a["waypoints"], a["order"], a["evader_policies"],
+                               a["seed"],
+                               flag_argument("scenario_override", a["scenario_override"]));
+      },
+      simulate_parameters
+          .doc("Flies waypoints (points, or a Result: its legs, order and scenario), then the "
+               "one-by-one policy in `order` or the best one (`sentinel simulate`).")
+          .c_str());
+
+  static const Parameters plan_parameters =
+      parameters("plan", 1,
+                 {"scenario", "nodes", "time_budget", "seed", "min_spacing", "gamma", "epsilon",
+                  "rewire", "connect_candidates", "rewire_lateness", "threads"},
+                 {{"tree", "False"}, {"snapshots", "None"}, {"progress", "None"}});
   const py::object progress_type = m.attr("Progress");
   m.def(
       "plan",
-      [progress_type](
-          const py::object& scenario, const py::object& nodes, const py::object& time_budget,
-          const py::object& seed, const py::object& min_spacing, const py::object& gamma,
-          const py::object& epsilon, const py::object& rewire, const py::object& connect_candidates,
-          const py::object& rewire_lateness, const py::object& threads, bool tree,
-          const py::object& snapshots, const py::object& progress) {
-        const PlannerSettings settings =
-            planner_settings(nodes, time_budget, seed, min_spacing, gamma, epsilon, rewire,
-                             connect_candidates, rewire_lateness, threads);
-        return plan_method(scenario, settings, tree, snapshots, progress, progress_type);
+      [progress_type](const py::args& args, const py::kwargs& kwargs) {
+        const auto a = plan_parameters.bind(args, kwargs);
+        const PlannerSettings settings = planner_settings(
+            a["nodes"], a["time_budget"], a["seed"], a["min_spacing"], a["gamma"], a["epsilon"],
+            a["rewire"], a["connect_candidates"], a["rewire_lateness"], a["threads"]);
+        return plan_method(a["scenario"], settings, flag_argument("tree", a["tree"]),
+                           a["snapshots"], a["progress"], progress_type);
       },
-      py::arg("scenario") = none, py::kw_only(), py::arg("nodes") = none,
-      py::arg("time_budget") = none, py::arg("seed") = none, py::arg("min_spacing") = none,
-      py::arg("gamma") = none, py::arg("epsilon") = none, py::arg("rewire") = none,
-      py::arg("connect_candidates") = none, py::arg("rewire_lateness") = none,
-      py::arg("threads") = none, py::arg("tree") = false, py::arg("snapshots") = none,
-      py::arg("progress") = none,
-      "Plans with the anytime tree planner (`sentinel plan`); progress(p) is called with each "
-      "improvement and every 0.1 s, and stops the run by returning False or by raising.");
-  m.def("optimize", &optimize_method, py::arg("scenario") = none, py::kw_only(),
-        py::arg("init") = "plan", py::arg("nodes") = none, py::arg("seed") = none,
-        py::arg("sharpness") = none, py::arg("intervals") = none, py::arg("mesh_tolerance") = none,
-        py::arg("max_refinements") = none, py::arg("max_iterations") = none,
-        py::arg("time_budget") = none,
-        "Solves the game by collocation with Ipopt, from a plan or the straight chase, every "
-        "solution re-simulated (`sentinel optimize`).");
+      plan_parameters
+          .doc("Plans with the anytime tree planner (`sentinel plan`); progress(p) is called with "
+               "each improvement and every 0.1 s, and stops the run by returning False or by "
+               "raising.")
+          .c_str());
+
+  static const Parameters optimize_parameters = parameters("optimize", 1, {"scenario"},
+                                                           {{"init", "'plan'"},
+                                                            {"nodes", "None"},
+                                                            {"seed", "None"},
+                                                            {"sharpness", "None"},
+                                                            {"intervals", "None"},
+                                                            {"mesh_tolerance", "None"},
+                                                            {"max_refinements", "None"},
+                                                            {"max_iterations", "None"},
+                                                            {"time_budget", "None"}});
+  m.def(
+      "optimize",
+      [](const py::args& args, const py::kwargs& kwargs) {
+        const auto a = optimize_parameters.bind(args, kwargs);
+        return optimize_method(a["scenario"], a["init"], a["nodes"], a["seed"], a["sharpness"],
+                               a["intervals"], a["mesh_tolerance"], a["max_refinements"],
+                               a["max_iterations"], a["time_budget"]);
+      },
+      optimize_parameters
+          .doc(
+              "Solves the game by collocation with Ipopt, from a plan or the straight chase, every "
+              "solution re-simulated (`sentinel optimize`).")
+          .c_str());
+
+  static const Parameters run_parameters =
+      parameters("run", 1,
+                 {"scenario", "plan", "nodes", "seed", "replan_hz", "replan_budget", "replan_nodes",
+                  "replan_background", "noise", "heading_noise", "latency", "dropout",
+                  "control_rate", "evader_policies", "trials", "threads"});
   m.def(
       "run",
-      [](const py::object& scenario, const py::object& plan, const py::object& nodes,
-         const py::object& seed, const py::object& replan_hz, const py::object& replan_budget,
-         const py::object& replan_nodes, const py::object& replan_background,
-         const py::object& noise, const py::object& heading_noise, const py::object& latency,
-         const py::object& dropout, const py::object& control_rate,
-         const py::object& evader_policies, const py::object& trials, const py::object& threads) {
-        return run_method({scenario, plan, nodes, seed, replan_hz, replan_budget, replan_nodes,
-                           replan_background, noise, heading_noise, latency, dropout, control_rate,
-                           evader_policies, trials, threads});
+      [](const py::args& args, const py::kwargs& kwargs) {
+        const auto a = run_parameters.bind(args, kwargs);
+        return run_method({a["scenario"], a["plan"], a["nodes"], a["seed"], a["replan_hz"],
+                           a["replan_budget"], a["replan_nodes"], a["replan_background"],
+                           a["noise"], a["heading_noise"], a["latency"], a["dropout"],
+                           a["control_rate"], a["evader_policies"], a["trials"], a["threads"]});
       },
-      py::arg("scenario") = none, py::kw_only(), py::arg("plan") = none, py::arg("nodes") = none,
-      py::arg("seed") = none, py::arg("replan_hz") = none, py::arg("replan_budget") = none,
-      py::arg("replan_nodes") = none, py::arg("replan_background") = none, py::arg("noise") = none,
-      py::arg("heading_noise") = none, py::arg("latency") = none, py::arg("dropout") = none,
-      py::arg("control_rate") = none, py::arg("evader_policies") = none, py::arg("trials") = none,
-      py::arg("threads") = none,
-      "Flies a plan with simulated robots under noisy motion capture, open loop or replanning, "
-      "maybe as a Monte Carlo over noise seeds (`sentinel run`; the built-in robot case when "
-      "no scenario is given).");
-  m.def("map", &map_method, py::arg("scenario") = none, py::kw_only(), py::arg("vary") = "pursuer",
-        py::arg("grid") = 41, py::arg("method") = "value", py::arg("nodes") = none,
-        py::arg("time_budget") = none, py::arg("seed") = none, py::arg("threads") = none,
-        "A capture-feasibility map over a grid of starts or of k and r (`sentinel map`).");
+      run_parameters
+          .doc("Flies a plan with simulated robots under noisy motion capture, open loop or "
+               "replanning, maybe as a Monte Carlo over noise seeds (`sentinel run`; the built-in "
+               "robot case when no scenario is given).")
+          .c_str());
+
+  static const Parameters map_parameters = parameters("map", 1, {"scenario"},
+                                                      {{"vary", "'pursuer'"},
+                                                       {"grid", "41"},
+                                                       {"method", "'value'"},
+                                                       {"nodes", "None"},
+                                                       {"time_budget", "None"},
+                                                       {"seed", "None"},
+                                                       {"threads", "None"}});
+  m.def(
+      "map",
+      [](const py::args& args, const py::kwargs& kwargs) {
+        const auto a = map_parameters.bind(args, kwargs);
+        return map_method(a["scenario"], a["vary"], a["grid"], a["method"], a["nodes"],
+                          a["time_budget"], a["seed"], a["threads"]);
+      },
+      map_parameters
+          .doc("A capture-feasibility map over a grid of starts or of k and r (`sentinel map`).")
+          .c_str());
 }
 
 }  // namespace sentinel::python

@@ -1,13 +1,18 @@
 // `_sentinel`, the compiled half of the Python module (docs/python.md): the exceptions, the
 // conversions every binding shares, and the module itself. `sentinel.py` is the half users
 // import.
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include "bindings.hpp"
 #include "sentinel/finite.hpp"
 #include "sentinel/format.hpp"
 #include "sentinel/io.hpp"
+#include "sentinel/json_reader.hpp"
 #include "sentinel/result_json.hpp"
 #include "sentinel/result_reader.hpp"
 
@@ -17,36 +22,48 @@ py::object to_python(const nlohmann::json& value) {
   return py::module_::import("json").attr("loads")(value.dump());
 }
 
-std::string json_text(const py::handle& value, const std::string& field, bool allow_nan) {
+std::string yaml_text(const py::handle& value, const std::string& field) {
   // NumPy arrays and scalars become lists and numbers, paths their text.
   const py::cpp_function plain([](const py::handle& object) -> py::object {
     if (py::hasattr(object, "tolist")) return object.attr("tolist")();
     if (py::hasattr(object, "__fspath__")) return py::module_::import("os").attr("fspath")(object);
     throw py::type_error("not JSON");
   });
+  std::string json;
   try {
-    return py::module_::import("json")
-        .attr("dumps")(value, py::arg("default") = plain, py::arg("allow_nan") = allow_nan)
-        .cast<std::string>();
+    json = py::module_::import("json")
+               .attr("dumps")(value, py::arg("default") = plain)
+               .cast<std::string>();
   } catch (const py::error_already_set&) {
     throw InputError(field, std::string(py::repr(value)).substr(0, 80), kJsonRule);
   }
-}
-
-nlohmann::json to_json(const py::handle& value, const std::string& field) {
-  // NaN and infinities are refused, as no field of Sentinel's JSON holds one.
-  const std::string text = json_text(value, field, false);
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {  // an int beyond a double's range: 10**400
-    throw InputError(field, std::string(py::repr(value)).substr(0, 80), kJsonRule);
+  // json.dumps writes NaN, Infinity and -Infinity, which are not JSON; YAML spells them .nan,
+  // .inf and -.inf. Outside strings only: a string may hold any of these words.
+  std::string text;
+  text.reserve(json.size());
+  bool in_string = false;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      text += c;
+      if (c == '\\' && i + 1 < json.size())
+        text += json[++i];
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+      text += c;
+    } else if (json.compare(i, 3, "NaN") == 0) {
+      text += ".nan";
+      i += 2;
+    } else if (json.compare(i, 8, "Infinity") == 0) {
+      text += ".inf";  // after a '-', -.inf
+      i += 7;
+    } else {
+      text += c;
+    }
   }
-}
-
-py::str decoded(const std::string& text) {
-  // Messages may quote the bytes of a file that is not UTF-8: shown escaped, never an error.
-  return py::reinterpret_steal<py::str>(
-      PyUnicode_DecodeUTF8(text.data(), static_cast<py::ssize_t>(text.size()), "backslashreplace"));
+  return text;
 }
 
 namespace {
@@ -55,7 +72,102 @@ std::string repr_of(const py::handle& value) {
   return std::string(py::repr(value)).substr(0, 80);
 }
 
+/// A dict key as json.dumps writes it: a str as it is, a number or a constant as its text.
+std::string key_text(const py::handle& key, const std::string& where) {
+  if (PyUnicode_Check(key.ptr())) return key.cast<std::string>();
+  if (key.ptr() == Py_True) return "true";
+  if (key.ptr() == Py_False) return "false";
+  if (key.is_none()) return "null";
+  if (PyLong_Check(key.ptr()) || PyFloat_Check(key.ptr())) return py::str(key);
+  throw InputError(where, repr_of(key), "keys must be strings");
+}
+
+/// `value` as JSON, `path` its place below the argument (".legs[0].waypoints[2]"), kept as
+/// the walk goes so that an error names the element.
+nlohmann::json converted(const py::handle& value, const std::string& field, std::string& path,
+                         int depth) {
+  const auto where = [&] { return field + path; };
+  if (depth > kMaxJsonDepth)  // also what ends a list that holds itself
+    throw InputError::plain(field, "is nested more than " + std::to_string(kMaxJsonDepth) +
+                                       " levels deep (a list that holds itself?)");
+  PyObject* o = value.ptr();
+  if (o == Py_None) return nullptr;
+  if (PyBool_Check(o)) return o == Py_True;
+  if (PyLong_Check(o)) {
+    int overflow = 0;
+    const long long n = PyLong_AsLongLongAndOverflow(o, &overflow);
+    if (overflow == 0) return n;
+    if (overflow > 0) {
+      const unsigned long long u = PyLong_AsUnsignedLongLong(o);
+      if (!PyErr_Occurred()) return u;
+      PyErr_Clear();
+    }
+    // Beyond 64 bits: a double, as a JSON reader takes such a number; 10**400 is beyond it.
+    const double x = PyLong_AsDouble(o);
+    if (PyErr_Occurred()) {
+      PyErr_Clear();
+      throw InputError(where(), repr_of(value), "must be a number within a double's range");
+    }
+    return x;
+  }
+  if (PyFloat_Check(o)) {  // NumPy's float64 too
+    const double x = PyFloat_AsDouble(o);
+    // JSON has no NaN, and no member of a Sentinel document may be one: named here, in the
+    // scenario reader's words, as the CLI names a .nan in a scenario file.
+    if (!std::isfinite(x)) throw InputError(where(), format_number(x), "must be a finite number");
+    return x;
+  }
+  if (PyUnicode_Check(o)) {
+    Py_ssize_t size = 0;
+    const char* text = PyUnicode_AsUTF8AndSize(o, &size);
+    if (text == nullptr) {  // a lone surrogate
+      PyErr_Clear();
+      throw InputError(where(), repr_of(value), "must be text that UTF-8 can hold");
+    }
+    return std::string(text, static_cast<std::size_t>(size));
+  }
+  const std::size_t mark = path.size();
+  if (PyDict_Check(o)) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, item] : py::reinterpret_borrow<py::dict>(value)) {
+      const std::string name = key_text(key, where());
+      path += '.';
+      path += name;
+      out[name] = converted(item, field, path, depth + 1);
+      path.resize(mark);
+    }
+    return out;
+  }
+  if (PyList_Check(o) || PyTuple_Check(o)) {
+    nlohmann::json out = nlohmann::json::array();
+    std::size_t i = 0;
+    for (const py::handle& item : py::reinterpret_borrow<py::sequence>(value)) {
+      path += '[' + std::to_string(i++) + ']';
+      out.push_back(converted(item, field, path, depth + 1));
+      path.resize(mark);
+    }
+    return out;
+  }
+  // NumPy arrays and scalars become lists and numbers, paths their text.
+  if (py::hasattr(value, "tolist"))
+    return converted(value.attr("tolist")(), field, path, depth + 1);
+  if (py::hasattr(value, "__fspath__"))
+    return converted(py::module_::import("os").attr("fspath")(value), field, path, depth + 1);
+  throw InputError(where(), repr_of(value), kJsonRule);
+}
+
 }  // namespace
+
+nlohmann::json to_json(const py::handle& value, const std::string& field) {
+  std::string path;
+  return converted(value, field, path, 0);
+}
+
+py::str decoded(const std::string& text) {
+  // Messages may quote the bytes of a file that is not UTF-8: shown escaped, never an error.
+  return py::reinterpret_steal<py::str>(
+      PyUnicode_DecodeUTF8(text.data(), static_cast<py::ssize_t>(text.size()), "backslashreplace"));
+}
 
 std::uint64_t whole_argument(const std::string& name, const py::handle& value, std::uint64_t min,
                              std::uint64_t max) {
@@ -107,6 +219,106 @@ std::string text_argument(const std::string& name, const py::handle& value) {
   return value.cast<std::string>();
 }
 
+const py::object& Parameters::Arguments::operator[](const char* name) const {
+  for (const auto& [parameter, value] : values_)
+    if (std::strcmp(parameter, name) == 0) return value;
+  throw std::logic_error(std::string("no parameter ") + name);  // a binding's own mistake
+}
+
+Parameters::Parameters(std::string function, std::size_t positional,
+                       std::vector<Parameter> parameters)
+    : function_(std::move(function)), positional_(positional), parameters_(std::move(parameters)) {}
+
+std::string Parameters::names() const {
+  std::string text;
+  for (const Parameter& p : parameters_) text += (text.empty() ? "" : ", ") + std::string(p.name);
+  return text;
+}
+
+Parameters::Arguments Parameters::bind(const py::args& args, const py::kwargs& kwargs) const {
+  Arguments out;
+  for (const Parameter& p : parameters_) out.values_.emplace_back(p.name, py::none());
+  if (args.size() > positional_) {
+    std::string names;
+    for (std::size_t i = 0; i < positional_; ++i)
+      names += (i == 0 ? "" : ", ") + std::string(parameters_[i].name);
+    throw py::type_error(function_ + "() takes at most " + std::to_string(positional_) +
+                         " positional argument" + (positional_ == 1 ? "" : "s") +
+                         (positional_ > 0 ? " (" + names + ")" : "") + " but " +
+                         std::to_string(args.size()) +
+                         " were given; the others are keywords: " + names_after(positional_));
+  }
+  std::vector<bool> given(parameters_.size(), false);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    out.values_[i].second = py::reinterpret_borrow<py::object>(args[i]);
+    given[i] = true;
+  }
+  for (const auto& [key, value] : kwargs) {
+    const std::string name = py::str(key);
+    std::size_t i = 0;
+    while (i < parameters_.size() && name != parameters_[i].name) ++i;
+    if (i == parameters_.size())
+      throw KeywordError("keyword", name,
+                         "unknown keyword of " + function_ + "(); expected one of " + names());
+    if (given[i])
+      throw py::type_error(function_ + "() got multiple values for argument '" + name + "'");
+    out.values_[i].second = py::reinterpret_borrow<py::object>(value);
+    given[i] = true;
+  }
+  for (std::size_t i = 0; i < parameters_.size(); ++i)
+    if (parameters_[i].default_text == nullptr && !given[i])
+      throw py::type_error(function_ + "() missing required argument '" + parameters_[i].name +
+                           "'");
+  return out;
+}
+
+std::string Parameters::names_after(std::size_t first) const {
+  std::string text;
+  for (std::size_t i = first; i < parameters_.size(); ++i)
+    text += (text.empty() ? "" : ", ") + std::string(parameters_[i].name);
+  return text;
+}
+
+std::string Parameters::doc(const std::string& text) const {
+  // `name(a=None, *, b=None)\n--\n\n`: CPython takes the line before "--" as the function's
+  // __text_signature__ and leaves the rest as its __doc__.
+  const bool method = function_.find('.') != std::string::npos;
+  std::string signature = function_.substr(function_.rfind('.') + 1) + "(";
+  // "self", not CPython's "$self": pybind11 binds its functions to a capsule, which "$self"
+  // would stand for, and the method's own self would go unnamed.
+  if (method) signature += parameters_.empty() ? "self" : "self, ";
+  for (std::size_t i = 0; i < parameters_.size(); ++i) {
+    if (i > 0) signature += ", ";
+    if (i == positional_) signature += "*, ";
+    signature += parameters_[i].name;
+    if (parameters_[i].default_text != nullptr)
+      signature += std::string("=") + parameters_[i].default_text;
+  }
+  return signature + ")\n--\n\n" + text;
+}
+
+void check_output_path(const std::string& field, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code error;
+  if (target.filename().empty() || fs::is_directory(target, error))
+    throw InputError(field, path, "is a directory; name a file");
+  const fs::path directory = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(directory, error))
+    throw InputError(field, path,
+                     "cannot be written: directory " + directory.string() + " does not exist");
+}
+
+void write_output(const std::string& field, const std::string& path, const std::string& text) {
+  check_output_path(field, path);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out)
+    throw InputError(field, path, std::string("cannot be written: ") + std::strerror(errno));
+  out << text;
+  out.close();
+  if (!out) throw InputError(field, path, "cannot be written (is the disk full?)");
+}
+
 InputError in_argument_terms(const InputError& error,
                              const std::vector<std::pair<std::string, std::string>>& names) {
   std::string field = error.field(), rule = error.rule();
@@ -126,13 +338,14 @@ namespace {
 /// The exception types, created once and kept for the interpreter's lifetime.
 PyObject* input_error_type = nullptr;
 PyObject* numerical_error_type = nullptr;
+PyObject* keyword_error_type = nullptr;
 
-void raise_input_error(const InputError& e) {
-  py::object error = py::reinterpret_borrow<py::object>(input_error_type)(decoded(e.what()));
+void raise_input_error(const InputError& e, PyObject* type) {
+  py::object error = py::reinterpret_borrow<py::object>(type)(decoded(e.what()));
   error.attr("field") = decoded(e.field());
   error.attr("value") = decoded(e.value());
   error.attr("rule") = decoded(e.rule());
-  PyErr_SetObject(input_error_type, error.ptr());
+  PyErr_SetObject(type, error.ptr());
 }
 
 void raise_numerical_error(const NumericalError& e) {
@@ -160,13 +373,25 @@ PYBIND11_MODULE(_sentinel, m) {
       "A computation produced a NaN or an infinity where a number must be finite "
       "(docs/numerics.md): a bug to report, with `computation`, `field` and `value`.",
       PyExc_ArithmeticError, nullptr);
+  // An InputError, with field, value and rule as every other, and a TypeError, which Python
+  // raises for an unknown keyword and code may already catch.
+  const py::tuple keyword_bases =
+      py::make_tuple(py::handle(input_error_type), py::handle(PyExc_TypeError));
+  keyword_error_type = PyErr_NewExceptionWithDoc(
+      "sentinel.KeywordError",
+      "An unknown keyword argument: an InputError whose `value` is the keyword and whose `rule` "
+      "lists the function's keywords, and a TypeError, as Python raises for one.",
+      keyword_bases.ptr(), nullptr);
   m.add_object("InputError", py::handle(input_error_type));
+  m.add_object("KeywordError", py::handle(keyword_error_type));
   m.add_object("NumericalError", py::handle(numerical_error_type));
   py::register_exception_translator([](std::exception_ptr thrown) {
     try {
       if (thrown) std::rethrow_exception(thrown);
+    } catch (const KeywordError& e) {
+      raise_input_error(e, keyword_error_type);
     } catch (const sentinel::InputError& e) {
-      raise_input_error(e);
+      raise_input_error(e, input_error_type);
     } catch (const sentinel::NumericalError& e) {
       raise_numerical_error(e);
     }

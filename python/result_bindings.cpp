@@ -93,6 +93,22 @@ py::object field_or_none(const PyResult& r, const char* key) {
   return it == r.fields().end() ? py::none() : to_python(*it);
 }
 
+bool given(const py::object& value) {
+  return !value.is_none();
+}
+
+const Parameters& figure_parameters() {
+  static const Parameters parameters("Result.figure", 1,
+                                     {{"path", nullptr},
+                                      {"kind", "None"},
+                                      {"width", "0"},
+                                      {"height", "0"},
+                                      {"compare", "None"},
+                                      {"label", "''"},
+                                      {"compare_label", "''"}});
+  return parameters;
+}
+
 std::string outcome_repr(const Outcome& o) {
   std::string text = "Outcome(escapes=" + std::to_string(o.escapes) + ", distance=";
   text += std::isfinite(o.distance) ? std::string(py::repr(py::float_(o.distance))) : "inf";
@@ -133,11 +149,12 @@ escapes first, then the larger distance: `a.better_than(b)`, or compare with < a
   m.attr("Progress").attr("__module__") = "sentinel";
   m.attr("MapGrid").attr("__module__") = "sentinel";
 
-  py::class_<PyResult, std::shared_ptr<PyResult>>(m, "Result", R"doc(
+  py::class_<PyResult, std::shared_ptr<PyResult>> result(m, "Result", R"doc(
 What every method returns (value, simulate, plan, optimize, run, map): the document the CLI's
 --json writes for the same call (docs/json.md), `to_json()` byte for byte. Its small fields
 are attributes or `result["member"]`; its trajectory is read-only NumPy views of the samples
-(`result.trajectory.t`, `.pursuer`, `.evaders`), never copied.)doc")
+(`result.trajectory.t`, `.pursuer`, `.evaders`), never copied.)doc");
+  result
       .def_static("from_json", &result_from_json, py::arg("source"),
                   "A result from its JSON text (or dict), as `sentinel ... --json` wrote it.")
       .def_static(
@@ -158,10 +175,7 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       .def(
           "save",
           [](const PyResult& r, const py::object& path) {
-            const std::string name = path_text(path);
-            const std::string text = r.document().dump() + "\n";
-            std::ofstream out(name, std::ios::binary);
-            if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");
+            write_output("path", path_text(path), r.document().dump() + "\n");
           },
           py::arg("path"), "Writes to_json() and a newline, as `--json --out FILE` does.")
       .def_property_readonly("kind", &PyResult::kind,
@@ -306,40 +320,11 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
              return keys;
            })
       .def(
-          "figure",
-          [](const PyResult& r, const py::object& path, const py::object& kind, int width,
-             int height, const std::shared_ptr<PyResult>& compare, const std::string& label,
-             const std::string& compare_label) {
-            const std::string name = path_text(path);
-            const nlohmann::json j = r.document();
-            FigureOptions options;
-            options.kind = kind.is_none() ? default_figure_kind(j)
-                                          : parse_figure_kind(text_argument("kind", kind), "kind");
-            options.width = width;
-            options.height = height;
-            options.output_field = "path";
-            nlohmann::json other;
-            if (compare) {
-              other = compare->document();
-              options.compare = &other;
-            }
-            options.label = label;
-            options.compare_label = compare_label;
-            py::gil_scoped_release unlocked;
-            render_figure(j, name, options);
-          },
-          py::arg("path"), py::kw_only(), py::arg("kind") = py::none(), py::arg("width") = 0,
-          py::arg("height") = 0, py::arg("compare") = nullptr, py::arg("label") = "",
-          py::arg("compare_label") = "",
-          "Draws the result as `sentinel plot` does (.svg, .png or .pdf; kind: plan, tree, "
-          "progression, comparison (with compare=), convergence, timeseries, feasibility)")
-      .def(
           "html",
           [](const PyResult& r, const py::object& path) {
             const std::string name = path_text(path);
-            const std::string text = viewer_html(r.document());
-            std::ofstream out(name, std::ios::binary);
-            if (!(out << text) || !out.flush()) throw InputError::plain(name, "cannot be written");
+            check_output_path("path", name);  // before the page is built, as the CLI's claim
+            write_output("path", name, viewer_html(r.document()));
           },
           py::arg("path"), "Writes the animated viewer (as `sentinel plot --html`)")
       // Pickled as its JSON, so that results cross multiprocessing's process boundaries.
@@ -353,6 +338,57 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
           text += ": " + outcome_repr(r.read()->result.flight.value);
         return text + ">";
       });
+
+  // Bound by its Parameters, and so without pybind11's signature (see bind_methods).
+  py::options options;
+  options.disable_function_signatures();
+  result.def(
+      "figure",
+      [](const PyResult& r, const py::args& args, const py::kwargs& kwargs) {
+        const auto a = figure_parameters().bind(args, kwargs);
+        const std::string name = path_text(a["path"]);
+        const nlohmann::json j = r.document();
+        FigureOptions options;
+        options.kind = !given(a["kind"])
+                           ? default_figure_kind(j)
+                           : parse_figure_kind(text_argument("kind", a["kind"]), "kind");
+        // 0 (or None): the kind's own size; otherwise the range `sentinel plot` allows.
+        const auto size = [&](const char* keyword) {
+          const py::object& value = a[keyword];
+          if (!given(value) || (PyLong_Check(value.ptr()) && !PyBool_Check(value.ptr()) &&
+                                value.cast<py::int_>().equal(py::int_(0))))
+            return 0;
+          return static_cast<int>(whole_argument(keyword, value, 16, 20000));
+        };
+        options.width = size("width");
+        options.height = size("height");
+        options.output_field = "path";
+        nlohmann::json other;
+        if (given(a["compare"])) {
+          if (!py::isinstance<PyResult>(a["compare"]))
+            throw InputError("compare", std::string(py::repr(a["compare"])).substr(0, 60),
+                             "must be a sentinel.Result");
+          other = a["compare"].cast<const PyResult&>().document();
+          options.compare = &other;
+        }
+        if (given(a["label"])) options.label = text_argument("label", a["label"]);
+        if (given(a["compare_label"]))
+          options.compare_label = text_argument("compare_label", a["compare_label"]);
+        try {
+          py::gil_scoped_release unlocked;
+          render_figure(j, name, options);
+        } catch (const InputError& e) {
+          // Cairo says "error while writing to output stream" for a file it cannot create;
+          // the CLI says why, having checked the path as it claimed it.
+          if (e.field() == "path" && e.rule().rfind("cannot be written", 0) == 0)
+            check_output_path("path", name);
+          throw;
+        }
+      },
+      figure_parameters()
+          .doc("Draws the result as `sentinel plot` does (.svg, .png or .pdf; kind: plan, tree, "
+               "progression, comparison (with compare=), convergence, timeseries, feasibility)")
+          .c_str());
 }
 
 }  // namespace sentinel::python

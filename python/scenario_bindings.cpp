@@ -30,12 +30,6 @@ const std::array<std::pair<const char*, const char*>, 12> kFields = {{
     {"time_limit", "simulation.time_limit"},
 }};
 
-std::string field_list() {
-  std::string names;
-  for (const auto& [name, field] : kFields) names += std::string(names.empty() ? "" : ", ") + name;
-  return names + " (and k, for replace)";
-}
-
 /// The library names schema fields; keyword arguments name their own. Longest first, so that
 /// "pursuer.position" is not read as "pursuer" + ".position".
 InputError in_keyword_terms(const InputError& error) {
@@ -68,8 +62,8 @@ nlohmann::json schema_of(const PyScenario& s) {
 }
 
 PyScenario from_dict(const py::handle& dict, const std::string& source) {
-  // NaN written as NaN, so that the reader names the field that holds it, as in a file.
-  return from_text(json_text(dict, source, true), source);
+  // NaN written as .nan, so that the reader names the field that holds it, as in a file.
+  return from_text(yaml_text(dict, source), source);
 }
 
 PyScenario from_path(const py::handle& path) {
@@ -77,8 +71,22 @@ PyScenario from_path(const py::handle& path) {
   return from_text(read_text_file(name, "scenario file", kMaxScenarioBytes), name);
 }
 
+/// The keywords of Scenario(...) and of replace(...) (which also takes k).
+Parameters keyword_parameters(const char* function, bool with_k) {
+  std::vector<Parameters::Parameter> parameters;
+  for (const auto& [name, field] : kFields) parameters.push_back({name, "None"});
+  if (with_k) parameters.push_back({"k", "None"});
+  return Parameters(function, 0, std::move(parameters));
+}
+
 /// `base` (in the schema) with the keyword arguments set; the result read as any file is.
-PyScenario with_fields(nlohmann::json base, const py::kwargs& fields) {
+PyScenario with_fields(const nlohmann::json& base, const py::kwargs& fields, bool with_k) {
+  // Unknown keywords first, named with the allowed ones.
+  (void)keyword_parameters(with_k ? "replace" : "Scenario", with_k).bind(py::args(), fields);
+  // The values are set in the document as Python objects and the whole written as text with
+  // NaN as .nan, as a dict is read (from_dict): then a NaN reaches the reader's finiteness rule
+  // and gets the CLI's message for a .nan in that field of a file.
+  const py::dict document = to_python(base);
   std::optional<double> k;
   std::string k_given;
   for (const auto& [key, value] : fields) {
@@ -88,29 +96,40 @@ PyScenario with_fields(nlohmann::json base, const py::kwargs& fields) {
       k_given = py::repr(value);
       continue;
     }
-    const auto* match = std::find_if(kFields.begin(), kFields.end(),
-                                     [&](const auto& f) { return name == f.first; });
-    if (match == kFields.end())
-      throw py::type_error("Scenario got an unexpected keyword argument '" + name +
-                           "'; the fields are " + field_list());
-    const std::string path = match->second;
-    const std::size_t dot = path.find('.');
-    base[path.substr(0, dot)][path.substr(dot + 1)] = to_json(value, name);
+    (void)yaml_text(value, name);  // a value JSON cannot hold, named by its keyword
+    const std::string path = std::find_if(kFields.begin(), kFields.end(), [&](const auto& f) {
+                               return name == f.first;
+                             })->second;
+    const std::string section = path.substr(0, path.find('.'));
+    if (!document.contains(section)) document[py::str(section)] = py::dict();
+    py::dict target = document[py::str(section)];
+    target[py::str(path.substr(path.find('.') + 1))] = value;
     // A common speed and a speed per evader replace each other (the schema takes one).
-    if (name == "evader_speed") base["evaders"].erase("speeds");
-    if (name == "evader_speeds") base["evaders"].erase("speed");
+    if (name == "evader_speed" && target.contains("speeds"))
+      PyDict_DelItemString(target.ptr(), "speeds");
+    if (name == "evader_speeds" && target.contains("speed"))
+      PyDict_DelItemString(target.ptr(), "speed");
   }
   if (k) {
     if (fields.contains("pursuer_speed"))
       throw InputError("k", k_given, "sets pursuer_speed (k·evader_speed): give one");
-    const nlohmann::json& evader_speed = base["evaders"]["speed"];
-    if (!evader_speed.is_number())
+    const py::object evaders =
+        document.contains("evaders") ? py::object(document["evaders"]) : py::dict();
+    const py::object evader_speed =
+        evaders.contains("speed") ? py::object(evaders["speed"]) : py::object(py::none());
+    if (evader_speed.is_none() || PyBool_Check(evader_speed.ptr()) ||
+        !(PyFloat_Check(evader_speed.ptr()) || PyLong_Check(evader_speed.ptr()) ||
+          py::hasattr(evader_speed, "__float__")))
       throw InputError("k", k_given,
                        "sets pursuer_speed to k·evader_speed: give evader_speed (a number) too");
-    base["pursuer"]["speed"] = nlohmann::json(*k * evader_speed.get<double>());
+    // A speed the reader would refuse is named as such, not as the pursuer's.
+    const double speed = real_argument("evader_speed", evader_speed, 0.0, false);
+    py::dict pursuer = document.contains("pursuer") ? py::dict(document["pursuer"]) : py::dict();
+    pursuer["speed"] = py::float_(*k * speed);
+    document["pursuer"] = pursuer;
   }
   try {
-    return from_text(base.dump(), "Scenario");
+    return from_text(yaml_text(document, "Scenario"), "Scenario");
   } catch (const InputError& e) {
     throw in_keyword_terms(e);
   }
@@ -155,13 +174,26 @@ A game: arena, safe house, pursuer, evaders and the simulator's step (docs/model
 Keyword fields: width, height, safe_center, safe_radius, pursuer, pursuer_speed,
 capture_radius, evaders, evader_speed, time_step, time_limit; those left out take the
 file schema's defaults. Bad values raise InputError naming the field.)doc")
-      .def(py::init([](const py::object& source, const py::kwargs& fields) {
-             if (!source.is_none() && !fields.empty())
-               throw py::type_error("Scenario takes a file or a dict, or keyword fields, not both");
-             if (!fields.empty()) return with_fields(nlohmann::json::object(), fields);
-             return scenario_argument(source, default_scenario());
-           }),
-           py::arg("source") = py::none())
+      .def(py::init([](const py::args& args, const py::kwargs& keywords) {
+        // Scenario(source) or Scenario(**fields), bound by hand so that an unknown keyword
+        // is named with the fields' list. `source=` is taken by name too.
+        py::kwargs fields;
+        py::object source = py::none();
+        for (const auto& [key, value] : keywords) {
+          if (std::string(py::str(key)) == "source" && args.empty())
+            source = py::reinterpret_borrow<py::object>(value);
+          else
+            fields[key] = value;
+        }
+        if (args.size() > 1)
+          throw py::type_error("Scenario() takes at most 1 positional argument (source) but " +
+                               std::to_string(args.size()) + " were given");
+        if (!args.empty()) source = args[0];
+        if (!source.is_none() && !fields.empty())
+          throw py::type_error("Scenario takes a file or a dict, or keyword fields, not both");
+        if (!fields.empty()) return with_fields(nlohmann::json::object(), fields, false);
+        return scenario_argument(source, default_scenario());
+      }))
       .def_static(
           "builtin",
           [] {
@@ -182,8 +214,11 @@ file schema's defaults. Bad values raise InputError naming the field.)doc")
                   "A scenario from YAML or JSON text; `source` names it in errors.")
       .def(
           "replace",
-          [](const PyScenario& self, const py::kwargs& fields) {
-            PyScenario out = with_fields(scenario_to_json(self.scenario), fields);
+          [](const PyScenario& self, const py::args& args, const py::kwargs& fields) {
+            if (!args.empty())
+              throw py::type_error("Scenario.replace() takes keyword fields only (" +
+                                   keyword_parameters("replace", true).names() + ")");
+            PyScenario out = with_fields(scenario_to_json(self.scenario), fields, true);
             out.closed_loop = self.closed_loop;
             return out;
           },

@@ -11,7 +11,7 @@ The methods are the CLI's commands, their flags as keyword arguments (docs/pytho
     sentinel.draw(plan)        # matplotlib
 
 Every method returns a `Result`; bad input raises `InputError` naming the field, its value
-and the rule.
+and the rule (an unknown keyword: `KeywordError`, an InputError and a TypeError).
 """
 
 from _sentinel import (  # noqa: F401  (re-exported)
@@ -19,6 +19,7 @@ from _sentinel import (  # noqa: F401  (re-exported)
     Capture,
     Escape,
     InputError,
+    KeywordError,
     MapGrid,
     NumericalError,
     Outcome,
@@ -38,8 +39,9 @@ __version__ = "0.1.0"
 # `map` is left out of `from sentinel import *`, which would hide Python's own map();
 # sentinel.map is the command's name all the same.
 __all__ = [
-    "JSON_FORMAT", "Capture", "Escape", "InputError", "MapGrid", "NumericalError", "Outcome",
-    "Progress", "Result", "Scenario", "draw", "optimize", "plan", "run", "simulate", "value",
+    "JSON_FORMAT", "Capture", "Escape", "InputError", "KeywordError", "MapGrid", "NumericalError",
+    "Outcome", "Progress", "Result", "Scenario", "draw", "optimize", "plan", "run", "simulate",
+    "value",
 ]
 
 # Player colours of the CLI's figures (src/plot/painter.hpp), so that a notebook's drawing and

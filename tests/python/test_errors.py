@@ -1,6 +1,7 @@
 """Bad input raises sentinel.InputError (a ValueError) naming the argument as given, with its
 value and the rule, and the CLI's message with the keyword in place of the flag; an unknown
-keyword is a TypeError; an argument left at None takes the command's default."""
+keyword is a sentinel.KeywordError, an InputError and a TypeError, naming it and listing the
+allowed ones; an argument left at None takes the command's default."""
 
 import json
 import math
@@ -109,7 +110,7 @@ CASES = [
      "waypoints[1]", "[10, 1]", "arena"),
     ("waypoint not a point", lambda: sentinel.simulate(None, [[1, 1, 1]]), None, None, None),
     ("waypoints with nan", lambda: sentinel.simulate(None, np.array([[1.0, np.nan]])),
-     "waypoints", None, None),
+     "waypoints[0][1]", "nan", "must be a finite number"),
     ("missing scenario file", lambda: sentinel.value("/nonexistent/game.yaml"),
      "scenario file", "/nonexistent/game.yaml", "cannot be read"),
     ("missing result file", lambda: sentinel.Result.load("/nonexistent/r.json"), None,
@@ -432,3 +433,173 @@ def test_nan_in_a_scenario_dict_names_its_field(tmp_path):
     # keywords name the keyword
     kw = _raise(lambda: sentinel.Scenario(**{**BASE, "width": math.nan}))
     assert kw.field == "width" and kw.value == "nan"
+
+
+# ----------------------------------------------- issue 27: the CLI's words, the keyword named
+
+# (keyword, the schema field it sets, the value a scenario file gives it)
+NAN_FIELDS = [("width", "arena.width"), ("safe_radius", "safe_house.radius"),
+              ("pursuer_speed", "pursuer.speed"), ("capture_radius", "pursuer.capture_radius"),
+              ("evader_speed", "evaders.speed"), ("time_step", "simulation.time_step")]
+
+
+def _file_with(tmp_path, field, value):
+    """The BASE scenario as a YAML file, `field` (a schema path) set to the text `value`."""
+    d = sentinel.Scenario(**BASE).to_dict()
+    section, key = field.split(".")
+    d.setdefault(section, {})[key] = "@"
+    path = tmp_path / f"{field}.yaml"
+    path.write_text(json.dumps(d).replace('"@"', value))
+    return path
+
+
+@pytest.mark.parametrize("keyword,field", NAN_FIELDS, ids=[f[0] for f in NAN_FIELDS])
+def test_nan_keyword_gets_the_clis_message(cli, tmp_path, keyword, field):
+    # `sentinel value` of a file with .nan there says "FIELD = nan: must be a finite number";
+    # the keyword gets that message with its own name in place of the field.
+    expected = cli.error("value", _file_with(tmp_path, field, ".nan")).replace(field, keyword)
+    for call in (lambda: sentinel.Scenario(**{**BASE, keyword: math.nan}),
+                 lambda: sentinel.Scenario(**BASE).replace(**{keyword: float("nan")}),
+                 lambda: sentinel.Scenario(**{**BASE, keyword: np.float64("nan")})):
+        e = _raise(call)
+        assert (e.field, e.value) == (keyword, "nan")
+        assert str(e) == expected
+
+
+def test_infinite_keyword_gets_the_clis_message(cli, tmp_path):
+    expected = cli.error("value", _file_with(tmp_path, "pursuer.speed", ".inf"))
+    e = _raise(lambda: sentinel.Scenario(**{**BASE, "pursuer_speed": math.inf}))
+    assert str(e) == expected.replace("pursuer.speed", "pursuer_speed")
+
+
+def test_nan_in_a_point_keyword_names_the_coordinate(cli, tmp_path):
+    d = sentinel.Scenario(**BASE).to_dict()
+    path = tmp_path / "nan-evader.yaml"
+    path.write_text(json.dumps(d).replace("[0.5, 4.0]", "[0.5, .nan]"))
+    expected = cli.error("value", path)  # evaders.positions[1][1] = nan: ...
+    e = _raise(lambda: sentinel.Scenario(**{**BASE, "evaders": np.array([[0.5, 1], [0.5,
+                                                                                   np.nan]])}))
+    assert str(e) == expected.replace("evaders.positions", "evaders")
+
+
+def test_nan_in_a_scenario_dict_is_the_clis_message(cli, tmp_path):
+    expected = cli.error("value", _file_with(tmp_path, "pursuer.speed", ".nan"))
+    d = sentinel.Scenario(**BASE).to_dict()
+    d["pursuer"]["speed"] = math.nan
+    for call in (lambda: sentinel.Scenario(d), lambda: sentinel.plan(d, nodes=10)):
+        assert str(_raise(call)) == expected
+
+
+@pytest.mark.parametrize("points", [[[1.0, math.nan]], np.array([[1.0, np.nan]]),
+                                    [(1, 1), (2, math.inf)]], ids=["list", "array", "inf"])
+def test_nan_in_waypoints_names_the_coordinate(points):
+    # as the scenario reader words a non-finite number: FIELD = nan: must be a finite number
+    e = _raise(lambda: sentinel.simulate(None, points))
+    bad = len(points) - 1
+    assert e.field == f"waypoints[{bad}][1]"
+    assert e.value in ("nan", "inf")
+    assert e.rule == "must be a finite number"
+
+
+def test_nan_in_a_plan_or_result_names_the_member():
+    e = _raise(lambda: sentinel.run(plan=[[1, 1], [math.nan, 2]]))
+    assert (e.field, e.value, e.rule) == ("plan[1][0]", "nan", "must be a finite number")
+    d = sentinel.value().to_dict()
+    d["value"]["distance"] = math.nan
+    e = _raise(lambda: sentinel.Result.from_json(d))
+    assert (e.field, e.value) == ("result.value.distance", "nan")
+
+
+def _writers(result):
+    """Every method that writes a file, with the CLI command and flag that write the same."""
+    return [(result.save, ".json", ["value", "--json", "--out"]),
+            (result.html, ".html", ["plan", "--nodes", "10", "--html"]),
+            (result.figure, ".png", ["plan", "--nodes", "10", "--figure"])]
+
+
+@pytest.mark.parametrize("directory", ["/no/such/dir", "/dev/null"])
+def test_writing_into_a_missing_directory_is_the_clis_message(cli, directory):
+    for write, extension, command in _writers(sentinel.value()):
+        target = f"{directory}/x{extension}"
+        # "--out = /no/such/dir/x.json: cannot be written: directory /no/such/dir does not
+        # exist", the path argument named in place of the flag
+        expected = cli.error(*command, target).replace(command[-1], "path")
+        e = _raise(lambda: write(target))
+        assert (e.field, e.value) == ("path", target), command
+        assert str(e) == expected, command
+
+
+def test_a_figure_into_a_missing_directory_is_plots_message(cli, tmp_path):
+    result_file = tmp_path / "v.json"
+    sentinel.value().save(result_file)
+    expected = cli.error("plot", result_file, "--out", "/no/such/dir/x.png").replace("-o", "path")
+    e = _raise(lambda: sentinel.value().figure("/no/such/dir/x.png"))
+    assert str(e) == expected
+
+
+def test_writing_onto_a_directory_is_the_clis_message(cli, tmp_path):
+    expected = cli.error("value", "--json", "--out", tmp_path).replace("--out", "path")
+    e = _raise(lambda: sentinel.value().save(tmp_path))
+    assert str(e) == expected
+
+
+# Every callable and the keywords it takes: an unknown one is named, and these listed.
+KEYWORDS = [
+    ("value", lambda **kw: sentinel.value(**kw), ["scenario"]),
+    ("simulate", lambda **kw: sentinel.simulate(**kw),
+     ["scenario", "waypoints", "order", "evader_policies", "seed", "scenario_override"]),
+    ("plan", lambda **kw: sentinel.plan(**kw),
+     ["scenario", "nodes", "time_budget", "seed", "min_spacing", "gamma", "epsilon", "rewire",
+      "connect_candidates", "rewire_lateness", "threads", "tree", "snapshots", "progress"]),
+    ("optimize", lambda **kw: sentinel.optimize(**kw),
+     ["scenario", "init", "nodes", "seed", "sharpness", "intervals", "mesh_tolerance",
+      "max_refinements", "max_iterations", "time_budget"]),
+    ("run", lambda **kw: sentinel.run(**kw),
+     ["scenario", "plan", "nodes", "seed", "replan_hz", "replan_budget", "replan_nodes",
+      "replan_background", "noise", "heading_noise", "latency", "dropout", "control_rate",
+      "evader_policies", "trials", "threads"]),
+    ("map", lambda **kw: sentinel.map(**kw),
+     ["scenario", "vary", "grid", "method", "nodes", "time_budget", "seed", "threads"]),
+    ("Scenario", lambda **kw: sentinel.Scenario(**kw),
+     ["width", "height", "safe_center", "safe_radius", "pursuer", "pursuer_speed",
+      "capture_radius", "evaders", "evader_speed", "evader_speeds", "time_step", "time_limit"]),
+    ("replace", lambda **kw: sentinel.Scenario().replace(**kw),
+     ["width", "pursuer_speed", "time_limit", "k"]),
+    ("figure", lambda **kw: sentinel.value().figure("/tmp/not-written.png", **kw),
+     ["path", "kind", "width", "height", "compare", "label", "compare_label"]),
+]
+
+
+@pytest.mark.parametrize("name,call,allowed", KEYWORDS, ids=[k[0] for k in KEYWORDS])
+def test_unknown_keyword_is_named_with_the_allowed_ones(name, call, allowed):
+    with pytest.raises(sentinel.KeywordError) as info:
+        call(nodez=5)
+    e = info.value
+    assert isinstance(e, sentinel.InputError)
+    assert isinstance(e, TypeError)  # what Python raises for an unknown keyword, too
+    assert (e.field, e.value) == ("keyword", "nodez")
+    assert f"{name}()" in e.rule
+    for keyword in allowed:
+        assert keyword in e.rule, keyword
+    assert str(e) == f"keyword = nodez: {e.rule}"
+    assert "incompatible" not in str(e) and "Invoked with" not in str(e)
+
+
+def test_a_keyword_given_twice_or_too_many_positionals_are_type_errors():
+    for call, words in ((lambda: sentinel.plan(None, scenario=None), "scenario"),
+                        (lambda: sentinel.plan(None, 100), "positional"),
+                        (lambda: sentinel.simulate(None, [[1, 1]], 3), "positional")):
+        with pytest.raises(TypeError) as info:
+            call()
+        assert words in str(info.value)
+        assert "Invoked with" not in str(info.value)
+
+
+def test_signatures_are_introspectable():
+    import inspect
+    for function, parameters in ((sentinel.plan, KEYWORDS[2][2]), (sentinel.run, KEYWORDS[4][2]),
+                                 (sentinel.value, ["scenario"])):
+        signature = inspect.signature(function)
+        assert list(signature.parameters) == parameters
+        assert all(p.default is None or p.default in (False, "plan", "pursuer", 41, "value")
+                   for p in signature.parameters.values())
