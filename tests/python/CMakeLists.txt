@@ -14,8 +14,16 @@ foreach(file ${SENTINEL_PYTHON_TESTS})
   add_test(NAME Python.${name}
     COMMAND ${SENTINEL_PYTHON} -m pytest -q -p no:cacheprovider ${file})
   set_tests_properties(Python.${name} PROPERTIES
-    ENVIRONMENT "${SENTINEL_PYTHON_ENVIRONMENT}" TIMEOUT 600)
+    ENVIRONMENT "${SENTINEL_PYTHON_ENVIRONMENT}" TIMEOUT 600 LABELS python)
 endforeach()
+
+# `pip install .` into a venv, then the module used from elsewhere (docs/python.md "Installing
+# with pip"): it builds the module's libraries once more, on two cores, in a few minutes.
+add_test(NAME Python.pip_install
+  COMMAND ${SENTINEL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pip_install.py ${PROJECT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/pip)
+set_tests_properties(Python.pip_install PROPERTIES PROCESSORS 2 TIMEOUT 900 LABELS python
+  ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
 
 file(GLOB SENTINEL_EXAMPLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.py)
 foreach(file ${SENTINEL_EXAMPLES})
@@ -23,7 +31,7 @@ foreach(file ${SENTINEL_EXAMPLES})
   add_test(NAME Python.examples.${name}
     COMMAND ${SENTINEL_PYTHON} ${file} ${CMAKE_CURRENT_BINARY_DIR}/examples/${name})
   set_tests_properties(Python.examples.${name} PROPERTIES
-    ENVIRONMENT "${SENTINEL_PYTHON_ENVIRONMENT}" TIMEOUT 600)
+    ENVIRONMENT "${SENTINEL_PYTHON_ENVIRONMENT}" TIMEOUT 600 LABELS python)
 endforeach()
 
 # The package: installed into a fresh prefix, then used from there.
