@@ -164,9 +164,12 @@ PlannerSettings planner_settings(const py::object& nodes, const py::object& time
   return s;
 }
 
-std::shared_ptr<PyResult> plan_method(const py::object& scenario, const PlannerSettings& settings,
-                                      bool tree, const py::object& snapshots,
+std::shared_ptr<PyResult> plan_method(const py::object& scenario, PlannerSettings settings,
+                                      bool default_limits, bool tree, const py::object& snapshots,
                                       const py::object& progress, const py::object& progress_type) {
+  const PyScenario s = scenario_argument(scenario, default_scenario());
+  // No limit given: the library's defaults for this game's size, as `sentinel plan` takes them.
+  if (default_limits) settings.set_default_limits(s.scenario);
   std::vector<std::size_t> counts;
   if (given(snapshots)) {
     const std::string rule = "must be increasing positive node counts, e.g. [80, 200, 400]";
@@ -185,7 +188,6 @@ std::shared_ptr<PyResult> plan_method(const py::object& scenario, const PlannerS
   if (given(progress) && !PyCallable_Check(progress.ptr()))
     throw InputError("progress", std::string(py::repr(progress)).substr(0, 60),
                      "must be callable: progress(p) with p a sentinel.Progress");
-  const PyScenario s = scenario_argument(scenario, default_scenario());
 
   // The callback runs on this thread, with the GIL taken back for it. An exception it raises
   // (KeyboardInterrupt from Ctrl-C among them: signals are checked at every report, at least
@@ -494,8 +496,9 @@ void bind_methods(py::module_& m) {
         const PlannerSettings settings = planner_settings(
             a["nodes"], a["time_budget"], a["seed"], a["min_spacing"], a["gamma"], a["epsilon"],
             a["rewire"], a["connect_candidates"], a["rewire_lateness"], a["threads"]);
-        return plan_method(a["scenario"], settings, flag_argument("tree", a["tree"]),
-                           a["snapshots"], a["progress"], progress_type);
+        return plan_method(a["scenario"], settings, !given(a["nodes"]) && !given(a["time_budget"]),
+                           flag_argument("tree", a["tree"]), a["snapshots"], a["progress"],
+                           progress_type);
       },
       plan_parameters
           .doc("Plans with the anytime tree planner (`sentinel plan`); progress(p) is called with "

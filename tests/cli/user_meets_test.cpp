@@ -267,6 +267,36 @@ evaders: {speed: 0.9, positions: [[0.0, 4.0], [0.0, 1.0]]}
   EXPECT_NE(map.out.find("best start [0.0609756, "), std::string::npos) << map.out;
 }
 
+/// n evaders on the left edge of the thesis arena.
+std::string evaders_on_the_edge(int n) {
+  std::string positions;
+  for (int i = 0; i < n; ++i)
+    positions +=
+        (i ? ", " : "") + std::string("[0.0, ") + std::to_string(0.3 + 4.4 * i / (n - 1)) + "]";
+  return "arena: {width: 5.0, height: 5.0}\npursuer: {position: [3.5, 2.5], speed: 1.5}\n"
+         "evaders: {speed: 1.0, positions: [" +
+         positions + "]}\n";
+}
+
+TEST_F(UserMeets, APlanOfManyEvadersIsBoundedByDefault) {
+  // Without --nodes or --time-budget: 1000 nodes up to 7 evaders, 300 nodes (or 20 s) beyond.
+  // A snapshot beyond the limit is refused before any work, naming the limit the run has.
+  const RunResult seven =
+      run({"plan", file("seven.yaml", evaders_on_the_edge(7)), "--json", "--snapshots", "1001"});
+  EXPECT_EQ(seven.status, 2) << seven.describe();
+  EXPECT_NE(seven.err.find("more than the 1000 the run will grow"), std::string::npos)
+      << seven.describe();
+  const RunResult eight =
+      run({"plan", file("eight.yaml", evaders_on_the_edge(8)), "--json", "--snapshots", "301"});
+  EXPECT_EQ(eight.status, 2) << eight.describe();
+  EXPECT_NE(eight.err.find("more than the 300 the run will grow"), std::string::npos)
+      << eight.describe();
+  // Given limits are the user's: no default replaces them.
+  const RunResult given = run({"plan", path("eight.yaml"), "--nodes", "2000", "--json",
+                               "--snapshots", "1500", "--time-budget", "0.001"});
+  EXPECT_EQ(given.status, 0) << given.describe();
+}
+
 TEST_F(UserMeets, TheOrderIsTheOrderOfTheCapturesWithIncidentalOnesMarked) {
   // Chasing evader 2 after 0, the pursuer passes within r of evader 3 and catches it first.
   const std::string sc = file("s4.yaml", R"(

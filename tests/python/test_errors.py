@@ -603,3 +603,14 @@ def test_signatures_are_introspectable():
         assert list(signature.parameters) == parameters
         assert all(p.default is None or p.default in (False, "plan", "pursuer", 41, "value")
                    for p in signature.parameters.values())
+
+
+def test_a_plan_of_many_evaders_takes_the_clis_default_limits():
+    # No nodes= or time_budget=: 1000 nodes up to 7 evaders, 300 (or 20 s) beyond, as
+    # `sentinel plan` does; a snapshot beyond the limit is refused before any work.
+    def edge(n):
+        return dict(BASE, evaders=[(0.0, 0.3 + 4.4 * i / (n - 1)) for i in range(n)])
+    e = _raise(lambda: sentinel.plan(sentinel.Scenario(**edge(8)), snapshots=[301]))
+    assert (e.field, e.value) == ("snapshots", "301") and "nodes=300" in e.rule
+    e = _raise(lambda: sentinel.plan(sentinel.Scenario(**edge(7)), snapshots=[1001]))
+    assert "nodes=1000" in e.rule
