@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -65,6 +66,20 @@ struct FigureContent {
   std::vector<Curve> curves;
   /// [from, to] in data coordinates: a run's stationary turns shaded on the timeseries charts.
   std::vector<std::pair<double, double>> spans;
+  /// The figure's title as drawn ("" for a panel without one).
+  std::string title;
+  /// A map's colour bar: what it measures, the values at its ends, and its ticks as labelled.
+  struct ColourBar {
+    std::string label;
+    double low = 0, high = 0;
+    std::vector<double> ticks;
+    std::vector<std::string> tick_labels;
+    bool discrete = false;  ///< one band per whole value (a count), not a continuous ramp
+  };
+  std::optional<ColourBar> colour_bar;
+  /// The tick labels along a map's or chart's x and y axes, and the axes' names (none: empty).
+  std::vector<std::string> x_ticks, y_ticks;
+  std::string x_label, y_label;
 };
 
 class Figure {

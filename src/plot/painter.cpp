@@ -330,6 +330,25 @@ void draw_symbol(cairo_t* cr, const LegendEntry& entry, double x, double y, cons
     case Symbol::diamond:
       draw_diamond_marker(cr, mid, style.marker() * 0.8, style.thin() * 1.5, entry.colour);
       break;
+    case Symbol::cell:
+      cairo_new_path(cr);
+      cairo_rectangle(cr, x + 0.2 * w, y - 0.45 * style.font(), 0.6 * w, 0.9 * style.font());
+      set_colour(cr, entry.colour);
+      cairo_fill_preserve(cr);
+      set_colour(cr, {0.45, 0.45, 0.45});
+      cairo_set_line_width(cr, style.thin());
+      cairo_stroke(cr);
+      break;
+    case Symbol::dots: {
+      // At most four dots fit the symbol's width; they stand for the rest as well.
+      const std::size_t shown = std::min<std::size_t>(entry.colours.size(), 4);
+      for (std::size_t i = 0; i < shown; ++i) {
+        const Vec2 at{x + w * (i + 0.5) / static_cast<double>(shown), y};
+        draw_circle_marker(cr, at, style.marker() * 0.5, style.thin() * 0.5, entry.colours[i],
+                           entry.colours[i]);
+      }
+      break;
+    }
     case Symbol::patch:
       cairo_new_path(cr);
       cairo_rectangle(cr, x, y - 0.45 * style.font(), w, 0.9 * style.font());
@@ -396,6 +415,31 @@ std::vector<double> nice_ticks(double low, double high, int target) {
   const double step = nice_step(high - low, target);
   for (double v = std::ceil(low / step - 1e-9) * step; v <= high + step * 1e-9; v += step)
     ticks.push_back(std::abs(v) < step * 1e-9 ? 0.0 : v);
+  return ticks;
+}
+
+std::vector<double> round_ticks_from_zero(double top, int target) {
+  if (!(top > 0)) top = 1;
+  // Of the steps that give about `target` intervals, the one whose last tick overshoots `top`
+  // least (a bar mostly empty at its end would waste its colours), then the fewest ticks.
+  const double magnitude = std::pow(10.0, std::floor(std::log10(top / std::max(target, 1))));
+  double best_step = 0, best_over = 0;
+  int best_count = 0;
+  for (double scale : {0.1, 1.0, 10.0})
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double step = m * magnitude * scale;
+      const auto count = static_cast<int>(std::ceil(top / step - 1e-9));
+      if (count < std::max(target - 2, 1) || count > target + 2) continue;
+      const double over = count * step - top;
+      if (best_count == 0 || over < best_over - 1e-9 * top ||
+          (over <= best_over + 1e-9 * top && count < best_count)) {
+        best_step = step;
+        best_over = over;
+        best_count = count;
+      }
+    }
+  std::vector<double> ticks;
+  for (int i = 0; i <= best_count; ++i) ticks.push_back(i * best_step);
   return ticks;
 }
 

@@ -135,13 +135,16 @@ struct LegendEntry {
     patch,            ///< filled area (safe house)
     hollow_triangle,  ///< a chart point with escapes
     dotted_ring,      ///< the capture radius drawn around the pursuer
+    cell,             ///< a map cell's colour, outlined so that a white one shows
+    dots,             ///< a row of tree nodes, one in each of `colours`
   };
   LegendEntry(Symbol symbol, Rgb colour, std::string label, LineStyle line = {})
       : symbol(symbol), colour(colour), label(std::move(label)), line(std::move(line)) {}
   Symbol symbol;
   Rgb colour;
   std::string label;
-  LineStyle line;  ///< for the line symbols: the stroke of the curve the entry stands for
+  LineStyle line;            ///< for the line symbols: the stroke of the curve the entry stands for
+  std::vector<Rgb> colours;  ///< for dots: the colours it stands for (the first few are shown)
 };
 
 /// Lays the entries out in rows within `width`: returns the height they take.
@@ -167,6 +170,9 @@ struct ChartFrame {
 void nice_range(double& low, double& high);
 /// The tick values of [low, high] (about `target` of them).
 std::vector<double> nice_ticks(double low, double high, int target = 6);
+/// Ticks from 0 up to at least `top` in steps of 1, 2 or 5 × 10^k (about `target` of them), the
+/// last one at or above `top`: a colour bar's, whose every label then has as many decimals.
+std::vector<double> round_ticks_from_zero(double top, int target = 5);
 /// Draws the box, grid, ticks, tick labels, axis labels and the panel title.
 void draw_chart_axes(cairo_t* cr, const ChartFrame& frame, const std::string& x_label,
                      const std::string& y_label, const std::string& title, const Style& style);
