@@ -839,6 +839,29 @@ TEST(FigurePlan, ARunDrawsThePlannedPathsThinAndDashedUnderTheFlownOnes) {
   EXPECT_EQ(entry_saying(plain, "flown"), nullptr);
 }
 
+TEST(FigurePlan, AnOptimisationIsTitledAsOneAndItsMeshNodesAreNotMarked) {
+  // A collocation path's waypoints are its mesh nodes (some sixty): the path shows them.
+  nlohmann::json optimised = plot_test::played_result(2);
+  optimised["kind"] = "optimization";
+  optimised["method"] = "collocation";
+  const plot::FigureContent content = figure_of(optimised, {})->content(0);
+  EXPECT_EQ(content.title.rfind("Optimised by collocation · ", 0), 0u) << content.title;
+  EXPECT_EQ(entry_saying(content, "waypoint"), nullptr);
+  // Markers: the three starts (circle and name each) and the captures, no waypoint.
+  const nlohmann::json& captures = optimised["captures"];
+  EXPECT_EQ(content.markers.size(), 2 * 3 + captures.size());
+  // A plan keeps its title and its waypoints, which are the tree's nodes it steers through.
+  const plot::FigureContent plan = figure_of(plot_test::played_result(2), {})->content(0);
+  EXPECT_NE(entry_saying(plan, "waypoint"), nullptr);
+  nlohmann::json planned = plot_test::played_result(2);
+  planned["kind"] = "plan";
+  EXPECT_EQ(figure_of(planned, {})->content(0).title.rfind("Plan · ", 0), 0u);
+  // An optimisation that kept the tree plan says so.
+  optimised["method"] = "tree";
+  EXPECT_EQ(figure_of(optimised, {})->content(0).title.rfind("Optimisation kept the tree plan", 0),
+            0u);
+}
+
 TEST(FigureErrors, MalformedRunSeriesAndPlansAreNamed) {
   TempDir dir;
   const std::string svg = dir.file("figure.svg");

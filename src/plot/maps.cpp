@@ -29,8 +29,32 @@ struct MapPlan {
   std::optional<std::size_t> nodes;  ///< stats.nodes
 };
 
+/// The waypoints worth a marker: a collocation path's are its mesh nodes (some sixty, crowded
+/// where the mesh was refined), which the drawn path already shows, so it has none.
+std::vector<Vec2> marked_waypoints(const Result& result) {
+  if (result.method == "collocation") return {};
+  return all_waypoints(result.legs);
+}
+
 MapPlan map_plan(ResultDocument& document) {
-  return {std::move(document.result.flight), all_waypoints(document.result.legs), {}, {}};
+  std::vector<Vec2> waypoints = marked_waypoints(document.result);
+  return {std::move(document.result.flight), std::move(waypoints), {}, {}};
+}
+
+/// What a result is, as a map's title names it: by the kind of document and, for an
+/// optimisation, by the method whose path it reports (it keeps the plan or the policy when
+/// no solution beats them).
+std::string result_name(const std::string& kind, const std::string& method) {
+  if (kind == "optimization") {
+    if (method == "collocation") return "Optimised by collocation";
+    if (method == "tree") return "Optimisation kept the tree plan";
+    if (method == "policy") return "Optimisation fell back on the one-by-one policy";
+    return "Optimisation";
+  }
+  if (kind == "value") return "One-by-one policy";
+  if (kind == "simulation") return "Simulated path";
+  if (kind == "run") return "Closed-loop run";
+  return "Plan";
 }
 
 MapPlan map_plan(PlanRecord& record) {
@@ -661,6 +685,7 @@ class MapFigure : public Figure {
       // (A comparison already draws a second result dashed; a run's plan there would be a
       // third.)
       RunRecord run = read_checked([&] { return read_run_record(root, game); });
+      name_ = result_name(run.document.kind, run.document.result.method);
       scenario_ = std::move(*run.document.scenario);
       plan_ = map_plan(run.document);
       if (run.planned) planned_ = MapPlan{std::move(*run.planned), {}, {}, {}};
@@ -743,6 +768,7 @@ class MapFigure : public Figure {
     content.markers = marker_boxes(measure.get(), map, scenario_, tree(), layers, style_);
     content.labels = place_capture_labels(measure.get(), map, layers, content.markers, style_);
     content.curves = curves();
+    content.title = title();
     return content;
   }
 
@@ -824,7 +850,7 @@ class MapFigure : public Figure {
       case FigureKind::comparison:
         return label_ + " (solid) vs " + other_label_ + " (dashed) · " + scenario_text(scenario_);
       default:
-        return (planned_ ? "Closed-loop run · " : "Plan · ") + scenario_text(scenario_);
+        return name_ + " · " + scenario_text(scenario_);
     }
   }
 
@@ -842,6 +868,7 @@ class MapFigure : public Figure {
   std::optional<MapPlan> other_;
   std::optional<MapPlan> planned_;  ///< a closed-loop run's plan, replayed by its model
   std::string label_, other_label_;
+  std::string name_ = "Plan";  ///< what the result is, for the plan figure's title
   CaptureSetColours colours_;
   Style style_;
 };
