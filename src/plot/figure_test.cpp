@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <tuple>
 #include <utility>
 
@@ -839,6 +840,28 @@ TEST(FigurePlan, ARunDrawsThePlannedPathsThinAndDashedUnderTheFlownOnes) {
   EXPECT_EQ(entry_saying(plain, "flown"), nullptr);
 }
 
+TEST(FigureLegend, TheTreeHasARowPerKindOfNodeNotPerCaptureSet) {
+  // Three evaders: up to seven capture sets, each a colour; the legend stays two tree rows.
+  const nlohmann::json result = planner_result(3, 400);
+  std::set<std::vector<int>> sets;
+  for (const nlohmann::json& node : result["tree"]["nodes"])
+    if (!node["captured"].empty()) sets.insert(node["captured"].get<std::vector<int>>());
+  ASSERT_GE(sets.size(), 3u) << "the test needs a tree with several capture sets";
+  for (FigureKind kind : {FigureKind::tree, FigureKind::progression}) {
+    const plot::FigureContent content = figure_of(result, kind_options(kind))->content(0);
+    const auto tree_rows =
+        std::count_if(content.legend.begin(), content.legend.end(),
+                      [](const plot::LegendEntry& e) { return e.label.rfind("tree:", 0) == 0; });
+    EXPECT_LE(tree_rows, 2) << figure_kind_name(kind);
+    const plot::LegendEntry* subtrees = entry_saying(content, "tree: some captured");
+    ASSERT_NE(subtrees, nullptr) << figure_kind_name(kind);
+    if (kind == FigureKind::tree) {
+      EXPECT_EQ(subtrees->colours.size(), sets.size());
+    }
+    EXPECT_LE(content.legend.size(), 16u) << figure_kind_name(kind);
+  }
+}
+
 TEST(FigurePlan, AnOptimisationIsTitledAsOneAndItsMeshNodesAreNotMarked) {
   // A collocation path's waypoints are its mesh nodes (some sixty): the path shows them.
   nlohmann::json optimised = plot_test::played_result(2);
@@ -937,6 +960,7 @@ TEST(FigureSamples, DISABLED_WriteSamples) {
   for (std::size_t evaders : {1, 2, 3})
     for (const std::string& name : figure_kind_names()) {
       const FigureKind kind = parse_figure_kind(name, "kind");
+      if (kind == FigureKind::feasibility) continue;  // a map's, not a game's (map_of tests)
       for (const char* extension : {"png", "svg"})
         render_figure(result_for(evaders),
                       target + "/" + name + "_" + std::to_string(evaders) + "." + extension,

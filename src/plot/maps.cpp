@@ -115,21 +115,28 @@ class CaptureSetColours {
     const auto rank = static_cast<std::size_t>(std::distance(masks_.begin(), masks_.find(mask)));
     return capture_set_colour(rank);
   }
+  /// At most two rows however many capture sets there are (2^n − 1 with n evaders): the
+  /// nodes before any capture, and the subtrees after one, a colour per capture set. Which
+  /// set a colour stands for shows on the map, where each subtree grows from its capture.
   void add_legend(std::vector<LegendEntry>& legend) const {
     if (has_empty_) legend.push_back({LegendEntry::Symbol::dot, colour(0), "tree: none captured"});
-    for (std::uint64_t mask : masks_) {
-      std::string label = "tree: captured ";
-      bool first = true;
-      for (int evader = 0; evader < 64; ++evader)
-        if (mask & (std::uint64_t{1} << evader)) {
-          label += (first ? "" : ", ") + evader_name(static_cast<std::size_t>(evader));
-          first = false;
-        }
-      legend.push_back({LegendEntry::Symbol::dot, colour(mask), label});
-    }
+    if (masks_.empty()) return;
+    LegendEntry subtrees{LegendEntry::Symbol::dots, colour(*masks_.begin()),
+                         masks_.size() == 1 ? "tree: captured " + members(*masks_.begin())
+                                            : "tree: some captured (a colour per set)"};
+    for (std::uint64_t mask : masks_) subtrees.colours.push_back(colour(mask));
+    legend.push_back(std::move(subtrees));
   }
 
  private:
+  static std::string members(std::uint64_t mask) {
+    std::string text;
+    for (int evader = 0; evader < 64; ++evader)
+      if (mask & (std::uint64_t{1} << evader))
+        text += (text.empty() ? "" : ", ") + evader_name(static_cast<std::size_t>(evader));
+    return text;
+  }
+
   std::set<std::uint64_t> masks_;  // ordered by bitmask
   bool has_empty_ = false;
 };
