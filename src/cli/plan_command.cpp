@@ -115,7 +115,7 @@ FigureKind figure_kind_of(const PlanArguments& o) {
     case FigureKind::comparison:
       throw InputError("--kind", o.kind,
                        "compares two results; plan draws its own only. Save both with --json "
-                       "--out, then: sentinel plot A.json --compare B.json -o FIG");
+                       "--out, then: sentinel plot A.json --compare B.json --out FIG");
     case FigureKind::feasibility:
       throw InputError("--kind", o.kind, "draws a map of many games: use sentinel map");
     default:

@@ -1,4 +1,4 @@
-// `sentinel plot RESULT.json -o FIG.(svg|png|pdf) [--kind ...] [--compare OTHER.json]
+// `sentinel plot RESULT.json --out FIG.(svg|png|pdf) [--kind ...] [--compare OTHER.json]
 //  [--width PX] [--height PX] [--html run.html]`: figures and the HTML replay of a result.
 #include <iostream>
 #include <sstream>
@@ -16,7 +16,7 @@ namespace sentinel::cli {
 namespace {
 
 /// Reads a Sentinel result from `path` ("-": standard input, so that `sentinel value --json |
-/// sentinel plot - -o fig.png` works).
+/// sentinel plot - --out fig.png` works).
 nlohmann::json read_result(const std::string& path, const std::string& field) {
   const std::string source = field + " " + path;
   nlohmann::json j = parse_json_text(read_file_text(path, field), source);
@@ -31,11 +31,11 @@ struct PlotArguments {
 
 int run_plot(const PlotArguments& args) {
   if (args.figure_path.empty() && args.html_path.empty())
-    throw InputError("-o", "missing",
-                     "give a figure file (-o FIG.svg|png|pdf), --html FILE, or both");
+    throw InputError("--out", "missing",
+                     "give a figure file (--out FIG.svg|png|pdf), --html FILE, or both");
   // Every flag and path is checked before anything is read or drawn.
   FigureOptions options;
-  options.output_field = "-o";
+  options.output_field = "--out";
   options.label = args.label;
   options.compare_label = args.compare_label;
   if (!args.width.empty())
@@ -50,13 +50,13 @@ int run_plot(const PlotArguments& args) {
           {"--height", args.height},
           {"--label", args.label},
           {"--compare-label", args.compare_label}})
-      if (!value.empty()) throw InputError(flag, value, "only applies to a figure (-o FIG)");
+      if (!value.empty()) throw InputError(flag, value, "only applies to a figure (--out FIG)");
   } else {
-    check_figure_path("-o", args.figure_path);
+    check_figure_path("--out", args.figure_path);
     if (!args.kind.empty()) options.kind = parse_figure_kind(args.kind, "--kind");
   }
   Outputs outputs;
-  if (!args.figure_path.empty()) outputs.claim("-o", args.figure_path);
+  if (!args.figure_path.empty()) outputs.claim("--out", args.figure_path);
   if (!args.html_path.empty()) outputs.claim("--html", args.html_path);
 
   const nlohmann::json result = read_result(args.result_path, "result");
@@ -77,7 +77,7 @@ int run_plot(const PlotArguments& args) {
                            std::string(figure_kind_name(options.kind)));
     }
     outputs.write_file(
-        "-o", [&](const std::string& temporary) { render_figure(result, temporary, options); });
+        "--out", [&](const std::string& temporary) { render_figure(result, temporary, options); });
     report << "wrote " << args.figure_path << " (" << figure_kind_name(options.kind)
            << " figure)\n";
   }
@@ -100,12 +100,14 @@ void register_plot_command(CLI::App& app) {
   for (const std::string& name : figure_kind_names()) kinds += (kinds.empty() ? "" : "|") + name;
   cmd->add_option("result", args.result_path, "Result JSON written by Sentinel (- for stdin)")
       ->required();
-  cmd->add_option("-o,--out", args.figure_path,
-                  "Figure file; its extension picks the format: .svg, .png or .pdf");
+  // --out as in every command: the file it writes, here the figure (plot writes no data);
+  // -o, its short form, is kept for the scripts that use it.
+  cmd->add_option("--out,-o", args.figure_path,
+                  "Figure file (-o for short); its extension picks the format: .svg, .png or .pdf");
   cmd->add_option("--kind", args.kind,
                   kinds +
-                      " (default: tree when the result has a tree, else plan; comparison "
-                      "with --compare)");
+                      " (default: feasibility for a map, tree when the result has a tree, else "
+                      "plan, a run's too, as run --figure; comparison with --compare)");
   cmd->add_option("--compare", args.compare_path,
                   "A second result for the comparison figure (drawn dashed)");
   cmd->add_option("--label", args.label, "Legend name of RESULT in a comparison (planner)");

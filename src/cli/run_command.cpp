@@ -170,7 +170,6 @@ int run_run(const RunArguments& o) {
   std::size_t threads = 0;
   if (!o.threads.empty()) threads = parse_whole("--threads", o.threads, 0, 1024);
   FigureOptions figure;
-  figure.kind = FigureKind::timeseries;
   figure.output_field = "--figure";
   if (!o.kind.empty()) {
     if (o.figure.empty())
@@ -244,6 +243,8 @@ int run_run(const RunArguments& o) {
     print_text(text, name, sc, plan_line, settings, result, summary ? &*summary : nullptr);
     outputs.set_text("--out", text.str());
   }
+  // Without --kind, the kind `sentinel plot` draws of the saved run: the same figure either way.
+  if (o.kind.empty()) figure.kind = default_figure_kind(j);
   if (!o.figure.empty())
     outputs.write_file("--figure",
                        [&](const std::string& temporary) { render_figure(j, temporary, figure); });
@@ -294,8 +295,10 @@ void register_run_command(CLI::App& app) {
   cmd->add_flag("--json", o.json, "Print the run as JSON (kind run, docs/json.md)");
   cmd->add_option("--out", o.out, "Write to this file instead of stdout");
   cmd->add_option("--figure", o.figure,
-                  "Draw the run to this file (.svg, .png, .pdf; --kind, default timeseries)");
-  cmd->add_option("--kind", o.kind, "Figure kind for --figure: timeseries (default) or plan");
+                  "Draw the run to this file (.svg, .png, .pdf; --kind, default plan)");
+  cmd->add_option(
+      "--kind", o.kind,
+      "Figure kind for --figure: plan (default: flown over planned paths) or timeseries");
   cmd->add_option("--html", o.html, "Write the animated viewer to this HTML file");
   add_command(cmd, [] { return run_run(o); });
 }

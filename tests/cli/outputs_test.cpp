@@ -73,7 +73,7 @@ TEST_F(Outputs, TwoOutputsToOneFileAreRefused) {
   const std::string result = path("plan.json");
   ASSERT_EQ(run({"plan", "--nodes", "60", "--json", "--out", result}).status, 0);
   expect_refused(run({"plot", result, "-o", path("v.svg"), "--html", path("v.svg")}), "--html",
-                 "-o", {"plan.json"});
+                 "--out", {"plan.json"});
 }
 
 TEST_F(Outputs, EveryOutputIsWrittenOnSuccessAndNoTemporaryRemains) {

@@ -2,6 +2,8 @@
 // the option for bad input.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include "plot/plot_test_support.hpp"
 #include "run_support.hpp"
 
@@ -121,13 +123,49 @@ struct BadCall {
   std::string mentioned;  // in the message
 };
 
+TEST(PlotCli, TheFigureIsWrittenToOutAsInEveryCommandWithOAsItsShortForm) {
+  TempDir dir;
+  const std::string value = value_file(dir);
+  const RunResult out =
+      sentinel("plot " + quoted(value) + " --out " + quoted(dir.file("long.svg")), dir);
+  ASSERT_EQ(out.status, 0) << out.err;
+  const RunResult o =
+      sentinel("plot " + quoted(value) + " -o " + quoted(dir.file("short.svg")), dir);
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(read_text(dir.file("long.svg")), read_text(dir.file("short.svg")));
+  // Messages, help and the README name it --out, the flag every other command writes with.
+  const RunResult none = sentinel("plot " + quoted(value), dir);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("--out = missing"), std::string::npos) << none.err;
+  const RunResult bad = sentinel("plot " + quoted(value) + " -o " + quoted(dir.file("f.gif")), dir);
+  EXPECT_NE(bad.err.find("--out = "), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.err.find("-o = "), std::string::npos) << bad.err;
+}
+
+TEST(PlotCli, ARunIsDrawnAsRunFigureDrawsItWhenNoKindIsGiven) {
+  TempDir dir;
+  const RunResult run = sentinel("run --nodes 60 --json --out " + quoted(dir.file("run.json")) +
+                                     " --figure " + quoted(dir.file("run.svg")),
+                                 dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const RunResult plot = sentinel(
+      "plot " + quoted(dir.file("run.json")) + " --out " + quoted(dir.file("plot.svg")), dir);
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  EXPECT_NE(plot.out.find("(plan figure)"), std::string::npos) << plot.out;
+  // Cairo numbers its SVG surfaces per process; the drawing is the same.
+  const auto drawing = [](std::string svg) {
+    return std::regex_replace(svg, std::regex("surface[0-9]+"), "surface");
+  };
+  EXPECT_EQ(drawing(read_text(dir.file("run.svg"))), drawing(read_text(dir.file("plot.svg"))));
+}
+
 TEST(PlotCli, BadInputExitsWithStatusTwoNamingTheOption) {
   TempDir dir;
   const std::string value = value_file(dir);
   const std::string plan = planner_file(dir);
   const std::vector<std::pair<std::string, BadCall>> cases = {
       {value, {"-o " + quoted(dir.file("f.jpg")), ".svg, .png or .pdf"}},
-      {value, {"-o " + quoted(dir.file("f.jpg")), "-o = "}},
+      {value, {"-o " + quoted(dir.file("f.jpg")), "--out = "}},
       {value, {"--kind pie -o " + quoted(dir.file("f.png")), "--kind"}},
       {value, {"--kind tree -o " + quoted(dir.file("f.png")), "tree = missing"}},
       {value, {"--kind progression -o " + quoted(dir.file("f.png")), "snapshots"}},
