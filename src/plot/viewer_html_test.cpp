@@ -185,11 +185,12 @@ TEST(ViewerHtml, ARunsPlannedPathsAndKalmanEstimatesAreDrawnInABrowser) {
   // again and expects the first drawing back: so each is drawn, and drawn from the data.
   const std::string run = selftest_report(selftest_dom(viewer_html(plot_test::run_result(2))));
   EXPECT_NE(run.find("data-result=\"pass\""), std::string::npos) << run;
-  for (const char* check :
-       {"ok hiding the planned paths redraws",
-        "ok showing the planned paths again restores the drawing",
-        "ok hiding the Kalman estimates redraws",
-        "ok showing the Kalman estimates again restores the drawing", "ok no script errors"})
+  for (const char* check : {"ok hiding the planned paths redraws",
+                            "ok showing the planned paths again restores the drawing",
+                            "ok hiding the Kalman estimates redraws",
+                            "ok showing the Kalman estimates again restores the drawing",
+                            "ok tree controls hidden without a tree",
+                            "ok run controls shown for a run", "ok no script errors"})
     EXPECT_NE(run.find(check), std::string::npos) << check << "\n" << run;
   // Without the fields there is nothing to hide, and the page says nothing about it.
   nlohmann::json plain = plot_test::run_result(2);

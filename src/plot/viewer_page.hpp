@@ -66,6 +66,8 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   #errors { color: #b00020; white-space: pre-wrap; }
   #selftest { color: #555; }
   fieldset { border: 1px solid #ddd; }
+  /* .controls' display: flex would otherwise show a hidden row (the tree's, for a run). */
+  [hidden] { display: none !important; }
 </style>
 </head>
 <body>
@@ -138,6 +140,13 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   const NO_CAPTURE = '#00bcd4';
   const SAFE_FILL = '#f6e3a1', SAFE_EDGE = '#b8912b', ENTRY = '#b03060';
   const colourOf = (player) => player === 0 ? PURSUER : EVADERS[(player - 1) % EVADERS.length];
+  // `hex` mixed with white (0: itself, 1: white), opaque: a faint line that hides what lies
+  // under it, where transparency would let a dense tree show through.
+  function tint(hex, white) {
+    const channel = (i) => parseInt(hex.slice(1 + 2 * i, 3 + 2 * i), 16);
+    const mix = (i) => Math.round(channel(i) + (255 - channel(i)) * white);
+    return 'rgb(' + mix(0) + ',' + mix(1) + ',' + mix(2) + ')';
+  }
   const nameOf = (player) => player === 0 ? 'P' : 'E' + (player - 1);
   const fixed = (x, digits) => Number(x).toFixed(digits);
 
@@ -269,22 +278,24 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
     c.lineWidth = 1.4;
     c.strokeRect(px(0), py(H), W * ppm, H * ppm);
     line(c, [[W / 2, H], [0, H], [0, 0], [W / 2, 0]], ENTRY, 3.2, [10, 6]);
+    // The tree lowest and subdued: it is the background of the chase, which is drawn over it.
     if (tree && state.showTree) {
       c.lineWidth = 0.9;
+      c.globalAlpha = 0.3;
       for (const node of nodes) {
         if (!revealed(node)) continue;
         const parent = nodeById.get(state.rewired ? node.parent : node.firstParent);
         if (!parent || !revealed(parent)) continue;
-        c.globalAlpha = 0.75;
         line(c, [[parent.x, parent.y], [node.x, node.y]], setColour.get(node.mask), 0.9, [3, 2.2]);
-        c.globalAlpha = 1;
       }
+      c.globalAlpha = 0.45;
       for (const node of nodes) {
         if (!revealed(node)) continue;
         c.fillStyle = setColour.get(node.mask);
         if (node.kind === 'spawn') c.fillRect(px(node.x) - 3, py(node.y) - 3, 6, 6);
         else circle(c, node.x, node.y, 2.6, setColour.get(node.mask));
       }
+      c.globalAlpha = 1;
       if (bestNode && revealed(bestNode)) circle(c, bestNode.x, bestNode.y, 7, null, '#000', 2);
     }
     // A run's plan beneath everything the robots did, thin and dashed (thesis Figs. 6.4/6.6:
@@ -294,10 +305,9 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       for (let p = planned.length - 1; p >= 0; --p) line(c, planned[p], colourOf(p), 1.2, [5, 4]);
       c.globalAlpha = 1;
     }
-    // The whole chase, faint, so that the course is visible before it is replayed.
-    c.globalAlpha = 0.28;
-    for (let p = players.length - 1; p >= 0; --p) line(c, players[p], colourOf(p), 2);
-    c.globalAlpha = 1;
+    // The whole chase, faint but opaque over the tree, so that the course is visible before it
+    // is replayed (at t = 0 the tree would otherwise hide it).
+    for (let p = players.length - 1; p >= 0; --p) line(c, players[p], tint(colourOf(p), 0.35), 2.4);
     for (const w of waypoints) {
       c.beginPath();
       const x = px(w[0]), y = py(w[1]);
@@ -519,12 +529,20 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       ' · k = ' + Number(k.toPrecision(4)) + ' · r = ' + captureRadius + ' m · ' + valueText(result.value) +
       (result.stats && result.stats.nodes !== undefined ? ' · ' + result.stats.nodes + ' nodes' : '');
   const legend = $('legend');
-  // kind: 'swatch' (a line), 'dashed' (a dashed line), 'dot', 'patch' (an area) or a
-  // character to show in `colour`.
+  // kind: 'swatch' (a line), 'dashed' (a dashed line), 'dot', 'dots' (`colour` a list of
+  // colours), 'patch' (an area) or a character to show in `colour`.
   function addLegend(colour, text, kind) {
     const item = document.createElement('li');
     const mark = document.createElement('span');
-    if (kind === 'dashed') {
+    if (kind === 'dots') {
+      for (const each of colour) {
+        const dot = document.createElement('span');
+        dot.className = 'dot';
+        dot.style.background = each;
+        dot.style.margin = '0 1px';
+        mark.appendChild(dot);
+      }
+    } else if (kind === 'dashed') {
       mark.className = 'swatch';
       mark.style.background = 'repeating-linear-gradient(90deg, ' + colour + ' 0 5px, transparent 5px 9px)';
     } else if (kind === undefined || kind === 'swatch' || kind === 'dot' || kind === 'patch') {
@@ -547,11 +565,16 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   if (escapes.length) addLegend('#555', 'escape', '\u25B2');
   addLegend(SAFE_FILL, 'safe house', 'patch');
   addLegend(ENTRY, 'entry boundary (dashed)');
+  // Two tree rows however many capture sets (2^n - 1 with n evaders), as in the figures: the
+  // nodes before a capture, and the subtrees after one, a colour per capture set.
   if (tree) {
-    for (const [mask, colour] of setColour) {
-      if (!nodes.some((n) => n.mask === mask)) continue;
-      const members = nodes.find((n) => n.mask === mask).captured.slice().sort((a, b) => a - b);
-      addLegend(colour, mask === 0 ? 'tree: none captured' : 'tree: captured E' + members.join(', E'), 'dot');
+    if (nodes.some((n) => n.mask === 0)) addLegend(NO_CAPTURE, 'tree: none captured', 'dot');
+    const sets = Array.from(setColour.keys()).filter((m) => m !== 0 && nodes.some((n) => n.mask === m));
+    if (sets.length === 1) {
+      const members = nodes.find((n) => n.mask === sets[0]).captured.slice().sort((a, b) => a - b);
+      addLegend(setColour.get(sets[0]), 'tree: captured E' + members.join(', E'), 'dot');
+    } else if (sets.length > 1) {
+      addLegend(sets.slice(0, 4).map((m) => setColour.get(m)), 'tree: some captured (a colour per set)', 'dots');
     }
   }
   const events = captures.map((c) => ({ t: c.time, text: 'E' + c.evader + ' captured at ' + fixed(c.time, 3) +
@@ -591,6 +614,30 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
     const notes = [];
     let ok = true;
     const expect = function (condition, what) { notes.push((condition ? 'ok ' : 'FAILED ') + what); ok = ok && condition; };
+    const rowShown = (id) => getComputedStyle($(id)).display !== 'none';
+    expect(rowShown('tree-controls') === Boolean(tree),
+           'tree controls ' + (tree ? 'shown with a tree' : 'hidden without a tree'));
+    expect(rowShown('run-controls') === Boolean(planned || estimates),
+           'run controls ' + (planned || estimates ? 'shown for a run' : 'hidden'));
+    if (tree && tEnd > tStart) {
+      // At t = 0 the paths stand out over the full tree: along them the canvas is inkier (farther
+      // from white) than at the tree's nodes (away from the start circles, drawn over both).
+      slide(timeSlider, 0);
+      const ink = function (x, y) {
+        const d = ctx.getImageData(Math.round(px(x) * dpr), Math.round(py(y) * dpr), 1, 1).data;
+        return 765 - d[0] - d[1] - d[2];
+      };
+      const mean = (values) => values.reduce((a, b) => a + b, 0) / Math.max(values.length, 1);
+      const onPaths = [];
+      players.forEach(function (path) {
+        for (const [x, y] of path)
+          if (Math.hypot(px(x) - px(path[0][0]), py(y) - py(path[0][1])) > 12) onPaths.push(ink(x, y));
+      });
+      const onNodes = nodes.map((n) => ink(n.x, n.y));
+      expect(onPaths.length > 0 && mean(onPaths) > mean(onNodes),
+             'at t = 0 the paths stand out over the tree (ink ' + Math.round(mean(onPaths)) +
+             ' along them, ' + Math.round(mean(onNodes)) + ' at the nodes)');
+    }
     const h0 = canvasHash();
     if (tEnd > tStart) {
       slide(timeSlider, 500);

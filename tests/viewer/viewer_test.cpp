@@ -102,6 +102,12 @@ TEST(Viewer, SelfTestPassesForAPlanWithItsTree) {
   EXPECT_NE(report.selftest.find("SELFTEST: pass"), std::string::npos) << describe(report);
   EXPECT_NE(report.selftest.find("ok tree slider to the root redraws"), std::string::npos)
       << describe(report);
+  EXPECT_NE(report.selftest.find("ok tree controls shown with a tree"), std::string::npos)
+      << describe(report);
+  // The paths are drawn over the tree, which must not hide them before the replay starts.
+  EXPECT_NE(report.selftest.find("ok at t = 0 the paths stand out over the tree"),
+            std::string::npos)
+      << describe(report);
   EXPECT_EQ(report.error_count, 0) << describe(report);
 }
 
@@ -117,6 +123,9 @@ TEST(Viewer, SelfTestPassesForAResultWrittenByTheTool) {
   EXPECT_NE(report.selftest.find("ok time slider to the middle redraws"), std::string::npos)
       << describe(report);
   EXPECT_NE(report.selftest.find("ok play advances time"), std::string::npos) << describe(report);
+  // A value has no tree: its row of tree controls is not shown.
+  EXPECT_NE(report.selftest.find("ok tree controls hidden without a tree"), std::string::npos)
+      << describe(report);
   EXPECT_EQ(report.error_count, 0) << describe(report);
 }
 
