@@ -44,8 +44,8 @@ __all__ = [
 
 # Player colours of the CLI's figures (src/plot/painter.hpp), so that a notebook's drawing and
 # `sentinel plot`'s look alike.
-_PURSUER = "#1f4e9c"
-_EVADERS = ["#c0392b", "#27ae60", "#8e44ad", "#d35400", "#16a085", "#7f8c8d"]
+_PURSUER = "#1f5fbf"
+_EVADERS = ["#e08a0b", "#2a9d3f", "#7d4fb8", "#8c564b", "#8a8a1a", "#55708f", "#c06c84", "#1b7a7a"]
 
 
 def _input_error(field, value, rule):
@@ -59,7 +59,8 @@ def draw(result, ax=None, *, label=None, linestyle="-", legend=True):
     the waypoints and each capture and escape. Returns the axes.
 
     `ax`: the axes to draw on (a new figure's when None). `linestyle`: "--" draws a second
-    result dashed over a first, as `sentinel plot --compare` does.
+    result dashed over a first, as `sentinel plot --compare` does. The legend goes right of
+    the axes, off the arena; save with bbox_inches="tight" when drawing on axes of your own.
     """
     import matplotlib.patches as patches
     import matplotlib.pyplot as plt
@@ -67,7 +68,8 @@ def draw(result, ax=None, *, label=None, linestyle="-", legend=True):
     if result.trajectory is None:
         raise _input_error("result", result.kind, "has no trajectory to draw (a map: result.grid)")
     if ax is None:
-        _, ax = plt.subplots(figsize=(6, 6))
+        # Room on the right for the legend, which stays off the arena (and its safe house).
+        _, ax = plt.subplots(figsize=(8.5, 6), layout="constrained")
     scenario = result.scenario
     if ax.get_title() == "":
         ax.add_patch(patches.Rectangle((0, 0), scenario.width, scenario.height, fill=False,
@@ -98,5 +100,8 @@ def draw(result, ax=None, *, label=None, linestyle="-", legend=True):
     for e in result.escapes:
         ax.plot(*e.point, "*", color="black", markersize=9)
     if legend:
-        ax.legend(loc="best", fontsize="small")
+        # Outside the axes: inside, "best" only dodges lines, and the safe house (a patch on the
+        # arena's edge) or a path ended up under it.
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0,
+                  fontsize="small")
     return ax

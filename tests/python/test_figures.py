@@ -144,6 +144,28 @@ def test_draw_with_agg(tmp_path):
     plt.close("all")
 
 
+def test_draw_keeps_the_legend_off_the_arena_and_in_the_figure(tmp_path):
+    mpl = pytest.importorskip("matplotlib")
+    mpl.use("Agg")
+    import matplotlib.patches as patches
+    import matplotlib.pyplot as plt
+
+    for r in (sentinel.plan(SCENARIOS / "thesis-fig6.10.yaml", nodes=120), sentinel.value()):
+        ax = sentinel.draw(r)
+        fig = ax.figure
+        fig.savefig(tmp_path / "legend.png")  # lays the figure out
+        renderer = fig.canvas.get_renderer()
+        legend = ax.get_legend().get_window_extent(renderer)
+        safe = next(p for p in ax.patches if isinstance(p, patches.Circle))
+        arena = ax.get_window_extent(renderer)
+        assert not legend.overlaps(safe.get_window_extent(renderer)), "legend over the safe house"
+        assert not legend.overlaps(arena), "legend over the arena"
+        page = fig.bbox
+        assert page.x0 <= legend.x0 and legend.x1 <= page.x1, "legend cut off the figure"
+        assert page.y0 <= legend.y0 and legend.y1 <= page.y1, "legend cut off the figure"
+        plt.close(fig)
+
+
 def test_draw_in_a_fresh_interpreter_with_mplbackend_agg(tmp_path):
     from conftest import run_python
     code = ("import sentinel, matplotlib\n"
