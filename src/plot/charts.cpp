@@ -131,6 +131,35 @@ std::vector<std::pair<double, double>> stationary_turns(
   return spans;
 }
 
+/// Whether segment a–b passes through `box` (Liang–Barsky clipping).
+bool segment_crosses(const Vec2& a, const Vec2& b, const ImageBox& box) {
+  double t0 = 0, t1 = 1;
+  const Vec2 d = b - a;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x() - box.left, box.right - a.x(), a.y() - box.top, box.bottom - a.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return false;
+      continue;
+    }
+    const double r = q[i] / p[i];
+    if (p[i] < 0)
+      t0 = std::max(t0, r);
+    else
+      t1 = std::min(t1, r);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+/// Whether any of the polylines (image coordinates) passes through `box`.
+bool crosses_any(const ImageBox& box, const std::vector<std::vector<Vec2>>& lines) {
+  for (const std::vector<Vec2>& line : lines)
+    for (std::size_t i = 1; i < line.size(); ++i)
+      if (segment_crosses(line[i - 1], line[i], box)) return true;
+  return false;
+}
+
 /// Best value (closest capture distance) against tree size and against planning time.
 class ConvergenceFigure : public Figure {
  public:
@@ -282,6 +311,18 @@ class TimeseriesFigure : public Figure {
     });
     const Flight& flight = run.document.result.flight;
     t_ = flight.trajectory.t;
+    // A model's game (plan, value, simulation, optimisation) flies at constant speeds: its
+    // speed and distance travelled are straight lines. What it shows instead is how each
+    // evader's distance to the pursuer and to the safe house evolves, and where it ends.
+    game_ = run.document.kind != "run";
+    safe_ = run.document.scenario->safe_house;
+    captures_ = flight.captures;
+    for (std::size_t e = 0; e < flight.trajectory.evaders.size(); ++e)
+      ends_.push_back(time_stopped(flight.trajectory, e));
+    for (const CaptureEvent& c : flight.captures)
+      ends_[static_cast<std::size_t>(c.evader)] = c.time;
+    for (const EscapeEvent& e : flight.escape_events)
+      escapes_.push_back(static_cast<std::size_t>(e.evader));
     // Each time line says whose capture or escape it marks: several evaders may end close
     // together, and the lines alone would not tell which is which.
     for (const CaptureEvent& c : flight.captures)
@@ -307,29 +348,35 @@ class TimeseriesFigure : public Figure {
 
   void draw(cairo_t* cr) const override {
     const std::vector<LegendEntry> entries = legend();
-    const ChartPage page = begin_chart_page(cr, width_, height_, entries,
-                                            "Speed and distance travelled", summary_, style_);
+    const ChartPage page = begin_chart_page(
+        cr, width_, height_, entries,
+        game_ ? "Distances over time" : "Speed and distance travelled", summary_, style_);
     const Panels panels = layout_panels(page);
     for (int panel = 0; panel < 2; ++panel) {
       const ChartFrame& frame = panels.frames[panel];
       // Under the grid, so that the grid still reads across a turn.
       for (const auto& [from, to] : turns_) draw_band(cr, frame, from, to);
-      draw_chart_axes(cr, frame, "time (s)", panel == 0 ? "speed (m/s)" : "distance travelled (m)",
-                      panel == 0 ? "speed" : "distance travelled", style_);
+      draw_chart_axes(cr, frame, "time (s)", y_label(panel), panel_title(panel), style_);
       for (const Mark& mark : marks_) draw_marker_line(cr, frame, mark.time, mark.colour, style_);
       const std::vector<Curve>& curves = panels.curves[panel];
       // Per group (the true curves, then a run's thin extras over them): evaders first so that
       // the pursuer stays on top; where evaders' curves coincide, the gaps of the later ones'
       // dashes show the earlier ones beneath.
-      const std::size_t players = players_.size();
-      for (std::size_t group = 0; group < curves.size(); group += players) {
-        for (std::size_t i = 1; i < players; ++i) draw_curve(cr, frame, curves[group + i]);
-        draw_curve(cr, frame, curves[group]);
+      if (game_) {
+        // Later evaders first, so that E0 ends on top where curves coincide.
+        for (auto c = curves.rbegin(); c != curves.rend(); ++c) draw_curve(cr, frame, *c);
+        draw_game_events(cr, frame, panel);
+      } else {
+        const std::size_t players = players_.size();
+        for (std::size_t group = 0; group < curves.size(); group += players) {
+          for (std::size_t i = 1; i < players; ++i) draw_curve(cr, frame, curves[group + i]);
+          draw_curve(cr, frame, curves[group]);
+        }
       }
       // Labels last, so that no curve covers them.
-      for (const PlacedLabel& label : mark_labels(cr, frame))
+      for (const PlacedLabel& label : all_labels(cr, frame, panel, curves))
         draw_text(cr, label.x, label.baseline, label.text, label.size, Anchor::left, label.colour,
-                  false, true);
+                  label.bold, true);
     }
     draw_legend(cr, entries, page.margin, height_ - page.margin - page.legend_space,
                 width_ - 2 * page.margin, style_);
@@ -346,9 +393,14 @@ class TimeseriesFigure : public Figure {
     FigureContent content;
     content.legend = legend();
     const Panels panels = layout_panels(chart_page(measure.get(), width_, content.legend, style_));
-    content.labels = mark_labels(measure.get(), panels.frames[panel]);
+    content.labels = all_labels(measure.get(), panels.frames[panel], static_cast<int>(panel),
+                                panels.curves[panel]);
     content.curves = panels.curves[panel];
     content.spans = turns_;
+    content.chart = panels.frames[panel];
+    content.x_label = "time (s)";
+    content.y_label = y_label(static_cast<int>(panel));
+    content.title = game_ ? "Distances over time" : "Speed and distance travelled";
     return content;
   }
 
@@ -366,6 +418,110 @@ class TimeseriesFigure : public Figure {
     /// then a run's extras (speed: the Kalman estimates; distance: the planned distances).
     std::vector<Curve> curves[2];
   };
+
+  std::string y_label(int panel) const {
+    if (game_) return panel == 0 ? "distance from P (m)" : "distance to the safe house (m)";
+    return panel == 0 ? "speed (m/s)" : "distance travelled (m)";
+  }
+  std::string panel_title(int panel) const {
+    if (game_)
+      return panel == 0 ? "each evader's distance from the pursuer"
+                        : "each evader's distance to the safe house";
+    return panel == 0 ? "speed" : "distance travelled";
+  }
+
+  /// Evader `e`'s distance from the pursuer (panel 0) or to the safe house's edge (panel 1)
+  /// while it is in the game: up to its capture or escape.
+  Curve game_curve(std::size_t e, int panel) const {
+    Curve c = curve(e + 1);
+    const std::vector<Vec2>& path = players_[e + 1];
+    for (std::size_t i = 0; i < t_.size(); ++i) {
+      const double value = panel == 0
+                               ? (path[i] - players_[0][i]).norm()
+                               : std::max((path[i] - safe_.center).norm() - safe_.radius, 0.0);
+      if (t_[i] > ends_[e]) {
+        // The last sample may lie past the end: cut the curve at the end time itself.
+        if (!c.points.empty() && t_[i - 1] < ends_[e]) {
+          const double f = (ends_[e] - t_[i - 1]) / (t_[i] - t_[i - 1]);
+          c.points.push_back({ends_[e], c.points.back().y() + f * (value - c.points.back().y())});
+        }
+        break;
+      }
+      c.points.push_back({t_[i], value});
+    }
+    return c;
+  }
+
+  /// Where a capture or escape is marked on a game's panel: the end of the evader's curve.
+  static Vec2 end_of(const Curve& c) { return c.points.empty() ? Vec2{0, 0} : c.points.back(); }
+
+  /// A game's captures (crosses) and escapes (triangles), at the end of each evader's curve.
+  void draw_game_events(cairo_t* cr, const ChartFrame& frame, int panel) const {
+    for (std::size_t e : escapes_)
+      draw_triangle_marker(cr, image_of(frame, end_of(game_curve(e, panel))), style_.marker() * 1.2,
+                           style_.thin() * 1.3, kInk, evader_colour(e));
+    for (const CaptureEvent& c : captures_)
+      draw_cross(cr, image_of(frame, end_of(game_curve(static_cast<std::size_t>(c.evader), panel))),
+                 style_.marker(), style_.line(), kInk);
+  }
+  static Vec2 image_of(const ChartFrame& frame, const Vec2& data) {
+    return frame.to_image(data.x(), data.y());
+  }
+
+  /// The time lines' labels, and on a game's safe-house panel each capture's distance to the
+  /// safe house beside its cross: clear of each other, of the frame's edges and, where there is
+  /// room, of the curves.
+  std::vector<PlacedLabel> all_labels(cairo_t* cr, const ChartFrame& frame, int panel,
+                                      const std::vector<Curve>& curves) const {
+    std::vector<PlacedLabel> placed = mark_labels(cr, frame);
+    if (!game_ || panel != 1) return placed;
+    const double size = style_.small_font();
+    const double gap = style_.marker() + 0.3 * size;
+    const double row = 1.25 * size;
+    const ImageBox inside{frame.left, frame.top, frame.left + frame.width,
+                          frame.top + frame.height};
+    std::vector<std::vector<Vec2>> lines;
+    for (const Curve& c : curves) {
+      std::vector<Vec2> image;
+      for (const Vec2& p : c.points) image.push_back(image_of(frame, p));
+      lines.push_back(std::move(image));
+    }
+    int closest = -1;
+    for (std::size_t i = 0; i < captures_.size(); ++i)
+      if (closest < 0 ||
+          captures_[i].distance < captures_[static_cast<std::size_t>(closest)].distance)
+        closest = static_cast<int>(i);
+    for (std::size_t i = 0; i < captures_.size(); ++i) {
+      // With dozens of captures their labels would crowd out the chart: the closest one only.
+      if (captures_.size() > kLegendEvaders && static_cast<int>(i) != closest) continue;
+      const CaptureEvent& c = captures_[i];
+      const auto e = static_cast<std::size_t>(c.evader);
+      const Vec2 at = image_of(frame, end_of(curves[e]));
+      const std::string text = evader_name(e) + " " + fixed_text(c.distance, 3) + " m";
+      const bool bold = static_cast<int>(i) == closest;
+      const double width = text_width(cr, text, size, bold);
+      std::optional<PlacedLabel> label;
+      // Spots nearest first: right then left of the cross, above then below, farther out.
+      for (int pass = 0; pass < 2 && !label; ++pass)
+        for (int k = 0; k < 12 && !label; ++k)
+          for (const double x : {at.x() + gap, at.x() - gap - width})
+            for (const double baseline :
+                 {at.y() - gap - k * row, at.y() + gap + 0.8 * size + k * row}) {
+              if (label) break;
+              const ImageBox box = text_box(cr, x, baseline, text, size, bold);
+              if (!box.inside(inside) || overlaps_any(box, placed)) continue;
+              if (pass == 0 && crosses_any(box, lines)) continue;
+              label = PlacedLabel{text, x, baseline, size, bold, kInk, box, at};
+            }
+      if (label) placed.push_back(*label);
+    }
+    return placed;
+  }
+
+  static bool overlaps_any(const ImageBox& box, const std::vector<PlacedLabel>& labels) {
+    return std::any_of(labels.begin(), labels.end(),
+                       [&](const PlacedLabel& l) { return l.box.overlaps(box); });
+  }
 
   /// Player i's stroke (0 the pursuer): the evaders share one speed, so their curves often
   /// coincide; a colour and a dash pattern of its own keeps each one recognisable.
@@ -400,9 +556,16 @@ class TimeseriesFigure : public Figure {
     double top_speed = 0, top_distance = 0;
     std::vector<Curve>& speeds = panels.curves[0];
     std::vector<Curve>& distances = panels.curves[1];
-    for (std::size_t i = 0; i < players_.size(); ++i) {
-      speeds.push_back(speed_curve(t_, players_[i], curve(i)));
-      distances.push_back(distance_curve(t_, players_[i], curve(i)));
+    if (game_) {
+      for (std::size_t e = 0; e + 1 < players_.size(); ++e) {
+        speeds.push_back(game_curve(e, 0));
+        distances.push_back(game_curve(e, 1));
+      }
+    } else {
+      for (std::size_t i = 0; i < players_.size(); ++i) {
+        speeds.push_back(speed_curve(t_, players_[i], curve(i)));
+        distances.push_back(distance_curve(t_, players_[i], curve(i)));
+      }
     }
     if (!series_.empty())
       for (std::size_t i = 0; i < players_.size(); ++i) {
@@ -419,7 +582,8 @@ class TimeseriesFigure : public Figure {
                                            extra_curve(i, "planned", kPlannedLine)));
     for (const Curve& c : speeds)
       for (const Vec2& p : c.points) top_speed = std::max(top_speed, p.y());
-    for (const Curve& c : distances) top_distance = std::max(top_distance, c.points.back().y());
+    for (const Curve& c : distances)
+      for (const Vec2& p : c.points) top_distance = std::max(top_distance, p.y());
     const ChartMargins m = chart_margins(style_);
     const double panels_top = page.margin + page.title_height;
     const double panel_height = (height_ - panels_top - page.legend_space - page.margin) / 2;
@@ -446,17 +610,36 @@ class TimeseriesFigure : public Figure {
       frame.x_low = t_low;
       frame.x_high = t_high;
       frame.y_low = 0;
-      frame.y_high = (panel == 0 ? top_speed * 1.1 : top_distance * 1.05);
+      const double top = panel == 0 ? top_speed : top_distance;
+      frame.y_high = top * (panel == 0 ? 1.1 : 1.05);
       if (!(frame.y_high > 0)) frame.y_high = 1;
       double unused = 0;
       nice_range(unused, frame.y_high);
+      make_room_for_labels(frame, top);
     }
     return panels;
   }
 
+  /// Raises the frame's top so that the curves (up to `top`) stay below the band the time
+  /// lines' labels take along it: labels and curves would otherwise cross.
+  void make_room_for_labels(ChartFrame& frame, double top) const {
+    MeasureContext measure;
+    double band = 0;
+    for (const PlacedLabel& l : mark_labels(measure.get(), frame))
+      band = std::max(band, l.box.bottom - frame.top);
+    if (!(band > 0)) return;
+    band += 0.3 * style_.font();
+
+    const double needed = frame.y_low + (top - frame.y_low) * frame.height / (frame.height - band);
+    if (needed <= frame.y_high) return;
+    frame.y_high = needed;
+    double unused = 0;
+    nice_range(unused, frame.y_high);
+  }
+
   /// The time lines' labels along the top of `frame`, each just right of its line (left of it
   /// near the right edge); a label that would touch an earlier one goes a row lower, so that
-  /// labels of lines close in time never overlap.
+  /// labels of lines close in time never overlap (and one with no room left is dropped).
   std::vector<PlacedLabel> mark_labels(cairo_t* cr, const ChartFrame& frame) const {
     std::vector<PlacedLabel> placed;
     const double size = style_.small_font();
@@ -467,9 +650,11 @@ class TimeseriesFigure : public Figure {
       const double width = text_width(cr, mark.text, size);
       double x = px + gap;
       if (x + width > frame.left + frame.width) x = px - gap - width;
-      // Ends: every label already placed covers finitely many rows.
+      // Rows down to a third of the frame at most: past that, with dozens of lines, a label
+      // would cover the chart it names; its line, in the legend's colour, still says what it is.
       for (int r = 0;; ++r) {
         const double baseline = frame.top + gap + size + r * row;
+        if (r > 0 && baseline > frame.top + frame.height / 3) break;
         const ImageBox box = text_box(cr, x, baseline, mark.text, size);
         const bool clear = std::none_of(placed.begin(), placed.end(),
                                         [&](const PlacedLabel& l) { return l.box.overlaps(box); });
@@ -509,6 +694,7 @@ class TimeseriesFigure : public Figure {
   }
 
   std::vector<LegendEntry> legend() const {
+    if (game_) return game_legend();
     std::vector<LegendEntry> entries;
     // With a run's extras beside them, the plain curves need saying what they are.
     const bool series = !series_.empty();
@@ -547,6 +733,43 @@ class TimeseriesFigure : public Figure {
     return entries;
   }
 
+  std::vector<LegendEntry> game_legend() const {
+    std::vector<LegendEntry> entries;
+    const std::size_t evaders = players_.size() - 1;
+    if (evaders > kLegendEvaders) {
+      // A row per evader would leave no room for the charts: one for them all.
+      LegendEntry all{LegendEntry::Symbol::dots, evader_colour(0),
+                      "evaders E0 to " + evader_name(evaders - 1) + ", a colour and dash each"};
+      for (std::size_t e = 0; e < evaders; ++e) all.colours.push_back(evader_colour(e));
+      entries.push_back(std::move(all));
+    }
+    for (std::size_t i = 1; i < players_.size() && evaders <= kLegendEvaders; ++i) {
+      const Curve stroke = curve(i);
+      entries.emplace_back(LegendEntry::Symbol::line, stroke.colour, "evader " + stroke.name,
+                           stroke.line);
+    }
+    if (!captures_.empty())
+      entries.emplace_back(LegendEntry::Symbol::cross, kInk, "capture (distance to safe house)");
+    if (!escapes_.empty())
+      entries.emplace_back(LegendEntry::Symbol::escape, Rgb{0.6, 0.6, 0.6}, "escape");
+    const auto has = [&](Rgb colour) {
+      return std::any_of(marks_.begin(), marks_.end(), [&](const Mark& m) {
+        return m.colour.r == colour.r && m.colour.g == colour.g && m.colour.b == colour.b;
+      });
+    };
+    if (has(kCaptureLine))
+      entries.emplace_back(LegendEntry::Symbol::line, kCaptureLine, "capture time", kMarkerLine);
+    if (has(kEscapeLine))
+      entries.emplace_back(LegendEntry::Symbol::line, kEscapeLine, "escape time", kMarkerLine);
+    return entries;
+  }
+
+  static constexpr std::size_t kLegendEvaders = 12;  ///< beyond, one legend row for them all
+  bool game_ = false;  ///< a model's game, drawn as distances; a run as speed and distance
+  SafeHouse safe_;
+  std::vector<CaptureEvent> captures_;
+  std::vector<std::size_t> escapes_;  ///< the evaders that escape
+  std::vector<double> ends_;          ///< when each evader leaves the game
   std::vector<double> t_;
   std::vector<std::vector<Vec2>> players_;        // the pursuer, then the evaders
   std::vector<Mark> marks_;                       // by time

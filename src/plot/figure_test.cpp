@@ -566,11 +566,65 @@ TEST(FigureTimeseries, CaptureTimeLinesSayWhichEvaderAndTheirLabelsDoNotOverlap)
   }
 }
 
+/// Whether segment a-b passes through `box` (sampled finely: a test's own, not the figure's).
+bool passes_through(const Vec2& a, const Vec2& b, const plot::ImageBox& box) {
+  for (int i = 0; i <= 200; ++i) {
+    const Vec2 p = a + (b - a) * (i / 200.0);
+    if (p.x() > box.left && p.x() < box.right && p.y() > box.top && p.y() < box.bottom) return true;
+  }
+  return false;
+}
+
+TEST(FigureTimeseries, AGamesTimeseriesShowsEachEvadersDistancesAndItsLabelsCrossNothing) {
+  // A plan flies at constant speeds: its speeds and distances travelled are straight lines.
+  // What it shows instead: each evader's distance from the pursuer, and to the safe house.
+  for (const nlohmann::json* result : {&result_for(3), &six_evader_result()}) {
+    const auto figure = figure_of(*result, kind_options(FigureKind::timeseries));
+    const plot::FigureContent from_p = figure->content(0), to_safety = figure->content(1);
+    EXPECT_EQ(from_p.y_label, "distance from P (m)");
+    EXPECT_EQ(to_safety.y_label, "distance to the safe house (m)");
+    EXPECT_EQ(from_p.title, "Distances over time");
+    const std::size_t evaders = (*result)["trajectory"]["evaders"].size();
+    ASSERT_EQ(to_safety.curves.size(), evaders);
+    // Each captured evader's curve ends at its capture, at its distance to the safe house.
+    for (const nlohmann::json& capture : (*result)["captures"]) {
+      const plot::Curve& c = to_safety.curves[capture["evader"].get<std::size_t>()];
+      EXPECT_NEAR(c.points.back().x(), capture["time"].get<double>(), 1e-9) << c.name;
+      EXPECT_NEAR(c.points.back().y(), capture["distance"].get<double>(), 1e-6) << c.name;
+      const std::string distance = plot::fixed_text(capture["distance"].get<double>(), 3) + " m";
+      EXPECT_EQ(std::count_if(
+                    to_safety.labels.begin(), to_safety.labels.end(),
+                    [&](const plot::PlacedLabel& l) { return l.text == c.name + " " + distance; }),
+                1)
+          << c.name << " " << distance;
+    }
+    // No label overlaps another, leaves its panel, or has a curve through it.
+    for (const plot::FigureContent* panel : {&from_p, &to_safety}) {
+      ASSERT_TRUE(panel->chart);
+      const plot::ChartFrame& f = *panel->chart;
+      for (std::size_t i = 0; i < panel->labels.size(); ++i) {
+        const plot::PlacedLabel& label = panel->labels[i];
+        EXPECT_TRUE(label.box.inside({f.left, f.top, f.left + f.width, f.top + f.height}))
+            << label.text;
+        for (std::size_t j = i + 1; j < panel->labels.size(); ++j)
+          EXPECT_FALSE(label.box.overlaps(panel->labels[j].box))
+              << label.text << " and " << panel->labels[j].text;
+        for (const plot::Curve& c : panel->curves)
+          for (std::size_t k = 1; k < c.points.size(); ++k)
+            EXPECT_FALSE(passes_through(f.to_image(c.points[k - 1].x(), c.points[k - 1].y()),
+                                        f.to_image(c.points[k].x(), c.points[k].y()), label.box))
+                << c.name << " runs through the label " << label.text;
+      }
+    }
+  }
+}
+
 TEST(FigureTimeseries, LegendShowsEachCurveWithItsOwnWidthAndDash) {
   for (const nlohmann::json* result : {&result_for(3), &six_evader_result()}) {
     const plot::FigureContent content =
         figure_of(*result, kind_options(FigureKind::timeseries))->content(0);
-    ASSERT_EQ(content.curves.size(), (*result)["trajectory"]["evaders"].size() + 1);
+    // A game's timeseries: one distance curve per evader.
+    ASSERT_EQ(content.curves.size(), (*result)["trajectory"]["evaders"].size());
     ASSERT_GE(content.legend.size(), content.curves.size());
     for (std::size_t i = 0; i < content.curves.size(); ++i) {
       const plot::Curve& curve = content.curves[i];
@@ -604,11 +658,11 @@ TEST(FigureTimeseries, EveryEvaderHasItsOwnColourAndDash) {
   // Six evaders: all within the palette, so colours and dashes each tell them apart.
   const std::vector<plot::Curve> six =
       figure_of(with_evaders(6), kind_options(FigureKind::timeseries))->content(0).curves;
-  ASSERT_EQ(six.size(), 7u);
+  ASSERT_EQ(six.size(), 6u);
   auto same_colour = [](const plot::Rgb& a, const plot::Rgb& b) {
     return a.r == b.r && a.g == b.g && a.b == b.b;
   };
-  for (std::size_t i = 1; i < six.size(); ++i)
+  for (std::size_t i = 0; i < six.size(); ++i)
     for (std::size_t j = i + 1; j < six.size(); ++j) {
       EXPECT_FALSE(same_colour(six[i].colour, six[j].colour)) << six[i].name << ", " << six[j].name;
       EXPECT_NE(six[i].line.dash, six[j].line.dash) << six[i].name << ", " << six[j].name;
@@ -616,8 +670,8 @@ TEST(FigureTimeseries, EveryEvaderHasItsOwnColourAndDash) {
   // Past the palette's size colours repeat, but no two evaders share colour and dash.
   const std::vector<plot::Curve> many =
       figure_of(with_evaders(20), kind_options(FigureKind::timeseries))->content(0).curves;
-  ASSERT_EQ(many.size(), 21u);
-  for (std::size_t i = 1; i < many.size(); ++i)
+  ASSERT_EQ(many.size(), 20u);
+  for (std::size_t i = 0; i < many.size(); ++i)
     for (std::size_t j = i + 1; j < many.size(); ++j)
       EXPECT_FALSE(same_colour(many[i].colour, many[j].colour) &&
                    many[i].line.dash == many[j].line.dash)
@@ -783,11 +837,11 @@ TEST(FigureRun, ResultsWithoutSeriesOrPlanDrawNoExtras) {
   for (std::size_t panel : {0, 1}) {
     const plot::FigureContent plain =
         figure_of(result_for(2), kind_options(FigureKind::timeseries))->content(panel);
-    EXPECT_EQ(plain.curves.size(), 3u);
+    EXPECT_EQ(plain.curves.size(), 2u);  // a game's: each evader's distance
     for (const char* what : {"Kalman", "planned", "true", "flown", "turning"})
       EXPECT_FALSE(has_extra(plain, what)) << what << " in panel " << panel;
     EXPECT_TRUE(plain.spans.empty());
-    EXPECT_EQ(plain.legend.front().label, "pursuer P");
+    EXPECT_EQ(plain.legend.front().label, "evader E0");
   }
   // Each extra follows its own field: a run without "series" keeps its plan, and vice versa.
   nlohmann::json no_series = run_for(2);

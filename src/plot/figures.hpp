@@ -80,6 +80,8 @@ struct FigureContent {
   /// The tick labels along a map's or chart's x and y axes, and the axes' names (none: empty).
   std::vector<std::string> x_ticks, y_ticks;
   std::string x_label, y_label;
+  /// A chart panel's plotting box and data ranges (to find a data point's pixel).
+  std::optional<ChartFrame> chart;
 };
 
 class Figure {

@@ -24,7 +24,10 @@ enum class FigureKind {
   progression,  ///< a row of tree panels, one per entry of "snapshots" (Fig. 5.2, 5.5)
   comparison,   ///< two results on one map: the first solid, the second dashed (Fig. 5.3)
   convergence,  ///< best value against nodes and against time, from "progress"
-  timeseries,   ///< every player's speed and distance travelled against time (Fig. 6.5)
+  /// against time: for a closed-loop run every robot's speed and distance travelled (Fig. 6.5);
+  /// for a model's game (plan, value, ...) each evader's distance from the pursuer and to the
+  /// safe house, to its capture or escape (its speeds are constant there)
+  timeseries,
   feasibility,  ///< a map's heat map of capture distance over the starts tried (thesis §7.2)
 };
 
@@ -36,7 +39,7 @@ std::vector<std::string> figure_kind_names();
 /// the caller's name for the choice (a command's option, a function's argument).
 FigureKind parse_figure_kind(const std::string& name, const std::string& field);
 /// The figure a result is best shown as: feasibility for a map, tree when it carries "tree",
-/// else plan.
+/// else plan (a closed-loop run's too: `sentinel run --figure` draws the same).
 FigureKind default_figure_kind(const nlohmann::json& result);
 
 struct FigureOptions {
