@@ -29,8 +29,32 @@ struct MapPlan {
   std::optional<std::size_t> nodes;  ///< stats.nodes
 };
 
+/// The waypoints worth a marker: a collocation path's are its mesh nodes (some sixty, crowded
+/// where the mesh was refined), which the drawn path already shows, so it has none.
+std::vector<Vec2> marked_waypoints(const Result& result) {
+  if (result.method == "collocation") return {};
+  return all_waypoints(result.legs);
+}
+
 MapPlan map_plan(ResultDocument& document) {
-  return {std::move(document.result.flight), all_waypoints(document.result.legs), {}, {}};
+  std::vector<Vec2> waypoints = marked_waypoints(document.result);
+  return {std::move(document.result.flight), std::move(waypoints), {}, {}};
+}
+
+/// What a result is, as a map's title names it: by the kind of document and, for an
+/// optimisation, by the method whose path it reports (it keeps the plan or the policy when
+/// no solution beats them).
+std::string result_name(const std::string& kind, const std::string& method) {
+  if (kind == "optimization") {
+    if (method == "collocation") return "Optimised by collocation";
+    if (method == "tree") return "Optimisation kept the tree plan";
+    if (method == "policy") return "Optimisation fell back on the one-by-one policy";
+    return "Optimisation";
+  }
+  if (kind == "value") return "One-by-one policy";
+  if (kind == "simulation") return "Simulated path";
+  if (kind == "run") return "Closed-loop run";
+  return "Plan";
 }
 
 MapPlan map_plan(PlanRecord& record) {
@@ -91,21 +115,28 @@ class CaptureSetColours {
     const auto rank = static_cast<std::size_t>(std::distance(masks_.begin(), masks_.find(mask)));
     return capture_set_colour(rank);
   }
+  /// At most two rows however many capture sets there are (2^n − 1 with n evaders): the
+  /// nodes before any capture, and the subtrees after one, a colour per capture set. Which
+  /// set a colour stands for shows on the map, where each subtree grows from its capture.
   void add_legend(std::vector<LegendEntry>& legend) const {
     if (has_empty_) legend.push_back({LegendEntry::Symbol::dot, colour(0), "tree: none captured"});
-    for (std::uint64_t mask : masks_) {
-      std::string label = "tree: captured ";
-      bool first = true;
-      for (int evader = 0; evader < 64; ++evader)
-        if (mask & (std::uint64_t{1} << evader)) {
-          label += (first ? "" : ", ") + evader_name(static_cast<std::size_t>(evader));
-          first = false;
-        }
-      legend.push_back({LegendEntry::Symbol::dot, colour(mask), label});
-    }
+    if (masks_.empty()) return;
+    LegendEntry subtrees{LegendEntry::Symbol::dots, colour(*masks_.begin()),
+                         masks_.size() == 1 ? "tree: captured " + members(*masks_.begin())
+                                            : "tree: some captured (a colour per set)"};
+    for (std::uint64_t mask : masks_) subtrees.colours.push_back(colour(mask));
+    legend.push_back(std::move(subtrees));
   }
 
  private:
+  static std::string members(std::uint64_t mask) {
+    std::string text;
+    for (int evader = 0; evader < 64; ++evader)
+      if (mask & (std::uint64_t{1} << evader))
+        text += (text.empty() ? "" : ", ") + evader_name(static_cast<std::size_t>(evader));
+    return text;
+  }
+
   std::set<std::uint64_t> masks_;  // ordered by bitmask
   bool has_empty_ = false;
 };
@@ -661,6 +692,7 @@ class MapFigure : public Figure {
       // (A comparison already draws a second result dashed; a run's plan there would be a
       // third.)
       RunRecord run = read_checked([&] { return read_run_record(root, game); });
+      name_ = result_name(run.document.kind, run.document.result.method);
       scenario_ = std::move(*run.document.scenario);
       plan_ = map_plan(run.document);
       if (run.planned) planned_ = MapPlan{std::move(*run.planned), {}, {}, {}};
@@ -743,6 +775,7 @@ class MapFigure : public Figure {
     content.markers = marker_boxes(measure.get(), map, scenario_, tree(), layers, style_);
     content.labels = place_capture_labels(measure.get(), map, layers, content.markers, style_);
     content.curves = curves();
+    content.title = title();
     return content;
   }
 
@@ -824,7 +857,7 @@ class MapFigure : public Figure {
       case FigureKind::comparison:
         return label_ + " (solid) vs " + other_label_ + " (dashed) · " + scenario_text(scenario_);
       default:
-        return (planned_ ? "Closed-loop run · " : "Plan · ") + scenario_text(scenario_);
+        return name_ + " · " + scenario_text(scenario_);
     }
   }
 
@@ -842,6 +875,7 @@ class MapFigure : public Figure {
   std::optional<MapPlan> other_;
   std::optional<MapPlan> planned_;  ///< a closed-loop run's plan, replayed by its model
   std::string label_, other_label_;
+  std::string name_ = "Plan";  ///< what the result is, for the plan figure's title
   CaptureSetColours colours_;
   Style style_;
 };
