@@ -30,7 +30,7 @@ struct PlotArguments {
 };
 
 int run_plot(const PlotArguments& args) {
-  refuse_outputs_over_inputs({{"-o", args.figure_path}, {"--html", args.html_path}},
+  refuse_outputs_over_inputs({{"--out", args.figure_path}, {"--html", args.html_path}},
                              {{"result", args.result_path}, {"--compare", args.compare_path}});
   if (args.figure_path.empty() && args.html_path.empty())
     throw InputError("--out", "missing",

@@ -74,6 +74,10 @@ nlohmann::json plan_json(const Scenario& scenario, const Plan& plan) {
 nlohmann::json plan_to_json(const Scenario& scenario, const Plan& plan,
                             const std::vector<std::size_t>& snapshot_nodes) {
   nlohmann::json j = plan_json(scenario, plan);
+  // The count each snapshot was asked at: it may hold one node more, when the sample that
+  // reached the count spawned a capture node (the pair is never split, docs/planner.md).
+  for (std::size_t k = 0; k < plan.snapshots.size() && k < snapshot_nodes.size(); ++k)
+    j["snapshots"][k]["stats"]["requested_nodes"] = snapshot_nodes[k];
   // A time budget may end the run before a requested snapshot: say so rather than drop it.
   for (std::size_t k = plan.snapshots.size(); k < snapshot_nodes.size(); ++k)
     j["warnings"].push_back("snapshot at " + std::to_string(snapshot_nodes[k]) +
@@ -157,6 +161,9 @@ PlanRecord read_plan_record(const JsonField& root, const PlanNeeds& needs) {
   if (needs.tree || root.has("tree")) plan.tree = read_tree(root.at("tree"), max_evader);
   if (root.has("stats") && root.at("stats").has("nodes"))
     plan.nodes = static_cast<std::size_t>(root.at("stats").at("nodes").integer(0, 1LL << 62));
+  if (root.has("stats") && root.at("stats").has("requested_nodes"))
+    plan.requested_nodes =
+        static_cast<std::size_t>(root.at("stats").at("requested_nodes").integer(1, 1LL << 62));
   if (needs.snapshots || root.has("snapshots")) {
     const JsonField snapshots = root.at("snapshots");
     if (snapshots.size() == 0) snapshots.fail("must hold at least one snapshot");

@@ -1025,3 +1025,28 @@ TEST(FigureSamples, DISABLED_WriteSamples) {
 
 }  // namespace
 }  // namespace sentinel
+
+namespace sentinel {
+namespace {
+
+TEST(FigureProgression, ASnapshotIsTitledByTheCountAskedForAndWhatCameWithIt) {
+  // --snapshots ...,40 may hold 41 nodes: the 40th sample's spawned capture node stays with
+  // it. The panel says "N = 40 (+1 spawned)", not a count nobody asked for.
+  nlohmann::json result = result_on_arena(5, 5);
+  result["snapshots"][0]["stats"]["requested_nodes"] = 10;
+  result["snapshots"][1]["stats"]["nodes"] = 41;
+  result["snapshots"][1]["stats"]["requested_nodes"] = 40;
+  const auto figure = plot::make_figure(result, kind_options(FigureKind::progression));
+  EXPECT_EQ(figure->content(0).title.rfind("N = 10 · ", 0), 0u) << figure->content(0).title;
+  EXPECT_EQ(figure->content(1).title.rfind("N = 40 (+1 spawned) · ", 0), 0u)
+      << figure->content(1).title;
+  // A document written before requested_nodes: its size, as it is.
+  result["snapshots"][1]["stats"].erase("requested_nodes");
+  EXPECT_EQ(plot::make_figure(result, kind_options(FigureKind::progression))
+                ->content(1)
+                .title.rfind("N = 41 · ", 0),
+            0u);
+}
+
+}  // namespace
+}  // namespace sentinel

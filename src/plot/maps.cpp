@@ -26,7 +26,8 @@ struct MapPlan {
   Flight flight;
   std::vector<Vec2> waypoints;
   std::optional<PlanTree> tree;
-  std::optional<std::size_t> nodes;  ///< stats.nodes
+  std::optional<std::size_t> nodes;            ///< stats.nodes
+  std::optional<std::size_t> requested_nodes;  ///< a snapshot's: the count it was asked at
 };
 
 /// The waypoints worth a marker: a collocation path's are its mesh nodes (some sixty, crowded
@@ -38,7 +39,7 @@ std::vector<Vec2> marked_waypoints(const Result& result) {
 
 MapPlan map_plan(ResultDocument& document) {
   std::vector<Vec2> waypoints = marked_waypoints(document.result);
-  return {std::move(document.result.flight), std::move(waypoints), {}, {}};
+  return {std::move(document.result.flight), std::move(waypoints), {}, {}, {}};
 }
 
 /// What a result is, as a map's title names it: by the kind of document and, for an
@@ -61,6 +62,7 @@ MapPlan map_plan(PlanRecord& record) {
   MapPlan plan = map_plan(record.document);
   plan.tree = std::move(record.tree);
   plan.nodes = record.nodes;
+  plan.requested_nodes = record.requested_nodes;
   return plan;
 }
 
@@ -695,7 +697,7 @@ class MapFigure : public Figure {
       name_ = result_name(run.document.kind, run.document.result.method);
       scenario_ = std::move(*run.document.scenario);
       plan_ = map_plan(run.document);
-      if (run.planned) planned_ = MapPlan{std::move(*run.planned), {}, {}, {}};
+      if (run.planned) planned_ = MapPlan{std::move(*run.planned), {}, {}, {}, {}};
     }
     if (kind_ == FigureKind::comparison) {
       if (!options.compare)
@@ -880,6 +882,17 @@ class MapFigure : public Figure {
   Style style_;
 };
 
+/// "N = 500 · closest capture ...". Asked for N, a snapshot holds N + 1 nodes when the N-th
+/// sample spawned a capture node (the pair is never split): the title says so rather than
+/// show a count nobody asked for.
+std::string snapshot_title(const MapPlan& snapshot) {
+  const std::size_t nodes = *snapshot.nodes;
+  const std::size_t asked = snapshot.requested_nodes.value_or(nodes);
+  return "N = " + std::to_string(std::min(asked, nodes)) +
+         (nodes > asked ? " (+" + std::to_string(nodes - asked) + " spawned)" : "") + " · " +
+         value_text(snapshot);
+}
+
 /// A row of tree panels, one per snapshot, titled "N = ...", with one legend under them all.
 class ProgressionFigure : public Figure {
  public:
@@ -920,8 +933,7 @@ class ProgressionFigure : public Figure {
     for (std::size_t i = 0; i < snapshots_.size(); ++i) {
       const MapPlan& snapshot = snapshots_[i];
       const MapFrame& frame = frames.panels[i];
-      const std::string panel_title =
-          "N = " + std::to_string(*snapshot.nodes) + " · " + value_text(snapshot);
+      const std::string panel_title = snapshot_title(snapshot);
       draw_text(cr, frame.centre_x, frame.title_baseline, panel_title,
                 fitted_font(cr, panel_title, style_.font(), frame.title_width, true),
                 Anchor::centre, kInk, true);
@@ -954,6 +966,7 @@ class ProgressionFigure : public Figure {
     const MapPlan& snapshot = snapshots_[panel];
     MeasureContext measure;
     FigureContent content;
+    content.title = snapshot_title(snapshot);
     content.legend = legend();
     const std::vector<EventLayer> layers = event_layers(snapshot);
     content.markers = marker_boxes(measure.get(), map, scenario_, &*snapshot.tree, layers, style_);

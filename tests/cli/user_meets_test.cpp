@@ -297,6 +297,21 @@ TEST_F(UserMeets, APlanOfManyEvadersIsBoundedByDefault) {
   EXPECT_EQ(given.status, 0) << given.describe();
 }
 
+TEST_F(UserMeets, ASnapshotRecordsTheCountItWasAskedAt) {
+  // thesis Fig. 6.10's game, seed 6: the 80th sample spawns a capture node, so the snapshot
+  // asked at 80 holds 81 nodes; the JSON keeps both, and the figure's panel says so.
+  const RunResult r =
+      run({"plan", std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios/thesis-fig6.10.yaml",
+           "--seed", "6", "--nodes", "200", "--json", "--snapshots", "80,200", "--out",
+           path("p.json")});
+  ASSERT_EQ(r.status, 0) << r.describe();
+  const nlohmann::json j = nlohmann::json::parse(read_text(path("p.json")));
+  ASSERT_EQ(j["snapshots"].size(), 2u);
+  EXPECT_EQ(j["snapshots"][0]["stats"]["requested_nodes"], 80);
+  EXPECT_EQ(j["snapshots"][0]["stats"]["nodes"], 81);
+  EXPECT_EQ(j["snapshots"][1]["stats"]["requested_nodes"], 200);
+}
+
 TEST_F(UserMeets, TheOrderIsTheOrderOfTheCapturesWithIncidentalOnesMarked) {
   // Chasing evader 2 after 0, the pursuer passes within r of evader 3 and catches it first.
   const std::string sc = file("s4.yaml", R"(

@@ -364,6 +364,8 @@ struct PlanRecord {
   std::vector<PlannerProgress> progress;  ///< empty when the document has none
   std::optional<PlanTree> tree;
   std::optional<std::size_t> nodes;  ///< stats.nodes
+  /// A snapshot's stats.requested_nodes: the count it was asked at (nodes may be one more).
+  std::optional<std::size_t> requested_nodes;
   std::vector<PlanRecord> snapshots;
 };
 /// What a reader of a plan needs (a member needed and missing is an InputError naming it).
