@@ -298,15 +298,7 @@ std::string Parameters::doc(const std::string& text) const {
 }
 
 void check_output_path(const std::string& field, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code error;
-  if (target.filename().empty() || fs::is_directory(target, error))
-    throw InputError(field, path, "is a directory; name a file");
-  const fs::path directory = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  if (!fs::is_directory(directory, error))
-    throw InputError(field, path,
-                     "cannot be written: directory " + directory.string() + " does not exist");
+  check_writable_path(field, path);  // the CLI's own check and words (sentinel/io.hpp)
 }
 
 void write_output(const std::string& field, const std::string& path, const std::string& text) {

@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "sentinel/error.hpp"
+#include "sentinel/io.hpp"
 
 namespace sentinel::cli {
 namespace fs = std::filesystem;
@@ -95,14 +96,9 @@ void Outputs::claim(const std::string& flag, const std::string& path) {
   }
   Target t{flag, path, {}, {}, false};
   if (!to_stdout) {
+    check_writable_path(flag, path);
     const fs::path target(path);
-    std::error_code error;
-    if (target.filename().empty() || fs::is_directory(target, error))
-      throw InputError(flag, path, "is a directory; name a file");
     const fs::path directory = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    if (!fs::is_directory(directory, error))
-      throw InputError(flag, path,
-                       "cannot be written: directory " + directory.string() + " does not exist");
     // The temporary keeps the target's extension (writers pick the format by it) and lives
     // beside the target, so that the final rename stays on one file system.
     std::string name = ".sentinel-";

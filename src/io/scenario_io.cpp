@@ -161,6 +161,18 @@ std::string read_text_file(const std::string& path, const std::string& field,
   return text;
 }
 
+void check_writable_path(const std::string& field, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code error;
+  if (target.filename().empty() || fs::is_directory(target, error))
+    throw InputError(field, path, "is a directory; name a file");
+  const fs::path directory = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(directory, error))
+    throw InputError(field, path,
+                     "cannot be written: directory " + directory.string() + " does not exist");
+}
+
 Scenario load_scenario(const std::string& path) {
   return parse_scenario(read_text_file(path, "scenario file", kMaxScenarioBytes), path);
 }

@@ -721,6 +721,12 @@ class TimeseriesFigure : public Figure {
       }
     if (!turns_.empty())
       entries.emplace_back(LegendEntry::Symbol::patch, kTurnBand, "P turning on the spot");
+    add_time_mark_entries(entries);
+    return entries;
+  }
+
+  /// The capture and escape time lines, each once, when any is drawn.
+  void add_time_mark_entries(std::vector<LegendEntry>& entries) const {
     const auto has = [&](Rgb colour) {
       return std::any_of(marks_.begin(), marks_.end(), [&](const Mark& m) {
         return m.colour.r == colour.r && m.colour.g == colour.g && m.colour.b == colour.b;
@@ -730,7 +736,6 @@ class TimeseriesFigure : public Figure {
       entries.emplace_back(LegendEntry::Symbol::line, kCaptureLine, "capture time", kMarkerLine);
     if (has(kEscapeLine))
       entries.emplace_back(LegendEntry::Symbol::line, kEscapeLine, "escape time", kMarkerLine);
-    return entries;
   }
 
   std::vector<LegendEntry> game_legend() const {
@@ -752,15 +757,7 @@ class TimeseriesFigure : public Figure {
       entries.emplace_back(LegendEntry::Symbol::cross, kInk, "capture (distance to safe house)");
     if (!escapes_.empty())
       entries.emplace_back(LegendEntry::Symbol::escape, Rgb{0.6, 0.6, 0.6}, "escape");
-    const auto has = [&](Rgb colour) {
-      return std::any_of(marks_.begin(), marks_.end(), [&](const Mark& m) {
-        return m.colour.r == colour.r && m.colour.g == colour.g && m.colour.b == colour.b;
-      });
-    };
-    if (has(kCaptureLine))
-      entries.emplace_back(LegendEntry::Symbol::line, kCaptureLine, "capture time", kMarkerLine);
-    if (has(kEscapeLine))
-      entries.emplace_back(LegendEntry::Symbol::line, kEscapeLine, "escape time", kMarkerLine);
+    add_time_mark_entries(entries);
     return entries;
   }
 

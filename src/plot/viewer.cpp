@@ -56,7 +56,8 @@ nlohmann::json common_data(const ResultDocument& document) {
 }
 
 /// A plan (or any result but a run): the common members, and a plan's own as plan_to_json
-/// writes them — the progress, the tree, the size (stats.nodes) and the snapshots, each a plan.
+/// writes them — the progress, the tree, the size (stats.nodes, and a snapshot's
+/// stats.requested_nodes) and the snapshots, each a plan.
 nlohmann::json plan_data(const PlanRecord& record) {
   const ResultDocument& document = record.document;
   nlohmann::json data = common_data(document);
@@ -71,6 +72,7 @@ nlohmann::json plan_data(const PlanRecord& record) {
   data["progress"] = std::move(written["progress"]);
   if (record.tree) data["tree"] = std::move(written["tree"]);
   if (record.nodes) data["stats"]["nodes"] = *record.nodes;
+  if (record.requested_nodes) data["stats"]["requested_nodes"] = *record.requested_nodes;
   if (!record.snapshots.empty()) {
     data["snapshots"] = nlohmann::json::array();
     for (const PlanRecord& snapshot : record.snapshots)

@@ -532,7 +532,8 @@ def test_writing_into_a_missing_directory_is_the_clis_message(cli, directory):
 def test_a_figure_into_a_missing_directory_is_plots_message(cli, tmp_path):
     result_file = tmp_path / "v.json"
     sentinel.value().save(result_file)
-    expected = cli.error("plot", result_file, "--out", "/no/such/dir/x.png").replace("-o", "path")
+    expected = cli.error("plot", result_file, "--out", "/no/such/dir/x.png")
+    expected = expected.replace("--out", "path")
     e = _raise(lambda: sentinel.value().figure("/no/such/dir/x.png"))
     assert str(e) == expected
 

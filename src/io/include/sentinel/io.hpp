@@ -22,6 +22,11 @@ inline constexpr std::size_t kMaxResultBytes = std::size_t{512} << 20;
 std::string read_text_file(const std::string& path, const std::string& field,
                            std::size_t max_bytes);
 
+/// Refuses, as InputError(field, path, ...), a path no file can be written to: a directory,
+/// or one whose directory does not exist. Every writer checks its target with it first (the
+/// CLI's outputs, the Python module's save, html and figure).
+void check_writable_path(const std::string& field, const std::string& path);
+
 /// Parses a scenario from YAML or JSON text (JSON is YAML, so one parser serves both) and
 /// validates it. `source` names the input in messages; a source named *.json is read as strict
 /// JSON (no trailing comma, no comment), as other JSON tools read it. Unknown keys are errors.
