@@ -5,6 +5,7 @@
 #include <atomic>
 #include <exception>
 #include <limits>
+#include <thread>
 
 #include "bindings.hpp"
 #include "sentinel/feasibility_map.hpp"
@@ -118,6 +119,21 @@ std::shared_ptr<PyResult> simulate_method(const py::object& scenario, const py::
 }
 
 /// The planner's settings from plan()'s keywords, as `sentinel plan` reads its flags.
+/// threads=N: 0 (every core) to 1024; more than the machine's cores is clamped to them with one
+/// Python warning, as the CLI does (results are the same for any thread count; TBB would
+/// print its own warning on stderr).
+std::size_t threads_argument(const py::object& value) {
+  const std::size_t threads = whole_argument("threads", value, 0, 1024);
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  if (threads <= cores) return threads;
+  const std::string message = "threads=" + std::to_string(threads) +
+                              " is more than this machine's " + std::to_string(cores) +
+                              (cores == 1 ? " core" : " cores") + "; using " +
+                              std::to_string(cores) + " (the results are the same)";
+  if (PyErr_WarnEx(PyExc_UserWarning, message.c_str(), 1) != 0) throw py::error_already_set();
+  return cores;
+}
+
 PlannerSettings planner_settings(const py::object& nodes, const py::object& time_budget,
                                  const py::object& seed, const py::object& min_spacing,
                                  const py::object& gamma, const py::object& epsilon,
@@ -147,7 +163,7 @@ PlannerSettings planner_settings(const py::object& nodes, const py::object& time
     s.connect_candidates = whole_argument("connect_candidates", connect_candidates, 0, 1'000'000);
   if (given(rewire_lateness))
     s.rewire_lateness = real_argument("rewire_lateness", rewire_lateness, 0.0, true, true);
-  if (given(threads)) s.threads = whole_argument("threads", threads, 0, 1024);
+  if (given(threads)) s.threads = threads_argument(threads);
   try {
     s.validate();
   } catch (const InputError& e) {
@@ -327,7 +343,7 @@ std::shared_ptr<PyResult> run_method(const RunArguments& a) {
   const std::size_t trials = given(a.trials) ? whole_argument("trials", a.trials, 1, 1'000'000) : 0;
   if (given(a.threads) && !given(a.trials))
     throw InputError("threads", py::repr(a.threads), "only applies to trials=N; give trials");
-  const std::size_t threads = given(a.threads) ? whole_argument("threads", a.threads, 0, 1024) : 0;
+  const std::size_t threads = given(a.threads) ? threads_argument(a.threads) : 0;
   try {
     settings.validate(s.scenario);
   } catch (const InputError& e) {
@@ -415,7 +431,7 @@ std::shared_ptr<PyResult> map_method(const py::object& scenario, const py::objec
           ? std::optional<double>(real_argument("time_budget", time_budget, 0.0, false))
           : std::nullopt);
   if (given(seed)) s.planner.seed = whole_argument("seed", seed, 0, kAnySeed);
-  if (given(threads)) s.threads = whole_argument("threads", threads, 0, 1024);
+  if (given(threads)) s.threads = threads_argument(threads);
   try {
     s.validate(sc.scenario);
   } catch (const InputError& e) {

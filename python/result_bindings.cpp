@@ -200,7 +200,8 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
             if (!r.read()) return py::none();
             return py::cast(r.read()->result.flight.order);
           },
-          "Every evader once: the capture order played")
+          "Every evader once: the chase order, which a replay follows (who was caught when: "
+          "to_json()['capture_order'], each capture's 'chasing' and 'incidental')")
       .def_property_readonly(
           "exact",
           [](const PyResult& r) -> py::object {

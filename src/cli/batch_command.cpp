@@ -188,6 +188,13 @@ int run_batch(const BatchArguments& o) {
             << " in " << o.out << "\n"
             << processes_line(share) << "\n"
             << summary_table(lines);
+  std::size_t time_limited = 0;
+  for (const BatchLine& line : lines) time_limited += line.time_limited > 0;
+  if (time_limited > 0)
+    print_warnings({std::to_string(time_limited) + " of " + std::to_string(lines.size()) +
+                    " cases ended at the time limit with an evader still free (their lines say "
+                    "\"time_limited\"): those escapes are the clock's; give the scenarios a "
+                    "longer simulation.time_limit (docs/model.md §2)"});
   return 0;
 }
 

@@ -44,10 +44,21 @@ Scenario scenario_or_result_hint(const std::string& path, Read read) {
     return read();
   } catch (const InputError& e) {
     if (e.rule().rfind(kResultNotScenario, 0) != 0) throw;
-    throw InputError::plain(e.field(), e.rule() +
-                                           ": replay it with sentinel simulate --waypoints " +
-                                           path + ", fly it with sentinel run --plan " + path +
-                                           ", draw it with sentinel plot " + path);
+    // Where this kind of document goes instead: a game's path is replayed, flown or drawn; a
+    // map is drawn; a check's scenario is under "scenario" (the library's own words say so).
+    const std::string kind = [&] {
+      const std::size_t at = e.rule().find("(kind ");
+      return at == std::string::npos ? std::string()
+                                     : e.rule().substr(at + 6, e.rule().find(')', at) - at - 6);
+    }();
+    std::string hint;
+    if (kind == "value" || kind == "simulation" || kind == "plan" || kind == "optimization" ||
+        kind == "run")
+      hint = ": replay it with sentinel simulate --waypoints " + path +
+             ", fly it with sentinel run --plan " + path + ", draw it with sentinel plot " + path;
+    else if (kind == "map")
+      hint = ": draw it with sentinel plot " + path;
+    throw InputError::plain(e.field(), e.rule() + hint);
   }
 }
 

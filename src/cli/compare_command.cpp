@@ -54,6 +54,7 @@ int run_compare(const CompareArguments& o) {
   for (const std::string& path : o.scenarios) scenarios.push_back(read_scenario(path));
 
   std::vector<Comparison> rows;
+  std::vector<std::string> warnings;
   Table table({"scenario", "plan (m)", "plan s", "from plan (m)", "from straight (m)", "solver s",
                "polish gain (m)", "plan - straight (m)"});
   // Two optimisations per scenario (from the plan, from the straight chase).
@@ -85,11 +86,17 @@ int run_compare(const CompareArguments& o) {
                value_text(c.from_straight.result.value()), fixed(solver_seconds, 2),
                gap_text(capture_gap(plan_value, c.from_plan.result.value())),
                gap_text(capture_gap(c.from_straight.result.value(), plan_value))});
+    // An evader the clock stopped, in either solution: said, per scenario.
+    for (const OptimizeResult* r : {&c.from_plan, &c.from_straight})
+      for (const std::string& w : time_limit_warnings(scenarios[k], r->result.flight))
+        warnings.push_back(o.scenarios[k] + ": " + w);
     rows.push_back(std::move(c));
   }
   progress.clear();
   if (o.json) {
-    outputs.set_text("--out", comparison_to_json(rows, settings).dump() + "\n");
+    nlohmann::json j = comparison_to_json(rows, settings);
+    j["warnings"] = warnings;
+    outputs.set_text("--out", j.dump() + "\n");
   } else {
     std::ostringstream text;
     table.print(text);
@@ -98,6 +105,7 @@ int run_compare(const CompareArguments& o) {
     outputs.set_text("--out", text.str());
   }
   outputs.commit();
+  print_warnings(warnings);
   return 0;
 }
 

@@ -149,9 +149,9 @@ std::optional<std::pair<ReplanRecord, PursuitProgram>> PursuerGuidance::replan_f
   entry.time = t;
   entry.applied = t + settings_.budget;
   entry.evaders = rest.evaders;
-  entry.pursuer_start = now.pursuer;
-  for (int i : rest.evaders)
-    entry.evader_starts.push_back(now.evaders[static_cast<std::size_t>(i)].position);
+  // What the planner is given, as it is given it (the continuation's scenario).
+  entry.pursuer_start = rest.scenario.pursuer.position;
+  entry.evader_starts = rest.scenario.evaders.positions;
   const std::vector<Vec2> warm = program_.waypoints_ahead(ahead);
   if (settings_.background) {
     // The plan is made beside the loop; take_over_if_due collects it.

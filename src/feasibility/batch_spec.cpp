@@ -75,9 +75,10 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
       try {
         spec.scenarios.push_back({name, load_scenario(path.string())});
       } catch (const InputError& e) {
-        // The spec may name many files: say which one is bad.
-        throw InputError(e.field(), e.value(),
-                         e.rule() + " (in " + field + " = " + name + " of " + source + ")");
+        // The spec may name many files: say which one is bad (keeping a plain message plain).
+        const std::string where = " (in " + field + " = " + name + " of " + source + ")";
+        if (e.value().empty()) throw InputError::plain(e.field(), e.rule() + where);
+        throw InputError(e.field(), e.value(), e.rule() + where);
       }
     }
   } else {
@@ -124,7 +125,7 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
             std::string("vary.") + parameter_symbol(spec.parameters[j].name) + ".steps",
             std::to_string(spec.steps[j]),
             "has no effect with random: (its points are drawn from the range); "
-            "drop steps, or random: for a grid");
+            "drop steps, or drop random: for a grid");
     spec.sample_seed =
         random["seed"].IsDefined() ? read_count(random["seed"], "random.seed", 0, 1ull << 53) : 1;
   }
@@ -239,6 +240,11 @@ nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index, const St
   const Result result = solve_game(sc, method.method, settings, stop);
   line["value"] = outcome_to_json(result.value());
   line["order"] = result.order();
+  // An escape the clock made, not the evader: said on the line (docs/maps.md, "Sweeps").
+  int time_limited = 0;
+  for (const EscapeEvent& e : result.flight.escape_events)
+    time_limited += e.reason == EscapeReason::time_limit;
+  if (time_limited > 0) line["time_limited"] = time_limited;
   return line;
 }
 
@@ -291,6 +297,10 @@ BatchLine read_batch_line(const nlohmann::json& j, const std::string& field, std
     o.escapes = v["escapes"].get<int>();
     if (!v["distance"].is_null()) o.distance = v["distance"].get<double>();
     line.value = o;
+  }
+  if (j.contains("time_limited")) {
+    if (!j["time_limited"].is_number_unsigned()) bad("\"time_limited\" must be a count");
+    line.time_limited = j["time_limited"].get<int>();
   }
   line.text = std::move(text);
   return line;

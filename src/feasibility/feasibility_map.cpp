@@ -141,7 +141,10 @@ MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, 
     cell.invalid_reason = e.what();  // e.g. an evader started inside the safe house
     return cell;
   }
-  cell.outcome = solve_game(sc, settings.method, settings.planner, stop).value();
+  const Result result = solve_game(sc, settings.method, settings.planner, stop);
+  cell.outcome = result.value();
+  for (const EscapeEvent& e : result.flight.escape_events)
+    cell.time_limited += e.reason == EscapeReason::time_limit;
   check_finite(FiniteCheck("compute_map_cell()", "cell."), cell);  // docs/numerics.md
   return cell;
 }
@@ -210,6 +213,20 @@ T get(const std::string& in, std::size_t& at) {
 }  // namespace
 
 // Layout: x, y, a flag for the outcome, then escapes and distance or the reason's bytes.
+std::vector<std::string> map_warnings(const FeasibilityMap& map) {
+  std::vector<std::string> warnings = validate(map.scenario);
+  std::size_t cells = 0;
+  for (const MapCell& cell : map.cells) cells += cell.time_limited > 0;
+  if (cells > 0)
+    warnings.push_back(std::to_string(cells) + " of " + std::to_string(map.cells.size()) +
+                       " cells ended at the time limit with an evader still free "
+                       "(simulation.time_limit = " +
+                       format_number(map.scenario.simulation.time_limit) +
+                       " s): their escapes are the clock's; give a longer simulation.time_limit "
+                       "(docs/model.md §2)");
+  return warnings;
+}
+
 std::string encode_map_cell(const MapCell& cell) {
   std::string out;
   put(out, cell.at.x());
@@ -218,6 +235,7 @@ std::string encode_map_cell(const MapCell& cell) {
   if (cell.outcome) {
     put(out, cell.outcome->escapes);
     put(out, cell.outcome->distance);
+    put(out, cell.time_limited);
   } else {
     out += cell.invalid_reason;
   }
@@ -234,6 +252,7 @@ MapCell decode_map_cell(const std::string& bytes) {
     o.escapes = get<int>(bytes, at);
     o.distance = get<double>(bytes, at);
     cell.outcome = o;
+    cell.time_limited = get<int>(bytes, at);
   } else {
     cell.invalid_reason = bytes.substr(at);
   }
@@ -266,7 +285,7 @@ nlohmann::json map_to_json(const FeasibilityMap& map) {
       {"format", kJsonFormat},
       {"kind", "map"},
       {"scenario", scenario_to_json(map.scenario)},
-      {"warnings", validate(map.scenario)},
+      {"warnings", map_warnings(map)},
       {"map",
        {{"vary", vary},
         {"parameters", parameters},

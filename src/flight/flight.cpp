@@ -133,22 +133,21 @@ Flight fly(const Scenario& scenario, const PursuerPath& path, const FlightOption
   // then its chase. Each stretch is one run of the simulator, whose step control restarts with
   // it, so that a path flown in legs and the same path flown leg by leg agree bit for bit.
   const PursuitProgram legs(path.legs, {});
-  // Who was chased from when: each capture is told whether it was the chase's (or on the
-  // waypoints) or incidental, on the way to another evader.
-  struct Chase {
-    double from, to;
-    std::vector<int> order;
+  // Who was chased from when (each driver's own record: an evader that can escape is passed
+  // over), so that each capture is told whether it was the chase's or incidental.
+  std::vector<PolicyDriver::ChaseStart> chases;
+  const auto record_chases = [&](const PolicyDriver& driver, double until) {
+    for (const PolicyDriver::ChaseStart& c : driver.chase_starts()) chases.push_back(c);
+    chases.push_back({until, -1});  // after the stretch: waypoints, or the next chase
   };
-  std::vector<Chase> chases;
   for (const Stretch& s : stretches(legs)) {
     const PursuitProgram::Step& first = legs[s.begin];
     if (first.kind == PursuitProgram::Step::Kind::chase) {
       // The one-by-one policy for one evader: the minimax pursuit until it is caught (or
       // abandoned, when it can escape).
       PolicyDriver chase({first.evader});
-      const double from = state.time;
       simulator.run(state, chase, recording);
-      chases.push_back({from, state.time, {first.evader}});
+      record_chases(chase, state.time);
       continue;
     }
     std::vector<Vec2> points;
@@ -187,28 +186,20 @@ Flight fly(const Scenario& scenario, const PursuerPath& path, const FlightOption
   RunOptions to_the_end = recording;
   to_the_end.until_game_over = true;
   PolicyDriver policy(flight.order);
-  const double policy_from = state.time;
   simulator.run(state, policy, to_the_end);
-  chases.push_back({policy_from, state.time, flight.order});
+  record_chases(policy, state.time);
 
   flight.value = outcome_of(game, state);
   flight.captures = captures_of(game, state);
   flight.escape_events = escape_events_of(game, state);
-  // The policy chases the first evader of its order still in the game; one caught at the same
-  // instant as the chased one is out of the game only from then on.
-  for (CaptureEvent& c : flight.captures)
-    for (const Chase& chase : chases) {
-      if (c.time < chase.from || c.time > chase.to) continue;
-      for (int target : chase.order) {
-        const EvaderState& e = state.evaders[static_cast<std::size_t>(target)];
-        const bool gone_before = e.status != EvaderStatus::free && e.event_time < c.time;
-        if (!gone_before) {
-          c.chasing = target;
-          break;
-        }
-      }
-      break;
-    }
+  // A capture inside a step belongs to the chase that step began: the last change of target
+  // strictly before it (the step after a capture may already chase the next evader).
+  for (CaptureEvent& c : flight.captures) {
+    const PolicyDriver::ChaseStart* during = nullptr;
+    for (const PolicyDriver::ChaseStart& start : chases)
+      if (start.time < c.time || (start.time == c.time && during == nullptr)) during = &start;
+    c.chasing = during ? during->evader : -1;
+  }
   flight.final_state = state;
   check_finite(FiniteCheck("fly()", "flight."), flight);  // docs/numerics.md
   return flight;

@@ -169,8 +169,11 @@ void check_writable_path(const std::string& field, const std::string& path) {
     throw InputError(field, path, "is a directory; name a file");
   const fs::path directory = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   if (!fs::is_directory(directory, error))
-    throw InputError(field, path,
-                     "cannot be written: directory " + directory.string() + " does not exist");
+    throw InputError(
+        field, path,
+        "cannot be written: " + (fs::exists(directory, error)
+                                     ? directory.string() + " is not a directory"
+                                     : "directory " + directory.string() + " does not exist"));
 }
 
 Scenario load_scenario(const std::string& path) {

@@ -135,11 +135,13 @@ bool PolicyDriver::command(const GameConstants& game, const GameState& state,
     const int i = order_[next_];
     if (state.evaders[i].status == EvaderStatus::free && !intents[i].escaping) {
       if (chased_.empty() || chased_.back() != i) chased_.push_back(i);
+      if (starts_.empty() || starts_.back().evader != i) starts_.push_back({state.time, i});
       out = chase_command(game, state, intents, i);
       return true;
     }
     ++next_;  // captured, escaped, or escaping: the next evader in the order
   }
+  if (starts_.empty() || starts_.back().evader != -1) starts_.push_back({state.time, -1});
   return false;
 }
 

@@ -82,12 +82,34 @@ TEST_F(UserMeets, AnEvaderStillFreeAtTheLimitIsAWarningOnStderrAndInTheJson) {
             std::string::npos);
   EXPECT_NE(value.err.find("sentinel: warning: evader "), std::string::npos) << value.err;
   EXPECT_NE(value.err.find("simulation.time_limit = 60 s"), std::string::npos) << value.err;
-  // And on the text report, with the plan and the closed loop too.
-  for (const std::vector<std::string>& args :
-       std::vector<std::vector<std::string>>{{"value", sc}, {"plan", sc, "--nodes", "20"}}) {
+  // And on the text report, with the plan and the optimiser too.
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"value", sc},
+           {"plan", sc, "--nodes", "20"},
+           {"optimize", sc, "--nodes", "20", "--max-iterations", "3"},
+           {"compare", sc, "--nodes", "20", "--max-iterations", "3"}}) {
     const RunResult r = run(args);
     EXPECT_NE(r.err.find("still free at the time limit"), std::string::npos) << r.describe();
   }
+  // A map and a sweep count the games the clock ended, on stderr and in what they write.
+  const RunResult map = run({"map", sc, "--grid", "3", "--json"});
+  ASSERT_EQ(map.status, 0) << map.describe();
+  const nlohmann::json m = nlohmann::json::parse(map.out);
+  ASSERT_FALSE(m["warnings"].empty()) << map.out.substr(0, 300);
+  EXPECT_NE(m["warnings"].back().get<std::string>().find(
+                " of 9 cells ended at the time limit with an evader still free"),
+            std::string::npos)
+      << m["warnings"];
+  EXPECT_NE(map.err.find("cells ended at the time limit"), std::string::npos) << map.describe();
+  const RunResult batch =
+      run({"batch", file("spec.yaml", "scenarios: [short.yaml]\nmethods: [value]\n"), "--out",
+           path("r.jsonl")});
+  ASSERT_EQ(batch.status, 0) << batch.describe();
+  EXPECT_NE(batch.err.find("1 of 1 cases ended at the time limit"), std::string::npos)
+      << batch.describe();
+  const std::string lines = read_text(path("r.jsonl"));
+  EXPECT_GT(nlohmann::json::parse(lines.substr(lines.find('\n') + 1))["time_limited"].get<int>(),
+            0);
 }
 
 TEST_F(UserMeets, NoOutputMayReplaceAnInputHoweverSpelled) {
@@ -191,6 +213,12 @@ TEST_F(UserMeets, AResultGivenAsAScenarioIsNamedAsOneWithTheFlagsThatTakeIt) {
     EXPECT_LT(r.err.size(), 600u) << "the document is not dumped: " << r.describe();
     EXPECT_EQ(r.err.find("captures"), std::string::npos) << r.describe();
   }
+  // A map is only drawn; a check's document holds its scenario: no flag that would refuse it.
+  ASSERT_EQ(run({"map", "--grid", "3", "--out", path("m.json")}).status, 0);
+  const RunResult map = run({"value", path("m.json")});
+  EXPECT_NE(map.err.find("(kind map), not a scenario"), std::string::npos) << map.describe();
+  EXPECT_NE(map.err.find("draw it with sentinel plot"), std::string::npos) << map.describe();
+  EXPECT_EQ(map.err.find("--waypoints"), std::string::npos) << map.describe();
 }
 
 TEST_F(UserMeets, BatchErrorsNameTheFileAndTheField) {
@@ -212,8 +240,18 @@ TEST_F(UserMeets, BatchErrorsNameTheFileAndTheField) {
   EXPECT_EQ(steps.status, 2) << steps.describe();
   EXPECT_EQ(steps.err.rfind("sentinel: vary.k.steps = 5: has no effect with random:", 0), 0u)
       << steps.describe();
-  EXPECT_EQ(files(),
-            (std::vector<std::string>{"bad.yaml", "good.yaml", "random.yaml", "spec.yaml"}));
+  // A file that does not parse is named too, its message kept as the reader words it.
+  file("broken.yaml", "arena: [1, 2\n");
+  const RunResult broken =
+      run({"batch", file("spec2.yaml", "scenarios: [broken.yaml]\n"), "--out", path("r3.jsonl")});
+  EXPECT_EQ(broken.status, 2) << broken.describe();
+  EXPECT_NE(broken.err.find("broken.yaml: is not valid YAML or JSON"), std::string::npos)
+      << broken.describe();
+  EXPECT_EQ(broken.err.find("= :"), std::string::npos) << broken.describe();
+  EXPECT_NE(broken.err.find("(in scenarios[0] = broken.yaml"), std::string::npos)
+      << broken.describe();
+  EXPECT_EQ(files(), (std::vector<std::string>{"bad.yaml", "broken.yaml", "good.yaml",
+                                               "random.yaml", "spec.yaml", "spec2.yaml"}));
 }
 
 TEST_F(UserMeets, AJsonScenarioIsReadAsStrictJson) {
@@ -300,10 +338,9 @@ TEST_F(UserMeets, APlanOfManyEvadersIsBoundedByDefault) {
 TEST_F(UserMeets, ASnapshotRecordsTheCountItWasAskedAt) {
   // thesis Fig. 6.10's game, seed 6: the 80th sample spawns a capture node, so the snapshot
   // asked at 80 holds 81 nodes; the JSON keeps both, and the figure's panel says so.
-  const RunResult r =
-      run({"plan", std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios/thesis-fig6.10.yaml",
-           "--seed", "6", "--nodes", "200", "--json", "--snapshots", "80,200", "--out",
-           path("p.json")});
+  const RunResult r = run(
+      {"plan", std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios/thesis-fig6.10.yaml", "--seed",
+       "6", "--nodes", "200", "--json", "--snapshots", "80,200", "--out", path("p.json")});
   ASSERT_EQ(r.status, 0) << r.describe();
   const nlohmann::json j = nlohmann::json::parse(read_text(path("p.json")));
   ASSERT_EQ(j["snapshots"].size(), 2u);
@@ -356,6 +393,23 @@ evaders: {speed: 0.5, positions: [[0.0, 0.82], [0.0, 4.1], [0.0, 3.71], [0.0, 1.
       EXPECT_EQ(c["incidental"], chased != c["evader"].get<int>()) << c.dump();
     }
   }
+  // An evader that can escape is passed over by the policy: the one chased next is not
+  // "incidental" for being second in the order (evader 0 runs home; 1 is chased and caught).
+  const std::string escaping = file("esc.yaml", R"(
+arena: {width: 5, height: 5}
+pursuer: {position: [0.2, 0.3], speed: 2, capture_radius: 0.05}
+evaders: {speed: 1, positions: [[3.0, 4.8], [0.5, 0.6]]}
+)");
+  const RunResult passed_over = run(
+      {"simulate", escaping, "--waypoints", file("none.json", "[]"), "--order", "0,1", "--json"});
+  ASSERT_EQ(passed_over.status, 0) << passed_over.describe();
+  const nlohmann::json p = nlohmann::json::parse(passed_over.out);
+  ASSERT_EQ(p["captures"].size(), 1u) << passed_over.out.substr(0, 300);
+  EXPECT_EQ(p["captures"][0]["evader"], 1);
+  EXPECT_EQ(p["captures"][0]["chasing"], 1);
+  EXPECT_EQ(p["captures"][0]["incidental"], false);
+  EXPECT_EQ(p["capture_order"], (nlohmann::json{1, 0}));
+
   // The chase order is still what a replay follows: the value's JSON replays to itself.
   const RunResult replay = run({"simulate", "--waypoints", path("v.json"), "--json"});
   ASSERT_EQ(replay.status, 0) << replay.describe();

@@ -615,3 +615,14 @@ def test_a_plan_of_many_evaders_takes_the_clis_default_limits():
     assert (e.field, e.value) == ("snapshots", "301") and "nodes=300" in e.rule
     e = _raise(lambda: sentinel.plan(sentinel.Scenario(**edge(7)), snapshots=[1001]))
     assert "nodes=1000" in e.rule
+
+
+def test_more_threads_than_cores_is_one_warning_of_ours():
+    import os
+    import warnings
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        sentinel.plan(nodes=30, threads=999)
+    cores = os.cpu_count()
+    messages = [str(w.message) for w in caught]
+    assert any(m.startswith(f"threads=999 is more than this machine's {cores}") for m in messages)

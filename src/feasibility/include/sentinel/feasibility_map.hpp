@@ -64,7 +64,15 @@ struct MapCell {
   /// `invalid_reason` says why, and the figure leaves the cell blank.
   std::optional<Outcome> outcome;
   std::string invalid_reason;
+  /// Evaders still free when the time limit ended the cell's game (among its escapes): the
+  /// map's warnings count the cells with any.
+  int time_limited = 0;
 };
+
+struct FeasibilityMap;
+/// What a user should know about a map: the scenario's warnings, and how many cells the time
+/// limit ended with an evader still free. map_to_json writes them as "warnings".
+std::vector<std::string> map_warnings(const FeasibilityMap& map);
 
 struct FeasibilityMap {
   Scenario scenario;

@@ -104,11 +104,20 @@ class PolicyDriver final : public PursuerDriver {
                PursuerCommand&) override;
   /// Evaders actually chased, in order.
   const std::vector<int>& chased() const { return chased_; }
+  /// From when it chased whom: one entry per change of target, the time of the step that began
+  /// the chase; evader -1 once it chases nobody (every evader left is out or escaping). An
+  /// evader that can escape is passed over, so this, not the order, says who was chased.
+  struct ChaseStart {
+    double time;
+    int evader;
+  };
+  const std::vector<ChaseStart>& chase_starts() const { return starts_; }
 
  private:
   std::vector<int> order_;
   std::size_t next_ = 0;
   std::vector<int> chased_;
+  std::vector<ChaseStart> starts_;
 };
 
 /// Heading of the one-on-one minimax pursuit of evader i: straight for its target x*.
