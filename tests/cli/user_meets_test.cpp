@@ -420,19 +420,23 @@ evaders: {speed: 1, positions: [[3.0, 4.8], [0.5, 0.6]]}
 }
 
 TEST_F(UserMeets, EveryLongCommandShowsProgressWithAnEtaOnATerminalAndNotWithQuiet) {
-  // Work that lasts a few seconds on any machine: the line appears after a second.
+  // A terminal's view, not memory errors: the Release pass checks it (the sanitizers' build
+  // is several times slower, and the terminal runner allows a minute).
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+  // Work that lasts 2–4 s here (Release, 2 cores): the line appears after a second, and each
+  // command reports several times before it ends.
   const std::string sc = file("s3.yaml", kThreeEvaders);
   const std::string spec = file("spec.yaml",
                                 "scenarios: [s3.yaml]\nvary: {k: {from: 1.2, to: "
-                                "2, steps: 40}}\nmethods: [{plan: {nodes: 300}}]\n");
+                                "2, steps: 24}}\nmethods: [{plan: {nodes: 300}}]\n");
   struct Case {
     std::vector<std::string> args;
     std::string unit;
   };
   for (const Case& c : std::vector<Case>{
-           {{"map", sc, "--method", "plan", "--nodes", "150", "--grid", "12", "--threads", "1"},
+           {{"map", sc, "--method", "plan", "--nodes", "150", "--grid", "8", "--threads", "1"},
             "cells"},
-           {{"run", "--nodes", "60", "--trials", "400", "--threads", "1"}, "trials"},
+           {{"run", "--nodes", "60", "--trials", "600", "--threads", "1"}, "trials"},
            {{"batch", spec, "--out", path("b.jsonl"), "--threads", "1"}, "cases"},
            {{"optimize", "--nodes", "20000", "--time-budget", "4"}, "plan nodes"},
            {{"compare", sc, "--nodes", "5000", "--max-iterations", "5"}, "optimisations"}}) {
@@ -441,15 +445,20 @@ TEST_F(UserMeets, EveryLongCommandShowsProgressWithAnEtaOnATerminalAndNotWithQui
     EXPECT_NE(r.out.find("\r["), std::string::npos) << "no progress line: " << r.describe();
     EXPECT_NE(r.out.find(" " + c.unit + ", "), std::string::npos) << r.describe();
     EXPECT_NE(r.out.find(", ETA "), std::string::npos) << r.describe();
+    // --quiet turns the one line off (every command draws it through one ProgressLine, and
+    // plan its own bar): checked on the two kinds, a per-chunk and a per-callback line.
+    if (c.unit != "cells" && c.unit != "plan nodes") continue;
     std::vector<std::string> quiet = c.args;
     quiet.push_back("--quiet");
-    if (c.unit == "cases") fs::remove(path("b.jsonl"));
     const RunResult q = run_sentinel_on_terminal(quiet);
     ASSERT_EQ(q.status, 0) << q.describe();
     EXPECT_EQ(q.out.find("\r["), std::string::npos) << "--quiet drew a line: " << q.describe();
   }
+  const RunResult plan = run_sentinel_on_terminal({"plan", "--time-budget", "1.5", "--quiet"});
+  ASSERT_EQ(plan.status, 0) << plan.describe();
+  EXPECT_EQ(plan.out.find("\r["), std::string::npos) << "--quiet drew a bar: " << plan.describe();
   // Not on a terminal: nothing.
-  const RunResult piped = run({"map", sc, "--method", "plan", "--nodes", "150", "--grid", "12"});
+  const RunResult piped = run({"map", sc, "--method", "plan", "--nodes", "150", "--grid", "8"});
   EXPECT_EQ(piped.err.find("\r["), std::string::npos);
 }
 
