@@ -89,8 +89,8 @@ TEST_F(BatchCli, ThreadsAndShardsChangeNothing) {
   for (const std::string& cut :
        {shard.substr(0, last_line), shard.substr(0, last_line + (shard.size() - last_line) / 2)}) {
     write_text(dir_ / "cut.jsonl", cut);
-    const RunResult truncated = run({"merge", path("s0.jsonl"), path("cut.jsonl"),
-                                     path("s2.jsonl"), "--out", path("m3.jsonl")});
+    const RunResult truncated = run({"merge", path("s0.jsonl"), path("cut.jsonl"), path("s2.jsonl"),
+                                     "--out", path("m3.jsonl")});
     EXPECT_EQ(truncated.status, 2) << truncated.describe();
     EXPECT_NE(truncated.err.find(path("cut.jsonl")), std::string::npos) << truncated.describe();
     EXPECT_FALSE(fs::exists(dir_ / "m3.jsonl"));

@@ -5,8 +5,8 @@
 // run_closed_loop the short driver that steps them in turn (thesis Fig. 6.2).
 #pragma once
 
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>

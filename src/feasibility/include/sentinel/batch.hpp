@@ -79,7 +79,7 @@ struct BatchLine {
   std::size_t nodes = 0;
   std::uint64_t seed = 0;
   std::optional<Outcome> value;  ///< none when the case was outside the model
-  int time_limited = 0;  ///< evaders still free at the time limit (among the escapes)
+  int time_limited = 0;          ///< evaders still free at the time limit (among the escapes)
   std::string text;              ///< the line as written
 };
 

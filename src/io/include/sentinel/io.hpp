@@ -44,4 +44,3 @@ inline constexpr const char* kResultNotScenario = "is a Sentinel result";
 nlohmann::json scenario_to_json(const Scenario& scenario);
 
 }  // namespace sentinel
-
