@@ -98,12 +98,7 @@ int run_batch(const BatchArguments& o) {
   // The results file is appended to and rewritten: it must be none of the files read.
   std::vector<NamedPath> inputs{{"spec", o.spec}};
   for (std::size_t i = 0; i < spec.scenarios.size(); ++i)
-    if (spec.scenarios[i].name != "built-in") {
-      const fs::path name(spec.scenarios[i].name);
-      inputs.push_back(
-          {"scenarios[" + std::to_string(i) + "]",
-           (name.is_absolute() ? name : fs::path(o.spec).parent_path() / name).string()});
-    }
+    inputs.push_back({"scenarios[" + std::to_string(i) + "]", spec.scenarios[i].path});
   refuse_outputs_over_inputs({{"--out", o.out}}, inputs);
   const nlohmann::json header = batch_header(spec, shard);
   const std::vector<std::size_t> cases = owned_cases(spec.case_count(), shard);

@@ -5,14 +5,13 @@
 
 #include "commands.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/io.hpp"
 
 namespace sentinel::cli {
 
 void check_figure_path(const std::string& flag, const std::string& path) {
   // Checked before any work, so that a typo costs nothing and nothing is written.
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = lowercase_extension(path);
   if (extension != ".svg" && extension != ".png" && extension != ".pdf")
     throw InputError(flag, path, "must end in .svg, .png or .pdf");
 }

@@ -44,9 +44,7 @@ bool same_file(const std::string& a, const std::string& b) {
 
 void check_report_path(const std::string& flag, const std::string& path, bool json) {
   if (is_standard_output(path)) return;
-  std::string extension = fs::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = lowercase_extension(path);
   const auto refuse = [&](const std::string& rule) { throw InputError(flag, path, rule); };
   if (extension == ".svg" || extension == ".png" || extension == ".pdf")
     refuse("ends in " + extension + ", a figure's extension: " + flag +

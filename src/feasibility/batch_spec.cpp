@@ -73,7 +73,7 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
                                              ? std::filesystem::path(name)
                                              : std::filesystem::path(base_directory) / name;
       try {
-        spec.scenarios.push_back({name, load_scenario(path.string())});
+        spec.scenarios.push_back({name, path.string(), load_scenario(path.string())});
       } catch (const InputError& e) {
         // The spec may name many files: say which one is bad (keeping a plain message plain).
         const std::string where = " (in " + field + " = " + name + " of " + source + ")";
@@ -82,7 +82,7 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
       }
     }
   } else {
-    spec.scenarios.push_back({"built-in", default_scenario()});
+    spec.scenarios.push_back({"built-in", "", default_scenario()});
   }
 
   if (const YAML::Node vary = root["vary"]; vary.IsDefined()) {
@@ -241,10 +241,8 @@ nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index, const St
   line["value"] = outcome_to_json(result.value());
   line["order"] = result.order();
   // An escape the clock made, not the evader: said on the line (docs/maps.md, "Sweeps").
-  int time_limited = 0;
-  for (const EscapeEvent& e : result.flight.escape_events)
-    time_limited += e.reason == EscapeReason::time_limit;
-  if (time_limited > 0) line["time_limited"] = time_limited;
+  if (const int time_limited = evaders_free_at_time_limit(result.flight); time_limited > 0)
+    line["time_limited"] = time_limited;
   return line;
 }
 

@@ -143,8 +143,7 @@ MapCell compute_map_cell(const Scenario& scenario, const MapSettings& settings, 
   }
   const Result result = solve_game(sc, settings.method, settings.planner, stop);
   cell.outcome = result.value();
-  for (const EscapeEvent& e : result.flight.escape_events)
-    cell.time_limited += e.reason == EscapeReason::time_limit;
+  cell.time_limited = evaders_free_at_time_limit(result.flight);
   check_finite(FiniteCheck("compute_map_cell()", "cell."), cell);  // docs/numerics.md
   return cell;
 }

@@ -285,6 +285,12 @@ std::vector<std::string> flight_warnings(const Scenario& scenario, const Flight&
   return warnings;
 }
 
+int evaders_free_at_time_limit(const Flight& flight) {
+  return static_cast<int>(
+      std::count_if(flight.escape_events.begin(), flight.escape_events.end(),
+                    [](const EscapeEvent& e) { return e.reason == EscapeReason::time_limit; }));
+}
+
 std::vector<std::string> time_limit_warnings(const Scenario& scenario, const Flight& flight) {
   std::vector<std::string> warnings;
   for (const EscapeEvent& e : flight.escape_events)

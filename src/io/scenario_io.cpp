@@ -20,11 +20,16 @@
 namespace sentinel {
 using namespace yaml_fields;
 
-Scenario parse_scenario(const std::string& text, const std::string& source) {
-  std::string extension = std::filesystem::path(source).extension().string();
+std::string lowercase_extension(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension == ".json") (void)parse_json_text(text, source);  // strict: what YAML forgives
+  return extension;
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  // strict JSON: what YAML forgives (a trailing comma) other JSON tools refuse
+  if (lowercase_extension(source) == ".json") (void)parse_json_text(text, source);
   const YAML::Node root = parse_yaml(text, source);
   if (!root.IsMap())
     throw InputError::plain(source, "must be a mapping with arena, pursuer and evaders");

@@ -16,6 +16,7 @@
 #include "figures.hpp"
 #include "painter.hpp"
 #include "sentinel/error.hpp"
+#include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
 
 namespace sentinel {
@@ -34,9 +35,7 @@ constexpr std::array<std::pair<FigureKind, std::string_view>, 7> kKindNames = {{
 enum class ImageFormat { svg, png, pdf };
 
 ImageFormat format_of(const std::string& path, const std::string& field) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = lowercase_extension(path);
   if (extension == ".svg") return ImageFormat::svg;
   if (extension == ".png") return ImageFormat::png;
   if (extension == ".pdf") return ImageFormat::pdf;

@@ -26,6 +26,7 @@ struct BatchMethod {
 struct BatchSpec {
   struct Source {
     std::string name;  ///< as the spec names it ("built-in" when it names none)
+    std::string path;  ///< the file read (relative to the spec's directory); "" for built-in
     Scenario scenario;
   };
   std::vector<Source> scenarios;  ///< at least one

@@ -211,6 +211,8 @@ Result flown_result(const Scenario& scenario, const std::string& method, const P
 /// What a user should know about a flight: the scenario's warnings (validate()) and every
 /// knife-edge capture. The CLI prints them on stderr; the JSON carries them as "warnings".
 std::vector<std::string> flight_warnings(const Scenario& scenario, const Flight& flight);
+/// How many evaders were still free when the time limit ended the flight (counted as escapes).
+int evaders_free_at_time_limit(const Flight& flight);
 /// One warning per evader still free when the time limit ended the flight (it counts as
 /// escaped, but the game did not end): part of flight_warnings.
 std::vector<std::string> time_limit_warnings(const Scenario& scenario, const Flight& flight);

@@ -22,6 +22,10 @@ inline constexpr std::size_t kMaxResultBytes = std::size_t{512} << 20;
 std::string read_text_file(const std::string& path, const std::string& field,
                            std::size_t max_bytes);
 
+/// ".json" of "A.JSON": a file name's extension in lower case, by which readers and writers pick
+/// a format ("" when it has none).
+std::string lowercase_extension(const std::string& path);
+
 /// Refuses, as InputError(field, path, ...), a path no file can be written to: a directory,
 /// or one whose directory does not exist. Every writer checks its target with it first (the
 /// CLI's outputs, the Python module's save, html and figure).
