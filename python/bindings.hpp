@@ -66,6 +66,8 @@ class PyResult {
   const std::vector<double>& times() const { return t_; }
   /// (samples, 2) doubles, row-major.
   const std::vector<double>& pursuer() const { return pursuer_; }
+  /// A vehicle's heading per sample (empty for a point pursuer).
+  const std::vector<double>& heading() const { return heading_; }
   /// (evaders, samples, 2) doubles, row-major.
   const std::vector<double>& evaders() const { return evaders_; }
 
@@ -76,7 +78,7 @@ class PyResult {
   std::optional<FeasibilityMap> map_;
   bool has_trajectory_ = false;
   std::size_t evader_count_ = 0;
-  std::vector<double> t_, pursuer_, evaders_;
+  std::vector<double> t_, pursuer_, heading_, evaders_;
 };
 
 /// What a value that JSON cannot hold breaks.

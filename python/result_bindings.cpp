@@ -35,6 +35,7 @@ PyResult::PyResult(nlohmann::json document) : fields_(std::move(document)) {
   t_ = std::move(tr.t);
   pursuer_.reserve(2 * t_.size());
   for (const Vec2& x : tr.pursuer) pursuer_.insert(pursuer_.end(), {x.x(), x.y()});
+  heading_ = std::move(tr.heading);
   evader_count_ = tr.evaders.size();
   evaders_.reserve(2 * t_.size() * evader_count_);
   for (const auto& path : tr.evaders)
@@ -52,6 +53,7 @@ nlohmann::json PyResult::document() const {
     evaders.push_back(points_json(evaders_.data() + 2 * t_.size() * i, t_.size()));
   j["trajectory"] = {
       {"t", t_}, {"pursuer", points_json(pursuer_.data(), t_.size())}, {"evaders", evaders}};
+  if (!heading_.empty()) j["trajectory"]["heading"] = heading_;  // (the member order is sorted)
   return j;
 }
 
@@ -267,12 +269,15 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
             py::object tr = py::module_::import("types").attr("SimpleNamespace")(
                 py::arg("t") = view(r.times(), {n}, self),
                 py::arg("pursuer") = view(r.pursuer(), {n, 2}, self),
+                py::arg("heading") = r.heading().empty() ? py::object(py::none())
+                                                         : py::object(view(r.heading(), {n}, self)),
                 py::arg("evaders") =
                     view(r.evaders(), {static_cast<py::ssize_t>(r.evader_count()), n, 2}, self));
             return tr;
           },
-          "Every player at every sample: t (n,), pursuer (n, 2), evaders (m, n, 2), float64, "
-          "read-only views of the result's own samples (their .base is the Result)")
+          "Every player at every sample: t (n,), pursuer (n, 2), heading (n,) of a vehicle "
+          "(None for a point pursuer), evaders (m, n, 2), float64, read-only views of the "
+          "result's own samples (their .base is the Result)")
       .def_property_readonly(
           "grid",
           [m](const PyResult& r) -> py::object {

@@ -15,7 +15,7 @@ namespace {
 
 /// The keyword arguments of Scenario(...) and replace(...), and the schema field each sets
 /// (docs/model.md §1 and the scenario files' schema).
-const std::array<std::pair<const char*, const char*>, 12> kFields = {{
+const std::array<std::pair<const char*, const char*>, 14> kFields = {{
     {"width", "arena.width"},
     {"height", "arena.height"},
     {"safe_center", "safe_house.center"},
@@ -23,6 +23,8 @@ const std::array<std::pair<const char*, const char*>, 12> kFields = {{
     {"pursuer", "pursuer.position"},
     {"pursuer_speed", "pursuer.speed"},
     {"capture_radius", "pursuer.capture_radius"},
+    {"heading", "pursuer.heading"},
+    {"turn_radius", "pursuer.turn_radius"},
     {"evaders", "evaders.positions"},
     {"evader_speed", "evaders.speed"},
     {"evader_speeds", "evaders.speeds"},
@@ -103,7 +105,13 @@ PyScenario with_fields(const nlohmann::json& base, const py::kwargs& fields, boo
     const std::string section = path.substr(0, path.find('.'));
     if (!document.contains(section)) document[py::str(section)] = py::dict();
     py::dict target = document[py::str(section)];
-    target[py::str(path.substr(path.find('.') + 1))] = value;
+    const std::string member = path.substr(path.find('.') + 1);
+    // replace(turn_radius=None, heading=None): back to the pursuer that turns on the spot.
+    if (value.is_none() && (name == "heading" || name == "turn_radius")) {
+      if (target.contains(member.c_str())) PyDict_DelItemString(target.ptr(), member.c_str());
+      continue;
+    }
+    target[py::str(member)] = value;
     // A common speed and a speed per evader replace each other (the schema takes one).
     if (name == "evader_speed" && target.contains("speeds"))
       PyDict_DelItemString(target.ptr(), "speeds");
@@ -172,8 +180,10 @@ A game: arena, safe house, pursuer, evaders and the simulator's step (docs/model
              evaders=[(0.5, 1), (0.5, 4)], evader_speed=1.0, capture_radius=0.0)
 
 Keyword fields: width, height, safe_center, safe_radius, pursuer, pursuer_speed,
-capture_radius, evaders, evader_speed, time_step, time_limit; those left out take the
-file schema's defaults. Bad values raise InputError naming the field.)doc")
+capture_radius, heading, turn_radius, evaders, evader_speed, time_step, time_limit; those left
+out take the file schema's defaults (no turn_radius: a pursuer that turns on the spot; a
+vehicle needs its heading too, docs/model.md §7). Bad values raise InputError naming the
+field.)doc")
       .def(py::init([](const py::args& args, const py::kwargs& keywords) {
         // Scenario(source) or Scenario(**fields), bound by hand so that an unknown keyword
         // is named with the fields' list. `source=` is taken by name too.
@@ -239,6 +249,20 @@ file schema's defaults. Bad values raise InputError naming the field.)doc")
       .def_property_readonly("capture_radius",
                              [](const PyScenario& s) { return s.scenario.pursuer.capture_radius; })
       .def_property_readonly(
+          "heading",
+          [](const PyScenario& s) -> py::object {
+            if (!s.scenario.pursuer.heading) return py::none();
+            return py::float_(*s.scenario.pursuer.heading);
+          },
+          "The pursuer's heading at the start (rad, counter-clockwise from +x), or None.")
+      .def_property_readonly(
+          "turn_radius",
+          [](const PyScenario& s) -> py::object {
+            if (!s.scenario.pursuer.turn_radius) return py::none();
+            return py::float_(*s.scenario.pursuer.turn_radius);
+          },
+          "A vehicle's minimum turn radius (m), or None for a pursuer that turns on the spot.")
+      .def_property_readonly(
           "evaders", [](const PyScenario& s) { return points_array(s.scenario.evaders.positions); },
           "The evaders' starts, an (n, 2) float64 array.")
       .def_property_readonly(
@@ -285,9 +309,10 @@ file schema's defaults. Bad values raise InputError naming the field.)doc")
         k << std::setprecision(6) << sc.speed_ratio();  // 0.15 / 0.1 is 1.4999999999999998
         return "<sentinel.Scenario " + format_number(sc.arena.width) + " x " +
                format_number(sc.arena.height) + " m, k = " + k.str() +
-               ", r = " + format_number(sc.pursuer.capture_radius) + ", " +
-               std::to_string(sc.evader_count()) + " evader" + (sc.evader_count() == 1 ? "" : "s") +
-               ">";
+               ", r = " + format_number(sc.pursuer.capture_radius) +
+               (sc.pursuer.turn_radius ? ", ρ = " + format_number(*sc.pursuer.turn_radius) : "") +
+               ", " + std::to_string(sc.evader_count()) + " evader" +
+               (sc.evader_count() == 1 ? "" : "s") + ">";
       });
 }
 

@@ -119,50 +119,56 @@ void add_check(CLI::App& app) {
   cmd->add_option("scenario", path, "Scenario file (YAML or JSON)")->required();
   cmd->add_flag("--json", json,
                 "Print the scenario as read, every default filled in, as JSON (kind check)");
-  commands().push_back({cmd, [] {
-                          const Scenario sc = read_scenario(path);
-                          if (json) {
-                            // What a script needs: the scenario with its derived step and time
-                            // limit, and the warnings, in the members every document has
-                            // (docs/json.md).
-                            const nlohmann::json j = {{"format", kJsonFormat},
-                                                      {"kind", "check"},
-                                                      {"scenario", scenario_to_json(sc)},
-                                                      {"warnings", validate(sc)}};
-                            std::cout << j.dump() << "\n";
-                            print_warnings(validate(sc));
-                            return 0;
-                          }
-                          std::ostringstream out;
-                          out << "scenario " << path << ": valid\n"
-                              << "arena      " << rounded(sc.arena.width) << " x "
-                              << rounded(sc.arena.height) << " m\n"
-                              << "safe house center " << rounded_point(sc.safe_house.center)
-                              << ", radius " << rounded(sc.safe_house.radius) << " m\n"
-                              << "pursuer    at " << rounded_point(sc.pursuer.position)
-                              << ", speed " << rounded(sc.pursuer.speed) << " m/s, capture radius "
-                              << rounded(sc.pursuer.capture_radius) << " m\n"
-                              << "evaders    " << sc.evader_count();
-                          if (sc.evaders.speeds.empty())
-                            out << ", speed " << rounded(sc.evaders.speed)
-                                << " m/s, k = " << rounded(sc.speed_ratio()) << "\n";
-                          else
-                            out << ", a speed each (k = vP / vE_i from "
-                                << rounded(sc.speed_ratio()) << ")\n";
-                          for (std::size_t i = 0; i < sc.evader_count(); ++i) {
-                            out << "  evader " << i << " at "
-                                << rounded_point(sc.evaders.positions[i]);
-                            if (!sc.evaders.speeds.empty())
-                              out << ", speed " << rounded(sc.evaders.speeds[i])
-                                  << " m/s, k = " << rounded(sc.speed_ratio(i));
-                            out << "\n";
-                          }
-                          out << "simulation step " << rounded(sc.simulation.time_step)
-                              << " s, time limit " << rounded(sc.simulation.time_limit) << " s\n";
-                          std::cout << out.str();
-                          print_warnings(validate(sc));
-                          return 0;
-                        }});
+  commands().push_back(
+      {cmd, [] {
+         const Scenario sc = read_scenario(path);
+         if (json) {
+           // What a script needs: the scenario with its derived step and time
+           // limit, and the warnings, in the members every document has
+           // (docs/json.md).
+           const nlohmann::json j = {{"format", kJsonFormat},
+                                     {"kind", "check"},
+                                     {"scenario", scenario_to_json(sc)},
+                                     {"warnings", validate(sc)}};
+           std::cout << j.dump() << "\n";
+           print_warnings(validate(sc));
+           return 0;
+         }
+         std::ostringstream out;
+         out << "scenario " << path << ": valid\n"
+             << "arena      " << rounded(sc.arena.width) << " x " << rounded(sc.arena.height)
+             << " m\n"
+             << "safe house center " << rounded_point(sc.safe_house.center) << ", radius "
+             << rounded(sc.safe_house.radius) << " m\n"
+             << "pursuer    at " << rounded_point(sc.pursuer.position) << ", speed "
+             << rounded(sc.pursuer.speed) << " m/s, capture radius "
+             << rounded(sc.pursuer.capture_radius) << " m\n";
+         // docs/model.md §7: a vehicle's pose and turn radius.
+         if (sc.pursuer.turn_radius)
+           out << "           a vehicle: heading " << rounded(*sc.pursuer.heading)
+               << " rad, turn radius " << rounded(*sc.pursuer.turn_radius) << " m\n";
+         else if (sc.pursuer.heading)
+           out << "           heading " << rounded(*sc.pursuer.heading)
+               << " rad (turns on the spot: no turn radius)\n";
+         out << "evaders    " << sc.evader_count();
+         if (sc.evaders.speeds.empty())
+           out << ", speed " << rounded(sc.evaders.speed)
+               << " m/s, k = " << rounded(sc.speed_ratio()) << "\n";
+         else
+           out << ", a speed each (k = vP / vE_i from " << rounded(sc.speed_ratio()) << ")\n";
+         for (std::size_t i = 0; i < sc.evader_count(); ++i) {
+           out << "  evader " << i << " at " << rounded_point(sc.evaders.positions[i]);
+           if (!sc.evaders.speeds.empty())
+             out << ", speed " << rounded(sc.evaders.speeds[i])
+                 << " m/s, k = " << rounded(sc.speed_ratio(i));
+           out << "\n";
+         }
+         out << "simulation step " << rounded(sc.simulation.time_step) << " s, time limit "
+             << rounded(sc.simulation.time_limit) << " s\n";
+         std::cout << out.str();
+         print_warnings(validate(sc));
+         return 0;
+       }});
 }
 
 void add_value(CLI::App& app) {

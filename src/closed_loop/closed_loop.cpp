@@ -32,6 +32,7 @@ PolarGains ClosedLoopSettings::gains(double speed) const {
 }
 
 void ClosedLoopSettings::validate(const Scenario& scenario) const {
+  require_point_pursuer(scenario, "the closed loop");
   if (!(std::isfinite(control_rate) && control_rate > 0.0 && control_rate <= 10000.0))
     throw InputError("closed_loop.control_rate", format_number(control_rate),
                      "must be a number of control periods per second > 0 and <= 10000");

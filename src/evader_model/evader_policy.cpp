@@ -146,6 +146,8 @@ void EvaderPolicySpec::validate(const Scenario& scenario, const std::string& fie
 
 void validate_evader_policies(const Scenario& scenario,
                               const std::vector<EvaderPolicyAssignment>& assignments) {
+  // (The chase locates the end of a turn on the model's evaders only: docs/model.md §7.)
+  if (!assignments.empty()) require_point_pursuer(scenario, "an evader policy");
   std::vector<bool> assigned(scenario.evader_count(), false);
   for (const EvaderPolicyAssignment& a : assignments) {
     const std::string value = std::to_string(a.evader) + "=" + a.policy.text();

@@ -94,6 +94,8 @@ std::vector<Stretch> stretches(const PursuitProgram& program) {
 
 void check_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs) {
   for (std::size_t j = 0; j < legs.size(); ++j) {
+    // (A chase is the vehicle's own; a waypoint would be reached by a turn on the spot.)
+    if (!legs[j].waypoints.empty()) require_point_pursuer(scenario, "a path of waypoints");
     if (legs[j].chase < -1 || legs[j].chase >= static_cast<int>(scenario.evader_count()))
       throw InputError("legs[" + std::to_string(j) + "].chase", std::to_string(legs[j].chase),
                        "must be an evader index of the scenario, 0 to " +
@@ -121,7 +123,10 @@ Flight fly(const Scenario& scenario, const PursuerPath& path, const FlightOption
     policies[static_cast<std::size_t>(a.evader)] = owned.back().get();
   }
   for (std::size_t i = 0; i < options.policies.size() && i < policies.size(); ++i)
-    if (options.policies[i]) policies[i] = options.policies[i];
+    if (options.policies[i]) {
+      require_point_pursuer(scenario, "an evader policy");
+      policies[i] = options.policies[i];
+    }
   Simulator simulator(game);
   simulator.set_evader_policies(policies);
   Flight flight;

@@ -9,6 +9,7 @@ namespace sentinel {
 GameState GameState::initial(const Scenario& scenario, const GameConstants& game) {
   GameState state;
   state.pursuer = scenario.pursuer.position;
+  state.pursuer_heading = wrap_angle(scenario.pursuer.heading.value_or(0.0));
   for (const Vec2& e : scenario.evaders.positions) {
     EvaderState ev{e, EvaderStatus::free, 0.0};
     if ((e - state.pursuer).norm() <= game.capture_radius + game.epsilon)
@@ -23,6 +24,7 @@ Continuation continuation(const Scenario& scenario, const GameState& state) {
   Continuation out;
   out.scenario = scenario;
   out.scenario.pursuer.position = state.pursuer;
+  if (scenario.pursuer.is_vehicle()) out.scenario.pursuer.heading = state.pursuer_heading;
   out.scenario.evaders.positions.clear();
   for (std::size_t i = 0; i < state.evaders.size(); ++i) {
     if (state.evaders[i].status != EvaderStatus::free) continue;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "sentinel/error.hpp"
@@ -10,6 +12,13 @@
 
 namespace sentinel {
 namespace {
+
+/// Six significant digits: a derived bound, not a value the user wrote.
+std::string format_significant(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
 
 void require_finite(const std::string& field, double value) {
   if (!std::isfinite(value))
@@ -57,6 +66,27 @@ std::vector<std::string> validate(const Scenario& sc) {
   if (sc.pursuer.capture_radius < 0.0)
     throw InputError("pursuer.capture_radius", format_number(sc.pursuer.capture_radius),
                      "must be >= 0");
+  // docs/model.md §7: the vehicle's pose at the start and its turn radius.
+  if (sc.pursuer.heading) {
+    require_finite("pursuer.heading", *sc.pursuer.heading);
+    if (std::abs(*sc.pursuer.heading) > 2.0 * std::numbers::pi)
+      throw InputError("pursuer.heading", format_number(*sc.pursuer.heading),
+                       "must be in [-2*pi, 2*pi] rad (counter-clockwise from +x)");
+  }
+  if (sc.pursuer.turn_radius) {
+    require_finite("pursuer.turn_radius", *sc.pursuer.turn_radius);
+    // Below a millionth of the arena a turn is numerically a turn on the spot: the point
+    // pursuer is that vehicle.
+    const double smallest = 1e-6 * sc.arena.scale();
+    if (!(*sc.pursuer.turn_radius >= smallest))
+      throw InputError("pursuer.turn_radius", format_number(*sc.pursuer.turn_radius),
+                       "must be at least 1e-6 of the arena's larger side (" +
+                           format_number(std::stod(format_significant(smallest))) +
+                           " m); leave it out for a pursuer that turns on the spot");
+    if (!sc.pursuer.heading)
+      throw InputError("pursuer.heading", "missing",
+                       "is required with pursuer.turn_radius (rad, counter-clockwise from +x)");
+  }
 
   if (sc.evaders.positions.empty())
     throw InputError("evaders.positions", "[]", "must list at least one evader");
@@ -149,11 +179,20 @@ double automatic_time_limit(const Scenario& sc) {
   return std::ceil(bound / unit) * unit;
 }
 
+void require_point_pursuer(const Scenario& scenario, const std::string& what) {
+  if (!scenario.pursuer.is_vehicle()) return;
+  throw InputError("pursuer.turn_radius", format_number(*scenario.pursuer.turn_radius),
+                   what +
+                       " does not yet steer a pursuer with a turn radius (V and the "
+                       "one-by-one policy do: docs/model.md §7); leave turn_radius out for "
+                       "a pursuer that turns on the spot");
+}
+
 Scenario default_scenario() {
   Scenario sc;
   sc.arena = {5.0, 5.0};
   sc.safe_house = {{5.0, 2.5}, 1.25};
-  sc.pursuer = {{3.5, 2.5}, 1.5, 0.0};
+  sc.pursuer = {{3.5, 2.5}, 1.5, 0.0, std::nullopt, std::nullopt};
   sc.evaders.speed = 1.0;
   sc.evaders.positions = {{0.0, 4.0}, {0.0, 1.0}};
   sc.simulation.time_step = automatic_time_step(sc);
@@ -175,6 +214,7 @@ GameConstants::GameConstants(const Scenario& sc)
       safe_center(sc.safe_house.center),
       safe_radius(sc.safe_house.radius),
       pursuer_speed(sc.pursuer.speed),
+      turn_radius(sc.pursuer.turn_radius.value_or(0.0)),
       max_evader_speed(sc.evaders.max_speed()),
       capture_radius(sc.pursuer.capture_radius),
       epsilon(1e-9 * sc.arena.scale()),

@@ -38,8 +38,10 @@ nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs) {
 nlohmann::json trajectory_to_json(const Trajectory& trajectory) {
   nlohmann::json evaders = nlohmann::json::array();
   for (const auto& path : trajectory.evaders) evaders.push_back(points_to_json(path));
-  return {
+  nlohmann::json out = {
       {"t", trajectory.t}, {"pursuer", points_to_json(trajectory.pursuer)}, {"evaders", evaders}};
+  if (!trajectory.heading.empty()) out["heading"] = trajectory.heading;  // a vehicle's
+  return out;
 }
 
 nlohmann::json stats_to_json(const Stats& stats) {

@@ -40,6 +40,13 @@ Trajectory read_trajectory(const JsonField& field, std::size_t evader_count) {
   if (pursuer.size() != samples)
     pursuer.fail("must have as many samples as " + t.path() + " (" + std::to_string(samples) + ")");
   out.pursuer = pursuer.points();
+  if (field.has("heading")) {
+    const JsonField heading = field.at("heading");
+    if (heading.size() != samples)
+      heading.fail("must have as many samples as " + t.path() + " (" + std::to_string(samples) +
+                   ")");
+    for (std::size_t i = 0; i < samples; ++i) out.heading.push_back(heading.at(i).number());
+  }
   const JsonField evaders = field.at("evaders");
   if (evaders.size() != evader_count)
     evaders.fail("must hold one path per evader of scenario.evaders (" +

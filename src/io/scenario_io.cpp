@@ -64,11 +64,15 @@ Scenario parse_scenario(const std::string& text, const std::string& source) {
   }
 
   const YAML::Node pursuer = require_map(root, "pursuer", "pursuer");
-  check_keys(pursuer, "pursuer", {"position", "speed", "capture_radius"});
+  check_keys(pursuer, "pursuer", {"position", "speed", "capture_radius", "heading", "turn_radius"});
   sc.pursuer.position = read_point(pursuer["position"], "pursuer.position");
   sc.pursuer.speed = read_number(pursuer["speed"], "pursuer.speed");
   sc.pursuer.capture_radius =
       read_number_or(pursuer, "capture_radius", "pursuer.capture_radius", 0.0);
+  if (pursuer["heading"].IsDefined())
+    sc.pursuer.heading = read_number(pursuer["heading"], "pursuer.heading");
+  if (pursuer["turn_radius"].IsDefined())
+    sc.pursuer.turn_radius = read_number(pursuer["turn_radius"], "pursuer.turn_radius");
 
   const YAML::Node evaders = require_map(root, "evaders", "evaders");
   check_keys(evaders, "evaders", {"speed", "speeds", "positions"});
@@ -189,13 +193,16 @@ nlohmann::json scenario_to_json(const Scenario& sc) {
   auto point = [](const Vec2& x) { return nlohmann::json::array({x.x(), x.y()}); };
   nlohmann::json positions = nlohmann::json::array();
   for (const Vec2& e : sc.evaders.positions) positions.push_back(point(e));
+  nlohmann::json pursuer = {{"position", point(sc.pursuer.position)},
+                            {"speed", sc.pursuer.speed},
+                            {"capture_radius", sc.pursuer.capture_radius}};
+  // Written only when given, so that a point pursuer's documents are what they always were.
+  if (sc.pursuer.heading) pursuer["heading"] = *sc.pursuer.heading;
+  if (sc.pursuer.turn_radius) pursuer["turn_radius"] = *sc.pursuer.turn_radius;
   return {
       {"arena", {{"width", sc.arena.width}, {"height", sc.arena.height}}},
       {"safe_house", {{"center", point(sc.safe_house.center)}, {"radius", sc.safe_house.radius}}},
-      {"pursuer",
-       {{"position", point(sc.pursuer.position)},
-        {"speed", sc.pursuer.speed},
-        {"capture_radius", sc.pursuer.capture_radius}}},
+      {"pursuer", pursuer},
       {"evaders", sc.evaders.speeds.empty()
                       ? nlohmann::json{{"speed", sc.evaders.speed}, {"positions", positions}}
                       : nlohmann::json{{"speeds", sc.evaders.speeds}, {"positions", positions}}},

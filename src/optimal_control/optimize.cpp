@@ -771,6 +771,7 @@ struct CollocationOptimizer::State {
 CollocationOptimizer::CollocationOptimizer(const Scenario& scenario,
                                            const OptimizeSettings& settings)
     : state_(std::make_unique<State>()) {
+  require_point_pursuer(scenario, "the optimal-control solver");
   state_->scenario = scenario;
   state_->settings = settings;
 }

@@ -52,6 +52,7 @@ Outcome unusable(const GameState& state) {
 TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
                          std::unique_ptr<NearestNeighbors> neighbors)
     : scenario_(scenario), game_(scenario_), settings_(settings), neighbors_(std::move(neighbors)) {
+  require_point_pursuer(scenario_, "the tree planner");
   settings_.validate();
   game_.integration_tolerance = settings_.integration_tolerance * game_.arena.scale();
   game_.robust_depth *= 2.0;

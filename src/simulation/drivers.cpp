@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 #include "sentinel/error.hpp"
 #include "sentinel/format.hpp"
@@ -136,13 +137,82 @@ bool PolicyDriver::command(const GameConstants& game, const GameState& state,
     if (state.evaders[i].status == EvaderStatus::free && !intents[i].escaping) {
       if (chased_.empty() || chased_.back() != i) chased_.push_back(i);
       if (starts_.empty() || starts_.back().evader != i) starts_.push_back({state.time, i});
-      out = chase_command(game, state, intents, i);
+      if (!chase_ || chase_->evader() != i) chase_.emplace(i);
+      out = chase_->command(game, state, intents);
       return true;
     }
     ++next_;  // captured, escaped, or escaping: the next evader in the order
   }
   if (starts_.empty() || starts_.back().evader != -1) starts_.push_back({state.time, -1});
   return false;
+}
+
+void OneOnOneChase::advanced(bool command_completed) {
+  if (!command_completed) return;
+  if (phase_ == Phase::clear)
+    phase_ = Phase::face;
+  else if (phase_ == Phase::face)
+    phase_ = Phase::faced;
+}
+
+void PolicyDriver::advanced(const GameState&, bool completed) {
+  if (chase_) chase_->advanced(completed);
+}
+
+PursuerCommand OneOnOneChase::command(const GameConstants& game, const GameState& state,
+                                      std::span<const EvaderIntent> intents) {
+  const double rho = game.turn_radius;
+  if (rho <= 0.0) return chase_command(game, state, intents, evader_);
+  // docs/model.md §7, "The chase": the shortest bounded-curvature path to x* with the arrival
+  // heading free (Bui et al. 1994) is a turn towards x* then a line (CS), or, for x* inside
+  // the turning circle on its side, a turn away and back (CC); re-aimed as x* moves.
+  const Vec2 p = state.pursuer, target = intents[evader_].target, to_target = target - p;
+  const Vec2 ahead(std::cos(state.pursuer_heading), std::sin(state.pursuer_heading));
+  const double bearing = std::atan2(cross(ahead, to_target), ahead.dot(to_target));
+  const double clearance = kClearance * rho;
+  // Facing x* (or at it): both head for x*, which then stays put (docs/model.md §3), and the
+  // pursuit is the point pursuer's straight line.
+  if (to_target.norm() <= game.epsilon ||
+      (phase_ != Phase::clear && std::abs(bearing) <= kFacing)) {
+    phase_ = Phase::straight;
+    return chase_command(game, state, intents, evader_);
+  }
+  const double side = bearing >= 0.0 ? 1.0 : -1.0;  // x*'s side: +1 left
+  const Vec2 centre = p + side * rho * Vec2(-ahead.y(), ahead.x());
+  const double depth = rho - (target - centre).norm();  // > 0: x* inside that circle
+  // The margin μ is a hysteresis: a moving x* that sits on the turning circle would otherwise
+  // ask for slivers of the two turns in turn, for ever (found on a running evader's x*).
+  switch (phase_) {
+    case Phase::start:
+    case Phase::faced:     // (a turn that ended short of facing: at x*'s depth, or a whole circle)
+    case Phase::straight:  // (x* moved off dead ahead: decide afresh)
+      phase_ = depth > 0.0 ? Phase::clear : Phase::face;
+      break;
+    case Phase::face:
+      if (depth > clearance) phase_ = Phase::clear;
+      break;
+    case Phase::clear:
+      if (depth <= -clearance) phase_ = Phase::face;
+      break;
+  }
+  PursuerCommand out;
+  out.velocity = game.pursuer_speed * ahead;
+  out.turn_target = evader_;
+  out.clearance = clearance;
+  const double omega = game.pursuer_speed / rho;
+  if (phase_ == Phase::face) {
+    out.turn_rate = side * omega;
+    out.turn_end = PursuerCommand::TurnEnd::facing;
+    // (At most a whole circle before the chase looks again: x* may have moved inside it.)
+    out.max_duration = 2.0 * std::numbers::pi / omega;
+    out.leg = (std::uint64_t{2} << 32) + static_cast<std::uint64_t>(evader_);
+  } else {
+    out.turn_rate = -side * omega;
+    out.turn_end = PursuerCommand::TurnEnd::clear;
+    out.max_duration = std::numbers::pi / omega;
+    out.leg = (std::uint64_t{3} << 32) + static_cast<std::uint64_t>(evader_);
+  }
+  return out;
 }
 
 }  // namespace sentinel

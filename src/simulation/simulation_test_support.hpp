@@ -18,6 +18,9 @@ inline std::string describe(const Scenario& sc) {
                   ", p = " + fmt(sc.pursuer.position) + ", vP = " + fmt(sc.pursuer.speed) +
                   ", r = " + fmt(sc.pursuer.capture_radius) + ", vE = " + fmt(sc.evaders.speed) +
                   ", dt = " + fmt(sc.simulation.time_step) + ", evaders";
+  if (sc.pursuer.turn_radius)
+    s = "heading " + fmt(sc.pursuer.heading.value_or(0.0)) +
+        ", ρ = " + fmt(*sc.pursuer.turn_radius) + ", " + s;
   for (const Vec2& e : sc.evaders.positions) {
     s += ' ';  // piece by piece: GCC 12 warns falsely on "literal" + std::string (bug 105329)
     s += fmt(e);
@@ -34,6 +37,7 @@ inline Scenario in_other_units(Scenario sc, double length, double speed) {
   sc.safe_house.radius *= length;
   sc.pursuer.position *= length;
   sc.pursuer.capture_radius *= length;
+  if (sc.pursuer.turn_radius) *sc.pursuer.turn_radius *= length;
   for (Vec2& e : sc.evaders.positions) e *= length;
   sc.pursuer.speed *= speed;
   sc.evaders.speed *= speed;

@@ -470,20 +470,76 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
       captured_on_extension = -1;
     }
   }
+  // A turn of the Dubins chase ends at an event of x* seen from the pursuer (docs/model.md §7,
+  // "The chase"): the first θ at which it is dead ahead, or too deep in the turning circle to
+  // be faced, or clear of the circle on the other side; on the evader's continuous extension.
+  bool faced = false;
+  if (command.turn_target >= 0 && command.turn_rate != 0.0)
+    for (OdeEvader& e : ode) {
+      if (e.index != command.turn_target) continue;
+      prepare_dense_output(h, e);
+      const double side = command.turn_rate > 0.0 ? 1.0 : -1.0;
+      const OneOnOne& duel = g.one_on_one(static_cast<std::size_t>(e.index));
+      const double rho = motion.speed / std::abs(command.turn_rate);
+      const auto beside = [&](double theta) {  // true while the turn must go on
+        const double t = theta * h;
+        const Vec2 p = motion.at(t);
+        const Vec2 to_target = guarded_intent(duel, p, e.at(theta), false, &e.warm).target - p;
+        const Vec2 ahead = motion.velocity_at(t);
+        const Vec2 left = Vec2(-ahead.y(), ahead.x()) / motion.speed;
+        if (command.turn_end == PursuerCommand::TurnEnd::clear)
+          // x* still within μ outside the circle the turn leaves behind (ρ to the other side).
+          return (to_target + side * rho * left).norm() < rho + command.clearance;
+        const bool sunk = (to_target - side * rho * left).norm() < rho - command.clearance;
+        return !sunk && (cross(ahead, to_target) * side > 0.0 || ahead.dot(to_target) <= 0.0);
+      };
+      // The end already holds (the driver's own test disagreed by a rounding): the command is
+      // complete at once, and the chase takes its next phase (OneOnOneChase::advanced).
+      if (!beside(0.0)) {
+        tau = 0.0;
+        captured_on_extension = -1;
+        faced = true;
+        break;
+      }
+      const double hi = std::min(tau / h, 1.0);
+      constexpr int kSamples = 32;
+      double lo = 0.0;
+      for (int j = 1; j <= kSamples; ++j) {
+        const double theta = hi * j / kSamples;
+        if (beside(theta)) {
+          lo = theta;
+          continue;
+        }
+        double a = lo, b = theta;
+        for (int k = 0; k < 60 && b - a > 1e-16; ++k)
+          (beside(0.5 * (a + b)) ? a : b) = 0.5 * (a + b);
+        if (b * h <= tau) {
+          if (b * h < tau) captured_on_extension = -1;
+          tau = b * h;
+          faced = true;
+        }
+        break;
+      }
+    }
   if (tau != h)  // (a capture a sliver past the end is reached by extrapolation)
     for (OdeEvader& e : ode) prepare_dense_output(h, e);
-  command_completed = tau >= command.max_duration;
+  command_completed = tau >= command.max_duration || faced;
 
   // Advance everyone to τ; every player stays in X (targets are in X, so only rounding could
   // leave it).
   if (command_completed && command.has_arrival)
     state.pursuer = command.arrival;
   else
-    state.pursuer = clamp_to_arena(g.arena, motion.at(tau));
+    // (A vehicle may leave the arena while it turns — it cannot turn on the spot at a border,
+    // docs/model.md §7 — and fly back in on a line: only a point pursuer's rounding is clamped.)
+    state.pursuer = g.turn_radius > 0.0 ? motion.at(tau) : clamp_to_arena(g.arena, motion.at(tau));
   // (Only an arc turns a vehicle: on a line it flies along its heading, and a point pursuer's
   // heading is never read — no atan2 in every step of the point pursuer's games.)
   if (command.turn_rate != 0.0)
     state.pursuer_heading = wrap_angle(motion.heading0 + command.turn_rate * tau);
+  else if (g.turn_radius > 0.0 && tau > 0.0 && v.squaredNorm() > 0.0)
+    // A vehicle's line of the chase heads for x*, which it faces to OneOnOneChase::kFacing.
+    state.pursuer_heading = std::atan2(v.y(), v.x());
   for (std::size_t i = 0; i < n; ++i)
     if (is_straight[i] && state.evaders[i].status == EvaderStatus::free)
       state.evaders[i].position =
@@ -557,7 +613,8 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
   // time step: the pursuer's driver sees fresh intents and re-aims every step.
   const bool deviating = has_evader_policies();
   std::vector<EvaderIntent> current;
-  if (options.trajectory && options.trajectory->t.empty()) options.trajectory->record(state);
+  if (options.trajectory && options.trajectory->t.empty())
+    options.trajectory->record(state, game_.turn_radius > 0.0);
   bool driving = true;
   // The evader pursued one-on-one keeps its x* (docs/model.md §3): its intent is computed when the
   // pursuit starts and held while it lasts, as pursuer and evader both head for that point.
@@ -614,14 +671,15 @@ void Simulator::run(GameState& state, PursuerDriver& driver, const RunOptions& o
     refresh = state.free_count() != free_before || now_held != held || now_held < 0 || deviating;
     held = deviating ? -1 : now_held;
     state.step_hint = memory.hint;
-    if (options.trajectory) options.trajectory->record(state);
+    if (options.trajectory) options.trajectory->record(state, game_.turn_radius > 0.0);
     if (options.monitor && !options.monitor(state, memory)) return;
   }
 }
 
-void Trajectory::record(const GameState& state) {
+void Trajectory::record(const GameState& state, bool with_heading) {
   t.push_back(state.time);
   pursuer.push_back(state.pursuer);
+  if (with_heading) heading.push_back(state.pursuer_heading);
   evaders.resize(state.evaders.size());
   for (std::size_t i = 0; i < state.evaders.size(); ++i)
     evaders[i].push_back(state.evaders[i].position);

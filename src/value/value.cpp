@@ -16,17 +16,19 @@ namespace {
 /// Drives the one-on-one pursuit of a single evader until it is no longer catchable.
 class ChaseDriver final : public PursuerDriver {
  public:
-  explicit ChaseDriver(int evader) : evader_(evader) {}
+  explicit ChaseDriver(int evader) : evader_(evader), chase_(evader) {}
   bool command(const GameConstants& game, const GameState& state,
                std::span<const EvaderIntent> intents, PursuerCommand& out) override {
     if (state.evaders[evader_].status != EvaderStatus::free || intents[evader_].escaping)
       return false;
-    out = chase_command(game, state, intents, evader_);
+    out = chase_.command(game, state, intents);
     return true;
   }
+  void advanced(const GameState&, bool completed) override { chase_.advanced(completed); }
 
  private:
   int evader_;
+  OneOnOneChase chase_;
 };
 
 /// Completes an order: the chased evaders, then every other evader free at the start.

@@ -46,6 +46,12 @@ std::string describe_state(const Scenario& sc) {
     s += ' ';
     s += fmt(e);
   }
+  if (sc.pursuer.turn_radius) {
+    s += ", heading ";
+    s += fmt(sc.pursuer.heading.value_or(0.0));
+    s += ", ρ ";
+    s += fmt(*sc.pursuer.turn_radius);
+  }
   return s;
 }
 
@@ -107,7 +113,8 @@ OrderRun run_order(const GameConstants& game, const GameState& start, const std:
 
 // ----- Pruned search = exhaustive search ------------------------------------------------
 
-void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, double time_step) {
+void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, double time_step,
+                                    double turn_radius = 0.0) {
   std::mt19937_64 rng(seed);
   int with_escape = 0, with_radius = 0, mismatches = 0;
   std::size_t pruned_leaves = 0, all_leaves = 0;
@@ -115,6 +122,10 @@ void check_pruned_equals_exhaustive(std::uint64_t seed, int n, int states, doubl
   for (int s = 0; s < states; ++s) {
     Scenario sc = random_scenario(rng, n);
     if (time_step > 0) sc.simulation.time_step = time_step;
+    if (turn_radius > 0.0) {  // a vehicle (docs/model.md §7), any heading
+      sc.pursuer.heading = std::uniform_real_distribution<double>(-3.14, 3.14)(rng);
+      sc.pursuer.turn_radius = turn_radius;
+    }
     ASSERT_NO_THROW(validate(sc)) << describe_state(sc);
     const GameConstants game(sc);
     const GameState state = GameState::initial(sc, game);
@@ -169,6 +180,52 @@ TEST(ValuePrunedSearch, EqualsExhaustiveFourEvaders) {
 }
 TEST(ValuePrunedSearch, EqualsExhaustiveFiveEvaders) {
   check_pruned_equals_exhaustive(0x5e5ULL, 5, 12, 0.0);
+}
+
+// With a Dubins pursuer the order search is the same search over the vehicle's chases, and its
+// bound (each evader caught no farther out than its one-on-one value: Isaacs' guarantee against
+// any pursuer path) stays admissible: the pruned search still equals every order flown.
+TEST(ValuePrunedSearch, EqualsExhaustiveWithATurnRadius) {
+  check_pruned_equals_exhaustive(0xd2ULL, 2, 80, 0.0, 0.4);
+  check_pruned_equals_exhaustive(0xd3ULL, 3, 40, 0.0, 0.25);
+  check_pruned_equals_exhaustive(0xd4ULL, 4, 10, 0.0, 0.6);
+}
+
+// As ρ → 0 the vehicle's V converges to the point pursuer's, to first order in ρ (each turn
+// the point makes on the spot costs the vehicle at most a half circle, πρ/vP): from ρ = 1e-4 to
+// 1e-5 of the arena side the gap shrinks tenfold, and at 1e-4 it is within the 0.5 %
+// wherever V is at least a tenth of the arena and k > 1.05 (measured: up to 11ρ absolute, near
+// k = 1 where V is most sensitive to a delay). Games of two and three evaders.
+TEST(ValueTurnRadius, VanishingTurnRadiusGivesThePointPursuersValue) {
+  std::mt19937_64 rng(0xd0ULL);
+  int compared = 0;
+  for (int s = 0; s < 60; ++s) {
+    Scenario sc = random_scenario(rng, 2 + s % 2);
+    const GameConstants point_game(sc);
+    const ValueResult point = state_value(point_game, GameState::initial(sc, point_game));
+    sc.pursuer.heading = std::uniform_real_distribution<double>(-3.14, 3.14)(rng);
+    const auto vehicle_value = [&](double rho) {
+      sc.pursuer.turn_radius = rho;
+      const GameConstants game(sc);
+      return state_value(game, GameState::initial(sc, game)).outcome;
+    };
+    const double rho = 1e-4 * sc.arena.scale();
+    const Outcome coarse = vehicle_value(rho), fine = vehicle_value(0.1 * rho);
+    SCOPED_TRACE("state " + std::to_string(s) + ": " + describe_state(sc));
+    ASSERT_EQ(coarse.escapes, point.outcome.escapes);
+    ASSERT_EQ(fine.escapes, point.outcome.escapes);
+    if (!std::isfinite(point.outcome.distance)) continue;
+    const double gap = std::abs(coarse.distance - point.outcome.distance);
+    const double fine_gap = std::abs(fine.distance - point.outcome.distance);
+    EXPECT_LE(fine_gap, 0.15 * gap + 1e-7) << "gaps " << fmt(gap) << ", " << fmt(fine_gap);
+    EXPECT_LE(gap, 20.0 * rho);
+    // (At k = 1 a delay costs most: one state of V = 0.70 m is 0.7 % off, at 10ρ.)
+    if (point.outcome.distance >= 0.1 * sc.arena.scale() && sc.speed_ratio() > 1.05) {
+      EXPECT_LE(gap, 0.005 * point.outcome.distance);
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
 }
 
 TEST(ValuePrunedSearch, MirrorSymmetricStatesTieToTheSmallestOrder) {

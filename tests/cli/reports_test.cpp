@@ -180,14 +180,16 @@ evaders:
       {"map", "--vary", "evader:1", "--grid", "6", "--method", "plan", "--nodes", "20", "--out",
        path("evader_map.json")},
       {"run", "--nodes", "60", "--replan-hz", "0.5", "--replan-nodes", "20", "--trials", "2",
-       "--evader-policy", "1=scripted:1,4;2,4", "--json", "--out", path("run.json")}};
+       "--evader-policy", "1=scripted:1,4;2,4", "--json", "--out", path("run.json")},
+      {"value", std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios/vehicle.yaml", "--json",
+       "--out", path("vehicle.json")}};
   for (const auto& args : runs) ASSERT_EQ(run(args).status, 0) << run(args).describe();
   const std::string validator = std::string(SENTINEL_SOURCE_DIR) + "/tests/json/validate.py";
   const std::string schema = std::string(SENTINEL_SOURCE_DIR) + "/docs/sentinel.schema.json";
   std::vector<std::string> args{validator, schema};
   for (const char* name :
        {"value.json", "short.json", "plan.json", "tree.json", "replay.json", "warned.json",
-        "map.json", "evader_map.json", "kr.json", "k.json", "run.json"})
+        "map.json", "evader_map.json", "kr.json", "k.json", "run.json", "vehicle.json"})
     args.push_back(path(name));
   const RunResult r = run_program("/usr/bin/python3", args, dir_);
   EXPECT_EQ(r.status, 0) << r.describe();

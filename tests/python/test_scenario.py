@@ -223,3 +223,37 @@ def test_bad_closed_loop_section_is_named(tmp_path):
     with pytest.raises(sentinel.InputError) as e:
         sentinel.Scenario(path)
     assert "bogus" in e.value.field
+
+
+def test_a_vehicle_by_keyword_is_the_files_and_flies_with_headings(cli, tmp_path):
+    # docs/model.md §7: heading= and turn_radius= are pursuer.heading and pursuer.turn_radius.
+    v = sentinel.Scenario(**BASE, capture_radius=0.1, heading=2.0, turn_radius=0.4)
+    assert (v.heading, v.turn_radius) == (2.0, 0.4)
+    assert "ρ = 0.4" in repr(v)
+    path = tmp_path / "v.json"
+    path.write_text(v.to_json())
+    assert sentinel.Scenario(str(path)) == v
+    r = sentinel.value(v)
+    assert r.to_json() + "\n" == cli.json_text("value", path)
+    h = r.trajectory.heading
+    assert h.shape == r.trajectory.t.shape and h[0] == 2.0
+    assert not h.flags.writeable
+    assert sentinel.Result.from_json(r.to_json()).to_json() == r.to_json()
+    point = v.replace(turn_radius=None, heading=None)
+    assert point.turn_radius is None and point.heading is None
+    assert point == sentinel.Scenario(**BASE, capture_radius=0.1)
+    assert sentinel.value(point).trajectory.heading is None
+
+
+def test_vehicle_fields_are_named_and_what_cannot_steer_one_says_so():
+    with pytest.raises(sentinel.InputError) as e:
+        sentinel.Scenario(**BASE, turn_radius=0.4)
+    assert e.value.field == "heading"
+    with pytest.raises(sentinel.InputError) as e:
+        sentinel.Scenario(**BASE, heading=1.0, turn_radius=-1)
+    assert e.value.field == "turn_radius"
+    v = sentinel.Scenario(**BASE, heading=1.0, turn_radius=0.4)
+    for call in (lambda: sentinel.plan(v, nodes=10), lambda: sentinel.optimize(v, nodes=10)):
+        with pytest.raises(sentinel.InputError) as e:
+            call()
+        assert e.value.field == "pursuer.turn_radius"

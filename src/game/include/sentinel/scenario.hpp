@@ -2,6 +2,7 @@
 // constants that every computation reads.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,16 @@ struct PursuerSpec {
   Vec2 position{3.5, 2.5};      ///< p0, anywhere in X
   double speed = 1.5;           ///< vP > 0, m/s
   double capture_radius = 0.0;  ///< r ≥ 0, metres
+  /// θ0, rad counter-clockwise from +x, in [−2π, 2π] (kept wrapped to (−π, π]): the vehicle's
+  /// heading at the start. Required with `turn_radius`, allowed without it (a point pursuer
+  /// turns on the spot and never reads it).
+  std::optional<double> heading;
+  /// ρ > 0, metres: the minimum turn radius of a Dubins vehicle (docs/model.md §7). Without it
+  /// the pursuer is a point that turns on the spot, and every result is what it always was.
+  std::optional<double> turn_radius;
+
+  /// True for a Dubins vehicle (a turn radius given).
+  bool is_vehicle() const { return turn_radius.has_value(); }
 };
 
 struct EvaderSpec {
@@ -67,6 +78,11 @@ struct Scenario {
 /// the first field that breaks one. Returns the warnings (e.g. an evader off the entry boundary).
 std::vector<std::string> validate(const Scenario& scenario);
 
+/// Throws InputError naming pursuer.turn_radius when the scenario's pursuer is a vehicle and
+/// `what` (a method, "the planner") does not yet steer one (docs/model.md §7 lists what does:
+/// V and the one-by-one policy's flight).
+void require_point_pursuer(const Scenario& scenario, const std::string& what);
+
 /// The built-in scenario: a thesis-like SP2E case (5 m arena, half-disk safe house on the
 /// right edge, k = 1.5, r = 0, two evaders on the left edge).
 Scenario default_scenario();
@@ -106,9 +122,11 @@ struct OneOnOne {
 /// The game constants every inner loop reads, derived once from a validated scenario.
 struct GameConstants {
   Arena arena;
-  Vec2 safe_center;         ///< d
-  double safe_radius;       ///< rs
-  double pursuer_speed;     ///< vP
+  Vec2 safe_center;      ///< d
+  double safe_radius;    ///< rs
+  double pursuer_speed;  ///< vP
+  /// ρ of a Dubins pursuer (docs/model.md §7), or 0 for the point pursuer that turns on the spot.
+  double turn_radius;
   double max_evader_speed;  ///< the fastest vE_i (bounds how far anyone moves in a step)
   double capture_radius;    ///< r
   double epsilon;           ///< 1e-9·max(W, H): capture tolerance of docs/model.md §2

@@ -22,6 +22,20 @@ struct PursuerCommand {
   /// rad/s, counter-clockwise positive: the pursuer moves on an arc of radius |v| / |turn_rate|
   /// that leaves the state's position along `velocity` (docs/dubins.md "Motion"); 0, a line.
   double turn_rate = 0.0;
+  /// On an arc of the Dubins chase (docs/model.md §7): the evader whose x* ends the turn, and
+  /// how. The event is located on the step's continuous extension, so that the turn ends when
+  /// it should, whatever the step.
+  int turn_target = -1;
+  enum class TurnEnd {
+    /// The pursuer heads straight for x* (x* crosses from the turning side to dead ahead), or
+    /// x* sinks deeper than `clearance` into the turning circle (it cannot be faced from there).
+    facing,
+    /// x* lies `clearance` outside the turning circle on the other side (the circle the turn
+    /// leaves behind), from where a turn towards it and a line reach it.
+    clear,
+  };
+  TurnEnd turn_end = TurnEnd::facing;
+  double clearance = 0.0;  ///< metres: the chase's hysteresis margin μ (docs/model.md §7)
   double max_duration = std::numeric_limits<double>::infinity();
   /// True when every free evader moves in a straight line for as long as the command holds
   /// (one-on-one pursuit of the last free evader): the step may then run to the event.
@@ -94,6 +108,35 @@ class TrajectoryDriver final : public PursuerDriver {
   double start_ = 0.0;
 };
 
+/// The one-on-one pursuit of one evader by the game's pursuer, command by command: the point
+/// pursuer heads straight for x* (chase_command); a Dubins vehicle (GameConstants::turn_radius)
+/// flies the chase of docs/model.md §7 — turn at the full rate towards x* until it is dead
+/// ahead, then straight; when x* lies inside the turning circle on its side, first the other
+/// turn until x* is clear of that circle by μ = 1 % of ρ. The phase is kept between commands
+/// (that margin is a hysteresis), so one object serves one chase from its start.
+class OneOnOneChase {
+ public:
+  explicit OneOnOneChase(int evader) : evader_(evader) {}
+  int evader() const { return evader_; }
+  /// The next command; intents[evader] must be the evader model at `state`.
+  PursuerCommand command(const GameConstants& game, const GameState& state,
+                         std::span<const EvaderIntent> intents);
+  /// Told whether the last command was completed: a turn that reached its end takes the next
+  /// phase whatever a rounding of the next state says (else the two could disagree for ever).
+  void advanced(bool command_completed);
+
+  /// μ / ρ: how far outside a turning circle the chase takes x* before it turns towards it.
+  static constexpr double kClearance = 0.01;
+  /// Within this of dead ahead (rad) x* is faced: the pursuit goes straight, its heading
+  /// snapped by at most this (the turn's end is located to rounding, not exactly).
+  static constexpr double kFacing = 1e-6;
+
+ private:
+  enum class Phase { start, face, faced, clear, straight };
+  int evader_;
+  Phase phase_ = Phase::start;
+};
+
 /// The one-by-one policy πS for a given order (thesis §4.2): one-on-one minimax pursuit of
 /// each listed evader in turn, skipping those no longer free and abandoning those that can
 /// escape (docs/model.md §5).
@@ -102,6 +145,7 @@ class PolicyDriver final : public PursuerDriver {
   explicit PolicyDriver(std::vector<int> order) : order_(std::move(order)) {}
   bool command(const GameConstants&, const GameState&, std::span<const EvaderIntent>,
                PursuerCommand&) override;
+  void advanced(const GameState&, bool completed) override;
   /// Evaders actually chased, in order.
   const std::vector<int>& chased() const { return chased_; }
   /// From when it chased whom: one entry per change of target, the time of the step that began
@@ -118,6 +162,7 @@ class PolicyDriver final : public PursuerDriver {
   std::size_t next_ = 0;
   std::vector<int> chased_;
   std::vector<ChaseStart> starts_;
+  std::optional<OneOnOneChase> chase_;
 };
 
 /// Heading of the one-on-one minimax pursuit of evader i: straight for its target x*.
@@ -135,9 +180,12 @@ std::optional<Vec2> chase_waypoint(const GameConstants& game, const GameState& s
 struct Trajectory {
   std::vector<double> t;
   std::vector<Vec2> pursuer;
+  /// A vehicle's heading at each sample (rad, (−π, π]); empty for a point pursuer, whose
+  /// heading is not kept (docs/model.md §7).
+  std::vector<double> heading;
   std::vector<std::vector<Vec2>> evaders;  ///< evaders[i][sample]
 
-  void record(const GameState& state);
+  void record(const GameState& state, bool with_heading = false);
 };
 
 /// What the integrator carries from one step to the next within a leg: the step length to try
