@@ -39,6 +39,7 @@ PursuitProgram::PursuitProgram(const std::vector<PursuerLeg>& legs, const std::v
       Step step;
       step.point = leg.waypoints[k];
       if (!leg.times.empty() && k < leg.times.size()) step.time = leg.times[k];
+      if (k < leg.headings.size()) step.heading = leg.headings[k];
       step.leg = j;
       steps_.push_back(step);
     }
@@ -94,8 +95,31 @@ std::vector<Stretch> stretches(const PursuitProgram& program) {
 
 void check_legs(const Scenario& scenario, const std::vector<PursuerLeg>& legs) {
   for (std::size_t j = 0; j < legs.size(); ++j) {
-    // (A chase is the vehicle's own; a waypoint would be reached by a turn on the spot.)
-    if (!legs[j].waypoints.empty()) require_point_pursuer(scenario, "a path of waypoints");
+    // A vehicle reaches poses (docs/model.md §7): a heading per waypoint, and no schedule; a
+    // point pursuer has no heading to reach.
+    const std::string name = "legs[" + std::to_string(j) + "]";
+    if (scenario.pursuer.is_vehicle()) {
+      if (legs[j].headings.size() != legs[j].waypoints.size())
+        throw InputError(name + ".headings", std::to_string(legs[j].headings.size()) + " headings",
+                         "a pursuer with a turn radius flies poses: one heading per waypoint (" +
+                             std::to_string(legs[j].waypoints.size()) +
+                             "; in a list of waypoints, [x, y, heading] each)");
+      if (!legs[j].times.empty())
+        throw InputError(name + ".t", "given",
+                         "a timed leg is flown straight between samples, which a pursuer with a "
+                         "turn radius cannot; give waypoints with headings");
+      for (std::size_t k = 0; k < legs[j].headings.size(); ++k)
+        if (!std::isfinite(legs[j].headings[k]))
+          throw InputError(name + ".headings[" + std::to_string(k) + "]",
+                           format_number(legs[j].headings[k]), "must be a finite number (rad)");
+    } else if (!legs[j].headings.empty()) {
+      const Vec2 first = legs[j].waypoints.empty() ? Vec2::Zero() : legs[j].waypoints[0];
+      throw InputError(name + ".waypoints[0]",
+                       "[" + format_number(first.x()) + ", " + format_number(first.y()) + ", " +
+                           format_number(legs[j].headings[0]) + "]",
+                       "is a pose [x, y, heading]: only a pursuer with a turn radius "
+                       "(pursuer.turn_radius) reaches headings; give points [x, y]");
+    }
     if (legs[j].chase < -1 || legs[j].chase >= static_cast<int>(scenario.evader_count()))
       throw InputError("legs[" + std::to_string(j) + "].chase", std::to_string(legs[j].chase),
                        "must be an evader index of the scenario, 0 to " +
@@ -166,6 +190,12 @@ Flight fly(const Scenario& scenario, const PursuerPath& path, const FlightOption
       TrajectoryDriver trajectory_driver(game, std::move(times), std::move(points), state.time,
                                          {name + ".t", name + ".waypoints", 1});
       simulator.run(state, trajectory_driver, recording);
+    } else if (game.turn_radius > 0.0) {
+      std::vector<Pose> poses;
+      for (std::size_t k = s.begin; k < s.end; ++k)
+        poses.push_back({legs[k].point, legs[k].heading});
+      PosePathDriver pose_driver(std::move(poses));
+      simulator.run(state, pose_driver, recording);
     } else {
       WaypointDriver waypoint_driver(std::move(points));
       simulator.run(state, waypoint_driver, recording);

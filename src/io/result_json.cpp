@@ -30,6 +30,7 @@ nlohmann::json legs_to_json(const std::vector<PursuerLeg>& legs) {
     nlohmann::json j = {{"waypoints", points_to_json(leg.waypoints)},
                         {"chase", leg.chase >= 0 ? nlohmann::json(leg.chase) : nullptr}};
     if (!leg.times.empty()) j["t"] = leg.times;
+    if (!leg.headings.empty()) j["headings"] = leg.headings;  // a vehicle's poses
     out.push_back(std::move(j));
   }
   return out;

@@ -115,11 +115,12 @@ std::vector<PursuerLeg> read_legs(const JsonField& field, long long limit) {
     if (!leg.json().is_object() || !leg.has("waypoints") || !leg.has("chase"))
       leg.fail(
           "must be {\"waypoints\": [[x, y], ...], \"chase\": i or null} and maybe "
-          "\"t\": [seconds, ...]");
+          "\"t\": [seconds, ...] or \"headings\": [rad, ...]");
     PursuerLeg out;
     out.waypoints = leg.at("waypoints").points();
     if (!leg.at("chase").is_null()) out.chase = static_cast<int>(leg.at("chase").integer(0, limit));
     if (leg.has("t")) out.times = leg.at("t").numbers();
+    if (leg.has("headings")) out.headings = leg.at("headings").numbers();
     legs.push_back(std::move(out));
   }
   return legs;
@@ -272,19 +273,31 @@ ResultDocument read_path_document(const nlohmann::json& document, const std::str
   }
   if (!document.is_array())
     throw InputError(source, document.dump().substr(0, 60),
-                     "must be a JSON list of points [x, y], or a Sentinel result");
+                     "must be a JSON list of points [x, y] (or poses [x, y, heading]), or a "
+                     "Sentinel result");
   ResultDocument doc;
   doc.result.method = "file";
   std::vector<Vec2> points;
+  std::vector<double> headings;
+  // Points [x, y], or a vehicle's poses [x, y, heading] (docs/model.md §7): one kind throughout.
+  const std::size_t arity =
+      !document.empty() && document[0].is_array() && document[0].size() == 3 ? 3 : 2;
   for (std::size_t i = 0; i < document.size(); ++i) {
     const JsonField w = root.at(i);
-    if (!w.json().is_array() || w.size() != 2 || !w.json()[0].is_number() ||
-        !w.json()[1].is_number())
+    bool numbers = w.json().is_array() && w.size() == arity;
+    for (std::size_t c = 0; numbers && c < arity; ++c) numbers = w.json()[c].is_number();
+    if (!numbers)
       throw InputError("waypoints[" + std::to_string(i) + "]", w.json().dump(),
-                       "must be a point [x, y] of two numbers");
-    points.push_back(w.point());
+                       arity == 2 ? "must be a point [x, y] of two numbers"
+                                  : "must be a pose [x, y, heading] of three numbers, as "
+                                    "waypoints[0] is");
+    points.push_back({w.json()[0].get<double>(), w.json()[1].get<double>()});
+    if (arity == 3) headings.push_back(w.at(2).number());
   }
+  if (arity == 2)
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = root.at(i).point();
   doc.result.legs = {PursuerLeg(std::move(points))};
+  doc.result.legs.front().headings = std::move(headings);
   doc.path_member = "waypoints";
   doc.has_path = true;
   return doc;

@@ -63,12 +63,28 @@ Result TreePlanner::result() const {
   // at the capture, and a replay flying only that far would graze r (a knife-edge) where
   // the tree's flight went robustly through.
   std::vector<Vec2> waypoints;
+  // A vehicle's path (docs/planner.md "A vehicle"): its sampled poses, and each spawn a chase
+  // that ends a leg.
+  std::vector<PursuerLeg> vehicle_legs(1);
   Vec2 previous = nodes_[path.front()].state.pursuer;
   for (std::size_t j = 1; j < path.size(); ++j) {
-    const Vec2& x = nodes_[path[j]].target;
+    const Node& n = nodes_[path[j]];
+    if (vehicle()) {
+      if (n.kind == PlanTree::EdgeKind::spawn) {
+        vehicle_legs.back().chase = n.chase_evader;
+        vehicle_legs.emplace_back();
+      } else {
+        vehicle_legs.back().waypoints.push_back(n.target);
+        vehicle_legs.back().headings.push_back(n.target_heading);
+        waypoints.push_back(n.target);
+      }
+      continue;
+    }
+    const Vec2& x = n.target;
     if ((x - previous).norm() > game_.epsilon) waypoints.push_back(x);
     previous = x;
   }
+  if (vehicle_legs.size() > 1 && vehicle_legs.back().waypoints.empty()) vehicle_legs.pop_back();
   // Evaders out of the game at the best node lead the order, by event time; then the order
   // of V at that node.
   const Node& best = nodes_[best_];
@@ -78,7 +94,9 @@ Result TreePlanner::result() const {
   // order of V: the empty order lets fly() take V's (a partial one it refuses).
   const bool ranked = best.value.order.size() == best.state.free_count();
   if (!ranked) order.clear();
-  result.flight = fly(scenario_, PursuerPath(waypoints, order));
+  const PursuerPath flown =
+      vehicle() ? PursuerPath(vehicle_legs, order) : PursuerPath(waypoints, order);
+  result.flight = fly(scenario_, flown);
   if (ranked) result.flight.exact = best.value.exact;
   // The tree ranks nodes at the planner's own integration tolerance; the replay above is at
   // the reporting one. Where the two disagree in the last digits, a plan that the tree found a
@@ -94,15 +112,21 @@ Result TreePlanner::result() const {
   // planning (edge_cases_test, PlannerWithThePursuerWithinTheKnifeEdgeTie).
   const bool root_unranked =
       root.value.outcome.escapes > static_cast<int>(root.state.evaders.size());
-  if (!waypoints.empty() && (near_tie || root_unranked)) {
-    const Flight& root_policy = root_policy_flight();
-    if (root_policy.value.better_than(result.flight.value)) {
-      result.flight = root_policy;
-      if (!root_unranked) result.flight.exact = root.value.exact;
-      waypoints.clear();
+  bool root_policy_kept = false;
+  if (!flown.legs.front().waypoints.empty() || flown.legs.front().chase >= 0)
+    if (near_tie || root_unranked) {
+      const Flight& root_policy = root_policy_flight();
+      if (root_policy.value.better_than(result.flight.value)) {
+        result.flight = root_policy;
+        if (!root_unranked) result.flight.exact = root.value.exact;
+        root_policy_kept = true;
+      }
     }
-  }
-  result.legs = {PursuerLeg(std::move(waypoints))};
+  if (root_policy_kept)
+    result.legs = {PursuerLeg()};
+  else
+    result.legs =
+        vehicle() ? vehicle_legs : std::vector<PursuerLeg>{PursuerLeg(std::move(waypoints))};
   check_finite(FiniteCheck("TreePlanner::result()", "result."), result.legs);  // docs/numerics.md
   return result;
 }

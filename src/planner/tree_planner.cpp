@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <unordered_map>
 
 #include "sentinel/evader_model.hpp"
@@ -52,7 +53,6 @@ Outcome unusable(const GameState& state) {
 TreePlanner::TreePlanner(const Scenario& scenario, const PlannerSettings& settings,
                          std::unique_ptr<NearestNeighbors> neighbors)
     : scenario_(scenario), game_(scenario_), settings_(settings), neighbors_(std::move(neighbors)) {
-  require_point_pursuer(scenario_, "the tree planner");
   settings_.validate();
   game_.integration_tolerance = settings_.integration_tolerance * game_.arena.scale();
   game_.robust_depth *= 2.0;
@@ -151,26 +151,57 @@ Vec2 TreePlanner::edge_target(const GameState& from, const Node& node) const {
 
 GameState TreePlanner::steer(const GameState& parent_state, const Node& node) const {
   // Every edge is a straight flight to a waypoint (a chase flies the one-on-one pursuit's
-  // line to chase_waypoint): what a replay of the plan's waypoints does.
+  // line to chase_waypoint): what a replay of the plan's waypoints does. A vehicle's edge is
+  // the shortest Dubins path to the sampled pose, and its spawn the vehicle's own chase until
+  // the capture (docs/planner.md "A vehicle"): what a replay of its legs does.
   GameState state = parent_state;
   if (node.kind == PlanTree::EdgeKind::root) return state;
-  WaypointDriver driver({edge_target(parent_state, node)});
   RunOptions options;
   options.fast_forward = true;
-  Simulator(game_).run(state, driver, options);
+  if (vehicle() && node.kind == PlanTree::EdgeKind::spawn) {
+    PolicyDriver chase({node.chase_evader});
+    Simulator(game_).run(state, chase, options);
+  } else if (vehicle()) {
+    PosePathDriver driver({{node.target, node.target_heading}});
+    Simulator(game_).run(state, driver, options);
+  } else {
+    WaypointDriver driver({edge_target(parent_state, node)});
+    Simulator(game_).run(state, driver, options);
+  }
   return state;
+}
+
+double TreePlanner::travel_time(const GameState& from, const Vec2& q, double heading) const {
+  if (!vehicle()) return (from.pursuer - q).norm() / game_.pursuer_speed;
+  return shortest_dubins_path({from.pursuer, from.pursuer_heading}, {q, heading}, game_.turn_radius)
+             .length() /
+         game_.pursuer_speed;
+}
+
+bool TreePlanner::catchable(const GameState& from, int evader) const {
+  if (!vehicle()) return chase_waypoint(game_, from, evader).has_value();
+  // A vehicle's spawn chases by feedback (docs/model.md §7): any free evader that cannot
+  // escape now, and only with r > 0 (spawning()).
+  const EvaderState& e = from.evaders[evader];
+  return e.status == EvaderStatus::free &&
+         !evader_intent(game_.one_on_one(static_cast<std::size_t>(evader)), from.pursuer,
+                        e.position)
+              .escaping;
 }
 
 bool TreePlanner::make_spawn(int parent, int evader, Node& out) {
   const GameState& from = nodes_[parent].state;
-  const auto waypoint = chase_waypoint(game_, from, evader);
-  if (!waypoint) return false;
+  if (!catchable(from, evader)) return false;
   out = Node{};
   out.parent = out.first_parent = parent;
   out.kind = PlanTree::EdgeKind::spawn;
   out.chase_evader = evader;
-  out.target = *waypoint;
+  if (!vehicle()) out.target = *chase_waypoint(game_, from, evader);
   out.state = steer(from, out);
+  if (vehicle()) {
+    out.target = out.state.pursuer;
+    out.target_heading = out.state.pursuer_heading;
+  }
   out.bound = upper_bound(out.state);
   out.value = value_of(out.state);
   return true;
@@ -199,6 +230,7 @@ void TreePlanner::setup() {
 }
 
 std::size_t TreePlanner::warm_start(const std::vector<Vec2>& waypoints) {
+  require_point_pursuer(scenario_, "a warm start from waypoints");
   if (nodes_.empty()) setup();
   std::size_t added = 0;
   int parent = 0;
@@ -278,6 +310,7 @@ void TreePlanner::refresh(int node) {
     c.target = edge_target(from, c);
     const Vec2 previous_position = c.state.pursuer;
     c.state = steer(from, c);
+    if (vehicle() && c.kind == PlanTree::EdgeKind::spawn) c.target = c.state.pursuer;
     c.bound = upper_bound(c.state);
     c.fresh = true;
     c.value_known = false;
@@ -307,7 +340,14 @@ double TreePlanner::near_radius() const {
                            ? settings_.gamma
                            : std::sqrt(2.0 * game_.arena.width * game_.arena.height);
   const double n = static_cast<double>(nodes_.size());
-  return n > 1.0 ? gamma * std::sqrt(std::log(n) / n) : 0.0;
+  if (n <= 1.0) return 0.0;
+  // A vehicle samples (x, y, θ): the law of three dimensions (docs/planner.md "A vehicle").
+  return gamma * std::pow(std::log(n) / n, vehicle() ? 1.0 / 3.0 : 0.5);
+}
+
+double TreePlanner::sample_heading() {
+  if (!vehicle()) return 0.0;
+  return (2.0 * uniform01(rng_) - 1.0) * std::numbers::pi;
 }
 
 Vec2 TreePlanner::sample_position() {
@@ -325,7 +365,7 @@ Vec2 TreePlanner::sample_position() {
   }
 }
 
-void TreePlanner::connect_sample(const Vec2& q) {
+void TreePlanner::connect_sample(const Vec2& q, double heading) {
   // Candidate parents: the nearest node and every node within the near radius (docs/planner.md).
   double nearest_distance = 0.0;
   const int nearest = neighbors_->nearest(q, nearest_distance);
@@ -342,13 +382,14 @@ void TreePlanner::connect_sample(const Vec2& q) {
   // about three times in four), each skipped unsteered when its bound cannot beat the best V
   // found so far; at most `connect_candidates` are steered.
   const auto arrival = [&](int c) {
-    return nodes_[c].state.time + (nodes_[c].state.pursuer - q).norm() / game_.pursuer_speed;
+    return nodes_[c].state.time + travel_time(nodes_[c].state, q, heading);
   };
   std::stable_sort(candidates.begin(), candidates.end(),
                    [&](int a, int b) { return arrival(a) < arrival(b); });
   Node node;
   node.kind = PlanTree::EdgeKind::sample;
   node.target = q;
+  node.target_heading = heading;
   int chosen = -1;
   // In fixed batches of two (fixed, so that the result does not depend on the number of
   // threads): every candidate of a batch is steered and valued against the best V of the
@@ -433,7 +474,7 @@ void TreePlanner::spawn_from(int parent) {
   std::vector<double> weights;
   double total = 0.0;
   for (std::size_t i = 0; i < from.evaders.size(); ++i) {
-    if (!chase_waypoint(game_, from, static_cast<int>(i))) continue;
+    if (!catchable(from, static_cast<int>(i))) continue;
     const auto found = capture_set_count_.find(nodes_[parent].captured.with(i));
     const double weight =
         (found == capture_set_count_.end() ? 0.0 : static_cast<double>(found->second)) +
@@ -516,8 +557,8 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   // Arriving at the node's position later than it does now almost never improves it
   // (measured: 0.5% of such attempts, against 22% for earlier arrivals).
   const double arrival =
-      nodes_[new_parent].state.time +
-      (nodes_[new_parent].state.pursuer - nodes_[m].state.pursuer).norm() / game_.pursuer_speed;
+      nodes_[new_parent].state.time + travel_time(nodes_[new_parent].state, nodes_[m].state.pursuer,
+                                                  nodes_[m].state.pursuer_heading);
   if (arrival > nodes_[m].state.time + settings_.rewire_lateness) return false;
   refresh(m);
   ensure_value(m);
@@ -538,6 +579,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   Node edge;
   edge.kind = PlanTree::EdgeKind::sample;
   edge.target = n.state.pursuer;
+  edge.target_heading = n.state.pursuer_heading;
   GameState moved = steer(nodes_[new_parent].state, edge);
   if (!(moved.captured_set() == n.captured) || !(moved.escaped_set() == n.escaped))
     return false;  // the new edge would change the capture set: another subtree's business
@@ -581,6 +623,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
     Node& r = nodes_[m];
     r.kind = PlanTree::EdgeKind::sample;
     r.target = edge.target;
+    r.target_heading = edge.target_heading;
     r.chase_evader = -1;
     r.state = std::move(moved);
     r.bound = moved_bound;
@@ -599,6 +642,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
     c.target = edge_target(nodes_[c.parent].state, c);
     const Vec2 previous_position = c.state.pursuer;
     c.state = std::move(tentative.at(*it));
+    if (vehicle() && c.kind == PlanTree::EdgeKind::spawn) c.target = c.state.pursuer;
     c.bound = upper_bound(c.state);
     c.fresh = true;
     c.value_known = *it == improved;
@@ -686,7 +730,8 @@ PlannerSummary TreePlanner::solve(const StopCondition& stop, const ProgressCallb
     Effort now = effort();
     while (room_for_node() && !stop.reached(now)) {
       const Outcome before = nodes_[best_].value.outcome;
-      connect_sample(sample_position());
+      const Vec2 q = sample_position();
+      connect_sample(q, sample_heading());
       if (nodes_[best_].value.outcome.better_than(before))
         report(true);
       else if (progress && seconds_since(clock_start) - last_report >= 0.1)

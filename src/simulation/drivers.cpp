@@ -83,6 +83,57 @@ bool TrajectoryDriver::command(const GameConstants&, const GameState& state,
   return true;
 }
 
+bool PosePathDriver::command(const GameConstants& game, const GameState& state,
+                             std::span<const EvaderIntent>, PursuerCommand& out) {
+  assert(game.turn_radius > 0.0);
+  // The time left on the segment, or nothing once it no longer moves the game's clock (a
+  // remainder below its resolution would be a step of no length, again and again).
+  const auto left = [&] {
+    const double remaining = segment_end_time_ - state.time;
+    return state.time + remaining > state.time ? remaining : 0.0;
+  };
+  while (!planned_ || left() <= 0.0) {
+    if (planned_) {  // the segment is done: the next one, or the next pose
+      planned_ = ++segment_ < 3;
+      if (!planned_) ++next_;
+    }
+    if (!planned_) {
+      if (next_ >= poses_.size()) return false;
+      // From where the pursuer is: the pose it reached exactly, or the leg's start.
+      path_start_ = {state.pursuer, state.pursuer_heading};
+      path_ = shortest_dubins_path(path_start_, poses_[next_], game.turn_radius);
+      segment_ = 0;
+      planned_ = true;
+    }
+    // Segments of no length (a word that needs only one or two) are passed over.
+    if (path_.lengths[segment_] <= game.epsilon) {
+      segment_end_time_ = state.time;
+      continue;
+    }
+    double before = 0.0;
+    for (int k = 0; k < segment_; ++k) before += path_.lengths[k];
+    const double length = path_.lengths[segment_];
+    const bool last = segment_ == 2 || path_.lengths[segment_ + 1] + path_.lengths[2] <= 0.0;
+    segment_end_ = last ? Pose{poses_[next_].position, wrap_angle(poses_[next_].heading)}
+                        : pose_along(path_start_, path_, before + length);
+    segment_end_time_ = state.time + length / game.pursuer_speed;
+  }
+  const Turn turn = turns_of(path_.word)[segment_];
+  out = PursuerCommand{};
+  // From the state (the segment may be under way): along its heading, at the segment's turn.
+  out.velocity =
+      game.pursuer_speed * Vec2(std::cos(state.pursuer_heading), std::sin(state.pursuer_heading));
+  const double omega = game.pursuer_speed / game.turn_radius;
+  out.turn_rate = turn == Turn::left ? omega : turn == Turn::right ? -omega : 0.0;
+  out.max_duration = left();
+  out.has_arrival = true;
+  out.arrival = segment_end_.position;
+  out.arrival_heading = segment_end_.heading;
+  out.leg = (std::uint64_t{4} << 32) + 3 * static_cast<std::uint64_t>(next_) +
+            static_cast<std::uint64_t>(segment_);
+  return true;
+}
+
 PursuerCommand chase_command(const GameConstants& game, const GameState& state,
                              std::span<const EvaderIntent> intents, int evader) {
   PursuerCommand out;

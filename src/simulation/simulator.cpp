@@ -535,7 +535,9 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
     state.pursuer = g.turn_radius > 0.0 ? motion.at(tau) : clamp_to_arena(g.arena, motion.at(tau));
   // (Only an arc turns a vehicle: on a line it flies along its heading, and a point pursuer's
   // heading is never read — no atan2 in every step of the point pursuer's games.)
-  if (command.turn_rate != 0.0)
+  if (command_completed && command.has_arrival && !std::isnan(command.arrival_heading))
+    state.pursuer_heading = command.arrival_heading;
+  else if (command.turn_rate != 0.0)
     state.pursuer_heading = wrap_angle(motion.heading0 + command.turn_rate * tau);
   else if (g.turn_radius > 0.0 && tau > 0.0 && v.squaredNorm() > 0.0)
     // A vehicle's line of the chase heads for x*, which it faces to OneOnOneChase::kFacing.

@@ -78,6 +78,52 @@ TEST_F(VehicleCli, ValueFliesAFlyablePathWithHeadingsAndItsReplayGivesItsValue) 
   EXPECT_EQ(replay["trajectory"]["heading"], tr["heading"]);
 }
 
+TEST_F(VehicleCli, APlanOfPosesReplaysToItsValueFromItsJson) {
+  const std::string sc = file("v.yaml", kVehicle);
+  ASSERT_EQ(
+      run({"plan", sc, "--nodes", "150", "--json", "--quiet", "--out", path("plan.json")}).status,
+      0);
+  const nlohmann::json plan = nlohmann::json::parse(read_text(dir_ / "plan.json"));
+  ASSERT_FALSE(plan["legs"].empty());
+  for (const nlohmann::json& leg : plan["legs"])
+    EXPECT_EQ(leg["headings"].size(), leg["waypoints"].size()) << leg;
+  const nlohmann::json replay = run_json({"simulate", "--waypoints", path("plan.json"), "--json"});
+  EXPECT_EQ(replay["value"], plan["value"]);
+  // Never worse than V from the start (the tree's root).
+  const nlohmann::json value = run_json({"value", sc, "--json"});
+  ASSERT_LE(plan["value"]["escapes"].get<int>(), value["value"]["escapes"].get<int>());
+  // A map of plans over the pursuer's start, the heading the scenario's.
+  const RunResult map = run({"map", sc, "--grid", "3", "--method", "plan", "--nodes", "20",
+                             "--quiet", "--out", path("map.json")});
+  EXPECT_EQ(map.status, 0) << map.describe();
+}
+
+TEST_F(VehicleCli, HandWrittenPosesAreFlownAndPointsAreRefusedForAVehicle) {
+  const std::string sc = file("v.yaml", kVehicle);
+  const nlohmann::json flown =
+      run_json({"simulate", sc, "--waypoints", file("poses.json", "[[2, 1.5, -2.5], [1, 1, 3.0]]"),
+                "--json"});
+  EXPECT_EQ(flown["legs"][0]["headings"], nlohmann::json::parse("[-2.5, 3.0]"));
+  const nlohmann::json& tr = flown["trajectory"];
+  bool reached = false;
+  for (std::size_t k = 0; k < tr["t"].size(); ++k)
+    reached |= tr["pursuer"][k] == nlohmann::json::parse("[2.0, 1.5]") &&
+               std::abs(tr["heading"][k].get<double>() + 2.5) < 1e-12;
+  EXPECT_TRUE(reached) << "the first pose is not a sample of the flown path";
+  const RunResult points = run({"simulate", sc, "--waypoints", file("w.json", "[[1, 1]]")});
+  EXPECT_EQ(points.status, 2) << points.describe();
+  EXPECT_NE(points.err.find("[x, y, heading] each"), std::string::npos) << points.describe();
+  const RunResult mixed =
+      run({"simulate", sc, "--waypoints", file("m.json", "[[1, 1, 0], [2, 2]]")});
+  EXPECT_EQ(mixed.status, 2) << mixed.describe();
+  EXPECT_NE(mixed.err.find("waypoints[1] = [2,2]: must be a pose"), std::string::npos)
+      << mixed.describe();
+  const RunResult on_point = run({"simulate", "--waypoints", file("p.json", "[[1, 1, 0]]")});
+  EXPECT_EQ(on_point.status, 2) << on_point.describe();
+  EXPECT_NE(on_point.err.find("only a pursuer with a turn radius"), std::string::npos)
+      << on_point.describe();
+}
+
 TEST_F(VehicleCli, APointPursuersDocumentsCarryNoHeading) {
   const nlohmann::json value = run_json({"value", "--json"});
   EXPECT_FALSE(value["trajectory"].contains("heading"));
@@ -89,13 +135,11 @@ TEST_F(VehicleCli, WhatDoesNotYetSteerAVehicleRefusesItByNameWritingNothing) {
   const std::string sc = file("v.yaml", kVehicle);
   const std::string points = file("w.json", "[[1, 1]]");
   const std::vector<std::vector<std::string>> refused{
-      {"plan", sc, "--nodes", "20", "--json", "--out", path("out.json")},
       {"optimize", sc, "--nodes", "20", "--json", "--out", path("out.json")},
       {"run", sc, "--nodes", "20", "--json", "--out", path("out.json")},
-      {"simulate", sc, "--waypoints", points, "--json", "--out", path("out.json")},
       {"simulate", sc, "--waypoints", file("none.json", "[]"), "--evader-policy", "0=straight",
        "--json", "--out", path("out.json")},
-      {"map", sc, "--grid", "3", "--method", "plan", "--nodes", "10", "--out", path("out.json")}};
+  };
   for (const auto& args : refused) {
     const RunResult r = run(args);
     EXPECT_EQ(r.status, 2) << r.describe();

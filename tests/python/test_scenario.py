@@ -253,7 +253,7 @@ def test_vehicle_fields_are_named_and_what_cannot_steer_one_says_so():
         sentinel.Scenario(**BASE, heading=1.0, turn_radius=-1)
     assert e.value.field == "turn_radius"
     v = sentinel.Scenario(**BASE, heading=1.0, turn_radius=0.4)
-    for call in (lambda: sentinel.plan(v, nodes=10), lambda: sentinel.optimize(v, nodes=10)):
-        with pytest.raises(sentinel.InputError) as e:
-            call()
-        assert e.value.field == "pursuer.turn_radius"
+    assert sentinel.plan(v, nodes=30).trajectory.heading is not None
+    with pytest.raises(sentinel.InputError) as e:
+        sentinel.optimize(v, nodes=10)
+    assert e.value.field == "pursuer.turn_radius"

@@ -34,6 +34,9 @@ struct PursuerLeg {
       : waypoints(std::move(waypoints_)), chase(chase_), times(std::move(times_)) {}
 
   std::vector<Vec2> waypoints;
+  /// A vehicle's leg (docs/model.md §7): one heading per waypoint (rad), each reached as a
+  /// pose by the shortest Dubins path from the one before. Empty for a point pursuer.
+  std::vector<double> headings;
   int chase = -1;
   /// Empty: the waypoints are flown at full speed. Otherwise one time per waypoint, seconds
   /// after the leg starts, increasing from > 0: the pursuer is at waypoints[k] at times[k],
@@ -73,6 +76,8 @@ class PursuitProgram {
     Vec2 point{0.0, 0.0};  ///< waypoint: where to fly
     /// waypoint of a timed leg: when to be there, seconds after the leg starts; else NaN.
     double time = std::numeric_limits<double>::quiet_NaN();
+    /// waypoint of a vehicle's leg: the heading to arrive with (a pose); else NaN.
+    double heading = std::numeric_limits<double>::quiet_NaN();
     int evader = -1;      ///< chase: whom to pursue
     std::size_t leg = 0;  ///< the leg it belongs to (legs.size(): the final policy)
     bool timed() const { return !std::isnan(time); }

@@ -212,6 +212,9 @@ class TreePlanner final : public Planner {
     /// sample: the sampled pursuer position; spawn: the waypoint flown (chase_waypoint of the
     /// parent state, recomputed whenever the parent changes).
     Vec2 target{0.0, 0.0};
+    /// A vehicle's (docs/model.md §7): the heading of the sampled pose; a spawn's chase flies
+    /// the vehicle's own one-on-one pursuit instead, and target is where it ended.
+    double target_heading = 0.0;
     int chase_evader = -1;  ///< spawn (SpawnNode): the evader captured on the edge
     ValueResult value;      ///< V of `state` (its last known one while `value_known` is false)
     /// Upper bound of V at this node and every node below it: each free evader's one-on-one
@@ -237,7 +240,7 @@ class TreePlanner final : public Planner {
   };
 
   int add_node(Node node);
-  void connect_sample(const Vec2& q);
+  void connect_sample(const Vec2& q, double heading);
   void spawn_from(int parent);
   bool make_spawn(int parent, int evader, Node& out);
   Vec2 edge_target(const GameState& from, const Node& node) const;
@@ -255,6 +258,14 @@ class TreePlanner final : public Planner {
   void set_parent(int node, int parent);
   void update_masks(int node);
   Vec2 sample_position();
+  /// A vehicle's sampled heading, uniform in [−π, π); 0 (and no draw) for a point pursuer.
+  double sample_heading();
+  bool vehicle() const { return game_.turn_radius > 0.0; }
+  /// The shortest time from `from` to the pose (q, heading): a straight line for the point
+  /// pursuer, the shortest Dubins path for a vehicle.
+  double travel_time(const GameState& from, const Vec2& q, double heading) const;
+  /// Whether `evader` can be captured by a spawn edge from `from`.
+  bool catchable(const GameState& from, int evader) const;
   bool spawning() const;
   /// Whether one more node fits under the node limit: a spawned node counts like any other,
   /// so a run never ends with more nodes than it was given.

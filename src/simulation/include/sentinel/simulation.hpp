@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sentinel/dubins.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/evader_policy.hpp"
 #include "sentinel/game_state.hpp"
@@ -44,6 +45,8 @@ struct PursuerCommand {
   /// that a path flown leg by leg and in one run agree bit for bit.
   bool has_arrival = false;
   Vec2 arrival{0.0, 0.0};
+  /// With has_arrival, a vehicle's heading there (a pose of a Dubins path), else NaN.
+  double arrival_heading = std::numeric_limits<double>::quiet_NaN();
   /// The evader this command pursues one-on-one, or -1. Both head for its x*, which then
   /// stays put (docs/model.md §3), so its heading needs no mid-step re-evaluation.
   int chased_evader = -1;
@@ -79,6 +82,27 @@ class WaypointDriver final : public PursuerDriver {
  private:
   std::vector<Vec2> waypoints_;
   std::size_t next_ = 0;
+};
+
+/// Flies a vehicle (GameConstants::turn_radius > 0) through a list of poses, each reached by the
+/// shortest Dubins path from the one before (docs/dubins.md), then stops commanding: segment by
+/// segment, an arc or a line in closed form, each ending exactly on its end pose.
+class PosePathDriver final : public PursuerDriver {
+ public:
+  explicit PosePathDriver(std::vector<Pose> poses) : poses_(std::move(poses)) {}
+  bool command(const GameConstants&, const GameState&, std::span<const EvaderIntent>,
+               PursuerCommand&) override;
+  /// Number of poses reached so far.
+  std::size_t reached() const { return next_; }
+
+ private:
+  std::vector<Pose> poses_;
+  std::size_t next_ = 0;  ///< the pose flown to
+  bool planned_ = false;  ///< the path to poses_[next_] is in path_, flying segment_
+  int segment_ = 0;
+  Pose path_start_, segment_end_;
+  double segment_end_time_ = 0.0;  ///< game time at which the segment ends
+  DubinsPath path_;
 };
 
 /// How the samples of a trajectory are named in errors: `<times>[k]` and `<points>[k]`, with k
