@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "sentinel/dubins.hpp"
+#include "sentinel/planner.hpp"
+#include "sentinel/value.hpp"
 
 namespace sentinel {
 namespace {
@@ -40,6 +42,55 @@ void BM_ShortestPathToPoint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ShortestPathToPoint);
+
+/// The planner benchmark's thesis-like cases (bench/planner_bench.cpp) with a capture radius of
+/// 0.1 m, the pursuer a point (ρ = 0: range(1) == 0) or a vehicle of turn radius range(1)/100 m
+/// heading west, towards the evaders (docs/model.md §7).
+Scenario vehicle_scenario(int evaders, int rho_cm) {
+  Scenario sc = default_scenario();
+  sc.pursuer.speed = evaders == 2 ? 1.5 : evaders == 3 ? 1.7 : 2.0;
+  sc.pursuer.capture_radius = 0.1;
+  sc.evaders.positions.clear();
+  for (int i = 0; i < evaders; ++i)
+    sc.evaders.positions.push_back({0.0, 0.5 + 4.0 * i / (evaders - 1)});
+  if (rho_cm > 0) {
+    sc.pursuer.heading = std::numbers::pi;
+    sc.pursuer.turn_radius = rho_cm / 100.0;
+  }
+  sc.simulation.time_step = automatic_time_step(sc);
+  return sc;
+}
+
+// The target: a 200-node Dubins plan costs at most 3x the point pursuer's 200-node plan
+// on the same scenario (docs/benchmarks.md "A vehicle").
+void BM_VehiclePlan(benchmark::State& state) {
+  const Scenario sc =
+      vehicle_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  PlannerSettings settings;
+  settings.max_nodes = 200;
+  Plan result;
+  for (auto _ : state) {
+    result = plan(sc, settings);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["escapes"] = result.result.flight.value.escapes;
+  state.counters["distance"] = result.result.flight.value.distance;
+  state.counters["V_per_node"] =
+      static_cast<double>(result.summary.value_evaluations) / result.summary.nodes;
+}
+BENCHMARK(BM_VehiclePlan)
+    ->ArgsProduct({{2, 3}, {0, 10, 25, 50, 100}})
+    ->Unit(benchmark::kMillisecond);
+
+// V from the start: the one-by-one policy's order search over the vehicle's chases.
+void BM_VehicleValue(benchmark::State& state) {
+  const Scenario sc =
+      vehicle_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const GameConstants game(sc);
+  const GameState start = GameState::initial(sc, game);
+  for (auto _ : state) benchmark::DoNotOptimize(state_value(game, start));
+}
+BENCHMARK(BM_VehicleValue)->ArgsProduct({{2, 3, 5}, {0, 25}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace sentinel

@@ -183,9 +183,9 @@ void require_point_pursuer(const Scenario& scenario, const std::string& what) {
   if (!scenario.pursuer.is_vehicle()) return;
   throw InputError("pursuer.turn_radius", format_number(*scenario.pursuer.turn_radius),
                    what +
-                       " does not yet steer a pursuer with a turn radius (V and the "
-                       "one-by-one policy do: docs/model.md §7); leave turn_radius out for "
-                       "a pursuer that turns on the spot");
+                       " does not yet steer a pursuer with a turn radius (V, the one-by-one "
+                       "policy and the tree planner do: docs/model.md §7); leave turn_radius "
+                       "out for a pursuer that turns on the spot");
 }
 
 Scenario default_scenario() {

@@ -502,7 +502,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
         break;
       }
       const double hi = std::min(tau / h, 1.0);
-      constexpr int kSamples = 32;
+      constexpr int kSamples = 4;
       double lo = 0.0;
       for (int j = 1; j <= kSamples; ++j) {
         const double theta = hi * j / kSamples;
@@ -511,7 +511,7 @@ double Simulator::step(GameState& state, const PursuerCommand& command,
           continue;
         }
         double a = lo, b = theta;
-        for (int k = 0; k < 60 && b - a > 1e-16; ++k)
+        for (int k = 0; k < 60 && b - a > 1e-14; ++k)
           (beside(0.5 * (a + b)) ? a : b) = 0.5 * (a + b);
         if (b * h <= tau) {
           if (b * h < tau) captured_on_extension = -1;

@@ -79,8 +79,8 @@ struct Scenario {
 std::vector<std::string> validate(const Scenario& scenario);
 
 /// Throws InputError naming pursuer.turn_radius when the scenario's pursuer is a vehicle and
-/// `what` (a method, "the planner") does not yet steer one (docs/model.md §7 lists what does:
-/// V and the one-by-one policy's flight).
+/// `what` (a method, "the closed loop") does not yet steer one (docs/model.md §7 lists what
+/// does: V, the one-by-one policy's flight and the tree planner).
 void require_point_pursuer(const Scenario& scenario, const std::string& what);
 
 /// The built-in scenario: a thesis-like SP2E case (5 m arena, half-disk safe house on the
