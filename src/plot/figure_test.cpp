@@ -1050,3 +1050,32 @@ TEST(FigureProgression, ASnapshotIsTitledByTheCountAskedForAndWhatCameWithIt) {
 
 }  // namespace
 }  // namespace sentinel
+
+namespace sentinel {
+namespace {
+
+// A vehicle's plan figure (docs/model.md §7): a heading arrow at the start and at each pose of
+// its legs, pointing the way the result says, and the turn radius in the legend; a point
+// pursuer's figure has neither.
+TEST(FigureVehicle, HeadingArrowsAtTheStartAndEachPoseAndTheTurnRadiusInTheLegend) {
+  nlohmann::json result = result_for(2);
+  result["scenario"]["pursuer"]["heading"] = 1.25;
+  result["scenario"]["pursuer"]["turn_radius"] = 0.4;
+  result["legs"] = nlohmann::json::parse(
+      R"([{"waypoints": [[2.0, 1.5], [1.0, 1.0]], "headings": [-2.5, 3.0], "chase": null}])");
+  result["waypoints"] = nlohmann::json::parse("[[2.0, 1.5], [1.0, 1.0]]");
+  const plot::FigureContent content = figure_of(result, {})->content(0);
+  ASSERT_EQ(content.headings.size(), 3u);
+  EXPECT_EQ(content.headings[0].heading, 1.25);
+  EXPECT_EQ(content.headings[1].heading, -2.5);
+  EXPECT_EQ(content.headings[2].position, Vec2(1.0, 1.0));
+  const plot::LegendEntry* entry = entry_saying(content, "turn radius ρ = 0.4 m");
+  ASSERT_NE(entry, nullptr);
+  EXPECT_EQ(entry->symbol, plot::LegendEntry::Symbol::arrow);
+  const plot::FigureContent point = figure_of(result_for(2), {})->content(0);
+  EXPECT_TRUE(point.headings.empty());
+  EXPECT_EQ(entry_saying(point, "turn radius"), nullptr);
+}
+
+}  // namespace
+}  // namespace sentinel

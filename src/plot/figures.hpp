@@ -63,6 +63,9 @@ struct FigureContent {
   std::vector<LegendEntry> legend;
   std::vector<PlacedLabel> labels;
   std::vector<ImageBox> markers;
+  /// A vehicle's heading arrows as drawn (docs/model.md §7): at the start and at each pose of
+  /// its path, in data coordinates.
+  std::vector<Pose> headings;
   std::vector<Curve> curves;
   /// [from, to] in data coordinates: a run's stationary turns shaded on the timeseries charts.
   std::vector<std::pair<double, double>> spans;

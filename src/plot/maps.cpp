@@ -25,6 +25,8 @@ const Rgb kBlack{0, 0, 0};
 struct MapPlan {
   Flight flight;
   std::vector<Vec2> waypoints;
+  /// A vehicle's start and the poses of its legs, drawn as heading arrows; empty for a point.
+  std::vector<Pose> headings;
   std::optional<PlanTree> tree;
   std::optional<std::size_t> nodes;            ///< stats.nodes
   std::optional<std::size_t> requested_nodes;  ///< a snapshot's: the count it was asked at
@@ -39,7 +41,22 @@ std::vector<Vec2> marked_waypoints(const Result& result) {
 
 MapPlan map_plan(ResultDocument& document) {
   std::vector<Vec2> waypoints = marked_waypoints(document.result);
-  return {std::move(document.result.flight), std::move(waypoints), {}, {}, {}};
+  std::vector<Pose> headings;
+  if (document.scenario && document.scenario->pursuer.is_vehicle()) {
+    headings.push_back({document.scenario->pursuer.position, *document.scenario->pursuer.heading});
+    for (const PursuerLeg& leg : document.result.legs)
+      for (std::size_t k = 0; k < leg.waypoints.size() && k < leg.headings.size(); ++k)
+        headings.push_back({leg.waypoints[k], leg.headings[k]});
+  }
+  return {std::move(document.result.flight), std::move(waypoints), std::move(headings), {}, {}, {}};
+}
+
+/// A heading arrow's image direction (the image's y axis points down).
+Vec2 image_direction(const FigureLayout& layout, const Pose& pose) {
+  const Vec2 a = layout.to_image(pose.position);
+  const Vec2 b =
+      layout.to_image(pose.position + Vec2(std::cos(pose.heading), std::sin(pose.heading)));
+  return (b - a).normalized();
 }
 
 /// What a result is, as a map's title names it: by the kind of document and, for an
@@ -459,6 +476,9 @@ void draw_capture_circles(cairo_t* cr, const FigureLayout& layout, const EventLa
 void draw_event_markers(cairo_t* cr, const FigureLayout& layout, const EventLayer& layer,
                         const Style& style) {
   const MapPlan& plan = *layer.plan;
+  for (const Pose& pose : plan.headings)
+    draw_heading_arrow(cr, layout.to_image(pose.position), image_direction(layout, pose),
+                       style.marker() * 6.0, style.line(), pursuer_colour());
   for (const Vec2& w : plan.waypoints)
     draw_diamond_marker(cr, layout.to_image(w), style.marker() * 0.7, style.thin() * 1.4,
                         pursuer_colour());
@@ -488,6 +508,10 @@ std::vector<ImageBox> marker_boxes(cairo_t* cr, const FigureLayout& layout,
     const MapPlan& plan = *layer.plan;
     for (const Vec2& w : plan.waypoints)
       boxes.push_back(square_box(layout.to_image(w), style.marker() * 0.7 + style.thin()));
+    for (const Pose& pose : plan.headings)  // (the arrow's middle: it is 6 markers long)
+      boxes.push_back(square_box(
+          layout.to_image(pose.position) + 3.0 * style.marker() * image_direction(layout, pose),
+          3.0 * style.marker()));
     for (const EscapeEvent& escape : plan.flight.escape_events)
       boxes.push_back(square_box(
           layout.to_image(
@@ -655,6 +679,10 @@ void add_common_legend(std::vector<LegendEntry>& legend, const Scenario& scenari
   legend.emplace_back(Symbol::cross, kBlack, "capture (distance to safe house)");
   if (escapes) legend.emplace_back(Symbol::escape, Rgb{0.6, 0.6, 0.6}, "escape");
   if (waypoints) legend.emplace_back(Symbol::diamond, pursuer_colour(), "waypoint");
+  if (scenario.pursuer.is_vehicle())
+    legend.emplace_back(
+        Symbol::arrow, pursuer_colour(),
+        "heading (turn radius ρ = " + short_number(*scenario.pursuer.turn_radius) + " m)");
   legend.emplace_back(Symbol::patch, safe_house_fill(), "safe house");
   legend.emplace_back(Symbol::line, entry_boundary_colour(), "entry boundary", kEntryBoundary);
 }
@@ -697,7 +725,7 @@ class MapFigure : public Figure {
       name_ = result_name(run.document.kind, run.document.result.method);
       scenario_ = std::move(*run.document.scenario);
       plan_ = map_plan(run.document);
-      if (run.planned) planned_ = MapPlan{std::move(*run.planned), {}, {}, {}, {}};
+      if (run.planned) planned_ = MapPlan{std::move(*run.planned), {}, {}, {}, {}, {}};
     }
     if (kind_ == FigureKind::comparison) {
       if (!options.compare)
@@ -776,6 +804,7 @@ class MapFigure : public Figure {
     const std::vector<EventLayer> layers = event_layers();
     content.markers = marker_boxes(measure.get(), map, scenario_, tree(), layers, style_);
     content.labels = place_capture_labels(measure.get(), map, layers, content.markers, style_);
+    content.headings = plan_.headings;
     content.curves = curves();
     content.title = title();
     return content;

@@ -212,6 +212,27 @@ void draw_square_marker(cairo_t* cr, Vec2 at, double size, Rgb fill) {
   cairo_fill(cr);
 }
 
+void draw_heading_arrow(cairo_t* cr, Vec2 at, Vec2 direction, double length, double width,
+                        Rgb colour) {
+  const Vec2 tip = at + length * direction, side(-direction.y(), direction.x());
+  const double head = 0.4 * length;
+  cairo_save(cr);
+  clear_dash(cr);
+  set_colour(cr, colour);
+  cairo_new_path(cr);
+  cairo_move_to(cr, at.x(), at.y());
+  cairo_line_to(cr, tip.x() - 0.5 * head * direction.x(), tip.y() - 0.5 * head * direction.y());
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+  const Vec2 base = tip - head * direction;
+  cairo_move_to(cr, tip.x(), tip.y());
+  cairo_line_to(cr, base.x() + 0.45 * head * side.x(), base.y() + 0.45 * head * side.y());
+  cairo_line_to(cr, base.x() - 0.45 * head * side.x(), base.y() - 0.45 * head * side.y());
+  cairo_close_path(cr);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
 void draw_diamond_marker(cairo_t* cr, Vec2 at, double size, double width, Rgb edge) {
   cairo_save(cr);
   clear_dash(cr);
@@ -329,6 +350,10 @@ void draw_symbol(cairo_t* cr, const LegendEntry& entry, double x, double y, cons
       break;
     case Symbol::diamond:
       draw_diamond_marker(cr, mid, style.marker() * 0.8, style.thin() * 1.5, entry.colour);
+      break;
+    case Symbol::arrow:
+      draw_heading_arrow(cr, mid - Vec2(0.35 * w, 0.0), Vec2(1.0, 0.0), 0.7 * w, style.line(),
+                         entry.colour);
       break;
     case Symbol::cell:
       cairo_new_path(cr);

@@ -115,6 +115,10 @@ void draw_circle_marker(cairo_t* cr, Vec2 at, double radius, double width, Rgb e
 void draw_triangle_marker(cairo_t* cr, Vec2 at, double size, double width, Rgb edge, Rgb fill);
 void draw_square_marker(cairo_t* cr, Vec2 at, double size, Rgb fill);
 void draw_diamond_marker(cairo_t* cr, Vec2 at, double size, double width, Rgb edge);
+/// An arrow from `at` along the image direction `direction` (a unit vector), `length` pixels
+/// long with a filled head: a vehicle's heading (docs/model.md §7).
+void draw_heading_arrow(cairo_t* cr, Vec2 at, Vec2 direction, double length, double width,
+                        Rgb colour);
 void set_dash(cairo_t* cr, double on, double off);
 void clear_dash(cairo_t* cr);
 /// Sets the width and dash of `line` scaled by `style` (an empty dash clears it).
@@ -137,6 +141,7 @@ struct LegendEntry {
     dotted_ring,      ///< the capture radius drawn around the pursuer
     cell,             ///< a map cell's colour, outlined so that a white one shows
     dots,             ///< a row of tree nodes, one in each of `colours`
+    arrow,            ///< a vehicle's heading
   };
   LegendEntry(Symbol symbol, Rgb colour, std::string label, LineStyle line = {})
       : symbol(symbol), colour(colour), label(std::move(label)), line(std::move(line)) {}

@@ -112,6 +112,18 @@ TEST(DubinsChase, AsTheTurnRadiusVanishesTheCapturesAreThePointPursuers) {
   EXPECT_GT(compared, 10);
 }
 
+/// The one-by-one policy in `order` flown to the end of the game, every step recorded.
+GameState fly_policy(const Scenario& sc, const std::vector<int>& order, Trajectory& tr) {
+  const GameConstants game(sc);
+  GameState state = GameState::initial(sc, game);
+  PolicyDriver driver(order);
+  RunOptions options;
+  options.trajectory = &tr;
+  options.until_game_over = true;
+  Simulator(game).run(state, driver, options);
+  return state;
+}
+
 // Refining the step moves no capture, escape or capture time by more than 1e-6 (of the 5 m
 // arena) in games of one to three evaders and turn radii from 0.1 to 1.5 m, the pursuer turning
 // out beyond the border and back in some of them (a vehicle cannot turn on the spot there).
@@ -134,15 +146,8 @@ TEST(DubinsChase, RefiningTheStepMovesNoCapture) {
       sc.simulation.time_step = dt;
       sc.pursuer.heading = g.heading;
       sc.pursuer.turn_radius = rho;
-      const GameConstants game(sc);
-      GameState state = GameState::initial(sc, game);
-      PolicyDriver driver(order);
       Trajectory tr;
-      RunOptions options;
-      options.trajectory = &tr;
-      options.until_game_over = true;
-      Simulator(game).run(state, driver, options);
-      ends.push_back(state);
+      ends.push_back(fly_policy(sc, order, tr));
       for (const Vec2& p : tr.pursuer) left_the_arena |= !sc.arena.contains(p);
     }
     outside += left_the_arena;
@@ -206,16 +211,11 @@ TEST(DubinsChase, ManyEvadersAnyTurnRadiusFlyableBoundedAndEnding) {
     sc.pursuer.turn_radius = std::min(rho, 2.5);
     SCOPED_TRACE("case " + std::to_string(k) + ": " + simulation_test::describe(sc));
     const GameConstants game(sc);
-    GameState state = GameState::initial(sc, game);
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), rng);
-    PolicyDriver driver(order);
     Trajectory tr;
-    RunOptions options;
-    options.trajectory = &tr;
-    options.until_game_over = true;
-    Simulator(game).run(state, driver, options);
+    const GameState state = fly_policy(sc, order, tr);
     expect_flyable(tr, game.pursuer_speed, *sc.pursuer.turn_radius);
     for (const Vec2& p : tr.pursuer) left_arena += !sc.arena.contains(p, 1e-9);
     for (int i = 0; i < n; ++i) {

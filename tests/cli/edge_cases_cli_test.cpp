@@ -18,17 +18,7 @@ namespace {
 
 using namespace sentinel_cli_test;
 
-class EdgeCasesCli : public ScratchTest {
- protected:
-  /// Runs `args`, expecting exit status 0 and a JSON result on stdout.
-  nlohmann::json run_json(const std::vector<std::string>& args) {
-    const RunResult r = run(args);
-    EXPECT_EQ(r.status, 0) << r.describe();
-    const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << r.describe();
-    return j;
-  }
-};
+class EdgeCasesCli : public ScratchTest {};
 
 /// A scenario file's text: the thesis arena's pieces scaled by `length` (lengths) and `speed`
 /// (speeds), with the time step and the limit scaled by length / speed.

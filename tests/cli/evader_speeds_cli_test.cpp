@@ -17,16 +17,7 @@ namespace {
 
 using namespace sentinel_cli_test;
 
-class EvaderSpeedsCli : public ScratchTest {
- protected:
-  nlohmann::json run_json(const std::vector<std::string>& args) {
-    const RunResult r = run(args);
-    EXPECT_EQ(r.status, 0) << r.describe();
-    const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << r.describe();
-    return j;
-  }
-};
+class EvaderSpeedsCli : public ScratchTest {};
 
 std::string example(const std::string& name) {
   return std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios/" + name;

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -285,6 +286,14 @@ class ScratchTest : public testing::Test {
     fs::remove_all(dir_, ignored);
   }
   RunResult run(const std::vector<std::string>& args) { return run_sentinel(args, dir_); }
+  /// Runs `args`, expecting exit status 0 and a JSON document on stdout.
+  nlohmann::json run_json(const std::vector<std::string>& args) {
+    const RunResult r = run(args);
+    EXPECT_EQ(r.status, 0) << r.describe();
+    const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << r.describe();
+    return j;
+  }
   /// Writes `text` to a file in the scratch directory; returns its path.
   std::string file(const std::string& name, const std::string& text) {
     const fs::path path = dir_ / name;

@@ -25,16 +25,7 @@ pursuer: {position: [3.5, 2.5], speed: 1.5, capture_radius: 0.1, heading: 2.0, t
 evaders: {speed: 1, positions: [[0, 4], [0.5, 1]]}
 )";
 
-class VehicleCli : public ScratchTest {
- protected:
-  nlohmann::json run_json(const std::vector<std::string>& args) {
-    const RunResult r = run(args);
-    EXPECT_EQ(r.status, 0) << r.describe();
-    const nlohmann::json j = nlohmann::json::parse(r.out, nullptr, false);
-    EXPECT_FALSE(j.is_discarded()) << r.describe();
-    return j;
-  }
-};
+class VehicleCli : public ScratchTest {};
 
 TEST_F(VehicleCli, CheckPrintsTheVehicleAndItsJsonKeepsBothFields) {
   const std::string sc = file("v.yaml", kVehicle);
