@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "plan_bench_support.hpp"
 #include "sentinel/evader_model.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/planner.hpp"
@@ -113,17 +114,7 @@ BENCHMARK_CAPTURE(BM_CoreValue, 64_evaders, sixty_four())->Unit(benchmark::kMill
 /// The planner on suite scenarios at a node count; counters: the plan's value and V
 /// evaluations per node.
 void BM_CorePlan(benchmark::State& state, const Scenario& sc) {
-  PlannerSettings settings;
-  settings.max_nodes = static_cast<std::size_t>(state.range(0));
-  Plan result;
-  for (auto _ : state) {
-    result = plan(sc, settings);
-    benchmark::DoNotOptimize(result);
-  }
-  state.counters["escapes"] = result.result.flight.value.escapes;
-  state.counters["distance"] = result.result.flight.value.distance;
-  state.counters["V_per_node"] =
-      static_cast<double>(result.summary.value_evaluations) / result.summary.nodes;
+  bench::time_plans(state, sc, static_cast<std::size_t>(state.range(0)));
 }
 #define SENTINEL_PLAN_BENCH(tag, file)                                                       \
   BENCHMARK_CAPTURE(BM_CorePlan, tag, suite(file))->Arg(200)->Unit(benchmark::kMillisecond); \

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "plan_bench_support.hpp"
 #include "sentinel/dubins.hpp"
 #include "sentinel/planner.hpp"
 #include "sentinel/value.hpp"
@@ -64,19 +65,9 @@ Scenario vehicle_scenario(int evaders, int rho_cm) {
 // The target: a 200-node Dubins plan costs at most 3x the point pursuer's 200-node plan
 // on the same scenario (docs/benchmarks.md "A vehicle").
 void BM_VehiclePlan(benchmark::State& state) {
-  const Scenario sc =
-      vehicle_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  PlannerSettings settings;
-  settings.max_nodes = 200;
-  Plan result;
-  for (auto _ : state) {
-    result = plan(sc, settings);
-    benchmark::DoNotOptimize(result);
-  }
-  state.counters["escapes"] = result.result.flight.value.escapes;
-  state.counters["distance"] = result.result.flight.value.distance;
-  state.counters["V_per_node"] =
-      static_cast<double>(result.summary.value_evaluations) / result.summary.nodes;
+  bench::time_plans(
+      state, vehicle_scenario(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))),
+      200);
 }
 BENCHMARK(BM_VehiclePlan)
     ->ArgsProduct({{2, 3}, {0, 10, 25, 50, 100}})

@@ -249,18 +249,10 @@ field.)doc")
       .def_property_readonly("capture_radius",
                              [](const PyScenario& s) { return s.scenario.pursuer.capture_radius; })
       .def_property_readonly(
-          "heading",
-          [](const PyScenario& s) -> py::object {
-            if (!s.scenario.pursuer.heading) return py::none();
-            return py::float_(*s.scenario.pursuer.heading);
-          },
+          "heading", [](const PyScenario& s) { return s.scenario.pursuer.heading; },
           "The pursuer's heading at the start (rad, counter-clockwise from +x), or None.")
       .def_property_readonly(
-          "turn_radius",
-          [](const PyScenario& s) -> py::object {
-            if (!s.scenario.pursuer.turn_radius) return py::none();
-            return py::float_(*s.scenario.pursuer.turn_radius);
-          },
+          "turn_radius", [](const PyScenario& s) { return s.scenario.pursuer.turn_radius; },
           "A vehicle's minimum turn radius (m), or None for a pursuer that turns on the spot.")
       .def_property_readonly(
           "evaders", [](const PyScenario& s) { return points_array(s.scenario.evaders.positions); },

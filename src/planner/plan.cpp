@@ -76,7 +76,6 @@ Result TreePlanner::result() const {
       } else {
         vehicle_legs.back().waypoints.push_back(n.target);
         vehicle_legs.back().headings.push_back(n.target_heading);
-        waypoints.push_back(n.target);
       }
       continue;
     }

@@ -144,7 +144,8 @@ std::optional<ValueResult> TreePlanner::value_above(const GameState& state,
 }
 
 Vec2 TreePlanner::edge_target(const GameState& from, const Node& node) const {
-  if (node.kind == PlanTree::EdgeKind::spawn)
+  // (A vehicle's spawn chases by feedback: it flies to no waypoint.)
+  if (node.kind == PlanTree::EdgeKind::spawn && !vehicle())
     if (const auto waypoint = chase_waypoint(game_, from, node.chase_evader)) return *waypoint;
   return node.target;
 }
@@ -158,16 +159,13 @@ GameState TreePlanner::steer(const GameState& parent_state, const Node& node) co
   if (node.kind == PlanTree::EdgeKind::root) return state;
   RunOptions options;
   options.fast_forward = true;
-  if (vehicle() && node.kind == PlanTree::EdgeKind::spawn) {
-    PolicyDriver chase({node.chase_evader});
-    Simulator(game_).run(state, chase, options);
-  } else if (vehicle()) {
-    PosePathDriver driver({{node.target, node.target_heading}});
-    Simulator(game_).run(state, driver, options);
-  } else {
-    WaypointDriver driver({edge_target(parent_state, node)});
-    Simulator(game_).run(state, driver, options);
-  }
+  const auto fly = [&](PursuerDriver&& driver) { Simulator(game_).run(state, driver, options); };
+  if (vehicle() && node.kind == PlanTree::EdgeKind::spawn)
+    fly(PolicyDriver({node.chase_evader}));
+  else if (vehicle())
+    fly(PosePathDriver({{node.target, node.target_heading}}));
+  else
+    fly(WaypointDriver({edge_target(parent_state, node)}));
   return state;
 }
 
@@ -198,10 +196,6 @@ bool TreePlanner::make_spawn(int parent, int evader, Node& out) {
   out.chase_evader = evader;
   if (!vehicle()) out.target = *chase_waypoint(game_, from, evader);
   out.state = steer(from, out);
-  if (vehicle()) {
-    out.target = out.state.pursuer;
-    out.target_heading = out.state.pursuer_heading;
-  }
   out.bound = upper_bound(out.state);
   out.value = value_of(out.state);
   return true;
@@ -310,7 +304,6 @@ void TreePlanner::refresh(int node) {
     c.target = edge_target(from, c);
     const Vec2 previous_position = c.state.pursuer;
     c.state = steer(from, c);
-    if (vehicle() && c.kind == PlanTree::EdgeKind::spawn) c.target = c.state.pursuer;
     c.bound = upper_bound(c.state);
     c.fresh = true;
     c.value_known = false;
@@ -642,7 +635,6 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
     c.target = edge_target(nodes_[c.parent].state, c);
     const Vec2 previous_position = c.state.pursuer;
     c.state = std::move(tentative.at(*it));
-    if (vehicle() && c.kind == PlanTree::EdgeKind::spawn) c.target = c.state.pursuer;
     c.bound = upper_bound(c.state);
     c.fresh = true;
     c.value_known = *it == improved;

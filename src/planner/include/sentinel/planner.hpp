@@ -212,8 +212,8 @@ class TreePlanner final : public Planner {
     /// sample: the sampled pursuer position; spawn: the waypoint flown (chase_waypoint of the
     /// parent state, recomputed whenever the parent changes).
     Vec2 target{0.0, 0.0};
-    /// A vehicle's (docs/model.md §7): the heading of the sampled pose; a spawn's chase flies
-    /// the vehicle's own one-on-one pursuit instead, and target is where it ended.
+    /// A vehicle's (docs/model.md §7): the heading of the sampled pose. A vehicle's spawn flies
+    /// its own one-on-one chase and has neither target nor heading.
     double target_heading = 0.0;
     int chase_evader = -1;  ///< spawn (SpawnNode): the evader captured on the edge
     ValueResult value;      ///< V of `state` (its last known one while `value_known` is false)
