@@ -11,15 +11,17 @@ nlohmann::json tree_to_json(const PlanTree& tree) {
   nlohmann::json nodes = nlohmann::json::array();
   for (std::size_t id = 0; id < tree.nodes.size(); ++id) {
     const PlanTree::Node& n = tree.nodes[id];
-    nodes.push_back({{"id", id},
-                     {"position", point_to_json(n.position)},
-                     {"parent", n.parent},
-                     {"first_parent", n.first_parent},
-                     {"added", n.added},
-                     {"kind", edge_kind_name(n.kind)},
-                     {"captured", n.captured.indices()},
-                     {"escaped", n.escaped.indices()},
-                     {"value", outcome_to_json(n.value)}});
+    nlohmann::json node = {{"id", id},
+                           {"position", point_to_json(n.position)},
+                           {"parent", n.parent},
+                           {"first_parent", n.first_parent},
+                           {"added", n.added},
+                           {"kind", edge_kind_name(n.kind)},
+                           {"captured", n.captured.indices()},
+                           {"escaped", n.escaped.indices()},
+                           {"value", outcome_to_json(n.value)}};
+    if (n.heading) node["heading"] = *n.heading;
+    nodes.push_back(std::move(node));
   }
   return {{"best", tree.best}, {"nodes", nodes}};
 }
@@ -100,6 +102,7 @@ PlanTree read_tree(const JsonField& field, long long max_evader) {
     if (node.has("id") && node.at("id").integer(0, count - 1) != static_cast<long long>(i))
       node.at("id").fail("must be the node's index in the list (" + std::to_string(i) + ")");
     n.position = node.at("position").point();
+    if (node.has("heading")) n.heading = node.at("heading").number();
     n.parent = static_cast<int>(node.at("parent").integer(-1, count - 1));
     // Older trees (and hand-made ones) may lack the insertion history; the current parent and
     // the list order stand in for it.

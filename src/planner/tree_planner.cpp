@@ -761,8 +761,9 @@ PlanTree TreePlanner::tree() const {
   tree.best = best_;
   tree.nodes.reserve(nodes_.size());
   for (const Node& n : nodes_)
-    tree.nodes.push_back({n.state.pursuer, n.parent, n.first_parent, n.added, n.kind, n.captured,
-                          n.escaped, n.value.outcome});
+    tree.nodes.push_back(
+        {n.state.pursuer, vehicle() ? std::optional(n.state.pursuer_heading) : std::nullopt,
+         n.parent, n.first_parent, n.added, n.kind, n.captured, n.escaped, n.value.outcome});
   return tree;
 }
 

@@ -146,3 +146,57 @@ TEST(VehiclePlanner, SpawnsChaseAndTheirLegsReplay) {
 
 }  // namespace vehicle_planner_test
 }  // namespace sentinel
+
+namespace sentinel {
+namespace vehicle_planner_test {
+
+TEST(VehiclePlanner, TreeNodesArePosesTheFlightPassesThrough) {
+  // The tree a user sees (and the viewer draws) holds a vehicle's heading at every node: at the
+  // sample nodes on the best path it is the heading the replayed flight has there. A point
+  // pursuer's tree holds none, in its JSON too.
+  std::mt19937_64 rng(41);
+  PlanOptions keep;
+  keep.keep_tree = true;
+  int checked = 0;
+  for (int game = 0; game < 6; ++game) {
+    const Scenario sc = random_vehicle(rng, 2 + game % 2);
+    const Plan p = plan(sc, settings(150, 9), keep);
+    ASSERT_TRUE(p.tree);
+    const PlanTree& tree = *p.tree;
+    const Flight flown = fly(sc, PursuerPath(p.result.legs, p.result.flight.order));
+    ASSERT_FALSE(flown.trajectory.heading.empty());
+    for (const PlanTree::Node& n : tree.nodes) {
+      ASSERT_TRUE(n.heading.has_value());
+      EXPECT_GT(*n.heading, -std::numbers::pi - 1e-12);
+      EXPECT_LE(*n.heading, std::numbers::pi + 1e-12);
+    }
+    for (int id = tree.best; id > 0; id = tree.nodes[id].parent) {
+      const PlanTree::Node& n = tree.nodes[id];
+      if (n.kind != PlanTree::EdgeKind::sample) continue;
+      const auto [distance, heading_off] =
+          nearest_sample(flown.trajectory, {n.position, *n.heading});
+      EXPECT_LT(distance, 1e-6) << "game " << game << ", node " << id;
+      EXPECT_LT(heading_off, 1e-6) << "game " << game << ", node " << id;
+      ++checked;
+    }
+    const nlohmann::json written = plan_to_json(sc, p);
+    for (const nlohmann::json& node : written["tree"]["nodes"])
+      ASSERT_TRUE(node.contains("heading"));
+    const PlanRecord read =
+        read_plan_record(JsonField::root(written, "", "the plan"), {.result = {}, .tree = true});
+    ASSERT_TRUE(read.tree);
+    for (std::size_t k = 0; k < read.tree->nodes.size(); ++k)
+      EXPECT_EQ(read.tree->nodes[k].heading, tree.nodes[k].heading);
+    if (game == 0) {
+      Scenario point = sc;
+      point.pursuer.turn_radius.reset();
+      const nlohmann::json point_plan = plan_to_json(point, plan(point, settings(60, 9), keep));
+      for (const nlohmann::json& node : point_plan["tree"]["nodes"])
+        EXPECT_FALSE(node.contains("heading"));
+    }
+  }
+  EXPECT_GE(checked, 3) << "too few best paths through sample nodes";
+}
+
+}  // namespace vehicle_planner_test
+}  // namespace sentinel

@@ -123,6 +123,11 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   const captures = result.captures || [];
   const escapes = (result.escape_events || []).map((e) => e.evader);
   const waypoints = result.waypoints || [];
+  // A vehicle (docs/model.md §7): its heading at each sample, drawn as an arrow; a point
+  // pursuer has none and is drawn as a dot.
+  const headings = Array.isArray(result.trajectory.heading) &&
+    result.trajectory.heading.length === times.length ? result.trajectory.heading : null;
+  const turnRadius = scenario.pursuer.turn_radius;
   // A closed-loop run: "trajectory" holds the true, flown positions; "planned" what the plan's
   // own model promised, and "series" what the Kalman filters made of the noisy motion capture.
   const planned = result.planned && result.planned.trajectory
@@ -138,6 +143,7 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   const CAPTURE_SETS = ['#e41a1c', '#d01cb0', '#000000', '#ff8c00', '#228b22', '#4169e1', '#8b4513',
                         '#808080', '#6a3d9a', '#b8860b', '#ff69b4'];
   const NO_CAPTURE = '#00bcd4';
+  const PURSUER_EDGE = '#0d2a5c';  // the vehicle's arrow: dark, to stand out on its own path
   const SAFE_FILL = '#f6e3a1', SAFE_EDGE = '#b8912b', ENTRY = '#b03060';
   const colourOf = (player) => player === 0 ? PURSUER : EVADERS[(player - 1) % EVADERS.length];
   // `hex` mixed with white (0: itself, 1: white), opaque: a faint line that hides what lies
@@ -165,7 +171,7 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       const node = {
         id: n.id, x: n.position[0], y: n.position[1], parent: n.parent,
         firstParent: n.first_parent === undefined ? n.parent : n.first_parent,
-        added: n.added === undefined ? i : n.added, kind: n.kind || '',
+        added: n.added === undefined ? i : n.added, kind: n.kind || '', heading: n.heading,
         mask: captured.reduce((m, e) => m + Math.pow(2, e), 0), captured: captured,
       };
       nodes.push(node);
@@ -294,6 +300,15 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
         c.fillStyle = setColour.get(node.mask);
         if (node.kind === 'spawn') c.fillRect(px(node.x) - 3, py(node.y) - 3, 6, 6);
         else circle(c, node.x, node.y, 2.6, setColour.get(node.mask));
+        // A vehicle's node is a pose: a short tick along its heading.
+        if (node.heading !== undefined) {
+          c.beginPath();
+          c.strokeStyle = setColour.get(node.mask);
+          c.lineWidth = 1.2;
+          c.moveTo(px(node.x), py(node.y));
+          c.lineTo(px(node.x) + 7 * Math.cos(node.heading), py(node.y) - 7 * Math.sin(node.heading));
+          c.stroke();
+        }
       }
       c.globalAlpha = 1;
       if (bestNode && revealed(bestNode)) circle(c, bestNode.x, bestNode.y, 7, null, '#000', 2);
@@ -353,6 +368,30 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
     const f = t1 > t0 ? Math.min(1, Math.max(0, (t - t0) / (t1 - t0))) : 0;
     return [path[i][0] + f * (path[i + 1][0] - path[i][0]), path[i][1] + f * (path[i + 1][1] - path[i][1])];
   }
+  // The vehicle's heading at t: between samples it turns the short way round.
+  function headingAt(i, t) {
+    if (i >= last) return headings[last];
+    const t0 = times[i], t1 = times[i + 1];
+    const f = t1 > t0 ? Math.min(1, Math.max(0, (t - t0) / (t1 - t0))) : 0;
+    let turn = headings[i + 1] - headings[i];
+    turn -= 2 * Math.PI * Math.round(turn / (2 * Math.PI));
+    return headings[i] + f * turn;
+  }
+  // A dart at (x, y) pointing along `heading` (rad from +x; the canvas' y axis points down),
+  // its tip `size` pixels ahead of the point.
+  const ARROW = { tip: 12, back: 7, half: 6.5, notch: 3 };
+  function arrow(c, x, y, heading, fill, stroke) {
+    const cx = px(x), cy = py(y), ux = Math.cos(heading), uy = -Math.sin(heading);
+    const at = (along, across) => [cx + along * ux - across * uy, cy + along * uy + across * ux];
+    c.beginPath();
+    for (const [a, b] of [[ARROW.tip, 0], [-ARROW.back, ARROW.half], [-ARROW.notch, 0], [-ARROW.back, -ARROW.half]]) {
+      const [qx, qy] = at(a, b);
+      if (a === ARROW.tip) c.moveTo(qx, qy); else c.lineTo(qx, qy);
+    }
+    c.closePath();
+    c.fillStyle = fill; c.fill();
+    c.strokeStyle = stroke; c.lineWidth = 1.5; c.stroke();
+  }
 
   function draw() {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -371,7 +410,8 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
     for (let p = players.length - 1; p >= 0; --p) {
       const out = p > 0 && (captures.some((c) => c.evader === p - 1 && c.time <= t) ||
                             (escapeTimes.has(p - 1) && escapeTimes.get(p - 1) <= t));
-      circle(ctx, now[p][0], now[p][1], p === 0 ? 6.5 : 5.5, out ? '#fff' : colourOf(p), colourOf(p), 2);
+      if (p === 0 && headings) arrow(ctx, now[0][0], now[0][1], headingAt(i, t), PURSUER, PURSUER_EDGE);
+      else circle(ctx, now[p][0], now[p][1], p === 0 ? 6.5 : 5.5, out ? '#fff' : colourOf(p), colourOf(p), 2);
       label(ctx, nameOf(p), px(now[p][0]) + 9, py(now[p][1]) - 8, colourOf(p), true);
     }
     // Each robot's Kalman estimate: a hollow ring wider than its dot, so that it shows even
@@ -526,7 +566,8 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   const fastest = scenario.evaders.speeds ? Math.max(...scenario.evaders.speeds) : scenario.evaders.speed;
   const k = scenario.pursuer.speed / fastest;
   $('summary').textContent = (players.length - 1) + ' evader' + (players.length === 2 ? '' : 's') +
-      ' · k = ' + Number(k.toPrecision(4)) + ' · r = ' + captureRadius + ' m · ' + valueText(result.value) +
+      ' · k = ' + Number(k.toPrecision(4)) + ' · r = ' + captureRadius + ' m · ' +
+      (turnRadius !== undefined ? 'turn radius ρ = ' + turnRadius + ' m · ' : '') + valueText(result.value) +
       (result.stats && result.stats.nodes !== undefined ? ' · ' + result.stats.nodes + ' nodes' : '');
   const legend = $('legend');
   // kind: 'swatch' (a line), 'dashed' (a dashed line), 'dot', 'dots' (`colour` a list of
@@ -559,6 +600,7 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
   }
   for (let p = 0; p < players.length; ++p)
     addLegend(colourOf(p), (p === 0 ? 'pursuer ' : 'evader ') + nameOf(p) + (planned || estimates ? ' (flown)' : ''));
+  if (headings) addLegend(PURSUER, 'pursuer\'s heading (a vehicle, turn radius ' + turnRadius + ' m)', '\u27A4');
   if (planned) addLegend('#555', 'planned (model), in each robot\'s colour', 'dashed');
   if (estimates) addLegend('#555', 'Kalman estimate (from motion capture)', '\u25CC');
   addLegend('#000', 'capture (distance to the safe house)', '\u2715');
@@ -695,6 +737,32 @@ inline constexpr std::string_view kViewerPage = R"HTML(<!DOCTYPE html>
       expect(state.treeCount < treeSize || !state.growing, 'grow restarts the tree from the root');
       if (state.growing) growButton.click();
       slide(treeSlider, treeSize);
+    }
+    if (headings && tEnd > tStart) {
+      // The vehicle's arrow points along its recorded heading: 9 px ahead of the pursuer, on the
+      // dart's axis, the canvas holds the arrow's saturated blue (not the faint path ahead, an
+      // evader's colour or the page). Taken at samples where the heading is well away from the
+      // x axis, so that a mirrored arrow would miss.
+      const arrowBlue = (d) => d[0] + d[1] + d[2] < 400 && d[2] - d[0] > 80 && d[2] - d[1] > 50;
+      const chosen = [];
+      for (const fraction of [0.2, 0.4, 0.6, 0.8]) {
+        let i = Math.round(fraction * last);
+        while (i < last && Math.abs(Math.sin(headings[i])) < 0.5) ++i;
+        if (i < last && !chosen.includes(i)) chosen.push(i);
+      }
+      let pointing = 0;
+      for (const i of chosen) {
+        slide(timeSlider, 0);
+        state.time = times[i];
+        draw();
+        const [x, y] = players[0][i];
+        const d = ctx.getImageData(Math.round((px(x) + 9 * Math.cos(headings[i])) * dpr),
+                                   Math.round((py(y) - 9 * Math.sin(headings[i])) * dpr), 1, 1).data;
+        if (arrowBlue(d)) ++pointing;
+      }
+      expect(chosen.length > 0 && pointing === chosen.length,
+             'the pursuer\'s arrow points along its heading (' + pointing + ' of ' + chosen.length + ' samples)');
+      slide(timeSlider, 1000);
     }
     const errors = Number($('errors').getAttribute('data-error-count'));
     expect(errors === 0, 'no script errors (' + errors + ')');

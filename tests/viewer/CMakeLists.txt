@@ -11,6 +11,7 @@ target_link_libraries(sentinel_viewer_tests PRIVATE sentinel_plot
 target_include_directories(sentinel_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(sentinel_viewer_tests PRIVATE
   SENTINEL_BINARY="$<TARGET_FILE:sentinel>"
+  SENTINEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SENTINEL_CHROMIUM="${SENTINEL_CHROMIUM}")
 add_dependencies(sentinel_viewer_tests sentinel)
 target_precompile_headers(sentinel_viewer_tests PRIVATE ${SENTINEL_COMMON_PCH} <gtest/gtest.h>)

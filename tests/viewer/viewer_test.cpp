@@ -129,6 +129,31 @@ TEST(Viewer, SelfTestPassesForAResultWrittenByTheTool) {
   EXPECT_EQ(report.error_count, 0) << describe(report);
 }
 
+TEST(Viewer, SelfTestPassesForAVehiclePlanAndItsArrowFollowsTheHeading) {
+  // A Dubins vehicle's plan, written by the tool: its pursuer is an arrow along the recorded
+  // heading (checked in the page against trajectory.heading), its tree nodes poses.
+  REQUIRE_CHROMIUM();
+  TempDir dir;
+  const std::string scenario = std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios/vehicle.yaml";
+  ASSERT_EQ(sentinel("plan " + quoted(scenario) + " --nodes 60 --seed 3 --tree --json --out " +
+                         quoted(dir.file("plan.json")),
+                     dir)
+                .status,
+            0);
+  const RunResult plotted = sentinel(
+      "plot " + quoted(dir.file("plan.json")) + " --html " + quoted(dir.file("plan.html")), dir);
+  ASSERT_EQ(plotted.status, 0) << plotted.err;
+  EXPECT_NE(read_text(dir.file("plan.html")).find("turn radius"), std::string::npos);
+  const PageReport report = run_selftest(dir.file("plan.html"), dir);
+  EXPECT_EQ(report.verdict, "pass") << describe(report);
+  EXPECT_NE(report.selftest.find("ok the pursuer's arrow points along its heading"),
+            std::string::npos)
+      << describe(report);
+  EXPECT_NE(report.selftest.find("ok tree controls shown with a tree"), std::string::npos)
+      << describe(report);
+  EXPECT_EQ(report.error_count, 0) << describe(report);
+}
+
 TEST(Viewer, ScriptErrorsShowInThePageAndFailTheSelfTest) {
   // The control for the two tests above: an error in the page must not go unnoticed.
   REQUIRE_CHROMIUM();

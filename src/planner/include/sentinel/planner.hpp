@@ -145,6 +145,9 @@ struct PlanTree {
   enum class EdgeKind : std::uint8_t { root, sample, spawn };
   struct Node {
     Vec2 position{0.0, 0.0};
+    /// A vehicle's heading there (rad, (−π, π]), the pose its edge arrives in; none for a
+    /// point pursuer (docs/model.md §7).
+    std::optional<double> heading;
     int parent = -1;        ///< -1 for the root
     int first_parent = -1;  ///< the parent when inserted (for drawing the tree's growth)
     std::size_t added = 0;  ///< the tree's size when inserted
