@@ -14,6 +14,8 @@ Every method returns a `Result`; bad input raises `InputError` naming the field,
 and the rule (an unknown keyword: `KeywordError`, an InputError and a TypeError).
 """
 
+import math as _math
+
 from _sentinel import (  # noqa: F401  (re-exported)
     JSON_FORMAT,
     Capture,
@@ -97,6 +99,14 @@ def draw(result, ax=None, *, label=None, linestyle="-", legend=True):
     if result.waypoints is not None and len(result.waypoints):
         ax.plot(result.waypoints[:, 0], result.waypoints[:, 1], "o", color=_PURSUER,
                 markersize=3, alpha=0.6)
+    if tr.heading is not None and len(tr.heading):
+        # A vehicle (docs/model.md §7): an arrow along its heading at the start, as long as its
+        # turn radius (a twentieth of the arena for a tiny one) so that the turn reads at a glance.
+        length = max(scenario.turn_radius or 0.0, 0.05 * max(scenario.width, scenario.height))
+        x, y = tr.pursuer[0]
+        ax.annotate("", xy=(x + length * _math.cos(tr.heading[0]), y + length * _math.sin(tr.heading[0])),
+                    xytext=(x, y), arrowprops=dict(arrowstyle="-|>", color=_PURSUER, linewidth=1.5),
+                    annotation_clip=False)
     for c in result.captures:
         ax.plot(*c.point, "x", color="black", markersize=8)
     for e in result.escapes:

@@ -1,6 +1,7 @@
 # A pursuer that cannot turn on the spot (docs/model.md §7): the built-in scenario's game, the
 # pursuer now a Dubins vehicle heading west with a 0.3 m minimum turn radius and a 0.1 m capture
-# radius. `sentinel value` and `sentinel simulate` play it; the planner does not yet.
+# radius. `sentinel value`, `simulate`, `plan` and `map` play it (docs/dubins.md "What a turn
+# radius costs" plans it for turn radii from 0 to 1 m).
 arena: {width: 5, height: 5}
 safe_house: {center: [5, 2.5], radius: 1.25}
 pursuer:
