@@ -23,7 +23,10 @@ THESIS = dict(W=5.0, H=5.0, house=(5.0, 2.5, 1.25), ve=1.0, digits=2, min_gap=0.
 LARGE = dict(W=2000.0, H=1000.0, house=(2000.0, 500.0, 250.0), digits=0, min_gap=40.0,
              vp=30.0, time_limit=1000.0)
 
-# name, arena, n, k (thesis) or evader speed (large), r, pursuer, arc interval, seed, note
+WEST, NORTH = 3.14159265, 1.57079633  # rad: the headings the vehicles start with
+
+# name, arena, n, k (thesis) or evader speed (large), r, pursuer, arc interval, seed, note,
+# and for a Dubins vehicle (docs/model.md §7) its (heading, turn radius)
 SPECS = [
     # --- 2 evaders
     ("e02_k1.0_r0.0_thesis", THESIS, 2, 1.0, 0.0, (4.0, 2.5), (2.5, 7.5), 4,
@@ -81,6 +84,22 @@ SPECS = [
      "UAV scale, slow pursuer, 100 m radius, evaders on the left edge"),
     ("e10_k2.0_r100_large", LARGE, 10, 15.0, 100.0, (1400.0, 500.0), (500.0, 2500.0), 25,
      "UAV scale, 10 evaders, 100 m radius"),
+    # --- Dubins vehicles (issue 24): a heading and a minimum turn radius rho
+    ("e02_k1.5_r0.1_thesis_rho0.1", THESIS, 2, 1.5, 0.1, (3.5, 2.5), None, None,
+     "docs/scenarios/vehicle.yaml's game with rho = 0.1 m: a small turn radius", (WEST, 0.1)),
+    ("e02_k1.5_r0.1_thesis_rho0.25", THESIS, 2, 1.5, 0.1, (3.5, 2.5), None, None,
+     "vehicle.yaml's game with rho = 0.25 m: V barely catches both", (WEST, 0.25)),
+    ("e03_k1.5_r0.1_thesis_rho0.5", THESIS, 3, 1.5, 0.1, (3.5, 2.5), (0.0, 10.0), 9,
+     "3 evaders on the bottom and left edges, rho = 0.5 m, heading west", (WEST, 0.5)),
+    ("e03_k2.0_r0.2_thesis_rho1", THESIS, 3, 2.0, 0.2, (3.5, 2.5), (2.5, 7.5), 26,
+     "fast vehicle heading north, rho = 1 m (a fifth of the arena)", (NORTH, 1.0)),
+    ("e05_k1.5_r0.2_thesis_rho0.25", THESIS, 5, 1.5, 0.2, (3.5, 2.5), (1.5, 8.5), 27,
+     "5 evaders, rho = 0.25 m, heading west", (WEST, 0.25)),
+    ("e03_k1.5_r40_large_rho150", LARGE, 3, 20.0, 40.0, (1500.0, 500.0), (0.0, 3000.0), 23,
+     "e03_k1.5_r40_large flown by a fixed-wing UAV: rho = 150 m, heading west", (WEST, 150.0)),
+    ("e05_k1.5_r100_large_rho150", LARGE, 5, 20.0, 100.0, (1600.0, 500.0), (1000.0, 2000.0), 24,
+     "e05_k1.2_r100_large's evaders, slower (k = 1.5), against a fixed-wing UAV: rho = 150 m",
+     (WEST, 150.0)),
 ]
 
 BUILTIN_EVADERS = [(0.0, 4.0), (0.0, 1.0)]  # README's built-in scenario
@@ -116,7 +135,7 @@ def num(x, digits):
 
 
 def render(spec):
-    name, arena, n, kv, r, p, interval, seed, note = spec
+    name, arena, n, kv, r, p, interval, seed, note, *vehicle = spec
     d = arena["digits"]
     if arena is LARGE:
         vp, ve = arena["vp"], kv
@@ -135,7 +154,9 @@ def render(spec):
         f"arena: {{width: {num(arena['W'], d)}, height: {num(arena['H'], d)}}}",
         f"safe_house: {{center: [{num(cx, d)}, {num(cy, d)}], radius: {num(rs, 2)}}}",
         f"pursuer: {{position: [{num(p[0], d)}, {num(p[1], d)}], speed: {vp:g}, "
-        f"capture_radius: {r:g}}}",
+        f"capture_radius: {r:g}"
+        + (f", heading: {vehicle[0][0]:.8f}, turn_radius: {vehicle[0][1]:g}" if vehicle else "")
+        + "}",
         "evaders:",
         f"  speed: {ve:g}",
         "  positions:",

@@ -374,11 +374,15 @@ void TreePlanner::connect_sample(const Vec2& q, double heading) {
   // Candidates in order of arrival at q (the parent that gets there first is the best one
   // about three times in four), each skipped unsteered when its bound cannot beat the best V
   // found so far; at most `connect_candidates` are steered.
-  const auto arrival = [&](int c) {
-    return nodes_[c].state.time + travel_time(nodes_[c].state, q, heading);
-  };
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [&](int a, int b) { return arrival(a) < arrival(b); });
+  // Each arrival computed once (a vehicle's is a Dubins path, 20 % of a plan's time when the
+  // sort recomputed it per comparison), then sorted stably: the same order as before.
+  std::vector<std::pair<double, int>> by_arrival;
+  by_arrival.reserve(candidates.size());
+  for (int c : candidates)
+    by_arrival.emplace_back(nodes_[c].state.time + travel_time(nodes_[c].state, q, heading), c);
+  std::stable_sort(by_arrival.begin(), by_arrival.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t k = 0; k < by_arrival.size(); ++k) candidates[k] = by_arrival[k].second;
   Node node;
   node.kind = PlanTree::EdgeKind::sample;
   node.target = q;
