@@ -74,6 +74,7 @@ find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 # MPI (Open MPI from Debian, installed by scripts/install-deps) lets `mpirun -np N sentinel
 # batch|map` spread a sweep over processes and machines (docs/maps.md); without it Sentinel
 # still builds, and refuses to run under a launcher.
@@ -103,7 +104,7 @@ include(CMakePackageConfigHelpers)
 # Every library module (each installs its own headers, cmake/SentinelModules.cmake).
 set(SENTINEL_LIBRARIES sentinel_game sentinel_vehicle sentinel_evader_model sentinel_simulation sentinel_value
   sentinel_flight sentinel_io sentinel_planner sentinel_optimal_control sentinel_closed_loop
-  sentinel_feasibility sentinel_distributed sentinel_plot)
+  sentinel_feasibility sentinel_export sentinel_distributed sentinel_plot)
 install(TARGETS ${SENTINEL_LIBRARIES}
   EXPORT SentinelTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

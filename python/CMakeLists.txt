@@ -16,7 +16,7 @@ message(STATUS "Sentinel: Python module for ${Python_EXECUTABLE} (${Python_VERSI
 pybind11_add_module(_sentinel MODULE NO_EXTRAS module.cpp scenario_bindings.cpp
   result_bindings.cpp method_bindings.cpp)
 # Only what the bindings call: not the command-line glue, CLI11 or MPI.
-target_link_libraries(_sentinel PRIVATE sentinel_feasibility sentinel_plot sentinel_optimal_control
+target_link_libraries(_sentinel PRIVATE sentinel_feasibility sentinel_plot sentinel_export sentinel_optimal_control
   sentinel_closed_loop)
 target_compile_options(_sentinel PRIVATE ${SENTINEL_GLUE_OPTIONS})
 # One translation unit per file: four pybind11 files compile in parallel on 2 cores.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bindings.hpp"
+#include "sentinel/export.hpp"
 #include "sentinel/io.hpp"
 #include "sentinel/plot.hpp"
 #include "sentinel/result_json.hpp"
@@ -109,6 +110,34 @@ const Parameters& figure_parameters() {
                                       {"label", "''"},
                                       {"compare_label", "''"}});
   return parameters;
+}
+
+const Parameters& export_parameters() {
+  static const Parameters parameters("Result.export", 2,
+                                     {{"path", nullptr},
+                                      {"format", nullptr},
+                                      {"origin", "None"},
+                                      {"evaders", "False"},
+                                      {"altitude", "None"},
+                                      {"tolerance", "None"}});
+  return parameters;
+}
+
+/// origin=(latitude, longitude) or (latitude, longitude, altitude).
+GeoOrigin origin_argument(const py::object& value) {
+  if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value) ||
+      (py::len(value) != 2 && py::len(value) != 3))
+    throw InputError("origin", std::string(py::repr(value)).substr(0, 60),
+                     "must be (latitude, longitude) or (latitude, longitude, altitude): degrees "
+                     "and metres above the WGS 84 ellipsoid");
+  const py::sequence items = value.cast<py::sequence>();
+  GeoOrigin origin;
+  origin.latitude = real_argument("origin latitude", items[0], 0.0, true, false, true);
+  origin.longitude = real_argument("origin longitude", items[1], 0.0, true, false, true);
+  if (py::len(items) == 3)
+    origin.altitude = real_argument("origin altitude", items[2], 0.0, true, false, true);
+  validate(origin, "origin");
+  return origin;
 }
 
 std::string outcome_repr(const Outcome& o) {
@@ -394,6 +423,43 @@ are attributes or `result["member"]`; its trajectory is read-only NumPy views of
       figure_parameters()
           .doc("Draws the result as `sentinel plot` does (.svg, .png or .pdf; kind: plan, tree, "
                "progression, comparison (with compare=), convergence, timeseries, feasibility)")
+          .c_str());
+  result.def(
+      "export",
+      [](const PyResult& r, const py::args& args, const py::kwargs& kwargs) {
+        const auto a = export_parameters().bind(args, kwargs);
+        const std::string name = path_text(a["path"]);
+        ExportOptions options;
+        options.format = parse_export_format("format", text_argument("format", a["format"]));
+        if (given(a["origin"])) options.origin = origin_argument(a["origin"]);
+        options.evaders = given(a["evaders"]) && bool_argument("evaders", a["evaders"]);
+        if (given(a["altitude"]))
+          options.altitude = real_argument("altitude", a["altitude"], 0.0, false);
+        if (given(a["tolerance"]))
+          options.tolerance = real_argument("tolerance", a["tolerance"], 0.0, false);
+        const std::vector<std::pair<std::string, std::string>> names{
+            {"export.origin", "origin"},
+            {"export.evaders", "evaders"},
+            {"export.altitude", "altitude"},
+            {"export.tolerance", "tolerance"}};
+        try {
+          validate_export_options(options);
+        } catch (const InputError& e) {
+          throw in_argument_terms(e, names);
+        }
+        if (r.kind() == "map")
+          throw InputError("result", "map", "has no path to export (a map: result.grid)");
+        check_output_path("path", name);
+        const nlohmann::json j = r.document();
+        const ResultDocument document =
+            read_result(JsonField::root(j, "the result", "Result.export"),
+                        {.scenario = true, .flight = true, .path = false});
+        write_output("path", name, export_result(document, options));
+      },
+      export_parameters()
+          .doc("Writes the result's paths as `sentinel export` does (docs/export.md): format "
+               "csv, geojson or qgc; origin=(latitude, longitude[, altitude]) places the arena "
+               "on the Earth (x east, y north), required for geojson and qgc")
           .c_str());
 }
 

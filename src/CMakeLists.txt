@@ -66,6 +66,11 @@ sentinel_module(feasibility
   DEPENDS planner io
   PRIVATE_LIBS TBB::tbb)
 
+# Plans for an autopilot, a GIS and a ground station: CSV, GeoJSON, QGroundControl missions, the
+# arena placed on the Earth by GeographicLib (docs/export.md).
+sentinel_module(export SOURCES export/geodesy.cpp export/export.cpp DEPENDS io
+  PRIVATE_LIBS PkgConfig::GEOGRAPHICLIB)
+
 # Cases of a map or sweep spread over processes (MPI) and threads.
 sentinel_module(distributed SOURCES distributed/cluster.cpp DEPENDS game PRIVATE_LIBS TBB::tbb)
 if(MPI_CXX_FOUND)
@@ -86,15 +91,15 @@ add_library(sentinel_cli STATIC cli/commands.cpp cli/plan_command.cpp cli/figure
   cli/interrupt.cpp
   cli/plot_command.cpp cli/outputs.cpp cli/map_command.cpp
   cli/batch_command.cpp cli/optimize_command.cpp
-  cli/compare_command.cpp cli/run_command.cpp cli/progress.cpp)
-target_link_libraries(sentinel_cli PUBLIC sentinel_plot sentinel_distributed sentinel_feasibility
+  cli/compare_command.cpp cli/run_command.cpp cli/progress.cpp cli/export_command.cpp)
+target_link_libraries(sentinel_cli PUBLIC sentinel_plot sentinel_export sentinel_distributed sentinel_feasibility
   sentinel_optimal_control sentinel_closed_loop CLI11::CLI11 PRIVATE TBB::tbb)
 target_precompile_headers(sentinel_cli PRIVATE ${SENTINEL_COMMON_PCH} <CLI/CLI.hpp>)
 target_compile_options(sentinel_cli PRIVATE ${SENTINEL_GLUE_OPTIONS})
 target_include_directories(sentinel_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_property(GLOBAL APPEND PROPERTY SENTINEL_MODULES cli)
 set_property(GLOBAL PROPERTY SENTINEL_MODULE_DEPENDS_cli
-  "plot;distributed;feasibility;optimal_control;closed_loop")
+  "plot;export;distributed;feasibility;optimal_control;closed_loop")
 add_executable(sentinel cli/main.cpp)
 target_link_libraries(sentinel PRIVATE sentinel_cli)
 target_compile_options(sentinel PRIVATE ${SENTINEL_GLUE_OPTIONS})

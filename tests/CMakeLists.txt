@@ -17,7 +17,7 @@ add_executable(sentinel_tests ${SENTINEL_UNIT_TESTS})
 find_path(SENTINEL_OMPL_INCLUDE_DIR ompl/base/spaces/DubinsStateSpace.h PATH_SUFFIXES ompl-1.5
   REQUIRED)
 find_library(SENTINEL_OMPL_LIBRARY NAMES ompl REQUIRED)
-target_link_libraries(sentinel_tests PRIVATE sentinel_feasibility sentinel_plot sentinel_optimal_control
+target_link_libraries(sentinel_tests PRIVATE sentinel_feasibility sentinel_plot sentinel_export sentinel_optimal_control
   sentinel_closed_loop sentinel_vehicle ${SENTINEL_OMPL_LIBRARY} GTest::gtest GTest::gtest_main)
 target_include_directories(sentinel_tests SYSTEM PRIVATE ${SENTINEL_OMPL_INCLUDE_DIR})
 target_include_directories(sentinel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

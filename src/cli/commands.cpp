@@ -391,6 +391,7 @@ void register_commands(CLI::App& app) {
   register_optimize_command(app);
   register_compare_command(app);
   register_run_command(app);
+  register_export_command(app);
   // The commands that may run long draw a progress line on a terminal; --quiet turns it off.
   for (CLI::App* sub : app.get_subcommands({}))
     for (const char* name : {"plan", "optimize", "compare", "map", "run", "batch"})

@@ -78,6 +78,8 @@ void register_optimize_command(CLI::App& app);
 void register_compare_command(CLI::App& app);
 /// `sentinel run` (cli/run_command.cpp).
 void register_run_command(CLI::App& app);
+/// `sentinel export` (cli/export_command.cpp).
+void register_export_command(CLI::App& app);
 /// Registers a subcommand's runner; `run_selected` calls it when `app` was parsed.
 void add_command(CLI::App* app, std::function<int()> run);
 }  // namespace sentinel::cli
