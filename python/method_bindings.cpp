@@ -437,7 +437,8 @@ std::shared_ptr<PyResult> map_method(const py::object& scenario, const py::objec
   } catch (const InputError& e) {
     std::string field = e.field();
     if (field == "map.evader" || field == "map.parameters") field = "vary";
-    if (field == "map.k" || field == "map.r") field = "vary " + field.substr(4);
+    if (field == "map.k" || field == "map.r" || field == "map.turn_radius")
+      field = "vary " + field.substr(4);
     if (field == "map.rows" || field == "map.columns") field = "grid";
     if (field.rfind("planner.", 0) == 0)
       field = field.substr(8) == "max_nodes" ? "nodes" : field.substr(8);

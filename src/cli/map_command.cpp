@@ -61,7 +61,8 @@ MapSettings settings_from(const MapArguments& o, const Scenario& sc) {
     // The library names its own fields; on the command line they are flags.
     std::string field = e.field();
     if (field == "map.evader" || field == "map.parameters") field = "--vary";
-    if (field == "map.k" || field == "map.r") field = "--vary " + field.substr(4);
+    if (field == "map.k" || field == "map.r" || field == "map.turn_radius")
+      field = "--vary " + field.substr(4);
     if (field == "map.rows" || field == "map.columns") field = "--grid";
     if (field.rfind("planner.", 0) == 0) field = "--" + field.substr(8);
     throw InputError(field, e.value(), e.rule());
@@ -189,9 +190,11 @@ void register_map_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "map", "Capture feasibility over a grid of pursuer (or one evader's) starts (docs/maps.md)");
   cmd->add_option("scenario", o.scenario, "Scenario file (the built-in one when left out)");
-  cmd->add_option("--vary", o.vary,
-                  "What the grid varies: pursuer, evader:I (their start over the arena), or "
-                  "k=FROM:TO and/or r=FROM:TO (e.g. k=1.1:2,r=0:0.5) (default: pursuer)");
+  cmd->add_option(
+      "--vary", o.vary,
+      "What the grid varies: pursuer, evader:I (their start over the arena), or "
+      "one or two of k=FROM:TO, r=FROM:TO and turn_radius=FROM:TO (e.g. k=1.1:2,r=0:0.5; "
+      "turn_radius=0:1, 0 the pursuer that turns on the spot) (default: pursuer)");
   cmd->add_option("--grid", o.grid,
                   "Cells: N or NxM, columns x rows, 2 to 1000 each (default: 41)");
   cmd->add_option("--method", o.method,

@@ -87,26 +87,20 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
 
   if (const YAML::Node vary = root["vary"]; vary.IsDefined()) {
     if (!vary.IsMap() || vary.size() == 0)
-      throw InputError("vary", describe(vary), "must map k and/or r to {from, to, steps}");
-    check_keys(vary, "vary", {"k", "r"});
-    for (const char* name : {"k", "r"}) {
+      throw InputError("vary", describe(vary),
+                       "must map k, r and/or turn_radius to {from, to, steps}");
+    check_keys(vary, "vary", {"k", "r", "turn_radius"});
+    for (const char* name : {"k", "r", "turn_radius"}) {
       const YAML::Node range = vary[name];
       if (!range.IsDefined()) continue;
       const std::string path = std::string("vary.") + name;
       if (!range.IsMap()) throw InputError(path, describe(range), "must be {from, to, steps}");
       check_keys(range, path, {"from", "to", "steps"});
       ParameterRange p;
-      p.name =
-          name[0] == 'k' ? ParameterRange::Name::speed_ratio : ParameterRange::Name::capture_radius;
+      p.name = *parameter_named(name);
       p.from = read_number(range["from"], path + ".from");
       p.to = read_number(range["to"], path + ".to");
-      if (!std::isfinite(p.from) || !std::isfinite(p.to) || !(p.from < p.to))
-        throw InputError(path, format_number(p.from) + ":" + format_number(p.to),
-                         "must be a range with from < to, both finite");
-      if (name[0] == 'k' && p.from < 1.0)
-        throw InputError(path + ".from", format_number(p.from), "k must be at least 1");
-      if (name[0] == 'r' && p.from < 0.0)
-        throw InputError(path + ".from", format_number(p.from), "r must be at least 0");
+      check_parameter_range(p, path, path + ".from");
       spec.parameters.push_back(p);
       spec.steps.push_back(
           range["steps"].IsDefined() ? read_count(range["steps"], path + ".steps", 2, 100'000) : 0);
@@ -164,6 +158,16 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
       spec.points.push_back(point);
     }
   }
+  // Every point must make a game of every scenario (a turn radius needs a heading, and a size).
+  for (std::size_t j = 0; j < spec.parameters.size(); ++j)
+    if (spec.parameters[j].name == ParameterRange::Name::turn_radius)
+      for (const BatchSpec::Source& source : spec.scenarios)
+        for (const std::vector<double>& point : spec.points) try {
+            check_parameter_value(source.scenario, spec.parameters[j].name, point[j],
+                                  "vary.turn_radius");
+          } catch (const InputError& e) {
+            throw InputError(e.field(), e.value(), e.rule() + " (scenario " + source.name + ")");
+          }
 
   const YAML::Node methods = root["methods"];
   if (!methods.IsDefined()) {
@@ -211,10 +215,7 @@ nlohmann::json run_batch_case(const BatchSpec& spec, std::size_t index, const St
   nlohmann::json parameters = nlohmann::json::object();
   for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
     const double value = spec.points[point_index][j];
-    if (spec.parameters[j].name == ParameterRange::Name::speed_ratio)
-      sc.pursuer.speed = value * sc.evaders.max_speed();
-    else
-      sc.pursuer.capture_radius = value;
+    apply_parameter(sc, spec.parameters[j].name, value);
     parameters[parameter_symbol(spec.parameters[j].name)] = value;
   }
   nlohmann::json line = {{"case", index},

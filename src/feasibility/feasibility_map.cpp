@@ -25,30 +25,88 @@
 namespace sentinel {
 
 const char* parameter_symbol(ParameterRange::Name name) {
-  return name == ParameterRange::Name::speed_ratio ? "k" : "r";
+  switch (name) {
+    case ParameterRange::Name::speed_ratio:
+      return "k";
+    case ParameterRange::Name::capture_radius:
+      return "r";
+    case ParameterRange::Name::turn_radius:
+      return "turn_radius";
+  }
+  return "";
+}
+
+std::optional<ParameterRange::Name> parameter_named(const std::string& symbol) {
+  for (const ParameterRange::Name name :
+       {ParameterRange::Name::speed_ratio, ParameterRange::Name::capture_radius,
+        ParameterRange::Name::turn_radius})
+    if (symbol == parameter_symbol(name)) return name;
+  return std::nullopt;
+}
+
+void check_parameter_range(const ParameterRange& p, const std::string& field,
+                           const std::string& from_field) {
+  const std::string range = format_number(p.from) + ":" + format_number(p.to);
+  if (!std::isfinite(p.from) || !std::isfinite(p.to) || !(p.from < p.to))
+    throw InputError(field, range, "must be a range FROM:TO of finite numbers, FROM < TO");
+  const auto too_low = [&](const std::string& rule) {
+    return from_field.empty() ? InputError(field, range, rule)
+                              : InputError(from_field, format_number(p.from), rule);
+  };
+  if (p.name == ParameterRange::Name::speed_ratio && p.from < 1.0)
+    throw too_low("k must be at least 1 (a pursuer no slower than evaders)");
+  // The scenario's own limit (validate(): a k beyond it cannot be squared in the model).
+  if (p.name == ParameterRange::Name::speed_ratio && p.to > 1e12)
+    throw InputError(field, range, "k must be at most 1e12");
+  if (p.name == ParameterRange::Name::capture_radius && p.from < 0.0)
+    throw too_low("r must be at least 0");
+  if (p.name == ParameterRange::Name::turn_radius && p.from < 0.0)
+    throw too_low("the turn radius must be at least 0 (0: a pursuer that turns on the spot)");
+}
+
+void check_parameter_value(const Scenario& scenario, ParameterRange::Name name, double value,
+                           const std::string& field) {
+  if (name != ParameterRange::Name::turn_radius || value == 0.0) return;
+  if (!scenario.pursuer.heading)
+    throw InputError(field, format_number(value),
+                     "a turn radius needs the pursuer's heading: give the scenario's "
+                     "pursuer.heading (rad, counter-clockwise from +x; docs/model.md §7)");
+  // As Scenario::validate has it: below a millionth of the arena a turn is a turn on the spot.
+  const double smallest = 1e-6 * scenario.arena.scale();
+  if (value < smallest)
+    throw InputError(field, format_number(value),
+                     "every turn radius tried must be 0 or at least 1e-6 of the arena's larger "
+                     "side (" +
+                         format_significant(smallest) + " m)");
+}
+
+void apply_parameter(Scenario& scenario, ParameterRange::Name name, double value) {
+  switch (name) {
+    case ParameterRange::Name::speed_ratio:
+      scenario.pursuer.speed = value * scenario.evaders.max_speed();
+      break;
+    case ParameterRange::Name::capture_radius:
+      scenario.pursuer.capture_radius = value;
+      break;
+    case ParameterRange::Name::turn_radius:
+      if (value > 0.0)
+        scenario.pursuer.turn_radius = value;
+      else
+        scenario.pursuer.turn_radius.reset();
+      break;
+  }
 }
 
 void MapSettings::validate(const Scenario& scenario) const {
   if (vary == MapParameter::parameters) {
     if (parameters.empty() || parameters.size() > 2)
       throw InputError("map.parameters", std::to_string(parameters.size()),
-                       "must name one or two parameters (k, r)");
+                       "must name one or two parameters (k, r, turn_radius)");
     if (parameters.size() == 2 && parameters[0].name == parameters[1].name)
       throw InputError("map.parameters", parameter_symbol(parameters[0].name),
                        "names the same parameter twice");
-    for (const ParameterRange& p : parameters) {
-      const std::string field = std::string("map.") + parameter_symbol(p.name);
-      const std::string range = format_number(p.from) + ":" + format_number(p.to);
-      if (!std::isfinite(p.from) || !std::isfinite(p.to) || !(p.from < p.to))
-        throw InputError(field, range, "must be a range FROM:TO of finite numbers, FROM < TO");
-      if (p.name == ParameterRange::Name::speed_ratio && p.from < 1.0)
-        throw InputError(field, range, "k must be at least 1 (a pursuer no slower than evaders)");
-      // The scenario's own limit (validate(): a k beyond it cannot be squared in the model).
-      if (p.name == ParameterRange::Name::speed_ratio && p.to > 1e12)
-        throw InputError(field, range, "k must be at most 1e12");
-      if (p.name == ParameterRange::Name::capture_radius && p.from < 0.0)
-        throw InputError(field, range, "r must be at least 0");
-    }
+    for (const ParameterRange& p : parameters)
+      check_parameter_range(p, std::string("map.") + parameter_symbol(p.name));
     if (parameters.size() == 1 && rows != 1)
       throw InputError("map.rows", std::to_string(rows), "must be 1 with one parameter");
   }
@@ -68,6 +126,16 @@ void MapSettings::validate(const Scenario& scenario) const {
   if (threads > 1024)
     throw InputError("map.threads", std::to_string(threads), "must be at most 1024 (0: all)");
   if (method == MapMethod::plan) planner.validate();
+  // Every value a cell tries must make a game (a turn radius needs a heading, and a size).
+  if (vary == MapParameter::parameters)
+    for (std::size_t j = 0; j < parameters.size(); ++j) {
+      const std::size_t n = j == 0 ? columns : rows;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 at = map_cell_point(scenario, *this, j == 0 ? i : 0, j == 0 ? 0 : i);
+        check_parameter_value(scenario, parameters[j].name, j == 0 ? at.x() : at.y(),
+                              std::string("map.") + parameter_symbol(parameters[j].name));
+      }
+    }
 }
 
 Vec2 map_cell_point(const Scenario& scenario, const MapSettings& settings, std::size_t column,
@@ -101,13 +169,8 @@ Scenario map_cell_scenario(const Scenario& scenario, const MapSettings& settings
       cell.evaders.positions[settings.evader] = at;
       break;
     case MapParameter::parameters:
-      for (std::size_t j = 0; j < settings.parameters.size(); ++j) {
-        const double value = j == 0 ? at.x() : at.y();
-        if (settings.parameters[j].name == ParameterRange::Name::speed_ratio)
-          cell.pursuer.speed = value * cell.evaders.max_speed();
-        else
-          cell.pursuer.capture_radius = value;
-      }
+      for (std::size_t j = 0; j < settings.parameters.size(); ++j)
+        apply_parameter(cell, settings.parameters[j].name, j == 0 ? at.x() : at.y());
       break;
   }
   return cell;
@@ -330,13 +393,9 @@ FeasibilityMap read_map(const nlohmann::json& document, const std::string& sourc
   for (std::size_t j = 0; j < parameters.size(); ++j) {
     const JsonField p = parameters.at(j);
     ParameterRange range;
-    const std::string name = p.at("name").string();
-    if (name == "k")
-      range.name = ParameterRange::Name::speed_ratio;
-    else if (name == "r")
-      range.name = ParameterRange::Name::capture_radius;
-    else
-      p.at("name").fail("must be k or r");
+    const std::optional<ParameterRange::Name> named = parameter_named(p.at("name").string());
+    if (!named) p.at("name").fail("must be k, r or turn_radius");
+    range.name = *named;
     range.from = p.at("from").number();
     range.to = p.at("to").number();
     // As MapSettings::validate has it: the axis of a map runs from `from` up to `to`.
@@ -422,28 +481,30 @@ namespace {
 void parse_vary(const std::string& text, MapSettings& s, const std::string& vary_field) {
   const std::string rule =
       "must be pursuer, evader:I (I an evader index, e.g. evader:0), or one or two parameter "
-      "ranges k=FROM:TO and r=FROM:TO (e.g. k=1.1:2,r=0:0.5)";
+      "ranges k=FROM:TO, r=FROM:TO and turn_radius=FROM:TO (e.g. k=1.1:2,r=0:0.5)";
   if (text == "pursuer") {
     s.vary = MapParameter::pursuer;
     return;
   }
-  if (text.rfind("k=", 0) == 0 || text.rfind("r=", 0) == 0) {
+  const std::size_t equals = text.find('=');
+  if (equals != std::string::npos && parameter_named(text.substr(0, equals))) {
     s.vary = MapParameter::parameters;
     std::size_t begin = 0;
     while (begin <= text.size()) {
       const std::size_t comma = std::min(text.find(',', begin), text.size());
       const std::string item = text.substr(begin, comma - begin);
-      const std::size_t colon = item.find(':');
-      if (item.size() < 5 || item[1] != '=' || (item[0] != 'k' && item[0] != 'r') ||
-          colon == std::string::npos)
+      const std::size_t is = item.find('='), colon = item.find(':');
+      const std::optional<ParameterRange::Name> name =
+          is == std::string::npos ? std::nullopt : parameter_named(item.substr(0, is));
+      if (!name || colon == std::string::npos || colon < is || colon == is + 1 ||
+          colon + 1 == item.size())
         throw InputError(vary_field, text, rule);
       ParameterRange p;
-      p.name =
-          item[0] == 'k' ? ParameterRange::Name::speed_ratio : ParameterRange::Name::capture_radius;
-      const std::string field = vary_field + " " + item[0];
+      p.name = *name;
+      const std::string field = vary_field + " " + parameter_symbol(*name);
       RealRule any;
       any.unbounded = true;
-      p.from = parse_real(field, item.substr(2, colon - 2), any);
+      p.from = parse_real(field, item.substr(is + 1, colon - is - 1), any);
       p.to = parse_real(field, item.substr(colon + 1), any);
       s.parameters.push_back(p);
       begin = comma + 1;

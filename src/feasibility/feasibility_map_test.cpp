@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
 
+#include "sentinel/batch.hpp"
 #include "sentinel/error.hpp"
 #include "sentinel/feasibility_map.hpp"
 #include "sentinel/flight.hpp"
@@ -292,6 +294,96 @@ TEST(FeasibilityMap, AMapReadBackHasItsRangesInOrder) {
       EXPECT_EQ(e.rule(), "must have from < to");
     }
   }
+}
+
+TEST(FeasibilityMap, TurnRadiusCellsAreTheVehiclesGames) {
+  // docs/maps.md: turn_radius=FROM:TO varies a vehicle's turn radius ρ (docs/model.md §7); 0 is
+  // the pursuer that turns on the spot. Each cell is flown here from a scenario built by hand.
+  Scenario sc = default_scenario();
+  sc.pursuer.capture_radius = 0.1;
+  sc.pursuer.heading = 3.14159265;
+  MapSettings settings;
+  settings.vary = MapParameter::parameters;
+  settings.parameters = {{ParameterRange::Name::turn_radius, 0.0, 0.6},
+                         {ParameterRange::Name::speed_ratio, 1.3, 1.9}};
+  settings.columns = 4;
+  settings.rows = 3;
+  const FeasibilityMap map = compute_map(sc, settings);
+  std::set<int> escapes;
+  for (const MapCell& cell : map.cells) {
+    Scenario own = sc;
+    own.pursuer.speed = cell.at.y() * sc.evaders.speed;
+    if (cell.at.x() > 0.0) own.pursuer.turn_radius = cell.at.x();
+    ASSERT_TRUE(cell.outcome) << format_point(cell.at) << ": " << cell.invalid_reason;
+    const Outcome expected = fly(own).value;
+    EXPECT_EQ(cell.outcome->escapes, expected.escapes) << format_point(cell.at);
+    EXPECT_EQ(cell.outcome->distance, expected.distance) << format_point(cell.at);
+    escapes.insert(expected.escapes);
+  }
+  EXPECT_GT(escapes.size(), 1u) << "the map should cross the boundary of everyone captured";
+  // ρ = 0 is the point pursuer itself, and its column the plain k map's.
+  MapSettings point = settings;
+  point.parameters = {{ParameterRange::Name::speed_ratio, 1.3, 1.9}};
+  point.columns = 3;
+  point.rows = 1;
+  const FeasibilityMap k_only = compute_map(sc, point);
+  for (std::size_t row = 0; row < 3; ++row)
+    EXPECT_EQ(*map.at(0, row).outcome, *k_only.cells[row].outcome) << row;
+  // The map file names the parameter and reads back.
+  const FeasibilityMap read = read_map(map_to_json(map), "the map", "the test");
+  ASSERT_EQ(read.settings.parameters.size(), 2u);
+  EXPECT_EQ(read.settings.parameters[0].name, ParameterRange::Name::turn_radius);
+}
+
+TEST(FeasibilityMap, ATurnRadiusNeedsAHeadingAndASize) {
+  const auto refused = [](const Scenario& sc, double from, double to, std::size_t n) {
+    MapSettings settings;
+    settings.vary = MapParameter::parameters;
+    settings.parameters = {{ParameterRange::Name::turn_radius, from, to}};
+    settings.columns = n;
+    settings.rows = 1;
+    try {
+      settings.validate(sc);
+    } catch (const InputError& e) {
+      return e.field() + ": " + e.rule();
+    }
+    return std::string();
+  };
+  Scenario sc = default_scenario();
+  EXPECT_NE(refused(sc, 0.0, 1.0, 5).find("needs the pursuer's heading"), std::string::npos);
+  sc.pursuer.heading = 0.0;
+  EXPECT_EQ(refused(sc, 0.0, 1.0, 5), "");
+  EXPECT_NE(refused(sc, -0.1, 1.0, 5).find("at least 0"), std::string::npos);
+  // 5 m arena: the smallest turn radius is 5e-6 m; 0:1e-5 over 5 cells tries 2.5e-6.
+  EXPECT_NE(refused(sc, 0.0, 1e-5, 5).find("1e-6 of the arena"), std::string::npos);
+  EXPECT_EQ(refused(sc, 0.0, 2e-5, 5), "");
+}
+
+TEST(Batch, ASweepOverTheTurnRadiusFliesEachCasesVehicle) {
+  const BatchSpec spec = parse_batch_spec(
+      "scenarios: [vehicle.yaml]\nvary: {turn_radius: {from: 0, to: 0.5, steps: 3}}\n", "spec",
+      std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios");
+  ASSERT_EQ(spec.case_count(), 3u);
+  const Scenario base = spec.scenarios[0].scenario;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const nlohmann::json line = run_batch_case(spec, i, {});
+    const double rho = line["parameters"]["turn_radius"];
+    EXPECT_EQ(rho, 0.25 * static_cast<double>(i));
+    Scenario own = base;
+    if (rho > 0)
+      own.pursuer.turn_radius = rho;
+    else
+      own.pursuer.turn_radius.reset();
+    const Outcome expected = fly(own).value;
+    EXPECT_EQ(line["value"]["escapes"], expected.escapes) << rho;
+    if (std::isfinite(expected.distance)) {
+      EXPECT_EQ(line["value"]["distance"], expected.distance) << rho;
+    }
+  }
+  // A scenario without a heading cannot take a turn radius.
+  EXPECT_THROW(
+      (void)parse_batch_spec("vary: {turn_radius: {from: 0, to: 0.5, steps: 3}}\n", "spec", "."),
+      InputError);
 }
 
 }  // namespace

@@ -13,13 +13,6 @@
 namespace sentinel {
 namespace {
 
-/// Six significant digits: a derived bound, not a value the user wrote.
-std::string format_significant(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return text;
-}
-
 void require_finite(const std::string& field, double value) {
   if (!std::isfinite(value))
     throw InputError(field, format_number(value), "must be a finite number");
@@ -81,7 +74,7 @@ std::vector<std::string> validate(const Scenario& sc) {
     if (!(*sc.pursuer.turn_radius >= smallest))
       throw InputError("pursuer.turn_radius", format_number(*sc.pursuer.turn_radius),
                        "must be at least 1e-6 of the arena's larger side (" +
-                           format_number(std::stod(format_significant(smallest))) +
+                           format_significant(smallest) +
                            " m); leave it out for a pursuer that turns on the spot");
     if (!sc.pursuer.heading)
       throw InputError("pursuer.heading", "missing",

@@ -509,8 +509,15 @@ class ParameterMapFigure final : public Figure {
   static constexpr Rgb kEscapeBand{0.82, 0.82, 0.82};
 
   static std::string axis_label(const ParameterRange& a) {
-    return a.name == ParameterRange::Name::speed_ratio ? "speed ratio k = vP/vE"
-                                                       : "capture radius r (m)";
+    switch (a.name) {
+      case ParameterRange::Name::speed_ratio:
+        return "speed ratio k = vP/vE";
+      case ParameterRange::Name::capture_radius:
+        return "capture radius r (m)";
+      case ParameterRange::Name::turn_radius:
+        return "turn radius ρ (m)";
+    }
+    return "";
   }
   /// The one-parameter chart's y axis: the distance, or the escapes where nobody is captured.
   std::string curve_label() const {

@@ -134,3 +134,13 @@ def test_map_parameter_range_overflowing_is_not_a_numerical_error(cli):
         pytest.fail(f"NumericalError where the CLI exits {proc.returncode}: {e}")
     assert proc.returncode == 0
     assert json.loads(r.to_json())["map"]["cells"] == json.loads(proc.stdout)["map"]["cells"]
+
+
+def test_map_over_the_turn_radius_is_the_cli_map(cli, same_document, tmp_path):
+    # vary={"turn_radius": (0, 1)}: the CLI's --vary turn_radius=0:1 (docs/maps.md).
+    scenario = SCENARIOS / "vehicle.yaml"
+    doc = cli.json("map", scenario, "--vary", "turn_radius=0:1", "--grid", "6")
+    r = sentinel.map(str(scenario), vary={"turn_radius": (0, 1)}, grid=6)
+    same_document(json.loads(r.to_json()), doc)
+    with pytest.raises(sentinel.InputError, match="^vary turn_radius = "):
+        sentinel.map(sentinel.Scenario(), vary={"turn_radius": (0, 1)}, grid=6)

@@ -30,7 +30,7 @@ struct BatchSpec {
     Scenario scenario;
   };
   std::vector<Source> scenarios;  ///< at least one
-  /// Parameters varied (k, r), each over `from`..`to`: on a grid of `steps` values per
+  /// Parameters varied (k, r, turn_radius), each over `from`..`to`: on a grid of `steps` values per
   /// parameter (both ends included; the cases are their product), or, with `samples`, at that
   /// many points drawn uniformly from the ranges with the spec's seed.
   std::vector<ParameterRange> parameters;
@@ -47,8 +47,8 @@ struct BatchSpec {
 };
 
 /// Parses a batch spec (YAML or JSON): `scenarios` (a list of files, relative to
-/// `base_directory`; the built-in scenario when absent), `vary` (k and/or r: {from, to,
-/// steps}), `random` ({samples, seed}: sample the ranges instead of the grid), `methods` (a
+/// `base_directory`; the built-in scenario when absent), `vary` (k, r and/or turn_radius: {from,
+/// to, steps}), `random` ({samples, seed}: sample the ranges instead of the grid), `methods` (a
 /// list of `value` or {plan: {nodes, seed}}). Unknown keys and bad values are InputError naming
 /// the field. At most 10⁷ cases.
 BatchSpec parse_batch_spec(const std::string& text, const std::string& source,

@@ -19,15 +19,30 @@ namespace sentinel {
 /// arena), or one or two of the game's parameters over ranges (`MapSettings::parameters`).
 enum class MapParameter { pursuer, evader, parameters };
 
-/// A game parameter a map can vary over a range, both ends included: the speed ratio
-/// k = vP/vE (the pursuer's speed changes) or the capture radius r.
+/// A game parameter a map or a sweep can vary over a range, both ends included: the speed
+/// ratio k = vP/vE (the pursuer's speed changes), the capture radius r, or a vehicle's turn
+/// radius ρ (docs/model.md §7; 0 is the pursuer that turns on the spot).
 struct ParameterRange {
-  enum class Name { speed_ratio, capture_radius };
+  enum class Name { speed_ratio, capture_radius, turn_radius };
   Name name = Name::speed_ratio;
   double from = 1.0, to = 2.0;
 };
-/// "k" or "r".
+/// "k", "r" or "turn_radius": how maps, sweeps and their files name it.
 const char* parameter_symbol(ParameterRange::Name name);
+/// The parameter a symbol names, if any.
+std::optional<ParameterRange::Name> parameter_named(const std::string& symbol);
+/// The range's own rules (finite, from < to; k ≥ 1, k ≤ 1e12; r ≥ 0; ρ ≥ 0); InputError naming
+/// `field` otherwise, or `from_field` (when given) with the range's start for a start too low.
+void check_parameter_range(const ParameterRange& range, const std::string& field,
+                           const std::string& from_field = "");
+/// Whether `value` of `name` makes a game of `scenario`: a turn radius > 0 needs the scenario's
+/// pursuer.heading and at least 1e-6 of the arena's larger side (as a scenario file's does).
+/// InputError naming `field` otherwise.
+void check_parameter_value(const Scenario& scenario, ParameterRange::Name name, double value,
+                           const std::string& field);
+/// `scenario` with the parameter set: k sets the pursuer's speed to k times the fastest
+/// evader's, r the capture radius, ρ the turn radius (0: none, a pursuer that turns on the spot).
+void apply_parameter(Scenario& scenario, ParameterRange::Name name, double value);
 /// How a cell is judged: `value` plays the one-by-one policy in V's best order (what
 /// `sentinel value` reports: fast); `plan` runs the tree planner (what `sentinel plan` reports).
 enum class MapMethod { value, plan };
