@@ -232,6 +232,32 @@ TEST(Optimize, TheReportIsTheExactReplayOfItsPath) {
             result.result.flight.value);
 }
 
+TEST(Optimize, TheSolveReportedIsTheBestByItsReplayNotByItsObjective) {
+  // The NLP's objective is the smoothed model's; only the exact replay counts (docs/
+  // optimal_control.md, "Honest value"). In this game the two disagree: the order whose
+  // objective is largest lets every evader escape when flown, so a choice by objective fails.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
+  const Scenario sc = load_scenario(std::string(SENTINEL_SOURCE_DIR) +
+                                    "/bench/scenarios/e03_k2.0_r0.5_thesis.yaml");
+  OptimizeSettings s = quick_settings();
+  s.init = InitialGuess::straight;
+  const OptimizeResult result = optimize(sc, s);
+  ASSERT_EQ(result.solves.size(), 6u);
+  std::size_t by_objective = 0;
+  for (std::size_t i = 0; i < result.solves.size(); ++i) {
+    const CollocationSolve& solve = result.solves[i];
+    ASSERT_TRUE(solve.replayed) << i;
+    EXPECT_FALSE(solve.replayed->better_than(result.result.flight.value)) << "solve " << i;
+    if (solve.objective > result.solves[by_objective].objective) by_objective = i;
+  }
+  ASSERT_GE(result.best_solve, 0);
+  // The guard that keeps this test meaningful: picking by objective gives a worse game here.
+  ASSERT_TRUE(result.result.flight.value.better_than(*result.solves[by_objective].replayed))
+      << "the largest objective is also the best replay: find a game where they disagree";
+  EXPECT_EQ(*result.solves[static_cast<std::size_t>(result.best_solve)].replayed,
+            result.result.flight.value);
+}
+
 TEST(Optimize, APolishedPlanIsNeverWorseThanThePlan) {
   // Heavy and numerical: the Release pass checks it; the sanitizer pass (looking for memory
   // errors, which the lighter tests of the same code find as well) leaves it out.

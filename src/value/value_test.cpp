@@ -513,5 +513,37 @@ TEST(ValueAnytime, ReportedOrderReplaysToTheReportedValue) {
   std::printf("[ value    ] anytime: 12 states x 2 searches, %d not proven optimal\n", inexact);
 }
 
+TEST(ValueAnytime, ClaimsProvenOnlyWhenItIsTheExhaustiveOptimum) {
+  // Beyond 7 free evaders the search is anytime: `exact` ("proven best of all orders") may be
+  // claimed only when every order was covered. The oracle is the same branch and bound with
+  // its exhaustive limit raised past the state's evaders, which searches every order.
+  std::mt19937_64 rng(0xe8a7ULL);
+  int claimed = 0, unclaimed = 0;
+  for (int n = 0; n < 24; ++n) {
+    const Scenario sc = random_scenario(rng, 8 + n % 2);
+    const GameConstants game(sc);
+    const GameState state = GameState::initial(sc, game);
+    SCOPED_TRACE(describe_state(sc));
+    const ValueResult anytime = state_value(game, state);
+    ValueOptions everything;
+    everything.exhaustive_free_limit = 9;
+    const ValueResult best = state_value(game, state, everything);
+    ASSERT_TRUE(best.exact);
+    // Never better than every order; proven only when it is the best.
+    EXPECT_FALSE(anytime.outcome.better_than(best.outcome));
+    if (anytime.exact) {
+      ++claimed;
+      EXPECT_EQ(anytime.outcome.escapes, best.outcome.escapes);
+      if (std::isfinite(best.outcome.distance)) {
+        EXPECT_NEAR(anytime.outcome.distance, best.outcome.distance, 1e-9);
+      }
+    } else {
+      ++unclaimed;
+    }
+  }
+  std::printf("[ value    ] anytime vs every order: %d proven, %d not\n", claimed, unclaimed);
+  EXPECT_GT(claimed, 0) << "no state was proven: the claim is never exercised";
+}
+
 }  // namespace
 }  // namespace sentinel
