@@ -205,6 +205,26 @@ TEST(Replanning, ItPlansFromThePredictionAtTakeOverNotFromTheEstimateWhenItStart
     }
   }
   EXPECT_GE(checked, 4u);
+  // The pursuer too is planned from where it will be at the take-over, flown on along its
+  // goals: nearer to where it truly is then than to where it was when the replan started.
+  std::size_t pursuer_checked = 0;
+  for (const ReplanRecord& record : r.replans) {
+    const ClosedLoopSample* then = nullptr;
+    const ClosedLoopSample* started = nullptr;
+    for (const ClosedLoopSample& sample : r.series) {
+      if (std::abs(sample.time - record.applied) < 1e-6) then = &sample;
+      if (std::abs(sample.time - record.time) < 1e-6) started = &sample;
+    }
+    if (!then || !started || then->stationary_turn || started->stationary_turn) continue;
+    const double moved = (then->pursuer.position - started->pursuer.position).norm();
+    if (moved < 0.05) continue;  // (turning or stopped: nothing to tell apart)
+    // (Measured: 1 to 5 mm from where it is then, 12 cm from where it was.)
+    EXPECT_LT((record.pursuer_start - then->pursuer.position).norm(),
+              0.25 * (record.pursuer_start - started->pursuer.position).norm())
+        << "replan at " << record.time;
+    ++pursuer_checked;
+  }
+  EXPECT_GE(pursuer_checked, 2u);
 }
 
 }  // namespace
