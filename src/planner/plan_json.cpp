@@ -46,6 +46,9 @@ nlohmann::json plan_json(const Scenario& scenario, const Plan& plan) {
       {"integration_tolerance", s.integration_tolerance},
       {"threads", s.threads},
   };
+  // Written only when off (a library caller's choice: the tool always prunes), so that every
+  // plan written before the setting existed reads the same.
+  if (!s.bound_pruning) j["settings"]["bound_pruning"] = false;
   nlohmann::json& stats = j["stats"];
   stats["nodes"] = plan.summary.nodes;
   stats["value_evaluations"] = plan.summary.value_evaluations;

@@ -734,6 +734,43 @@ TEST(Planner, ConnectChoosesTheCandidateParentWithTheBestValue) {
   }
 }
 
+TEST(Planner, BoundPruningChangesNoTree) {
+  // docs/planner.md "Bounded work per node": a candidate parent or a rewire is skipped
+  // unsteered only when its admissible bound cannot beat what it must, so with every
+  // candidate steered (connect_candidates = 0) the tree with the pruning is the tree without
+  // it, node by node. large-radius.yaml is where skipping by a candidate's value instead
+  // lost 2-6 % (issue 26).
+  std::vector<NamedScenario> cases = {
+      {"docs/scenarios/large-radius.yaml",
+       load_scenario(std::string(SENTINEL_SOURCE_DIR) + "/docs/scenarios/large-radius.yaml")},
+      random_case(61, 3, 0.3),
+      random_case(62, 2, 0.4),
+  };
+  for (const NamedScenario& c : cases) {
+    SCOPED_TRACE(c.name);
+    PlannerSettings settings;
+    settings.max_nodes = 250 / SENTINEL_TEST_SCALE;
+    settings.connect_candidates = 0;
+    settings.seed = 4;
+    PlannerSettings everything = settings;
+    everything.bound_pruning = false;
+    TreePlanner pruned(c.scenario, settings), full(c.scenario, everything);
+    for (TreePlanner* p : {&pruned, &full}) {
+      p->setup();
+      (void)p->solve(settings.limits());
+    }
+    const auto& a = TreePlannerInspector(pruned).nodes();
+    const auto& b = TreePlannerInspector(full).nodes();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].first_parent, b[i].first_parent) << "node " << i;
+      EXPECT_EQ(a[i].parent, b[i].parent) << "node " << i;
+    }
+    EXPECT_EQ(pruned.result().flight.value, full.result().flight.value);
+    EXPECT_GT(pruned.summary().bound_skips, 0u) << "nothing was pruned: the check is empty";
+  }
+}
+
 TEST(Planner, ChooseTypeSpawnsInProportionToSubtreeSize) {
   // ChooseType (thesis eq. 4.4): each spawn captures evader i with probability proportional
   // to (nodes already in the capture set it would open or join + ε), among the evaders a chase

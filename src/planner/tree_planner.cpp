@@ -85,6 +85,10 @@ bool TreePlanner::spawning() const {
   return game_.capture_radius > 0.0;
 }
 
+bool TreePlanner::cannot_beat(const Outcome& bound, const Outcome& needed) const {
+  return settings_.bound_pruning && !bound.better_than(needed);
+}
+
 Outcome TreePlanner::raised(const Outcome& outcome) const {
   return {outcome.escapes, outcome.distance + settings_.bound_slack};
 }
@@ -411,7 +415,7 @@ void TreePlanner::connect_sample(const Vec2& q, double heading) {
     std::size_t size = 0;
     while (next < candidates.size() && size < kBatch && (limit == 0 || steered + size < limit)) {
       const int c = candidates[next++];
-      if (chosen >= 0 && !nodes_[c].bound.better_than(raised(node.value.outcome))) {
+      if (chosen >= 0 && cannot_beat(nodes_[c].bound, raised(node.value.outcome))) {
         ++stats_.bound_skips;
         continue;
       }
@@ -427,7 +431,7 @@ void TreePlanner::connect_sample(const Vec2& q, double heading) {
       Trial& t = batch[i];
       t.state = steer(nodes_[t.parent].state, node);
       t.bound = upper_bound(t.state);
-      if (have_best && !t.bound.better_than(threshold)) {
+      if (have_best && cannot_beat(t.bound, threshold)) {
         t.cut_by_bound = true;
         return;
       }
@@ -547,7 +551,7 @@ void TreePlanner::mark_subtree_stale(int node, const std::vector<int>& keep) {
 
 bool TreePlanner::try_rewire(int new_parent, int m) {
   // Nothing below the new parent can beat its bound: most candidates end here, untouched.
-  if (!nodes_[new_parent].bound.better_than(raised(nodes_[m].value.outcome))) {
+  if (cannot_beat(nodes_[new_parent].bound, raised(nodes_[m].value.outcome))) {
     ++stats_.bound_skips;
     return false;
   }
@@ -567,7 +571,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   // An improvement must exceed bound_slack (less is integration noise), so that a bound that
   // only ties the reference, as everywhere V is flat, skips the candidate unsteered.
   const Outcome needed = raised(reference);
-  if (!nodes_[new_parent].bound.better_than(needed)) {
+  if (cannot_beat(nodes_[new_parent].bound, needed)) {
     ++stats_.bound_skips;
     return false;
   }
@@ -581,7 +585,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
   if (!(moved.captured_set() == n.captured) || !(moved.escaped_set() == n.escaped))
     return false;  // the new edge would change the capture set: another subtree's business
   const Outcome moved_bound = upper_bound(moved);
-  if (!moved_bound.better_than(needed)) {
+  if (cannot_beat(moved_bound, needed)) {
     ++stats_.bound_skips;
     return false;
   }
@@ -599,7 +603,7 @@ bool TreePlanner::try_rewire(int new_parent, int m) {
       const Node& child = nodes_[top];
       const GameState& from = child.parent == m ? moved : tentative.at(child.parent);
       GameState state = steer(from, child);
-      if (!upper_bound(state).better_than(needed)) {
+      if (cannot_beat(upper_bound(state), needed)) {
         ++stats_.bound_skips;
         continue;
       }

@@ -78,6 +78,11 @@ struct PlannerSettings {
   /// cannot win: the one-on-one (SPSE) value of every free evader bounds its capture
   /// distance whatever the pursuer does. `bound_slack` metres absorb integration error.
   double bound_slack = 1e-6;
+  /// Skip, unsteered, every candidate parent and rewire whose bound cannot beat what it must
+  /// (the bound above). false steers and values every one, as the thesis' Connect does: with
+  /// connect_candidates = 0 the tree is the same, only slower, because the bound is admissible
+  /// (the tests check that equality; docs/planner.md).
+  bool bound_pruning = true;
   /// Local error per integration step of the planner's own simulations, as a fraction of the
   /// arena's larger side. Looser than the 1e-9 of reported games (docs/planner.md): the plan
   /// is always replayed at the reporting accuracy, and this only has to keep the tree's
@@ -277,6 +282,9 @@ class TreePlanner final : public Planner {
   /// `outcome` with bound_slack more distance: what a Connect candidate or a rewire must beat
   /// to count as an improvement.
   Outcome raised(const Outcome& outcome) const;
+  /// Whether a candidate whose value can be at most `bound` is skipped unsteered, as unable to
+  /// beat `needed` (never, without bound_pruning).
+  bool cannot_beat(const Outcome& bound, const Outcome& needed) const;
   ValueResult value_of(const GameState& state);
   std::optional<ValueResult> evaluate(const GameState& state) const;
   std::optional<ValueResult> evaluate_above(const GameState& state, const Outcome& threshold) const;
