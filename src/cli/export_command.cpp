@@ -15,6 +15,7 @@ namespace {
 struct ExportArguments {
   std::string result_path, format, origin, out, altitude, tolerance;
   bool evaders = false;
+  bool origin_given = false;  ///< --origin was typed, even as "" (which is refused, not ignored)
 };
 
 /// The library's field names (validate_export_options) and the flags that set them.
@@ -37,7 +38,7 @@ int run_export(const ExportArguments& args) {
   ExportOptions options;
   if (args.format.empty()) throw InputError("--format", "missing", "give csv, geojson or qgc");
   options.format = parse_export_format("--format", args.format);
-  if (!args.origin.empty()) options.origin = parse_geo_origin("--origin", args.origin);
+  if (args.origin_given) options.origin = parse_geo_origin("--origin", args.origin);
   options.evaders = args.evaders;
   const RealRule positive{.min = 0.0, .min_inclusive = false};
   if (!args.altitude.empty()) options.altitude = parse_real("--altitude", args.altitude, positive);
@@ -54,7 +55,7 @@ int run_export(const ExportArguments& args) {
   const std::string source = "result " + args.result_path;
   const nlohmann::json j = parse_json_text(read_file_text(args.result_path, "result"), source);
   check_json_format(j, source);
-  if (j.is_object() && j.value("kind", "") == "map")
+  if (j.is_object() && j.contains("kind") && j["kind"] == "map")
     throw InputError("result", args.result_path,
                      "is a map (kind \"map\"): it has no path to export; export a value, "
                      "simulate, plan, optimize or run result");
@@ -99,7 +100,10 @@ void register_export_command(CLI::App& app) {
   cmd->add_option("--tolerance", args.tolerance,
                   "qgc: how far the mission's legs may stray from the path, m, also the "
                   "waypoints' acceptance radius (default 1 % of the arena's larger side)");
-  add_command(cmd, [] { return run_export(args); });
+  add_command(cmd, [cmd] {
+    args.origin_given = cmd->count("--origin") > 0;
+    return run_export(args);
+  });
 }
 
 }  // namespace sentinel::cli

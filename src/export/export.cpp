@@ -52,7 +52,14 @@ std::vector<TimedPose> timed_poses(const std::vector<double>& t, const std::vect
   const std::size_t n = std::min(t.size(), path.size());
   const bool vehicle = heading.size() == n && n > 0;
   std::vector<TimedPose> out(n);
+  // A point pursuer standing still at the start faces where it first goes.
   double travel = vehicle ? heading[0] : 0.0;
+  if (!vehicle)
+    for (std::size_t k = 0; k + 1 < n; ++k)
+      if (const Vec2 step = path[k + 1] - path[k]; step.norm() > 0.0) {
+        travel = std::atan2(step.y(), step.x());
+        break;
+      }
   for (std::size_t k = 0; k < n; ++k) {
     out[k].t = t[k];
     out[k].position = path[k];
@@ -127,6 +134,24 @@ std::vector<std::size_t> simplify_path(const std::vector<Vec2>& path, double tol
 
 namespace {
 
+/// The arena drawn on the Earth must not wrap: GeoJSON and a mission cannot hold an arena that
+/// crosses the 180° meridian or a pole unsplit (RFC 7946 §3.1.9).
+void require_arena_on_one_side(const ResultDocument& d, const GeoOrigin& origin) {
+  const LocalFrame frame(origin);
+  const double w = d.scenario->arena.width, h = d.scenario->arena.height;
+  double lo = 180.0, hi = -180.0;
+  for (const Vec2& corner : {Vec2(0, 0), Vec2(w, 0), Vec2(w, h), Vec2(0, h), Vec2(0.5 * w, h)}) {
+    const double lon = frame.to_geodetic(corner).longitude;
+    lo = std::min(lo, lon);
+    hi = std::max(hi, lon);
+  }
+  if (hi - lo > 180.0)
+    throw InputError("export.origin",
+                     format_number(origin.latitude) + "," + format_number(origin.longitude),
+                     "puts the arena across the 180° meridian or a pole, which a GeoJSON file "
+                     "and a mission cannot hold unsplit: move the origin");
+}
+
 void require_trajectory(const ResultDocument& d) {
   if (!d.scenario) throw InputError("scenario", "missing", "an export needs the result's scenario");
   if (!d.has_flight || d.result.flight.trajectory.t.empty())
@@ -174,7 +199,10 @@ nlohmann::json lon_lat(const LocalFrame& frame, const Vec2& xy) {
   return nlohmann::json::array({g.longitude, g.latitude});  // RFC 7946 §3.1.1: longitude first
 }
 
-nlohmann::json line_string(const LocalFrame& frame, const std::vector<Vec2>& path) {
+/// A path as a LineString; a path of one sample (a game over at its start) as a Point, since
+/// a LineString needs two positions (RFC 7946 §3.1.4).
+nlohmann::json path_geometry(const LocalFrame& frame, const std::vector<Vec2>& path) {
+  if (path.size() < 2) return {{"type", "Point"}, {"coordinates", lon_lat(frame, path.front())}};
   nlohmann::json coordinates = nlohmann::json::array();
   for (const Vec2& p : path) coordinates.push_back(lon_lat(frame, p));
   return {{"type", "LineString"}, {"coordinates", coordinates}};
@@ -215,10 +243,10 @@ std::string geojson_text(const ResultDocument& d, const ExportOptions& o) {
     pursuer["headings"] = tr.heading;  // the arena's, rad counter-clockwise from east
     pursuer["turn_radius"] = *sc.pursuer.turn_radius;
   }
-  features.push_back(feature(line_string(frame, tr.pursuer), pursuer));
+  features.push_back(feature(path_geometry(frame, tr.pursuer), pursuer));
   for (std::size_t i = 0; i < tr.evaders.size(); ++i)
     features.push_back(feature(
-        line_string(frame, tr.evaders[i]),
+        path_geometry(frame, tr.evaders[i]),
         {{"role", "evader"}, {"evader", i}, {"times", tr.t}, {"speed", sc.evaders.speed_of(i)}}));
   for (const CaptureEvent& c : flight.captures)
     features.push_back(feature(
@@ -233,7 +261,10 @@ std::string geojson_text(const ResultDocument& d, const ExportOptions& o) {
   nlohmann::json out = {{"type", "FeatureCollection"}, {"features", features}};
   // A foreign member (RFC 7946 §6.1): where the arena lies and what the result was.
   out["sentinel"] = {
-      {"origin", {o.origin->latitude, o.origin->longitude, o.origin->altitude}},
+      {"origin",
+       {{"latitude", o.origin->latitude},
+        {"longitude", o.origin->longitude},
+        {"altitude", o.origin->altitude}}},
       {"frame", "x east, y north in the tangent plane at the origin (docs/export.md)"},
       {"kind", d.kind},
       {"value", value}};
@@ -250,14 +281,16 @@ std::string qgc_text(const ResultDocument& d, const ExportOptions& o) {
   // format writes them (docs.qgroundcontrol.com, "Plan File Format").
   constexpr int kNavWaypoint = 16, kDoChangeSpeed = 178;
   constexpr int kFrameMission = 2, kFrameGlobalRelativeAltitude = 3;
+  const bool vehicle = sc.pursuer.turn_radius.has_value();
   nlohmann::json items = nlohmann::json::array();
   int jump = 0;
+  // The pursuer's speed, throttle unchanged (-1): as airspeed (type 0) for a fixed wing, which
+  // flies by it (the game has no wind, so the two agree), as ground speed (1) otherwise.
   items.push_back({{"autoContinue", true},
                    {"command", kDoChangeSpeed},
                    {"doJumpId", ++jump},
                    {"frame", kFrameMission},
-                   // ground speed (type 1), the pursuer's, throttle unchanged (-1)
-                   {"params", {1, sc.pursuer.speed, -1, 0, 0, 0, 0}},
+                   {"params", {vehicle ? 0 : 1, sc.pursuer.speed, -1, 0, 0, 0, 0}},
                    {"type", "SimpleItem"}});
   for (std::size_t k : simplify_path(tr.pursuer, tolerance)) {
     const GeoPoint g = frame.to_geodetic(tr.pursuer[k]);
@@ -272,10 +305,9 @@ std::string qgc_text(const ResultDocument& d, const ExportOptions& o) {
                      {"params", {0, tolerance, 0, nullptr, g.latitude, g.longitude, altitude}},
                      {"type", "SimpleItem"}});
   }
-  const bool vehicle = sc.pursuer.turn_radius.has_value();
   nlohmann::json mission = {
       {"cruiseSpeed", sc.pursuer.speed},
-      {"firmwareType", 0},  // MAV_AUTOPILOT_GENERIC: PX4 and ArduPilot stations both load it
+      {"firmwareType", 0},  // MAV_AUTOPILOT_GENERIC: QGroundControl loads it for either autopilot
       {"globalPlanAltitudeMode", 1},
       {"hoverSpeed", sc.pursuer.speed},
       {"items", items},
@@ -301,6 +333,7 @@ std::string qgc_text(const ResultDocument& d, const ExportOptions& o) {
 std::string export_result(const ResultDocument& document, const ExportOptions& options) {
   validate_export_options(options);
   require_trajectory(document);
+  if (options.origin) require_arena_on_one_side(document, *options.origin);
   switch (options.format) {
     case ExportFormat::csv:
       return csv_text(document, options);

@@ -116,6 +116,24 @@ TEST(ExportFrame, SmallOffsetsMatchTheEllipsoidsRadiiOfCurvature) {
   }
 }
 
+TEST(ExportFrame, AwayFromTheOriginTrueNorthTurnsByTheMeridiansConvergence) {
+  // A meridian x metres east of the origin leans towards the pole: true north there is turned
+  // from the arena's y axis by γ ≈ Δλ·sin φ (Δλ = x / (N cos φ)), so a course along +y reads γ
+  // degrees, and one along −x 270 + γ (north of the equator; south, the other way).
+  const double a = 6378137.0, f = 1 / 298.257223563, e2 = f * (2 - f);
+  for (const double lat : {60.0, -33.9}) {
+    const LocalFrame frame({lat, 10.0, 0.0});
+    const double phi = lat * std::numbers::pi / 180;
+    const double N = a / std::sqrt(1 - e2 * std::sin(phi) * std::sin(phi));
+    const double x = 5000.0;
+    const double gamma = x / (N * std::cos(phi)) * std::sin(phi) * 180 / std::numbers::pi;
+    const double north = frame.course({x, 0.0}, std::numbers::pi / 2);
+    EXPECT_NEAR(std::remainder(north, 360.0), gamma, 1e-3 * std::abs(gamma)) << lat;
+    EXPECT_NEAR(frame.course({x, 0.0}, std::numbers::pi), 270.0 + gamma, 1e-3 * std::abs(gamma))
+        << lat;
+  }
+}
+
 TEST(ExportFrame, LocalToGeodeticAndBackOverTenKilometres) {
   const LocalFrame frame({-33.9, 151.2, 20.0});
   std::mt19937_64 rng(3);
@@ -271,6 +289,40 @@ TEST(ExportOptionsTest, EachMisplacedOrMissingFieldIsRefusedByName) {
   EXPECT_EQ(parsed.longitude, 151.2);
   EXPECT_EQ(parsed.altitude, 20.0);
   EXPECT_THROW((void)parse_export_format("--format", "kml"), InputError);
+}
+
+TEST(ExportFormats, AGameOverAtItsStartIsAPointNotALineString) {
+  // Every evader inside r at the start: a trajectory of one sample. A LineString needs two
+  // positions (RFC 7946 §3.1.4).
+  Scenario sc = default_scenario();
+  sc.pursuer.capture_radius = 4.0;
+  sc.evaders.positions = {{0.5, 2.5}};
+  const ResultDocument d = played_document(sc);
+  ASSERT_EQ(d.result.flight.trajectory.t.size(), 1u);
+  ExportOptions o;
+  o.format = ExportFormat::geojson;
+  o.origin = GeoOrigin{10.0, 20.0, 0.0};
+  const nlohmann::json j = nlohmann::json::parse(export_result(d, o));
+  int paths = 0;
+  for (const nlohmann::json& f : j["features"]) {
+    const std::string role = f["properties"]["role"];
+    if (role != "pursuer" && role != "evader") continue;
+    EXPECT_EQ(f["geometry"]["type"], "Point") << role;
+    ++paths;
+  }
+  EXPECT_EQ(paths, 2);
+}
+
+TEST(ExportFormats, AnArenaAcrossTheAntimeridianOrAtAPoleIsRefused) {
+  const ResultDocument d = played_document(default_scenario());
+  ExportOptions o;
+  o.format = ExportFormat::geojson;
+  o.origin = GeoOrigin{0.0, 179.99999, 0.0};
+  EXPECT_THROW((void)export_result(d, o), InputError);
+  o.origin = GeoOrigin{0.0, 179.9, 0.0};
+  EXPECT_NO_THROW((void)export_result(d, o));
+  EXPECT_THROW((void)parse_geo_origin("--origin", "90,10"), InputError);
+  EXPECT_EQ(parse_geo_origin("--origin", " 45, 10 ").longitude, 10.0);
 }
 
 TEST(ExportFormats, AResultWithoutAPathIsRefused) {

@@ -20,6 +20,11 @@ void validate(const GeoOrigin& origin, const std::string& field) {
           "must be from " + format_number(lo) + " to " + format_number(hi) + " " + unit);
   };
   check("latitude", origin.latitude, -90.0, 90.0, "degrees");
+  // At a pole the tangent plane has no north for the arena's y axis.
+  if (std::abs(origin.latitude) == 90.0)
+    throw InputError(field + " latitude", format_number(origin.latitude),
+                     "must lie strictly between -90 and 90 degrees: at a pole no direction is "
+                     "north");
   check("longitude", origin.longitude, -180.0, 180.0, "degrees");
   // (From below the deepest ocean floor to the edge of space: anything else is a typo.)
   check("altitude", origin.altitude, -12000.0, 100000.0, "metres above the WGS 84 ellipsoid");
@@ -28,10 +33,14 @@ void validate(const GeoOrigin& origin, const std::string& field) {
 GeoOrigin parse_geo_origin(const std::string& field, const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
+  for (std::string part; std::getline(in, part, ',');) {
+    // (" 45, 10" as typed: the spaces around a number say nothing)
+    const std::size_t first = part.find_first_not_of(" \t"), last = part.find_last_not_of(" \t");
+    parts.push_back(first == std::string::npos ? "" : part.substr(first, last - first + 1));
+  }
   if (!text.empty() && text.back() == ',') parts.push_back("");
   if (parts.size() < 2 || parts.size() > 3)
-    throw InputError(field, text,
+    throw InputError(field, text.empty() ? "\"\"" : text,
                      "must be LAT,LON or LAT,LON,ALT (decimal degrees, metres), e.g. "
                      "47.3977,8.5456,488");
   const RealRule any{.unbounded = true};

@@ -67,17 +67,15 @@ void check_parameter_range(const ParameterRange& p, const std::string& field,
 void check_parameter_value(const Scenario& scenario, ParameterRange::Name name, double value,
                            const std::string& field) {
   if (name != ParameterRange::Name::turn_radius || value == 0.0) return;
-  if (!scenario.pursuer.heading)
+  // The scenario's own rules, in their one place (a turn radius needs a heading, and a size).
+  Scenario tried = scenario;
+  apply_parameter(tried, name, value);
+  try {
+    (void)validate(tried);
+  } catch (const InputError& e) {
     throw InputError(field, format_number(value),
-                     "a turn radius needs the pursuer's heading: give the scenario's "
-                     "pursuer.heading (rad, counter-clockwise from +x; docs/model.md §7)");
-  // As Scenario::validate has it: below a millionth of the arena a turn is a turn on the spot.
-  const double smallest = 1e-6 * scenario.arena.scale();
-  if (value < smallest)
-    throw InputError(field, format_number(value),
-                     "every turn radius tried must be 0 or at least 1e-6 of the arena's larger "
-                     "side (" +
-                         format_significant(smallest) + " m)");
+                     "makes a game the scenario rules refuse (" + std::string(e.what()) + ")");
+  }
 }
 
 void apply_parameter(Scenario& scenario, ParameterRange::Name name, double value) {

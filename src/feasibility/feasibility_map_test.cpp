@@ -350,7 +350,7 @@ TEST(FeasibilityMap, ATurnRadiusNeedsAHeadingAndASize) {
     return std::string();
   };
   Scenario sc = default_scenario();
-  EXPECT_NE(refused(sc, 0.0, 1.0, 5).find("needs the pursuer's heading"), std::string::npos);
+  EXPECT_NE(refused(sc, 0.0, 1.0, 5).find("pursuer.heading = missing"), std::string::npos);
   sc.pursuer.heading = 0.0;
   EXPECT_EQ(refused(sc, 0.0, 1.0, 5), "");
   EXPECT_NE(refused(sc, -0.1, 1.0, 5).find("at least 0"), std::string::npos);

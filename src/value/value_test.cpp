@@ -518,7 +518,7 @@ TEST(ValueAnytime, ClaimsProvenOnlyWhenItIsTheExhaustiveOptimum) {
   // claimed only when every order was covered. The oracle is the same branch and bound with
   // its exhaustive limit raised past the state's evaders, which searches every order.
   std::mt19937_64 rng(0xe8a7ULL);
-  int claimed = 0, unclaimed = 0;
+  int claimed = 0, unclaimed = 0, greedy_loses = 0;
   for (int n = 0; n < 24; ++n) {
     const Scenario sc = random_scenario(rng, 8 + n % 2);
     const GameConstants game(sc);
@@ -529,6 +529,11 @@ TEST(ValueAnytime, ClaimsProvenOnlyWhenItIsTheExhaustiveOptimum) {
     everything.exhaustive_free_limit = 9;
     const ValueResult best = state_value(game, state, everything);
     ASSERT_TRUE(best.exact);
+    // The first order the search completes (nearest first): a claim made after it alone
+    // would be false wherever it is not the best.
+    ValueOptions first_only;
+    first_only.anytime_work = 1;
+    greedy_loses += best.outcome.better_than(state_value(game, state, first_only).outcome);
     // Never better than every order; proven only when it is the best.
     EXPECT_FALSE(anytime.outcome.better_than(best.outcome));
     if (anytime.exact) {
@@ -543,6 +548,9 @@ TEST(ValueAnytime, ClaimsProvenOnlyWhenItIsTheExhaustiveOptimum) {
   }
   std::printf("[ value    ] anytime vs every order: %d proven, %d not\n", claimed, unclaimed);
   EXPECT_GT(claimed, 0) << "no state was proven: the claim is never exercised";
+  // The guard that keeps the test meaningful: states where stopping early would be wrong.
+  EXPECT_GE(greedy_loses, 3) << "the first order is best almost everywhere: a false claim "
+                                "would go unseen";
 }
 
 }  // namespace

@@ -13,11 +13,17 @@ import pytest
 
 from conftest import sentinel
 
-pyproj = pytest.importorskip("pyproj")
-from pyproj.enums import TransformDirection  # noqa: E402
+try:  # Debian's python3-pyproj (scripts/install-deps); without it only its checks skip
+    import pyproj
+    from pyproj.enums import TransformDirection
+except ImportError:  # pragma: no cover
+    pyproj = None
+
+needs_proj = pytest.mark.skipif(pyproj is None, reason="no pyproj: the independent geodesy "
+                                "check was NOT run")
 
 ORIGIN = (-33.8688, 151.2093, 58.0)  # latitude, longitude, metres above the ellipsoid
-GEOD = pyproj.Geod(ellps="WGS84")
+GEOD = pyproj.Geod(ellps="WGS84") if pyproj else None
 
 SCENARIO = """\
 arena: {width: 10000, height: 10000}
@@ -54,6 +60,7 @@ def origin_text():
     return ",".join(str(v) for v in ORIGIN)
 
 
+@needs_proj
 def test_geojson_coordinates_are_projs_to_a_centimetre(cli, played):
     d, result = played
     out = cli.run("export", d / "value.json", "--format", "geojson", "--origin", origin_text())
@@ -85,6 +92,7 @@ def test_geojson_coordinates_are_projs_to_a_centimetre(cli, played):
         assert metres_apart(lon, lat, lon_p, lat_p) < 0.01, k
 
 
+@needs_proj
 def test_csv_positions_and_courses_are_projs(cli, played):
     d, result = played
     out = cli.run("export", d / "value.json", "--format", "csv", "--origin", origin_text())
@@ -108,6 +116,7 @@ def test_csv_positions_and_courses_are_projs(cli, played):
     assert moving > 10
 
 
+@needs_proj
 def test_mission_waypoints_lie_on_the_path(cli, played):
     d, result = played
     out = cli.run("export", d / "value.json", "--format", "qgc", "--origin", origin_text(),
@@ -157,11 +166,18 @@ def test_bad_exports_name_the_field_and_write_nothing(cli, played, tmp_path):
         (["--format", "geojson", "--origin", "45,10", "--evaders"], "--evaders = true"),
         (["--format", "qgc", "--origin", "45,10", "--tolerance", "0"], "--tolerance = 0"),
         (["--format", "csv", "--origin", "45"], "--origin = 45"),
+        (["--format", "csv", "--origin", ""], '--origin = ""'),
+        (["--format", "geojson", "--origin", "90,10"], "--origin latitude = 90"),
+        (["--format", "geojson", "--origin", "0,179.9999"], "--origin = 0,179.9999"),
     ]
     for args, message in cases:
         line = cli.error("export", d / "value.json", *args, "--out", target)
         assert line.startswith(message), (args, line)
         assert not target.exists()
+    # A document whose kind is no string is refused as such, not with an internal error.
+    (tmp_path / "odd.json").write_text('{"format": "sentinel/2", "kind": 5}')
+    line = cli.error("export", tmp_path / "odd.json", "--format", "csv", "--out", target)
+    assert line.startswith(f"result {tmp_path / 'odd.json'}: kind = 5"), line
     # A map has no path to export.
     cli.run("map", "--grid", "3", "--json", "--out", tmp_path / "map.json")
     line = cli.error("export", tmp_path / "map.json", "--format", "csv", "--out", target)

@@ -35,8 +35,8 @@ std::optional<ParameterRange::Name> parameter_named(const std::string& symbol);
 /// `field` otherwise, or `from_field` (when given) with the range's start for a start too low.
 void check_parameter_range(const ParameterRange& range, const std::string& field,
                            const std::string& from_field = "");
-/// Whether `value` of `name` makes a game of `scenario`: a turn radius > 0 needs the scenario's
-/// pursuer.heading and at least 1e-6 of the arena's larger side (as a scenario file's does).
+/// Whether `value` of `name` makes a game of `scenario` by the scenario's own rules (validate():
+/// a turn radius > 0 needs pursuer.heading and at least 1e-6 of the arena's larger side).
 /// InputError naming `field` otherwise.
 void check_parameter_value(const Scenario& scenario, ParameterRange::Name name, double value,
                            const std::string& field);
