@@ -329,6 +329,8 @@ evaders:
 // One result type for every method: the tree's plan and the solver's polish are both a
 // Result, and replaying either gives its report.
 TEST(Optimize, EveryMethodsSolutionReplaysToItsReport) {
+  // Heavy and numerical: the Release pass checks it, as its siblings above.
+  if (SENTINEL_TEST_SCALE > 1) GTEST_SKIP() << "run by the Release pass";
   Scenario sc = default_scenario();
   sc.pursuer.capture_radius = 0.4;
   const OptimizeResult polished = optimize(sc, quick_settings());

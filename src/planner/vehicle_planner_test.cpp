@@ -59,7 +59,8 @@ std::pair<double, double> nearest_sample(const Trajectory& tr, const Pose& pose)
 TEST(VehiclePlanner, PlansReplayReachTheirPosesAreFlyableAndBeatThePolicy) {
   std::mt19937_64 rng(0x7e41);
   int with_poses = 0, reached = 0, with_chases = 0, better_than_policy = 0;
-  for (int s = 0; s < 24; ++s) {
+  // (A quarter in the sanitizer pass: SENTINEL_TEST_SCALE, tests/CMakeLists.txt.)
+  for (int s = 0; s < 24 / SENTINEL_TEST_SCALE; ++s) {
     const Scenario sc = random_vehicle(rng, 2 + s % 2);
     SCOPED_TRACE("scenario " + std::to_string(s) + ": " + scenario_to_json(sc).dump());
     const Plan p = plan(sc, settings(150, 7 + s));
@@ -116,7 +117,7 @@ TEST(VehiclePlanner, PlansReplayReachTheirPosesAreFlyableAndBeatThePolicy) {
 
 TEST(VehiclePlanner, TheTreeIsTheSameForAnyNumberOfThreads) {
   std::mt19937_64 rng(0x7e42);
-  for (int s = 0; s < 4; ++s) {
+  for (int s = 0; s < 4 / std::min(SENTINEL_TEST_SCALE, 2); ++s) {
     const Scenario sc = random_vehicle(rng, 3);
     const Plan one = plan(sc, settings(120, 3, 1));
     const Plan two = plan(sc, settings(120, 3, 2));

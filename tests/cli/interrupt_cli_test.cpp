@@ -153,9 +153,12 @@ std::vector<nlohmann::json> parse_lines(const std::string& text) {
 // docs/maps.md "Resumable": "Running the same command again continues after the last
 // complete line"; an interrupted run keeps only complete lines (docs/architecture.md).
 TEST_F(InterruptCli, BatchKeepsCompleteLinesAndResumesToTheUninterruptedFile) {
+  // 48 cases, half of them in the sanitizer pass (whose binary is several times slower):
+  // enough for a signal to come after the first lines and well before the last.
+  const std::string steps = SENTINEL_TEST_SCALE > 1 ? "4" : "8";
   const std::string spec = file("spec.yaml", R"(
 vary:
-  k: {from: 1.2, to: 1.8, steps: 8}
+  k: {from: 1.2, to: 1.8, steps: )" + steps + R"(}
   r: {from: 0.05, to: 0.3, steps: 6}
 methods: [{plan: {nodes: 150, seed: 2}}]
 )");
