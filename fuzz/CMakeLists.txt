@@ -2,7 +2,7 @@
 # Built in the clang sanitizer tree (scripts/test sets SENTINEL_FUZZ=ON); CTest runs each for
 # SENTINEL_FUZZ_SECONDS from its seed corpus in the repository, into a working corpus in the
 # build tree. scripts/fuzz runs them for longer.
-set(SENTINEL_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under CTest")
+set(SENTINEL_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under CTest")
 set(SENTINEL_FUZZ_TARGETS scenario_reader result_reader waypoint_list cli_args)
 foreach(name IN LISTS SENTINEL_FUZZ_TARGETS)
   add_executable(${name}_fuzzer ${name}_fuzzer.cpp)

@@ -60,7 +60,8 @@ TEST(VehiclePlanner, PlansReplayReachTheirPosesAreFlyableAndBeatThePolicy) {
   std::mt19937_64 rng(0x7e41);
   int with_poses = 0, reached = 0, with_chases = 0, better_than_policy = 0;
   // (A quarter in the sanitizer pass: SENTINEL_TEST_SCALE, tests/CMakeLists.txt.)
-  for (int s = 0; s < 24 / SENTINEL_TEST_SCALE; ++s) {
+  const int cases = 24 / SENTINEL_TEST_SCALE;
+  for (int s = 0; s < cases; ++s) {
     const Scenario sc = random_vehicle(rng, 2 + s % 2);
     SCOPED_TRACE("scenario " + std::to_string(s) + ": " + scenario_to_json(sc).dump());
     const Plan p = plan(sc, settings(150, 7 + s));
@@ -109,9 +110,10 @@ TEST(VehiclePlanner, PlansReplayReachTheirPosesAreFlyableAndBeatThePolicy) {
           << "sample " << k;
     }
   }
-  EXPECT_GT(with_poses, 10);
+  // (The guards scale with the cases: more than 10 and 3 of the 24.)
+  EXPECT_GT(with_poses, 10 * cases / 24);
   EXPECT_GT(reached, with_poses / 2);
-  EXPECT_GT(better_than_policy, 3);
+  EXPECT_GT(better_than_policy, 3 * cases / 24);
   RecordProperty("plans with a chase leg", with_chases);
 }
 

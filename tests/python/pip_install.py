@@ -20,6 +20,10 @@ work.mkdir(parents=True)
 env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
 env["PIP_DISABLE_PIP_VERSION_CHECK"] = "1"
 env.setdefault("CMAKE_BUILD_PARALLEL_LEVEL", "2")
+# The packaging is under test, not the optimiser: the libraries are compiled at -O0 (still
+# NDEBUG, a Release build's asserts), which takes half the time of -O3 on the test's 2 cores.
+# The module a user installs is built as setup.py says; its speed is the build tree's.
+env.setdefault("SENTINEL_CMAKE_ARGS", "'-DCMAKE_CXX_FLAGS_RELEASE=-O0 -DNDEBUG'")
 
 
 def source_state():
