@@ -158,16 +158,21 @@ BatchSpec parse_batch_spec(const std::string& text, const std::string& source,
       spec.points.push_back(point);
     }
   }
-  // Every point must make a game of every scenario (a turn radius needs a heading, and a size).
-  for (std::size_t j = 0; j < spec.parameters.size(); ++j)
-    if (spec.parameters[j].name == ParameterRange::Name::turn_radius)
-      for (const BatchSpec::Source& source : spec.scenarios)
-        for (const std::vector<double>& point : spec.points) try {
-            check_parameter_value(source.scenario, spec.parameters[j].name, point[j],
-                                  "vary.turn_radius");
-          } catch (const InputError& e) {
-            throw InputError(e.field(), e.value(), e.rule() + " (scenario " + source.name + ")");
-          }
+  // Every point must make a game of every scenario (a turn radius needs a heading, and a size):
+  // the smallest positive turn radius tried decides, checked once per scenario rather than
+  // once per point (up to 10^7 of them).
+  for (std::size_t j = 0; j < spec.parameters.size(); ++j) {
+    if (spec.parameters[j].name != ParameterRange::Name::turn_radius) continue;
+    double smallest = 0.0;
+    for (const std::vector<double>& point : spec.points)
+      if (point[j] > 0.0 && (smallest == 0.0 || point[j] < smallest)) smallest = point[j];
+    for (const BatchSpec::Source& source : spec.scenarios) try {
+        check_parameter_value(source.scenario, spec.parameters[j].name, smallest,
+                              "vary.turn_radius");
+      } catch (const InputError& e) {
+        throw InputError(e.field(), e.value(), e.rule() + " (scenario " + source.name + ")");
+      }
+  }
 
   const YAML::Node methods = root["methods"];
   if (!methods.IsDefined()) {

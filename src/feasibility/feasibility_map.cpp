@@ -125,14 +125,17 @@ void MapSettings::validate(const Scenario& scenario) const {
     throw InputError("map.threads", std::to_string(threads), "must be at most 1024 (0: all)");
   if (method == MapMethod::plan) planner.validate();
   // Every value a cell tries must make a game (a turn radius needs a heading, and a size).
+  // The values rise along each axis, so the smallest positive one decides: the first cell's,
+  // or the second's when the first is 0.
   if (vary == MapParameter::parameters)
     for (std::size_t j = 0; j < parameters.size(); ++j) {
-      const std::size_t n = j == 0 ? columns : rows;
-      for (std::size_t i = 0; i < n; ++i) {
+      const auto value_at = [&](std::size_t i) {
         const Vec2 at = map_cell_point(scenario, *this, j == 0 ? i : 0, j == 0 ? 0 : i);
-        check_parameter_value(scenario, parameters[j].name, j == 0 ? at.x() : at.y(),
-                              std::string("map.") + parameter_symbol(parameters[j].name));
-      }
+        return j == 0 ? at.x() : at.y();
+      };
+      const double first = value_at(0);
+      check_parameter_value(scenario, parameters[j].name, first > 0.0 ? first : value_at(1),
+                            std::string("map.") + parameter_symbol(parameters[j].name));
     }
 }
 
